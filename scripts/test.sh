@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs everything the tests need on a fresh machine, then runs the whole suite:
+# lint, library tests and real-browser tests in Debian's headless Chromium.
+# This is the README's test command; .ci/run calls it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+python3 -m pip install --quiet --disable-pip-version-check -e ".[test]"
+
+if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then
+    # Browser tests need Debian's Chromium and its driver; a test tool's own browser download fails here.
+    sudo=""
+    if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+    $sudo apt-get update -qq
+    $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver >/dev/null
+fi
+# Keep Selenium Manager off the network: use the Debian driver.
+export SE_CHROMEDRIVER="${SE_CHROMEDRIVER:-$(command -v chromedriver)}"
+export SE_AVOID_STATS=true
+
+python3 -m ruff check .
+python3 -m ruff format --check .
+python3 -m pytest "$@"

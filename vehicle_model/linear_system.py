@@ -1,0 +1,95 @@
+"""A linear second-order system with named inputs and outputs, the core both models share.
+
+    M q'' + C q' + K q = F u
+    y = Cq q + Cv q' + Ca q'' + Du u
+
+Its frequency response is one batched solve over all frequencies, its state space is
+x = (q, q'), and its eigenvalues are those of the state matrix A.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+import scipy.signal
+
+
+@dataclass(frozen=True, eq=False)
+class StateSpace:
+    """x' = A x + B u, y = C x + D u, with the names of states, inputs and outputs.
+
+    A : ndarray, shape (n_state, n_state); B : (n_state, n_in); C : (n_out, n_state); D : (n_out, n_in).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    state_names: tuple[str, ...]
+    input_names: tuple[str, ...]
+    output_names: tuple[str, ...]
+
+    def to_scipy(self) -> scipy.signal.StateSpace:
+        """The same system as a `scipy.signal.StateSpace` (continuous time)."""
+        return scipy.signal.StateSpace(self.A, self.B, self.C, self.D)
+
+
+@dataclass(frozen=True, eq=False)
+class SecondOrderSystem:
+    """Matrices of the second-order form above and the names that go with them.
+
+    mass, damping, stiffness : ndarray, shape (n_dof, n_dof)
+    input_matrix F : ndarray, shape (n_dof, n_in)
+    output_displacement Cq, output_velocity Cv, output_acceleration Ca : ndarray, shape (n_out, n_dof)
+    output_feedthrough Du : ndarray, shape (n_out, n_in)
+    """
+
+    mass: np.ndarray
+    damping: np.ndarray
+    stiffness: np.ndarray
+    input_matrix: np.ndarray
+    output_displacement: np.ndarray
+    output_velocity: np.ndarray
+    output_acceleration: np.ndarray
+    output_feedthrough: np.ndarray
+    coordinate_names: tuple[str, ...]
+    input_names: tuple[str, ...]
+    output_names: tuple[str, ...]
+
+    def frequency_response(self, freq_hz: np.ndarray) -> np.ndarray:
+        """Complex H(j 2 pi f), shape (n_freq, n_out, n_in), from one batched linear solve."""
+        omega = 2 * np.pi * np.asarray(freq_hz, dtype=float)
+        s = 1j * omega[:, None, None]
+        dynamic_stiffness = s**2 * self.mass + s * self.damping + self.stiffness  # (n_freq, n_dof, n_dof)
+        displacement = np.linalg.solve(
+            dynamic_stiffness, np.broadcast_to(self.input_matrix, (omega.size, *self.input_matrix.shape))
+        )
+        output_map = self.output_displacement + s * self.output_velocity + s**2 * self.output_acceleration
+        return output_map @ displacement + self.output_feedthrough
+
+    def state_space(self) -> StateSpace:
+        """A, B, C, D for the state x = (q, q')."""
+        n = self.mass.shape[0]
+        mass_inv_k = np.linalg.solve(self.mass, self.stiffness)
+        mass_inv_c = np.linalg.solve(self.mass, self.damping)
+        mass_inv_f = np.linalg.solve(self.mass, self.input_matrix)
+        a = np.block([[np.zeros((n, n)), np.eye(n)], [-mass_inv_k, -mass_inv_c]])
+        b = np.vstack([np.zeros_like(mass_inv_f), mass_inv_f])
+        # q'' = -M^-1 K q - M^-1 C q' + M^-1 F u, so acceleration outputs feed through.
+        c = np.hstack(
+            [
+                self.output_displacement - self.output_acceleration @ mass_inv_k,
+                self.output_velocity - self.output_acceleration @ mass_inv_c,
+            ]
+        )
+        d = self.output_feedthrough + self.output_acceleration @ mass_inv_f
+        states = self.coordinate_names + tuple(f"d({name})/dt" for name in self.coordinate_names)
+        return StateSpace(a, b, c, d, states, self.input_names, self.output_names)
+
+    def eigen(self) -> tuple[np.ndarray, np.ndarray]:
+        """Eigenvalues [1/s], shape (2 n_dof,), and the displacement part of the eigenvectors,
+        shape (n_dof, 2 n_dof), of the state matrix A."""
+        values, vectors = scipy.linalg.eig(self.state_space().A)
+        return values, vectors[: self.mass.shape[0], :]

@@ -1,0 +1,189 @@
+"""Natural modes: eigenvalues paired into modes, each named by where its kinetic energy is.
+
+An underdamped mode is a complex-conjugate pair of eigenvalues; an overdamped one (heavy
+absolute damping does this) is a pair of real eigenvalues, reported with damping ratio > 1
+and no damped frequency rather than as two spurious modes.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import scipy.optimize
+
+from .full_car import full_car_system
+from .linear_system import SecondOrderSystem
+from .modal import modal_transform
+from .parameters import Vehicle
+from .stability import Stability, stability_of
+from .suspension import Suspension
+
+FULL_CAR_MODE_NAMES: tuple[str, ...] = (
+    "body heave",
+    "body pitch",
+    "body roll",
+    "wheel hop heave",
+    "wheel hop pitch",
+    "wheel hop roll",
+    "wheel hop warp",
+)
+FULL_CAR_SHAPE_COORDINATES: tuple[str, ...] = (
+    "body_heave",
+    "body_pitch",
+    "body_roll",
+    "wheel_heave",
+    "wheel_pitch",
+    "wheel_roll",
+    "wheel_warp",
+)
+
+
+@dataclass(frozen=True)
+class _Candidate:
+    """One complex pair (represented by its upper eigenvalue) or one real eigenvalue."""
+
+    eigenvalues: tuple[complex, ...]
+    shape: np.ndarray  # in the named coordinates
+    energy: np.ndarray  # kinetic-energy share per named coordinate, sums to 1
+
+
+def _candidates(values: np.ndarray, shapes: np.ndarray, modal_mass: np.ndarray) -> list[_Candidate]:
+    tolerance = 1e-9 * max(float(np.max(np.abs(values))), 1.0)
+    candidates = []
+    for k, value in enumerate(values):
+        if value.imag < -tolerance:
+            continue  # the conjugate of a pair already taken
+        shape = shapes[:, k]
+        energy = np.abs(shape) ** 2 * np.diag(modal_mass)
+        energy = energy / energy.sum()
+        dominant = int(np.argmax(energy))
+        shape = shape / shape[dominant]
+        real_value = abs(value.imag) <= tolerance
+        candidates.append(_Candidate((complex(value.real, 0.0) if real_value else complex(value),), shape, energy))
+    return candidates
+
+
+def _assign(candidates: list[_Candidate], n_names: int) -> list[list[_Candidate]]:
+    """Give each name either one complex pair or two real eigenvalues, maximising the total
+    energy share of each mode in its name's coordinate (exact: tries every split of names)."""
+    pairs = [c for c in candidates if c.eigenvalues[0].imag != 0]
+    reals = [c for c in candidates if c.eigenvalues[0].imag == 0]
+    if len(pairs) + len(reals) // 2 != n_names or len(reals) % 2:
+        raise RuntimeError(f"cannot pair {len(candidates)} eigenvalue groups into {n_names} modes")
+    best, best_score = None, -np.inf
+    for pair_names in itertools.combinations(range(n_names), len(pairs)):
+        real_names = [n for n in range(n_names) if n not in pair_names]
+        score, groups = 0.0, {}
+        if pairs:
+            cost = -np.array([[c.energy[n] for n in pair_names] for c in pairs])
+            rows, cols = scipy.optimize.linear_sum_assignment(cost)
+            score -= cost[rows, cols].sum() * 2
+            for r, col in zip(rows, cols, strict=True):
+                groups[pair_names[col]] = [pairs[r]]
+        if reals:
+            slots = [n for n in real_names for _ in range(2)]
+            cost = -np.array([[c.energy[n] for n in slots] for c in reals])
+            rows, cols = scipy.optimize.linear_sum_assignment(cost)
+            score -= cost[rows, cols].sum()
+            for r, col in zip(rows, cols, strict=True):
+                groups.setdefault(slots[col], []).append(reals[r])
+        if score > best_score:
+            best, best_score = groups, score
+    return [best[n] for n in range(n_names)]
+
+
+def _mode_row(name: str, group: list[_Candidate], coordinates: tuple[str, ...], index: int) -> dict:
+    if len(group) == 1:  # complex pair: s = -zeta wn +/- j wd
+        value = group[0].eigenvalues[0]
+        natural = abs(value)
+        damped = abs(value.imag)
+        ratio = -value.real / natural
+        shape, energy, eigenvalues = group[0].shape, group[0].energy, (value, value.conjugate())
+    else:  # two real roots s1, s2 of s^2 + 2 zeta wn s + wn^2
+        s1, s2 = sorted((c.eigenvalues[0].real for c in group), key=abs)
+        natural = float(np.sqrt(abs(s1 * s2)))
+        damped = 0.0
+        ratio = -(s1 + s2) / (2 * natural)
+        slow = min(group, key=lambda c: abs(c.eigenvalues[0]))
+        shape, energy, eigenvalues = slow.shape, slow.energy, (complex(s1), complex(s2))
+    row = {
+        "name": name,
+        "natural_freq_hz": natural / (2 * np.pi),
+        "damped_freq_hz": damped / (2 * np.pi),
+        "damping_ratio": ratio,
+        "overdamped": len(group) == 2,
+        "energy_share": float(energy[index]),
+        "eigenvalues": eigenvalues,
+    }
+    row.update({coordinate: complex(shape[k]) for k, coordinate in enumerate(coordinates)})
+    return row
+
+
+def system_modes(
+    system: SecondOrderSystem,
+    coordinate_transform: np.ndarray,
+    mode_names: tuple[str, ...],
+    coordinates: tuple[str, ...],
+) -> pd.DataFrame:
+    """The modes of `system`, shapes expressed in y = coordinate_transform @ q, mode k named
+    `mode_names[k]` after coordinate k. Sorted by natural frequency."""
+    values, vectors = system.eigen()
+    shapes = coordinate_transform @ vectors
+    inverse = np.linalg.inv(coordinate_transform)
+    modal_mass = inverse.T @ system.mass @ inverse
+    groups = _assign(_candidates(values, shapes, modal_mass), len(mode_names))
+    rows = [_mode_row(mode_names[k], group, coordinates, k) for k, group in enumerate(groups)]
+    frame = pd.DataFrame(rows).sort_values("natural_freq_hz", ignore_index=True)
+    frame.attrs["stability"] = stability_of(values)
+    return frame
+
+
+def _full_car_coordinates(vehicle: Vehicle) -> np.ndarray:
+    """y = (H, P, R, HU, PU, RU, WU) = T q: the body as it is, the wheels through TF."""
+    transform = np.zeros((7, 7))
+    transform[:3, :3] = np.eye(3)
+    transform[3:, 3:] = modal_transform(vehicle)
+    return transform
+
+
+def modes(vehicle: Vehicle, suspension: Suspension) -> pd.DataFrame:
+    """The seven natural modes of the full car, sorted by natural frequency.
+
+    Columns: `name` (where the mode's kinetic energy is: body heave, pitch, roll; wheel hop
+    heave, pitch, roll, warp), `natural_freq_hz`, `damped_freq_hz` (0 if overdamped),
+    `damping_ratio`, `overdamped`, `energy_share` (of the named coordinate: 1 means
+    uncoupled), `eigenvalues` [1/s], and the complex mode shape in modal coordinates
+    `body_heave` [m], `body_pitch`, `body_roll` [rad], `wheel_heave` [m], `wheel_pitch`,
+    `wheel_roll`, `wheel_warp` [rad], scaled so the dominant coordinate is 1.
+    `frame.attrs["stability"]` is the design's `Stability`.
+    """
+    return system_modes(
+        full_car_system(vehicle, suspension),
+        _full_car_coordinates(vehicle),
+        FULL_CAR_MODE_NAMES,
+        FULL_CAR_SHAPE_COORDINATES,
+    )
+
+
+def stability(vehicle: Vehicle, suspension: Suspension) -> Stability:
+    """Whether the design is stable, marginally stable (undamped) or unstable."""
+    return stability_of(full_car_system(vehicle, suspension).eigen()[0])
+
+
+def pitch_and_bounce_centres(vehicle: Vehicle, suspension: Suspension) -> dict[str, float]:
+    """Nodes of the two body heave-pitch modes, forward of the CG [m] (Olley).
+
+    The node is where the body does not move vertically in that mode, H - x P = 0, so
+    x = H / P (real part: lightly damped shapes are nearly real). The bounce centre is the
+    node of the heave mode (far from the CG, +/-inf for a pure heave), the pitch centre that
+    of the pitch mode (near the CG). Keys: `bounce_centre_x_m`, `pitch_centre_x_m`.
+    """
+    frame = modes(vehicle, suspension).set_index("name")
+    centres = {}
+    for key, name in (("bounce_centre_x_m", "body heave"), ("pitch_centre_x_m", "body pitch")):
+        heave, pitch = frame.at[name, "body_heave"], frame.at[name, "body_pitch"]
+        centres[key] = float((heave / pitch).real) if pitch != 0 else float(np.copysign(np.inf, heave.real))
+    return centres

@@ -1,0 +1,186 @@
+"""Parameters as frozen dataclasses whose fields carry unit, label and slider range as metadata.
+
+Every parameter class here validates itself when built, so an object that exists is a
+valid one. The app builds its controls from `parameter_specs(cls)`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any
+
+from .validation import check_number
+
+INF = math.inf
+
+
+@dataclass(frozen=True)
+class ParameterSpec:
+    """What a control for one parameter needs to know.
+
+    `low`/`high` are the physically allowed bounds (`low` exclusive unless `low_inclusive`);
+    `slider_min`/`slider_max` a sensible range for exploring designs of a passenger car.
+    """
+
+    name: str
+    label: str
+    unit: str
+    low: float
+    high: float
+    low_inclusive: bool
+    slider_min: float
+    slider_max: float
+    description: str = ""
+
+
+def parameter(
+    label: str,
+    unit: str,
+    slider: tuple[float, float],
+    *,
+    low: float = 0.0,
+    high: float = INF,
+    low_inclusive: bool = False,
+    default: Any = dataclasses.MISSING,
+    description: str = "",
+) -> Any:
+    """A dataclass field with its label, unit, allowed range and slider range as metadata."""
+    metadata = {
+        "label": label,
+        "unit": unit,
+        "low": low,
+        "high": high,
+        "low_inclusive": low_inclusive,
+        "slider": slider,
+        "description": description,
+    }
+    return dataclasses.field(default=default, metadata=metadata)
+
+
+def parameter_specs(cls_or_instance: Any) -> tuple[ParameterSpec, ...]:
+    """The `ParameterSpec` of every field declared with `parameter`, in declaration order."""
+    specs = []
+    for field in dataclasses.fields(cls_or_instance):
+        meta = field.metadata
+        if "unit" not in meta:
+            continue
+        specs.append(
+            ParameterSpec(
+                name=field.name,
+                label=meta["label"],
+                unit=meta["unit"],
+                low=meta["low"],
+                high=meta["high"],
+                low_inclusive=meta["low_inclusive"],
+                slider_min=meta["slider"][0],
+                slider_max=meta["slider"][1],
+                description=meta["description"],
+            )
+        )
+    return tuple(specs)
+
+
+def validate_fields(instance: Any) -> None:
+    """Check every `parameter` field against its allowed range; store it as a float."""
+    for spec in parameter_specs(instance):
+        value = check_number(
+            f"{type(instance).__name__}.{spec.name} ({spec.label} [{spec.unit}])",
+            getattr(instance, spec.name),
+            spec.low,
+            spec.high,
+            low_inclusive=spec.low_inclusive,
+        )
+        object.__setattr__(instance, spec.name, value)
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """A car on its suspension: the rigid sprung mass, four unsprung masses, four tire springs.
+
+    SI units throughout; masses and rates of the wheels and tires are per wheel. The driver's
+    seat is located from the sprung mass centre of gravity, `driver_x` forward and `driver_y`
+    to the right (SAE axes).
+    """
+
+    sprung_mass: float = parameter("Sprung mass", "kg", (400.0, 3000.0))
+    pitch_inertia: float = parameter("Pitch inertia", "kg m^2", (500.0, 6000.0))
+    roll_inertia: float = parameter("Roll inertia", "kg m^2", (150.0, 1500.0))
+    cg_to_front: float = parameter("CG to front axle, a", "m", (0.6, 2.0))
+    cg_to_rear: float = parameter("CG to rear axle, b", "m", (0.6, 2.0))
+    half_track_front: float = parameter("Front half track", "m", (0.5, 1.0))
+    half_track_rear: float = parameter("Rear half track", "m", (0.5, 1.0))
+    unsprung_mass_front: float = parameter("Front unsprung mass, per wheel", "kg", (15.0, 120.0))
+    unsprung_mass_rear: float = parameter("Rear unsprung mass, per wheel", "kg", (15.0, 120.0))
+    tire_rate_front: float = parameter("Front tire rate, per wheel", "N/m", (100e3, 600e3))
+    tire_rate_rear: float = parameter("Rear tire rate, per wheel", "N/m", (100e3, 600e3))
+    driver_x: float = parameter(
+        "Driver position forward of CG", "m", (-1.0, 1.5), low=-INF, description="measured forward from the CG"
+    )
+    driver_y: float = parameter(
+        "Driver position right of CG", "m", (-0.6, 0.6), low=-INF, description="measured to the right from the CG"
+    )
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        # The seat must be on the car: within the track, and no further outside the
+        # wheelbase than half the wheelbase (an overhang longer than that cannot carry a seat).
+        overhang = 0.5 * self.wheelbase
+        front_limit, rear_limit = self.cg_to_front + overhang, -(self.cg_to_rear + overhang)
+        if not rear_limit <= self.driver_x <= front_limit:
+            raise ValueError(
+                f"Vehicle.driver_x = {self.driver_x:g} m puts the driver off the car: allowed "
+                f"[{rear_limit:g}, {front_limit:g}] m (the wheelbase plus half a wheelbase of overhang)"
+            )
+        half_width = max(self.half_track_front, self.half_track_rear)
+        if abs(self.driver_y) > half_width:
+            raise ValueError(
+                f"Vehicle.driver_y = {self.driver_y:g} m puts the driver outside the track: "
+                f"allowed [{-half_width:g}, {half_width:g}] m"
+            )
+
+    @property
+    def wheelbase(self) -> float:
+        """Wheelbase w = a + b [m]."""
+        return self.cg_to_front + self.cg_to_rear
+
+    @property
+    def track_moment(self) -> float:
+        """q = b tf + a tr [m^2], the denominator of the roll and warp rows of TF."""
+        return self.cg_to_rear * self.half_track_front + self.cg_to_front * self.half_track_rear
+
+    @property
+    def corner_x(self) -> tuple[float, float, float, float]:
+        """Longitudinal position of corners 1..4 (LF, RF, RR, LR), forward of the CG [m]."""
+        a, b = self.cg_to_front, self.cg_to_rear
+        return (a, a, -b, -b)
+
+    @property
+    def corner_y(self) -> tuple[float, float, float, float]:
+        """Lateral position of corners 1..4 (LF, RF, RR, LR), right of the CG [m]."""
+        tf, tr = self.half_track_front, self.half_track_rear
+        return (-tf, tf, tr, -tr)
+
+    @property
+    def unsprung_masses(self) -> tuple[float, float, float, float]:
+        """Unsprung mass at corners 1..4 [kg]."""
+        return (self.unsprung_mass_front,) * 2 + (self.unsprung_mass_rear,) * 2
+
+    @property
+    def tire_rates(self) -> tuple[float, float, float, float]:
+        """Tire rate at corners 1..4 [N/m]."""
+        return (self.tire_rate_front,) * 2 + (self.tire_rate_rear,) * 2
+
+
+STANDARD_GRAVITY = 9.80665
+"""Standard acceleration of gravity [m/s^2]."""
+
+
+def static_tire_loads(vehicle: Vehicle) -> tuple[float, float, float, float]:
+    """Static normal load on tires 1..4 (LF, RF, RR, LR) [N]: the sprung weight shared by the
+    axles in proportion to the CG position, plus each wheel's own weight."""
+    g, w = STANDARD_GRAVITY, vehicle.wheelbase
+    front = vehicle.sprung_mass * g * vehicle.cg_to_rear / (2 * w) + vehicle.unsprung_mass_front * g
+    rear = vehicle.sprung_mass * g * vehicle.cg_to_front / (2 * w) + vehicle.unsprung_mass_rear * g
+    return (front, front, rear, rear)

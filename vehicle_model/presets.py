@@ -1,0 +1,131 @@
+"""Named designs, each with a line on what it teaches.
+
+`presets` maps a name to a `FullCarPreset` (a vehicle and its suspension) or a
+`QuarterCarPreset` (the seed's Chapter 1 quarter car).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .parameters import Vehicle
+from .quarter_car import QuarterCar
+from .suspension import Suspension
+
+
+@dataclass(frozen=True)
+class FullCarPreset:
+    name: str
+    description: str
+    vehicle: Vehicle
+    suspension: Suspension
+
+
+@dataclass(frozen=True)
+class QuarterCarPreset:
+    name: str
+    description: str
+    quarter_car: QuarterCar
+
+
+SEDAN = Vehicle(
+    sprung_mass=1400.0,
+    pitch_inertia=2100.0,
+    roll_inertia=460.0,
+    cg_to_front=1.15,
+    cg_to_rear=1.45,
+    half_track_front=0.74,
+    half_track_rear=0.72,
+    unsprung_mass_front=40.0,
+    unsprung_mass_rear=45.0,
+    tire_rate_front=200e3,
+    tire_rate_rear=200e3,
+    driver_x=0.3,
+    driver_y=-0.37,
+)
+"""A representative mid-size sedan (not the thesis's lost Table 4.1)."""
+
+SEDAN_PASSIVE = Suspension.from_corners(
+    SEDAN,
+    wheel_rate_front=22e3,
+    wheel_rate_rear=25e3,
+    anti_roll_front=12e3,
+    anti_roll_rear=4e3,
+    damping_front=1800.0,
+    damping_rear=1700.0,
+)
+
+SEDAN_ABSOLUTE_DAMPING = np.diag([9000.0, 16500.0, 5900.0, 0.0])
+"""Absolute heave [N s/m], pitch and roll [N m s/rad] damping that bring the body modes of
+the sedan to a damping ratio of about 0.7, coupled or decoupled."""
+
+
+def _decoupled_heave_pitch(matrix: np.ndarray) -> np.ndarray:
+    decoupled = matrix.copy()
+    decoupled[0, 1] = decoupled[1, 0] = 0.0
+    return decoupled
+
+
+def _with_warp_damping(matrix: np.ndarray, factor: float) -> np.ndarray:
+    changed = matrix.copy()
+    changed[3, 3] *= factor
+    return changed
+
+
+SEEDS_QUARTER_CAR = {"sprung_mass": 1400.0, "unsprung_mass": 140.0, "spring_rate": 80e3, "tire_rate": 3200e3}
+"""The seed's Fig. 1.6: M = 1400 kg, m = 140 kg, k = 80 kN/m, kT = 3200 kN/m."""
+
+
+_PRESETS: tuple[FullCarPreset | QuarterCarPreset, ...] = (
+    FullCarPreset(
+        "sedan",
+        "A mid-size sedan on conventional springs, anti-roll bars and dampers: the passive reference.",
+        SEDAN,
+        SEDAN_PASSIVE,
+    ),
+    FullCarPreset(
+        "sedan_skyhook",
+        "The sedan with absolute (skyhook) body damping in heave, pitch and roll: body modes at about 0.7 damping.",
+        SEDAN,
+        Suspension.from_modal(SEDAN_PASSIVE.stiffness, SEDAN_PASSIVE.damping, SEDAN_ABSOLUTE_DAMPING),
+    ),
+    FullCarPreset(
+        "sedan_decoupled_skyhook",
+        "Heave and pitch actively decoupled (coupling rates zeroed, modal rates kept) with skyhook: "
+        "the thesis's choice, better isolation and less fore/aft load transfer.",
+        SEDAN,
+        Suspension.from_modal(
+            _decoupled_heave_pitch(SEDAN_PASSIVE.stiffness),
+            _decoupled_heave_pitch(SEDAN_PASSIVE.damping),
+            SEDAN_ABSOLUTE_DAMPING,
+        ),
+    ),
+    FullCarPreset(
+        "sedan_warp_damped",
+        "The passive sedan with three times the relative warp damping: under a road warp input this "
+        "beats absolute damping.",
+        SEDAN,
+        Suspension.from_modal(SEDAN_PASSIVE.stiffness, _with_warp_damping(SEDAN_PASSIVE.damping, 3.0)),
+    ),
+    QuarterCarPreset(
+        "quarter_car_25",
+        "The seed's quarter car (Fig. 1.6) at 25 % critical body damping: a sharp body resonance.",
+        QuarterCar.with_damping_ratios(**SEEDS_QUARTER_CAR, damping_ratio=0.25),
+    ),
+    QuarterCarPreset(
+        "quarter_car_50",
+        "The same quarter car at 50 % damping: a lower body peak, paid for with worse isolation above it.",
+        QuarterCar.with_damping_ratios(**SEEDS_QUARTER_CAR, damping_ratio=0.5),
+    ),
+    QuarterCarPreset(
+        "quarter_car_skyhook",
+        "The quarter car at 25 % relative damping plus a 50 % absolute (skyhook) damper (Fig. 1.11): "
+        "the body peak goes without the high-frequency penalty.",
+        QuarterCar.with_damping_ratios(**SEEDS_QUARTER_CAR, damping_ratio=0.25, absolute_damping_ratio=0.5),
+    ),
+)
+
+presets: dict[str, FullCarPreset | QuarterCarPreset] = {preset.name: preset for preset in _PRESETS}
+"""Every named design, by name; `presets["sedan"]` is the default."""

@@ -1,0 +1,128 @@
+"""Frequency responses indexed by (output, input) channel name."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from .linear_system import SecondOrderSystem
+from .stability import UnstableDesignError, stability_of
+
+
+@dataclass(frozen=True, eq=False)
+class FrequencyResponse:
+    """Complex frequency responses H(j 2 pi f) per unit amplitude of each named input.
+
+    freq_hz : ndarray, shape (n_freq,)
+    values : complex ndarray, shape (n_freq, n_out, n_in)
+    `fr["body_pitch", "heave"]` is one channel, shape (n_freq,). Units of a channel are
+    `output_units[out]` per `input_units[inp]`; see `unit(out, inp)`.
+    """
+
+    freq_hz: np.ndarray
+    values: np.ndarray
+    outputs: tuple[str, ...]
+    inputs: tuple[str, ...]
+    output_units: dict[str, str]
+    input_units: dict[str, str]
+
+    def _index(self, output: str, input: str) -> tuple[int, int]:
+        if output not in self.outputs:
+            raise KeyError(f"unknown output {output!r}: allowed {', '.join(self.outputs)}")
+        if input not in self.inputs:
+            raise KeyError(f"unknown input {input!r}: allowed {', '.join(self.inputs)}")
+        return self.outputs.index(output), self.inputs.index(input)
+
+    def __getitem__(self, key: tuple[str, str]) -> np.ndarray:
+        if not (isinstance(key, tuple) and len(key) == 2):
+            raise KeyError(f"index a response by (output, input), e.g. fr['body_pitch', 'heave']; got {key!r}")
+        i, j = self._index(*key)
+        return self.values[:, i, j]
+
+    def unit(self, output: str, input: str) -> str:
+        """The unit of one channel, e.g. 'rad/m' for body pitch per metre of road heave."""
+        self._index(output, input)
+        out_unit, in_unit = self.output_units[output], self.input_units[input]
+        if out_unit == in_unit:
+            return f"{out_unit}/{in_unit}"
+        return f"({out_unit})/{in_unit}" if "/" in out_unit else f"{out_unit}/{in_unit}"
+
+    def magnitude(self, output: str, input: str) -> np.ndarray:
+        return np.abs(self[output, input])
+
+    def magnitude_db(self, output: str, input: str) -> np.ndarray:
+        """20 log10 |H|, with |H| = 0 clipped to the smallest positive float."""
+        return magnitude_db(self[output, input])
+
+    def phase_deg(self, output: str, input: str) -> np.ndarray:
+        """Phase [deg], unwrapped along frequency."""
+        return phase_deg(self[output, input])
+
+    def to_frame(self) -> pd.DataFrame:
+        """One row per frequency: `freq_hz`, then `"<output>/<input> magnitude"` and
+        `"<output>/<input> phase_deg"` for every pair; units in `frame.attrs["units"]`."""
+        columns: dict[str, np.ndarray] = {"freq_hz": self.freq_hz}
+        units = {"freq_hz": "Hz"}
+        for i, output in enumerate(self.outputs):
+            for j, input in enumerate(self.inputs):
+                channel = self.values[:, i, j]
+                columns[f"{output}/{input} magnitude"] = np.abs(channel)
+                columns[f"{output}/{input} phase_deg"] = phase_deg(channel)
+                units[f"{output}/{input} magnitude"] = self.unit(output, input)
+                units[f"{output}/{input} phase_deg"] = "deg"
+        frame = pd.DataFrame(columns)
+        frame.attrs["units"] = units
+        return frame
+
+
+def magnitude_db(values: np.ndarray) -> np.ndarray:
+    """20 log10 |values| [dB]."""
+    return 20 * np.log10(np.maximum(np.abs(values), np.finfo(float).tiny))
+
+
+def phase_deg(values: np.ndarray) -> np.ndarray:
+    """Phase of complex values [deg], unwrapped along the last axis."""
+    return np.degrees(np.unwrap(np.angle(values), axis=-1))
+
+
+def check_frequencies(freq_hz: object) -> np.ndarray:
+    """`freq_hz` as a 1-D float array of finite, non-negative frequencies, or `ValueError`."""
+    try:
+        freq = np.atleast_1d(np.asarray(freq_hz, dtype=float))
+    except (TypeError, ValueError):
+        raise ValueError(f"freq_hz must be an array of frequencies in Hz, got {freq_hz!r}") from None
+    if freq.ndim != 1 or freq.size == 0:
+        raise ValueError(f"freq_hz must be a non-empty 1-D array of frequencies in Hz, got shape {freq.shape}")
+    if not np.all(np.isfinite(freq)) or np.any(freq < 0):
+        bad = freq[~(np.isfinite(freq) & (freq >= 0))][0]
+        raise ValueError(f"freq_hz must hold finite frequencies >= 0 Hz, got {bad!r}")
+    return freq
+
+
+def system_response(
+    system: SecondOrderSystem,
+    freq_hz: object,
+    output_units: dict[str, str],
+    input_units: dict[str, str],
+    *,
+    allow_unstable: bool = False,
+) -> FrequencyResponse:
+    """The `FrequencyResponse` of `system`, refusing an unstable one unless asked."""
+    freq = check_frequencies(freq_hz)
+    if not allow_unstable:
+        verdict = stability_of(system.eigen()[0])
+        if not (verdict.stable or verdict.marginal):
+            raise UnstableDesignError(
+                f"the design is {verdict.message}; its frequency response has no physical meaning "
+                "(pass allow_unstable=True to compute it anyway)"
+            )
+    return FrequencyResponse(
+        freq_hz=freq,
+        values=system.frequency_response(freq),
+        outputs=system.output_names,
+        inputs=system.input_names,
+        output_units=output_units,
+        input_units=input_units,
+    )

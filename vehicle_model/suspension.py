@@ -1,0 +1,291 @@
+"""The fully interconnected suspension: modal stiffness, relative and absolute damping.
+
+A `Suspension` holds three 4x4 modal matrices over (heave, pitch, roll, warp):
+
+- `stiffness` K: symmetric, positive definite [N/m, N/rad, N m/rad];
+- `damping` C, relative (across the suspension): symmetric, positive semi-definite;
+- `absolute_damping` B, feedback of the body's absolute vertical velocity (skyhook):
+  any finite matrix, since it is active; whether the result is stable is a separate check.
+
+The corner force (compression positive) is f = Kc zs + Cc zs' + Bc zb', with Xc = TF^T Xm TF.
+Two other ways to describe the same thing, with conversions both ways:
+
+- `ModalRates`: the scalar rates a designer moves (laterally symmetric car: heave-pitch and
+  roll-warp blocks);
+- `ConventionalSuspension`: wheel rates, anti-roll bars and dampers, front and rear.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from .modal import MODAL_NAMES, corner_to_modal_matrix, modal_to_corner_matrix
+from .parameters import INF, Vehicle, parameter, validate_fields
+from .validation import check_definite, check_matrix, check_symmetric
+
+
+class CornerMatrices(NamedTuple):
+    """The suspension's matrices acting on the four corners (LF, RF, RR, LR), each (4, 4)."""
+
+    stiffness: np.ndarray
+    damping: np.ndarray
+    absolute_damping: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class Suspension:
+    """Modal stiffness K, relative damping C and absolute damping B, each shape (4, 4).
+
+    Order (heave, pitch, roll, warp). Units: heave rows/columns in N/m and N s/m, pitch, roll
+    and warp in N m/rad and N m s/rad, heave-pitch coupling in N/rad and N s/rad. The arrays
+    are read-only; equality and hashing go by value, so a design can key a cache.
+    """
+
+    stiffness: np.ndarray
+    damping: np.ndarray
+    absolute_damping: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((4, 4)))
+
+    def __post_init__(self) -> None:
+        stiffness = check_matrix("Suspension stiffness K", self.stiffness, (4, 4))
+        damping = check_matrix("Suspension damping C", self.damping, (4, 4))
+        absolute = check_matrix("Suspension absolute_damping B", self.absolute_damping, (4, 4))
+        check_symmetric("Suspension stiffness K", stiffness, MODAL_NAMES)
+        check_definite("Suspension stiffness K", stiffness, MODAL_NAMES, semi=False)
+        check_symmetric("Suspension damping C", damping, MODAL_NAMES)
+        check_definite("Suspension damping C", damping, MODAL_NAMES, semi=True)
+        object.__setattr__(self, "stiffness", stiffness)
+        object.__setattr__(self, "damping", damping)
+        object.__setattr__(self, "absolute_damping", absolute)
+
+    def _key(self) -> bytes:
+        return self.stiffness.tobytes() + self.damping.tobytes() + self.absolute_damping.tobytes()
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Suspension) and self._key() == other._key()
+
+    def __hash__(self) -> int:
+        return hash(self._key())
+
+    def __repr__(self) -> str:
+        return (
+            f"Suspension(stiffness={self.stiffness.tolist()}, damping={self.damping.tolist()}, "
+            f"absolute_damping={self.absolute_damping.tolist()})"
+        )
+
+    @classmethod
+    def from_modal(cls, stiffness: Any, damping: Any, absolute_damping: Any = None) -> Suspension:
+        """Build from the three modal matrices; `absolute_damping` defaults to none (passive)."""
+        if absolute_damping is None:
+            absolute_damping = np.zeros((4, 4))
+        return cls(stiffness=stiffness, damping=damping, absolute_damping=absolute_damping)
+
+    @classmethod
+    def from_corners(
+        cls,
+        vehicle: Vehicle,
+        *,
+        wheel_rate_front: float,
+        wheel_rate_rear: float,
+        anti_roll_front: float = 0.0,
+        anti_roll_rear: float = 0.0,
+        damping_front: float,
+        damping_rear: float,
+        absolute_damping: Any = None,
+    ) -> Suspension:
+        """Build from a conventional suspension (per wheel, at the wheel); `absolute_damping`
+        is an optional modal 4x4 matrix added on top."""
+        conventional = ConventionalSuspension(
+            wheel_rate_front=wheel_rate_front,
+            wheel_rate_rear=wheel_rate_rear,
+            anti_roll_front=anti_roll_front,
+            anti_roll_rear=anti_roll_rear,
+            damping_front=damping_front,
+            damping_rear=damping_rear,
+        )
+        return conventional.to_suspension(vehicle, absolute_damping)
+
+    def corner_matrices(self, vehicle: Vehicle) -> CornerMatrices:
+        """Kc, Cc, Bc = TF^T Xm TF for this vehicle's geometry."""
+        return CornerMatrices(
+            modal_to_corner_matrix(vehicle, self.stiffness),
+            modal_to_corner_matrix(vehicle, self.damping),
+            modal_to_corner_matrix(vehicle, self.absolute_damping),
+        )
+
+    def to_conventional(self, vehicle: Vehicle) -> ConventionalSuspension:
+        """The wheel rates, anti-roll bars and dampers that give this design on `vehicle`.
+
+        Raises `ValueError` if the design has interconnection a conventional suspension
+        cannot make (front-rear coupling at the corners, damper interconnection, absolute
+        damping), naming the first offending corner entry.
+        """
+        corners = self.corner_matrices(vehicle)
+        if np.any(self.absolute_damping != 0):
+            raise ValueError("a design with absolute (skyhook) damping has no conventional equivalent")
+        return ConventionalSuspension(
+            **_axle_rates(corners.stiffness, "stiffness", "wheel_rate", "anti_roll"),
+            **_axle_rates(corners.damping, "damping", "damping", None),
+        )
+
+    def to_modal_rates(self) -> ModalRates:
+        """The scalar modal rates; raises `ValueError` if the design couples the heave-pitch
+        block with the roll-warp block (which `ModalRates` cannot express)."""
+        for label, matrix in (("stiffness", self.stiffness), ("damping", self.damping)):
+            _check_block_diagonal(label, matrix)
+        b = self.absolute_damping
+        off_diagonal = b - np.diag(np.diag(b))
+        if np.any(np.abs(off_diagonal) > 1e-9 * max(float(np.max(np.abs(b))), 1.0)) or b[3, 3] != 0:
+            raise ValueError(
+                "ModalRates holds only absolute heave, pitch and roll damping: this design has "
+                f"absolute damping {b.tolist()}"
+            )
+        k, c = self.stiffness, self.damping
+        return ModalRates(
+            heave_stiffness=k[0, 0], pitch_stiffness=k[1, 1], roll_stiffness=k[2, 2], warp_stiffness=k[3, 3],
+            heave_pitch_stiffness=k[0, 1], roll_warp_stiffness=k[2, 3],
+            heave_damping=c[0, 0], pitch_damping=c[1, 1], roll_damping=c[2, 2], warp_damping=c[3, 3],
+            heave_pitch_damping=c[0, 1], roll_warp_damping=c[2, 3],
+            heave_absolute_damping=b[0, 0], pitch_absolute_damping=b[1, 1], roll_absolute_damping=b[2, 2],
+        )  # fmt: skip
+
+
+def _check_block_diagonal(label: str, matrix: np.ndarray) -> None:
+    tolerance = 1e-9 * max(float(np.max(np.abs(matrix))), 1.0)
+    for i in (0, 1):
+        for j in (2, 3):
+            if abs(matrix[i, j]) > tolerance:
+                raise ValueError(
+                    f"the {label} couples {MODAL_NAMES[i]} with {MODAL_NAMES[j]} ([{i}, {j}] = {matrix[i, j]:g}): "
+                    "only heave-pitch and roll-warp coupling can be expressed as ModalRates"
+                )
+
+
+def _axle_rates(corner: np.ndarray, label: str, rate_name: str, bar_name: str | None) -> dict[str, float]:
+    """Read per-wheel rates (and anti-roll bar rates) off a conventional corner matrix."""
+    tolerance = 1e-9 * max(float(np.max(np.abs(corner))), 1.0)
+    allowed_pairs = {(0, 1), (2, 3)} if bar_name else set()
+    for i in range(4):
+        for j in range(i + 1, 4):
+            if (i, j) not in allowed_pairs and abs(corner[i, j]) > tolerance:
+                raise ValueError(
+                    f"the corner {label} matrix connects corners {i + 1} and {j + 1} "
+                    f"([{i}, {j}] = {corner[i, j]:g}): a conventional suspension cannot"
+                )
+    for axle, (i, j) in (("front", (0, 1)), ("rear", (2, 3))):
+        if abs(corner[i, i] - corner[j, j]) > tolerance:
+            raise ValueError(
+                f"the {axle} corner {label} differs left to right ({corner[i, i]:g} vs {corner[j, j]:g}): "
+                "a conventional suspension is left-right symmetric"
+            )
+    rates = {}
+    for axle, (i, j) in (("front", (0, 1)), ("rear", (2, 3))):
+        bar = -corner[i, j] if bar_name else 0.0
+        rates[f"{rate_name}_{axle}"] = corner[i, i] - bar
+        if bar_name:
+            rates[f"{bar_name}_{axle}"] = bar
+    return rates
+
+
+@dataclass(frozen=True)
+class ConventionalSuspension:
+    """Wheel rates, anti-roll bars (N/m at the wheel, on the difference of an axle's two
+    compressions) and dampers, all per wheel."""
+
+    wheel_rate_front: float = parameter("Front wheel rate", "N/m", (5e3, 80e3))
+    wheel_rate_rear: float = parameter("Rear wheel rate", "N/m", (5e3, 80e3))
+    anti_roll_front: float = parameter("Front anti-roll bar, at the wheel", "N/m", (0.0, 50e3), low_inclusive=True)
+    anti_roll_rear: float = parameter("Rear anti-roll bar, at the wheel", "N/m", (0.0, 50e3), low_inclusive=True)
+    damping_front: float = parameter("Front damper", "N s/m", (0.0, 8000.0), low_inclusive=True)
+    damping_rear: float = parameter("Rear damper", "N s/m", (0.0, 8000.0), low_inclusive=True)
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+
+    def corner_matrices(self) -> tuple[np.ndarray, np.ndarray]:
+        """Kc and Cc at the corners (LF, RF, RR, LR), each shape (4, 4)."""
+        kf, kr = self.wheel_rate_front, self.wheel_rate_rear
+        af, ar = self.anti_roll_front, self.anti_roll_rear
+        stiffness = np.array(
+            [[kf + af, -af, 0, 0], [-af, kf + af, 0, 0], [0, 0, kr + ar, -ar], [0, 0, -ar, kr + ar]], dtype=float
+        )
+        damping = np.diag([self.damping_front, self.damping_front, self.damping_rear, self.damping_rear])
+        return stiffness, damping
+
+    def to_suspension(self, vehicle: Vehicle, absolute_damping: Any = None) -> Suspension:
+        """The modal matrices Xm = inv(TF)^T Xc inv(TF) of this suspension on `vehicle`."""
+        stiffness, damping = self.corner_matrices()
+        return Suspension.from_modal(
+            corner_to_modal_matrix(vehicle, stiffness), corner_to_modal_matrix(vehicle, damping), absolute_damping
+        )
+
+
+def _coupling(label: str, unit: str, slider: tuple[float, float]) -> Any:
+    return parameter(label, unit, slider, low=-INF, description="limited by the geometric mean of the rates it couples")
+
+
+def _rate(label: str, unit: str, slider: tuple[float, float], *, zero_allowed: bool = False) -> Any:
+    return parameter(label, unit, slider, low_inclusive=zero_allowed)
+
+
+@dataclass(frozen=True)
+class ModalRates:
+    """The scalar rates of a laterally symmetric, fully interconnected suspension.
+
+    Each field is one entry of a modal matrix: the diagonal rates, the heave-pitch and
+    roll-warp coupling rates, and absolute body damping in heave, pitch and roll.
+    """
+
+    heave_stiffness: float = _rate("Heave stiffness", "N/m", (20e3, 300e3))
+    pitch_stiffness: float = _rate("Pitch stiffness", "N m/rad", (30e3, 500e3))
+    roll_stiffness: float = _rate("Roll stiffness", "N m/rad", (15e3, 300e3))
+    warp_stiffness: float = _rate("Warp stiffness", "N m/rad", (15e3, 300e3))
+    heave_pitch_stiffness: float = _coupling("Heave-pitch coupling stiffness", "N/rad", (-150e3, 150e3))
+    roll_warp_stiffness: float = _coupling("Roll-warp coupling stiffness", "N m/rad", (-150e3, 150e3))
+    heave_damping: float = _rate("Heave damping", "N s/m", (0.0, 30e3), zero_allowed=True)
+    pitch_damping: float = _rate("Pitch damping", "N m s/rad", (0.0, 50e3), zero_allowed=True)
+    roll_damping: float = _rate("Roll damping", "N m s/rad", (0.0, 20e3), zero_allowed=True)
+    warp_damping: float = _rate("Warp damping", "N m s/rad", (0.0, 20e3), zero_allowed=True)
+    heave_pitch_damping: float = _coupling("Heave-pitch coupling damping", "N s/rad", (-20e3, 20e3))
+    roll_warp_damping: float = _coupling("Roll-warp coupling damping", "N m s/rad", (-10e3, 10e3))
+    heave_absolute_damping: float = parameter(
+        "Absolute heave damping", "N s/m", (0.0, 30e3), low=-INF, description="skyhook: active, may destabilise"
+    )
+    pitch_absolute_damping: float = parameter(
+        "Absolute pitch damping", "N m s/rad", (0.0, 50e3), low=-INF, description="skyhook: active, may destabilise"
+    )
+    roll_absolute_damping: float = parameter(
+        "Absolute roll damping", "N m s/rad", (0.0, 20e3), low=-INF, description="skyhook: active, may destabilise"
+    )
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        self.to_suspension()  # the matrix checks name the coupling rate that is too large
+
+    def coupling_limits(self) -> dict[str, float]:
+        """The largest magnitude each coupling rate may have, the geometric mean of the two
+        rates it couples (a design at or beyond it is not positive definite)."""
+        return {
+            "heave_pitch_stiffness": float(np.sqrt(self.heave_stiffness * self.pitch_stiffness)),
+            "roll_warp_stiffness": float(np.sqrt(self.roll_stiffness * self.warp_stiffness)),
+            "heave_pitch_damping": float(np.sqrt(self.heave_damping * self.pitch_damping)),
+            "roll_warp_damping": float(np.sqrt(self.roll_damping * self.warp_damping)),
+        }
+
+    def to_suspension(self) -> Suspension:
+        def blocks(heave: float, pitch: float, roll: float, warp: float, hp: float, rw: float) -> np.ndarray:
+            return np.array([[heave, hp, 0, 0], [hp, pitch, 0, 0], [0, 0, roll, rw], [0, 0, rw, warp]], dtype=float)
+
+        stiffness = blocks(
+            self.heave_stiffness, self.pitch_stiffness, self.roll_stiffness, self.warp_stiffness,
+            self.heave_pitch_stiffness, self.roll_warp_stiffness,
+        )  # fmt: skip
+        damping = blocks(
+            self.heave_damping, self.pitch_damping, self.roll_damping, self.warp_damping,
+            self.heave_pitch_damping, self.roll_warp_damping,
+        )  # fmt: skip
+        absolute = np.diag([self.heave_absolute_damping, self.pitch_absolute_damping, self.roll_absolute_damping, 0.0])
+        return Suspension(stiffness=stiffness, damping=damping, absolute_damping=absolute)
