@@ -1,0 +1,33 @@
+"""The ride and handling lab: a Dash app of live Bode plots over the `vehicle_model` library.
+
+    python app.py [--host 127.0.0.1] [--port 8050] [--debug]
+
+`server` is the WSGI application, for hosting under a production server.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import dash
+
+from components import callbacks  # noqa: F401  (registers the callbacks)
+from components.layout import serve_layout
+
+app = dash.Dash(__name__, title="Ride & handling lab", update_title=None)
+app.layout = serve_layout
+server = app.server
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description="Run the ride and handling lab on a local web server.")
+    parser.add_argument("--host", default="127.0.0.1", help="address to bind (default: 127.0.0.1, this machine only)")
+    parser.add_argument("--port", type=int, default=8050, help="port (default: 8050)")
+    parser.add_argument("--debug", action="store_true", help="Dash debug mode: reloader and error pop-ups")
+    args = parser.parse_args()
+    print(f"Ride & handling lab on http://{args.host}:{args.port}/")
+    app.run(host=args.host, port=args.port, debug=args.debug)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,446 @@
+"""Callbacks: thin translations between widgets and the pure functions of this package.
+
+Data flows one way. Everything that loads a design (a preset, reset, an upload, a shared
+link, the conventional sliders) writes it to the pending-design store; one callback moves
+it into the controls; the controls define the design, which one callback turns into the
+plots. A slider move sends only the current design's arrays (`dash.Patch`); a change of
+view, baseline or overlays redraws whole figures.
+"""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import math
+
+from dash import ALL, Input, Output, State, callback, clientside_callback, ctx, dcc, no_update
+from dash.exceptions import PreventUpdate
+
+import vehicle_model as vm
+
+from . import ids
+from .comparison import peak_changes
+from .design import (
+    DEFAULT_DESIGN,
+    Design,
+    DesignFormatError,
+    View,
+    design_from_json,
+    design_from_query,
+    design_to_json,
+    design_to_query,
+)
+from .export import curves_frame, html_report
+from .figures import FIGURE_GROUPS, bode_patch, figure_spec, full_car_curves
+from .layout import (
+    FULL_CAR_PRESETS,
+    QUARTER_CAR_PRESETS,
+    conventional_values,
+    full_car_figures,
+    quarter_car_figure,
+    quarter_modes_table,
+    rate_bounds,
+)
+from .results import full_car_results
+from .tables import baseline_summary, derived_quantities, full_car_modes_table
+
+
+def _control(kind: str, prop: str, dependency=Input, **kwargs):
+    return dependency({"type": kind, "name": ALL}, prop, **kwargs)
+
+
+def _named(control_ids: list[dict], values: list) -> dict:
+    return {control_id["name"]: value for control_id, value in zip(control_ids, values, strict=True)}
+
+
+VIEW_INPUTS = [
+    Input(ids.INPUT_MODE, "value"),
+    Input(ids.SCALE, "value"),
+    Input(ids.SHOW_PHASE, "value"),
+    Input(ids.FREQ_RANGE, "value"),
+    Input(ids.TIRE_LOAD_UNIT, "value"),
+]
+VIEW_STATES = [State(i.component_id, i.component_property) for i in VIEW_INPUTS]
+VIEW_IDS = {i.component_id for i in VIEW_INPUTS}
+
+
+def view_from_controls(input_mode: str, scale: str, phase: list | None, freq_range: list, tire_unit: str) -> View:
+    low, high = freq_range
+    return View(input_mode, scale, "phase" in (phase or []), 10.0**low, 10.0**high, tire_unit)
+
+
+def view_to_controls(view: View) -> list:
+    freq = [math.log10(view.f_min_hz), math.log10(view.f_max_hz)]
+    return [view.input_mode, view.scale, ["phase"] if view.show_phase else [], freq, view.tire_load_unit]
+
+
+def _status(stability: vm.Stability) -> tuple[str, str]:
+    if stability.stable:
+        return "Design is stable.", "status ok"
+    if stability.marginal:
+        return f"Design is {stability.message}.", "status warn"
+    return f"Design is {stability.message}: the plots are empty until it is made stable.", "status error"
+
+
+def _baseline_readout(current, baseline_data, view: View):
+    if not baseline_data:
+        return None
+    baseline = full_car_results(
+        Design.from_values(baseline_data["vehicle"], baseline_data["modal_rates"]), view.f_min_hz, view.f_max_hz
+    )
+    rows = peak_changes(current, baseline, view.input_mode)
+    if not rows:
+        return "Baseline pinned; no response to compare (a design is unstable)."
+    return baseline_summary(rows)
+
+
+def _same_rates(a: vm.ModalRates, b: vm.ModalRates, rtol: float = 1e-5) -> bool:
+    values_a, values_b = dataclasses.asdict(a), dataclasses.asdict(b)
+    return all(math.isclose(values_a[k], values_b[k], rel_tol=rtol, abs_tol=1e-6) for k in values_a)
+
+
+def _stored_design(data) -> Design | None:
+    return Design.from_values(data["vehicle"], data["modal_rates"]) if data else None
+
+
+@callback(
+    *[Output(ids.figure(group), "figure") for group in FIGURE_GROUPS],
+    Output(ids.MODES_TABLE, "children"),
+    Output(ids.DERIVED, "children"),
+    Output(ids.DESIGN_STATUS, "children"),
+    Output(ids.DESIGN_STATUS, "className"),
+    Output(ids.BASELINE_SUMMARY, "children"),
+    Output(ids.DESIGN, "data"),
+    _control(ids.RATE, "min", Output, allow_duplicate=True),
+    _control(ids.RATE, "max", Output, allow_duplicate=True),
+    Output(ids.CONVENTIONAL_EQUIVALENT, "children"),
+    _control(ids.RATE, "value"),
+    _control(ids.VEHICLE, "value"),
+    *VIEW_INPUTS,
+    Input(ids.BASELINE, "data"),
+    Input(ids.OVERLAYS, "value"),
+    _control(ids.RATE, "id", State),
+    _control(ids.VEHICLE, "id", State),
+    prevent_initial_call=True,
+)
+def update_full_car(rate_values, vehicle_values, *args):
+    """Compute the design once; patch the current curves after a slider move, redraw whole
+    figures after anything else (view, baseline, overlays)."""
+    input_mode, scale, phase, freq_range, tire_unit, baseline_data, overlays, rate_ids, vehicle_ids = args
+    n_rates = len(rate_ids)
+    try:
+        design = Design.from_values(_named(vehicle_ids, vehicle_values), _named(rate_ids, rate_values))
+        view = view_from_controls(input_mode, scale, phase, freq_range, tire_unit)
+    except ValueError as error:
+        return (
+            *[no_update] * len(FIGURE_GROUPS),
+            no_update,
+            no_update,
+            f"Not applied: {error}",
+            "status error",
+            no_update,
+            no_update,
+            [no_update] * n_rates,
+            [no_update] * n_rates,
+            no_update,
+        )
+    results = full_car_results(design, view.f_min_hz, view.f_max_hz)
+    triggers = {t["prop_id"].rsplit(".", 1)[0] for t in ctx.triggered}
+    only_sliders = all(t.startswith("{") for t in triggers)
+    if only_sliders:
+        current = full_car_curves(results)
+        figures = [bode_patch(figure_spec(group, view), view, current) for group in FIGURE_GROUPS]
+    else:
+        built = full_car_figures(design, view, _stored_design(baseline_data), tuple(overlays or ()))
+        figures = [built[group] for group in FIGURE_GROUPS]
+    bounds = rate_bounds(design.rates)
+    limits = design.rates.coupling_limits()
+    mins = [bounds[i["name"]][0] if i["name"] in limits else no_update for i in rate_ids]
+    maxs = [bounds[i["name"]][1] if i["name"] in limits else no_update for i in rate_ids]
+    equivalent = conventional_values(design)
+    status, status_class = _status(results.stability)
+    return (
+        *figures,
+        full_car_modes_table(results),
+        derived_quantities(results),
+        status,
+        status_class,
+        _baseline_readout(results, baseline_data, view),
+        design.to_dict(),
+        mins,
+        maxs,
+        "Conventional equivalent: " + ", ".join(f"{k} {v:.0f}" for k, v in equivalent.items())
+        if equivalent
+        else "The current modal design has no conventional equivalent (interconnection or coupling beyond it).",
+    )
+
+
+@callback(
+    Output(ids.BASELINE, "data"),
+    Input(ids.PIN_BASELINE, "n_clicks"),
+    State(ids.DESIGN, "data"),
+    prevent_initial_call=True,
+)
+def pin_baseline(_clicks, design_data):
+    return design_data
+
+
+@callback(
+    Output(ids.BASELINE, "data", allow_duplicate=True), Input(ids.CLEAR_BASELINE, "n_clicks"), prevent_initial_call=True
+)
+def clear_baseline(_clicks):
+    return None
+
+
+def _pending(design: Design, source: str, view: View | None = None) -> dict:
+    return {"design": design.to_dict(), "source": source, "view": dataclasses.asdict(view) if view else None}
+
+
+@callback(Output(ids.PENDING_DESIGN, "data"), Input(ids.PRESET, "value"), prevent_initial_call=True)
+def apply_preset(name):
+    if name not in FULL_CAR_PRESETS:
+        raise PreventUpdate
+    return _pending(Design.from_preset(FULL_CAR_PRESETS[name]), "preset")
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Output(ids.PRESET, "value"),
+    Input(ids.RESET, "n_clicks"),
+    prevent_initial_call=True,
+)
+def reset_design(_clicks):
+    return _pending(DEFAULT_DESIGN, "reset", View()), "sedan"
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Output(ids.LOAD_MESSAGE, "children"),
+    Output(ids.LOAD_MESSAGE, "className"),
+    Input(ids.UPLOAD, "contents"),
+    State(ids.UPLOAD, "filename"),
+    prevent_initial_call=True,
+)
+def upload_design(contents, filename):
+    """Read an uploaded design file; a bad one is reported and changes nothing."""
+    if not contents:
+        raise PreventUpdate
+    try:
+        _header, _, encoded = contents.partition(",")
+        design = design_from_json(base64.b64decode(encoded, validate=True))
+    except (DesignFormatError, ValueError) as error:
+        return no_update, f"Could not load {filename!s}: {error}. The design is unchanged.", "load-message error"
+    return _pending(design, "upload"), f"Loaded {filename}.", "load-message ok"
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Output(ids.URL_APPLIED, "data"),
+    Output(ids.LOAD_MESSAGE, "children", allow_duplicate=True),
+    Output(ids.LOAD_MESSAGE, "className", allow_duplicate=True),
+    Input(ids.URL, "search"),
+    State(ids.URL_APPLIED, "data"),
+    prevent_initial_call="initial_duplicate",
+)
+def apply_link(search, already_applied):
+    """Once per page load, restore the design and view a shared link carries."""
+    if already_applied or search is None:  # None: the page has not read its address yet
+        raise PreventUpdate
+    if not search or search == "?":
+        return no_update, True, no_update, no_update
+    try:
+        design, view = design_from_query(search)
+    except DesignFormatError as error:
+        return (
+            no_update,
+            True,
+            f"The link could not be read: {error}. Showing the default design.",
+            "load-message error",
+        )
+    return _pending(design, "link", view), True, "Design restored from the link.", "load-message ok"
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    _control(ids.CONVENTIONAL, "value"),
+    _control(ids.CONVENTIONAL, "id", State),
+    State(ids.DESIGN, "data"),
+    prevent_initial_call=True,
+)
+def apply_conventional(values, control_ids, design_data):
+    """Conventional parameters set the modal rates; absolute damping and the vehicle stay."""
+    try:
+        conventional = vm.ConventionalSuspension(**_named(control_ids, values))
+        current = _stored_design(design_data)
+        rates = conventional.to_suspension(current.vehicle).to_modal_rates()
+    except ValueError:
+        raise PreventUpdate from None
+    absolute = {
+        k: getattr(current.rates, k)
+        for k in ("heave_absolute_damping", "pitch_absolute_damping", "roll_absolute_damping")
+    }
+    design = Design(current.vehicle, dataclasses.replace(rates, **absolute))
+    if _same_rates(design.rates, current.rates):
+        raise PreventUpdate  # the controls already hold this design (it was just loaded)
+    return _pending(design, "conventional")
+
+
+@callback(
+    _control(ids.RATE, "value", Output),
+    _control(ids.RATE, "min", Output),
+    _control(ids.RATE, "max", Output),
+    _control(ids.VEHICLE, "value", Output),
+    _control(ids.VEHICLE, "min", Output),
+    _control(ids.VEHICLE, "max", Output),
+    _control(ids.CONVENTIONAL, "value", Output),
+    *[Output(i.component_id, i.component_property) for i in VIEW_INPUTS],
+    Input(ids.PENDING_DESIGN, "data"),
+    _control(ids.RATE, "id", State),
+    _control(ids.VEHICLE, "id", State),
+    _control(ids.CONVENTIONAL, "id", State),
+    prevent_initial_call=True,
+)
+def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
+    """Move a pending design (and view) into the controls, widening slider ranges to fit."""
+    if not pending:
+        raise PreventUpdate
+    design = _stored_design(pending["design"])
+    rates, vehicle = dataclasses.asdict(design.rates), dataclasses.asdict(design.vehicle)
+    bounds = rate_bounds(design.rates)
+    vehicle_specs = {spec.name: spec for spec in vm.parameter_specs(vm.Vehicle)}
+    vehicle_bounds = {
+        name: (min(vehicle_specs[name].slider_min, value), max(vehicle_specs[name].slider_max, value))
+        for name, value in vehicle.items()
+    }
+    conventional = conventional_values(design) if pending["source"] != "conventional" else None
+    view = View(**pending["view"]) if pending.get("view") else None
+    return (
+        [rates[i["name"]] for i in rate_ids],
+        [bounds[i["name"]][0] for i in rate_ids],
+        [bounds[i["name"]][1] for i in rate_ids],
+        [vehicle[i["name"]] for i in vehicle_ids],
+        [vehicle_bounds[i["name"]][0] for i in vehicle_ids],
+        [vehicle_bounds[i["name"]][1] for i in vehicle_ids],
+        [conventional[i["name"]] for i in conventional_ids] if conventional else [no_update] * len(conventional_ids),
+        *(view_to_controls(view) if view else [no_update] * len(VIEW_INPUTS)),
+    )
+
+
+@callback(
+    Output(ids.URL, "search"),
+    Output(ids.SHARE_LINK, "value"),
+    Input(ids.DESIGN, "data"),
+    *VIEW_INPUTS,
+    Input(ids.URL_APPLIED, "data"),
+    State(ids.URL, "href"),
+    prevent_initial_call=True,
+)
+def write_link(design_data, input_mode, scale, phase, freq_range, tire_unit, applied, href):
+    """Keep the page URL (and the copyable link) in step with the design and view."""
+    if not applied:
+        raise PreventUpdate  # the link has not been read yet: do not overwrite it
+    try:
+        view = view_from_controls(input_mode, scale, phase, freq_range, tire_unit)
+    except ValueError:
+        raise PreventUpdate from None
+    search = design_to_query(_stored_design(design_data), view)
+    base = (href or "").split("?", 1)[0]
+    return search, base + search
+
+
+@callback(
+    Output(ids.DOWNLOAD_CSV, "data"),
+    Input(ids.DOWNLOAD_CSV_BUTTON, "n_clicks"),
+    State(ids.DESIGN, "data"),
+    State(ids.BASELINE, "data"),
+    State(ids.OVERLAYS, "value"),
+    *VIEW_STATES,
+    prevent_initial_call=True,
+)
+def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
+    view = view_from_controls(*view_values)
+    designs = [("current", _stored_design(design_data))]
+    if baseline_data:
+        designs.append(("baseline", _stored_design(baseline_data)))
+    designs += [(name, Design.from_preset(FULL_CAR_PRESETS[name])) for name in overlays or ()]
+    curves = [(name, full_car_curves(full_car_results(d, view.f_min_hz, view.f_max_hz))) for name, d in designs]
+    frame = curves_frame([figure_spec(group, view) for group in FIGURE_GROUPS], view, curves)
+    return dcc.send_data_frame(frame.to_csv, f"ride-lab_curves_{view.input_mode}-input.csv", index=False)
+
+
+@callback(
+    Output(ids.DOWNLOAD_JSON, "data"),
+    Input(ids.DOWNLOAD_JSON_BUTTON, "n_clicks"),
+    State(ids.DESIGN, "data"),
+    prevent_initial_call=True,
+)
+def download_json(_clicks, design_data):
+    return {
+        "content": design_to_json(_stored_design(design_data)),
+        "filename": "ride-lab_design.json",
+        "type": "application/json",
+    }
+
+
+@callback(
+    Output(ids.DOWNLOAD_REPORT, "data"),
+    Input(ids.DOWNLOAD_REPORT_BUTTON, "n_clicks"),
+    State(ids.DESIGN, "data"),
+    State(ids.BASELINE, "data"),
+    State(ids.OVERLAYS, "value"),
+    *VIEW_STATES,
+    prevent_initial_call=True,
+)
+def download_report(_clicks, design_data, baseline_data, overlays, *view_values):
+    view = view_from_controls(*view_values)
+    design = _stored_design(design_data)
+    figures = full_car_figures(design, view, _stored_design(baseline_data), tuple(overlays or ()))
+    results = full_car_results(design, view.f_min_hz, view.f_max_hz)
+    report = html_report(design, results, [figures[group] for group in FIGURE_GROUPS])
+    return {"content": report, "filename": "ride-lab_report.html", "type": "text/html"}
+
+
+# A pure view toggle, so it runs in the browser: the modebar camera exports PNG or SVG.
+clientside_callback(
+    """
+    function(format, configs) {
+        return configs.map(function(config) {
+            var options = Object.assign({}, (config || {}).toImageButtonOptions, {format: format});
+            return Object.assign({}, config, {toImageButtonOptions: options});
+        });
+    }
+    """,
+    Output({"type": ids.FIGURE, "name": ALL}, "config"),
+    Input(ids.EXPORT_FORMAT, "value"),
+    State({"type": ids.FIGURE, "name": ALL}, "config"),
+    prevent_initial_call=True,
+)
+
+
+@callback(
+    Output(ids.QUARTER_FIGURE, "figure"),
+    Output(ids.QUARTER_MODES, "children"),
+    _control(ids.QUARTER, "value"),
+    Input(ids.QUARTER_OVERLAYS, "value"),
+    *VIEW_INPUTS[1:4],
+    _control(ids.QUARTER, "id", State),
+    prevent_initial_call=True,
+)
+def update_quarter_car(values, overlays, scale, phase, freq_range, control_ids):
+    try:
+        car = vm.QuarterCar(**_named(control_ids, values))
+        view = view_from_controls("heave", scale, phase, freq_range, "N")
+    except ValueError:
+        raise PreventUpdate from None
+    return quarter_car_figure(car, view, tuple(overlays or ())), quarter_modes_table(car)
+
+
+@callback(
+    _control(ids.QUARTER, "value", Output),
+    Input(ids.QUARTER_PRESET, "value"),
+    _control(ids.QUARTER, "id", State),
+    prevent_initial_call=True,
+)
+def apply_quarter_preset(name, control_ids):
+    values = dataclasses.asdict(QUARTER_CAR_PRESETS[name].quarter_car)
+    return [values[i["name"]] for i in control_ids]

@@ -1,0 +1,333 @@
+"""Bode figures of the full car and the quarter car: pure functions of results and a view.
+
+A figure is a row of panels (one y unit each), magnitude on top and phase below on demand.
+Its traces come in a fixed order, the current design's first, so that a slider move sends
+only their new arrays (`bode_patch`) while baselines and overlays stay in the browser.
+"""
+
+from __future__ import annotations
+
+import base64
+from dataclasses import dataclass
+
+import numpy as np
+import plotly.graph_objects as go
+from dash import Patch
+from plotly.subplots import make_subplots
+
+import vehicle_model as vm
+
+from .design import View
+from .results import DesignResults
+
+COLORS = ("#1f5fa8", "#d1495b", "#2e933c", "#e09f3e")
+BASELINE_COLOR = "#8a8f98"
+OVERLAY_DASHES = ("dot", "dashdot", "longdash", "longdashdot")
+MODE_LABELS = {"heave": "heave", "pitch": "pitch", "roll": "roll", "warp": "warp"}
+
+
+@dataclass(frozen=True)
+class Channel:
+    output: str
+    input: str
+    label: str
+
+
+@dataclass(frozen=True)
+class Panel:
+    """Channels that share one y axis, and its unit (per unit road input)."""
+
+    title: str
+    channels: tuple[Channel, ...]
+    unit: str
+    per_static_load: bool = False  # tire loads as a fraction of each tire's static load
+
+
+def full_car_panel(title: str, channels: tuple[Channel, ...], *, per_static_load: bool = False) -> Panel:
+    input_unit = vm.MODAL_UNITS[channels[0].input]
+    unit = f"1/{input_unit}" if per_static_load else vm.channel_unit(vm.OUTPUT_UNITS[channels[0].output], input_unit)
+    return Panel(title, channels, unit, per_static_load)
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    group: str
+    title: str
+    panels: tuple[Panel, ...]
+
+
+FIGURE_GROUPS = ("body", "driver", "suspension", "transfer", "tires")
+
+
+def _cross(mode: str, input_mode: str) -> str:
+    return "" if mode == input_mode else " (cross)"
+
+
+def figure_spec(group: str, view: View) -> FigureSpec:
+    """Which channels figure `group` shows for the view's road input mode."""
+    m = view.input_mode
+    if group == "body":
+        return FigureSpec(
+            group,
+            f"Body motion due to road {m}",
+            (
+                full_car_panel("Body heave", (Channel("body_heave", m, f"heave{_cross('heave', m)}"),)),
+                full_car_panel(
+                    "Body pitch and roll",
+                    (
+                        Channel("body_pitch", m, f"pitch{_cross('pitch', m)}"),
+                        Channel("body_roll", m, f"roll{_cross('roll', m)}"),
+                    ),
+                ),
+            ),
+        )
+    if group == "driver":
+        return FigureSpec(
+            group,
+            f"Driver vertical acceleration due to road {m}",
+            (full_car_panel("Driver acceleration", (Channel("driver_accel", m, "driver seat"),)),),
+        )
+    if group == "suspension":
+        return FigureSpec(
+            group,
+            f"Suspension compression due to road {m}",
+            (
+                full_car_panel("Heave compression", (Channel("susp_heave", m, f"heave{_cross('heave', m)}"),)),
+                full_car_panel(
+                    "Pitch, roll and warp compression",
+                    tuple(Channel(f"susp_{k}", m, f"{k}{_cross(k, m)}") for k in ("pitch", "roll", "warp")),
+                ),
+            ),
+        )
+    if group == "transfer":
+        # The thesis's roadholding figures: fixed inputs, whatever the selected mode.
+        return FigureSpec(
+            group,
+            "Tire load transfer",
+            (
+                full_car_panel(
+                    "Fore/aft, road heave", (Channel("fore_aft_transfer", "heave", "fore/aft due to heave"),)
+                ),
+                full_car_panel(
+                    "Fore/aft, road pitch", (Channel("fore_aft_transfer", "pitch", "fore/aft due to pitch"),)
+                ),
+                full_car_panel(
+                    "LLTD, road roll and warp",
+                    (Channel("lltd", "roll", "LLTD due to roll"), Channel("lltd", "warp", "LLTD due to warp")),
+                ),
+            ),
+        )
+    if group == "tires":
+        fraction = view.tire_load_unit == "fraction"
+        title = "Dynamic tire load" + (" / static load" if fraction else "")
+        return FigureSpec(
+            group,
+            f"{title} due to road {m}",
+            (
+                full_car_panel(
+                    title,
+                    tuple(Channel(f"tire_load_{i}", m, f"tire {i} {vm.CORNER_NAMES[i - 1]}") for i in range(1, 5)),
+                    per_static_load=fraction,
+                ),
+            ),
+        )
+    raise ValueError(f"unknown figure group {group!r}: allowed {', '.join(FIGURE_GROUPS)}")
+
+
+@dataclass(frozen=True)
+class TraceSpec:
+    """One trace of the current design: which channel, magnitude or phase, and where."""
+
+    channel: Channel
+    panel: Panel
+    quantity: str  # "magnitude" or "phase"
+    row: int
+    col: int
+    color: str
+
+
+def trace_specs(spec: FigureSpec, view: View) -> list[TraceSpec]:
+    traces = []
+    for col, panel in enumerate(spec.panels, start=1):
+        for k, channel in enumerate(panel.channels):
+            color = COLORS[k % len(COLORS)]
+            traces.append(TraceSpec(channel, panel, "magnitude", 1, col, color))
+            if view.show_phase:
+                traces.append(TraceSpec(channel, panel, "phase", 2, col, color))
+    return traces
+
+
+@dataclass(frozen=True, eq=False)
+class Curves:
+    """What one design contributes to a figure: its response (None if unstable), the static
+    tire loads for per-static-load panels, and a word on its stability for the title."""
+
+    response: vm.FrequencyResponse | None
+    static_loads_n: np.ndarray | None = None
+    status: str = "stable"
+
+
+def full_car_curves(results: DesignResults) -> Curves:
+    return Curves(results.response, results.static_loads_n, results.stability.message)
+
+
+def _channel_values(trace: TraceSpec, curves: Curves, view: View) -> tuple[np.ndarray, np.ndarray]:
+    """(freq_hz, y) of one trace, in the view's scale; empty for an unstable design."""
+    response = curves.response
+    if response is None:
+        return np.array([]), np.array([])
+    values = response[trace.channel.output, trace.channel.input]
+    negligible = _negligible(response, trace.channel, values)
+    if trace.quantity == "phase":
+        return response.freq_hz, np.where(negligible, np.nan, vm.phase_deg(values))
+    if trace.panel.per_static_load:
+        corner = int(trace.channel.output.rsplit("_", 1)[1]) - 1
+        values = values / curves.static_loads_n[corner]
+    magnitude = np.abs(values)
+    shown = vm.magnitude_db(magnitude) if view.scale == "db" else magnitude
+    return response.freq_hz, np.where(negligible, np.nan, shown)
+
+
+ROUND_OFF = 1e-9
+"""Relative size below which a response is round-off of an exact zero (the roll of a
+laterally symmetric car due to road heave, say); it is left out of the plot, not drawn as noise."""
+
+
+def _negligible(response: vm.FrequencyResponse, channel: Channel, values: np.ndarray) -> np.ndarray:
+    output = response.outputs.index(channel.output)
+    scale = float(np.max(np.abs(response.values[:, output, :])))
+    return np.abs(values) <= ROUND_OFF * scale
+
+
+def _is_zero(curves: Curves, channel: Channel) -> bool:
+    if curves.response is None:
+        return False
+    return bool(np.all(_negligible(curves.response, channel, curves.response[channel.output, channel.input])))
+
+
+def _trace_unit(trace: TraceSpec, view: View) -> str:
+    if trace.quantity == "phase":
+        return "deg"
+    return f"dB re 1 {trace.panel.unit}" if view.scale == "db" else trace.panel.unit
+
+
+def typed_array(values: np.ndarray) -> dict[str, str]:
+    """A float64 array in Plotly's base64 typed-array form: a quarter of the JSON of a list."""
+    return {"dtype": "f8", "bdata": base64.b64encode(np.ascontiguousarray(values, dtype="<f8")).decode("ascii")}
+
+
+def _title(spec: FigureSpec, curves: Curves) -> str:
+    if curves.response is None:
+        return f"{spec.title}: design {curves.status.split(':')[0]}, no frequency response"
+    return spec.title
+
+
+def bode_figure(
+    spec: FigureSpec,
+    view: View,
+    current: Curves,
+    baseline: Curves | None = None,
+    overlays: tuple[tuple[str, Curves], ...] = (),
+) -> go.Figure:
+    """The figure of `spec`: the current design, then a muted dashed baseline, then overlays."""
+    traces = trace_specs(spec, view)
+    rows = 2 if view.show_phase else 1
+    figure = make_subplots(
+        rows=rows,
+        cols=len(spec.panels),
+        shared_xaxes=True,
+        subplot_titles=[panel.title for panel in spec.panels],
+        vertical_spacing=0.08,
+        horizontal_spacing=0.09,
+        row_heights=[0.62, 0.38] if rows == 2 else None,
+    )
+    sets = [("", current, {}, True)]
+    if baseline is not None:
+        sets.append((" (baseline)", baseline, {"dash": "dash", "color": BASELINE_COLOR}, False))
+    for k, (name, curves) in enumerate(overlays):
+        sets.append((f" ({name})", curves, {"dash": OVERLAY_DASHES[k % len(OVERLAY_DASHES)]}, False))
+    for suffix, curves, line_style, is_current in sets:
+        for trace in traces:
+            x, y = _channel_values(trace, curves, view)
+            name = trace.channel.label + (" ≡ 0" if _is_zero(curves, trace.channel) else "") + suffix
+            figure.add_trace(
+                go.Scatter(
+                    x=x,
+                    y=y,
+                    mode="lines",
+                    name=name,
+                    legendgroup=name,
+                    showlegend=trace.quantity == "magnitude",
+                    line={"color": trace.color, "width": 2 if is_current else 1.5, **line_style},
+                    opacity=1.0 if is_current else 0.75,
+                    hovertemplate=f"{name}<br>%{{x:.4g}} Hz<br>%{{y:.4g}} {_trace_unit(trace, view)}<extra></extra>",
+                ),
+                row=trace.row,
+                col=trace.col,
+            )
+    _style_axes(figure, spec, view, rows)
+    figure.update_layout(
+        title={"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
+        template="plotly_white",
+        margin={"l": 64, "r": 16, "t": 64, "b": 48},
+        height=300 + (170 if view.show_phase else 0),
+        legend={"orientation": "h", "y": -0.22 if not view.show_phase else -0.14, "x": 0},
+        hovermode="closest",
+        uirevision=f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
+    )
+    return figure
+
+
+def _style_axes(figure: go.Figure, spec: FigureSpec, view: View, rows: int) -> None:
+    for col, panel in enumerate(spec.panels, start=1):
+        figure.update_yaxes(
+            title_text=f"dB re 1 {panel.unit}" if view.scale == "db" else f"|H| [{panel.unit}]",
+            type="linear" if view.scale == "db" else "log",
+            exponentformat="power",
+            row=1,
+            col=col,
+        )
+        if rows == 2:
+            figure.update_yaxes(title_text="phase [deg]", row=2, col=col)
+        for row in range(1, rows + 1):
+            figure.update_xaxes(
+                type="log",
+                range=[np.log10(view.f_min_hz), np.log10(view.f_max_hz)],
+                title_text="frequency [Hz]" if row == rows else None,
+                row=row,
+                col=col,
+            )
+
+
+def bode_patch(spec: FigureSpec, view: View, current: Curves) -> Patch:
+    """Only the current design's arrays and the title, for a figure already drawn by
+    `bode_figure` with the same spec and view."""
+    patch = Patch()
+    for index, trace in enumerate(trace_specs(spec, view)):
+        x, y = _channel_values(trace, current, view)
+        patch["data"][index]["x"] = typed_array(x)
+        patch["data"][index]["y"] = typed_array(y)
+    patch["layout"]["title"]["text"] = _title(spec, current)
+    return patch
+
+
+def shown_curves(
+    spec: FigureSpec, view: View, curves: Curves
+) -> list[tuple[Channel, str, str, np.ndarray, np.ndarray]]:
+    """The curves of one design in a figure: (channel, quantity, unit, freq_hz, y) each."""
+    return [
+        (trace.channel, trace.quantity, _trace_unit(trace, view), *_channel_values(trace, curves, view))
+        for trace in trace_specs(spec, view)
+    ]
+
+
+QUARTER_CAR_SPEC = FigureSpec(
+    "quarter",
+    "Quarter car: response to road displacement",
+    (
+        Panel("Body transmissibility", (Channel("body_heave", "road", "body / road"),), "m/m"),
+        Panel("Tire load variation", (Channel("tire_load", "road", "tire load / road"),), "N/m"),
+        Panel("Suspension travel", (Channel("susp_travel", "road", "travel / road"),), "m/m"),
+    ),
+)
+"""The seed's Figs. 1.7 (body transmissibility) and 1.8 (tire load variation), and travel."""

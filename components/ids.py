@@ -1,0 +1,69 @@
+"""Every component id of the app, in one place.
+
+Controls built from parameter metadata use pattern-matching ids {"type": TYPE, "name": FIELD},
+so that one callback serves every slider of a kind.
+"""
+
+from __future__ import annotations
+
+# Pattern-matching control types, one per parameter dataclass.
+RATE = "rate"  # vehicle_model.ModalRates fields
+VEHICLE = "vehicle"  # vehicle_model.Vehicle fields
+CONVENTIONAL = "conventional"  # vehicle_model.ConventionalSuspension fields
+QUARTER = "quarter"  # vehicle_model.QuarterCar fields
+FIGURE = "figure"  # full-car Bode figures, by group name
+
+
+def control(kind: str, name: str) -> dict[str, str]:
+    """The id of the control for field `name` of parameter kind `kind`."""
+    return {"type": kind, "name": name}
+
+
+def figure(group: str) -> dict[str, str]:
+    return {"type": FIGURE, "name": group}
+
+
+# Stores
+DESIGN = "design-store"  # the current full-car design, as design_to_dict gives it
+BASELINE = "baseline-store"  # the pinned baseline design, or None
+PENDING_DESIGN = "pending-design-store"  # a design to load into the controls, with its source
+URL_APPLIED = "url-applied-store"  # True once the page URL has been read
+
+# View controls
+INPUT_MODE = "input-mode"
+SCALE = "magnitude-scale"
+SHOW_PHASE = "show-phase"
+FREQ_RANGE = "freq-range"
+TIRE_LOAD_UNIT = "tire-load-unit"
+OVERLAYS = "preset-overlays"
+EXPORT_FORMAT = "export-format"
+
+# Actions
+PRESET = "preset-menu"
+RESET = "reset-button"
+PIN_BASELINE = "pin-baseline-button"
+CLEAR_BASELINE = "clear-baseline-button"
+UPLOAD = "design-upload"
+DOWNLOAD_CSV_BUTTON = "download-csv-button"
+DOWNLOAD_JSON_BUTTON = "download-json-button"
+DOWNLOAD_REPORT_BUTTON = "download-report-button"
+DOWNLOAD_CSV = "download-csv"
+DOWNLOAD_JSON = "download-json"
+DOWNLOAD_REPORT = "download-report"
+URL = "url"
+SHARE_LINK = "share-link"
+
+# Read-outs
+LOAD_MESSAGE = "load-message"
+DESIGN_STATUS = "design-status"
+DERIVED = "derived-quantities"
+CONVENTIONAL_EQUIVALENT = "conventional-equivalent"
+MODES_TABLE = "modes-table"
+BASELINE_SUMMARY = "baseline-summary"
+
+# Quarter car view
+TABS = "view-tabs"
+QUARTER_PRESET = "quarter-preset-menu"
+QUARTER_FIGURE = "quarter-figure"
+QUARTER_MODES = "quarter-modes-table"
+QUARTER_OVERLAYS = "quarter-overlays"

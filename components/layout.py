@@ -1,0 +1,369 @@
+"""The page: controls on the left, read-outs and plots on the right, a quarter-car tab."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+from dash import dcc, html
+
+import vehicle_model as vm
+
+from . import ids
+from .controls import coupling_bounds, parameter_row, parameter_rows
+from .design import DEFAULT_DESIGN, Design, View
+from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
+from .results import full_car_results, quarter_car_results
+from .tables import derived_quantities, full_car_modes_table, modes_table
+
+RATE_SPECS = vm.parameter_specs(vm.ModalRates)
+VEHICLE_SPECS = vm.parameter_specs(vm.Vehicle)
+CONVENTIONAL_SPECS = vm.parameter_specs(vm.ConventionalSuspension)
+QUARTER_SPECS = vm.parameter_specs(vm.QuarterCar)
+
+RATE_SECTIONS = (
+    ("Modal stiffness", ("heave_stiffness", "pitch_stiffness", "roll_stiffness", "warp_stiffness")),
+    ("Relative damping", ("heave_damping", "pitch_damping", "roll_damping", "warp_damping")),
+    ("Absolute (skyhook) damping", ("heave_absolute_damping", "pitch_absolute_damping", "roll_absolute_damping")),
+    (
+        "Coupling rates",
+        ("heave_pitch_stiffness", "roll_warp_stiffness", "heave_pitch_damping", "roll_warp_damping"),
+    ),
+)
+
+FULL_CAR_PRESETS = {name: p for name, p in vm.presets.items() if isinstance(p, vm.FullCarPreset)}
+QUARTER_CAR_PRESETS = {name: p for name, p in vm.presets.items() if isinstance(p, vm.QuarterCarPreset)}
+DEFAULT_QUARTER_CAR = QUARTER_CAR_PRESETS["quarter_car_25"].quarter_car
+
+
+def graph_config(group: str, image_format: str = "png") -> dict:
+    """Modebar export in the chosen format with a file name that says what the plot is."""
+    return {
+        "displaylogo": False,
+        "toImageButtonOptions": {"format": image_format, "filename": f"ride-lab_{group}", "width": 1200, "height": 520},
+    }
+
+
+def rate_bounds(rates: vm.ModalRates) -> dict[str, tuple[float, float]]:
+    """Slider ranges of the modal rates; coupling ranges follow the rates they couple."""
+    values = dataclasses.asdict(rates)
+    bounds = {}
+    limits = rates.coupling_limits()
+    for spec in RATE_SPECS:
+        if spec.name in limits:
+            bounds[spec.name] = coupling_bounds(limits[spec.name])
+        else:
+            bounds[spec.name] = (min(spec.slider_min, values[spec.name]), max(spec.slider_max, values[spec.name]))
+    return bounds
+
+
+def _section(title: str, children: list, *, open_: bool = True) -> html.Details:
+    return html.Details(className="section", open=open_, children=[html.Summary(title), *children])
+
+
+def rate_controls(rates: vm.ModalRates) -> list:
+    values = dataclasses.asdict(rates)
+    bounds = rate_bounds(rates)
+    by_name = {spec.name: spec for spec in RATE_SPECS}
+    return [
+        _section(title, [parameter_row(ids.RATE, by_name[n], values[n], bounds[n]) for n in names])
+        for title, names in RATE_SECTIONS
+    ]
+
+
+def conventional_values(design: Design) -> dict[str, float] | None:
+    """The conventional suspension equivalent to the design, or None if there is none."""
+    passive = dataclasses.replace(
+        design.rates, heave_absolute_damping=0.0, pitch_absolute_damping=0.0, roll_absolute_damping=0.0
+    ).to_suspension()
+    try:
+        conventional = passive.to_conventional(design.vehicle)
+    except ValueError:
+        return None
+    return {name: float(f"{value:.6g}") for name, value in dataclasses.asdict(conventional).items()}
+
+
+def conventional_controls(design: Design) -> html.Details:
+    values = conventional_values(design) or dataclasses.asdict(
+        vm.presets["sedan"].suspension.to_conventional(vm.presets["sedan"].vehicle)
+    )
+    return _section(
+        "Conventional suspension (sets the modal rates)",
+        [
+            html.P(
+                "Wheel rates, anti-roll bars and dampers per wheel: moving one sets the modal stiffness, "
+                "damping and coupling rates above (absolute damping is kept).",
+                className="note",
+            ),
+            *parameter_rows(ids.CONVENTIONAL, CONVENTIONAL_SPECS, values, tuple(values)),
+            html.Div(id=ids.CONVENTIONAL_EQUIVALENT, className="note"),
+        ],
+        open_=False,
+    )
+
+
+def vehicle_controls(vehicle: vm.Vehicle) -> html.Details:
+    values = dataclasses.asdict(vehicle)
+    return _section("Vehicle", parameter_rows(ids.VEHICLE, VEHICLE_SPECS, values, tuple(values)), open_=False)
+
+
+def _radio(component_id: str, options: list[tuple[str, str]], value: str) -> dcc.RadioItems:
+    return dcc.RadioItems(
+        id=component_id,
+        options=[{"label": label, "value": v} for v, label in options],
+        value=value,
+        inline=True,
+        className="radio",
+    )
+
+
+def view_controls(view: View) -> html.Div:
+    return html.Div(
+        className="view-controls",
+        children=[
+            html.Div(
+                [
+                    html.Span("Road input", className="control-label"),
+                    _radio(ids.INPUT_MODE, [(m, m) for m in vm.MODAL_NAMES], view.input_mode),
+                ]
+            ),
+            html.Div(
+                [
+                    html.Span("Magnitude", className="control-label"),
+                    _radio(ids.SCALE, [("log", "log |H|"), ("db", "dB")], view.scale),
+                ]
+            ),
+            dcc.Checklist(
+                id=ids.SHOW_PHASE,
+                options=[{"label": "phase", "value": "phase"}],
+                value=["phase"] if view.show_phase else [],
+                inline=True,
+                className="radio",
+            ),
+            html.Div(
+                [
+                    html.Span("Tire load", className="control-label"),
+                    _radio(ids.TIRE_LOAD_UNIT, [("N", "N"), ("fraction", "/ static")], view.tire_load_unit),
+                ]
+            ),
+            html.Div(
+                className="freq-range",
+                children=[
+                    html.Span("Frequency [Hz]", className="control-label"),
+                    dcc.RangeSlider(
+                        id=ids.FREQ_RANGE,
+                        min=-2,
+                        max=3,
+                        step=0.1,
+                        value=[math.log10(view.f_min_hz), math.log10(view.f_max_hz)],
+                        marks={k: f"{10.0**k:g}" for k in range(-2, 4)},
+                        allow_direct_input=False,
+                    ),
+                ],
+            ),
+        ],
+    )
+
+
+def action_bar() -> html.Div:
+    return html.Div(
+        className="action-bar",
+        children=[
+            dcc.Dropdown(
+                id=ids.PRESET,
+                options=[
+                    {"label": name, "value": name, "title": p.description} for name, p in FULL_CAR_PRESETS.items()
+                ],
+                value="sedan",
+                clearable=False,
+                className="preset-menu",
+            ),
+            html.Button("Reset", id=ids.RESET, className="button"),
+            html.Button("Pin as baseline", id=ids.PIN_BASELINE, className="button primary"),
+            html.Button("Clear baseline", id=ids.CLEAR_BASELINE, className="button"),
+            dcc.Dropdown(
+                id=ids.OVERLAYS,
+                options=[{"label": name, "value": name} for name in FULL_CAR_PRESETS],
+                value=[],
+                multi=True,
+                placeholder="Overlay presets…",
+                className="overlay-menu",
+            ),
+            html.Button("CSV", id=ids.DOWNLOAD_CSV_BUTTON, className="button", title="Download the curves shown"),
+            html.Button("Design JSON", id=ids.DOWNLOAD_JSON_BUTTON, className="button"),
+            html.Button("HTML report", id=ids.DOWNLOAD_REPORT_BUTTON, className="button"),
+            dcc.Upload(
+                id=ids.UPLOAD,
+                children=html.Button("Load design…", className="button"),
+                max_size=100_000,
+                accept=".json,application/json",
+            ),
+            html.Span("Image export", className="control-label"),
+            _radio(ids.EXPORT_FORMAT, [("png", "PNG"), ("svg", "SVG")], "png"),
+            dcc.Download(id=ids.DOWNLOAD_CSV),
+            dcc.Download(id=ids.DOWNLOAD_JSON),
+            dcc.Download(id=ids.DOWNLOAD_REPORT),
+        ],
+    )
+
+
+def full_car_figures(
+    design: Design, view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()
+) -> dict:
+    current = full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz))
+    base = full_car_curves(full_car_results(baseline, view.f_min_hz, view.f_max_hz)) if baseline else None
+    extra = tuple(
+        (
+            name,
+            full_car_curves(full_car_results(Design.from_preset(FULL_CAR_PRESETS[name]), view.f_min_hz, view.f_max_hz)),
+        )
+        for name in overlays
+    )
+    return {group: bode_figure(figure_spec(group, view), view, current, base, extra) for group in FIGURE_GROUPS}
+
+
+def full_car_tab(design: Design, view: View) -> html.Div:
+    results = full_car_results(design, view.f_min_hz, view.f_max_hz)
+    figures = full_car_figures(design, view)
+    return html.Div(
+        className="workspace",
+        children=[
+            html.Aside(
+                className="controls",
+                children=[
+                    *rate_controls(design.rates),
+                    conventional_controls(design),
+                    vehicle_controls(design.vehicle),
+                ],
+            ),
+            html.Main(
+                className="plots",
+                children=[
+                    view_controls(view),
+                    html.Div(id=ids.DESIGN_STATUS, className="status", children=results.stability.message),
+                    html.Div(id=ids.DERIVED, children=derived_quantities(results)),
+                    html.Div(id=ids.BASELINE_SUMMARY, className="baseline-summary"),
+                    html.Div(
+                        className="figure-grid",
+                        children=[
+                            dcc.Graph(
+                                id=ids.figure(group),
+                                figure=figures[group],
+                                config=graph_config(group),
+                                className=f"figure figure-{group}",
+                            )
+                            for group in FIGURE_GROUPS
+                        ],
+                    ),
+                    html.H3("Natural modes"),
+                    html.Div(id=ids.MODES_TABLE, children=full_car_modes_table(results)),
+                ],
+            ),
+        ],
+    )
+
+
+def quarter_car_figure(car: vm.QuarterCar, view: View, overlays: tuple[str, ...] = ()):
+    response, _ = quarter_car_results(car, view.f_min_hz, view.f_max_hz)
+    extra = tuple(
+        (name, Curves(quarter_car_results(QUARTER_CAR_PRESETS[name].quarter_car, view.f_min_hz, view.f_max_hz)[0]))
+        for name in overlays
+    )
+    return bode_figure(
+        QUARTER_CAR_SPEC, view, Curves(response, status="unstable" if response is None else "stable"), None, extra
+    )
+
+
+def quarter_modes_table(car: vm.QuarterCar) -> html.Table:
+    _, modes = quarter_car_results(car, 0.1, 100.0)
+    return modes_table(modes, ("body", "wheel"), {"body": "body [m]", "wheel": "wheel [m]"})
+
+
+def quarter_car_tab(view: View) -> html.Div:
+    car = DEFAULT_QUARTER_CAR
+    values = dataclasses.asdict(car)
+    return html.Div(
+        className="workspace",
+        children=[
+            html.Aside(
+                className="controls",
+                children=[
+                    dcc.Dropdown(
+                        id=ids.QUARTER_PRESET,
+                        options=[
+                            {"label": name, "value": name, "title": p.description}
+                            for name, p in QUARTER_CAR_PRESETS.items()
+                        ],
+                        value="quarter_car_25",
+                        clearable=False,
+                    ),
+                    html.P(
+                        "The seed's Chapter 1 quarter car (Fig. 1.6): damping as a fraction of 2√(kM), "
+                        "relative across the suspension or absolute (skyhook, Fig. 1.11).",
+                        className="note",
+                    ),
+                    *parameter_rows(ids.QUARTER, QUARTER_SPECS, values, tuple(values)),
+                ],
+            ),
+            html.Main(
+                className="plots",
+                children=[
+                    dcc.Checklist(
+                        id=ids.QUARTER_OVERLAYS,
+                        options=[{"label": f"overlay {name}", "value": name} for name in QUARTER_CAR_PRESETS],
+                        value=[],
+                        inline=True,
+                        className="radio",
+                    ),
+                    dcc.Graph(
+                        id=ids.QUARTER_FIGURE, figure=quarter_car_figure(car, view), config=graph_config("quarter-car")
+                    ),
+                    html.H3("Natural modes"),
+                    html.Div(id=ids.QUARTER_MODES, children=quarter_modes_table(car)),
+                ],
+            ),
+        ],
+    )
+
+
+def serve_layout() -> html.Div:
+    """The page for a new visitor: the default design; a shared link's design is applied by
+    a callback once the page has read its URL."""
+    design, view = DEFAULT_DESIGN, View()
+    return html.Div(
+        className="page",
+        children=[
+            dcc.Location(id=ids.URL, refresh=False),
+            dcc.Store(id=ids.DESIGN, data=design.to_dict()),
+            dcc.Store(id=ids.BASELINE, data=None),
+            dcc.Store(id=ids.PENDING_DESIGN, data=None),
+            dcc.Store(id=ids.URL_APPLIED, data=False),
+            html.Header(
+                className="header",
+                children=[
+                    html.H1("Ride & handling lab"),
+                    html.Span(
+                        "7-DOF full car on a fully interconnected suspension (Malek, MIT 1985)", className="subtitle"
+                    ),
+                ],
+            ),
+            action_bar(),
+            html.Div(id=ids.LOAD_MESSAGE, className="load-message"),
+            html.Div(
+                className="share",
+                children=[
+                    html.Span("Link to this design", className="control-label"),
+                    dcc.Input(id=ids.SHARE_LINK, readOnly=True, value="", className="share-link"),
+                    dcc.Clipboard(target_id=ids.SHARE_LINK, title="copy"),
+                ],
+            ),
+            dcc.Tabs(
+                id=ids.TABS,
+                value="full",
+                children=[
+                    dcc.Tab(label="Full car", value="full", children=full_car_tab(design, view)),
+                    dcc.Tab(label="Quarter car", value="quarter", children=quarter_car_tab(view)),
+                ],
+            ),
+        ],
+    )

@@ -1,0 +1,70 @@
+"""Everything the page shows about one design, computed once and cached by design."""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+import vehicle_model as vm
+
+from .design import Design
+
+CACHE_SIZE = 64
+"""Designs kept per server process; the cache is bounded, so memory is too."""
+
+
+@dataclass(frozen=True, eq=False)
+class DesignResults:
+    """The library's answers for one design over one frequency band.
+
+    `response` is None when the design is unstable (there is no meaningful response).
+    """
+
+    design: Design
+    response: vm.FrequencyResponse | None
+    modes: pd.DataFrame
+    stability: vm.Stability
+    static_loads_n: np.ndarray
+    ride: dict[str, float]
+    centres: dict[str, float]
+
+
+@functools.lru_cache(maxsize=CACHE_SIZE)
+def full_car_results(design: Design, f_min_hz: float, f_max_hz: float) -> DesignResults:
+    """All channels from one batched solve, on a grid dense near this design's peaks."""
+    vehicle, suspension = design.vehicle, design.suspension
+    modes = vm.modes(vehicle, suspension)
+    stability = modes.attrs["stability"]
+    response = None
+    if stability.stable or stability.marginal:
+        grid = vm.resonance_grid(
+            f_min_hz, f_max_hz, resonances=zip(modes.natural_freq_hz, modes.damping_ratio, strict=True)
+        )
+        response = vm.frequency_response(vehicle, suspension, grid)
+    return DesignResults(
+        design=design,
+        response=response,
+        modes=modes,
+        stability=stability,
+        static_loads_n=np.array(vm.static_tire_loads(vehicle)),
+        ride=vm.ride_frequencies(vehicle, suspension),
+        centres=vm.pitch_and_bounce_centres(vehicle, suspension),
+    )
+
+
+@functools.lru_cache(maxsize=CACHE_SIZE)
+def quarter_car_results(
+    car: vm.QuarterCar, f_min_hz: float, f_max_hz: float
+) -> tuple[vm.FrequencyResponse | None, pd.DataFrame]:
+    """The quarter car's response (None if unstable) and modes."""
+    modes = vm.quarter_car_modes(car)
+    stability = modes.attrs["stability"]
+    if not (stability.stable or stability.marginal):
+        return None, modes
+    grid = vm.resonance_grid(
+        f_min_hz, f_max_hz, resonances=zip(modes.natural_freq_hz, modes.damping_ratio, strict=True)
+    )
+    return vm.quarter_car_response(car, grid), modes

@@ -1,0 +1,115 @@
+"""Read-outs as HTML: the modes table, the derived quantities and the baseline comparison."""
+
+from __future__ import annotations
+
+import cmath
+import math
+
+import numpy as np
+import pandas as pd
+from dash import html
+
+from .results import DesignResults
+
+SHAPE_HEADINGS = {
+    "body_heave": "H [m]",
+    "body_pitch": "P [rad]",
+    "body_roll": "R [rad]",
+    "wheel_heave": "HU [m]",
+    "wheel_pitch": "PU [rad]",
+    "wheel_roll": "RU [rad]",
+    "wheel_warp": "WU [rad]",
+}
+
+
+def format_shape(value: complex) -> str:
+    """A mode-shape entry: a signed number when nearly real, else magnitude and phase."""
+    magnitude = abs(value)
+    if magnitude < 5e-4:
+        return "0"
+    if abs(value.imag) <= 0.05 * magnitude:
+        return f"{value.real:+.3f}"
+    return f"{magnitude:.3f}∠{math.degrees(cmath.phase(value)):+.0f}°"
+
+
+def _table(headings: list[str], rows: list[list[str]], class_name: str) -> html.Table:
+    return html.Table(
+        className=class_name,
+        children=[
+            html.Thead(html.Tr([html.Th(h) for h in headings])),
+            html.Tbody([html.Tr([html.Td(cell) for cell in row]) for row in rows]),
+        ],
+    )
+
+
+def modes_table(modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str]) -> html.Table:
+    """Damped and natural frequencies, damping ratios, energy share and mode shapes."""
+    rows = []
+    for mode in modes.itertuples(index=False):
+        damped = "overdamped" if mode.overdamped else f"{mode.damped_freq_hz:.3f}"
+        rows.append(
+            [mode.name, damped, f"{mode.natural_freq_hz:.3f}", f"{mode.damping_ratio:.3f}", f"{mode.energy_share:.0%}"]
+            + [format_shape(getattr(mode, column)) for column in shape_columns]
+        )
+    return _table(
+        ["mode", "damped [Hz]", "natural [Hz]", "ζ [-]", "energy share"] + [headings[c] for c in shape_columns],
+        rows,
+        "modes-table",
+    )
+
+
+def full_car_modes_table(results: DesignResults) -> html.Div:
+    centres = results.centres
+    return html.Div(
+        [
+            modes_table(results.modes, tuple(SHAPE_HEADINGS), SHAPE_HEADINGS),
+            html.P(
+                className="note",
+                children=(
+                    f"Bounce centre {_position(centres['bounce_centre_x_m'])}, pitch centre "
+                    f"{_position(centres['pitch_centre_x_m'])}: the nodes of the two body heave-pitch modes "
+                    "(Olley). Shapes are scaled so the mode's own coordinate is 1."
+                ),
+            ),
+        ]
+    )
+
+
+def _position(x_m: float) -> str:
+    if not math.isfinite(x_m):
+        return "at infinity (pure heave)"
+    return f"{abs(x_m):.2f} m {'ahead of' if x_m >= 0 else 'behind'} the CG"
+
+
+def derived_quantities(results: DesignResults) -> html.Div:
+    """Ride frequencies, their ratio and the body-mode damping ratios."""
+    ride = results.ride
+    by_name = results.modes.set_index("name")
+    items = [
+        ("front ride", f"{ride['front_hz']:.2f} Hz"),
+        ("rear ride", f"{ride['rear_hz']:.2f} Hz"),
+        ("front/rear", f"{ride['front_to_rear_ratio']:.2f}"),
+    ]
+    for mode in ("body heave", "body pitch", "body roll"):
+        items.append((f"ζ {mode.split()[1]}", f"{by_name.at[mode, 'damping_ratio']:.2f}"))
+    return html.Div(
+        className="derived",
+        children=[html.Div(className="chip", children=[html.Span(k, className="chip-key"), v]) for k, v in items],
+    )
+
+
+def peak(freq_hz: np.ndarray, magnitude: np.ndarray) -> tuple[float, float]:
+    """(frequency, height) of the largest value of a magnitude curve."""
+    index = int(np.argmax(magnitude))
+    return float(freq_hz[index]), float(magnitude[index])
+
+
+def baseline_summary(rows: list[tuple[str, tuple[float, float], tuple[float, float]]]) -> html.Table:
+    """Peak height and frequency of each channel: current vs baseline, change in dB."""
+    cells = []
+    for label, (f_now, h_now), (f_base, h_base) in rows:
+        change_db = 20 * math.log10(h_now / h_base) if h_now > 0 and h_base > 0 else float("nan")
+        cells.append(
+            [label, f"{h_base:.3g} @ {f_base:.2f} Hz", f"{h_now:.3g} @ {f_now:.2f} Hz", f"{change_db:+.1f} dB"]
+        )
+    return _table(["peak", "baseline", "current", "change"], cells, "summary-table")
