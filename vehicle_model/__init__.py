@@ -12,6 +12,7 @@ loads. Conventions: SAE axes (z down), corners 1..4 = LF, RF, RR, LR.
 (2,)
 """
 
+from .frequency_grid import resonance_grid
 from .full_car import (
     INPUT_NAMES,
     OUTPUT_LABELS,
@@ -38,7 +39,8 @@ from .modes import modes, pitch_and_bounce_centres, stability
 from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
 from .presets import FullCarPreset, QuarterCarPreset, presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
-from .response import FrequencyResponse, magnitude_db, phase_deg
+from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
+from .ride_summary import axle_wheel_rates, ride_frequencies
 from .stability import Stability, UnstableDesignError
 from .suspension import ConventionalSuspension, CornerMatrices, ModalRates, Suspension
 
@@ -65,7 +67,9 @@ __all__ = [
     "Suspension",
     "UnstableDesignError",
     "Vehicle",
+    "axle_wheel_rates",
     "body_corner_jacobian",
+    "channel_unit",
     "corner_to_modal_matrix",
     "frequency_response",
     "full_car_system",
@@ -82,6 +86,8 @@ __all__ = [
     "quarter_car_modes",
     "quarter_car_response",
     "quarter_car_system",
+    "resonance_grid",
+    "ride_frequencies",
     "stability",
     "state_space",
     "static_tire_loads",

@@ -44,10 +44,7 @@ class FrequencyResponse:
     def unit(self, output: str, input: str) -> str:
         """The unit of one channel, e.g. 'rad/m' for body pitch per metre of road heave."""
         self._index(output, input)
-        out_unit, in_unit = self.output_units[output], self.input_units[input]
-        if out_unit == in_unit:
-            return f"{out_unit}/{in_unit}"
-        return f"({out_unit})/{in_unit}" if "/" in out_unit else f"{out_unit}/{in_unit}"
+        return channel_unit(self.output_units[output], self.input_units[input])
 
     def magnitude(self, output: str, input: str) -> np.ndarray:
         return np.abs(self[output, input])
@@ -75,6 +72,11 @@ class FrequencyResponse:
         frame = pd.DataFrame(columns)
         frame.attrs["units"] = units
         return frame
+
+
+def channel_unit(output_unit: str, input_unit: str) -> str:
+    """The unit of a response per unit input, e.g. 'rad/m' or '(m/s^2)/rad'."""
+    return f"({output_unit})/{input_unit}" if "/" in output_unit else f"{output_unit}/{input_unit}"
 
 
 def magnitude_db(values: np.ndarray) -> np.ndarray:

@@ -165,8 +165,11 @@ def _check_block_diagonal(label: str, matrix: np.ndarray) -> None:
 
 
 def _axle_rates(corner: np.ndarray, label: str, rate_name: str, bar_name: str | None) -> dict[str, float]:
-    """Read per-wheel rates (and anti-roll bar rates) off a conventional corner matrix."""
-    tolerance = 1e-9 * max(float(np.max(np.abs(corner))), 1.0)
+    """Read per-wheel rates (and anti-roll bar rates) off a conventional corner matrix.
+
+    Entries within a relative 1e-6 of the conventional pattern count as on it, so that a
+    design whose rates were rounded for display still reads as conventional."""
+    tolerance = 1e-6 * max(float(np.max(np.abs(corner))), 1.0)
     allowed_pairs = {(0, 1), (2, 3)} if bar_name else set()
     for i in range(4):
         for j in range(i + 1, 4):
