@@ -12,6 +12,7 @@ loads. Conventions: SAE axes (z down), corners 1..4 = LF, RF, RR, LR.
 (2,)
 """
 
+from .comfort import COMFORT_REACTIONS, WK_PARAMETERS, comfort_reaction, wk_response, wk_weighting
 from .frequency_grid import resonance_grid
 from .full_car import (
     INPUT_NAMES,
@@ -40,19 +41,53 @@ from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_spec
 from .presets import FullCarPreset, QuarterCarPreset, presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
+from .ride import (
+    CORNER_COMPRESSION_NAMES,
+    RIDE_BAND_HZ,
+    ROAD_RESPONSE_CHANNELS,
+    ROAD_RESPONSE_LABELS,
+    ROAD_RESPONSE_UNITS,
+    RideMetrics,
+    RoadResponse,
+    contact_loss_share,
+    ride_frequency_grid,
+    ride_metrics,
+    road_response,
+)
 from .ride_summary import axle_wheel_rates, ride_frequencies
+from .road import (
+    COHERENCE_MODELS,
+    ISO8608_WAVINESS,
+    REFERENCE_SPATIAL_FREQ,
+    ROAD_CLASSES,
+    Road,
+    iso8608_psd,
+    isotropic_coherence,
+)
 from .stability import Stability, UnstableDesignError
 from .suspension import ConventionalSuspension, CornerMatrices, ModalRates, Suspension
+from .tradeoff import TradeoffSweep, tradeoff_sweep
 
 __all__ = [
+    "COHERENCE_MODELS",
+    "COMFORT_REACTIONS",
+    "CORNER_COMPRESSION_NAMES",
     "CORNER_NAMES",
     "INPUT_NAMES",
+    "ISO8608_WAVINESS",
     "MODAL_NAMES",
     "MODAL_UNITS",
     "OUTPUT_LABELS",
     "OUTPUT_NAMES",
     "OUTPUT_UNITS",
+    "REFERENCE_SPATIAL_FREQ",
+    "RIDE_BAND_HZ",
+    "ROAD_CLASSES",
+    "ROAD_RESPONSE_CHANNELS",
+    "ROAD_RESPONSE_LABELS",
+    "ROAD_RESPONSE_UNITS",
     "STANDARD_GRAVITY",
+    "WK_PARAMETERS",
     "ConventionalSuspension",
     "CornerMatrices",
     "FrequencyResponse",
@@ -61,19 +96,27 @@ __all__ = [
     "ParameterSpec",
     "QuarterCar",
     "QuarterCarPreset",
+    "RideMetrics",
+    "Road",
+    "RoadResponse",
     "SecondOrderSystem",
     "Stability",
     "StateSpace",
     "Suspension",
+    "TradeoffSweep",
     "UnstableDesignError",
     "Vehicle",
     "axle_wheel_rates",
     "body_corner_jacobian",
     "channel_unit",
+    "comfort_reaction",
+    "contact_loss_share",
     "corner_to_modal_matrix",
     "frequency_response",
     "full_car_system",
     "inverse_modal_transform",
+    "iso8608_psd",
+    "isotropic_coherence",
     "magnitude_db",
     "mass_matrix",
     "modal_to_corner_matrix",
@@ -88,8 +131,14 @@ __all__ = [
     "quarter_car_system",
     "resonance_grid",
     "ride_frequencies",
+    "ride_frequency_grid",
+    "ride_metrics",
+    "road_response",
     "stability",
     "state_space",
     "static_tire_loads",
+    "tradeoff_sweep",
     "unit_road_inputs",
+    "wk_response",
+    "wk_weighting",
 ]

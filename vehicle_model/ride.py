@@ -1,0 +1,345 @@
+r"""Ride on a random road: the PSD and r.m.s. of every output, comfort and road-holding numbers.
+
+With H(f) the complex response of the outputs to the modal road inputs (`frequency_response`)
+and S_QR(f) the cross-spectra of those inputs (`Road.modal_csd`), the one-sided PSD of the
+outputs is the diagonal of S_y = H S_QR H^*, computed for all channels and frequencies in one
+einsum. Besides the channels of `OUTPUT_NAMES` the result has
+
+- `driver_accel_weighted`: the driver's vertical acceleration weighted by ISO 2631-1 W_k;
+- `susp_compression_1` .. `susp_compression_4`: suspension compression at each corner
+  (LF, RF, RR, LR), zs = inv(TF) QS from the modal `susp_*` channels (the rattle space used).
+
+R.m.s. values integrate the one-sided PSD over the band `RIDE_BAND_HZ` = 0.1-100 Hz by the
+trapezoidal rule on `ride_frequency_grid`: 50 log-spaced points per decade, merged with a
+uniform grid fine enough (8 points per period V/w) to follow the ripple that the wheelbase
+delay puts on the spectra (capped at 4000 points, so the ripple goes unresolved only below
+about 2 km/h, where every response is negligible), plus 16 points around the peak of each
+of the design's modes: about 360 points at highway speed, within 0.1 % of a 400 000-point
+integral down to 4 % damping. The band holds the W_k band limits (0.4 and 100 Hz), the
+body modes and wheel hop. Below the body modes the body follows the road: the displacement
+r.m.s. (body heave, pitch, roll) include the road's own long wavelengths down to the band's
+lower edge, so they depend on that edge; accelerations, tire loads and suspension travel
+hardly do.
+
+Road holding: the dynamic load coefficient of tire i is DLC_i = rms(F_i) / F_static,i; a
+Gaussian dynamic load leaves the tire unloaded (F_i < -F_static,i) for the share of time
+Phi(-1 / DLC_i).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import scipy.special
+
+from .comfort import comfort_reaction, wk_weighting
+from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
+from .modal import CORNER_NAMES, inverse_modal_transform
+from .parameters import Vehicle, static_tire_loads
+from .road import Road
+from .stability import UnstableDesignError, stability_of
+from .suspension import Suspension
+from .validation import check_number
+
+RIDE_BAND_HZ: tuple[float, float] = (0.1, 100.0)
+"""Default frequency band [Hz] of every r.m.s. value."""
+
+CORNER_COMPRESSION_NAMES: tuple[str, ...] = tuple(f"susp_compression_{i}" for i in range(1, 5))
+
+ROAD_RESPONSE_UNITS: dict[str, str] = {
+    **OUTPUT_UNITS,
+    "driver_accel_weighted": "m/s^2",
+    **dict.fromkeys(CORNER_COMPRESSION_NAMES, "m"),
+}
+"""Every channel of a `RoadResponse` with the unit of its r.m.s. value."""
+
+ROAD_RESPONSE_CHANNELS: tuple[str, ...] = tuple(ROAD_RESPONSE_UNITS)
+
+ROAD_RESPONSE_LABELS: dict[str, str] = {
+    **OUTPUT_LABELS,
+    "driver_accel_weighted": "Driver vertical acceleration, ISO 2631-1 W_k weighted",
+    **{
+        name: f"Suspension compression {name[-1]} ({corner})"
+        for name, corner in zip(CORNER_COMPRESSION_NAMES, CORNER_NAMES, strict=True)
+    },
+}
+
+_DRIVER = OUTPUT_NAMES.index("driver_accel")
+_SUSP = [OUTPUT_NAMES.index(f"susp_{mode}") for mode in ("heave", "pitch", "roll", "warp")]
+_TIRE_LOADS = [OUTPUT_NAMES.index(f"tire_load_{i}") for i in range(1, 5)]
+
+_POINTS_PER_DECADE = 50
+_POINTS_PER_RIPPLE = 8
+_MAX_UNIFORM_POINTS = 4000
+_POINTS_PER_PEAK = 16
+
+
+def _check_band(band_hz: object) -> tuple[float, float]:
+    """`band_hz` as (low, high) [Hz] with 0 < low < high, or `ValueError`."""
+    try:
+        low, high = band_hz  # type: ignore[misc]
+    except (TypeError, ValueError):
+        raise ValueError(f"band_hz must be a pair (low, high) in Hz, got {band_hz!r}") from None
+    low = check_number("band_hz low edge [Hz]", low, 0.0, math.inf)
+    high = check_number("band_hz high edge [Hz]", high, low, math.inf)
+    return low, high
+
+
+def _base_grid(vehicle: Vehicle, road: Road, band: tuple[float, float]) -> np.ndarray:
+    low, high = band
+    n_log = math.ceil(_POINTS_PER_DECADE * math.log10(high / low)) + 1
+    ripple_hz = road.speed / vehicle.wheelbase
+    n_uniform = min(math.ceil((high - low) / (ripple_hz / _POINTS_PER_RIPPLE)) + 1, _MAX_UNIFORM_POINTS)
+    return np.unique(np.concatenate([np.geomspace(low, high, n_log), np.linspace(low, high, max(n_uniform, 2))]))
+
+
+def design_grids(vehicle: Vehicle, road: Road, eigenvalues: np.ndarray, band_hz: object = RIDE_BAND_HZ) -> np.ndarray:
+    """Integration grids [Hz] for designs with `eigenvalues` (n_design, 2 n_dof) [1/s].
+
+    Returns shape (n_design, n_freq), each row sorted: the common grid plus, for each
+    oscillatory mode (at most n_dof), `_POINTS_PER_PEAK` points spread over four half-power
+    widths either side of its peak, densest at the peak (as `resonance_grid` does). Every row
+    has the same length: points of missing modes sit on the band's lower edge (a zero-width
+    interval adds nothing to an integral).
+    """
+    low, high = _check_band(band_hz)
+    base = _base_grid(vehicle, road, (low, high))
+    lam = np.atleast_2d(eigenvalues)
+    n_modes = lam.shape[1] // 2
+    magnitude = np.abs(lam)
+    oscillatory = lam.imag > 1e-9 * np.maximum(magnitude, 1.0)
+    order = np.argsort(~oscillatory, axis=1, kind="stable")[:, :n_modes]  # oscillatory ones first
+    lam = np.take_along_axis(lam, order, axis=1)
+    valid = np.take_along_axis(oscillatory, order, axis=1)
+    natural_hz = np.abs(lam) / (2 * np.pi)
+    zeta = np.clip(-lam.real / np.maximum(np.abs(lam), 1e-300), 1e-4, 1.0)
+    peak_hz = natural_hz * np.sqrt(np.maximum(1 - 2 * zeta**2, 0.0))
+    peak_hz = np.where(peak_hz > 0, peak_hz, natural_hz)
+    offsets = np.sinh(np.linspace(-3.0, 3.0, _POINTS_PER_PEAK)) / np.sinh(3.0) * 4.0
+    points = peak_hz[..., None] * (1 + offsets * zeta[..., None])  # (n_design, n_modes, n_per_peak)
+    points = np.where(valid[..., None], np.clip(points, low, high), low).reshape(lam.shape[0], -1)
+    return np.sort(np.concatenate([np.broadcast_to(base, (lam.shape[0], base.size)), points], axis=1), axis=1)
+
+
+def ride_frequency_grid(
+    vehicle: Vehicle, suspension: Suspension, road: Road, band_hz: object = RIDE_BAND_HZ
+) -> np.ndarray:
+    """The frequencies [Hz], shape (n_freq,), on which the r.m.s. values of a design are integrated."""
+    return design_grids(vehicle, road, full_car_system(vehicle, suspension).eigen()[0], band_hz)[0]
+
+
+def _channel_transfer(h: np.ndarray, vehicle: Vehicle, freq_hz: np.ndarray) -> np.ndarray:
+    """Append the derived channels to responses `h` of shape (..., n_freq, n_out, 4) in the
+    order of `OUTPUT_NAMES`; returns shape (..., n_freq, len(ROAD_RESPONSE_CHANNELS), 4)."""
+    weighted = wk_weighting(freq_hz)[:, None] * h[..., _DRIVER, :]  # |W_k| suffices for a PSD
+    corners = np.einsum("ck,...kj->...cj", inverse_modal_transform(vehicle), h[..., _SUSP, :])
+    return np.concatenate([h, weighted[..., None, :], corners], axis=-2)
+
+
+def output_psd(h: np.ndarray, input_csd: np.ndarray) -> np.ndarray:
+    """One-sided PSD of each output, diag(H S H^*), for responses `h` (..., n_freq, n_out, n_in)
+    and input cross-spectra `input_csd` (..., n_freq, n_in, n_in); returns (..., n_freq, n_out).
+
+    S_y,ii = sum_kl H_ik S_kl conj(H_il), for every channel and frequency at once (H S first,
+    then the row-wise product with conj(H): the same sum as a three-operand einsum, faster)."""
+    return np.einsum("...fik,...fik->...fi", h @ input_csd, h.conj()).real
+
+
+def integrate_rms(psd: np.ndarray, freq_hz: np.ndarray) -> np.ndarray:
+    """sqrt of the trapezoidal integral over frequency of one-sided PSDs (..., n_freq, n_ch)."""
+    return np.sqrt(np.maximum(np.trapezoid(psd, freq_hz, axis=-2), 0.0))
+
+
+@dataclass(frozen=True, eq=False)
+class RoadResponse:
+    """PSDs of every channel of the car on a random road, indexed by channel name.
+
+    freq_hz : ndarray, shape (n_freq,)
+    psd : ndarray, shape (n_freq, n_channel): one-sided PSD of each channel of `channels`,
+        in unit^2/Hz with unit = `units[channel]` (e.g. (m/s^2)^2/Hz).
+    input_csd : complex ndarray, shape (n_freq, 4, 4): S_QR of the modal road inputs.
+    `resp["driver_accel"]` is one PSD, shape (n_freq,); `resp.rms("driver_accel")` its r.m.s.
+    over `freq_hz`.
+    """
+
+    freq_hz: np.ndarray
+    psd: np.ndarray
+    channels: tuple[str, ...]
+    units: dict[str, str]
+    input_csd: np.ndarray
+    road: Road
+
+    def _index(self, channel: str) -> int:
+        if channel not in self.channels:
+            raise KeyError(f"unknown channel {channel!r}: allowed {', '.join(self.channels)}")
+        return self.channels.index(channel)
+
+    def __getitem__(self, channel: str) -> np.ndarray:
+        return self.psd[:, self._index(channel)]
+
+    def psd_unit(self, channel: str) -> str:
+        """Unit of the PSD of `channel`, e.g. '(m/s^2)^2/Hz'."""
+        unit = self.units[self.channels[self._index(channel)]]
+        return f"({unit})^2/Hz" if "/" in unit or " " in unit else f"{unit}^2/Hz"
+
+    def rms(self, channel: str) -> float:
+        """R.m.s. of `channel` over `freq_hz` (trapezoidal rule), in `units[channel]`."""
+        return float(integrate_rms(self[channel][:, None], self.freq_hz)[0])
+
+    def rms_all(self) -> dict[str, float]:
+        """R.m.s. of every channel, by name."""
+        return dict(zip(self.channels, integrate_rms(self.psd, self.freq_hz).tolist(), strict=True))
+
+    def to_frame(self) -> pd.DataFrame:
+        """One row per frequency: `freq_hz`, then each channel's PSD; units in `frame.attrs["units"]`."""
+        frame = pd.DataFrame({"freq_hz": self.freq_hz, **{c: self.psd[:, i] for i, c in enumerate(self.channels)}})
+        frame.attrs["units"] = {"freq_hz": "Hz", **{c: self.psd_unit(c) for c in self.channels}}
+        return frame
+
+
+def road_response(
+    vehicle: Vehicle,
+    suspension: Suspension,
+    road: Road,
+    freq_hz: object = None,
+    *,
+    band_hz: object = RIDE_BAND_HZ,
+) -> RoadResponse:
+    """PSD of every channel of `ROAD_RESPONSE_CHANNELS` on `road`.
+
+    Parameters
+    ----------
+    freq_hz : array_like, optional
+        Frequencies [Hz], each > 0; by default `ride_frequency_grid(vehicle, suspension, road, band_hz)`.
+
+    Raises `UnstableDesignError` unless every mode of the design decays.
+    """
+    system = full_car_system(vehicle, suspension)
+    eigenvalues = system.eigen()[0]
+    verdict = stability_of(eigenvalues)
+    if not verdict.stable:
+        raise UnstableDesignError(
+            f"the design is {verdict.message}; on a random road its response variance is unbounded "
+            "(a mode that does not decay)"
+        )
+    freq = design_grids(vehicle, road, eigenvalues, band_hz)[0] if freq_hz is None else np.atleast_1d(freq_hz)
+    input_csd = road.modal_csd(vehicle, freq)  # validates freq: finite, > 0
+    freq = np.asarray(freq, dtype=float).ravel()
+    h = _channel_transfer(system.frequency_response(freq), vehicle, freq)
+    return RoadResponse(freq, output_psd(h, input_csd), ROAD_RESPONSE_CHANNELS, ROAD_RESPONSE_UNITS, input_csd, road)
+
+
+@dataclass(frozen=True, eq=False)
+class RideMetrics:
+    """Comfort and road holding of one design on one road, from `ride_metrics`.
+
+    Per-tire tuples are in corner order 1..4 (LF, RF, RR, LR).
+    """
+
+    road: Road
+    band_hz: tuple[float, float]
+    driver_accel_rms: float
+    """Unweighted r.m.s. vertical acceleration at the driver's seat [m/s^2]."""
+    weighted_accel_rms: float
+    """ISO 2631-1 W_k-weighted r.m.s. a_w [m/s^2]."""
+    comfort: str
+    """ISO 2631-1 Annex C reaction to `weighted_accel_rms`."""
+    body_heave_rms: float
+    body_pitch_rms: float
+    body_roll_rms: float
+    tire_load_rms: tuple[float, float, float, float]
+    static_tire_load: tuple[float, float, float, float]
+    dynamic_load_coefficient: tuple[float, float, float, float]
+    contact_loss_share: tuple[float, float, float, float]
+    """Gaussian share of time with no load on the tire, Phi(-1/DLC) (0..1)."""
+    suspension_travel_rms: tuple[float, float, float, float]
+    """R.m.s. suspension compression at each corner [m]."""
+    fore_aft_transfer_rms: float
+    lltd_rms: float
+    response: RoadResponse
+
+    def scorecard(self) -> pd.DataFrame:
+        """One row per number: `metric`, `label`, `value`, `unit` (for a table)."""
+        rows: list[tuple[str, str, float, str]] = [
+            ("weighted_accel_rms", "Driver acceleration, W_k weighted (a_w)", self.weighted_accel_rms, "m/s^2"),
+            ("driver_accel_rms", "Driver acceleration, unweighted", self.driver_accel_rms, "m/s^2"),
+            ("body_heave_rms", "Body heave", self.body_heave_rms, "m"),
+            ("body_pitch_rms", "Body pitch", self.body_pitch_rms, "rad"),
+            ("body_roll_rms", "Body roll", self.body_roll_rms, "rad"),
+        ]
+        for i, corner in enumerate(CORNER_NAMES):
+            rows.append((f"tire_load_rms_{i + 1}", f"Dynamic tire load {corner}", self.tire_load_rms[i], "N"))
+            rows.append((f"dlc_{i + 1}", f"Dynamic load coefficient {corner}", self.dynamic_load_coefficient[i], "-"))
+            rows.append((f"contact_loss_{i + 1}", f"Time without load {corner}", self.contact_loss_share[i], "-"))
+            rows.append(
+                (f"suspension_travel_rms_{i + 1}", f"Suspension travel {corner}", self.suspension_travel_rms[i], "m")
+            )
+        rows.append(("fore_aft_transfer_rms", "Fore/aft load transfer", self.fore_aft_transfer_rms, "N"))
+        rows.append(("lltd_rms", "Lateral load transfer difference", self.lltd_rms, "N"))
+        frame = pd.DataFrame(rows, columns=["metric", "label", "value", "unit"])
+        frame.attrs["comfort"] = self.comfort
+        return frame
+
+
+def contact_loss_share(dynamic_load_coefficient: np.ndarray) -> np.ndarray:
+    """Phi(-1 / DLC): the share of time a Gaussian dynamic load exceeds the static load (0 for DLC = 0)."""
+    dlc = np.asarray(dynamic_load_coefficient, dtype=float)
+    with np.errstate(divide="ignore"):
+        return scipy.special.ndtr(-1.0 / dlc)
+
+
+def _metrics_from_rms(rms: np.ndarray, vehicle: Vehicle) -> dict[str, np.ndarray]:
+    """The numbers of `RideMetrics` from r.m.s. values (..., len(ROAD_RESPONSE_CHANNELS))."""
+    column = {name: rms[..., i] for i, name in enumerate(ROAD_RESPONSE_CHANNELS)}
+    tire_rms = rms[..., _TIRE_LOADS]
+    dlc = tire_rms / np.array(static_tire_loads(vehicle))
+    return {
+        "driver_accel_rms": column["driver_accel"],
+        "weighted_accel_rms": column["driver_accel_weighted"],
+        "body_heave_rms": column["body_heave"],
+        "body_pitch_rms": column["body_pitch"],
+        "body_roll_rms": column["body_roll"],
+        "tire_load_rms": tire_rms,
+        "dynamic_load_coefficient": dlc,
+        "contact_loss_share": contact_loss_share(dlc),
+        "suspension_travel_rms": np.stack([column[name] for name in CORNER_COMPRESSION_NAMES], axis=-1),
+        "fore_aft_transfer_rms": column["fore_aft_transfer"],
+        "lltd_rms": column["lltd"],
+    }
+
+
+def ride_metrics(
+    vehicle: Vehicle, suspension: Suspension, road: Road, *, band_hz: object = RIDE_BAND_HZ
+) -> RideMetrics:
+    """Comfort (unweighted and W_k-weighted driver acceleration, ISO 2631-1 wording) and road
+    holding (dynamic load coefficients, contact-loss share, suspension travel, load transfer)
+    of a design on `road`, r.m.s. over `band_hz` [Hz]. Raises `UnstableDesignError` unless
+    every mode of the design decays."""
+    band = _check_band(band_hz)
+    response = road_response(vehicle, suspension, road, band_hz=band)
+    numbers = _metrics_from_rms(integrate_rms(response.psd, response.freq_hz), vehicle)
+
+    def four(key: str) -> tuple[float, float, float, float]:
+        return tuple(float(x) for x in numbers[key])  # type: ignore[return-value]
+
+    return RideMetrics(
+        road=road,
+        band_hz=band,
+        driver_accel_rms=float(numbers["driver_accel_rms"]),
+        weighted_accel_rms=float(numbers["weighted_accel_rms"]),
+        comfort=comfort_reaction(float(numbers["weighted_accel_rms"])),
+        body_heave_rms=float(numbers["body_heave_rms"]),
+        body_pitch_rms=float(numbers["body_pitch_rms"]),
+        body_roll_rms=float(numbers["body_roll_rms"]),
+        tire_load_rms=four("tire_load_rms"),
+        static_tire_load=static_tire_loads(vehicle),
+        dynamic_load_coefficient=four("dynamic_load_coefficient"),
+        contact_loss_share=four("contact_loss_share"),
+        suspension_travel_rms=four("suspension_travel_rms"),
+        fore_aft_transfer_rms=float(numbers["fore_aft_transfer_rms"]),
+        lltd_rms=float(numbers["lltd_rms"]),
+        response=response,
+    )

@@ -1,0 +1,229 @@
+r"""The comfort / road-holding trade-off: sweep one modal rate, in one batched computation.
+
+The equations of motion are linear in each rate of `ModalRates`: a rate enters one entry (or
+a symmetric pair) of one modal matrix, which maps to the 7-DOF damping or stiffness matrix
+through TF and the kinematic maps S, Sb. So for the values v_k of the swept rate::
+
+    C(v_k) = C(v0) + (v_k - v0) dC/dv,     K(v_k) = K(v0) + (v_k - v0) dK/dv
+
+with dC/dv, dK/dv the difference of two assembled designs divided by their difference in v
+(exact: the assembly is linear). The dynamic stiffness s^2 M + s C(v_k) + K(v_k) is stacked
+for every value and every frequency, shape (n_values, n_freq, 7, 7), and solved once; the
+stability of every value comes from one batched eigenvalue call, and the output PSDs and
+r.m.s. values from the same einsum and quadrature as `ride_metrics`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from .comfort import wk_weighting
+from .full_car import OUTPUT_NAMES, full_car_system
+from .modal import inverse_modal_transform
+from .parameters import ParameterSpec, Vehicle, parameter_specs, static_tire_loads
+from .ride import RIDE_BAND_HZ, design_grids, integrate_rms, output_psd
+from .road import Road
+from .suspension import ModalRates, Suspension
+from .validation import check_number
+
+_DRIVER = OUTPUT_NAMES.index("driver_accel")
+_SUSP = [OUTPUT_NAMES.index(f"susp_{mode}") for mode in ("heave", "pitch", "roll", "warp")]
+_TIRE_LOADS = [OUTPUT_NAMES.index(f"tire_load_{i}") for i in range(1, 5)]
+
+
+@dataclass(frozen=True, eq=False)
+class TradeoffSweep:
+    """Comfort and road holding as one `ModalRates` field takes each of `values`.
+
+    values : ndarray, shape (n,) [`unit`]; per-value arrays have shape (n,), per-tire arrays
+    (n, 4) in corner order LF, RF, RR, LR. Where `stable` is False (a design with a mode
+    that does not decay) every metric is NaN.
+    """
+
+    parameter: str
+    label: str
+    unit: str
+    values: np.ndarray
+    current_value: float
+    stable: np.ndarray
+    weighted_accel_rms: np.ndarray
+    """ISO 2631-1 W_k-weighted r.m.s. driver acceleration a_w [m/s^2]."""
+    driver_accel_rms: np.ndarray
+    tire_load_rms: np.ndarray
+    """R.m.s. dynamic tire load [N], shape (n, 4)."""
+    dynamic_load_coefficient: np.ndarray
+    suspension_travel_rms: np.ndarray
+    road: Road
+
+    @property
+    def worst_dynamic_load_coefficient(self) -> np.ndarray:
+        """The largest of the four tires' DLC for each value, shape (n,)."""
+        return np.max(self.dynamic_load_coefficient, axis=1)
+
+    def to_frame(self) -> pd.DataFrame:
+        """One row per value: the value, `stable`, a_w, unweighted r.m.s., and per-tire DLC and load."""
+        columns = {
+            self.parameter: self.values,
+            "stable": self.stable,
+            "weighted_accel_rms": self.weighted_accel_rms,
+            "driver_accel_rms": self.driver_accel_rms,
+            "worst_dlc": self.worst_dynamic_load_coefficient,
+        }
+        for i in range(4):
+            columns[f"tire_load_rms_{i + 1}"] = self.tire_load_rms[:, i]
+            columns[f"dlc_{i + 1}"] = self.dynamic_load_coefficient[:, i]
+            columns[f"suspension_travel_rms_{i + 1}"] = self.suspension_travel_rms[:, i]
+        frame = pd.DataFrame(columns)
+        frame.attrs["units"] = {self.parameter: self.unit, "weighted_accel_rms": "m/s^2", "driver_accel_rms": "m/s^2"}
+        return frame
+
+
+def _spec(parameter: str) -> ParameterSpec:
+    specs = {spec.name: spec for spec in parameter_specs(ModalRates)}
+    if parameter not in specs:
+        raise ValueError(f"parameter = {parameter!r} is not a ModalRates field: allowed {', '.join(specs)}")
+    return specs[parameter]
+
+
+def _check_values(spec: ParameterSpec, values: object) -> np.ndarray:
+    try:
+        array = np.atleast_1d(np.asarray(values, dtype=float))
+    except (TypeError, ValueError):
+        raise ValueError(f"values of {spec.name} must be an array of numbers in {spec.unit}, got {values!r}") from None
+    if array.ndim != 1 or array.size == 0:
+        raise ValueError(f"values of {spec.name} must be a non-empty 1-D array, got shape {array.shape}")
+    below = array < spec.low if spec.low_inclusive else array <= spec.low
+    bad = ~np.isfinite(array) | below | (array > spec.high)
+    if np.any(bad):
+        check_number(f"{spec.name} ({spec.label} [{spec.unit}])", float(array[bad][0]), spec.low, spec.high,
+                     low_inclusive=spec.low_inclusive)  # fmt: skip
+    return array
+
+
+def _perturbed(rates: ModalRates, parameter: str) -> tuple[ModalRates, float]:
+    """A valid design differing from `rates` only in `parameter`, and the difference."""
+    value = getattr(rates, parameter)
+    step = 1e-3 * max(abs(value), 1.0)
+    # Moving a coupling rate towards zero, or any other rate up, keeps a valid design valid.
+    towards_zero = -step if value > 0 else step
+    last: ValueError | None = None
+    for delta in (towards_zero, step, -step):
+        try:
+            return dataclasses.replace(rates, **{parameter: value + delta}), delta
+        except ValueError as error:
+            last = error
+    raise ValueError(f"{parameter} cannot be varied from this design: {last}")
+
+
+def _check_definite(rates: ModalRates, parameter: str, values: np.ndarray, other: ModalRates, step: float) -> None:
+    """Raise ModalRates' own `ValueError` for the first value that makes a modal matrix indefinite."""
+    base, moved = rates.to_suspension(), other.to_suspension()
+    delta = (values - getattr(rates, parameter))[:, None, None]
+    for name, semi in (("stiffness", False), ("damping", True)):
+        slope = (getattr(moved, name) - getattr(base, name)) / step
+        if not np.any(slope):
+            continue
+        matrices = getattr(base, name) + delta * slope
+        smallest = np.linalg.eigvalsh(matrices)[:, 0]
+        scale = np.max(np.abs(np.diagonal(matrices, axis1=1, axis2=2)), axis=1)
+        bad = smallest < -1e-12 * scale if semi else smallest <= 1e-12 * scale
+        if np.any(bad):
+            value = float(values[bad][0])
+            try:
+                dataclasses.replace(rates, **{parameter: value})  # ModalRates names the broken limit
+            except ValueError as error:
+                raise ValueError(f"{parameter} = {value:g} is not allowed for this design: {error}") from None
+            raise ValueError(f"{parameter} = {value:g} makes the modal {name} matrix indefinite")
+
+
+def tradeoff_sweep(
+    vehicle: Vehicle,
+    design: ModalRates | Suspension,
+    parameter: str,
+    values: object,
+    road: Road,
+    *,
+    band_hz: object = RIDE_BAND_HZ,
+) -> TradeoffSweep:
+    """Weighted comfort r.m.s. and tire-load r.m.s. of `design` with `parameter` set to each of `values`.
+
+    Parameters
+    ----------
+    design : ModalRates or Suspension
+        The current design (a `Suspension` must be expressible as `ModalRates`).
+    parameter : str
+        A `ModalRates` field, e.g. 'heave_absolute_damping'.
+    values : array_like, shape (n,)
+        Values of that field, in its unit, each within its allowed range.
+
+    Raises `ValueError` for an unknown parameter or a value out of range or one that makes a
+    modal matrix indefinite. Unstable values give NaN metrics and `stable` False.
+    """
+    spec = _spec(parameter)
+    rates = design.to_modal_rates() if isinstance(design, Suspension) else design
+    if not isinstance(rates, ModalRates):
+        raise ValueError(f"design must be a ModalRates or a Suspension, got {type(design).__name__}")
+    vals = _check_values(spec, values)
+    other, step = _perturbed(rates, parameter)
+    _check_definite(rates, parameter, vals, other, step)
+
+    base = full_car_system(vehicle, rates.to_suspension())
+    moved = full_car_system(vehicle, other.to_suspension())
+    delta = (vals - getattr(rates, parameter))[:, None, None]
+    damping = base.damping + delta * (moved.damping - base.damping) / step  # (n, 7, 7)
+    stiffness = base.stiffness + delta * (moved.stiffness - base.stiffness) / step
+
+    eigenvalues = _eigenvalues(base.mass, damping, stiffness)  # (n, 14)
+    tolerance = 1e-9 * np.maximum(np.max(np.abs(eigenvalues), axis=1), 1.0)
+    stable = np.all(eigenvalues.real < -tolerance[:, None], axis=1)  # as `stability_of` judges it
+    freq = design_grids(vehicle, road, eigenvalues, band_hz)  # (n, n_freq): each design's own peaks
+    omega = (2 * np.pi * freq)[:, :, None, None]
+    dynamic_stiffness = np.empty((*freq.shape, *base.mass.shape), dtype=complex)  # (n, n_freq, 7, 7)
+    dynamic_stiffness.real = stiffness[:, None] - omega**2 * base.mass
+    dynamic_stiffness.imag = omega * damping[:, None]
+    displacement = np.linalg.solve(dynamic_stiffness, base.input_matrix)  # (n, n_freq, 7, 4)
+    # Only the rows the metrics need: driver acceleration, modal suspension, tire loads.
+    rows = [_DRIVER, *_SUSP, *_TIRE_LOADS]
+    s = 1j * omega
+    output_map = base.output_displacement[rows] + s * base.output_velocity[rows] + s**2 * base.output_acceleration[rows]
+    h = output_map @ displacement + base.output_feedthrough[rows]  # (n, n_freq, 9, 4)
+    channels = np.concatenate(
+        [
+            h[..., :1, :],
+            wk_weighting(freq)[..., None, None] * h[..., :1, :],
+            np.einsum("ck,...kj->...cj", inverse_modal_transform(vehicle), h[..., 1:5, :]),
+            h[..., 5:, :],
+        ],
+        axis=-2,
+    )  # driver, weighted, corner compression 1-4, tire load 1-4
+    input_csd = road.modal_csd(vehicle, freq.ravel()).reshape(*freq.shape, 4, 4)
+    rms = integrate_rms(output_psd(channels, input_csd), freq[..., None])  # (n, 10)
+    rms[~stable] = np.nan
+    tire_load_rms = rms[:, 6:]
+    return TradeoffSweep(
+        parameter=parameter,
+        label=spec.label,
+        unit=spec.unit,
+        values=vals,
+        current_value=float(getattr(rates, parameter)),
+        stable=stable,
+        weighted_accel_rms=rms[:, 1],
+        driver_accel_rms=rms[:, 0],
+        tire_load_rms=tire_load_rms,
+        dynamic_load_coefficient=tire_load_rms / np.array(static_tire_loads(vehicle)),
+        suspension_travel_rms=rms[:, 2:6],
+        road=road,
+    )
+
+
+def _eigenvalues(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
+    """Eigenvalues [1/s] of the state matrix of each design of the stacks (n, n_dof, n_dof): (n, 2 n_dof)."""
+    n_dof = mass.shape[0]
+    mass_inv = np.linalg.inv(mass)
+    top = np.broadcast_to(np.hstack([np.zeros((n_dof, n_dof)), np.eye(n_dof)]), (damping.shape[0], n_dof, 2 * n_dof))
+    state = np.concatenate([top, np.concatenate([-mass_inv @ stiffness, -mass_inv @ damping], axis=2)], axis=1)
+    return np.linalg.eigvals(state)
