@@ -93,8 +93,8 @@ _PRESETS: tuple[FullCarPreset | QuarterCarPreset, ...] = (
     ),
     FullCarPreset(
         "sedan_decoupled_skyhook",
-        "Heave and pitch actively decoupled (coupling rates zeroed, modal rates kept) with skyhook: "
-        "the thesis's choice, better isolation and less fore/aft load transfer.",
+        "Heave and pitch actively decoupled (coupling rates zeroed, modal rates kept) with skyhook, the "
+        "thesis's choice: body pitch due to road heave all but vanishes; compare the fore/aft load transfer.",
         SEDAN,
         Suspension.from_modal(
             _decoupled_heave_pitch(SEDAN_PASSIVE.stiffness),
