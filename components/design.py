@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import reprlib
 import urllib.parse
 from dataclasses import dataclass
 from typing import Any
@@ -27,6 +28,26 @@ RATE_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.ModalRates))
 
 class DesignFormatError(ValueError):
     """A design file or link that cannot be read; the message says why."""
+
+
+_SHORT = reprlib.Repr()
+_SHORT.maxstring = _SHORT.maxother = _SHORT.maxlong = 40
+_SHORT.maxlevel = 2
+
+
+def _brief(value: Any) -> str:
+    """A repr short enough for a message in the page, however large the value read from outside."""
+    try:
+        return _SHORT.repr(value)
+    except ValueError:  # an int too long for repr (sys.get_int_max_str_digits)
+        return f"<{type(value).__name__}>"
+
+
+def _names(names: list[str], limit: int = 6) -> str:
+    """The first few names, each cut short, and how many more: a hostile file may hold thousands."""
+    shown = [name if len(name) <= 40 else name[:37] + "..." for name in names[:limit]]
+    more = f" and {len(names) - limit} more" if len(names) > limit else ""
+    return ", ".join(shown) + more
 
 
 @dataclass(frozen=True)
@@ -70,15 +91,19 @@ def _check_fields(section: str, given: Any, allowed: tuple[str, ...], *, partial
         raise DesignFormatError(f"'{section}' must be an object of named numbers, got {type(given).__name__}")
     unknown = sorted(set(given) - set(allowed))
     if unknown:
-        raise DesignFormatError(f"unknown field(s) in '{section}': {', '.join(unknown)}; allowed: {', '.join(allowed)}")
+        raise DesignFormatError(f"unknown field(s) in '{section}': {_names(unknown)}; allowed: {', '.join(allowed)}")
     missing = [name for name in allowed if name not in given]
     if missing and not partial:
         raise DesignFormatError(f"missing field(s) in '{section}': {', '.join(missing)}")
     values = {}
     for name, value in given.items():
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise DesignFormatError(f"'{section}.{name}' must be a finite number, got {value!r}")
-        values[name] = float(value)
+        try:
+            number = float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else math.nan
+        except OverflowError:  # an integer literal beyond the float range
+            number = math.inf
+        if not math.isfinite(number):
+            raise DesignFormatError(f"'{section}.{name}' must be a finite number, got {_brief(value)}")
+        values[name] = number
     return values
 
 
@@ -87,20 +112,22 @@ def design_from_dict(data: Any) -> Design:
     if not isinstance(data, dict):
         raise DesignFormatError(f"a design file holds a JSON object, got {type(data).__name__}")
     if data.get("format") != FORMAT_NAME:
-        raise DesignFormatError(f"not a design file: 'format' must be {FORMAT_NAME!r}, got {data.get('format')!r}")
+        raise DesignFormatError(
+            f"not a design file: 'format' must be {FORMAT_NAME!r}, got {_brief(data.get('format'))}"
+        )
     version = data.get("version")
     if isinstance(version, bool) or not isinstance(version, int):
-        raise DesignFormatError(f"'version' must be a whole number, got {version!r}")
+        raise DesignFormatError(f"'version' must be a whole number, got {_brief(version)}")
     if version > FORMAT_VERSION:
         raise DesignFormatError(
-            f"this design file is format version {version}, made by a newer release; this app reads "
+            f"this design file is format version {_brief(version)}, made by a newer release; this app reads "
             f"versions up to {FORMAT_VERSION}"
         )
     if version < 1:
-        raise DesignFormatError(f"'version' {version} does not exist: versions start at 1")
+        raise DesignFormatError(f"'version' {_brief(version)} does not exist: versions start at 1")
     unknown = sorted(set(data) - {"format", "version", "vehicle", "modal_rates"})
     if unknown:
-        raise DesignFormatError(f"unknown top-level field(s): {', '.join(unknown)}")
+        raise DesignFormatError(f"unknown top-level field(s): {_names(unknown)}")
     for section in ("vehicle", "modal_rates"):
         if section not in data:
             raise DesignFormatError(f"missing '{section}'")
@@ -118,14 +145,17 @@ def design_to_json(design: Design) -> str:
 
 def design_from_json(text: str | bytes) -> Design:
     """Parse a design file's text; `DesignFormatError` for anything but a valid design."""
-    if len(text) > MAX_FILE_BYTES:
-        raise DesignFormatError(f"file too large ({len(text)} bytes): a design file is at most {MAX_FILE_BYTES} bytes")
+    size = len(text.encode("utf-8", "surrogatepass")) if isinstance(text, str) else len(text)
+    if size > MAX_FILE_BYTES:
+        raise DesignFormatError(f"file too large ({size} bytes): a design file is at most {MAX_FILE_BYTES} bytes")
     try:
         data = json.loads(text)
     except (json.JSONDecodeError, UnicodeDecodeError) as error:
         raise DesignFormatError(f"not valid JSON: {error}") from None
     except RecursionError:
         raise DesignFormatError("not a design file: the JSON is nested far too deeply") from None
+    except ValueError:  # an integer literal beyond sys.get_int_max_str_digits()
+        raise DesignFormatError("not a design file: it holds a number with thousands of digits") from None
     return design_from_dict(data)
 
 
@@ -144,7 +174,9 @@ class View:
         choices = {"input_mode": vm.MODAL_NAMES, "scale": ("log", "db"), "tire_load_unit": ("N", "fraction")}
         for name, allowed in choices.items():
             if getattr(self, name) not in allowed:
-                raise DesignFormatError(f"{name} must be one of {', '.join(allowed)}, got {getattr(self, name)!r}")
+                raise DesignFormatError(
+                    f"{name} must be one of {', '.join(allowed)}, got {_brief(getattr(self, name))}"
+                )
         if not (0.001 <= self.f_min_hz < self.f_max_hz <= 1000.0):
             raise DesignFormatError(
                 f"the frequency range must satisfy 0.001 <= f_min < f_max <= 1000 Hz, "
@@ -173,11 +205,13 @@ def design_from_query(search: str, base: Design = DEFAULT_DESIGN) -> tuple[Desig
     query = urllib.parse.parse_qs(search.lstrip("?"), keep_blank_values=True, strict_parsing=False)
     repeated = sorted(key for key, values in query.items() if len(values) > 1)
     if repeated:
-        raise DesignFormatError(f"the link names {', '.join(repeated)} more than once")
+        raise DesignFormatError(f"the link names {_names(repeated)} more than once")
     flat = {key: values[0] for key, values in query.items()}
     version = flat.pop("v", str(FORMAT_VERSION))
     if version != str(FORMAT_VERSION):
-        raise DesignFormatError(f"the link is format version {version!r}; this app reads version {FORMAT_VERSION}")
+        raise DesignFormatError(
+            f"the link is format version {_brief(version)}; this app reads version {FORMAT_VERSION}"
+        )
     view_values: dict[str, Any] = {}
     for key in list(flat):
         if key in VIEW_KEYS:
@@ -185,7 +219,7 @@ def design_from_query(search: str, base: Design = DEFAULT_DESIGN) -> tuple[Desig
             name = VIEW_KEYS[key]
             if name == "show_phase":
                 if raw not in ("0", "1"):
-                    raise DesignFormatError(f"link parameter 'phase' must be 0 or 1, got {raw!r}")
+                    raise DesignFormatError(f"link parameter 'phase' must be 0 or 1, got {_brief(raw)}")
                 view_values[name] = raw == "1"
             elif name in ("f_min_hz", "f_max_hz"):
                 view_values[name] = _parse_number(key, raw)
@@ -193,7 +227,7 @@ def design_from_query(search: str, base: Design = DEFAULT_DESIGN) -> tuple[Desig
                 view_values[name] = raw
     unknown = sorted(set(flat) - set(VEHICLE_FIELDS) - set(RATE_FIELDS))
     if unknown:
-        raise DesignFormatError(f"unknown link parameter(s): {', '.join(unknown)}")
+        raise DesignFormatError(f"unknown link parameter(s): {_names(unknown)}")
     vehicle = dataclasses.asdict(base.vehicle)
     rates = dataclasses.asdict(base.rates)
     for key, raw in flat.items():
@@ -209,7 +243,7 @@ def _parse_number(key: str, raw: str) -> float:
     try:
         value = float(raw)
     except ValueError:
-        raise DesignFormatError(f"link parameter {key!r} must be a number, got {raw!r}") from None
+        raise DesignFormatError(f"link parameter {key!r} must be a number, got {_brief(raw)}") from None
     if not math.isfinite(value):
-        raise DesignFormatError(f"link parameter {key!r} must be finite, got {raw!r}")
+        raise DesignFormatError(f"link parameter {key!r} must be finite, got {_brief(raw)}")
     return value

@@ -82,6 +82,6 @@ def html_report(design: Design, results: DesignResults, figures: list[go.Figure]
         "<h2>Frequency responses</h2>",
     ]
     for k, figure in enumerate(figures):
-        parts.append(figure.to_html(full_html=False, include_plotlyjs="inline" if k == 0 else False))
+        parts.append(figure.to_html(full_html=False, include_plotlyjs=k == 0))
     parts.append("</body></html>")
     return "\n".join(parts)

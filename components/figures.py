@@ -216,6 +216,15 @@ def typed_array(values: np.ndarray) -> dict[str, str]:
     return {"dtype": "f8", "bdata": base64.b64encode(np.ascontiguousarray(values, dtype="<f8")).decode("ascii")}
 
 
+def _trace_name(trace: TraceSpec, curves: Curves, suffix: str = "") -> str:
+    """The legend name: the channel's label, marked "≡ 0" when the design leaves it exactly zero."""
+    return trace.channel.label + (" ≡ 0" if _is_zero(curves, trace.channel) else "") + suffix
+
+
+def _hovertemplate(name: str, trace: TraceSpec, view: View) -> str:
+    return f"{name}<br>%{{x:.4g}} Hz<br>%{{y:.4g}} {_trace_unit(trace, view)}<extra></extra>"
+
+
 def _title(spec: FigureSpec, curves: Curves) -> str:
     if curves.response is None:
         return f"{spec.title}: design {curves.status.split(':')[0]}, no frequency response"
@@ -249,7 +258,7 @@ def bode_figure(
     for suffix, curves, line_style, is_current in sets:
         for trace in traces:
             x, y = _channel_values(trace, curves, view)
-            name = trace.channel.label + (" ≡ 0" if _is_zero(curves, trace.channel) else "") + suffix
+            name = _trace_name(trace, curves, suffix)
             figure.add_trace(
                 go.Scatter(
                     x=x,
@@ -260,7 +269,7 @@ def bode_figure(
                     showlegend=trace.quantity == "magnitude",
                     line={"color": trace.color, "width": 2 if is_current else 1.5, **line_style},
                     opacity=1.0 if is_current else 0.75,
-                    hovertemplate=f"{name}<br>%{{x:.4g}} Hz<br>%{{y:.4g}} {_trace_unit(trace, view)}<extra></extra>",
+                    hovertemplate=_hovertemplate(name, trace, view),
                 ),
                 row=trace.row,
                 col=trace.col,
@@ -300,13 +309,18 @@ def _style_axes(figure: go.Figure, spec: FigureSpec, view: View, rows: int) -> N
 
 
 def bode_patch(spec: FigureSpec, view: View, current: Curves) -> Patch:
-    """Only the current design's arrays and the title, for a figure already drawn by
-    `bode_figure` with the same spec and view."""
+    """Only the current design's arrays, names and the title, for a figure already drawn by
+    `bode_figure` with the same spec and view. The names go too, since a slider can make a
+    cross term exactly zero (a fore/aft symmetric car) or no longer so."""
     patch = Patch()
     for index, trace in enumerate(trace_specs(spec, view)):
         x, y = _channel_values(trace, current, view)
+        name = _trace_name(trace, current)
         patch["data"][index]["x"] = typed_array(x)
         patch["data"][index]["y"] = typed_array(y)
+        patch["data"][index]["name"] = name
+        patch["data"][index]["legendgroup"] = name
+        patch["data"][index]["hovertemplate"] = _hovertemplate(name, trace, view)
     patch["layout"]["title"]["text"] = _title(spec, current)
     return patch
 

@@ -1,0 +1,517 @@
+"""Dash callbacks called as plain functions (components.callbacks).
+
+`@callback` leaves each function callable as written. Pattern-matching ids are passed in a
+shuffled order, so that a callback mapping values by position rather than by name fails.
+`update_full_car` reads `dash.ctx.triggered`, which is set here through Dash's context
+variable, in a copied context so that nothing leaks between tests.
+"""
+
+from __future__ import annotations
+
+import base64
+import contextvars
+import dataclasses
+import io
+import json
+import math
+import random
+
+import numpy as np
+import pandas as pd
+import plotly.graph_objects as go
+import pytest
+from dash import Patch, no_update
+from dash._callback_context import context_value
+from dash._utils import AttributeDict
+from dash.exceptions import PreventUpdate
+from plotly.offline import get_plotlyjs
+
+import vehicle_model as vm
+from components import callbacks as cb
+from components import ids
+from components.design import (
+    DEFAULT_DESIGN,
+    MAX_FILE_BYTES,
+    Design,
+    View,
+    design_from_dict,
+    design_from_json,
+    design_from_query,
+    design_to_json,
+    design_to_query,
+)
+from components.figures import FIGURE_GROUPS, bode_patch, figure_spec, full_car_curves
+from components.results import full_car_results
+
+SEDAN = DEFAULT_DESIGN
+SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
+DECOUPLED = Design.from_preset(vm.presets["sedan_decoupled_skyhook"])
+
+
+def shuffled_ids(kind: str, cls) -> list[dict]:
+    names = [spec.name for spec in vm.parameter_specs(cls)]
+    random.Random(kind).shuffle(names)
+    return [ids.control(kind, name) for name in names]
+
+
+RATE_IDS = shuffled_ids(ids.RATE, vm.ModalRates)
+VEHICLE_IDS = shuffled_ids(ids.VEHICLE, vm.Vehicle)
+CONVENTIONAL_IDS = shuffled_ids(ids.CONVENTIONAL, vm.ConventionalSuspension)
+
+
+def named(control_ids: list[dict], values: list) -> dict:
+    assert len(control_ids) == len(values)
+    return {control_id["name"]: value for control_id, value in zip(control_ids, values, strict=True)}
+
+
+def pending(design: Design, source: str = "upload", view: View | None = None) -> dict:
+    """A pending-design store value, as the loading callbacks write it."""
+    return {"design": design.to_dict(), "source": source, "view": dataclasses.asdict(view) if view else None}
+
+
+def view_controls(view: View) -> list:
+    """The five view control values of `view` (input, scale, phase, log10 range, tire unit)."""
+    return [
+        view.input_mode,
+        view.scale,
+        ["phase"] if view.show_phase else [],
+        [math.log10(view.f_min_hz), math.log10(view.f_max_hz)],
+        view.tire_load_unit,
+    ]
+
+
+def upload_contents(payload: bytes) -> str:
+    return "data:application/json;base64," + base64.b64encode(payload).decode("ascii")
+
+
+def with_trigger(prop_ids: list[str], func, *args):
+    """Call `func(*args)` as Dash would after `prop_ids` changed."""
+
+    def run():
+        context_value.set(AttributeDict(triggered_inputs=[{"prop_id": p, "value": None} for p in prop_ids]))
+        return func(*args)
+
+    return contextvars.copy_context().run(run)
+
+
+def slider_prop(kind: str, name: str) -> str:
+    return json.dumps(ids.control(kind, name), sort_keys=True, separators=(",", ":")) + ".value"
+
+
+# --- load_design: a pending design into the controls ---------------------------------------
+
+
+def load(pending_data) -> tuple:
+    return cb.load_design(pending_data, RATE_IDS, VEHICLE_IDS, CONVENTIONAL_IDS)
+
+
+def split_load(result: tuple) -> dict:
+    rates, rate_min, rate_max, vehicle, vehicle_min, vehicle_max, conventional, *view = result
+    return {
+        "rates": named(RATE_IDS, rates),
+        "rate_min": named(RATE_IDS, rate_min),
+        "rate_max": named(RATE_IDS, rate_max),
+        "vehicle": named(VEHICLE_IDS, vehicle),
+        "vehicle_min": named(VEHICLE_IDS, vehicle_min),
+        "vehicle_max": named(VEHICLE_IDS, vehicle_max),
+        "conventional": conventional,
+        "view": view,
+    }
+
+
+@pytest.mark.parametrize("design", [SEDAN, SKYHOOK, DECOUPLED], ids=["sedan", "skyhook", "decoupled"])
+def test_load_design_puts_every_value_in_its_control(design):
+    out = split_load(load(pending(design)))
+    assert out["rates"] == dataclasses.asdict(design.rates)
+    assert out["vehicle"] == dataclasses.asdict(design.vehicle)
+    assert Design.from_values(out["vehicle"], out["rates"]) == design
+    for name, value in out["rates"].items():
+        assert out["rate_min"][name] <= value <= out["rate_max"][name], name
+    for name, value in out["vehicle"].items():
+        assert out["vehicle_min"][name] <= value <= out["vehicle_max"][name], name
+    assert out["view"] == [no_update] * 5, "a file carries no view: the view controls stay"
+
+
+def test_load_design_sets_the_conventional_equivalent():
+    out = split_load(load(pending(SKYHOOK)))
+    conventional = named(CONVENTIONAL_IDS, out["conventional"])
+    passive = dataclasses.replace(
+        SKYHOOK.rates, heave_absolute_damping=0.0, pitch_absolute_damping=0.0, roll_absolute_damping=0.0
+    ).to_suspension()
+    expected = dataclasses.asdict(passive.to_conventional(SKYHOOK.vehicle))
+    assert conventional.keys() == expected.keys()
+    for name, value in expected.items():
+        assert conventional[name] == pytest.approx(value, rel=1e-5), name
+    # and those conventional values give back the design's modal stiffness and damping
+    back = vm.ConventionalSuspension(**conventional).to_suspension(SKYHOOK.vehicle)
+    np.testing.assert_allclose(back.stiffness, SKYHOOK.suspension.stiffness, rtol=1e-5, atol=1e-3)
+    np.testing.assert_allclose(back.damping, SKYHOOK.suspension.damping, rtol=1e-5, atol=1e-3)
+
+
+def test_load_design_leaves_conventional_controls_when_there_is_no_equivalent():
+    assert split_load(load(pending(DECOUPLED)))["conventional"] == [no_update] * len(CONVENTIONAL_IDS)
+
+
+def test_load_design_from_the_conventional_controls_leaves_them_alone():
+    out = split_load(load(pending(SEDAN, source="conventional")))
+    assert out["conventional"] == [no_update] * len(CONVENTIONAL_IDS)
+    assert out["rates"] == dataclasses.asdict(SEDAN.rates)
+
+
+def test_load_design_sets_the_view_a_link_carries():
+    view = View("warp", "db", True, 0.5, 20.0, "fraction")
+    out = split_load(load(pending(SKYHOOK, source="link", view=view)))
+    input_mode, scale, phase, freq_range, tire = out["view"]
+    assert (input_mode, scale, phase, tire) == ("warp", "db", ["phase"], "fraction")
+    np.testing.assert_allclose(freq_range, [math.log10(0.5), math.log10(20.0)], rtol=0, atol=1e-15)
+    again = cb.view_from_controls(*out["view"])
+    assert again.f_min_hz == pytest.approx(0.5, rel=1e-14) and again.f_max_hz == pytest.approx(20.0, rel=1e-14)
+
+
+def test_load_design_widens_slider_ranges_to_fit_the_design():
+    vehicle = dataclasses.replace(SEDAN.vehicle, sprung_mass=3500.0, unsprung_mass_front=10.0)
+    rates = dataclasses.replace(SEDAN.rates, heave_stiffness=400e3, roll_damping=25e3)
+    out = split_load(load(pending(Design(vehicle, rates))))
+    assert out["vehicle_max"]["sprung_mass"] >= 3500.0 and out["vehicle_min"]["unsprung_mass_front"] <= 10.0
+    assert out["rate_max"]["heave_stiffness"] >= 400e3 and out["rate_max"]["roll_damping"] >= 25e3
+
+
+def test_load_design_coupling_ranges_stay_inside_the_limits():
+    out = split_load(load(pending(SKYHOOK)))
+    for name, limit in SKYHOOK.rates.coupling_limits().items():
+        assert -limit < out["rate_min"][name] < 0 < out["rate_max"][name] < limit, name
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG in layout.rate_bounds/controls.coupling_bounds: a valid design whose coupling rate lies "
+    "between 0.995 and 1 times its limit (e.g. a conventional design with a 1 N s/m front damper) "
+    "gets a coupling slider range that excludes its value",
+)
+def test_load_design_coupling_range_holds_a_valid_near_limit_design():
+    limit = SEDAN.rates.coupling_limits()["heave_pitch_stiffness"]
+    design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.999 * limit))
+    out = split_load(load(pending(design)))
+    assert out["rate_min"]["heave_pitch_stiffness"] <= 0.999 * limit <= out["rate_max"]["heave_pitch_stiffness"]
+
+
+def test_load_design_without_a_pending_design_does_nothing():
+    for empty in (None, {}):
+        with pytest.raises(PreventUpdate):
+            load(empty)
+
+
+# --- apply_link: once per page load ------------------------------------------------------
+
+
+def test_apply_link_restores_design_and_view():
+    view = View("roll", "db", True, 0.2, 50.0, "fraction")
+    search = design_to_query(SKYHOOK, view)
+    pending_data, applied, message, class_name = cb.apply_link(search, False)
+    assert applied is True
+    assert pending_data["source"] == "link"
+    assert design_from_dict(pending_data["design"]) == SKYHOOK
+    assert View(**pending_data["view"]) == view
+    assert "restored" in message and "error" not in class_name
+
+
+def test_apply_link_runs_only_once():
+    search = design_to_query(SKYHOOK, View())
+    with pytest.raises(PreventUpdate):
+        cb.apply_link(search, True)
+    with pytest.raises(PreventUpdate):
+        cb.apply_link("?colour=red", True)  # a bad link, once applied, is not reported again
+
+
+def test_apply_link_waits_for_the_page_to_read_its_address():
+    with pytest.raises(PreventUpdate):
+        cb.apply_link(None, False)
+    with pytest.raises(PreventUpdate):
+        cb.apply_link(None, None)
+
+
+@pytest.mark.parametrize("search", ["", "?"])
+def test_apply_link_without_a_query_marks_the_link_read_and_changes_nothing(search):
+    assert cb.apply_link(search, False) == (no_update, True, no_update, no_update)
+
+
+@pytest.mark.parametrize("search", ["?colour=red", "?sprung_mass=-1", "?input=yaw", "?v=2", "?fmin=inf"])
+def test_apply_link_reports_a_bad_link_and_keeps_the_design(search):
+    pending_data, applied, message, class_name = cb.apply_link(search, False)
+    assert pending_data is no_update
+    assert applied is True, "marked read, so that the page's own link can replace it"
+    assert message.startswith("The link could not be read: ") and "default design" in message
+    assert "error" in class_name
+
+
+# --- upload_design -------------------------------------------------------------------------
+
+
+def test_upload_design_loads_a_design_file():
+    contents = upload_contents(design_to_json(SKYHOOK).encode())
+    pending_data, message, class_name = cb.upload_design(contents, "mine.json")
+    assert pending_data["source"] == "upload" and pending_data["view"] is None
+    assert design_from_dict(pending_data["design"]) == SKYHOOK
+    assert "mine.json" in message and "ok" in class_name
+
+
+BAD_UPLOADS = {
+    "not base64": "data:application/json;base64,!!not base64!!",
+    "base64 with bad padding": "data:application/json;base64,eyJh",
+    "no data part": "data:application/json;base64",
+    "not JSON": upload_contents(b"format: ride-lab-design\nversion: 1\n"),
+    "truncated JSON": upload_contents(design_to_json(SEDAN).encode()[:-10]),
+    "binary": upload_contents(bytes(range(256))),
+    "a JSON list": upload_contents(b"[]"),
+    "wrong format": upload_contents(json.dumps({"format": "other", "version": 1}).encode()),
+    "negative mass": upload_contents(
+        design_to_json(SEDAN).replace('"sprung_mass": 1400.0', '"sprung_mass": -1').encode()
+    ),
+    "NaN": upload_contents(design_to_json(SEDAN).replace('"sprung_mass": 1400.0', '"sprung_mass": NaN').encode()),
+    "huge integer": upload_contents(
+        design_to_json(SEDAN).replace('"sprung_mass": 1400.0', '"sprung_mass": 1' + "0" * 400).encode()
+    ),
+    "too large": upload_contents(design_to_json(SEDAN).encode() + b" " * MAX_FILE_BYTES),
+    "deeply nested": upload_contents(b"[" * 40_000 + b"]" * 40_000),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_UPLOADS))
+def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
+    pending_data, message, class_name = cb.upload_design(BAD_UPLOADS[case], "bad.json")
+    assert pending_data is no_update
+    assert message.startswith("Could not load bad.json: ") and message.endswith("The design is unchanged.")
+    assert "error" in class_name
+    assert len(message) < 500
+
+
+def test_upload_design_ignores_an_empty_upload():
+    for contents in (None, ""):
+        with pytest.raises(PreventUpdate):
+            cb.upload_design(contents, None)
+
+
+# --- write_link and the downloads --------------------------------------------------------
+
+
+def test_write_link_parses_back_to_the_design_and_view():
+    view = View("pitch", "db", True, 10.0**-0.5, 10.0**1.5, "fraction")
+    search, link = cb.write_link(SKYHOOK.to_dict(), *view_controls(view), True, "http://127.0.0.1:8050/?old=1")
+    design, loaded_view = design_from_query(search)
+    assert design == SKYHOOK
+    assert loaded_view == cb.view_from_controls(*view_controls(view))
+    assert loaded_view.f_min_hz == pytest.approx(view.f_min_hz, rel=1e-14)
+    assert link == "http://127.0.0.1:8050/" + search
+
+
+def test_write_link_without_an_address_gives_the_query_alone():
+    search, link = cb.write_link(SEDAN.to_dict(), *view_controls(View()), True, None)
+    assert link == search and search.startswith("?")
+
+
+def test_write_link_waits_until_the_link_was_read():
+    with pytest.raises(PreventUpdate):
+        cb.write_link(SEDAN.to_dict(), *view_controls(View()), False, "http://127.0.0.1:8050/?sprung_mass=900")
+
+
+def test_write_link_ignores_an_impossible_view():
+    controls = view_controls(View())
+    controls[3] = [2.0, -1.0]  # f_min above f_max
+    with pytest.raises(PreventUpdate):
+        cb.write_link(SEDAN.to_dict(), *controls, True, "")
+
+
+def test_link_survives_the_round_trip_through_the_controls():
+    """Sender's controls -> link -> receiver's controls -> link: the same design and view."""
+    view = cb.view_from_controls("roll", "db", ["phase"], [-1.0, 1.5], "fraction")
+    search, _ = cb.write_link(SKYHOOK.to_dict(), *view_controls(view), True, "")
+    pending_data = cb.apply_link(search, False)[0]
+    out = split_load(load(pending_data))
+    design = Design.from_values(out["vehicle"], out["rates"])
+    again, _ = cb.write_link(design.to_dict(), *out["view"], True, "")
+    assert again == search
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="view_to_controls takes log10 of the link's frequencies without rounding: for some slider "
+    "positions (e.g. 0.3, i.e. 2 Hz) the receiver's controls differ by an ulp and rewrite the link",
+)
+def test_every_frequency_slider_position_survives_the_link():
+    for low in range(-20, 30):
+        controls = ["heave", "log", [], [round(low * 0.1, 10), 3.0], "N"]
+        search, _ = cb.write_link(SEDAN.to_dict(), *controls, True, "")
+        out = split_load(load(cb.apply_link(search, False)[0]))
+        assert out["view"][3] == controls[3]
+
+
+def test_download_json_parses_back_to_the_design():
+    download = cb.download_json(1, SKYHOOK.to_dict())
+    assert design_from_json(download["content"]) == SKYHOOK
+    assert download["filename"].endswith(".json") and download["type"] == "application/json"
+
+
+def test_download_csv_holds_the_librarys_numbers():
+    view = View(input_mode="pitch")
+    download = cb.download_csv(1, SKYHOOK.to_dict(), SEDAN.to_dict(), ["sedan_warp_damped"], *view_controls(view))
+    assert download["filename"].endswith(".csv") and "pitch" in download["filename"]
+    frame = pd.read_csv(io.StringIO(download["content"]))
+    assert list(dict.fromkeys(frame["design"])) == ["current", "baseline", "sedan_warp_damped"]
+    warp_damped = Design.from_preset(vm.presets["sedan_warp_damped"])
+    for name, design in (("current", SKYHOOK), ("baseline", SEDAN), ("sedan_warp_damped", warp_damped)):
+        rows = frame[(frame["design"] == name) & (frame["output"] == "body_pitch")]
+        h = vm.frequency_response(design.vehicle, design.suspension, rows["freq_hz"].to_numpy())["body_pitch", "pitch"]
+        np.testing.assert_allclose(rows["value"], np.abs(h), rtol=1e-12)
+
+
+def test_download_report_is_self_contained():
+    download = cb.download_report(1, SKYHOOK.to_dict(), SEDAN.to_dict(), [], *view_controls(View()))
+    report = download["content"]
+    assert download["filename"].endswith(".html") and download["type"] == "text/html"
+    assert report.count(get_plotlyjs()) == 1
+    assert report.count("Plotly.newPlot(") == len(FIGURE_GROUPS)
+
+
+# --- apply_conventional --------------------------------------------------------------------
+
+CONVENTIONAL = {
+    "wheel_rate_front": 30e3,
+    "wheel_rate_rear": 27e3,
+    "anti_roll_front": 15e3,
+    "anti_roll_rear": 2e3,
+    "damping_front": 2000.0,
+    "damping_rear": 1500.0,
+}
+
+
+def conventional_values(values: dict) -> list:
+    return [values[control_id["name"]] for control_id in CONVENTIONAL_IDS]
+
+
+def test_apply_conventional_sets_the_librarys_modal_rates():
+    result = cb.apply_conventional(conventional_values(CONVENTIONAL), CONVENTIONAL_IDS, SKYHOOK.to_dict())
+    assert result["source"] == "conventional"
+    design = design_from_dict(result["design"])
+    assert design.vehicle == SKYHOOK.vehicle
+    expected = vm.ConventionalSuspension(**CONVENTIONAL).to_suspension(SKYHOOK.vehicle)
+    np.testing.assert_allclose(design.suspension.stiffness, expected.stiffness, rtol=1e-12, atol=1e-6)
+    np.testing.assert_allclose(design.suspension.damping, expected.damping, rtol=1e-12, atol=1e-6)
+    # absolute (skyhook) damping is not a conventional parameter: it stays
+    np.testing.assert_array_equal(design.suspension.absolute_damping, SKYHOOK.suspension.absolute_damping)
+    assert design.rates.heave_absolute_damping == SKYHOOK.rates.heave_absolute_damping > 0
+
+
+def test_apply_conventional_does_nothing_when_the_controls_hold_the_design():
+    out = split_load(load(pending(SEDAN)))
+    with pytest.raises(PreventUpdate):
+        cb.apply_conventional(out["conventional"], CONVENTIONAL_IDS, SEDAN.to_dict())
+
+
+@pytest.mark.parametrize("name, value", [("wheel_rate_front", -1.0), ("damping_rear", -5.0), ("wheel_rate_rear", 0.0)])
+def test_apply_conventional_ignores_impossible_values(name, value):
+    values = CONVENTIONAL | {name: value}
+    with pytest.raises(PreventUpdate):
+        cb.apply_conventional(conventional_values(values), CONVENTIONAL_IDS, SEDAN.to_dict())
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG (vehicle_model.validation.check_definite): with one damper at 0 (the slider's minimum) the "
+    "modal damping coupling equals its limit up to round-off, and the library refuses about a quarter of "
+    "such designs, so the conventional slider silently does nothing",
+)
+def test_apply_conventional_accepts_a_zero_damper():
+    values = {
+        "wheel_rate_front": 22e3,
+        "wheel_rate_rear": 25e3,
+        "anti_roll_front": 12e3,
+        "anti_roll_rear": 4e3,
+        "damping_front": 0.0,
+        "damping_rear": 7720.0,
+    }
+    result = cb.apply_conventional(conventional_values(values), CONVENTIONAL_IDS, SEDAN.to_dict())
+    assert design_from_dict(result["design"]).rates.heave_damping > 0
+
+
+# --- update_full_car -----------------------------------------------------------------------
+
+
+def full_car_args(design: Design, view: View, baseline: Design | None = None, overlays=()) -> tuple:
+    rates, vehicle = dataclasses.asdict(design.rates), dataclasses.asdict(design.vehicle)
+    return (
+        [rates[i["name"]] for i in RATE_IDS],
+        [vehicle[i["name"]] for i in VEHICLE_IDS],
+        *view_controls(view),
+        baseline.to_dict() if baseline else None,
+        list(overlays),
+        RATE_IDS,
+        VEHICLE_IDS,
+    )
+
+
+def test_a_slider_move_sends_only_patches_of_the_current_curves():
+    view = View(input_mode="roll", show_phase=True)
+    args = full_car_args(SKYHOOK, view, baseline=SEDAN)
+    result = with_trigger([slider_prop(ids.RATE, "roll_stiffness")], cb.update_full_car, *args)
+    figures, store = result[: len(FIGURE_GROUPS)], result[len(FIGURE_GROUPS) + 5]
+    curves = full_car_curves(full_car_results(SKYHOOK, view.f_min_hz, view.f_max_hz))
+    for group, patch in zip(FIGURE_GROUPS, figures, strict=True):
+        assert isinstance(patch, Patch)
+        assert patch.to_plotly_json() == bode_patch(figure_spec(group, view), view, curves).to_plotly_json()
+    assert design_from_dict(store) == SKYHOOK
+
+
+def test_a_view_change_redraws_whole_figures_with_the_baseline():
+    view = View(scale="db")
+    args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
+    result = with_trigger([f"{ids.SCALE}.value"], cb.update_full_car, *args)
+    for group, figure in zip(FIGURE_GROUPS, result[: len(FIGURE_GROUPS)], strict=True):
+        assert isinstance(figure, go.Figure), group
+        names = [trace.name for trace in figure.data]
+        assert any(name.endswith("(baseline)") for name in names)
+        assert any(name.endswith("(sedan_warp_damped)") for name in names)
+        assert figure.layout.yaxis.title.text.startswith("dB re 1 ")
+
+
+def test_update_full_car_reports_a_design_it_cannot_build():
+    rates = dataclasses.asdict(SEDAN.rates)
+    rates["heave_stiffness"] = 1000.0  # the heave-pitch coupling is now beyond its limit
+    args = list(full_car_args(SEDAN, View()))
+    args[0] = [rates[i["name"]] for i in RATE_IDS]
+    result = with_trigger([slider_prop(ids.RATE, "heave_stiffness")], cb.update_full_car, *args)
+    status, status_class = result[len(FIGURE_GROUPS) + 2], result[len(FIGURE_GROUPS) + 3]
+    assert status.startswith("Not applied: ") and "positive definite" in status
+    assert "error" in status_class
+    assert all(figure is no_update for figure in result[: len(FIGURE_GROUPS)])
+    assert result[len(FIGURE_GROUPS) + 5] is no_update, "the design store keeps the last good design"
+
+
+def test_update_full_car_of_an_unstable_design_says_so():
+    unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
+    result = with_trigger(
+        [slider_prop(ids.RATE, "heave_absolute_damping")], cb.update_full_car, *full_car_args(unstable, View())
+    )
+    status, status_class = result[len(FIGURE_GROUPS) + 2], result[len(FIGURE_GROUPS) + 3]
+    assert "unstable" in status and "error" in status_class
+    assert design_from_dict(result[len(FIGURE_GROUPS) + 5]) == unstable
+
+
+def test_update_full_car_moves_coupling_ranges_with_the_rates():
+    args = full_car_args(SKYHOOK, View())
+    result = with_trigger([slider_prop(ids.RATE, "heave_stiffness")], cb.update_full_car, *args)
+    mins = named(RATE_IDS, result[len(FIGURE_GROUPS) + 6])
+    maxs = named(RATE_IDS, result[len(FIGURE_GROUPS) + 7])
+    limits = SKYHOOK.rates.coupling_limits()
+    for name in dataclasses.asdict(SKYHOOK.rates):
+        if name in limits:
+            assert -limits[name] < mins[name] < maxs[name] < limits[name]
+            assert maxs[name] == pytest.approx(limits[name], rel=0.01)
+        else:
+            assert mins[name] is no_update and maxs[name] is no_update
+
+
+def test_view_controls_round_trip():
+    view = View("warp", "db", True, 0.25, 40.0, "fraction")
+    again = cb.view_from_controls(*cb.view_to_controls(view))
+    assert (again.input_mode, again.scale, again.show_phase, again.tire_load_unit) == ("warp", "db", True, "fraction")
+    assert again.f_min_hz == pytest.approx(0.25, rel=1e-14) and again.f_max_hz == pytest.approx(40.0, rel=1e-14)
