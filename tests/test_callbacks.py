@@ -414,12 +414,6 @@ def test_apply_conventional_ignores_impossible_values(name, value):
         cb.apply_conventional(conventional_values(values), CONVENTIONAL_IDS, SEDAN.to_dict())
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG (vehicle_model.validation.check_definite): with one damper at 0 (the slider's minimum) the "
-    "modal damping coupling equals its limit up to round-off, and the library refuses about a quarter of "
-    "such designs, so the conventional slider silently does nothing",
-)
 def test_apply_conventional_accepts_a_zero_damper():
     values = {
         "wheel_rate_front": 22e3,

@@ -55,7 +55,7 @@ def test_unknown_class_names_the_parameter_value_and_allowed_classes():
 
 @pytest.mark.parametrize("speed", [-5.0, 0.0, float("nan"), float("inf"), 500.0])
 def test_bad_speed_names_the_parameter_value_and_range(speed):
-    with pytest.raises(ValueError, match=r"speed.*(allowed|finite).*\(0, 150\]"):
+    with pytest.raises(ValueError, match=r"speed.*(allowed|finite).*[\[(][0-9.e+-]+, 150\]"):
         vm.Road.iso8608("C", speed)
 
 

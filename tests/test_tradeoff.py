@@ -69,7 +69,7 @@ def test_sweep_frame_and_worst_tire():
 def test_sweep_rejects_unknown_parameter_and_bad_values():
     with pytest.raises(ValueError, match=r"parameter = 'heave_rate' is not a ModalRates field.*heave_stiffness"):
         vm.tradeoff_sweep(SKYHOOK.vehicle, SKYHOOK.suspension, "heave_rate", [1.0], ROAD)
-    with pytest.raises(ValueError, match=r"heave_stiffness.*-5.*allowed \(0, inf\]"):
+    with pytest.raises(ValueError, match=r"heave_stiffness.*-5.*allowed \["):
         vm.tradeoff_sweep(SKYHOOK.vehicle, SKYHOOK.suspension, "heave_stiffness", [50e3, -5.0], ROAD)
     with pytest.raises(ValueError, match="heave_damping"):
         vm.tradeoff_sweep(SKYHOOK.vehicle, SKYHOOK.suspension, "heave_damping", [np.nan], ROAD)

@@ -43,7 +43,7 @@ def raises_naming(*fragments: str):
 @pytest.mark.parametrize("name", POSITIVE_VEHICLE_FIELDS)
 @pytest.mark.parametrize("value", [0.0, -1.0, -250])
 def test_non_positive_masses_inertias_rates_and_lengths(name, value):
-    with raises_naming(name, f"{value:g}", "allowed", "(0, "):
+    with raises_naming(name, f"{value:g}", "allowed ["):
         vm.Vehicle(**{**SEDAN_NUMBERS, name: value})
 
 

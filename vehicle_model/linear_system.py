@@ -76,6 +76,11 @@ class SecondOrderSystem:
         mass_inv_c = np.linalg.solve(self.mass, self.damping)
         mass_inv_f = np.linalg.solve(self.mass, self.input_matrix)
         a = np.block([[np.zeros((n, n)), np.eye(n)], [-mass_inv_k, -mass_inv_c]])
+        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(mass_inv_f))):
+            raise ValueError(
+                "the model overflows floating point: a mass or inertia is far too small for the rates "
+                f"(masses {np.diag(self.mass).tolist()}); check the parameters"
+            )
         b = np.vstack([np.zeros_like(mass_inv_f), mass_inv_f])
         # q'' = -M^-1 K q - M^-1 C q' + M^-1 F u, so acceleration outputs feed through.
         c = np.hstack(

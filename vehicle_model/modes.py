@@ -52,12 +52,13 @@ class _Candidate:
 
 def _candidates(values: np.ndarray, shapes: np.ndarray, modal_mass: np.ndarray) -> list[_Candidate]:
     tolerance = 1e-9 * max(float(np.max(np.abs(values))), 1.0)
+    weights = np.diag(modal_mass) / np.max(np.diag(modal_mass))  # relative, so tiny masses do not underflow
     candidates = []
     for k, value in enumerate(values):
         if value.imag < -tolerance:
             continue  # the conjugate of a pair already taken
         shape = shapes[:, k]
-        energy = np.abs(shape) ** 2 * np.diag(modal_mass)
+        energy = np.abs(shape) ** 2 * weights
         energy = energy / energy.sum()
         dominant = int(np.argmax(energy))
         shape = shape / shape[dominant]

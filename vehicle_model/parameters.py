@@ -14,6 +14,8 @@ from typing import Any
 from .validation import check_number
 
 INF = math.inf
+PHYSICAL_REACH = 1e6
+"""How far beyond its slider range a parameter may go, as a factor on the slider's reach."""
 
 
 @dataclass(frozen=True)
@@ -45,8 +47,22 @@ def parameter(
     low_inclusive: bool = False,
     default: Any = dataclasses.MISSING,
     description: str = "",
+    bounded: bool = True,
 ) -> Any:
-    """A dataclass field with its label, unit, allowed range and slider range as metadata."""
+    """A dataclass field with its label, unit, allowed range and slider range as metadata.
+
+    Unless `high` (or an infinite `low`) is given, or `bounded` is False, the allowed range
+    stops at `PHYSICAL_REACH` (a million) times the slider's reach, and a positive quantity
+    at the slider's low end divided by it: beyond that a value describes no vehicle and only
+    overflows the model (a sprung mass of 1e308 or 1e-300 kg).
+    """
+    reach = PHYSICAL_REACH * max(abs(slider[0]), abs(slider[1]))
+    if bounded and high == INF:
+        high = reach
+    if bounded and low == -INF:
+        low = -reach
+    if bounded and low == 0.0 and not low_inclusive and slider[0] > 0:
+        low, low_inclusive = slider[0] / PHYSICAL_REACH, True
     metadata = {
         "label": label,
         "unit": unit,

@@ -98,7 +98,7 @@ def check_frequencies(freq_hz: object) -> np.ndarray:
     if freq.ndim != 1 or freq.size == 0:
         raise ValueError(f"freq_hz must be a non-empty 1-D array of frequencies in Hz, got shape {freq.shape}")
     if not np.all(np.isfinite(freq)) or np.any(freq < 0):
-        bad = freq[~(np.isfinite(freq) & (freq >= 0))][0]
+        bad = float(freq[~(np.isfinite(freq) & (freq >= 0))][0])
         raise ValueError(f"freq_hz must hold finite frequencies >= 0 Hz, got {bad!r}")
     return freq
 

@@ -227,7 +227,14 @@ class ConventionalSuspension:
 
 
 def _coupling(label: str, unit: str, slider: tuple[float, float]) -> Any:
-    return parameter(label, unit, slider, low=-INF, description="limited by the geometric mean of the rates it couples")
+    return parameter(
+        label,
+        unit,
+        slider,
+        low=-INF,
+        bounded=False,
+        description="limited by the geometric mean of the rates it couples",
+    )
 
 
 def _rate(label: str, unit: str, slider: tuple[float, float], *, zero_allowed: bool = False) -> Any:

@@ -13,7 +13,7 @@ def check_number(name: str, value: Any, low: float, high: float, *, low_inclusiv
 
     The range is `(low, high]`, or `[low, high]` with `low_inclusive`; either bound may be infinite.
     """
-    allowed = f"{'[' if low_inclusive else '('}{low:g}, {high:g}]"
+    allowed = f"{'[' if low_inclusive else '('}{low:g}, {high:g}{']' if high < math.inf else ')'}"
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise ValueError(f"{name} must be a real number in {allowed}, got {value!r} ({type(value).__name__})")
     number = float(value)
@@ -65,11 +65,14 @@ def check_definite(name: str, matrix: np.ndarray, labels: tuple[str, ...], *, se
         if matrix[i, i] < 0 or (not semi and matrix[i, i] == 0):
             relation = ">= 0" if semi else "> 0"
             raise ValueError(f"{name}: the {labels[i]} rate [{i}, {i}] = {matrix[i, i]:g} must be {relation}")
+    # Round-off of a corner-to-modal conversion can put a coupling a hair over its limit when
+    # a damper is zero (the limit is then exact): allow that hair, not more.
+    slack = 1e-9 * max(float(np.max(np.abs(np.diag(matrix)))), 1e-300)
     for i in range(n):
         for j in range(i + 1, n):
             limit = math.sqrt(matrix[i, i] * matrix[j, j])
             coupling = abs(matrix[i, j])
-            if coupling > limit or (not semi and coupling == limit and coupling > 0):
+            if coupling > limit + (slack if semi else 0.0) or (not semi and coupling == limit and coupling > 0):
                 raise ValueError(
                     f"{name} must be {kind}: the {labels[i]}-{labels[j]} coupling rate [{i}, {j}] = "
                     f"{matrix[i, j]:g} is outside the allowed range (-{limit:g}, {limit:g}), "
