@@ -19,9 +19,8 @@ import vehicle_model as vm
 
 from .design import View
 from .results import DesignResults
+from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
-COLORS = ("#1f5fa8", "#d1495b", "#2e933c", "#e09f3e")
-BASELINE_COLOR = "#8a8f98"
 OVERLAY_DASHES = ("dot", "dashdot", "longdash", "longdashdot")
 MODE_LABELS = {"heave": "heave", "pitch": "pitch", "roll": "roll", "warp": "warp"}
 
@@ -277,7 +276,7 @@ def bode_figure(
     _style_axes(figure, spec, view, rows)
     figure.update_layout(
         title={"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
-        template="plotly_white",
+        template=TEMPLATE,
         margin={"l": 64, "r": 16, "t": 64, "b": 48},
         height=300 + (170 if view.show_phase else 0),
         legend={"orientation": "h", "y": -0.22 if not view.show_phase else -0.14, "x": 0},
