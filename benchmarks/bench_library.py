@@ -24,8 +24,8 @@ def main() -> None:
     print("frequency_response, all 25 outputs x 4 inputs (one batched solve):")
     for n_freq in (100, 400, 1600):
         freq = np.geomspace(0.1, 100, n_freq)
-        batched = best_ms(lambda: vm.frequency_response(vehicle, suspension, freq), 20)
-        looped = best_ms(lambda: [vm.frequency_response(vehicle, suspension, [f]) for f in freq], 1)
+        batched = best_ms(lambda freq=freq: vm.frequency_response(vehicle, suspension, freq), 20)
+        looped = best_ms(lambda freq=freq: [vm.frequency_response(vehicle, suspension, [f]) for f in freq], 1)
         print(
             f"  {n_freq:5d} frequencies: {batched:7.2f} ms batched, {looped:8.1f} ms one call per frequency "
             f"({looped / batched:5.0f}x)"
