@@ -11,7 +11,7 @@ import argparse
 
 import dash
 
-from components import callbacks  # noqa: F401  (registers the callbacks)
+from components import callbacks, road_callbacks  # noqa: F401  (register the callbacks)
 from components.layout import serve_layout
 
 app = dash.Dash(__name__, title="Ride & handling lab", update_title=None)

@@ -69,8 +69,15 @@ def view_from_controls(input_mode: str, scale: str, phase: list | None, freq_ran
     return View(input_mode, scale, "phase" in (phase or []), 10.0**low, 10.0**high, tire_unit)
 
 
+def _slider_position(log10_hz: float) -> float:
+    """Snap to the frequency slider's 0.1 step where round-off alone is off it (log10 of
+    10**0.3 is not exactly 0.3), so that a slider position survives the trip through a link."""
+    step = round(log10_hz, 1)
+    return step if abs(log10_hz - step) < 1e-9 else log10_hz
+
+
 def view_to_controls(view: View) -> list:
-    freq = [math.log10(view.f_min_hz), math.log10(view.f_max_hz)]
+    freq = [_slider_position(math.log10(view.f_min_hz)), _slider_position(math.log10(view.f_max_hz))]
     return [view.input_mode, view.scale, ["phase"] if view.show_phase else [], freq, view.tire_load_unit]
 
 
@@ -121,12 +128,27 @@ def _stored_design(data) -> Design | None:
     Input(ids.OVERLAYS, "value"),
     _control(ids.RATE, "id", State),
     _control(ids.VEHICLE, "id", State),
+    State(ids.DESIGN, "data"),
     prevent_initial_call=True,
 )
-def update_full_car(rate_values, vehicle_values, *args):
+def update_full_car(
+    rate_values,
+    vehicle_values,
+    input_mode,
+    scale,
+    phase,
+    freq_range,
+    tire_unit,
+    baseline_data,
+    overlays,
+    rate_ids,
+    vehicle_ids,
+    shown=None,
+):
     """Compute the design once; patch the current curves after a slider move, redraw whole
-    figures after anything else (view, baseline, overlays)."""
-    input_mode, scale, phase, freq_range, tire_unit, baseline_data, overlays, rate_ids, vehicle_ids = args
+    figures after anything else (view, baseline, overlays). Coupling slider ranges are sent
+    only where they differ from those of the design shown (`shown`, the design store), so
+    that a slider move re-renders no other slider."""
     n_rates = len(rate_ids)
     try:
         design = Design.from_values(_named(vehicle_ids, vehicle_values), _named(rate_ids, rate_values))
@@ -155,8 +177,11 @@ def update_full_car(rate_values, vehicle_values, *args):
         figures = [built[group] for group in FIGURE_GROUPS]
     bounds = rate_bounds(design.rates)
     limits = design.rates.coupling_limits()
-    mins = [bounds[i["name"]][0] if i["name"] in limits else no_update for i in rate_ids]
-    maxs = [bounds[i["name"]][1] if i["name"] in limits else no_update for i in rate_ids]
+    previous = _stored_design(shown)
+    shown_limits = previous.rates.coupling_limits() if previous else {}
+    changed = {name for name, limit in limits.items() if shown_limits.get(name) != limit}
+    mins = [bounds[i["name"]][0] if i["name"] in changed else no_update for i in rate_ids]
+    maxs = [bounds[i["name"]][1] if i["name"] in changed else no_update for i in rate_ids]
     equivalent = conventional_values(design)
     status, status_class = _status(results.stability)
     return (
@@ -327,7 +352,7 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
 
 
 @callback(
-    Output(ids.URL, "search"),
+    Output(ids.ADDRESS_QUERY, "data"),
     Output(ids.SHARE_LINK, "value"),
     Input(ids.DESIGN, "data"),
     *VIEW_INPUTS,
@@ -336,7 +361,7 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
     prevent_initial_call=True,
 )
 def write_link(design_data, input_mode, scale, phase, freq_range, tire_unit, applied, href):
-    """Keep the page URL (and the copyable link) in step with the design and view."""
+    """Keep the copyable link, and the query the address bar shows, in step with the design and view."""
     if not applied:
         raise PreventUpdate  # the link has not been read yet: do not overwrite it
     try:
@@ -346,6 +371,22 @@ def write_link(design_data, input_mode, scale, phase, freq_range, tire_unit, app
     search = design_to_query(_stored_design(design_data), view)
     base = (href or "").split("?", 1)[0]
     return search, base + search
+
+
+# A pure view update, so it runs in the browser: the address bar shows the design's query.
+# Replacing the history entry (not pushing one, as writing dcc.Location's search does) keeps
+# Back from stepping through every slider position, and sets off no server callback.
+clientside_callback(
+    """
+    function(search) {
+        if (search && window.location.search !== search) {
+            window.history.replaceState(window.history.state, "", search);
+        }
+    }
+    """,
+    Input(ids.ADDRESS_QUERY, "data"),
+    prevent_initial_call=True,
+)
 
 
 @callback(

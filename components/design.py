@@ -177,9 +177,9 @@ class View:
                 raise DesignFormatError(
                     f"{name} must be one of {', '.join(allowed)}, got {_brief(getattr(self, name))}"
                 )
-        if not (0.001 <= self.f_min_hz < self.f_max_hz <= 1000.0):
+        if not (0.01 <= self.f_min_hz < self.f_max_hz <= 1000.0):
             raise DesignFormatError(
-                f"the frequency range must satisfy 0.001 <= f_min < f_max <= 1000 Hz, "
+                f"the frequency range must satisfy 0.01 <= f_min < f_max <= 1000 Hz, "
                 f"got {self.f_min_hz:g} to {self.f_max_hz:g}"
             )
 

@@ -28,6 +28,7 @@ DESIGN = "design-store"  # the current full-car design, as design_to_dict gives 
 BASELINE = "baseline-store"  # the pinned baseline design, or None
 PENDING_DESIGN = "pending-design-store"  # a design to load into the controls, with its source
 URL_APPLIED = "url-applied-store"  # True once the page URL has been read
+ADDRESS_QUERY = "address-query-store"  # the query the address bar should show
 
 # View controls
 INPUT_MODE = "input-mode"
@@ -67,3 +68,13 @@ QUARTER_PRESET = "quarter-preset-menu"
 QUARTER_FIGURE = "quarter-figure"
 QUARTER_MODES = "quarter-modes-table"
 QUARTER_OVERLAYS = "quarter-overlays"
+
+# Road and comfort view
+ROAD_CLASS = "road-class"
+ROAD_SPEED = "road-speed-kmh"
+ROAD_COHERENCE = "road-coherence"
+ROAD_SCORECARD = "road-scorecard"
+ROAD_SPECTRA = "road-spectra-figure"
+ROAD_STATUS = "road-status"
+TRADEOFF_PARAMETER = "tradeoff-parameter"
+TRADEOFF_FIGURE = "tradeoff-figure"

@@ -14,6 +14,7 @@ from .controls import coupling_bounds, parameter_row, parameter_rows
 from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
 from .results import full_car_results, quarter_car_results
+from .road_view import road_tab
 from .tables import derived_quantities, full_car_modes_table, modes_table
 
 RATE_SPECS = vm.parameter_specs(vm.ModalRates)
@@ -51,7 +52,9 @@ def rate_bounds(rates: vm.ModalRates) -> dict[str, tuple[float, float]]:
     limits = rates.coupling_limits()
     for spec in RATE_SPECS:
         if spec.name in limits:
-            bounds[spec.name] = coupling_bounds(limits[spec.name])
+            low, high = coupling_bounds(limits[spec.name])
+            # A design loaded from a file may sit closer to the limit than the slider reaches.
+            bounds[spec.name] = (min(low, values[spec.name]), max(high, values[spec.name]))
         else:
             bounds[spec.name] = (min(spec.slider_min, values[spec.name]), max(spec.slider_max, values[spec.name]))
     return bounds
@@ -338,6 +341,7 @@ def serve_layout() -> html.Div:
             dcc.Store(id=ids.BASELINE, data=None),
             dcc.Store(id=ids.PENDING_DESIGN, data=None),
             dcc.Store(id=ids.URL_APPLIED, data=False),
+            dcc.Store(id=ids.ADDRESS_QUERY, data=None),
             html.Header(
                 className="header",
                 children=[
@@ -363,6 +367,7 @@ def serve_layout() -> html.Div:
                 children=[
                     dcc.Tab(label="Full car", value="full", children=full_car_tab(design, view)),
                     dcc.Tab(label="Quarter car", value="quarter", children=quarter_car_tab(view)),
+                    dcc.Tab(label="Road & comfort", value="road", children=road_tab()),
                 ],
             ),
         ],

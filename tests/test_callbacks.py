@@ -182,12 +182,6 @@ def test_load_design_coupling_ranges_stay_inside_the_limits():
         assert -limit < out["rate_min"][name] < 0 < out["rate_max"][name] < limit, name
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG in layout.rate_bounds/controls.coupling_bounds: a valid design whose coupling rate lies "
-    "between 0.995 and 1 times its limit (e.g. a conventional design with a 1 N s/m front damper) "
-    "gets a coupling slider range that excludes its value",
-)
 def test_load_design_coupling_range_holds_a_valid_near_limit_design():
     limit = SEDAN.rates.coupling_limits()["heave_pitch_stiffness"]
     design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.999 * limit))
@@ -332,11 +326,6 @@ def test_link_survives_the_round_trip_through_the_controls():
     assert again == search
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="view_to_controls takes log10 of the link's frequencies without rounding: for some slider "
-    "positions (e.g. 0.3, i.e. 2 Hz) the receiver's controls differ by an ulp and rewrite the link",
-)
 def test_every_frequency_slider_position_survives_the_link():
     for low in range(-20, 30):
         controls = ["heave", "log", [], [round(low * 0.1, 10), 3.0], "N"]

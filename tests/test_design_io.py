@@ -282,7 +282,7 @@ def test_design_from_dict_refuses_non_objects(data):
 VIEWS = [
     View(),
     View("pitch", "db", True, 0.5, 20.0, "fraction"),
-    View("roll", "log", True, 0.001, 1000.0, "N"),
+    View("roll", "log", True, 0.01, 1000.0, "N"),
     View("warp", "db", False, 0.123456789012345, 987.6543210987654, "fraction"),
     View("heave", "log", False, 10.0**-0.3, 10.0**1.7, "N"),
 ]

@@ -1,0 +1,310 @@
+"""Slider latency in a real headless Chromium: from a key press on a rate slider to the last plot
+redrawn, with the default view (issue 3's target: median < 60 ms, 95th percentile < 120 ms).
+
+    python benchmarks/bench_slider_latency.py [--presses 60] [--sliders heave_stiffness,...]
+
+Starts `app.py` on a free loopback port, drives Debian's Chromium headless through chromedriver,
+and for each press records in the page (performance.now()) the keydown, the update request's
+start and end, and every figure's 'plotly_afterplot'. A press is done when every full-car figure
+has redrawn, no request is in flight and nothing has happened for a while; its latency is
+keydown to the last afterplot. Then it times the update callback's Python function directly
+for the same designs (server-side compute, without HTTP or JSON). Not a pytest test.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import dataclasses
+import json
+import os
+import shutil
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from contextvars import copy_context
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+DEFAULT_SLIDERS = ("heave_stiffness", "pitch_damping", "roll_warp_stiffness")
+FIGURE_GROUPS = ("body", "driver", "suspension", "transfer", "tires")
+CHROMIUM_FLAGS = (
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-dev-shm-usage",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--disable-quic",
+    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE localhost , EXCLUDE 127.0.0.1",
+    "--window-size=1400,1000",
+)
+SETTLE_MS = 250
+"""A press is over once nothing has happened for this long after the last redraw."""
+
+INSTRUMENT = """
+const groups = arguments[0];
+window.__bench = {keydown: null, afterplots: [], requests: [], inflight: 0, last: performance.now()};
+const bench = window.__bench;
+document.addEventListener('keydown', () => { bench.keydown = performance.now(); bench.last = bench.keydown; }, true);
+for (const group of groups) {
+    const id = JSON.stringify({name: group, type: 'figure'});
+    const gd = document.getElementById(id).querySelector('.js-plotly-plot');
+    gd.on('plotly_afterplot', () => {
+        const t = performance.now();
+        bench.afterplots.push({group: group, t: t});
+        bench.last = t;
+    });
+}
+const fetch0 = window.fetch;
+window.fetch = function(resource) {
+    const url = String(resource && resource.url || resource);
+    const entry = {url: url, start: performance.now(), end: null};
+    bench.requests.push(entry);
+    bench.inflight += 1;
+    const done = () => { entry.end = performance.now(); bench.inflight -= 1; bench.last = entry.end; };
+    return fetch0.apply(this, arguments).then(r => { done(); return r; }, e => { done(); throw e; });
+};
+"""
+
+RESET = "window.__bench.keydown = null; window.__bench.afterplots = []; window.__bench.requests = [];"
+
+WAIT_FOR_PRESS = """
+const [groups, settleMs, timeoutMs, done] = [arguments[0], arguments[1], arguments[2], arguments[3]];
+const bench = window.__bench;
+const t0 = performance.now();
+(function check() {
+    const now = performance.now();
+    const drawn = new Set(bench.afterplots.map(a => a.group));
+    const all = groups.every(g => drawn.has(g));
+    if ((bench.keydown !== null && all && bench.inflight === 0 && now - bench.last >= settleMs)
+        || now - t0 > timeoutMs) {
+        done({keydown: bench.keydown, afterplots: bench.afterplots, requests: bench.requests, complete: all});
+    } else {
+        setTimeout(check, 20);
+    }
+})();
+"""
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+@contextlib.contextmanager
+def app_server(port: int):
+    """`python app.py` on a loopback port, as a person starts it; stopped on exit."""
+    process = subprocess.Popen(
+        [sys.executable, str(ROOT / "app.py"), "--host", "127.0.0.1", "--port", str(port)],
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        deadline = time.monotonic() + 30
+        while True:
+            try:
+                with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=2):
+                    break
+            except OSError:
+                if process.poll() is not None or time.monotonic() > deadline:
+                    raise RuntimeError("the app did not start") from None
+                time.sleep(0.2)
+        yield f"http://127.0.0.1:{port}/"
+    finally:
+        process.terminate()
+        try:
+            process.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            process.kill()
+
+
+@contextlib.contextmanager
+def chromium():
+    """Debian's headless Chromium with no background network and a throwaway profile."""
+    from selenium import webdriver
+
+    os.environ.setdefault("SE_CHROMEDRIVER", shutil.which("chromedriver") or "/usr/bin/chromedriver")
+    os.environ.setdefault("SE_AVOID_STATS", "true")
+    home = tempfile.mkdtemp(prefix="ride-lab-bench-")
+    os.environ["XDG_CACHE_HOME"] = os.path.join(home, "cache")
+    os.environ["XDG_CONFIG_HOME"] = os.path.join(home, "config")
+    options = webdriver.ChromeOptions()
+    for flag in CHROMIUM_FLAGS:
+        options.add_argument(flag)
+    driver = webdriver.Chrome(options=options)
+    try:
+        yield driver
+    finally:
+        driver.quit()
+        shutil.rmtree(home, ignore_errors=True)
+
+
+def slider_handle(driver, name: str):
+    element_id = json.dumps({"name": name, "type": "rate"}, separators=(",", ":"))
+    return driver.execute_script(
+        "return document.getElementById(arguments[0]).querySelector('[role=slider]');", element_id
+    )
+
+
+def open_app(driver, url: str) -> None:
+    driver.get(url)
+    deadline = time.monotonic() + 30
+    while not driver.execute_script(
+        "const el = document.getElementById('share-link'); return !!(el && el.value.includes('?v='))"
+        " && document.querySelectorAll('.js-plotly-plot').length >= arguments[0];",
+        len(FIGURE_GROUPS),
+    ):
+        if time.monotonic() > deadline:
+            raise RuntimeError("the page did not load")
+        time.sleep(0.1)
+    time.sleep(0.5)
+
+
+def measure_browser(url: str, sliders: tuple[str, ...], presses: int, warmup: int) -> list[dict]:
+    """One record per press: latency and its parts, in ms."""
+    from selenium.webdriver.common.keys import Keys
+
+    records = []
+    with chromium() as driver:
+        driver.set_script_timeout(30)
+        open_app(driver, url)
+        driver.execute_script(INSTRUMENT, list(FIGURE_GROUPS))
+        per_slider = -(-presses // len(sliders))
+        for name in sliders:
+            handle = slider_handle(driver, name)
+            for k in range(per_slider + warmup):
+                driver.execute_script(RESET)
+                handle.send_keys(Keys.ARROW_RIGHT)  # every press a new design: no cache hits
+                result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 10_000)
+                if k < warmup:
+                    continue
+                if not result["complete"] or result["keydown"] is None:
+                    raise RuntimeError(f"press {k} on {name}: not every figure redrew: {result}")
+                key = result["keydown"]
+                last_plot = max(a["t"] for a in result["afterplots"])
+                updates = [r for r in result["requests"] if "_dash-update-component" in r["url"]]
+                first = min(updates, key=lambda r: r["start"])
+                records.append(
+                    {
+                        "slider": name,
+                        "latency": last_plot - key,
+                        "to_request": first["start"] - key,
+                        "request": first["end"] - first["start"],
+                        "after_response": last_plot - first["end"],
+                        "requests": len(updates),
+                        "afterplots": len(result["afterplots"]),
+                    }
+                )
+    return records[: max(presses, 1)]
+
+
+def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[float]]:
+    """The update callback's Python function called directly, as the server calls it after a
+    press (a new design each time), and the JSON encoding of what it returns; in ms."""
+    import dash
+    import plotly
+    from dash._callback_context import context_value
+    from dash._utils import AttributeDict
+
+    import vehicle_model as vm
+    from components import callbacks, layout
+    from components.controls import nice_step
+    from components.design import DEFAULT_DESIGN
+
+    rate_names = [name for _title, names in layout.RATE_SECTIONS for name in names]
+    rate_ids = [{"type": "rate", "name": name} for name in rate_names]
+    vehicle_values = dataclasses.asdict(DEFAULT_DESIGN.vehicle)
+    vehicle_ids = [{"type": "vehicle", "name": name} for name in vehicle_values]
+    view = ["heave", "log", [], [-1.0, 2.0], "N"]
+    specs = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
+    timings: dict[str, list[float]] = {"callback": [], "json": []}
+    per_slider = -(-presses // len(sliders))
+    for name in sliders:
+        rates = dataclasses.asdict(DEFAULT_DESIGN.rates)
+        step = nice_step(specs[name].slider_max - specs[name].slider_min)
+        for _ in range(per_slider):
+            rates[name] += step
+            prop_id = json.dumps({"name": name, "type": "rate"}, separators=(",", ":")) + ".value"
+
+            def call(rates=rates, prop_id=prop_id, name=name):
+                context_value.set(AttributeDict(triggered_inputs=[{"prop_id": prop_id, "value": rates[name]}]))
+                return callbacks.update_full_car(
+                    [rates[n] for n in rate_names],
+                    list(vehicle_values.values()),
+                    *view,
+                    None,
+                    [],
+                    rate_ids,
+                    vehicle_ids,
+                )
+
+            start = time.perf_counter()
+            outputs = copy_context().run(call)
+            middle = time.perf_counter()
+            json.dumps(
+                [o.to_plotly_json() if isinstance(o, dash.Patch) else o for o in outputs],
+                cls=plotly.utils.PlotlyJSONEncoder,
+            )
+            end = time.perf_counter()
+            timings["callback"].append(1e3 * (middle - start))
+            timings["json"].append(1e3 * (end - middle))
+    return timings
+
+
+def summary(values: list[float]) -> str:
+    array = np.asarray(values)
+    return (
+        f"median {np.median(array):6.1f}   p95 {np.percentile(array, 95):6.1f}   "
+        f"min {array.min():6.1f}   max {array.max():6.1f}"
+    )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--presses", type=int, default=60, help="key presses measured in all (default 60)")
+    parser.add_argument("--sliders", default=",".join(DEFAULT_SLIDERS), help="comma-separated modal rate names")
+    parser.add_argument("--warmup", type=int, default=2, help="presses per slider not counted (default 2)")
+    args = parser.parse_args()
+    sliders = tuple(s.strip() for s in args.sliders.split(",") if s.strip())
+
+    load_before = os.getloadavg()[0]
+    with app_server(free_port()) as url:
+        records = measure_browser(url, sliders, args.presses, args.warmup)
+    server = measure_server(sliders, args.presses)
+    load_after = os.getloadavg()[0]
+
+    print(f"Slider key press -> last plot redrawn, headless Chromium, default view; {len(records)} presses on")
+    print(f"{', '.join(sliders)} (ms):")
+    print(f"  latency                    {summary([r['latency'] for r in records])}")
+    print(f"    key -> request sent      {summary([r['to_request'] for r in records])}")
+    print(f"    request round trip       {summary([r['request'] for r in records])}")
+    print(f"    response -> last redraw  {summary([r['after_response'] for r in records])}")
+    print(
+        f"  update requests per press: {statistics.mean(r['requests'] for r in records):.1f}, "
+        f"afterplot events per press: {statistics.mean(r['afterplots'] for r in records):.1f}"
+    )
+    print("Server side, update_full_car called directly (new design each call), ms:")
+    print(f"  callback                   {summary(server['callback'])}")
+    print(f"  JSON of its outputs        {summary(server['json'])}")
+    print(f"Load average (1 min) {load_before:.1f} before, {load_after:.1f} after, on {os.cpu_count()} cores", end="")
+    print(": other work on the machine inflated these figures." if max(load_before, load_after) > 1.5 else ".")
+    latencies = np.array([r["latency"] for r in records])
+    verdict = np.median(latencies) < 60 and np.percentile(latencies, 95) < 120
+    print(f"Target median < 60 ms and p95 < 120 ms: {'met' if verdict else 'NOT met'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,325 @@
+"""The road view: a design on an ISO 8608 road at speed, its comfort and road-holding
+scorecard, output spectra, and the comfort / road-holding trade-off of one swept rate."""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+
+import numpy as np
+import plotly.graph_objects as go
+from dash import dcc, html
+from plotly.subplots import make_subplots
+
+import vehicle_model as vm
+
+from . import ids
+from .controls import coupling_bounds
+from .design import Design
+from .theme import BASELINE_COLOR, COLORS, TEMPLATE
+
+CACHE_SIZE = 32
+SWEEP_POINTS = 21
+DEFAULT_ROAD = {"road_class": "C", "speed_kmh": 90.0, "coherence": "isotropic"}
+COMFORT_LINES = ((0.315, "not uncomfortable"), (0.63, "a little"), (1.0, "fairly"), (1.6, "uncomfortable"))
+"""ISO 2631-1 Annex C boundaries [m/s^2] drawn on the trade-off plot, with the reaction below each."""
+
+
+def make_road(road_class: str, speed_kmh: float, coherence: str) -> vm.Road:
+    """The road of the view's controls; `ValueError` names a bad value."""
+    if road_class not in vm.ROAD_CLASSES:
+        raise ValueError(f"road class must be one of {', '.join(vm.ROAD_CLASSES)}, got {road_class!r}")
+    return vm.Road.iso8608(road_class, speed=float(speed_kmh) / 3.6, coherence=coherence)
+
+
+@functools.lru_cache(maxsize=CACHE_SIZE)
+def road_metrics(design: Design, road: vm.Road) -> vm.RideMetrics:
+    return vm.ride_metrics(design.vehicle, design.suspension, road)
+
+
+def sweep_values(rates: vm.ModalRates, parameter: str) -> np.ndarray:
+    """The values a trade-off sweep visits: the slider range of `parameter`, and for a
+    coupling rate the range its two rates allow."""
+    spec = {s.name: s for s in vm.parameter_specs(vm.ModalRates)}[parameter]
+    limits = rates.coupling_limits()
+    if parameter in limits:
+        low, high = coupling_bounds(limits[parameter])
+    else:
+        low, high = spec.slider_min, spec.slider_max
+        if parameter in COUPLED_PARTNERS:
+            # A diagonal rate must stay above coupling^2 / partner, or the matrix is not definite.
+            coupling, partner = COUPLED_PARTNERS[parameter]
+            values = dataclasses.asdict(rates)
+            if values[partner] > 0:
+                low = max(low, 1.01 * values[coupling] ** 2 / values[partner])
+            high = max(high, low)
+    return np.linspace(low, high, SWEEP_POINTS)
+
+
+COUPLED_PARTNERS = {
+    f"{mode}_{kind}": (f"{pair}_{kind}", f"{partner}_{kind}")
+    for kind in ("stiffness", "damping")
+    for pair, modes in (("heave_pitch", ("heave", "pitch")), ("roll_warp", ("roll", "warp")))
+    for mode, partner in (modes, modes[::-1])
+}
+"""For each diagonal rate of a coupled pair: (its coupling rate, the other diagonal rate)."""
+
+
+@functools.lru_cache(maxsize=CACHE_SIZE)
+def road_sweep(design: Design, road: vm.Road, parameter: str) -> vm.TradeoffSweep:
+    """One batched sweep of `parameter` across its range, the rest of the design fixed."""
+    return vm.tradeoff_sweep(design.vehicle, design.rates, parameter, sweep_values(design.rates, parameter), road)
+
+
+SCORECARD_DISPLAY = {"m": ("mm", 1e3), "rad": ("mrad", 1e3), "-": ("", 1.0)}
+
+
+def _display(metric: str, value: float, unit: str) -> tuple[str, str]:
+    if metric.startswith("contact_loss"):
+        return f"{100 * value:.3g}", "% of time"
+    shown_unit, factor = SCORECARD_DISPLAY.get(unit, (unit, 1.0))
+    return f"{value * factor:.3g}", shown_unit
+
+
+def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.Table:
+    """The numbers of `RideMetrics.scorecard`, current beside baseline, in readable units."""
+    now = current.scorecard()
+    base = baseline.scorecard() if baseline is not None else None
+    rows = [
+        html.Tr(
+            [
+                html.Td("ISO 2631-1 comfort"),
+                html.Td(current.comfort, className="comfort"),
+                html.Td(baseline.comfort if baseline else "", className="comfort"),
+                html.Td(""),
+            ]
+        )
+    ]
+    for k, row in enumerate(now.itertuples(index=False)):
+        value, unit = _display(row.metric, row.value, row.unit)
+        base_value = _display(row.metric, base.value.iloc[k], row.unit)[0] if base is not None else ""
+        rows.append(html.Tr([html.Td(row.label), html.Td(value), html.Td(base_value), html.Td(unit)]))
+    heading = html.Tr([html.Th("r.m.s. on this road"), html.Th("current"), html.Th("baseline"), html.Th("unit")])
+    return html.Table(className="summary-table scorecard", children=[html.Thead(heading), html.Tbody(rows)])
+
+
+SPECTRA_PANELS = (
+    ("Driver acceleration", (("driver_accel_weighted", "W_k weighted"), ("driver_accel", "unweighted"))),
+    ("Dynamic tire loads", tuple((f"tire_load_{i}", f"tire {i} {vm.CORNER_NAMES[i - 1]}") for i in range(1, 5))),
+    (
+        "Suspension travel",
+        tuple((f"susp_compression_{i}", f"corner {i} {vm.CORNER_NAMES[i - 1]}") for i in range(1, 5)),
+    ),
+)
+
+
+def spectra_figure(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> go.Figure:
+    """One-sided PSDs of comfort and road-holding outputs on the road, log-log."""
+    figure = make_subplots(rows=1, cols=len(SPECTRA_PANELS), subplot_titles=[p[0] for p in SPECTRA_PANELS])
+    for col, (_title, channels) in enumerate(SPECTRA_PANELS, start=1):
+        for k, (channel, label) in enumerate(channels):
+            for metrics, suffix, style in ((current, "", {}), (baseline, " (baseline)", {"dash": "dash"})):
+                if metrics is None:
+                    continue
+                response = metrics.response
+                color = COLORS[k % len(COLORS)] if not suffix else BASELINE_COLOR
+                figure.add_trace(
+                    go.Scatter(
+                        x=response.freq_hz,
+                        y=np.maximum(response[channel], 1e-30),
+                        mode="lines",
+                        name=label + suffix,
+                        line={"color": color, "width": 1.8 if not suffix else 1.3, **style},
+                        hovertemplate=f"{label}{suffix}<br>%{{x:.3g}} Hz<br>%{{y:.3g}} "
+                        f"{response.psd_unit(channel)}<extra></extra>",
+                    ),
+                    row=1,
+                    col=col,
+                )
+        unit = current.response.psd_unit(channels[0][0])
+        figure.update_yaxes(type="log", title_text=f"PSD [{unit}]", exponentformat="power", row=1, col=col)
+        figure.update_xaxes(type="log", title_text="frequency [Hz]", row=1, col=col)
+    road = current.road
+    figure.update_layout(
+        title={"text": f"Spectra on an ISO 8608 class {road.road_class} road at {road.speed_kmh:.0f} km/h", "x": 0.01},
+        template=TEMPLATE,
+        height=340,
+        margin={"l": 64, "r": 16, "t": 64, "b": 48},
+        legend={"orientation": "h", "y": -0.25},
+        uirevision="road-spectra",
+    )
+    return figure
+
+
+def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> go.Figure:
+    """Weighted comfort r.m.s. against the worst tire's dynamic load coefficient, as the
+    swept rate runs across its range; the current design and the baseline marked."""
+    stable = sweep.stable
+    figure = go.Figure()
+    figure.add_trace(
+        go.Scatter(
+            x=sweep.worst_dynamic_load_coefficient[stable],
+            y=sweep.weighted_accel_rms[stable],
+            mode="lines+markers",
+            name=f"{sweep.label} swept",
+            marker={
+                "color": sweep.values[stable],
+                "colorscale": "Viridis",
+                "size": 7,
+                "showscale": True,
+                "colorbar": {"title": {"text": sweep.unit}},
+            },
+            line={"color": "#9aa3b2"},
+            customdata=sweep.values[stable],
+            hovertemplate=f"{sweep.label} %{{customdata:.4g}} {sweep.unit}<br>worst DLC %{{x:.3f}}<br>"
+            "a_w %{y:.3f} m/s^2<extra></extra>",
+        )
+    )
+    points = [(current, "current design", "star", COLORS[1])]
+    if baseline is not None:
+        points.append((baseline, "baseline", "diamond", BASELINE_COLOR))
+    for metrics, name, symbol, color in points:
+        figure.add_trace(
+            go.Scatter(
+                x=[max(metrics.dynamic_load_coefficient)],
+                y=[metrics.weighted_accel_rms],
+                mode="markers",
+                name=name,
+                marker={"symbol": symbol, "size": 15, "color": color, "line": {"width": 1, "color": "#222"}},
+                hovertemplate=f"{name}<br>worst DLC %{{x:.3f}}<br>a_w %{{y:.3f}} m/s^2<extra></extra>",
+            )
+        )
+    for level, reaction in COMFORT_LINES:
+        figure.add_hline(
+            y=level,
+            line={"dash": "dot", "color": "#c3c8d0", "width": 1},
+            annotation_text=f"{level} m/s² ({reaction} below)",
+            annotation_position="top left",
+            annotation_font={"size": 10, "color": "#7a8190"},
+        )
+    figure.update_layout(
+        title={"text": f"Comfort vs road holding as {sweep.label.lower()} varies", "x": 0.01},
+        xaxis_title="worst tire dynamic load coefficient, r.m.s. load / static load [-]",
+        yaxis_title="ISO 2631-1 weighted r.m.s. acceleration a_w [m/s^2]",
+        template=TEMPLATE,
+        height=420,
+        margin={"l": 64, "r": 16, "t": 64, "b": 48},
+        legend={"orientation": "h", "y": -0.2},
+        uirevision=f"tradeoff-{sweep.parameter}",
+    )
+    return figure
+
+
+def road_tab() -> html.Div:
+    """Controls for the road and the swept rate, then the scorecard and the two figures.
+    Filled in by a callback when the tab is opened (and kept live while it is open)."""
+    rate_options = [{"label": spec.label, "value": spec.name} for spec in vm.parameter_specs(vm.ModalRates)]
+    return html.Div(
+        className="road-view",
+        children=[
+            html.Div(
+                className="view-controls",
+                children=[
+                    html.Span("ISO 8608 road class", className="control-label"),
+                    dcc.Dropdown(
+                        id=ids.ROAD_CLASS,
+                        options=[{"label": f"class {c}", "value": c} for c in vm.ROAD_CLASSES],
+                        value=DEFAULT_ROAD["road_class"],
+                        clearable=False,
+                        className="road-class-menu",
+                    ),
+                    html.Span("speed [km/h]", className="control-label"),
+                    html.Div(
+                        dcc.Slider(
+                            id=ids.ROAD_SPEED,
+                            min=10,
+                            max=160,
+                            step=5,
+                            value=DEFAULT_ROAD["speed_kmh"],
+                            marks={v: str(v) for v in (10, 50, 90, 130, 160)},
+                            allow_direct_input=True,
+                        ),
+                        className="road-speed",
+                    ),
+                    html.Span("left/right coherence", className="control-label"),
+                    dcc.RadioItems(
+                        id=ids.ROAD_COHERENCE,
+                        options=[
+                            {"label": "isotropic road", "value": "isotropic"},
+                            {"label": "identical tracks", "value": "full"},
+                            {"label": "independent", "value": "independent"},
+                        ],
+                        value=DEFAULT_ROAD["coherence"],
+                        inline=True,
+                        className="radio",
+                    ),
+                ],
+            ),
+            html.Div(id=ids.ROAD_STATUS, className="status"),
+            html.Div(
+                className="road-grid",
+                children=[
+                    html.Div(id=ids.ROAD_SCORECARD),
+                    html.Div(
+                        [
+                            html.Div(
+                                className="view-controls",
+                                children=[
+                                    html.Span("sweep", className="control-label"),
+                                    dcc.Dropdown(
+                                        id=ids.TRADEOFF_PARAMETER,
+                                        options=rate_options,
+                                        value="heave_absolute_damping",
+                                        clearable=False,
+                                        className="tradeoff-menu",
+                                    ),
+                                ],
+                            ),
+                            dcc.Graph(
+                                id=ids.TRADEOFF_FIGURE,
+                                config={
+                                    "displaylogo": False,
+                                    "toImageButtonOptions": {"filename": "ride-lab_tradeoff"},
+                                },
+                            ),
+                        ]
+                    ),
+                ],
+            ),
+            dcc.Graph(
+                id=ids.ROAD_SPECTRA,
+                config={"displaylogo": False, "toImageButtonOptions": {"filename": "ride-lab_road-spectra"}},
+            ),
+            html.P(
+                className="note",
+                children=(
+                    "Random road input: ISO 8608 displacement PSD (waviness 2) at the chosen speed, rear wheels "
+                    "delayed by wheelbase / speed, left and right tracks coherent as on an isotropic surface "
+                    "(Dodds & Robson). R.m.s. values integrate 0.1-100 Hz. Comfort: ISO 2631-1 W_k weighting and "
+                    "its Annex C wording. Road holding: dynamic load coefficient and the Gaussian share of time "
+                    "a tire would be unloaded."
+                ),
+            ),
+        ],
+    )
+
+
+def road_outputs(design: Design, baseline: Design | None, road: vm.Road, parameter: str):
+    """(scorecard, spectra figure, trade-off figure, status) for the road view."""
+    try:
+        current = road_metrics(design, road)
+    except vm.UnstableDesignError as error:
+        return None, go.Figure(), go.Figure(), f"No road response: {error}"
+    base = None
+    if baseline is not None:
+        try:
+            base = road_metrics(baseline, road)
+        except vm.UnstableDesignError:
+            base = None
+    sweep = road_sweep(design, road, parameter)
+    current_value = dataclasses.asdict(design.rates)[parameter]
+    status = (
+        f"Swept {sweep.label.lower()} over {sweep.values[0]:.4g} to {sweep.values[-1]:.4g} {sweep.unit} "
+        f"(current {current_value:.4g})."
+    )
+    return scorecard(current, base), spectra_figure(current, base), tradeoff_figure(sweep, current, base), status

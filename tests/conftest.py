@@ -1,0 +1,75 @@
+"""Shared designs for the tests: the issue's sedan, built here from its numbers, and a
+symmetric car (a = b, tf = tr, equal corners) with diagonal modal matrices.
+
+Also the real-browser tests' Chromium (see ../shared/docs/browser-tests.md): dash.testing drives
+Debian's Chromium through Debian's chromedriver; Selenium Manager must not try the network, and
+the browser must make no background requests and keep its profile out of the home folder."""
+
+import atexit
+import os
+import shutil
+import tempfile
+
+import numpy as np
+import pytest
+from reference import SEDAN_CORNERS, SEDAN_NUMBERS, SYMMETRIC_NUMBERS
+from selenium.webdriver import ChromeOptions
+
+import vehicle_model as vm
+
+
+@pytest.fixture
+def sedan() -> vm.Vehicle:
+    return vm.Vehicle(**SEDAN_NUMBERS)
+
+
+@pytest.fixture
+def sedan_passive(sedan) -> vm.Suspension:
+    return vm.Suspension.from_corners(sedan, **SEDAN_CORNERS)
+
+
+@pytest.fixture
+def symmetric_car() -> vm.Vehicle:
+    return vm.Vehicle(**SYMMETRIC_NUMBERS)
+
+
+@pytest.fixture
+def coupled_suspension() -> vm.Suspension:
+    """A laterally symmetric, fully interconnected design with every block coupling on."""
+    stiffness = np.array([[95e3, 30e3, 0, 0], [30e3, 160e3, 0, 0], [0, 0, 85e3, -12e3], [0, 0, -12e3, 70e3]])
+    damping = np.array([[7e3, 1.5e3, 0, 0], [1.5e3, 11e3, 0, 0], [0, 0, 4e3, 800], [0, 0, 800, 3e3]])
+    absolute = np.diag([6e3, 9e3, 3e3, 0.0])
+    return vm.Suspension.from_modal(stiffness, damping, absolute)
+
+
+# --- the browser of the dash_duo tests ------------------------------------------------------
+
+os.environ.setdefault("SE_CHROMEDRIVER", shutil.which("chromedriver") or "/usr/bin/chromedriver")
+os.environ.setdefault("SE_AVOID_STATS", "true")
+
+_BROWSER_HOME = tempfile.mkdtemp(prefix="ride-lab-browser-")
+atexit.register(shutil.rmtree, _BROWSER_HOME, ignore_errors=True)
+os.environ["XDG_CACHE_HOME"] = os.path.join(_BROWSER_HOME, "cache")
+os.environ["XDG_CONFIG_HOME"] = os.path.join(_BROWSER_HOME, "config")
+
+CHROMIUM_FLAGS = (
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--disable-quic",
+    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE localhost , EXCLUDE 127.0.0.1",
+    "--window-size=1400,1000",
+)
+"""No background requests (the last rule stops any look-up but this machine's), and a window
+wide enough for the page's two-column layout. dash.testing adds --headless (from pytest's
+--headless), --no-sandbox, --disable-gpu and --disable-dev-shm-usage itself."""
+
+
+def pytest_setup_options():
+    """dash.testing's hook: the ChromeOptions every `dash_duo` browser starts with (a new object
+    each call, since dash.testing adds its own arguments to it)."""
+    options = ChromeOptions()
+    for flag in CHROMIUM_FLAGS:
+        options.add_argument(flag)
+    return options
