@@ -31,11 +31,14 @@ from pathlib import Path
 
 import numpy as np
 
+from components.layout import PLOT_TABS
+
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 DEFAULT_SLIDERS = ("heave_stiffness", "pitch_damping", "roll_warp_stiffness")
-FIGURE_GROUPS = ("body", "driver", "suspension", "transfer", "tires")
+FIGURE_GROUPS = PLOT_TABS[0][2]
+"""The figures of the default view (the first plot tab): the only ones drawn, so the only ones redrawn."""
 CHROMIUM_FLAGS = (
     "--headless",
     "--no-sandbox",

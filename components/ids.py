@@ -23,6 +23,13 @@ def figure(group: str) -> dict[str, str]:
     return {"type": FIGURE, "name": group}
 
 
+def plot_tab(name: str) -> str:
+    return f"plot-tab-{name}"
+
+
+PLOT_TABS = "plot-tabs"
+
+
 # Stores
 DESIGN = "design-store"  # the current full-car design, as design_to_dict gives it
 BASELINE = "baseline-store"  # the pinned baseline design, or None

@@ -225,6 +225,46 @@ def full_car_figures(
     return {group: bode_figure(figure_spec(group, view), view, current, base, extra) for group in FIGURE_GROUPS}
 
 
+PLOT_TABS = (
+    ("body", "Body & driver", ("body", "driver")),
+    ("suspension", "Suspension", ("suspension",)),
+    ("transfer", "Load transfer", ("transfer",)),
+    ("tires", "Tire loads", ("tires",)),
+)
+"""The Bode figures in tabs: only the figures shown are redrawn as a slider moves, which is
+most of the time from key press to last plot (Plotly redraws each figure in full)."""
+
+
+def plot_tabs(figures: dict) -> dcc.Tabs:
+    return dcc.Tabs(
+        id=ids.PLOT_TABS,
+        value=PLOT_TABS[0][0],
+        className="plot-tabs",
+        children=[
+            dcc.Tab(
+                id=ids.plot_tab(value),
+                label=label,
+                value=value,
+                className="plot-tab",
+                selected_className="plot-tab--selected",
+                children=html.Div(
+                    className="figure-grid",
+                    children=[
+                        dcc.Graph(
+                            id=ids.figure(group),
+                            figure=figures[group],
+                            config=graph_config(group),
+                            className=f"figure figure-{group}",
+                        )
+                        for group in groups
+                    ],
+                ),
+            )
+            for value, label, groups in PLOT_TABS
+        ],
+    )
+
+
 def full_car_tab(design: Design, view: View) -> html.Div:
     results = full_car_results(design, view.f_min_hz, view.f_max_hz)
     figures = full_car_figures(design, view)
@@ -246,18 +286,7 @@ def full_car_tab(design: Design, view: View) -> html.Div:
                     html.Div(id=ids.DESIGN_STATUS, className="status", children=results.stability.message),
                     html.Div(id=ids.DERIVED, children=derived_quantities(results)),
                     html.Div(id=ids.BASELINE_SUMMARY, className="baseline-summary"),
-                    html.Div(
-                        className="figure-grid",
-                        children=[
-                            dcc.Graph(
-                                id=ids.figure(group),
-                                figure=figures[group],
-                                config=graph_config(group),
-                                className=f"figure figure-{group}",
-                            )
-                            for group in FIGURE_GROUPS
-                        ],
-                    ),
+                    plot_tabs(figures),
                     html.H3("Natural modes"),
                     html.Div(id=ids.MODES_TABLE, children=full_car_modes_table(results)),
                 ],

@@ -15,6 +15,11 @@ from .design import Design
 CACHE_SIZE = 64
 """Designs kept per server process; the cache is bounded, so memory is too."""
 
+BASE_POINTS = 160
+POINTS_PER_PEAK = 16
+"""Points per curve: log-spaced ones plus some at each of the seven peaks, about 270 in all.
+Enough to read a peak's height within a fraction of a percent; fewer points redraw faster."""
+
 
 @dataclass(frozen=True, eq=False)
 class DesignResults:
@@ -41,7 +46,11 @@ def full_car_results(design: Design, f_min_hz: float, f_max_hz: float) -> Design
     response = None
     if stability.stable or stability.marginal:
         grid = vm.resonance_grid(
-            f_min_hz, f_max_hz, resonances=zip(modes.natural_freq_hz, modes.damping_ratio, strict=True)
+            f_min_hz,
+            f_max_hz,
+            n_base=BASE_POINTS,
+            resonances=zip(modes.natural_freq_hz, modes.damping_ratio, strict=True),
+            n_per_peak=POINTS_PER_PEAK,
         )
         response = vm.frequency_response(vehicle, suspension, grid)
     return DesignResults(

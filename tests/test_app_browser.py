@@ -27,6 +27,8 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 import vehicle_model as vm
+from components.ids import plot_tab
+from components.layout import PLOT_TABS
 
 ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:  # app.py is a script at the project root, not an installed module
@@ -161,8 +163,23 @@ def as_array(values) -> np.ndarray:
     return np.array([np.nan if v is None else v for v in values], dtype=float)
 
 
+PLOT_TAB_OF = {group: tab for tab, _label, groups in PLOT_TABS for group in groups}
+
+
+def show_plot_tab(duo, group: str) -> None:
+    """Open the plot tab that holds figure `group` (only the open tab's figures are drawn)."""
+    tab = duo.driver.find_element(By.ID, plot_tab(PLOT_TAB_OF[group]))
+    if "plot-tab--selected" not in (tab.get_attribute("class") or ""):
+        tab.click()
+        wait_until(
+            lambda: duo.driver.execute_script(PLOT_SCRIPT, dom_id({"type": "figure", "name": group})) is not None,
+            f"figure {group} was not drawn after opening its tab",
+        )
+
+
 def plot(duo, group: str) -> dict | None:
     """Title and traces (name, dash, x, y) of full-car figure `group` as drawn, or None."""
+    show_plot_tab(duo, group)
     data = duo.driver.execute_script(PLOT_SCRIPT, dom_id({"type": "figure", "name": group}))
     if data is None:
         return None
