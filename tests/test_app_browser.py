@@ -27,6 +27,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 import vehicle_model as vm
+from components.design import DEFAULT_DESIGN
 from components.ids import plot_tab
 from components.layout import PLOT_TABS
 
@@ -434,4 +435,56 @@ def test_shared_link_restores_design_and_view(dash_duo):
     wait_until(lambda: "could not be read" in dash_duo.find_element("#load-message").text, "no message for a bad link")
     assert rate_value(dash_duo, "heave_stiffness") == pytest.approx(SEDAN_RATES["heave_stiffness"])
     assert plotted_curves_match(dash_duo, SEDAN_RATES)
+    assert_no_console_errors(dash_duo)
+
+
+def scorecard_value(duo, label: str) -> str | None:
+    """The 'current' cell of one scorecard row, as shown."""
+    return duo.driver.execute_script(
+        """
+        const rows = document.querySelectorAll('#road-scorecard tr');
+        for (const row of rows) {
+            const cells = row.querySelectorAll('td');
+            if (cells.length > 1 && cells[0].textContent === arguments[0]) return cells[1].textContent;
+        }
+        return null;
+        """,
+        label,
+    )
+
+
+def library_scorecard(speed_kmh: float, coherence: str = "isotropic") -> dict[str, str]:
+    """The page's default design's scorecard on a class C road, formatted as shown (3 digits)."""
+    road = vm.Road.iso8608("C", speed=speed_kmh / 3.6, coherence=coherence)
+    metrics = vm.ride_metrics(DEFAULT_DESIGN.vehicle, DEFAULT_DESIGN.suspension, road)
+    shown = {
+        "Driver acceleration, W_k weighted (a_w)": f"{metrics.weighted_accel_rms:.3g}",
+        "Dynamic load coefficient LF": f"{metrics.dynamic_load_coefficient[0]:.3g}",
+    }
+    if coherence != "full":  # with identical tracks the LLTD is round-off, compared separately
+        shown["Lateral load transfer difference"] = f"{metrics.lltd_rms:.3g}"
+    return shown
+
+
+def scorecard_matches(duo, expected: dict[str, str]) -> bool:
+    return all(scorecard_value(duo, label) == value for label, value in expected.items())
+
+
+def test_road_class_speed_and_coherence_change_the_scorecard(dash_duo):
+    open_page(dash_duo)
+    dash_duo.driver.find_element(
+        By.XPATH, "//*[contains(@class, 'tab') and normalize-space()='Road & comfort']"
+    ).click()
+    wait_until(lambda: scorecard_matches(dash_duo, library_scorecard(90.0)), "the scorecard is not the library's")
+    assert "uncomfortable" in dash_duo.find_element("#road-scorecard td.comfort").text
+    # Faster on the same road: more of the road's roughness reaches the car each second.
+    speed = by_id(dash_duo, "road-speed-kmh", "[role=slider]")
+    speed.send_keys(Keys.ARROW_RIGHT)
+    wait_until(lambda: scorecard_matches(dash_duo, library_scorecard(95.0)), "the speed did not change the scorecard")
+    # Identical left and right tracks: no road roll or warp, so no lateral load transfer difference.
+    click_radio(dash_duo, "road-coherence", "full")
+    wait_until(
+        lambda: scorecard_matches(dash_duo, library_scorecard(95.0, "full")), "coherence did not change the scorecard"
+    )
+    assert float(scorecard_value(dash_duo, "Lateral load transfer difference")) < 1e-3  # N, round-off of zero
     assert_no_console_errors(dash_duo)
