@@ -13,9 +13,11 @@ import dash
 
 from components import callbacks, road_callbacks  # noqa: F401  (register the callbacks)
 from components.layout import serve_layout
+from components.payload import protect
 
 app = dash.Dash(__name__, title="Ride & handling lab", update_title=None)
 app.layout = serve_layout
+protect(app)
 server = app.server
 
 

@@ -10,18 +10,22 @@ view, baseline or overlays redraws whole figures.
 from __future__ import annotations
 
 import base64
+import binascii
 import dataclasses
 import math
 
+import numpy as np
 from dash import ALL, Input, Output, State, callback, clientside_callback, ctx, dcc, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
 
-from . import ids
+from . import ids, payload
 from .comparison import peak_changes
 from .design import (
     DEFAULT_DESIGN,
+    RATE_FIELDS,
+    VEHICLE_FIELDS,
     Design,
     DesignFormatError,
     View,
@@ -49,8 +53,11 @@ def _control(kind: str, prop: str, dependency=Input, **kwargs):
     return dependency({"type": kind, "name": ALL}, prop, **kwargs)
 
 
-def _named(control_ids: list[dict], values: list) -> dict:
-    return {control_id["name"]: value for control_id, value in zip(control_ids, values, strict=True)}
+CONVENTIONAL_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.ConventionalSuspension))
+QUARTER_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.QuarterCar))
+ANALYSIS_ERRORS = (np.linalg.LinAlgError, RuntimeError, FloatingPointError, ZeroDivisionError)
+"""What the library may raise for a legal design it cannot analyse (a singular or defective
+system); reported in the page rather than failing the request."""
 
 
 VIEW_INPUTS = [
@@ -65,8 +72,17 @@ VIEW_IDS = {i.component_id for i in VIEW_INPUTS}
 
 
 def view_from_controls(input_mode: str, scale: str, phase: list | None, freq_range: list, tire_unit: str) -> View:
-    low, high = freq_range
-    return View(input_mode, scale, "phase" in (phase or []), 10.0**low, 10.0**high, tire_unit)
+    """The view of the view controls: `BadRequestPayload` for a value no control sends,
+    `ValueError` (`DesignFormatError`) for a range a person can set but that shows nothing."""
+    low, high = payload.frequency_range(freq_range)
+    return View(
+        payload.choice("input-mode", input_mode, vm.MODAL_NAMES),
+        payload.choice("magnitude-scale", scale, ("log", "db")),
+        payload.phase_checked(phase),
+        10.0**low,
+        10.0**high,
+        payload.choice("tire-load-unit", tire_unit, ("N", "fraction")),
+    )
 
 
 def _slider_position(log10_hz: float) -> float:
@@ -89,12 +105,10 @@ def _status(stability: vm.Stability) -> tuple[str, str]:
     return f"Design is {stability.message}: the plots are empty until it is made stable.", "status error"
 
 
-def _baseline_readout(current, baseline_data, view: View):
-    if not baseline_data:
+def _baseline_readout(current, baseline: Design | None, view: View):
+    if baseline is None:
         return None
-    baseline = full_car_results(
-        Design.from_values(baseline_data["vehicle"], baseline_data["modal_rates"]), view.f_min_hz, view.f_max_hz
-    )
+    baseline = full_car_results(baseline, view.f_min_hz, view.f_max_hz)
     rows = peak_changes(current, baseline, view.input_mode)
     if not rows:
         return "Baseline pinned; no response to compare (a design is unstable)."
@@ -106,8 +120,16 @@ def _same_rates(a: vm.ModalRates, b: vm.ModalRates, rtol: float = 1e-5) -> bool:
     return all(math.isclose(values_a[k], values_b[k], rel_tol=rtol, abs_tol=1e-6) for k in values_a)
 
 
-def _stored_design(data) -> Design | None:
-    return Design.from_values(data["vehicle"], data["modal_rates"]) if data else None
+def _stored_design(data, name: str = "design-store") -> Design:
+    return payload.stored_design(name, data)
+
+
+def _baseline(data) -> Design | None:
+    return payload.stored_design("baseline-store", data, required=False)
+
+
+def _overlays(names) -> tuple[str, ...]:
+    return payload.choices("preset-overlays", names, FULL_CAR_PRESETS)
 
 
 @callback(
@@ -149,16 +171,18 @@ def update_full_car(
     figures after anything else (view, baseline, overlays). Coupling slider ranges are sent
     only where they differ from those of the design shown (`shown`, the design store), so
     that a slider move re-renders no other slider."""
-    n_rates = len(rate_ids)
-    try:
-        design = Design.from_values(_named(vehicle_ids, vehicle_values), _named(rate_ids, rate_values))
-        view = view_from_controls(input_mode, scale, phase, freq_range, tire_unit)
-    except ValueError as error:
+    rates = payload.named_values(ids.RATE, rate_ids, rate_values, RATE_FIELDS)
+    vehicle = payload.named_values(ids.VEHICLE, vehicle_ids, vehicle_values, VEHICLE_FIELDS)
+    baseline, overlays = _baseline(baseline_data), _overlays(overlays)
+    previous = payload.stored_design("design-store", shown, required=False)
+
+    def not_applied(message: str) -> tuple:
+        n_rates = len(rate_ids)
         return (
             *[no_update] * len(FIGURE_GROUPS),
             no_update,
             no_update,
-            f"Not applied: {error}",
+            f"Not applied: {message}",
             "status error",
             no_update,
             no_update,
@@ -166,18 +190,27 @@ def update_full_car(
             [no_update] * n_rates,
             no_update,
         )
-    results = full_car_results(design, view.f_min_hz, view.f_max_hz)
+
+    try:
+        design = Design.from_values(vehicle, rates)
+        view = view_from_controls(input_mode, scale, phase, freq_range, tire_unit)
+    except ValueError as error:
+        return not_applied(str(error))
     triggers = {t["prop_id"].rsplit(".", 1)[0] for t in ctx.triggered}
     only_sliders = all(t.startswith("{") for t in triggers)
-    if only_sliders:
-        current = full_car_curves(results)
-        figures = [bode_patch(figure_spec(group, view), view, current) for group in FIGURE_GROUPS]
-    else:
-        built = full_car_figures(design, view, _stored_design(baseline_data), tuple(overlays or ()))
-        figures = [built[group] for group in FIGURE_GROUPS]
+    try:
+        results = full_car_results(design, view.f_min_hz, view.f_max_hz)
+        if only_sliders:
+            current = full_car_curves(results)
+            figures = [bode_patch(figure_spec(group, view), view, current) for group in FIGURE_GROUPS]
+        else:
+            built = full_car_figures(design, view, baseline, overlays)
+            figures = [built[group] for group in FIGURE_GROUPS]
+        baseline_readout = _baseline_readout(results, baseline, view)
+    except ANALYSIS_ERRORS as error:
+        return not_applied(f"the design cannot be analysed: {error}")
     bounds = rate_bounds(design.rates)
     limits = design.rates.coupling_limits()
-    previous = _stored_design(shown)
     shown_limits = previous.rates.coupling_limits() if previous else {}
     changed = {name for name, limit in limits.items() if shown_limits.get(name) != limit}
     mins = [bounds[i["name"]][0] if i["name"] in changed else no_update for i in rate_ids]
@@ -190,7 +223,7 @@ def update_full_car(
         derived_quantities(results),
         status,
         status_class,
-        _baseline_readout(results, baseline_data, view),
+        baseline_readout,
         design.to_dict(),
         mins,
         maxs,
@@ -207,7 +240,7 @@ def update_full_car(
     prevent_initial_call=True,
 )
 def pin_baseline(_clicks, design_data):
-    return design_data
+    return _stored_design(design_data).to_dict()
 
 
 @callback(
@@ -217,14 +250,16 @@ def clear_baseline(_clicks):
     return None
 
 
+PENDING_SOURCES = ("preset", "reset", "upload", "link", "conventional")
+
+
 def _pending(design: Design, source: str, view: View | None = None) -> dict:
     return {"design": design.to_dict(), "source": source, "view": dataclasses.asdict(view) if view else None}
 
 
 @callback(Output(ids.PENDING_DESIGN, "data"), Input(ids.PRESET, "value"), prevent_initial_call=True)
 def apply_preset(name):
-    if name not in FULL_CAR_PRESETS:
-        raise PreventUpdate
+    name = payload.choice("preset-menu", name, FULL_CAR_PRESETS)
     return _pending(Design.from_preset(FULL_CAR_PRESETS[name]), "preset")
 
 
@@ -248,12 +283,13 @@ def reset_design(_clicks):
 )
 def upload_design(contents, filename):
     """Read an uploaded design file; a bad one is reported and changes nothing."""
+    contents, filename = payload.text("design-upload", contents), payload.text("the file name", filename)
     if not contents:
         raise PreventUpdate
     try:
         _header, _, encoded = contents.partition(",")
         design = design_from_json(base64.b64decode(encoded, validate=True))
-    except (DesignFormatError, ValueError) as error:
+    except (DesignFormatError, ValueError, binascii.Error) as error:
         return no_update, f"Could not load {filename!s}: {error}. The design is unchanged.", "load-message error"
     return _pending(design, "upload"), f"Loaded {filename}.", "load-message ok"
 
@@ -269,6 +305,7 @@ def upload_design(contents, filename):
 )
 def apply_link(search, already_applied):
     """Once per page load, restore the design and view a shared link carries."""
+    search, already_applied = payload.text("url.search", search), payload.flag("url-applied-store", already_applied)
     if already_applied or search is None:  # None: the page has not read its address yet
         raise PreventUpdate
     if not search or search == "?":
@@ -294,9 +331,10 @@ def apply_link(search, already_applied):
 )
 def apply_conventional(values, control_ids, design_data):
     """Conventional parameters set the modal rates; absolute damping and the vehicle stay."""
+    named = payload.named_values(ids.CONVENTIONAL, control_ids, values, CONVENTIONAL_FIELDS)
+    current = _stored_design(design_data)
     try:
-        conventional = vm.ConventionalSuspension(**_named(control_ids, values))
-        current = _stored_design(design_data)
+        conventional = vm.ConventionalSuspension(**named)
         rates = conventional.to_suspension(current.vehicle).to_modal_rates()
     except ValueError:
         raise PreventUpdate from None
@@ -329,7 +367,14 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
     """Move a pending design (and view) into the controls, widening slider ranges to fit."""
     if not pending:
         raise PreventUpdate
-    design = _stored_design(pending["design"])
+    if not isinstance(pending, dict) or pending.keys() != {"design", "source", "view"}:
+        raise payload.BadRequestPayload("pending-design-store does not hold a pending design")
+    source = payload.choice("the pending design's source", pending["source"], PENDING_SOURCES)
+    design = _stored_design(pending["design"], "pending-design-store")
+    view = payload.stored_view(pending["view"])
+    payload.control_names(ids.RATE, rate_ids, RATE_FIELDS)
+    payload.control_names(ids.VEHICLE, vehicle_ids, VEHICLE_FIELDS)
+    payload.control_names(ids.CONVENTIONAL, conventional_ids, CONVENTIONAL_FIELDS)
     rates, vehicle = dataclasses.asdict(design.rates), dataclasses.asdict(design.vehicle)
     bounds = rate_bounds(design.rates)
     vehicle_specs = {spec.name: spec for spec in vm.parameter_specs(vm.Vehicle)}
@@ -337,8 +382,7 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
         name: (min(vehicle_specs[name].slider_min, value), max(vehicle_specs[name].slider_max, value))
         for name, value in vehicle.items()
     }
-    conventional = conventional_values(design) if pending["source"] != "conventional" else None
-    view = View(**pending["view"]) if pending.get("view") else None
+    conventional = conventional_values(design) if source != "conventional" else None
     return (
         [rates[i["name"]] for i in rate_ids],
         [bounds[i["name"]][0] for i in rate_ids],
@@ -362,13 +406,14 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
 )
 def write_link(design_data, input_mode, scale, phase, freq_range, tire_unit, applied, href):
     """Keep the copyable link, and the query the address bar shows, in step with the design and view."""
-    if not applied:
+    design, href = _stored_design(design_data), payload.text("url.href", href)
+    if not payload.flag("url-applied-store", applied):
         raise PreventUpdate  # the link has not been read yet: do not overwrite it
     try:
         view = view_from_controls(input_mode, scale, phase, freq_range, tire_unit)
     except ValueError:
         raise PreventUpdate from None
-    search = design_to_query(_stored_design(design_data), view)
+    search = design_to_query(design, view)
     base = (href or "").split("?", 1)[0]
     return search, base + search
 
@@ -389,6 +434,15 @@ clientside_callback(
 )
 
 
+def _download_view(view_values: tuple) -> View:
+    if len(view_values) != len(VIEW_INPUTS):
+        raise payload.BadRequestPayload("the view controls are missing")
+    try:
+        return view_from_controls(*view_values)
+    except ValueError:  # a frequency range that shows nothing: nothing to export
+        raise PreventUpdate from None
+
+
 @callback(
     Output(ids.DOWNLOAD_CSV, "data"),
     Input(ids.DOWNLOAD_CSV_BUTTON, "n_clicks"),
@@ -399,11 +453,12 @@ clientside_callback(
     prevent_initial_call=True,
 )
 def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
-    view = view_from_controls(*view_values)
+    view = _download_view(view_values)
     designs = [("current", _stored_design(design_data))]
-    if baseline_data:
-        designs.append(("baseline", _stored_design(baseline_data)))
-    designs += [(name, Design.from_preset(FULL_CAR_PRESETS[name])) for name in overlays or ()]
+    baseline = _baseline(baseline_data)
+    if baseline is not None:
+        designs.append(("baseline", baseline))
+    designs += [(name, Design.from_preset(FULL_CAR_PRESETS[name])) for name in _overlays(overlays)]
     curves = [(name, full_car_curves(full_car_results(d, view.f_min_hz, view.f_max_hz))) for name, d in designs]
     frame = curves_frame([figure_spec(group, view) for group in FIGURE_GROUPS], view, curves)
     return dcc.send_data_frame(frame.to_csv, f"ride-lab_curves_{view.input_mode}-input.csv", index=False)
@@ -433,9 +488,9 @@ def download_json(_clicks, design_data):
     prevent_initial_call=True,
 )
 def download_report(_clicks, design_data, baseline_data, overlays, *view_values):
-    view = view_from_controls(*view_values)
+    view = _download_view(view_values)
     design = _stored_design(design_data)
-    figures = full_car_figures(design, view, _stored_design(baseline_data), tuple(overlays or ()))
+    figures = full_car_figures(design, view, _baseline(baseline_data), _overlays(overlays))
     results = full_car_results(design, view.f_min_hz, view.f_max_hz)
     report = html_report(design, results, [figures[group] for group in FIGURE_GROUPS])
     return {"content": report, "filename": "ride-lab_report.html", "type": "text/html"}
@@ -468,12 +523,14 @@ clientside_callback(
     prevent_initial_call=True,
 )
 def update_quarter_car(values, overlays, scale, phase, freq_range, control_ids):
+    named = payload.named_values(ids.QUARTER, control_ids, values, QUARTER_FIELDS)
+    overlays = payload.choices("quarter-overlays", overlays, QUARTER_CAR_PRESETS)
     try:
-        car = vm.QuarterCar(**_named(control_ids, values))
+        car = vm.QuarterCar(**named)
         view = view_from_controls("heave", scale, phase, freq_range, "N")
     except ValueError:
         raise PreventUpdate from None
-    return quarter_car_figure(car, view, tuple(overlays or ())), quarter_modes_table(car)
+    return quarter_car_figure(car, view, overlays), quarter_modes_table(car)
 
 
 @callback(
@@ -483,5 +540,7 @@ def update_quarter_car(values, overlays, scale, phase, freq_range, control_ids):
     prevent_initial_call=True,
 )
 def apply_quarter_preset(name, control_ids):
+    name = payload.choice("quarter-preset-menu", name, QUARTER_CAR_PRESETS)
+    payload.control_names(ids.QUARTER, control_ids, QUARTER_FIELDS)
     values = dataclasses.asdict(QUARTER_CAR_PRESETS[name].quarter_car)
     return [values[i["name"]] for i in control_ids]

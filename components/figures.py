@@ -193,8 +193,10 @@ laterally symmetric car due to road heave, say); it is left out of the plot, not
 
 
 def _negligible(response: vm.FrequencyResponse, channel: Channel, values: np.ndarray) -> np.ndarray:
+    """Where a channel is round-off beside the output's largest response at the same frequency
+    (per frequency: an undamped resonance's peak must not blank the rest of the band)."""
     output = response.outputs.index(channel.output)
-    scale = float(np.max(np.abs(response.values[:, output, :])))
+    scale = np.max(np.abs(response.values[:, output, :]), axis=1)
     return np.abs(values) <= ROUND_OFF * scale
 
 

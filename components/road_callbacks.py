@@ -6,15 +6,13 @@ from __future__ import annotations
 from dash import Input, Output, callback, no_update
 from dash.exceptions import PreventUpdate
 
-from . import ids
-from .design import Design
+import vehicle_model as vm
+
+from . import ids, payload
+from .design import RATE_FIELDS
 from .road_view import make_road, road_outputs
 
 ROAD_TAB = "road"
-
-
-def _design(data) -> Design | None:
-    return Design.from_values(data["vehicle"], data["modal_rates"]) if data else None
 
 
 @callback(
@@ -31,10 +29,15 @@ def _design(data) -> Design | None:
     Input(ids.TRADEOFF_PARAMETER, "value"),
 )
 def update_road_view(tab, design_data, baseline_data, road_class, speed_kmh, coherence, parameter):
-    if tab != ROAD_TAB:
+    if payload.text("view-tabs", tab) != ROAD_TAB:
         raise PreventUpdate
-    try:
-        road = make_road(road_class, speed_kmh, coherence)
+    design = payload.stored_design("design-store", design_data)
+    baseline = payload.stored_design("baseline-store", baseline_data, required=False)
+    road_class = payload.choice("road-class", road_class, vm.ROAD_CLASSES)
+    coherence = payload.choice("road-coherence", coherence, vm.COHERENCE_MODELS)
+    parameter = payload.choice("tradeoff-parameter", parameter, RATE_FIELDS)
+    try:  # the speed box can hold any number, or none
+        road = make_road(road_class, payload.number_or_empty("road-speed-kmh", speed_kmh), coherence)
     except (TypeError, ValueError) as error:
         return None, no_update, no_update, f"Not applied: {error}"
-    return road_outputs(_design(design_data), _design(baseline_data), road, parameter)
+    return road_outputs(design, baseline, road, parameter)

@@ -1,0 +1,263 @@
+"""Checks of what reaches the server from the browser.
+
+A value a person can produce (a number typed out of range, an empty number box, an equal
+frequency range) is the callbacks' business: they report it in the page and change nothing.
+Anything no page of this app sends (a wrong type, a list of the wrong length or ids, an unknown
+choice, a store that holds no design, a request body not shaped like the renderer's) is a
+hand-made request: `BadRequestPayload`, which `protect` answers with HTTP 400.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterable
+from typing import Any
+
+import dash
+import flask
+from dash._compression import decompress_payload
+
+from .design import Design, DesignFormatError, View, design_from_dict
+
+MAX_REQUEST_BYTES = 1_000_000
+"""Largest request body: an upload is at most 100 kB, a third more as base64, and an update
+request of the full-car callback is a few kB."""
+
+WILDCARDS = ('["ALL"]', '["MATCH"]', '["ALLSMALLER"]')
+
+
+class BadRequestPayload(Exception):
+    """A request that no page of this app sends; the message says what is wrong."""
+
+
+def _type(value: Any) -> str:
+    return type(value).__name__
+
+
+def number_or_empty(name: str, value: Any) -> float | None:
+    """A number box's value: a finite number, or None for an empty box. JSON from a browser
+    holds no NaN or infinity, and a slider sends no text."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise BadRequestPayload(f"{name} must be a number, got {_type(value)}")
+    try:
+        finite = math.isfinite(value)
+    except OverflowError:  # an integer beyond the float range
+        finite = False
+    if not finite:
+        raise BadRequestPayload(f"{name} must be a finite number")
+    return value
+
+
+def choice(name: str, value: Any, allowed: Iterable[str]) -> str:
+    """One of a menu's or radio group's values."""
+    allowed = tuple(allowed)
+    if not isinstance(value, str) or value not in allowed:
+        raise BadRequestPayload(f"{name} must be one of {', '.join(allowed)}")
+    return value
+
+
+def choices(name: str, values: Any, allowed: Iterable[str]) -> tuple[str, ...]:
+    """The values of a multi-select (None or a list without repeats) as a tuple."""
+    if values is None:
+        return ()
+    if not isinstance(values, list):
+        raise BadRequestPayload(f"{name} must be a list, got {_type(values)}")
+    picked = tuple(choice(name, value, allowed) for value in values)
+    if len(set(picked)) != len(picked):
+        raise BadRequestPayload(f"{name} names a value more than once")
+    return picked
+
+
+def flag(name: str, value: Any) -> bool:
+    if value is not None and not isinstance(value, bool):
+        raise BadRequestPayload(f"{name} must be true or false, got {_type(value)}")
+    return bool(value)
+
+
+def text(name: str, value: Any) -> str | None:
+    if value is not None and not isinstance(value, str):
+        raise BadRequestPayload(f"{name} must be text, got {_type(value)}")
+    return value
+
+
+def control_names(kind: str, control_ids: Any, fields: Iterable[str]) -> list[str]:
+    """The field names of a pattern-matching group's ids: one id {"type": kind, "name": field}
+    for each field, in any order."""
+    fields = tuple(fields)
+    if not isinstance(control_ids, list):
+        raise BadRequestPayload(f"the {kind} controls' ids must be a list, got {_type(control_ids)}")
+    names = []
+    for control_id in control_ids:
+        if not isinstance(control_id, dict) or control_id.keys() != {"type", "name"} or control_id["type"] != kind:
+            raise BadRequestPayload(f"not the id of a {kind} control: {control_id!r:.80}")
+        names.append(control_id["name"])
+    if len(names) != len(fields) or set(names) != set(fields):
+        raise BadRequestPayload(f"the {kind} controls must be {', '.join(fields)}, each once")
+    return names
+
+
+def named_values(kind: str, control_ids: Any, values: Any, fields: Iterable[str]) -> dict[str, float | None]:
+    """{field: value} of a pattern-matching group of number controls."""
+    names = control_names(kind, control_ids, fields)
+    if not isinstance(values, list) or len(values) != len(names):
+        raise BadRequestPayload(f"the {kind} controls must send {len(names)} values")
+    return {name: number_or_empty(f"{kind} {name}", value) for name, value in zip(names, values, strict=True)}
+
+
+def frequency_range(value: Any, low: float = -2.0, high: float = 3.0) -> tuple[float, float]:
+    """The frequency slider's [log10 f_min, log10 f_max], inside the slider's range."""
+    if not isinstance(value, list) or len(value) != 2:
+        raise BadRequestPayload("the frequency range must be a list of two numbers")
+    ends = [number_or_empty("the frequency range", end) for end in value]
+    if any(end is None or not low <= end <= high for end in ends):
+        raise BadRequestPayload(f"the frequency range must lie in [{low:g}, {high:g}] (log10 Hz)")
+    return ends[0], ends[1]
+
+
+def phase_checked(value: Any) -> bool:
+    """The phase checklist: [] or ["phase"] (None before it is first set)."""
+    if value is None or value == []:
+        return False
+    if value == ["phase"]:
+        return True
+    raise BadRequestPayload('show-phase must be [] or ["phase"]')
+
+
+def stored_design(name: str, data: Any, *, required: bool = True) -> Design | None:
+    """The design a store holds, checked as a design file is (the store is written by the
+    server, but a hand-made request may send anything in its place)."""
+    if data is None and not required:
+        return None
+    try:
+        return design_from_dict(data)
+    except DesignFormatError as error:
+        raise BadRequestPayload(f"{name} does not hold a design: {error}") from None
+
+
+def stored_view(data: Any) -> View | None:
+    """A view as `dataclasses.asdict(View)` stores it, or None."""
+    if data is None:
+        return None
+    fields = {"input_mode", "scale", "show_phase", "f_min_hz", "f_max_hz", "tire_load_unit"}
+    if not isinstance(data, dict) or data.keys() != fields or not isinstance(data["show_phase"], bool):
+        raise BadRequestPayload("the pending view is not a view")
+    for key in ("f_min_hz", "f_max_hz"):
+        if number_or_empty(key, data[key]) is None:
+            raise BadRequestPayload(f"the pending view's {key} must be a number")
+    try:
+        return View(**data)
+    except DesignFormatError as error:
+        raise BadRequestPayload(f"the pending view is not a view: {error}") from None
+
+
+# --- the shape of an update request ---------------------------------------------------------
+
+
+def _pattern(spec_id: str) -> tuple[str | dict, str | None]:
+    """(id, kind) of a dependency: kind "list" for ALL / ALLSMALLER ids, "one" for MATCH, None
+    for a plain id."""
+    if not spec_id.startswith("{"):
+        return spec_id, None
+    pattern = json.loads(spec_id)
+    wild = {json.dumps(v) for v in pattern.values() if isinstance(v, list)}
+    if not wild & set(WILDCARDS):
+        return pattern, None
+    return pattern, "one" if wild == {'["MATCH"]'} else "list"
+
+
+def _matches(pattern: str | dict, component_id: Any) -> bool:
+    if not isinstance(pattern, dict):
+        return component_id == pattern
+    return (
+        isinstance(component_id, dict)
+        and component_id.keys() == pattern.keys()
+        and all(isinstance(v, list) or component_id[k] == v for k, v in pattern.items())
+    )
+
+
+def _check_entry(spec: dict, entry: Any, where: str, expanded: dict) -> None:
+    pattern, kind = _pattern(spec["id"])
+    items = entry if kind == "list" else [entry]
+    if kind == "list" and not isinstance(entry, list):
+        raise BadRequestPayload(f"{where} {spec['id']}.{spec['property']} must be a list")
+    for item in items:
+        if (
+            not isinstance(item, dict)
+            or not _matches(pattern, item.get("id"))
+            or item.get("property") != spec["property"]
+        ):
+            raise BadRequestPayload(f"{where} do not match the callback at {spec['id']}.{spec['property']}")
+    if kind == "list" and '["ALL"]' in spec["id"]:
+        found = [item["id"] for item in items]
+        if expanded.setdefault(spec["id"], found) != found:
+            raise BadRequestPayload(f"{spec['id']} is expanded to different components in one request")
+
+
+def check_update_request(body: Any, callback_map: dict) -> None:
+    """A body posted to `_dash-update-component` has the shape the renderer gives it: a known
+    callback, and its outputs, inputs and state, each matching the callback's dependency (a list
+    for an ALL pattern, every ALL pattern expanded to the same components throughout)."""
+    if not isinstance(body, dict):
+        raise BadRequestPayload("the request body must be a JSON object")
+    if "streamDownlink" in body or "streamCancel" in body:
+        return  # Dash's own stream requests: it answers them itself
+    output = body.get("output")
+    if not isinstance(output, str) or output not in callback_map:
+        raise BadRequestPayload("no such callback output")
+    callback = callback_map[output]
+    changed = body.get("changedPropIds", [])
+    if not isinstance(changed, list) or not all(isinstance(p, str) for p in changed):
+        raise BadRequestPayload("changedPropIds must be a list of strings")
+    expanded: dict[str, list] = {}
+    for key, specs in (("inputs", callback["inputs"]), ("state", callback["state"])):
+        entries = body.get(key, [])
+        if not isinstance(entries, list) or len(entries) != len(specs):
+            raise BadRequestPayload(f"'{key}' must list the callback's {len(specs)} {key}")
+        for spec, entry in zip(specs, entries, strict=True):
+            _check_entry(spec, entry, key, expanded)
+    if callback.get("no_output"):
+        return
+    output_specs = [
+        {"id": part.rsplit(".", 1)[0], "property": part.rsplit(".", 1)[1]}
+        for part in (output[2:-2].split("...") if output.startswith("..") else [output])
+    ]
+    outputs = body.get("outputs")
+    if output.startswith(".."):
+        if not isinstance(outputs, list) or len(outputs) != len(output_specs):
+            raise BadRequestPayload(f"'outputs' must list the callback's {len(output_specs)} outputs")
+    else:
+        outputs = [outputs]
+    for spec, entry in zip(output_specs, outputs, strict=True):
+        _check_entry(spec, entry, "outputs", expanded)
+
+
+def protect(app: dash.Dash) -> None:
+    """Limit request bodies, check update requests before Dash reads them, and answer
+    `BadRequestPayload` (from that check or from a callback) with HTTP 400."""
+    server = app.server
+    server.config["MAX_CONTENT_LENGTH"] = MAX_REQUEST_BYTES
+    update_path = app.config.routes_pathname_prefix + "_dash-update-component"
+
+    @server.before_request
+    def _check_update_request():
+        request = flask.request
+        if request.method != "POST" or request.path != update_path:
+            return
+        if "gzip" in request.headers.get("Content-Encoding", ""):
+            try:
+                body = decompress_payload(request.get_data())
+            except ValueError:
+                raise BadRequestPayload("the compressed request body cannot be read") from None
+        else:
+            try:
+                body = request.get_json(silent=True)
+            except RecursionError:
+                raise BadRequestPayload("the request body is nested far too deeply") from None
+        check_update_request(body, app.callback_map)
+
+    @server.errorhandler(BadRequestPayload)
+    def _bad_request(error: BadRequestPayload):
+        return flask.Response(f"Bad request: {error}", status=400, mimetype="text/plain")
