@@ -108,8 +108,10 @@ def _mode_row(name: str, group: list[_Candidate], coordinates: tuple[str, ...], 
         natural = float(np.sqrt(abs(s1 * s2)))
         damped = 0.0
         ratio = -(s1 + s2) / (2 * natural)
-        slow = min(group, key=lambda c: abs(c.eigenvalues[0]))
-        shape, energy, eigenvalues = slow.shape, slow.energy, (complex(s1), complex(s2))
+        # Of the two real roots' shapes, the one that is most this mode's own says most about it
+        # (with heavy relative damping one root of "wheel hop" moves the body almost alone).
+        own = max(group, key=lambda c: c.energy[index])
+        shape, energy, eigenvalues = own.shape, own.energy, (complex(s1), complex(s2))
     row = {
         "name": name,
         "natural_freq_hz": natural / (2 * np.pi),
