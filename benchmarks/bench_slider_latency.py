@@ -5,7 +5,8 @@ redrawn, with the default view (issue 3's target: median < 60 ms, 95th percentil
 
 Starts `app.py` on a free loopback port, drives Debian's Chromium headless through chromedriver,
 and for each press records in the page (performance.now()) the keydown, the update request's
-start and end, and every figure's 'plotly_afterplot'. A press is done when every full-car figure
+start and end, and every figure's 'plotly_afterplot' (a full redraw) or 'plotly_animated' (a
+patch drawn by Plotly.animate, traces only). A press is done when every full-car figure
 has redrawn, no request is in flight and nothing has happened for a while; its latency is
 keydown to the last afterplot. Then it times the update callback's Python function directly
 for the same designs (server-side compute, without HTTP or JSON). Not a pytest test.
@@ -63,11 +64,15 @@ document.addEventListener('keydown', () => { bench.keydown = performance.now(); 
 for (const group of groups) {
     const id = JSON.stringify({name: group, type: 'figure'});
     const gd = document.getElementById(id).querySelector('.js-plotly-plot');
-    gd.on('plotly_afterplot', () => {
-        const t = performance.now();
-        bench.afterplots.push({group: group, t: t});
-        bench.last = t;
-    });
+    // A full redraw (Plotly.react) ends in 'plotly_afterplot'; a patch drawn by dcc.Graph's
+    // animate (Plotly.animate, traces only) in 'plotly_animated'.
+    for (const event of ['plotly_afterplot', 'plotly_animated']) {
+        gd.on(event, () => {
+            const t = performance.now();
+            bench.afterplots.push({group: group, t: t, event: event});
+            bench.last = t;
+        });
+    }
 }
 const fetch0 = window.fetch;
 window.fetch = function(resource) {
@@ -209,6 +214,7 @@ def measure_browser(url: str, sliders: tuple[str, ...], presses: int, warmup: in
                         "after_response": last_plot - first["end"],
                         "requests": len(updates),
                         "afterplots": len(result["afterplots"]),
+                        "animated": sum(a["event"] == "plotly_animated" for a in result["afterplots"]),
                     }
                 )
     return records[: max(presses, 1)]
@@ -223,7 +229,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     from dash._utils import AttributeDict
 
     import vehicle_model as vm
-    from components import callbacks, layout
+    from components import callbacks, figures, layout
     from components.controls import nice_step
     from components.design import DEFAULT_DESIGN
 
@@ -238,11 +244,12 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     for name in sliders:
         rates = dataclasses.asdict(DEFAULT_DESIGN.rates)
         step = nice_step(specs[name].slider_max - specs[name].slider_min)
+        shown = DEFAULT_DESIGN.to_dict()  # the design store: the design drawn before the press
         for _ in range(per_slider):
             rates[name] += step
             prop_id = json.dumps({"name": name, "type": "rate"}, separators=(",", ":")) + ".value"
 
-            def call(rates=rates, prop_id=prop_id, name=name):
+            def call(rates=rates, prop_id=prop_id, name=name, shown=shown):
                 context_value.set(AttributeDict(triggered_inputs=[{"prop_id": prop_id, "value": rates[name]}]))
                 return callbacks.update_full_car(
                     [rates[n] for n in rate_names],
@@ -252,11 +259,13 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
                     [],
                     rate_ids,
                     vehicle_ids,
+                    shown,
                 )
 
             start = time.perf_counter()
             outputs = copy_context().run(call)
             middle = time.perf_counter()
+            shown = outputs[len(figures.FIGURE_GROUPS) + 5]
             json.dumps(
                 [o.to_plotly_json() if isinstance(o, dash.Patch) else o for o in outputs],
                 cls=plotly.utils.PlotlyJSONEncoder,
@@ -297,7 +306,8 @@ def main() -> None:
     print(f"    response -> last redraw  {summary([r['after_response'] for r in records])}")
     print(
         f"  update requests per press: {statistics.mean(r['requests'] for r in records):.1f}, "
-        f"afterplot events per press: {statistics.mean(r['afterplots'] for r in records):.1f}"
+        f"redraw events per press: {statistics.mean(r['afterplots'] for r in records):.1f} "
+        f"(of them plotly_animated: {statistics.mean(r['animated'] for r in records):.1f})"
     )
     print("Server side, update_full_car called directly (new design each call), ms:")
     print(f"  callback                   {summary(server['callback'])}")

@@ -35,10 +35,11 @@ from .design import (
     design_to_query,
 )
 from .export import curves_frame, html_report
-from .figures import FIGURE_GROUPS, bode_patch, figure_spec, full_car_curves
+from .figures import FIGURE_GROUPS, bode_patch, figure_labels, figure_spec, full_car_curves
 from .layout import (
     FULL_CAR_PRESETS,
     QUARTER_CAR_PRESETS,
+    comparison_curves,
     conventional_values,
     full_car_figures,
     quarter_car_figure,
@@ -143,6 +144,7 @@ def _overlays(names) -> tuple[str, ...]:
     _control(ids.RATE, "min", Output, allow_duplicate=True),
     _control(ids.RATE, "max", Output, allow_duplicate=True),
     Output(ids.CONVENTIONAL_EQUIVALENT, "children"),
+    *[Output(ids.figure(group), "animate") for group in FIGURE_GROUPS],
     _control(ids.RATE, "value"),
     _control(ids.VEHICLE, "value"),
     *VIEW_INPUTS,
@@ -167,8 +169,9 @@ def update_full_car(
     vehicle_ids,
     shown=None,
 ):
-    """Compute the design once; patch the current curves after a slider move, redraw whole
-    figures after anything else (view, baseline, overlays). Coupling slider ranges are sent
+    """Compute the design once; patch the current curves after a slider move (drawn by
+    dcc.Graph's animate, traces only), redraw whole figures after anything else (view,
+    baseline, overlays) or when a move changes a title or legend name (`_same_labels`). Coupling slider ranges are sent
     only where they differ from those of the design shown (`shown`, the design store), so
     that a slider move re-renders no other slider."""
     rates = payload.named_values(ids.RATE, rate_ids, rate_values, RATE_FIELDS)
@@ -189,6 +192,7 @@ def update_full_car(
             [no_update] * n_rates,
             [no_update] * n_rates,
             no_update,
+            *[no_update] * len(FIGURE_GROUPS),
         )
 
     try:
@@ -200,9 +204,16 @@ def update_full_car(
     only_sliders = all(t.startswith("{") for t in triggers)
     try:
         results = full_car_results(design, view.f_min_hz, view.f_max_hz)
-        if only_sliders:
-            current = full_car_curves(results)
-            figures = [bode_patch(figure_spec(group, view), view, current) for group in FIGURE_GROUPS]
+        current = full_car_curves(results)
+        specs = [figure_spec(group, view) for group in FIGURE_GROUPS]
+        patchable = only_sliders and _same_labels(specs, view, current, previous)
+        if patchable:
+            others = comparison_curves(view, baseline, overlays)
+            figures = [bode_patch(spec, view, current, others) for spec in specs]
+        elif only_sliders and previous is None:
+            # No design store (a hand-made request; the page always sends it): a plain patch,
+            # applied by a full Plotly.react.
+            figures = [bode_patch(spec, view, current) for spec in specs]
         else:
             built = full_car_figures(design, view, baseline, overlays)
             figures = [built[group] for group in FIGURE_GROUPS]
@@ -230,7 +241,22 @@ def update_full_car(
         "Conventional equivalent: " + ", ".join(f"{k} {v:.0f}" for k, v in equivalent.items())
         if equivalent
         else "The current modal design has no conventional equivalent (interconnection or coupling beyond it).",
+        *[patchable] * len(FIGURE_GROUPS),
     )
+
+
+def _same_labels(specs, view: View, current, previous: Design | None) -> bool:
+    """Whether the titles and legend names of the design shown stay as they are: a patch is
+    applied by redrawing the traces only (dcc.Graph's animate), which leaves the text as drawn,
+    so a move that changes it (a design turning unstable, a cross term becoming exactly zero)
+    sends whole figures instead."""
+    if previous is None:
+        return False
+    try:
+        shown = full_car_curves(full_car_results(previous, view.f_min_hz, view.f_max_hz))
+    except ANALYSIS_ERRORS:
+        return False
+    return all(figure_labels(spec, view, current) == figure_labels(spec, view, shown) for spec in specs)
 
 
 @callback(

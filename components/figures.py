@@ -8,6 +8,7 @@ only their new arrays (`bode_patch`) while baselines and overlays stay in the br
 from __future__ import annotations
 
 import base64
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -147,12 +148,12 @@ class TraceSpec:
 
 def trace_specs(spec: FigureSpec, view: View) -> list[TraceSpec]:
     traces = []
-    for col, panel in enumerate(spec.panels, start=1):
-        for k, channel in enumerate(panel.channels):
-            color = COLORS[k % len(COLORS)]
-            traces.append(TraceSpec(channel, panel, "magnitude", 1, col, color))
-            if view.show_phase:
-                traces.append(TraceSpec(channel, panel, "phase", 2, col, color))
+    channels = [(col, panel, channel) for col, panel in enumerate(spec.panels, start=1) for channel in panel.channels]
+    for k, (col, panel, channel) in enumerate(channels):
+        color = COLORS[k % len(COLORS)]  # one colour per channel across the figure: the legend is shared
+        traces.append(TraceSpec(channel, panel, "magnitude", 1, col, color))
+        if view.show_phase:
+            traces.append(TraceSpec(channel, panel, "phase", 2, col, color))
     return traces
 
 
@@ -276,12 +277,17 @@ def bode_figure(
                 col=trace.col,
             )
     _style_axes(figure, spec, view, rows)
+    others = [curves for _suffix, curves, _style, is_current in sets if not is_current]
+    for axis, axis_range in y_ranges(spec, view, current, others).items():
+        figure.layout[axis].range = axis_range
     figure.update_layout(
         title={"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
         template=TEMPLATE,
-        margin={"l": 64, "r": 16, "t": 64, "b": 48},
-        height=300 + (170 if view.show_phase else 0),
-        legend={"orientation": "h", "y": -0.22 if not view.show_phase else -0.14, "x": 0},
+        # The legend goes below the x axis title (about 60 px under the plot area), with room
+        # for two rows of entries in the bottom margin.
+        margin={"l": 64, "r": 16, "t": 64, "b": 110},
+        height=380 + (170 if view.show_phase else 0),
+        legend={"orientation": "h", "yanchor": "top", "y": -0.3 if not view.show_phase else -0.17, "x": 0},
         hovermode="closest",
         uirevision=f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
     )
@@ -309,10 +315,59 @@ def _style_axes(figure: go.Figure, spec: FigureSpec, view: View, rows: int) -> N
             )
 
 
-def bode_patch(spec: FigureSpec, view: View, current: Curves) -> Patch:
+def _axis_name(trace: TraceSpec, spec: FigureSpec) -> str:
+    """The layout key of a trace's y axis, numbered as `make_subplots` numbers them (row-major)."""
+    index = (trace.row - 1) * len(spec.panels) + trace.col
+    return "yaxis" if index == 1 else f"yaxis{index}"
+
+
+RANGE_STEPS = {"log": 0.25, "db": 5.0, "phase": 30.0}
+"""Grid a y range snaps outward to (decades, dB, degrees): a slider step seldom moves a snapped
+range, so most moves leave the axes alone (and a user's zoom, which a changed range replaces)."""
+
+
+def _snapped_range(low: float, high: float, step: float) -> list[float]:
+    margin = 0.04 * max(high - low, step)
+    return [step * math.floor((low - margin) / step), step * math.ceil((high + margin) / step)]
+
+
+def y_ranges(
+    spec: FigureSpec, view: View, current: Curves, others: list[Curves] | tuple[Curves, ...] = ()
+) -> dict[str, list[float]]:
+    """Each y axis's range in axis units (log10 for a log axis), from the finite values of every
+    design drawn on it, snapped to `RANGE_STEPS`. Explicit rather than autoranged, since a slider
+    move redraws the traces only (`bode_patch`, dcc.Graph's animate) and that does not autorange.
+    An axis with nothing finite to show is left out (autoranged)."""
+    extremes: dict[str, list[float]] = {}
+    kinds: dict[str, str] = {}
+    for trace in trace_specs(spec, view):
+        axis = _axis_name(trace, spec)
+        kinds[axis] = "phase" if trace.quantity == "phase" else view.scale
+        for curves in (current, *others):
+            _x, y = _channel_values(trace, curves, view)
+            if kinds[axis] == "log":
+                y = y[y > 0]
+                y = np.log10(y) if y.size else y
+            y = y[np.isfinite(y)]
+            if y.size:
+                low, high = extremes.get(axis, [math.inf, -math.inf])
+                extremes[axis] = [min(low, float(y.min())), max(high, float(y.max()))]
+    return {axis: _snapped_range(low, high, RANGE_STEPS[kinds[axis]]) for axis, (low, high) in extremes.items()}
+
+
+def figure_labels(spec: FigureSpec, view: View, current: Curves) -> tuple[str, ...]:
+    """The title and the current design's legend names: what a trace-only redraw leaves as drawn."""
+    return (_title(spec, current), *(_trace_name(trace, current) for trace in trace_specs(spec, view)))
+
+
+def bode_patch(
+    spec: FigureSpec, view: View, current: Curves, others: list[Curves] | tuple[Curves, ...] | None = None
+) -> Patch:
     """Only the current design's arrays, names and the title, for a figure already drawn by
-    `bode_figure` with the same spec and view. The names go too, since a slider can make a
-    cross term exactly zero (a fore/aft symmetric car) or no longer so."""
+    `bode_figure` with the same spec and view; with `others` (the baseline's and overlays'
+    curves drawn, possibly none), the y ranges too (`y_ranges`), which a patch drawn by
+    Plotly.animate needs. The names go too, since a slider can make a cross term exactly zero
+    (a fore/aft symmetric car) or no longer so."""
     patch = Patch()
     for index, trace in enumerate(trace_specs(spec, view)):
         x, y = _channel_values(trace, current, view)
@@ -323,6 +378,9 @@ def bode_patch(spec: FigureSpec, view: View, current: Curves) -> Patch:
         patch["data"][index]["legendgroup"] = name
         patch["data"][index]["hovertemplate"] = _hovertemplate(name, trace, view)
     patch["layout"]["title"]["text"] = _title(spec, current)
+    if others is not None:
+        for axis, axis_range in y_ranges(spec, view, current, others).items():
+            patch["layout"][axis]["range"] = axis_range
     return patch
 
 

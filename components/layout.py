@@ -210,20 +210,26 @@ def action_bar() -> html.Div:
     )
 
 
+def comparison_curves(view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()) -> list[Curves]:
+    """The curves drawn beside the current design's: the baseline's, then each overlay's."""
+    designs = ([baseline] if baseline else []) + [Design.from_preset(FULL_CAR_PRESETS[name]) for name in overlays]
+    return [full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz)) for design in designs]
+
+
 def full_car_figures(
     design: Design, view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()
 ) -> dict:
     current = full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz))
-    base = full_car_curves(full_car_results(baseline, view.f_min_hz, view.f_max_hz)) if baseline else None
-    extra = tuple(
-        (
-            name,
-            full_car_curves(full_car_results(Design.from_preset(FULL_CAR_PRESETS[name]), view.f_min_hz, view.f_max_hz)),
-        )
-        for name in overlays
-    )
+    others = comparison_curves(view, baseline, overlays)
+    base = others[0] if baseline else None
+    extra = tuple(zip(overlays, others[1:] if baseline else others, strict=True))
     return {group: bode_figure(figure_spec(group, view), view, current, base, extra) for group in FIGURE_GROUPS}
 
+
+TRACE_ONLY_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
+"""How dcc.Graph applies a slider move's patch while its `animate` is on (`update_full_car` turns
+it on for patches, off for whole figures): Plotly.animate redraws the traces only, no full
+Plotly.react; the patch carries the y ranges, since that path does not autorange."""
 
 PLOT_TABS = (
     ("body", "Body & driver", ("body", "driver")),
@@ -254,6 +260,8 @@ def plot_tabs(figures: dict) -> dcc.Tabs:
                             id=ids.figure(group),
                             figure=figures[group],
                             config=graph_config(group),
+                            animate=False,
+                            animation_options=TRACE_ONLY_ANIMATION,
                             className=f"figure figure-{group}",
                         )
                         for group in groups

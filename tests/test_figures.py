@@ -30,6 +30,7 @@ from components.figures import (
     figure_spec,
     full_car_curves,
     trace_specs,
+    y_ranges,
 )
 from components.results import full_car_results
 
@@ -334,6 +335,40 @@ def test_patch_names_follow_a_cross_term_that_becomes_zero():
     assert operations["data", 1, "name"] == "pitch (cross) ≡ 0"
     operations = patch_operations(bode_patch(spec, view, curves_of(fore_aft_symmetric_car(0.3), view)))
     assert operations["data", 1, "name"] == "pitch (cross)"
+
+
+@pytest.mark.parametrize("view_name", list(VIEWS))
+@pytest.mark.parametrize("group", FIGURE_GROUPS)
+def test_patch_y_ranges_hold_every_design_drawn(group, view_name):
+    """A patch drawn by Plotly.animate (traces only, no autorange) sets each y axis's range;
+    it must hold the current design's curves and the baseline's, which the patch does not carry,
+    and be the range a full redraw of the same designs has."""
+    view = VIEWS[view_name]
+    spec = figure_spec(group, view)
+    current, baseline = curves_of(SKYHOOK, view), curves_of(SEDAN, view)
+    operations = patch_operations(bode_patch(spec, view, current, [baseline]))
+    ranges = {location[1]: value for location, value in operations.items() if location[0] == "layout"}
+    ranges.pop("title")
+    assert ranges == y_ranges(spec, view, current, [baseline])
+    full = figure_of(group, view, SKYHOOK, baseline=curves_of(SEDAN, view))
+    for trace in full.data:
+        axis = "yaxis" + trace.yaxis[1:]
+        _x, y = arrays(trace)
+        y = y[np.isfinite(y)]
+        if full.layout[axis].range is None:  # nothing finite on the axis: autoranged
+            assert axis not in ranges and y.size == 0
+            continue
+        low, high = full.layout[axis].range
+        assert list(full.layout[axis].range) == ranges[axis]
+        if full.layout[axis].type == "log":
+            y = np.log10(y[y > 0])
+        assert np.all((low <= y) & (y <= high)), (axis, trace.name)
+
+
+def test_a_patch_without_the_designs_drawn_leaves_the_ranges_alone():
+    view = View()
+    operations = patch_operations(bode_patch(figure_spec("body", view), view, curves_of(SKYHOOK, view)))
+    assert not any(location[0] == "layout" and location[1].startswith("yaxis") for location in operations)
 
 
 # --- unstable designs --------------------------------------------------------------------
