@@ -83,5 +83,6 @@ ROAD_COHERENCE = "road-coherence"
 ROAD_SCORECARD = "road-scorecard"
 ROAD_SPECTRA = "road-spectra-figure"
 ROAD_STATUS = "road-status"
+ROAD_DESIGN = "road-design-store"  # the design, passed on only while the road tab is open
 TRADEOFF_PARAMETER = "tradeoff-parameter"
 TRADEOFF_FIGURE = "tradeoff-figure"

@@ -3,7 +3,7 @@ sweep never slows the Bode plots down)."""
 
 from __future__ import annotations
 
-from dash import Input, Output, callback, no_update
+from dash import Input, Output, State, callback, clientside_callback, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -14,6 +14,21 @@ from .road_view import make_road, road_outputs
 
 ROAD_TAB = "road"
 
+# Pure plumbing, so it runs in the browser: pass a design change on to the road view only
+# while its tab is open (a preset chosen there), so that a slider move on the full-car tab
+# costs no request here. The view reads the design itself when its tab opens.
+clientside_callback(
+    """
+    function(design, tab) {
+        return tab === "road" ? design : window.dash_clientside.no_update;  // "road": ROAD_TAB
+    }
+    """,
+    Output(ids.ROAD_DESIGN, "data"),
+    Input(ids.DESIGN, "data"),
+    State(ids.TABS, "value"),
+    prevent_initial_call=True,
+)
+
 
 @callback(
     Output(ids.ROAD_SCORECARD, "children"),
@@ -21,14 +36,15 @@ ROAD_TAB = "road"
     Output(ids.TRADEOFF_FIGURE, "figure"),
     Output(ids.ROAD_STATUS, "children"),
     Input(ids.TABS, "value"),
-    Input(ids.DESIGN, "data"),
     Input(ids.BASELINE, "data"),
     Input(ids.ROAD_CLASS, "value"),
     Input(ids.ROAD_SPEED, "value"),
     Input(ids.ROAD_COHERENCE, "value"),
     Input(ids.TRADEOFF_PARAMETER, "value"),
+    Input(ids.ROAD_DESIGN, "data"),
+    State(ids.DESIGN, "data"),
 )
-def update_road_view(tab, design_data, baseline_data, road_class, speed_kmh, coherence, parameter):
+def update_road_view(tab, baseline_data, road_class, speed_kmh, coherence, parameter, _road_design, design_data):
     if payload.text("view-tabs", tab) != ROAD_TAB:
         raise PreventUpdate
     design = payload.stored_design("design-store", design_data)

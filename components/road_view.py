@@ -255,6 +255,7 @@ def road_tab() -> html.Div:
                     ),
                 ],
             ),
+            dcc.Store(id=ids.ROAD_DESIGN),
             html.Div(id=ids.ROAD_STATUS, className="status"),
             html.Div(
                 className="road-grid",
