@@ -36,23 +36,13 @@ from components.layout import PLOT_TABS
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))  # the browser flags the tests use
+
+from chromium import CHROMIUM_FLAGS, HEADLESS_FLAGS  # noqa: E402
 
 DEFAULT_SLIDERS = ("heave_stiffness", "pitch_damping", "roll_warp_stiffness")
 FIGURE_GROUPS = PLOT_TABS[0][2]
 """The figures of the default view (the first plot tab): the only ones drawn, so the only ones redrawn."""
-CHROMIUM_FLAGS = (
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-dev-shm-usage",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--disable-quic",
-    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE localhost , EXCLUDE 127.0.0.1",
-    "--window-size=1400,1000",
-)
 SETTLE_MS = 250
 """A press is over once nothing has happened for this long after the last redraw."""
 
@@ -150,7 +140,7 @@ def chromium():
     os.environ["XDG_CACHE_HOME"] = os.path.join(home, "cache")
     os.environ["XDG_CONFIG_HOME"] = os.path.join(home, "config")
     options = webdriver.ChromeOptions()
-    for flag in CHROMIUM_FLAGS:
+    for flag in HEADLESS_FLAGS + CHROMIUM_FLAGS:
         options.add_argument(flag)
     driver = webdriver.Chrome(options=options)
     try:

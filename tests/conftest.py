@@ -12,6 +12,7 @@ import tempfile
 
 import numpy as np
 import pytest
+from chromium import CHROMIUM_FLAGS
 from reference import SEDAN_CORNERS, SEDAN_NUMBERS, SYMMETRIC_NUMBERS
 from selenium.webdriver import ChromeOptions
 
@@ -52,23 +53,10 @@ atexit.register(shutil.rmtree, _BROWSER_HOME, ignore_errors=True)
 os.environ["XDG_CACHE_HOME"] = os.path.join(_BROWSER_HOME, "cache")
 os.environ["XDG_CONFIG_HOME"] = os.path.join(_BROWSER_HOME, "config")
 
-CHROMIUM_FLAGS = (
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--disable-quic",
-    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE localhost , EXCLUDE 127.0.0.1",
-    "--window-size=1400,1000",
-)
-"""No background requests (the last rule stops any look-up but this machine's), and a window
-wide enough for the page's two-column layout. dash.testing adds --headless (from pytest's
---headless), --no-sandbox, --disable-gpu and --disable-dev-shm-usage itself."""
-
 
 def pytest_setup_options():
     """dash.testing's hook: the ChromeOptions every `dash_duo` browser starts with (a new object
-    each call, since dash.testing adds its own arguments to it)."""
+    each call, since dash.testing adds its own arguments to it: `chromium.HEADLESS_FLAGS`)."""
     options = ChromeOptions()
     for flag in CHROMIUM_FLAGS:
         options.add_argument(flag)
