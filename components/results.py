@@ -60,7 +60,7 @@ def full_car_results(design: Design, f_min_hz: float, f_max_hz: float) -> Design
         stability=stability,
         static_loads_n=np.array(vm.static_tire_loads(vehicle)),
         ride=vm.ride_frequencies(vehicle, suspension),
-        centres=vm.pitch_and_bounce_centres(vehicle, suspension),
+        centres=vm.body_mode_nodes(modes),  # from the modes above: no second eigen-solve
     )
 
 

@@ -36,7 +36,7 @@ from .modal import (
     modal_transform,
     unit_road_inputs,
 )
-from .modes import modes, pitch_and_bounce_centres, stability
+from .modes import body_mode_nodes, modes, pitch_and_bounce_centres, stability
 from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
 from .presets import FullCarPreset, QuarterCarPreset, presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
@@ -108,6 +108,7 @@ __all__ = [
     "Vehicle",
     "axle_wheel_rates",
     "body_corner_jacobian",
+    "body_mode_nodes",
     "channel_unit",
     "comfort_reaction",
     "contact_loss_share",

@@ -184,7 +184,12 @@ def pitch_and_bounce_centres(vehicle: Vehicle, suspension: Suspension) -> dict[s
     node of the heave mode (far from the CG, +/-inf for a pure heave), the pitch centre that
     of the pitch mode (near the CG). Keys: `bounce_centre_x_m`, `pitch_centre_x_m`.
     """
-    frame = modes(vehicle, suspension).set_index("name")
+    return body_mode_nodes(modes(vehicle, suspension))
+
+
+def body_mode_nodes(modes_frame: pd.DataFrame) -> dict[str, float]:
+    """`pitch_and_bounce_centres` from a `modes` frame already computed [m]."""
+    frame = modes_frame.set_index("name")
     centres = {}
     for key, name in (("bounce_centre_x_m", "body heave"), ("pitch_centre_x_m", "body pitch")):
         heave, pitch = frame.at[name, "body_heave"], frame.at[name, "body_pitch"]
