@@ -32,13 +32,13 @@ from pathlib import Path
 
 import numpy as np
 
-from components.layout import PLOT_TABS
-
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))  # the browser flags the tests use
 
 from chromium import CHROMIUM_FLAGS, HEADLESS_FLAGS  # noqa: E402
+
+from components.layout import PLOT_TABS  # noqa: E402
 
 DEFAULT_SLIDERS = ("heave_stiffness", "pitch_damping", "roll_warp_stiffness")
 FIGURE_GROUPS = PLOT_TABS[0][2]
@@ -219,7 +219,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     from dash._utils import AttributeDict
 
     import vehicle_model as vm
-    from components import callbacks, figures, layout
+    from components import callbacks, layout
     from components.controls import nice_step
     from components.design import DEFAULT_DESIGN
 
@@ -229,7 +229,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     vehicle_ids = [{"type": "vehicle", "name": name} for name in vehicle_values]
     view = ["heave", "log", [], [-1.0, 2.0], "N"]
     specs = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
-    timings: dict[str, list[float]] = {"callback": [], "json": []}
+    timings: dict[str, list[float]] = {"callback": [], "json": [], "readouts": []}
     per_slider = -(-presses // len(sliders))
     for name in sliders:
         rates = dataclasses.asdict(DEFAULT_DESIGN.rates)
@@ -241,7 +241,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
 
             def call(rates=rates, prop_id=prop_id, name=name, shown=shown):
                 context_value.set(AttributeDict(triggered_inputs=[{"prop_id": prop_id, "value": rates[name]}]))
-                return callbacks.update_full_car(
+                return callbacks.update_plots(
                     [rates[n] for n in rate_names],
                     list(vehicle_values.values()),
                     *view,
@@ -255,14 +255,17 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
             start = time.perf_counter()
             outputs = copy_context().run(call)
             middle = time.perf_counter()
-            shown = outputs[len(figures.FIGURE_GROUPS) + 5]
+            shown = outputs["design"]
             json.dumps(
-                [o.to_plotly_json() if isinstance(o, dash.Patch) else o for o in outputs],
+                [o.to_plotly_json() if isinstance(o, dash.Patch) else o for o in outputs["figures"]],
                 cls=plotly.utils.PlotlyJSONEncoder,
             )
             end = time.perf_counter()
+            callbacks.update_readouts(shown, None, *view)
+            readouts = time.perf_counter()
             timings["callback"].append(1e3 * (middle - start))
             timings["json"].append(1e3 * (end - middle))
+            timings["readouts"].append(1e3 * (readouts - end))
     return timings
 
 
@@ -299,9 +302,10 @@ def main() -> None:
         f"redraw events per press: {statistics.mean(r['afterplots'] for r in records):.1f} "
         f"(of them plotly_animated: {statistics.mean(r['animated'] for r in records):.1f})"
     )
-    print("Server side, update_full_car called directly (new design each call), ms:")
-    print(f"  callback                   {summary(server['callback'])}")
-    print(f"  JSON of its outputs        {summary(server['json'])}")
+    print("Server side, the callbacks called directly (new design each call), ms:")
+    print(f"  update_plots               {summary(server['callback'])}")
+    print(f"  JSON of its figures        {summary(server['json'])}")
+    print(f"  update_readouts (after)    {summary(server['readouts'])}")
     print(f"Load average (1 min) {load_before:.1f} before, {load_after:.1f} after, on {os.cpu_count()} cores", end="")
     print(": other work on the machine inflated these figures." if max(load_before, load_after) > 1.5 else ".")
     latencies = np.array([r["latency"] for r in records])

@@ -4,7 +4,8 @@ Data flows one way. Everything that loads a design (a preset, reset, an upload, 
 link, the conventional sliders) writes it to the pending-design store; one callback moves
 it into the controls; the controls define the design, which one callback turns into the
 plots. A slider move sends only the current design's arrays (`dash.Patch`); a change of
-view, baseline or overlays redraws whole figures.
+view, baseline or overlays redraws whole figures. Tables and slider ranges follow the design
+store in a second callback, after the plots.
 """
 
 from __future__ import annotations
@@ -134,28 +135,24 @@ def _overlays(names) -> tuple[str, ...]:
 
 
 @callback(
-    *[Output(ids.figure(group), "figure") for group in FIGURE_GROUPS],
-    Output(ids.MODES_TABLE, "children"),
-    Output(ids.DERIVED, "children"),
-    Output(ids.DESIGN_STATUS, "children"),
-    Output(ids.DESIGN_STATUS, "className"),
-    Output(ids.BASELINE_SUMMARY, "children"),
-    Output(ids.DESIGN, "data"),
-    _control(ids.RATE, "min", Output, allow_duplicate=True),
-    _control(ids.RATE, "max", Output, allow_duplicate=True),
-    Output(ids.CONVENTIONAL_EQUIVALENT, "children"),
-    *[Output(ids.figure(group), "animate") for group in FIGURE_GROUPS],
-    _control(ids.RATE, "value"),
-    _control(ids.VEHICLE, "value"),
-    *VIEW_INPUTS,
-    Input(ids.BASELINE, "data"),
-    Input(ids.OVERLAYS, "value"),
-    _control(ids.RATE, "id", State),
-    _control(ids.VEHICLE, "id", State),
-    State(ids.DESIGN, "data"),
+    output={
+        "figures": [Output(ids.figure(group), "figure") for group in FIGURE_GROUPS],
+        "animate": [Output(ids.figure(group), "animate") for group in FIGURE_GROUPS],
+        "design": Output(ids.DESIGN, "data"),
+        "status": Output(ids.DESIGN_STATUS, "children"),
+        "status_class": Output(ids.DESIGN_STATUS, "className"),
+    },
+    inputs=[
+        _control(ids.RATE, "value"),
+        _control(ids.VEHICLE, "value"),
+        *VIEW_INPUTS,
+        Input(ids.BASELINE, "data"),
+        Input(ids.OVERLAYS, "value"),
+    ],
+    state=[_control(ids.RATE, "id", State), _control(ids.VEHICLE, "id", State), State(ids.DESIGN, "data")],
     prevent_initial_call=True,
 )
-def update_full_car(
+def update_plots(
     rate_values,
     vehicle_values,
     input_mode,
@@ -169,31 +166,25 @@ def update_full_car(
     vehicle_ids,
     shown=None,
 ):
-    """Compute the design once; patch the current curves after a slider move (drawn by
-    dcc.Graph's animate, traces only), redraw whole figures after anything else (view,
-    baseline, overlays) or when a move changes a title or legend name (`_same_labels`). Coupling slider ranges are sent
-    only where they differ from those of the design shown (`shown`, the design store), so
-    that a slider move re-renders no other slider."""
+    """Compute the design once and draw it: patch the current curves after a slider move
+    (drawn by dcc.Graph's animate, traces only); redraw whole figures after anything else
+    (view, baseline, overlays) or when a move changes a title or legend name (`_same_labels`).
+    This is all a slider move waits for: the design store it writes sets off the tables and
+    slider ranges (`update_readouts`) once the plots are drawn."""
     rates = payload.named_values(ids.RATE, rate_ids, rate_values, RATE_FIELDS)
     vehicle = payload.named_values(ids.VEHICLE, vehicle_ids, vehicle_values, VEHICLE_FIELDS)
     baseline, overlays = _baseline(baseline_data), _overlays(overlays)
     previous = payload.stored_design("design-store", shown, required=False)
 
-    def not_applied(message: str) -> tuple:
-        n_rates = len(rate_ids)
-        return (
-            *[no_update] * len(FIGURE_GROUPS),
-            no_update,
-            no_update,
-            f"Not applied: {message}",
-            "status error",
-            no_update,
-            no_update,
-            [no_update] * n_rates,
-            [no_update] * n_rates,
-            no_update,
-            *[no_update] * len(FIGURE_GROUPS),
-        )
+    def not_applied(message: str) -> dict:
+        unchanged = [no_update] * len(FIGURE_GROUPS)
+        return {
+            "figures": unchanged,
+            "animate": unchanged,
+            "design": no_update,
+            "status": f"Not applied: {message}",
+            "status_class": "status error",
+        }
 
     try:
         design = Design.from_values(vehicle, rates)
@@ -217,32 +208,84 @@ def update_full_car(
         else:
             built = full_car_figures(design, view, baseline, overlays)
             figures = [built[group] for group in FIGURE_GROUPS]
-        baseline_readout = _baseline_readout(results, baseline, view)
     except ANALYSIS_ERRORS as error:
         return not_applied(f"the design cannot be analysed: {error}")
-    bounds = rate_bounds(design.rates)
-    limits = design.rates.coupling_limits()
-    shown_limits = previous.rates.coupling_limits() if previous else {}
-    changed = {name for name, limit in limits.items() if shown_limits.get(name) != limit}
-    mins = [bounds[i["name"]][0] if i["name"] in changed else no_update for i in rate_ids]
-    maxs = [bounds[i["name"]][1] if i["name"] in changed else no_update for i in rate_ids]
-    equivalent = conventional_values(design)
     status, status_class = _status(results.stability)
-    return (
-        *figures,
-        full_car_modes_table(results),
-        derived_quantities(results),
-        status,
-        status_class,
-        baseline_readout,
-        design.to_dict(),
-        mins,
-        maxs,
-        "Conventional equivalent: " + ", ".join(f"{k} {v:.0f}" for k, v in equivalent.items())
+    return {
+        "figures": figures,
+        "animate": [patchable] * len(FIGURE_GROUPS),
+        "design": design.to_dict(),
+        "status": status,
+        "status_class": status_class,
+    }
+
+
+# Plumbing, so it runs in the browser: pass the design on once its plots are drawn. dcc.Graph's
+# animate draws in an animation frame; whatever the design store set off at once (tables, link,
+# road view) would run first and hold the redraw back. The timeout covers a hidden page, which
+# runs no animation frames.
+clientside_callback(
+    """
+    function(design) {
+        return new Promise(function(resolve) {
+            var done = function() { resolve(design); };
+            var timeout = setTimeout(done, 200);
+            requestAnimationFrame(function() {
+                requestAnimationFrame(function() { clearTimeout(timeout); setTimeout(done, 0); });
+            });
+        });
+    }
+    """,
+    Output(ids.DRAWN_DESIGN, "data"),
+    Input(ids.DESIGN, "data"),
+    prevent_initial_call=True,
+)
+
+
+COUPLING_FIELDS = tuple(DEFAULT_DESIGN.rates.coupling_limits())
+"""The coupling rates, whose slider ranges follow the rates they couple."""
+
+
+@callback(
+    output={
+        "modes": Output(ids.MODES_TABLE, "children"),
+        "derived": Output(ids.DERIVED, "children"),
+        "baseline": Output(ids.BASELINE_SUMMARY, "children"),
+        "equivalent": Output(ids.CONVENTIONAL_EQUIVALENT, "children"),
+        "coupling_min": [Output(ids.control(ids.RATE, n), "min", allow_duplicate=True) for n in COUPLING_FIELDS],
+        "coupling_max": [Output(ids.control(ids.RATE, n), "max", allow_duplicate=True) for n in COUPLING_FIELDS],
+    },
+    inputs=[Input(ids.DRAWN_DESIGN, "data")],
+    state=[State(ids.BASELINE, "data"), *VIEW_STATES],
+    prevent_initial_call=True,
+)
+def update_readouts(design_data, baseline_data, *view_values):
+    """What follows from the design drawn: the modes table, derived quantities, the baseline
+    summary, the conventional equivalent and the coupling slider ranges. A callback of its
+    own, set off once the plots are drawn, so that neither its request nor rendering its
+    outputs stands between a slider move and the redraw (`benchmarks/bench_slider_latency.py`)."""
+    design, baseline = _stored_design(design_data, ids.DRAWN_DESIGN), _baseline(baseline_data)
+    try:
+        view = view_from_controls(*view_values)
+    except ValueError:  # the design store only follows a view that shows something
+        raise PreventUpdate from None
+    try:
+        results = full_car_results(design, view.f_min_hz, view.f_max_hz)
+        baseline_readout = _baseline_readout(results, baseline, view)
+    except ANALYSIS_ERRORS:  # a stored design the plots could not draw either (a hand-made request)
+        raise PreventUpdate from None
+    bounds = rate_bounds(design.rates)
+    equivalent = conventional_values(design)
+    return {
+        "modes": full_car_modes_table(results),
+        "derived": derived_quantities(results),
+        "baseline": baseline_readout,
+        "equivalent": "Conventional equivalent: " + ", ".join(f"{k} {v:.0f}" for k, v in equivalent.items())
         if equivalent
         else "The current modal design has no conventional equivalent (interconnection or coupling beyond it).",
-        *[patchable] * len(FIGURE_GROUPS),
-    )
+        "coupling_min": [bounds[name][0] for name in COUPLING_FIELDS],
+        "coupling_max": [bounds[name][1] for name in COUPLING_FIELDS],
+    }
 
 
 def _same_labels(specs, view: View, current, previous: Design | None) -> bool:
@@ -424,7 +467,7 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
 @callback(
     Output(ids.ADDRESS_QUERY, "data"),
     Output(ids.SHARE_LINK, "value"),
-    Input(ids.DESIGN, "data"),
+    Input(ids.DRAWN_DESIGN, "data"),
     *VIEW_INPUTS,
     Input(ids.URL_APPLIED, "data"),
     State(ids.URL, "href"),
@@ -432,7 +475,7 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
 )
 def write_link(design_data, input_mode, scale, phase, freq_range, tire_unit, applied, href):
     """Keep the copyable link, and the query the address bar shows, in step with the design and view."""
-    design, href = _stored_design(design_data), payload.text("url.href", href)
+    design, href = _stored_design(design_data, ids.DRAWN_DESIGN), payload.text("url.href", href)
     if not payload.flag("url-applied-store", applied):
         raise PreventUpdate  # the link has not been read yet: do not overwrite it
     try:

@@ -8,6 +8,7 @@ only their new arrays (`bode_patch`) while baselines and overlays stay in the br
 from __future__ import annotations
 
 import base64
+import functools
 import math
 from dataclasses import dataclass
 
@@ -19,7 +20,7 @@ from plotly.subplots import make_subplots
 import vehicle_model as vm
 
 from .design import View
-from .results import DesignResults
+from .results import CACHE_SIZE, DesignResults
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 OVERLAY_DASHES = ("dot", "dashdot", "longdash", "longdashdot")
@@ -166,8 +167,29 @@ class Curves:
     static_loads_n: np.ndarray | None = None
     status: str = "stable"
 
+    @functools.cached_property
+    def negligible(self) -> np.ndarray:
+        """Where each channel is round-off beside its output's largest response at the same
+        frequency, shape (n_freq, n_outputs, n_inputs); per frequency, so that an undamped
+        resonance's peak does not blank the rest of the band. Empty for an unstable design."""
+        if self.response is None:
+            return np.zeros((0, 0, 0), dtype=bool)
+        magnitude = np.abs(self.response.values)
+        return magnitude <= ROUND_OFF * magnitude.max(axis=2, keepdims=True)
 
+    @functools.cached_property
+    def exact_zeros(self) -> np.ndarray:
+        """Which channels the design leaves exactly zero (round-off at every frequency), shape
+        (n_outputs, n_inputs)."""
+        return self.negligible.all(axis=0)
+
+    def channel_negligible(self, channel: Channel) -> np.ndarray:
+        return self.negligible[(slice(None), *self.response.channel_index(channel.output, channel.input))]
+
+
+@functools.lru_cache(maxsize=CACHE_SIZE)
 def full_car_curves(results: DesignResults) -> Curves:
+    """The design's curves; cached with its results, so that the masks above are computed once."""
     return Curves(results.response, results.static_loads_n, results.stability.message)
 
 
@@ -177,7 +199,7 @@ def _channel_values(trace: TraceSpec, curves: Curves, view: View) -> tuple[np.nd
     if response is None:
         return np.array([]), np.array([])
     values = response[trace.channel.output, trace.channel.input]
-    negligible = _negligible(response, trace.channel, values)
+    negligible = curves.channel_negligible(trace.channel)
     if trace.quantity == "phase":
         return response.freq_hz, np.where(negligible, np.nan, vm.phase_deg(values))
     if trace.panel.per_static_load:
@@ -193,18 +215,10 @@ ROUND_OFF = 1e-9
 laterally symmetric car due to road heave, say); it is left out of the plot, not drawn as noise."""
 
 
-def _negligible(response: vm.FrequencyResponse, channel: Channel, values: np.ndarray) -> np.ndarray:
-    """Where a channel is round-off beside the output's largest response at the same frequency
-    (per frequency: an undamped resonance's peak must not blank the rest of the band)."""
-    output = response.outputs.index(channel.output)
-    scale = np.max(np.abs(response.values[:, output, :]), axis=1)
-    return np.abs(values) <= ROUND_OFF * scale
-
-
 def _is_zero(curves: Curves, channel: Channel) -> bool:
     if curves.response is None:
         return False
-    return bool(np.all(_negligible(curves.response, channel, curves.response[channel.output, channel.input])))
+    return bool(curves.exact_zeros[curves.response.channel_index(channel.output, channel.input)])
 
 
 def _trace_unit(trace: TraceSpec, view: View) -> str:

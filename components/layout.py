@@ -227,7 +227,7 @@ def full_car_figures(
 
 
 TRACE_ONLY_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
-"""How dcc.Graph applies a slider move's patch while its `animate` is on (`update_full_car` turns
+"""How dcc.Graph applies a slider move's patch while its `animate` is on (`update_plots` turns
 it on for patches, off for whole figures): Plotly.animate redraws the traces only, no full
 Plotly.react; the patch carries the y ranges, since that path does not autorange."""
 
@@ -375,6 +375,7 @@ def serve_layout() -> html.Div:
         children=[
             dcc.Location(id=ids.URL, refresh=False),
             dcc.Store(id=ids.DESIGN, data=design.to_dict()),
+            dcc.Store(id=ids.DRAWN_DESIGN, data=design.to_dict()),
             dcc.Store(id=ids.BASELINE, data=None),
             dcc.Store(id=ids.PENDING_DESIGN, data=None),
             dcc.Store(id=ids.URL_APPLIED, data=False),

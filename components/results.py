@@ -33,8 +33,15 @@ class DesignResults:
     modes: pd.DataFrame
     stability: vm.Stability
     static_loads_n: np.ndarray
-    ride: dict[str, float]
-    centres: dict[str, float]
+
+    # Read-outs only the tables show: computed when first asked for, not on a slider's way to the plots.
+    @functools.cached_property
+    def ride(self) -> dict[str, float]:
+        return vm.ride_frequencies(self.design.vehicle, self.design.suspension)
+
+    @functools.cached_property
+    def centres(self) -> dict[str, float]:
+        return vm.body_mode_nodes(self.modes)  # from the modes above: no second eigen-solve
 
 
 @functools.lru_cache(maxsize=CACHE_SIZE)
@@ -59,8 +66,6 @@ def full_car_results(design: Design, f_min_hz: float, f_max_hz: float) -> Design
         modes=modes,
         stability=stability,
         static_loads_n=np.array(vm.static_tire_loads(vehicle)),
-        ride=vm.ride_frequencies(vehicle, suspension),
-        centres=vm.body_mode_nodes(modes),  # from the modes above: no second eigen-solve
     )
 
 

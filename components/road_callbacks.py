@@ -24,7 +24,7 @@ clientside_callback(
     }
     """,
     Output(ids.ROAD_DESIGN, "data"),
-    Input(ids.DESIGN, "data"),
+    Input(ids.DRAWN_DESIGN, "data"),
     State(ids.TABS, "value"),
     prevent_initial_call=True,
 )

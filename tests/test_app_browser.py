@@ -268,6 +268,17 @@ def test_slider_redraws_curves_with_library_values(dash_duo):
     assert not np.allclose(after["y"], library_magnitude(SEDAN.vehicle, SEDAN_RATES, "body_heave", "heave", after["x"]))
     # A stiffer heave spring raises the body heave resonance.
     assert after["x"][np.nanargmax(after["y"])] > before["x"][np.nanargmax(before["y"])]
+    # The read-outs follow once the plots are drawn: the modes table, and the range of the
+    # heave-pitch coupling, which is held inside the geometric mean of the rates it couples.
+    modes = vm.modes(SEDAN.vehicle, vm.ModalRates(**rates).to_suspension()).set_index("name")
+    heave_hz = f"{modes.at['body heave', 'natural_freq_hz']:.3f}"
+    wait_until(lambda: heave_hz in by_id(dash_duo, "modes-table").text, "the modes table did not follow the move")
+    limit = math.sqrt(rates["heave_stiffness"] * rates["pitch_stiffness"])
+    coupling = rate_slider(dash_duo, "heave_pitch_stiffness")
+    wait_until(
+        lambda: float(coupling.get_attribute("aria-valuemax")) == pytest.approx(0.995 * limit, rel=1e-9),
+        "the coupling slider's range did not follow the rates it couples",
+    )
     assert_no_console_errors(dash_duo)
 
 

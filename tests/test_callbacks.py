@@ -25,6 +25,7 @@ from dash._callback_context import context_value
 from dash._utils import AttributeDict
 from dash.exceptions import PreventUpdate
 from plotly.offline import get_plotlyjs
+from plotly.utils import PlotlyJSONEncoder
 
 import vehicle_model as vm
 from components import callbacks as cb
@@ -41,6 +42,7 @@ from components.design import (
     design_to_query,
 )
 from components.figures import FIGURE_GROUPS, bode_patch, figure_spec, full_car_curves
+from components.payload import BadRequestPayload
 from components.results import full_car_results
 
 SEDAN = DEFAULT_DESIGN
@@ -416,7 +418,7 @@ def test_apply_conventional_accepts_a_zero_damper():
     assert design_from_dict(result["design"]).rates.heave_damping > 0
 
 
-# --- update_full_car -----------------------------------------------------------------------
+# --- update_plots and update_readouts -----------------------------------------------------
 
 
 def full_car_args(design: Design, view: View, baseline: Design | None = None, overlays=()) -> tuple:
@@ -435,62 +437,123 @@ def full_car_args(design: Design, view: View, baseline: Design | None = None, ov
 def test_a_slider_move_sends_only_patches_of_the_current_curves():
     view = View(input_mode="roll", show_phase=True)
     args = full_car_args(SKYHOOK, view, baseline=SEDAN)
-    result = with_trigger([slider_prop(ids.RATE, "roll_stiffness")], cb.update_full_car, *args)
-    figures, store = result[: len(FIGURE_GROUPS)], result[len(FIGURE_GROUPS) + 5]
+    result = with_trigger([slider_prop(ids.RATE, "roll_stiffness")], cb.update_plots, *args, SEDAN.to_dict())
     curves = full_car_curves(full_car_results(SKYHOOK, view.f_min_hz, view.f_max_hz))
-    for group, patch in zip(FIGURE_GROUPS, figures, strict=True):
+    baseline = full_car_curves(full_car_results(SEDAN, view.f_min_hz, view.f_max_hz))
+    for group, patch in zip(FIGURE_GROUPS, result["figures"], strict=True):
         assert isinstance(patch, Patch)
-        assert patch.to_plotly_json() == bode_patch(figure_spec(group, view), view, curves).to_plotly_json()
-    assert design_from_dict(store) == SKYHOOK
+        expected = bode_patch(figure_spec(group, view), view, curves, [baseline])
+        assert patch.to_plotly_json() == expected.to_plotly_json()
+    assert result["animate"] == [True] * len(FIGURE_GROUPS), "drawn as traces only"
+    assert design_from_dict(result["design"]) == SKYHOOK
+    assert result["status"] == "Design is stable." and result["status_class"] == "status ok"
+
+
+def test_a_slider_move_that_changes_a_title_redraws_whole_figures():
+    """An animated patch redraws traces only, so a move from an unstable design (whose titles
+    say so) to a stable one sends whole figures."""
+    unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
+    args = full_car_args(SEDAN, View())
+    move = [slider_prop(ids.RATE, "heave_absolute_damping")]
+    result = with_trigger(move, cb.update_plots, *args, unstable.to_dict())
+    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
+    assert result["animate"] == [False] * len(FIGURE_GROUPS)
 
 
 def test_a_view_change_redraws_whole_figures_with_the_baseline():
     view = View(scale="db")
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
-    result = with_trigger([f"{ids.SCALE}.value"], cb.update_full_car, *args)
-    for group, figure in zip(FIGURE_GROUPS, result[: len(FIGURE_GROUPS)], strict=True):
+    result = with_trigger([f"{ids.SCALE}.value"], cb.update_plots, *args, SKYHOOK.to_dict())
+    for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
         assert isinstance(figure, go.Figure), group
         names = [trace.name for trace in figure.data]
         assert any(name.endswith("(baseline)") for name in names)
         assert any(name.endswith("(sedan_warp_damped)") for name in names)
         assert figure.layout.yaxis.title.text.startswith("dB re 1 ")
+    assert result["animate"] == [False] * len(FIGURE_GROUPS), "a whole figure is drawn by Plotly.react"
 
 
-def test_update_full_car_reports_a_design_it_cannot_build():
+def test_update_plots_reports_a_design_it_cannot_build():
     rates = dataclasses.asdict(SEDAN.rates)
     rates["heave_stiffness"] = 1000.0  # the heave-pitch coupling is now beyond its limit
     args = list(full_car_args(SEDAN, View()))
     args[0] = [rates[i["name"]] for i in RATE_IDS]
-    result = with_trigger([slider_prop(ids.RATE, "heave_stiffness")], cb.update_full_car, *args)
-    status, status_class = result[len(FIGURE_GROUPS) + 2], result[len(FIGURE_GROUPS) + 3]
-    assert status.startswith("Not applied: ") and "positive definite" in status
-    assert "error" in status_class
-    assert all(figure is no_update for figure in result[: len(FIGURE_GROUPS)])
-    assert result[len(FIGURE_GROUPS) + 5] is no_update, "the design store keeps the last good design"
+    result = with_trigger([slider_prop(ids.RATE, "heave_stiffness")], cb.update_plots, *args, SEDAN.to_dict())
+    assert result["status"].startswith("Not applied: ") and "positive definite" in result["status"]
+    assert "error" in result["status_class"]
+    assert all(figure is no_update for figure in result["figures"])
+    assert result["design"] is no_update, "the design store keeps the last good design"
 
 
-def test_update_full_car_of_an_unstable_design_says_so():
+def test_update_plots_of_an_unstable_design_says_so():
     unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
     result = with_trigger(
-        [slider_prop(ids.RATE, "heave_absolute_damping")], cb.update_full_car, *full_car_args(unstable, View())
+        [slider_prop(ids.RATE, "heave_absolute_damping")], cb.update_plots, *full_car_args(unstable, View())
     )
-    status, status_class = result[len(FIGURE_GROUPS) + 2], result[len(FIGURE_GROUPS) + 3]
-    assert "unstable" in status and "error" in status_class
-    assert design_from_dict(result[len(FIGURE_GROUPS) + 5]) == unstable
+    assert "unstable" in result["status"] and "error" in result["status_class"]
+    assert design_from_dict(result["design"]) == unstable
 
 
-def test_update_full_car_moves_coupling_ranges_with_the_rates():
-    args = full_car_args(SKYHOOK, View())
-    result = with_trigger([slider_prop(ids.RATE, "heave_stiffness")], cb.update_full_car, *args)
-    mins = named(RATE_IDS, result[len(FIGURE_GROUPS) + 6])
-    maxs = named(RATE_IDS, result[len(FIGURE_GROUPS) + 7])
-    limits = SKYHOOK.rates.coupling_limits()
-    for name in dataclasses.asdict(SKYHOOK.rates):
-        if name in limits:
-            assert -limits[name] < mins[name] < maxs[name] < limits[name]
-            assert maxs[name] == pytest.approx(limits[name], rel=0.01)
-        else:
-            assert mins[name] is no_update and maxs[name] is no_update
+def readouts(design: Design, baseline: Design | None = None) -> dict:
+    """update_readouts of `design` drawn in the default view."""
+    return cb.update_readouts(design.to_dict(), baseline.to_dict() if baseline else None, *view_controls(View()))
+
+
+def test_readouts_move_coupling_ranges_with_the_rates():
+    softer = Design(SKYHOOK.vehicle, dataclasses.replace(SKYHOOK.rates, heave_stiffness=30e3))
+    result = readouts(softer)
+    limits = softer.rates.coupling_limits()
+    assert limits["heave_pitch_stiffness"] < SKYHOOK.rates.coupling_limits()["heave_pitch_stiffness"]
+    for name, low, high in zip(cb.COUPLING_FIELDS, result["coupling_min"], result["coupling_max"], strict=True):
+        assert -limits[name] < low < high < limits[name], name
+        assert high == pytest.approx(limits[name], rel=0.01) and low == pytest.approx(-high)
+    assert set(cb.COUPLING_FIELDS) == set(limits)
+
+
+def test_readouts_keep_a_loaded_coupling_inside_its_slider():
+    """A design from a file may sit closer to its limit than the slider reaches."""
+    rates = SEDAN.rates
+    near = 0.999 * rates.coupling_limits()["roll_warp_stiffness"]
+    design = Design(SEDAN.vehicle, dataclasses.replace(rates, roll_warp_stiffness=near))
+    result = readouts(design)
+    k = cb.COUPLING_FIELDS.index("roll_warp_stiffness")
+    assert result["coupling_min"][k] < near <= result["coupling_max"][k]
+
+
+def test_readouts_show_the_modes_and_ride_frequencies_of_the_design_drawn():
+    result = readouts(SKYHOOK)
+    text = json.dumps(result["modes"].to_plotly_json(), cls=PlotlyJSONEncoder)
+    modes = full_car_results(SKYHOOK, 0.1, 100.0).modes
+    for freq in modes.natural_freq_hz:
+        assert f"{freq:.3f}" in text
+    ride = vm.ride_frequencies(SKYHOOK.vehicle, SKYHOOK.suspension)
+    derived = json.dumps(result["derived"].to_plotly_json(), cls=PlotlyJSONEncoder)
+    assert f"{ride['front_hz']:.2f}" in derived and f"{ride['rear_hz']:.2f}" in derived
+    assert result["baseline"] is None
+
+
+def test_readouts_compare_with_a_pinned_baseline():
+    result = readouts(SKYHOOK, baseline=SEDAN)
+    summary = json.dumps(result["baseline"].to_plotly_json(), cls=PlotlyJSONEncoder)
+    assert "body heave" in summary.lower() and " dB" in summary
+
+
+def test_readouts_of_a_coupled_design_say_it_has_no_conventional_equivalent():
+    coupled = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=5e3))
+    assert "no conventional equivalent" in readouts(coupled)["equivalent"]
+    assert readouts(SEDAN)["equivalent"].startswith("Conventional equivalent: wheel_rate_front ")
+
+
+def test_readouts_wait_for_a_view_that_shows_something():
+    controls = view_controls(View())
+    controls[3] = [1.0, 1.0]
+    with pytest.raises(PreventUpdate):
+        cb.update_readouts(SEDAN.to_dict(), None, *controls)
+
+
+def test_readouts_reject_a_store_that_holds_no_design():
+    with pytest.raises(BadRequestPayload, match="drawn-design-store"):
+        cb.update_readouts({"not": "a design"}, None, *view_controls(View()))
 
 
 def test_view_controls_round_trip():

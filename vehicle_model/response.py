@@ -28,7 +28,8 @@ class FrequencyResponse:
     output_units: dict[str, str]
     input_units: dict[str, str]
 
-    def _index(self, output: str, input: str) -> tuple[int, int]:
+    def channel_index(self, output: str, input: str) -> tuple[int, int]:
+        """Where a channel sits in `values`: (output index, input index)."""
         if output not in self.outputs:
             raise KeyError(f"unknown output {output!r}: allowed {', '.join(self.outputs)}")
         if input not in self.inputs:
@@ -38,12 +39,12 @@ class FrequencyResponse:
     def __getitem__(self, key: tuple[str, str]) -> np.ndarray:
         if not (isinstance(key, tuple) and len(key) == 2):
             raise KeyError(f"index a response by (output, input), e.g. fr['body_pitch', 'heave']; got {key!r}")
-        i, j = self._index(*key)
+        i, j = self.channel_index(*key)
         return self.values[:, i, j]
 
     def unit(self, output: str, input: str) -> str:
         """The unit of one channel, e.g. 'rad/m' for body pitch per metre of road heave."""
-        self._index(output, input)
+        self.channel_index(output, input)
         return channel_unit(self.output_units[output], self.input_units[input])
 
     def magnitude(self, output: str, input: str) -> np.ndarray:
