@@ -12,12 +12,15 @@ pattern-matching ALL dependency expanded to the components of the served layout,
 order. Its ids and values come from that layout, so the payload follows the layout if it
 changes. A client has a design of its own: it drags the heave stiffness slider through a band
 of values no other client uses, and now and then switches the magnitude scale (which redraws
-whole figures instead of patching them).
+whole figures instead of patching them). After each update, like the page once its plots are
+drawn, it posts the callbacks that follow the drawn-design store (the read-outs and the share
+link) with the design the update stored.
 
 Every response is checked against the design that request sent: the design store must hold
-that design, and the body heave trace of the body figure (a patch or a whole figure) must be
-the library's |body_heave / road heave| of that design at the plotted frequencies. A response
-computed for another client's design, or served from a cache entry of another design, fails.
+that design, the body heave trace of the body figure (a patch or a whole figure) must be
+the library's |body_heave / road heave| of that design at the plotted frequencies, and the
+modes table that follows must show that design's body heave frequency. A response computed
+for another client's design, or served from a cache entry of another design, fails.
 """
 
 from __future__ import annotations
@@ -222,6 +225,13 @@ class Page:
         if len(callbacks) != 1:
             raise LookupError(f"expected one callback with output {ids.DESIGN}.data, found {len(callbacks)}")
         self.callback = callbacks[0]
+        self.followers = [
+            cb
+            for cb in dependencies
+            if not cb.get("clientside_function")
+            and any(i["id"] == ids.DRAWN_DESIGN and i["property"] == "data" for i in cb["inputs"])
+        ]
+        """The server callbacks the page posts once an update's plots are drawn."""
 
     def _matches(self, pattern: str | dict) -> list[tuple[str | dict, dict]]:
         if not isinstance(pattern, dict):
@@ -255,7 +265,13 @@ class Page:
 
     def initial_body(self) -> dict:
         """The update request for the page as served, without `changedPropIds` (set per request)."""
-        cb = self.callback
+        return self.body_of(self.callback)
+
+    def follower_bodies(self) -> list[dict]:
+        return [self.body_of(cb) for cb in self.followers]
+
+    def body_of(self, cb: dict) -> dict:
+        """The request of callback `cb` for the page as served."""
         outputs = [self._resolve(spec, with_value=False) for spec in _parse_outputs(cb["output"])]
         return {
             "output": cb["output"],
@@ -352,6 +368,10 @@ class Sample:
     stored: dict | None
     freq_hz: np.ndarray
     plotted: np.ndarray
+    follow_latency_s: float | None = None
+    """From the update's response to the last response of the callbacks that follow it."""
+    modes_text: str | None = None
+    """The modes table the read-outs sent, as JSON."""
 
 
 def sample_from(client: int, request: int, redraw: bool, latency_s: float, body: dict, response: dict) -> Sample:
@@ -389,6 +409,10 @@ def check_sample(sample: Sample, vehicle: dict | None = None, rates: dict | None
     if not np.allclose(sample.plotted, expected, rtol=CHECK_RTOL, atol=0.0):
         worst = float(np.nanmax(np.abs(sample.plotted / expected - 1.0)))
         return f"{where}: body heave differs from the library's for its design by up to {worst:.2e} (relative)"
+    modes = vm.modes(vm.Vehicle(**vehicle), vm.ModalRates(**rates).to_suspension()).set_index("name")
+    heave_hz = f"{modes.at['body heave', 'natural_freq_hz']:.3f}"  # as the modes table writes it
+    if sample.modes_text is None or heave_hz not in sample.modes_text:
+        return f"{where}: the modes table that followed does not show its design's body heave at {heave_hz} Hz"
     return None
 
 
@@ -401,6 +425,8 @@ class Report:
     requests_per_client: int
     workers: int
     redraw_every: int
+    followers: int = 0
+    """Requests that follow each update (the read-outs and the share link)."""
     wall_s: float = 0.0
     latencies_s: list[float] = dataclasses.field(default_factory=list)
     page_load_s: list[float] = dataclasses.field(default_factory=list)
@@ -418,6 +444,11 @@ class Report:
     @property
     def requests_per_s(self) -> float:
         return self.completed / self.wall_s if self.wall_s > 0 else 0.0
+
+    def follow_ms(self, percentile: float) -> float:
+        """A percentile of the time the read-outs and link took after an update's response."""
+        follows = [s.follow_latency_s for s in self.samples if s.follow_latency_s is not None]
+        return float(np.percentile(follows, percentile) * 1e3) if follows else float("nan")
 
     def latency_ms(self, percentile: float, redraw: bool | None = None) -> float:
         """A percentile of the update latency: of all requests, or of slider patches (False) or
@@ -438,11 +469,14 @@ class Report:
         lines = [
             f"gunicorn, {self.workers} sync workers on {HOST}; {self.clients} concurrent clients x "
             f"{self.requests_per_client} update requests (every {self.redraw_every}th a whole-figure redraw)",
-            f"  completed {self.completed} in {self.wall_s:.2f} s: {self.requests_per_s:.1f} requests/s",
-            f"  latency: median {self.latency_ms(50):.0f} ms, 95th percentile {self.latency_ms(95):.0f} ms, "
+            f"  completed {self.completed} updates in {self.wall_s:.2f} s: {self.requests_per_s:.1f} updates/s, "
+            f"{self.requests_per_s * (1 + self.followers):.1f} requests/s with those that follow them",
+            f"  update latency: median {self.latency_ms(50):.0f} ms, 95th percentile {self.latency_ms(95):.0f} ms, "
             f"max {self.latency_ms(100):.0f} ms",
             f"    slider patches: median {self.latency_ms(50, False):.0f} ms, p95 {self.latency_ms(95, False):.0f} ms; "
             f"whole-figure redraws: median {self.latency_ms(50, True):.0f} ms, p95 {self.latency_ms(95, True):.0f} ms",
+            f"  then the read-outs and link ({self.followers} requests): median {self.follow_ms(50):.0f} ms, "
+            f"p95 {self.follow_ms(95):.0f} ms",
             f"  page loads (layout + dependencies): median {np.median(self.page_load_s) * 1e3:.0f} ms"
             if self.page_load_s
             else "  page loads: none completed",
@@ -467,6 +501,29 @@ def _post(connection: http.client.HTTPConnection, body: dict) -> tuple[int, byte
     connection.request("POST", UPDATE_PATH, body=data, headers=headers)
     response = connection.getresponse()
     return response.status, response.read()
+
+
+def _follow(connection: http.client.HTTPConnection, followers: list[dict], update: dict, stored: dict) -> str:
+    """Post the callbacks that follow the drawn design, as the page does once an update's plots
+    are drawn: with the design the update stored, and the update's view. The modes table's JSON."""
+    values = {(stringify_id(i["id"]), i["property"]): i.get("value") for i in _entries(update)}
+    modes_text = None
+    for follower in followers:
+        body = copy.deepcopy(follower)
+        for item in _entries(body):
+            item["value"] = values.get((stringify_id(item["id"]), item["property"]), item.get("value"))
+            if item["id"] == ids.URL_APPLIED:
+                item["value"] = True  # the page has read its address
+        changed = set_input(body, ids.DRAWN_DESIGN, "data", stored)
+        status, payload = _post(connection, with_changed(body, [changed]))
+        if status != 200:
+            raise RuntimeError(f"HTTP {status}: {payload[:200]!r}")
+        updates = json.loads(payload)["response"]
+        if ids.MODES_TABLE in updates:
+            modes_text = json.dumps(updates[ids.MODES_TABLE]["children"])
+    if modes_text is None:
+        raise RuntimeError("no callback that follows the drawn design sent the modes table")
+    return modes_text
 
 
 def _client(
@@ -494,7 +551,8 @@ def _client(
                     raise RuntimeError(f"GET {path}: HTTP {response.status}")
                 pieces.append(json.loads(payload))
             page_load = time.perf_counter() - t0
-            body = Page(*pieces).initial_body()
+            page = Page(*pieces)
+            body, followers = page.initial_body(), page.follower_bodies()
             dragged_id = ids.control(ids.RATE, DRAGGED)
             base = float(input_value(body, dragged_id, "value"))
             values = _client_values(base, client, report.clients, report.requests_per_client)
@@ -504,6 +562,7 @@ def _client(
             return
         with lock:
             report.page_load_s.append(page_load)
+            report.followers = len(followers)
         start.wait()
         for request, value in enumerate(values):
             if time.monotonic() > deadline:
@@ -535,6 +594,14 @@ def _client(
             except Exception as error:  # any malformed response is an error of this request
                 fail(f"request {request}: unreadable response ({error!r})")
                 continue
+            t0 = time.perf_counter()
+            try:
+                sample.modes_text = _follow(connection, followers, posted, sample.stored)
+            except Exception as error:  # as above: an error of this request, not a crash
+                connection.close()
+                fail(f"request {request}: the callbacks that follow it: {error!r}")
+                continue
+            sample.follow_latency_s = time.perf_counter() - t0
             with lock:
                 report.latencies_s.append(latency)
                 report.samples.append(sample)

@@ -1,5 +1,6 @@
 """Many users, in short: gunicorn with several workers, concurrent clients each dragging a slider
-through a design of its own; no errors, and every client gets its own design's numbers back.
+through a design of its own (each update followed by the read-outs and the link, as in the page);
+no errors, and every client gets its own design's numbers back.
 
 The driver is shared with the load benchmark (`benchmarks/load_test.py`, the full figures).
 """
@@ -33,6 +34,8 @@ def test_concurrent_clients_get_no_errors(report):
     assert report.errors == []
     assert report.server_errors == []
     assert report.completed == CLIENTS * REQUESTS
+    assert report.followers == 2, "the read-outs and the share link follow each update"
+    assert all(s.follow_latency_s is not None for s in report.samples)
     # each client posted slider patches and one whole-figure redraw (a change of view)
     assert {s.redraw for s in report.samples} == {False, True}
 
@@ -57,3 +60,5 @@ def test_the_check_tells_another_clients_design(report):
     assert "design store" in load_driver.check_sample(mine, theirs.vehicle, theirs.rates)
     relabelled = dataclasses.replace(mine, rates=theirs.rates, stored={**mine.stored, "modal_rates": theirs.rates})
     assert "body heave differs" in load_driver.check_sample(relabelled)
+    other_table = dataclasses.replace(mine, modes_text=theirs.modes_text)
+    assert "modes table" in load_driver.check_sample(other_table)
