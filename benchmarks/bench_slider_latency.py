@@ -1,5 +1,6 @@
 """Slider latency in a real headless Chromium: from a key press on a rate slider to the last plot
-redrawn, with the default view (issue 3's target: median < 60 ms, 95th percentile < 120 ms).
+redrawn, with the default view (issue 3's target: median < 60 ms, 95th percentile < 120 ms);
+and from a click on the input mode to its whole figures redrawn.
 
     python benchmarks/bench_slider_latency.py [--presses 60] [--sliders heave_stiffness,...]
 
@@ -50,7 +51,10 @@ INSTRUMENT = """
 const groups = arguments[0];
 window.__bench = {keydown: null, afterplots: [], requests: [], inflight: 0, last: performance.now()};
 const bench = window.__bench;
-document.addEventListener('keydown', () => { bench.keydown = performance.now(); bench.last = bench.keydown; }, true);
+// A key press or a click starts a measured action (its time is kept as `keydown`).
+for (const event of ['keydown', 'click']) {
+    document.addEventListener(event, () => { bench.keydown = performance.now(); bench.last = bench.keydown; }, true);
+}
 for (const group of groups) {
     const id = JSON.stringify({name: group, type: 'figure'});
     const gd = document.getElementById(id).querySelector('.js-plotly-plot');
@@ -171,8 +175,10 @@ def open_app(driver, url: str) -> None:
     time.sleep(0.5)
 
 
-def measure_browser(url: str, sliders: tuple[str, ...], presses: int, warmup: int) -> list[dict]:
-    """One record per press: latency and its parts, in ms."""
+def measure_browser(
+    url: str, sliders: tuple[str, ...], presses: int, warmup: int, view_switches: int
+) -> tuple[list[dict], list[float]]:
+    """One record per press (latency and its parts, in ms), then the view switches' latencies."""
     from selenium.webdriver.common.keys import Keys
 
     records = []
@@ -207,7 +213,27 @@ def measure_browser(url: str, sliders: tuple[str, ...], presses: int, warmup: in
                         "animated": sum(a["event"] == "plotly_animated" for a in result["afterplots"]),
                     }
                 )
-    return records[: max(presses, 1)]
+        records = records[: max(presses, 1)]
+        switches = measure_view_switches(driver, view_switches, warmup)
+    return records, switches
+
+
+def measure_view_switches(driver, switches: int, warmup: int) -> list[float]:
+    """Click the road input mode back and forth (heave, pitch): whole figures redrawn by
+    Plotly.react, since titles and units change. Latency from the click to the last afterplot."""
+    latencies = []
+    for k in range(switches + warmup):
+        mode = "pitch" if k % 2 == 0 else "heave"
+        label = driver.find_element("xpath", f"//*[@id='input-mode']//label[.//input[@value='{mode}']]")
+        driver.execute_script(RESET)
+        label.click()
+        result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 10_000)
+        if not result["complete"] or result["keydown"] is None:
+            raise RuntimeError(f"view switch {k}: not every figure redrew: {result}")
+        full = [a for a in result["afterplots"] if a["event"] == "plotly_afterplot"]
+        if k >= warmup:
+            latencies.append(max(a["t"] for a in full) - result["keydown"])
+    return latencies
 
 
 def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[float]]:
@@ -282,12 +308,13 @@ def main() -> None:
     parser.add_argument("--presses", type=int, default=60, help="key presses measured in all (default 60)")
     parser.add_argument("--sliders", default=",".join(DEFAULT_SLIDERS), help="comma-separated modal rate names")
     parser.add_argument("--warmup", type=int, default=2, help="presses per slider not counted (default 2)")
+    parser.add_argument("--view-switches", type=int, default=20, help="input-mode switches timed (default 20)")
     args = parser.parse_args()
     sliders = tuple(s.strip() for s in args.sliders.split(",") if s.strip())
 
     load_before = os.getloadavg()[0]
     with app_server(free_port()) as url:
-        records = measure_browser(url, sliders, args.presses, args.warmup)
+        records, switches = measure_browser(url, sliders, args.presses, args.warmup, args.view_switches)
     server = measure_server(sliders, args.presses)
     load_after = os.getloadavg()[0]
 
@@ -302,6 +329,9 @@ def main() -> None:
         f"redraw events per press: {statistics.mean(r['afterplots'] for r in records):.1f} "
         f"(of them plotly_animated: {statistics.mean(r['animated'] for r in records):.1f})"
     )
+    if switches:
+        print(f"Input-mode switch (whole figures redrawn) click -> last plot, {len(switches)} switches (ms):")
+        print(f"  latency                    {summary(switches)}")
     print("Server side, the callbacks called directly (new design each call), ms:")
     print(f"  update_plots               {summary(server['callback'])}")
     print(f"  JSON of its figures        {summary(server['json'])}")

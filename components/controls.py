@@ -53,10 +53,8 @@ def parameter_row(
         className="param-row",
         title=spec.description or None,
         children=[
-            html.Div(
-                className="param-label",
-                children=[html.Span(spec.label), html.Span(f"[{spec.unit}]", className="param-unit")],
-            ),
+            # One component for label and unit (the unit drawn from data-unit by the style sheet).
+            html.Div(spec.label, className="param-label", **{"data-unit": f"[{spec.unit}]"}),
             dcc.Slider(
                 id=control_id,
                 min=low,

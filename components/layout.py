@@ -314,7 +314,7 @@ def quarter_car_figure(car: vm.QuarterCar, view: View, overlays: tuple[str, ...]
     )
 
 
-def quarter_modes_table(car: vm.QuarterCar) -> html.Table:
+def quarter_modes_table(car: vm.QuarterCar) -> dcc.Markdown:
     _, modes = quarter_car_results(car, 0.1, 100.0)
     return modes_table(modes, ("body", "wheel"), {"body": "body [m]", "wheel": "wheel [m]"})
 

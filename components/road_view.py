@@ -100,7 +100,7 @@ def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.
         base_value = _display(row.metric, base.value.iloc[k], row.unit)[0] if base is not None else ""
         rows.append(html.Tr([html.Td(row.label), html.Td(value), html.Td(base_value), html.Td(unit)]))
     heading = html.Tr([html.Th("r.m.s. on this road"), html.Th("current"), html.Th("baseline"), html.Th("unit")])
-    return html.Table(className="summary-table scorecard", children=[html.Thead(heading), html.Tbody(rows)])
+    return html.Table(className="scorecard", children=[html.Thead(heading), html.Tbody(rows)])
 
 
 SPECTRA_PANELS = (

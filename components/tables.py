@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pandas as pd
-from dash import html
+from dash import dcc, html
 
 from .results import DesignResults
 
@@ -32,17 +32,22 @@ def format_shape(value: complex) -> str:
     return f"{magnitude:.3f}∠{math.degrees(cmath.phase(value)):+.0f}°"
 
 
-def _table(headings: list[str], rows: list[list[str]], class_name: str) -> html.Table:
-    return html.Table(
-        className=class_name,
-        children=[
-            html.Thead(html.Tr([html.Th(h) for h in headings])),
-            html.Tbody([html.Tr([html.Td(cell) for cell in row]) for row in rows]),
-        ],
-    )
+def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.Markdown:
+    """A table as one component (a Markdown pipe table: first column left, the rest right).
+    A table of Dash html components is one component per cell, and the page's renderer
+    checks every component on the page at each step of a slider move's update."""
+    for cell in (*headings, *(cell for row in rows for cell in row)):
+        if "|" in cell or "\n" in cell:
+            raise ValueError(f"a table cell cannot hold {cell!r}")
+    lines = [
+        "| " + " | ".join(headings) + " |",
+        "|" + "|".join([":---"] + ["---:"] * (len(headings) - 1)) + "|",
+        *("| " + " | ".join(row) + " |" for row in rows),
+    ]
+    return dcc.Markdown("\n".join(lines), className=f"table {class_name}")
 
 
-def modes_table(modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str]) -> html.Table:
+def modes_table(modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str]) -> dcc.Markdown:
     """Damped and natural frequencies, damping ratios, energy share and mode shapes."""
     rows = []
     for mode in modes.itertuples(index=False):
@@ -94,7 +99,8 @@ def derived_quantities(results: DesignResults) -> html.Div:
         items.append((f"ζ {mode.split()[1]}", f"{by_name.at[mode, 'damping_ratio']:.2f}"))
     return html.Div(
         className="derived",
-        children=[html.Div(className="chip", children=[html.Span(k, className="chip-key"), v]) for k, v in items],
+        # One component per chip (its key drawn from data-key by the style sheet).
+        children=[html.Div(v, className="chip", **{"data-key": k}) for k, v in items],
     )
 
 
@@ -104,7 +110,7 @@ def peak(freq_hz: np.ndarray, magnitude: np.ndarray) -> tuple[float, float]:
     return float(freq_hz[index]), float(magnitude[index])
 
 
-def baseline_summary(rows: list[tuple[str, tuple[float, float], tuple[float, float]]]) -> html.Table:
+def baseline_summary(rows: list[tuple[str, tuple[float, float], tuple[float, float]]]) -> dcc.Markdown:
     """Peak height and frequency of each channel: current vs baseline, change in dB."""
     cells = []
     for label, (f_now, h_now), (f_base, h_base) in rows:
