@@ -15,7 +15,6 @@ from dataclasses import dataclass
 import numpy as np
 import plotly.graph_objects as go
 from dash import Patch
-from plotly.subplots import make_subplots
 
 import vehicle_model as vm
 
@@ -247,6 +246,63 @@ def _title(spec: FigureSpec, curves: Curves) -> str:
     return spec.title
 
 
+VERTICAL_SPACING = 0.08
+HORIZONTAL_SPACING = 0.09
+ROW_HEIGHTS = (0.62, 0.38)
+"""Of magnitude and phase rows, when the phase is shown."""
+PANEL_TITLE_FONT = {"size": 16}
+
+
+def _axis_suffix(row: int, col: int, n_cols: int) -> str:
+    """Subplot axes numbered row-major, as `plotly.subplots.make_subplots` numbers them."""
+    index = (row - 1) * n_cols + col
+    return "" if index == 1 else str(index)
+
+
+def _axis_name(trace: TraceSpec, spec: FigureSpec) -> str:
+    """The layout key of a trace's y axis."""
+    return "yaxis" + _axis_suffix(trace.row, trace.col, len(spec.panels))
+
+
+def subplot_grid(rows: int, cols: int, titles: list[str]) -> dict:
+    """The layout of a grid of subplots with shared x axes per column and a title over each
+    column, as `make_subplots(rows, cols, shared_xaxes=True, subplot_titles=titles, ...)` with
+    this module's spacings lays it out; built as a dict, which costs a fraction of the time.
+    Rows run top to bottom, the top row of magnitudes taller than the row of phases."""
+    width = (1.0 - HORIZONTAL_SPACING * (cols - 1)) / cols
+    starts = [c * (width + HORIZONTAL_SPACING) for c in range(cols)]
+    x_domains = [[start, min(1.0, start + width)] for start in starts]  # round-off past 1 is invalid
+    heights = [h * (1.0 - VERTICAL_SPACING * (rows - 1)) for h in (ROW_HEIGHTS if rows == 2 else (1.0,))]
+    y_domains, top = [], 1.0
+    for height in heights:
+        y_domains.append([max(0.0, top - height), top])
+        top -= height + VERTICAL_SPACING
+    layout: dict = {}
+    for row in range(1, rows + 1):
+        for col in range(1, cols + 1):
+            suffix = _axis_suffix(row, col, cols)
+            xaxis = {"anchor": f"y{suffix}", "domain": x_domains[col - 1]}
+            if row < rows:  # shared with the bottom row's axis, which carries the tick labels
+                xaxis |= {"matches": f"x{_axis_suffix(rows, col, cols)}", "showticklabels": False}
+            layout[f"xaxis{suffix}"] = xaxis
+            layout[f"yaxis{suffix}"] = {"anchor": f"x{suffix}", "domain": y_domains[row - 1]}
+    layout["annotations"] = [
+        {
+            "text": title,
+            "font": PANEL_TITLE_FONT,
+            "showarrow": False,
+            "x": sum(x_domains[col]) / 2,
+            "xanchor": "center",
+            "xref": "paper",
+            "y": y_domains[0][1],
+            "yanchor": "bottom",
+            "yref": "paper",
+        }
+        for col, title in enumerate(titles)
+    ]
+    return layout
+
+
 def bode_figure(
     spec: FigureSpec,
     view: View,
@@ -256,83 +312,68 @@ def bode_figure(
 ) -> go.Figure:
     """The figure of `spec`: the current design, then a muted dashed baseline, then overlays."""
     traces = trace_specs(spec, view)
-    rows = 2 if view.show_phase else 1
-    figure = make_subplots(
-        rows=rows,
-        cols=len(spec.panels),
-        shared_xaxes=True,
-        subplot_titles=[panel.title for panel in spec.panels],
-        vertical_spacing=0.08,
-        horizontal_spacing=0.09,
-        row_heights=[0.62, 0.38] if rows == 2 else None,
-    )
+    rows, cols = (2 if view.show_phase else 1), len(spec.panels)
     sets = [("", current, {}, True)]
     if baseline is not None:
         sets.append((" (baseline)", baseline, {"dash": "dash", "color": BASELINE_COLOR}, False))
     for k, (name, curves) in enumerate(overlays):
         sets.append((f" ({name})", curves, {"dash": OVERLAY_DASHES[k % len(OVERLAY_DASHES)]}, False))
+    data = []
     for suffix, curves, line_style, is_current in sets:
         for trace in traces:
             x, y = _channel_values(trace, curves, view)
             name = _trace_name(trace, curves, suffix)
-            figure.add_trace(
-                go.Scatter(
-                    x=x,
-                    y=y,
-                    mode="lines",
-                    name=name,
-                    legendgroup=name,
-                    showlegend=trace.quantity == "magnitude",
-                    line={"color": trace.color, "width": 2 if is_current else 1.5, **line_style},
-                    opacity=1.0 if is_current else 0.75,
-                    hovertemplate=_hovertemplate(name, trace, view),
-                ),
-                row=trace.row,
-                col=trace.col,
+            axes = _axis_suffix(trace.row, trace.col, cols)
+            data.append(
+                {
+                    "type": "scatter",
+                    "x": x,
+                    "y": y,
+                    "mode": "lines",
+                    "name": name,
+                    "legendgroup": name,
+                    "showlegend": trace.quantity == "magnitude",
+                    "line": {"color": trace.color, "width": 2 if is_current else 1.5, **line_style},
+                    "opacity": 1.0 if is_current else 0.75,
+                    "hovertemplate": _hovertemplate(name, trace, view),
+                    "xaxis": f"x{axes}",
+                    "yaxis": f"y{axes}",
+                }
             )
-    _style_axes(figure, spec, view, rows)
+    layout = subplot_grid(rows, cols, [panel.title for panel in spec.panels])
+    _style_axes(layout, spec, view, rows)
     others = [curves for _suffix, curves, _style, is_current in sets if not is_current]
     for axis, axis_range in y_ranges(spec, view, current, others).items():
-        figure.layout[axis].range = axis_range
-    figure.update_layout(
-        title={"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
-        template=TEMPLATE,
+        layout[axis]["range"] = axis_range
+    layout |= {
+        "title": {"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
+        "template": TEMPLATE,
         # The legend goes below the x axis title (about 60 px under the plot area), with room
         # for two rows of entries in the bottom margin.
-        margin={"l": 64, "r": 16, "t": 64, "b": 110},
-        height=380 + (170 if view.show_phase else 0),
-        legend={"orientation": "h", "yanchor": "top", "y": -0.3 if not view.show_phase else -0.17, "x": 0},
-        hovermode="closest",
-        uirevision=f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
-    )
-    return figure
+        "margin": {"l": 64, "r": 16, "t": 64, "b": 110},
+        "height": 380 + (170 if view.show_phase else 0),
+        "legend": {"orientation": "h", "yanchor": "top", "y": -0.3 if not view.show_phase else -0.17, "x": 0},
+        "hovermode": "closest",
+        "uirevision": f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
+    }
+    return go.Figure({"data": data, "layout": layout})
 
 
-def _style_axes(figure: go.Figure, spec: FigureSpec, view: View, rows: int) -> None:
+def _style_axes(layout: dict, spec: FigureSpec, view: View, rows: int) -> None:
+    cols = len(spec.panels)
     for col, panel in enumerate(spec.panels, start=1):
-        figure.update_yaxes(
-            title_text=f"dB re 1 {panel.unit}" if view.scale == "db" else f"|H| [{panel.unit}]",
-            type="linear" if view.scale == "db" else "log",
-            exponentformat="power",
-            row=1,
-            col=col,
-        )
+        layout["yaxis" + _axis_suffix(1, col, cols)] |= {
+            "title": {"text": f"dB re 1 {panel.unit}" if view.scale == "db" else f"|H| [{panel.unit}]"},
+            "type": "linear" if view.scale == "db" else "log",
+            "exponentformat": "power",
+        }
         if rows == 2:
-            figure.update_yaxes(title_text="phase [deg]", row=2, col=col)
+            layout["yaxis" + _axis_suffix(2, col, cols)]["title"] = {"text": "phase [deg]"}
         for row in range(1, rows + 1):
-            figure.update_xaxes(
-                type="log",
-                range=[np.log10(view.f_min_hz), np.log10(view.f_max_hz)],
-                title_text="frequency [Hz]" if row == rows else None,
-                row=row,
-                col=col,
-            )
-
-
-def _axis_name(trace: TraceSpec, spec: FigureSpec) -> str:
-    """The layout key of a trace's y axis, numbered as `make_subplots` numbers them (row-major)."""
-    index = (trace.row - 1) * len(spec.panels) + trace.col
-    return "yaxis" if index == 1 else f"yaxis{index}"
+            xaxis = layout["xaxis" + _axis_suffix(row, col, cols)]
+            xaxis |= {"type": "log", "range": [np.log10(view.f_min_hz), np.log10(view.f_max_hz)]}
+            if row == rows:
+                xaxis["title"] = {"text": "frequency [Hz]"}
 
 
 RANGE_STEPS = {"log": 0.25, "db": 5.0, "phase": 30.0}

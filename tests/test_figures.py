@@ -16,19 +16,24 @@ import math
 import numpy as np
 import plotly.graph_objects as go
 import pytest
+from plotly.subplots import make_subplots
 
 import vehicle_model as vm
 from components.design import DEFAULT_DESIGN, Design, View
 from components.figures import (
     BASELINE_COLOR,
     FIGURE_GROUPS,
+    HORIZONTAL_SPACING,
     OVERLAY_DASHES,
     QUARTER_CAR_SPEC,
+    ROW_HEIGHTS,
+    VERTICAL_SPACING,
     Curves,
     bode_figure,
     bode_patch,
     figure_spec,
     full_car_curves,
+    subplot_grid,
     trace_specs,
     y_ranges,
 )
@@ -259,6 +264,35 @@ def test_channel_units_in_every_magnitude_title():
             for trace, (output, input, _) in zip(figure.data, expected_traces(group, view), strict=True):
                 unit = vm.channel_unit(vm.OUTPUT_UNITS[output], vm.MODAL_UNITS[input])
                 assert yaxis_title(figure, trace) == f"|H| [{unit}]"
+
+
+@pytest.mark.parametrize("rows", [1, 2])
+@pytest.mark.parametrize("cols", [1, 2, 3])
+def test_subplot_grid_lays_out_as_plotlys_make_subplots(rows, cols):
+    """The grid is built as a dict for speed; Plotly's own make_subplots, with the same
+    spacings, shared x axes and titles, is the reference."""
+    titles = [f"panel {c}" for c in range(cols)]
+    reference = make_subplots(
+        rows=rows,
+        cols=cols,
+        shared_xaxes=True,
+        subplot_titles=titles,
+        vertical_spacing=VERTICAL_SPACING,
+        horizontal_spacing=HORIZONTAL_SPACING,
+        row_heights=list(ROW_HEIGHTS) if rows == 2 else None,
+    ).to_plotly_json()["layout"]
+    built = go.Figure({"layout": subplot_grid(rows, cols, titles)}).to_plotly_json()["layout"]
+    axes = sorted(key for key in reference if key.startswith(("xaxis", "yaxis")))
+    assert sorted(key for key in built if key.startswith(("xaxis", "yaxis"))) == axes
+    for key in axes:
+        assert built[key].keys() == reference[key].keys(), key
+        for prop, value in reference[key].items():
+            assert built[key][prop] == (pytest.approx(value, abs=1e-12) if prop == "domain" else value), (key, prop)
+    assert len(built["annotations"]) == len(reference["annotations"]) == cols
+    for ours, theirs in zip(built["annotations"], reference["annotations"], strict=True):
+        assert ours.keys() == theirs.keys()
+        for prop, value in theirs.items():
+            assert ours[prop] == (pytest.approx(value, abs=1e-12) if prop in ("x", "y") else value), prop
 
 
 # --- baseline and overlays ---------------------------------------------------------------
