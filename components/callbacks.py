@@ -46,6 +46,7 @@ from .layout import (
     quarter_car_figure,
     quarter_modes_table,
     rate_bounds,
+    vehicle_bounds,
 )
 from .results import full_car_results
 from .tables import baseline_summary, derived_quantities, full_car_modes_table
@@ -244,6 +245,8 @@ clientside_callback(
 
 COUPLING_FIELDS = tuple(DEFAULT_DESIGN.rates.coupling_limits())
 """The coupling rates, whose slider ranges follow the rates they couple."""
+SEAT_FIELDS = tuple(DEFAULT_DESIGN.vehicle.seat_limits())
+"""The driver's position, whose slider ranges follow the car's wheelbase and track."""
 
 
 @callback(
@@ -254,6 +257,8 @@ COUPLING_FIELDS = tuple(DEFAULT_DESIGN.rates.coupling_limits())
         "equivalent": Output(ids.CONVENTIONAL_EQUIVALENT, "children"),
         "coupling_min": [Output(ids.control(ids.RATE, n), "min", allow_duplicate=True) for n in COUPLING_FIELDS],
         "coupling_max": [Output(ids.control(ids.RATE, n), "max", allow_duplicate=True) for n in COUPLING_FIELDS],
+        "seat_min": [Output(ids.control(ids.VEHICLE, n), "min", allow_duplicate=True) for n in SEAT_FIELDS],
+        "seat_max": [Output(ids.control(ids.VEHICLE, n), "max", allow_duplicate=True) for n in SEAT_FIELDS],
     },
     inputs=[Input(ids.DRAWN_DESIGN, "data")],
     state=[State(ids.BASELINE, "data"), *VIEW_STATES],
@@ -261,9 +266,10 @@ COUPLING_FIELDS = tuple(DEFAULT_DESIGN.rates.coupling_limits())
 )
 def update_readouts(design_data, baseline_data, *view_values):
     """What follows from the design drawn: the modes table, derived quantities, the baseline
-    summary, the conventional equivalent and the coupling slider ranges. A callback of its
-    own, set off once the plots are drawn, so that neither its request nor rendering its
-    outputs stands between a slider move and the redraw (`benchmarks/bench_slider_latency.py`)."""
+    summary, the conventional equivalent, and the ranges of the coupling sliders (which follow
+    the rates they couple) and of the seat sliders (which follow the car's size). A callback
+    of its own, set off once the plots are drawn, so that neither its request nor rendering
+    its outputs stands between a slider move and the redraw (`benchmarks/bench_slider_latency.py`)."""
     design, baseline = _stored_design(design_data, ids.DRAWN_DESIGN), _baseline(baseline_data)
     try:
         view = view_from_controls(*view_values)
@@ -274,7 +280,7 @@ def update_readouts(design_data, baseline_data, *view_values):
         baseline_readout = _baseline_readout(results, baseline, view)
     except ANALYSIS_ERRORS:  # a stored design the plots could not draw either (a hand-made request)
         raise PreventUpdate from None
-    bounds = rate_bounds(design.rates)
+    bounds, vehicle_ranges = rate_bounds(design.rates), vehicle_bounds(design.vehicle)
     equivalent = conventional_values(design)
     return {
         "modes": full_car_modes_table(results),
@@ -285,6 +291,8 @@ def update_readouts(design_data, baseline_data, *view_values):
         else "The current modal design has no conventional equivalent (interconnection or coupling beyond it).",
         "coupling_min": [bounds[name][0] for name in COUPLING_FIELDS],
         "coupling_max": [bounds[name][1] for name in COUPLING_FIELDS],
+        "seat_min": [vehicle_ranges[name][0] for name in SEAT_FIELDS],
+        "seat_max": [vehicle_ranges[name][1] for name in SEAT_FIELDS],
     }
 
 
@@ -445,20 +453,15 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
     payload.control_names(ids.VEHICLE, vehicle_ids, VEHICLE_FIELDS)
     payload.control_names(ids.CONVENTIONAL, conventional_ids, CONVENTIONAL_FIELDS)
     rates, vehicle = dataclasses.asdict(design.rates), dataclasses.asdict(design.vehicle)
-    bounds = rate_bounds(design.rates)
-    vehicle_specs = {spec.name: spec for spec in vm.parameter_specs(vm.Vehicle)}
-    vehicle_bounds = {
-        name: (min(vehicle_specs[name].slider_min, value), max(vehicle_specs[name].slider_max, value))
-        for name, value in vehicle.items()
-    }
+    bounds, vehicle_ranges = rate_bounds(design.rates), vehicle_bounds(design.vehicle)
     conventional = conventional_values(design) if source != "conventional" else None
     return (
         [rates[i["name"]] for i in rate_ids],
         [bounds[i["name"]][0] for i in rate_ids],
         [bounds[i["name"]][1] for i in rate_ids],
         [vehicle[i["name"]] for i in vehicle_ids],
-        [vehicle_bounds[i["name"]][0] for i in vehicle_ids],
-        [vehicle_bounds[i["name"]][1] for i in vehicle_ids],
+        [vehicle_ranges[i["name"]][0] for i in vehicle_ids],
+        [vehicle_ranges[i["name"]][1] for i in vehicle_ids],
         [conventional[i["name"]] for i in conventional_ids] if conventional else [no_update] * len(conventional_ids),
         *(view_to_controls(view) if view else [no_update] * len(VIEW_INPUTS)),
     )

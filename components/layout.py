@@ -60,6 +60,22 @@ def rate_bounds(rates: vm.ModalRates) -> dict[str, tuple[float, float]]:
     return bounds
 
 
+def vehicle_bounds(vehicle: vm.Vehicle) -> dict[str, tuple[float, float]]:
+    """Slider ranges of the vehicle parameters; the seat's narrowed to where this car can
+    carry it (`Vehicle.seat_limits`), so that no position of its sliders puts the driver
+    off the car. Each range holds the current value (a loaded design may lie outside)."""
+    values = dataclasses.asdict(vehicle)
+    seat = vehicle.seat_limits()
+    bounds = {}
+    for spec in VEHICLE_SPECS:
+        low, high = spec.slider_min, spec.slider_max
+        if spec.name in seat:
+            low, high = max(low, seat[spec.name][0]), min(high, seat[spec.name][1])
+        value = values[spec.name]
+        bounds[spec.name] = (min(low, value), max(high, value))
+    return bounds
+
+
 def _section(title: str, children: list, *, open_: bool = True) -> html.Details:
     return html.Details(className="section", open=open_, children=[html.Summary(title), *children])
 
@@ -106,8 +122,9 @@ def conventional_controls(design: Design) -> html.Details:
 
 
 def vehicle_controls(vehicle: vm.Vehicle) -> html.Details:
-    values = dataclasses.asdict(vehicle)
-    return _section("Vehicle", parameter_rows(ids.VEHICLE, VEHICLE_SPECS, values, tuple(values)), open_=False)
+    values, bounds = dataclasses.asdict(vehicle), vehicle_bounds(vehicle)
+    rows = [parameter_row(ids.VEHICLE, spec, values[spec.name], bounds[spec.name]) for spec in VEHICLE_SPECS]
+    return _section("Vehicle", rows, open_=False)
 
 
 def _radio(component_id: str, options: list[tuple[str, str]], value: str) -> dcc.RadioItems:

@@ -170,6 +170,30 @@ def test_load_design_sets_the_view_a_link_carries():
     assert again.f_min_hz == pytest.approx(0.5, rel=1e-14) and again.f_max_hz == pytest.approx(20.0, rel=1e-14)
 
 
+SHORT_NARROW_CAR = dataclasses.replace(
+    SEDAN.vehicle, cg_to_front=0.6, cg_to_rear=0.6, half_track_front=0.5, half_track_rear=0.5, driver_x=0.3,
+    driver_y=-0.3,
+)  # fmt: skip
+"""Wheelbase 1.2 m, track 1.0 m: the seat sliders' usual reach (x up to 1.5 m, y to 0.6 m) is off this car."""
+
+
+def assert_every_seat_position_is_on_the_car(vehicle: vm.Vehicle, low: dict, high: dict) -> None:
+    for name in ("driver_x", "driver_y"):
+        for position in np.linspace(low[name], high[name], 7):
+            dataclasses.replace(vehicle, **{name: float(position)})  # raises if off the car
+
+
+def test_load_design_keeps_the_seat_sliders_on_the_car():
+    out = split_load(load(pending(Design(SHORT_NARROW_CAR, SEDAN.rates))))
+    assert out["vehicle_max"]["driver_x"] == pytest.approx(0.6 + 0.6)  # a plus half the wheelbase
+    assert out["vehicle_min"]["driver_y"] == pytest.approx(-0.5) and out["vehicle_max"]["driver_y"] == 0.5
+    assert_every_seat_position_is_on_the_car(SHORT_NARROW_CAR, out["vehicle_min"], out["vehicle_max"])
+    sedan = split_load(load(pending(SEDAN)))  # a car long and wide enough keeps the usual reach
+    specs = {spec.name: spec for spec in vm.parameter_specs(vm.Vehicle)}
+    assert sedan["vehicle_max"]["driver_x"] == specs["driver_x"].slider_max
+    assert sedan["vehicle_min"]["driver_y"] == specs["driver_y"].slider_min
+
+
 def test_load_design_widens_slider_ranges_to_fit_the_design():
     vehicle = dataclasses.replace(SEDAN.vehicle, sprung_mass=3500.0, unsprung_mass_front=10.0)
     rates = dataclasses.replace(SEDAN.rates, heave_stiffness=400e3, roll_damping=25e3)
@@ -508,6 +532,15 @@ def test_readouts_move_coupling_ranges_with_the_rates():
         assert -limits[name] < low < high < limits[name], name
         assert high == pytest.approx(limits[name], rel=0.01) and low == pytest.approx(-high)
     assert set(cb.COUPLING_FIELDS) == set(limits)
+
+
+def test_readouts_move_the_seat_ranges_with_the_car():
+    result = readouts(Design(SHORT_NARROW_CAR, SEDAN.rates))
+    low = dict(zip(cb.SEAT_FIELDS, result["seat_min"], strict=True))
+    high = dict(zip(cb.SEAT_FIELDS, result["seat_max"], strict=True))
+    assert set(cb.SEAT_FIELDS) == {"driver_x", "driver_y"}
+    assert high["driver_x"] == pytest.approx(1.2) and low["driver_y"] == pytest.approx(-0.5)
+    assert_every_seat_position_is_on_the_car(SHORT_NARROW_CAR, low, high)
 
 
 def test_readouts_keep_a_loaded_coupling_inside_its_slider():

@@ -74,6 +74,21 @@ def test_a_driver_inside_the_wheelbase_and_track_is_fine():
     vm.Vehicle(**{**SEDAN_NUMBERS, "driver_x": -1.45, "driver_y": -0.7})
 
 
+def test_seat_limits_are_the_wheelbase_plus_half_of_it_and_the_wider_track():
+    car = vm.Vehicle(**SEDAN_NUMBERS)
+    a, b = SEDAN_NUMBERS["cg_to_front"], SEDAN_NUMBERS["cg_to_rear"]
+    half_w = 0.5 * (a + b)  # half the wheelbase: the longest overhang that carries a seat
+    track = max(SEDAN_NUMBERS["half_track_front"], SEDAN_NUMBERS["half_track_rear"])
+    limits = car.seat_limits()
+    assert limits["driver_x"] == pytest.approx((-(b + half_w), a + half_w))
+    assert limits["driver_y"] == pytest.approx((-track, track))
+    for name, (low, high) in limits.items():  # the limits themselves are on the car, a hair beyond is not
+        vm.Vehicle(**{**SEDAN_NUMBERS, name: low})
+        vm.Vehicle(**{**SEDAN_NUMBERS, name: high})
+        with raises_naming(name, "allowed"):
+            vm.Vehicle(**{**SEDAN_NUMBERS, name: high + 1e-6})
+
+
 def test_numpy_numbers_are_accepted_and_stored_as_floats():
     car = vm.Vehicle(**{**SEDAN_NUMBERS, "sprung_mass": np.float32(1400.0), "pitch_inertia": np.int64(2100)})
     assert type(car.sprung_mass) is float and car.pitch_inertia == 2100.0

@@ -140,21 +140,30 @@ class Vehicle:
 
     def __post_init__(self) -> None:
         validate_fields(self)
-        # The seat must be on the car: within the track, and no further outside the
-        # wheelbase than half the wheelbase (an overhang longer than that cannot carry a seat).
-        overhang = 0.5 * self.wheelbase
-        front_limit, rear_limit = self.cg_to_front + overhang, -(self.cg_to_rear + overhang)
+        limits = self.seat_limits()
+        rear_limit, front_limit = limits["driver_x"]
         if not rear_limit <= self.driver_x <= front_limit:
             raise ValueError(
                 f"Vehicle.driver_x = {self.driver_x:g} m puts the driver off the car: allowed "
                 f"[{rear_limit:g}, {front_limit:g}] m (the wheelbase plus half a wheelbase of overhang)"
             )
-        half_width = max(self.half_track_front, self.half_track_rear)
-        if abs(self.driver_y) > half_width:
+        left_limit, right_limit = limits["driver_y"]
+        if not left_limit <= self.driver_y <= right_limit:
             raise ValueError(
                 f"Vehicle.driver_y = {self.driver_y:g} m puts the driver outside the track: "
-                f"allowed [{-half_width:g}, {half_width:g}] m"
+                f"allowed [{left_limit:g}, {right_limit:g}] m"
             )
+
+    def seat_limits(self) -> dict[str, tuple[float, float]]:
+        """Where the driver's seat may be [m], (lowest, highest) of `driver_x` and `driver_y`:
+        on the car, within the wider track, and no further outside the wheelbase than half the
+        wheelbase (an overhang longer than that cannot carry a seat)."""
+        overhang = 0.5 * self.wheelbase
+        half_width = max(self.half_track_front, self.half_track_rear)
+        return {
+            "driver_x": (-(self.cg_to_rear + overhang), self.cg_to_front + overhang),
+            "driver_y": (-half_width, half_width),
+        }
 
     @property
     def wheelbase(self) -> float:
