@@ -27,7 +27,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 import vehicle_model as vm
-from components.design import DEFAULT_DESIGN
+from components.design import DEFAULT_DESIGN, Design
 from components.ids import plot_tab
 from components.layout import PLOT_TABS
 
@@ -464,10 +464,11 @@ def scorecard_value(duo, label: str) -> str | None:
     )
 
 
-def library_scorecard(speed_kmh: float, coherence: str = "isotropic") -> dict[str, str]:
-    """The page's default design's scorecard on a class C road, formatted as shown (3 digits)."""
+def library_scorecard(speed_kmh: float, coherence: str = "isotropic", design=DEFAULT_DESIGN) -> dict[str, str]:
+    """A design's scorecard (by default the page's first) on a class C road, formatted as
+    shown (3 digits)."""
     road = vm.Road.iso8608("C", speed=speed_kmh / 3.6, coherence=coherence)
-    metrics = vm.ride_metrics(DEFAULT_DESIGN.vehicle, DEFAULT_DESIGN.suspension, road)
+    metrics = vm.ride_metrics(design.vehicle, design.suspension, road)
     shown = {
         "Driver acceleration, W_k weighted (a_w)": f"{metrics.weighted_accel_rms:.3g}",
         "Dynamic load coefficient LF": f"{metrics.dynamic_load_coefficient[0]:.3g}",
@@ -498,4 +499,11 @@ def test_road_class_speed_and_coherence_change_the_scorecard(dash_duo):
         lambda: scorecard_matches(dash_duo, library_scorecard(95.0, "full")), "coherence did not change the scorecard"
     )
     assert float(scorecard_value(dash_duo, "Lateral load transfer difference")) < 1e-3  # N, round-off of zero
+    # A preset chosen while the road view is open reaches it (through the drawn-design gate).
+    dash_duo.select_dcc_dropdown("#preset-menu", value="sedan_skyhook")
+    skyhook = Design.from_preset(vm.presets["sedan_skyhook"])
+    wait_until(
+        lambda: scorecard_matches(dash_duo, library_scorecard(95.0, "full", skyhook)),
+        "a preset chosen on the road tab did not reach the scorecard",
+    )
     assert_no_console_errors(dash_duo)
