@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import json
 import math
+import zlib
 from collections.abc import Iterable
 from typing import Any
 
 import dash
 import flask
-from dash._compression import decompress_payload
 
 from .design import Design, DesignFormatError, View, design_from_dict
 
@@ -25,6 +25,22 @@ MAX_REQUEST_BYTES = 1_000_000
 request of the full-car callback is a few kB."""
 
 WILDCARDS = ('["ALL"]', '["MATCH"]', '["ALLSMALLER"]')
+
+
+def gunzip_json(data: bytes, max_bytes: int = MAX_REQUEST_BYTES) -> Any:
+    """A gzip-compressed JSON request body (the renderer may compress what it posts), inflated
+    to at most `max_bytes`, so that a small body cannot unpack into a huge one. ValueError for
+    anything else: not gzip, cut short, bytes after the stream, too large, not JSON."""
+    decompressor = zlib.decompressobj(zlib.MAX_WBITS | 16)  # gzip header and trailer
+    try:
+        text = decompressor.decompress(data, max_bytes + 1)
+    except zlib.error as error:
+        raise ValueError(f"not gzip data ({error})") from None
+    if len(text) > max_bytes:
+        raise ValueError(f"it inflates to more than {max_bytes} bytes")
+    if not decompressor.eof or decompressor.unused_data:
+        raise ValueError("the gzip stream is cut short or followed by other bytes")
+    return json.loads(text)  # a JSONDecodeError or UnicodeDecodeError is a ValueError
 
 
 class BadRequestPayload(Exception):
@@ -248,9 +264,11 @@ def protect(app: dash.Dash) -> None:
             return
         if "gzip" in request.headers.get("Content-Encoding", ""):
             try:
-                body = decompress_payload(request.get_data())
-            except ValueError:
-                raise BadRequestPayload("the compressed request body cannot be read") from None
+                body = gunzip_json(request.get_data())
+            except ValueError as error:
+                raise BadRequestPayload(f"the compressed request body cannot be read: {error}") from None
+            except RecursionError:
+                raise BadRequestPayload("the request body is nested far too deeply") from None
         else:
             try:
                 body = request.get_json(silent=True)

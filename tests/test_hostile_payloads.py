@@ -9,6 +9,7 @@ app sends is answered 400 (a huge one 413), never 500, and a valid request still
 from __future__ import annotations
 
 import copy
+import gzip
 import json
 import sys
 from pathlib import Path
@@ -138,8 +139,41 @@ def test_body_not_a_request_is_a_bad_request(client, body, raw):
     assert_valid_request_works(client, body)
 
 
-def test_bad_compressed_body_is_a_bad_request(client, body):
-    assert post(client, b"not gzip", headers={"Content-Encoding": "gzip"}).status_code == 400
+def gzipped(body: dict, padding: int = 0) -> bytes:
+    return gzip.compress(json.dumps(body).encode() + b" " * padding)
+
+
+def test_compressed_request_is_answered_like_a_plain_one(client, body):
+    move = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    plain = post(client, move)
+    compressed = post(client, gzipped(move), headers={"Content-Encoding": "gzip"})
+    assert plain.status_code == compressed.status_code == 200
+    assert compressed.get_json() == plain.get_json()
+
+
+@pytest.mark.parametrize(
+    ("tamper", "reason"),
+    [
+        (lambda data: data[: len(data) // 2], "cut short"),
+        (lambda data: data + b"trailing", "followed by other bytes"),
+        (lambda data: b"not gzip", "not gzip"),
+    ],
+    ids=["cut short", "trailing bytes", "not gzip"],
+)
+def test_broken_compressed_body_is_a_bad_request(client, body, tamper, reason):
+    move = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    response = post(client, tamper(gzipped(move)), headers={"Content-Encoding": "gzip"})
+    assert response.status_code == 400 and reason in response.get_data(as_text=True)
+    assert_valid_request_works(client, body)
+
+
+def test_compressed_body_that_inflates_past_the_limit_is_a_bad_request(client, body):
+    """A few kB on the wire that would unpack into 5 MB."""
+    move = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    bomb = gzipped(move, padding=5_000_000)
+    assert len(bomb) < 20_000
+    response = post(client, bomb, headers={"Content-Encoding": "gzip"})
+    assert response.status_code == 400 and "inflates to more than" in response.get_data(as_text=True)
     assert_valid_request_works(client, body)
 
 
