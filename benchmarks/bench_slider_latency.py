@@ -9,8 +9,10 @@ and for each press records in the page (performance.now()) the keydown, the upda
 start and end, and every figure's 'plotly_afterplot' (a full redraw) or 'plotly_animated' (a
 patch drawn by Plotly.animate, traces only). A press is done when every full-car figure
 has redrawn, no request is in flight and nothing has happened for a while; its latency is
-keydown to the last afterplot. Then it times the update callback's Python function directly
-for the same designs (server-side compute, without HTTP or JSON). Not a pytest test.
+keydown to the last afterplot. Then it times the two callbacks' Python functions directly for
+the same designs (server-side compute, without HTTP): `update_plots`, which a press waits for,
+and `update_readouts`, which follows once the plots are drawn. On this shared machine the
+server figures also tell how fast the machine was during the run. Not a pytest test.
 """
 
 from __future__ import annotations
