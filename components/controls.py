@@ -26,14 +26,13 @@ def nice_step(span: float) -> float:
     return 10 * power
 
 
-def slider_bounds(spec: vm.ParameterSpec, value: float) -> tuple[float, float]:
-    """The spec's slider range, widened to include `value` (a loaded design may lie outside)."""
-    low, high = spec.slider_min, spec.slider_max
-    if value < low:
-        low = value
-    if value > high:
-        high = value
-    return low, high
+def slider_bounds(
+    spec: vm.ParameterSpec, value: float, reach: tuple[float, float] | None = None
+) -> tuple[float, float]:
+    """The slider's range: `reach` (by default the spec's slider range), widened to include
+    `value` (a loaded design may lie outside)."""
+    low, high = reach if reach is not None else (spec.slider_min, spec.slider_max)
+    return min(low, value), max(high, value)
 
 
 def coupling_bounds(limit: float) -> tuple[float, float]:

@@ -10,7 +10,7 @@ from dash import dcc, html
 import vehicle_model as vm
 
 from . import ids
-from .controls import coupling_bounds, parameter_row, parameter_rows
+from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds
 from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
 from .results import full_car_results, quarter_car_results
@@ -48,16 +48,13 @@ def graph_config(group: str, image_format: str = "png") -> dict:
 def rate_bounds(rates: vm.ModalRates) -> dict[str, tuple[float, float]]:
     """Slider ranges of the modal rates; coupling ranges follow the rates they couple."""
     values = dataclasses.asdict(rates)
-    bounds = {}
     limits = rates.coupling_limits()
-    for spec in RATE_SPECS:
-        if spec.name in limits:
-            low, high = coupling_bounds(limits[spec.name])
-            # A design loaded from a file may sit closer to the limit than the slider reaches.
-            bounds[spec.name] = (min(low, values[spec.name]), max(high, values[spec.name]))
-        else:
-            bounds[spec.name] = (min(spec.slider_min, values[spec.name]), max(spec.slider_max, values[spec.name]))
-    return bounds
+    return {
+        spec.name: slider_bounds(
+            spec, values[spec.name], coupling_bounds(limits[spec.name]) if spec.name in limits else None
+        )
+        for spec in RATE_SPECS
+    }
 
 
 def vehicle_bounds(vehicle: vm.Vehicle) -> dict[str, tuple[float, float]]:
@@ -66,14 +63,14 @@ def vehicle_bounds(vehicle: vm.Vehicle) -> dict[str, tuple[float, float]]:
     off the car. Each range holds the current value (a loaded design may lie outside)."""
     values = dataclasses.asdict(vehicle)
     seat = vehicle.seat_limits()
-    bounds = {}
-    for spec in VEHICLE_SPECS:
-        low, high = spec.slider_min, spec.slider_max
-        if spec.name in seat:
-            low, high = max(low, seat[spec.name][0]), min(high, seat[spec.name][1])
-        value = values[spec.name]
-        bounds[spec.name] = (min(low, value), max(high, value))
-    return bounds
+
+    def reach(spec: vm.ParameterSpec) -> tuple[float, float] | None:
+        if spec.name not in seat:
+            return None
+        low, high = seat[spec.name]
+        return max(spec.slider_min, low), min(spec.slider_max, high)
+
+    return {spec.name: slider_bounds(spec, values[spec.name], reach(spec)) for spec in VEHICLE_SPECS}
 
 
 def _section(title: str, children: list, *, open_: bool = True) -> html.Details:
