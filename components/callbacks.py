@@ -42,6 +42,7 @@ from .layout import (
     QUARTER_CAR_PRESETS,
     comparison_curves,
     conventional_values,
+    design_curves,
     full_car_figures,
     quarter_car_figure,
     quarter_modes_table,
@@ -304,7 +305,7 @@ def _same_labels(specs, view: View, current, previous: Design | None) -> bool:
     if previous is None:
         return False
     try:
-        shown = full_car_curves(full_car_results(previous, view.f_min_hz, view.f_max_hz))
+        shown = design_curves(previous, view)
     except ANALYSIS_ERRORS:
         return False
     return all(figure_labels(spec, view, current) == figure_labels(spec, view, shown) for spec in specs)
@@ -526,13 +527,12 @@ def _download_view(view_values: tuple) -> View:
 )
 def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
     view = _download_view(view_values)
-    designs = [("current", _stored_design(design_data))]
-    baseline = _baseline(baseline_data)
-    if baseline is not None:
-        designs.append(("baseline", baseline))
-    designs += [(name, Design.from_preset(FULL_CAR_PRESETS[name])) for name in _overlays(overlays)]
-    curves = [(name, full_car_curves(full_car_results(d, view.f_min_hz, view.f_max_hz))) for name, d in designs]
-    frame = curves_frame([figure_spec(group, view) for group in FIGURE_GROUPS], view, curves)
+    design, baseline, overlays = _stored_design(design_data), _baseline(baseline_data), _overlays(overlays)
+    names = ["current", *(["baseline"] if baseline else []), *overlays]  # in comparison_curves' order
+    curves = [design_curves(design, view), *comparison_curves(view, baseline, overlays)]
+    frame = curves_frame(
+        [figure_spec(group, view) for group in FIGURE_GROUPS], view, list(zip(names, curves, strict=True))
+    )
     return dcc.send_data_frame(frame.to_csv, f"ride-lab_curves_{view.input_mode}-input.csv", index=False)
 
 

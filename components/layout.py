@@ -224,16 +224,21 @@ def action_bar() -> html.Div:
     )
 
 
+def design_curves(design: Design, view: View) -> Curves:
+    """A design's curves over the view's band (cached with its results)."""
+    return full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz))
+
+
 def comparison_curves(view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()) -> list[Curves]:
     """The curves drawn beside the current design's: the baseline's, then each overlay's."""
     designs = ([baseline] if baseline else []) + [Design.from_preset(FULL_CAR_PRESETS[name]) for name in overlays]
-    return [full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz)) for design in designs]
+    return [design_curves(design, view) for design in designs]
 
 
 def full_car_figures(
     design: Design, view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()
 ) -> dict:
-    current = full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz))
+    current = design_curves(design, view)
     others = comparison_curves(view, baseline, overlays)
     base = others[0] if baseline else None
     extra = tuple(zip(overlays, others[1:] if baseline else others, strict=True))

@@ -16,7 +16,8 @@ from plotly.offline import get_plotlyjs
 import vehicle_model as vm
 from components.design import DEFAULT_DESIGN, Design, View
 from components.export import CSV_COLUMNS, curves_frame, html_report
-from components.figures import FIGURE_GROUPS, bode_figure, figure_spec, full_car_curves
+from components.figures import FIGURE_GROUPS, bode_figure, figure_spec
+from components.layout import design_curves
 from components.results import full_car_results
 
 SEDAN = DEFAULT_DESIGN
@@ -25,7 +26,7 @@ UNSTABLE = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute
 
 
 def curves_of(design: Design, view: View):
-    return full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz))
+    return design_curves(design, view)
 
 
 def frame_of(view: View, designs: dict[str, Design]) -> pd.DataFrame:

@@ -32,11 +32,11 @@ from components.figures import (
     bode_figure,
     bode_patch,
     figure_spec,
-    full_car_curves,
     subplot_grid,
     trace_specs,
     y_ranges,
 )
+from components.layout import design_curves
 from components.results import full_car_results
 
 SEDAN = DEFAULT_DESIGN
@@ -108,7 +108,7 @@ def library_values(design: Design, output: str, input: str, quantity: str, view:
 
 
 def curves_of(design: Design, view: View) -> Curves:
-    return full_car_curves(full_car_results(design, view.f_min_hz, view.f_max_hz))
+    return design_curves(design, view)
 
 
 def figure_of(group: str, view: View, design: Design = SEDAN, **kwargs) -> go.Figure:
