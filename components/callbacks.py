@@ -50,7 +50,7 @@ from .layout import (
     vehicle_bounds,
 )
 from .results import full_car_results
-from .tables import baseline_summary, derived_quantities, full_car_modes_table
+from .tables import baseline_summary, derived_quantities, design_status, full_car_modes_table
 
 
 def _control(kind: str, prop: str, dependency=Input, **kwargs):
@@ -99,14 +99,6 @@ def _slider_position(log10_hz: float) -> float:
 def view_to_controls(view: View) -> list:
     freq = [_slider_position(math.log10(view.f_min_hz)), _slider_position(math.log10(view.f_max_hz))]
     return [view.input_mode, view.scale, ["phase"] if view.show_phase else [], freq, view.tire_load_unit]
-
-
-def _status(stability: vm.Stability) -> tuple[str, str]:
-    if stability.stable:
-        return "Design is stable.", "status ok"
-    if stability.marginal:
-        return f"Design is {stability.message}.", "status warn"
-    return f"Design is {stability.message}: the plots are empty until it is made stable.", "status error"
 
 
 def _baseline_readout(current, baseline: Design | None, view: View):
@@ -212,7 +204,7 @@ def update_plots(
             figures = [built[group] for group in FIGURE_GROUPS]
     except ANALYSIS_ERRORS as error:
         return not_applied(f"the design cannot be analysed: {error}")
-    status, status_class = _status(results.stability)
+    status, status_class = design_status(results.stability)
     return {
         "figures": figures,
         "animate": [patchable] * len(FIGURE_GROUPS),

@@ -15,7 +15,7 @@ from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
 from .results import full_car_results, quarter_car_results
 from .road_view import road_tab
-from .tables import derived_quantities, full_car_modes_table, modes_table
+from .tables import derived_quantities, design_status, full_car_modes_table, modes_table
 
 RATE_SPECS = vm.parameter_specs(vm.ModalRates)
 VEHICLE_SPECS = vm.parameter_specs(vm.Vehicle)
@@ -295,6 +295,7 @@ def plot_tabs(figures: dict) -> dcc.Tabs:
 def full_car_tab(design: Design, view: View) -> html.Div:
     results = full_car_results(design, view.f_min_hz, view.f_max_hz)
     figures = full_car_figures(design, view)
+    status, status_class = design_status(results.stability)
     return html.Div(
         className="workspace",
         children=[
@@ -310,7 +311,7 @@ def full_car_tab(design: Design, view: View) -> html.Div:
                 className="plots",
                 children=[
                     view_controls(view),
-                    html.Div(id=ids.DESIGN_STATUS, className="status", children=results.stability.message),
+                    html.Div(status, id=ids.DESIGN_STATUS, className=status_class),
                     html.Div(id=ids.DERIVED, children=derived_quantities(results)),
                     html.Div(id=ids.BASELINE_SUMMARY, className="baseline-summary"),
                     plot_tabs(figures),

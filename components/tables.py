@@ -9,6 +9,8 @@ import numpy as np
 import pandas as pd
 from dash import dcc, html
 
+import vehicle_model as vm
+
 from .results import DesignResults
 
 SHAPE_HEADINGS = {
@@ -84,6 +86,15 @@ def _position(x_m: float) -> str:
     if not math.isfinite(x_m):
         return "at infinity (pure heave)"
     return f"{abs(x_m):.2f} m {'ahead of' if x_m >= 0 else 'behind'} the CG"
+
+
+def design_status(stability: vm.Stability) -> tuple[str, str]:
+    """The status line of a design and its class (ok, warn, error), as the page shows it."""
+    if stability.stable:
+        return "Design is stable.", "status ok"
+    if stability.marginal:
+        return f"Design is {stability.message}.", "status warn"
+    return f"Design is {stability.message}: the plots are empty until it is made stable.", "status error"
 
 
 def derived_quantities(results: DesignResults) -> html.Div:

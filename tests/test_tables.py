@@ -1,11 +1,15 @@
-"""Read-out tables (components.tables): one Markdown component per table, rows as the modes are."""
+"""Read-outs (components.tables): one Markdown component per table, rows as the modes are; the status line."""
 
 from __future__ import annotations
 
+import json
+
 import pytest
+from plotly.utils import PlotlyJSONEncoder
 
 from components import tables
 from components.design import DEFAULT_DESIGN
+from components.layout import serve_layout
 from components.results import full_car_results
 
 
@@ -39,3 +43,12 @@ def test_first_column_left_the_rest_right():
 def test_a_cell_that_would_break_the_table_is_refused():
     with pytest.raises(ValueError, match="cannot hold"):
         tables.baseline_summary([("a | b", (1.0, 1.0), (1.0, 1.0))])
+
+
+def test_the_first_page_shows_the_status_line_the_update_writes():
+    """The served page and `update_plots` word a design's status the same way (text and class)."""
+    page = json.dumps(serve_layout(), cls=PlotlyJSONEncoder)
+    stability = full_car_results(DEFAULT_DESIGN, 0.1, 100.0).stability
+    text, class_name = tables.design_status(stability)
+    assert (text, class_name) == ("Design is stable.", "status ok")
+    assert json.dumps({"children": text, "id": "design-status", "className": class_name})[1:-1] in page
