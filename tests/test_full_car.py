@@ -1,6 +1,8 @@
 """The assembled 7-DOF equations of motion, their DC limits and the lateral-symmetry
 decoupling, against the conventions page worked by hand (see `reference.assemble`)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -154,3 +156,47 @@ def test_driver_sees_roll_when_seated_off_the_centre_line(sedan, sedan_passive):
         expected = s2 * (fr["body_heave", road] - 0.3 * fr["body_pitch", road] - 0.37 * fr["body_roll", road])
         assert_allclose(fr["driver_accel", road], expected, rtol=1e-9, atol=1e-12)
     assert np.all(np.abs(fr["driver_accel", "roll"]) > 1e-2)
+
+
+@pytest.mark.parametrize("car", ["sedan", "odd"])
+def test_rate_terms_add_up_to_the_hand_assembly(sedan, coupled_suspension, car):
+    """The system is affine in the modal rates: the tires alone plus each rate times its term
+    is the hand-assembled system, for a coupled design with skyhook on either car."""
+    vehicle = sedan if car == "sedan" else vm.Vehicle(**ODD_CAR)
+    rates = coupled_suspension.to_modal_rates()
+    terms = vm.rate_terms(vehicle)
+    values = dataclasses.asdict(rates)
+    assert set(terms.stiffness) == set(terms.damping) == set(values)
+    stiffness = terms.base.stiffness + sum(values[name] * terms.stiffness[name] for name in values)
+    damping = terms.base.damping + sum(values[name] * terms.damping[name] for name in values)
+    mass, hand_damping, hand_stiffness, forcing = assemble(
+        vehicle, coupled_suspension.stiffness, coupled_suspension.damping, coupled_suspension.absolute_damping
+    )
+    assert_allclose(stiffness, hand_stiffness, rtol=1e-10, atol=1e-6)
+    assert_allclose(damping, hand_damping, rtol=1e-10, atol=1e-8)
+    assert_allclose(terms.base.mass, mass, rtol=1e-12)
+    assert_allclose(terms.base.input_matrix, forcing, rtol=1e-10, atol=1e-6)
+    # The tires alone: no damping, stiffness only on the wheels' diagonal.
+    assert np.all(terms.base.damping == 0)
+    assert_allclose(terms.base.stiffness, np.diag([0, 0, 0, *vehicle.tire_rates]), atol=1e-6)
+
+
+def test_each_rate_term_is_that_rate_alone(sedan):
+    """A stiffness rate has no damping term and a damping rate no stiffness term; the absolute
+    heave damping acts on the body only (its reaction on the wheels is a relative force)."""
+    terms = vm.rate_terms(sedan)
+    for name in terms.stiffness:
+        if name.endswith("_stiffness"):
+            assert np.all(terms.damping[name] == 0) and np.any(terms.stiffness[name] != 0), name
+        else:
+            assert np.all(terms.stiffness[name] == 0) and np.any(terms.damping[name] != 0), name
+    # Skyhook heave: force -B H' on the body, reacted at the wheels: column H only.
+    heave_sky = terms.damping["heave_absolute_damping"]
+    assert_allclose(heave_sky[:, 1:], 0, atol=1e-9)
+    assert heave_sky[0, 0] == pytest.approx(1.0)
+    assert heave_sky[3:, 0].sum() == pytest.approx(-1.0)
+
+
+def test_modal_rate_matrices_name_an_unknown_rate():
+    with pytest.raises(ValueError, match=r"unknown modal rate\(s\) heave_stifness: allowed heave_stiffness"):
+        vm.modal_rate_matrices({"heave_stifness": 1.0})

@@ -19,9 +19,11 @@ from .full_car import (
     OUTPUT_LABELS,
     OUTPUT_NAMES,
     OUTPUT_UNITS,
+    RateTerms,
     frequency_response,
     full_car_system,
     mass_matrix,
+    rate_terms,
     state_space,
 )
 from .linear_system import SecondOrderSystem, StateSpace
@@ -65,7 +67,7 @@ from .road import (
     isotropic_coherence,
 )
 from .stability import Stability, UnstableDesignError
-from .suspension import ConventionalSuspension, CornerMatrices, ModalRates, Suspension
+from .suspension import ConventionalSuspension, CornerMatrices, ModalRates, Suspension, modal_rate_matrices
 from .tradeoff import TradeoffSweep, tradeoff_sweep
 
 __all__ = [
@@ -96,6 +98,7 @@ __all__ = [
     "ParameterSpec",
     "QuarterCar",
     "QuarterCarPreset",
+    "RateTerms",
     "RideMetrics",
     "Road",
     "RoadResponse",
@@ -120,6 +123,7 @@ __all__ = [
     "isotropic_coherence",
     "magnitude_db",
     "mass_matrix",
+    "modal_rate_matrices",
     "modal_to_corner_matrix",
     "modal_transform",
     "modes",
@@ -130,6 +134,7 @@ __all__ = [
     "quarter_car_modes",
     "quarter_car_response",
     "quarter_car_system",
+    "rate_terms",
     "resonance_grid",
     "ride_frequencies",
     "ride_frequency_grid",

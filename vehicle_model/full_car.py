@@ -28,13 +28,22 @@ not symmetric: the actuator reacts on the wheel, never on the ground.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .linear_system import SecondOrderSystem, StateSpace
-from .modal import MODAL_NAMES, MODAL_UNITS, body_corner_jacobian, inverse_modal_transform, modal_transform
+from .modal import (
+    MODAL_NAMES,
+    MODAL_UNITS,
+    body_corner_jacobian,
+    inverse_modal_transform,
+    modal_to_corner_matrix,
+    modal_transform,
+)
 from .parameters import Vehicle
 from .response import FrequencyResponse, system_response
-from .suspension import Suspension
+from .suspension import MODAL_RATE_FIELDS, CornerMatrices, Suspension, modal_rate_matrices
 
 COORDINATE_NAMES: tuple[str, ...] = ("H", "P", "R", "zu1", "zu2", "zu3", "zu4")
 
@@ -82,12 +91,16 @@ def mass_matrix(vehicle: Vehicle) -> np.ndarray:
 
 def full_car_system(vehicle: Vehicle, suspension: Suspension) -> SecondOrderSystem:
     """The equations of motion and every named output channel as one `SecondOrderSystem`."""
+    return _assemble(vehicle, suspension.corner_matrices(vehicle))
+
+
+def _assemble(vehicle: Vehicle, corner: CornerMatrices) -> SecondOrderSystem:
+    """`full_car_system` for the suspension's corner matrices, unchecked (see `rate_terms`)."""
     jacobian = body_corner_jacobian(vehicle)
     tf, tf_inv = modal_transform(vehicle), inverse_modal_transform(vehicle)
     compression = np.hstack([jacobian, -np.eye(4)])  # zs = S q
     body_at_corners = np.hstack([jacobian, np.zeros((4, 4))])  # zb = Sb q
     wheels = np.hstack([np.zeros((4, 3)), np.eye(4)])  # zu = U q
-    corner = suspension.corner_matrices(vehicle)
     tire_rates = np.diag(vehicle.tire_rates)
 
     damping = compression.T @ corner.damping @ compression + compression.T @ corner.absolute_damping @ body_at_corners
@@ -129,6 +142,40 @@ def full_car_system(vehicle: Vehicle, suspension: Suspension) -> SecondOrderSyst
         input_names=INPUT_NAMES,
         output_names=OUTPUT_NAMES,
     )
+
+
+class RateTerms(NamedTuple):
+    """The full car as an affine function of its modal rates p (the `ModalRates` fields):
+
+        stiffness = base.stiffness + sum_k p_k stiffness[k]
+        damping   = base.damping   + sum_k p_k damping[k]
+
+    `base` is the car with no suspension (its tires only); every other matrix of the system
+    (mass, road input, outputs) does not depend on the rates. Each term is (7, 7), keyed by
+    rate name. What a client needs to redraw the response itself as a rate moves.
+    """
+
+    base: SecondOrderSystem
+    stiffness: dict[str, np.ndarray]
+    damping: dict[str, np.ndarray]
+
+
+def rate_terms(vehicle: Vehicle) -> RateTerms:
+    """The `RateTerms` of `vehicle`: each rate's contribution, from the system with that rate
+    alone at 1 (the assembly is linear in the suspension's matrices)."""
+
+    def system_of(rates: dict[str, float]) -> SecondOrderSystem:
+        modal = modal_rate_matrices(rates)
+        corner = CornerMatrices(*(modal_to_corner_matrix(vehicle, matrix) for matrix in modal))
+        return _assemble(vehicle, corner)
+
+    base = system_of({})
+    stiffness, damping = {}, {}
+    for name in MODAL_RATE_FIELDS:
+        unit = system_of({name: 1.0})
+        stiffness[name] = unit.stiffness - base.stiffness
+        damping[name] = unit.damping - base.damping
+    return RateTerms(base, stiffness, damping)
 
 
 def frequency_response(

@@ -18,6 +18,7 @@ Two other ways to describe the same thing, with conversions both ways:
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
@@ -286,16 +287,26 @@ class ModalRates:
         }
 
     def to_suspension(self) -> Suspension:
-        def blocks(heave: float, pitch: float, roll: float, warp: float, hp: float, rw: float) -> np.ndarray:
-            return np.array([[heave, hp, 0, 0], [hp, pitch, 0, 0], [0, 0, roll, rw], [0, 0, rw, warp]], dtype=float)
-
-        stiffness = blocks(
-            self.heave_stiffness, self.pitch_stiffness, self.roll_stiffness, self.warp_stiffness,
-            self.heave_pitch_stiffness, self.roll_warp_stiffness,
-        )  # fmt: skip
-        damping = blocks(
-            self.heave_damping, self.pitch_damping, self.roll_damping, self.warp_damping,
-            self.heave_pitch_damping, self.roll_warp_damping,
-        )  # fmt: skip
-        absolute = np.diag([self.heave_absolute_damping, self.pitch_absolute_damping, self.roll_absolute_damping, 0.0])
+        stiffness, damping, absolute = modal_rate_matrices(dataclasses.asdict(self))
         return Suspension(stiffness=stiffness, damping=damping, absolute_damping=absolute)
+
+
+def modal_rate_matrices(rates: Mapping[str, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The modal stiffness K, relative damping C and absolute damping B, each (4, 4), of named
+    `ModalRates` field values (a missing one counts as zero). A linear map and nothing more:
+    no checks, so that it also gives each rate's own contribution (one rate at 1, the rest 0)."""
+    unknown = sorted(set(rates) - set(MODAL_RATE_FIELDS))
+    if unknown:
+        raise ValueError(f"unknown modal rate(s) {', '.join(unknown)}: allowed {', '.join(MODAL_RATE_FIELDS)}")
+    r = {name: float(rates.get(name, 0.0)) for name in MODAL_RATE_FIELDS}
+
+    def blocks(kind: str) -> np.ndarray:
+        hp, rw = r[f"heave_pitch_{kind}"], r[f"roll_warp_{kind}"]
+        heave, pitch, roll, warp = (r[f"{mode}_{kind}"] for mode in MODAL_NAMES)
+        return np.array([[heave, hp, 0, 0], [hp, pitch, 0, 0], [0, 0, roll, rw], [0, 0, rw, warp]], dtype=float)
+
+    absolute = np.diag([r["heave_absolute_damping"], r["pitch_absolute_damping"], r["roll_absolute_damping"], 0.0])
+    return blocks("stiffness"), blocks("damping"), absolute
+
+
+MODAL_RATE_FIELDS: tuple[str, ...] = tuple(field.name for field in dataclasses.fields(ModalRates))
