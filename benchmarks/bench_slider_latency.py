@@ -5,14 +5,16 @@ and from a click on the input mode to its whole figures redrawn.
     python benchmarks/bench_slider_latency.py [--presses 60] [--sliders heave_stiffness,...]
 
 Starts `app.py` on a free loopback port, drives Debian's Chromium headless through chromedriver,
-and for each press records in the page (performance.now()) the keydown, the update request's
-start and end, and every figure's 'plotly_afterplot' (a full redraw) or 'plotly_animated' (a
-patch drawn by Plotly.animate, traces only). A press is done when every full-car figure
-has redrawn, no request is in flight and nothing has happened for a while; its latency is
-keydown to the last afterplot. Then it times the two callbacks' Python functions directly for
-the same designs (server-side compute, without HTTP): `update_plots`, which a press waits for,
-and `update_readouts`, which follows once the plots are drawn. On this shared machine the
-server figures also tell how fast the machine was during the run. Not a pytest test.
+and for each press records in the page (performance.now()) the keydown, the page's own draw
+of the move (assets/live_curves.js, its 'live-curves draw' measure), every request and every
+figure's 'plotly_afterplot' (a full redraw) or 'plotly_animated' (a patch drawn by
+Plotly.animate, traces only). A press is done when every full-car figure has redrawn, no
+request is in flight and nothing has happened for a while; its latency is keydown to the last
+redraw. A move the page handed to the server (an `update_plots` request) is counted. Then it
+times the server's callbacks directly (without HTTP): `update_readouts`, which follows every
+press once the plots are drawn, and `update_plots`, which draws whole figures (a view switch).
+On this shared machine the server figures also tell how fast the machine was during the run.
+Not a pytest test.
 """
 
 from __future__ import annotations
@@ -71,9 +73,11 @@ for (const group of groups) {
     }
 }
 const fetch0 = window.fetch;
-window.fetch = function(resource) {
+window.fetch = function(resource, init) {
     const url = String(resource && resource.url || resource);
-    const entry = {url: url, start: performance.now(), end: null};
+    const body = init && typeof init.body === 'string' ? init.body : '';
+    // update_plots is the callback whose outputs include the live model.
+    const entry = {url: url, start: performance.now(), end: null, whole: body.includes('live-model-store.data')};
     bench.requests.push(entry);
     bench.inflight += 1;
     const done = () => { entry.end = performance.now(); bench.inflight -= 1; bench.last = entry.end; };
@@ -93,7 +97,10 @@ const t0 = performance.now();
     const all = groups.every(g => drawn.has(g));
     if ((bench.keydown !== null && all && bench.inflight === 0 && now - bench.last >= settleMs)
         || now - t0 > timeoutMs) {
-        done({keydown: bench.keydown, afterplots: bench.afterplots, requests: bench.requests, complete: all});
+        const draws = performance.getEntriesByName('live-curves draw');
+        const draw = draws.length ? draws[draws.length - 1].toJSON() : null;
+        done({keydown: bench.keydown, afterplots: bench.afterplots, requests: bench.requests, complete: all,
+              draw: draw && draw.startTime >= bench.keydown ? draw : null});
     } else {
         setTimeout(check, 20);
     }
@@ -199,18 +206,20 @@ def measure_browser(
                     continue
                 if not result["complete"] or result["keydown"] is None:
                     raise RuntimeError(f"press {k} on {name}: not every figure redrew: {result}")
-                key = result["keydown"]
+                key, draw = result["keydown"], result["draw"]
                 last_plot = max(a["t"] for a in result["afterplots"])
                 updates = [r for r in result["requests"] if "_dash-update-component" in r["url"]]
-                first = min(updates, key=lambda r: r["start"])
+                if draw is None:
+                    raise RuntimeError(f"press {k} on {name}: the page did not draw it: {result}")
                 records.append(
                     {
                         "slider": name,
                         "latency": last_plot - key,
-                        "to_request": first["start"] - key,
-                        "request": first["end"] - first["start"],
-                        "after_response": last_plot - first["end"],
+                        "to_draw": draw["startTime"] - key,
+                        "draw": draw["duration"],
+                        "after_draw": last_plot - (draw["startTime"] + draw["duration"]),
                         "requests": len(updates),
+                        "handed_over": sum(r["whole"] for r in updates),
                         "afterplots": len(result["afterplots"]),
                         "animated": sum(a["event"] == "plotly_animated" for a in result["afterplots"]),
                     }
@@ -239,61 +248,56 @@ def measure_view_switches(driver, switches: int, warmup: int) -> list[float]:
 
 
 def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[float]]:
-    """The update callback's Python function called directly, as the server calls it after a
-    press (a new design each time), and the JSON encoding of what it returns; in ms."""
-    import dash
+    """The server's callbacks called directly for new designs (ms): `update_readouts`, which
+    follows each press once its plots are drawn, and `update_plots` with the JSON encoding of
+    its whole figures, which a view switch (or a move the page hands over) waits for."""
     import plotly
     from dash._callback_context import context_value
     from dash._utils import AttributeDict
 
     import vehicle_model as vm
-    from components import callbacks, layout
+    from components import callbacks, ids, layout
     from components.controls import nice_step
-    from components.design import DEFAULT_DESIGN
+    from components.design import DEFAULT_DESIGN, Design
 
     rate_names = [name for _title, names in layout.RATE_SECTIONS for name in names]
-    rate_ids = [{"type": "rate", "name": name} for name in rate_names]
+    rate_ids = [{"type": ids.RATE, "name": name} for name in rate_names]
     vehicle_values = dataclasses.asdict(DEFAULT_DESIGN.vehicle)
-    vehicle_ids = [{"type": "vehicle", "name": name} for name in vehicle_values]
+    vehicle_ids = [{"type": ids.VEHICLE, "name": name} for name in vehicle_values]
     view = ["heave", "log", [], [-1.0, 2.0], "N"]
     specs = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
-    timings: dict[str, list[float]] = {"callback": [], "json": [], "readouts": []}
+    timings: dict[str, list[float]] = {"readouts": [], "update_plots": [], "json": []}
     per_slider = -(-presses // len(sliders))
     for name in sliders:
         rates = dataclasses.asdict(DEFAULT_DESIGN.rates)
         step = nice_step(specs[name].slider_max - specs[name].slider_min)
-        shown = DEFAULT_DESIGN.to_dict()  # the design store: the design drawn before the press
         for _ in range(per_slider):
             rates[name] += step
-            prop_id = json.dumps({"name": name, "type": "rate"}, separators=(",", ":")) + ".value"
+            design = Design.from_values(vehicle_values, rates).to_dict()
+            start = time.perf_counter()
+            callbacks.update_readouts(design, None, *view)
+            readouts = time.perf_counter()
 
-            def call(rates=rates, prop_id=prop_id, name=name, shown=shown):
-                context_value.set(AttributeDict(triggered_inputs=[{"prop_id": prop_id, "value": rates[name]}]))
+            def call(rates=rates):
+                context_value.set(AttributeDict(triggered_inputs=[{"prop_id": f"{ids.SCALE}.value", "value": "log"}]))
                 return callbacks.update_plots(
-                    [rates[n] for n in rate_names],
                     list(vehicle_values.values()),
                     *view,
                     None,
                     [],
+                    None,
+                    [rates[n] for n in rate_names],
                     rate_ids,
                     vehicle_ids,
-                    shown,
                 )
 
-            start = time.perf_counter()
             outputs = copy_context().run(call)
-            middle = time.perf_counter()
-            shown = outputs["design"]
-            json.dumps(
-                [o.to_plotly_json() if isinstance(o, dash.Patch) else o for o in outputs["figures"]],
-                cls=plotly.utils.PlotlyJSONEncoder,
-            )
+            whole = time.perf_counter()
+            json.dumps([outputs["figures"], outputs["live"]], cls=plotly.utils.PlotlyJSONEncoder)
             end = time.perf_counter()
-            callbacks.update_readouts(shown, None, *view)
-            readouts = time.perf_counter()
-            timings["callback"].append(1e3 * (middle - start))
-            timings["json"].append(1e3 * (end - middle))
-            timings["readouts"].append(1e3 * (readouts - end))
+            timings["readouts"].append(1e3 * (readouts - start))
+            timings["update_plots"].append(1e3 * (whole - readouts))
+            timings["json"].append(1e3 * (end - whole))
     return timings
 
 
@@ -323,11 +327,12 @@ def main() -> None:
     print(f"Slider key press -> last plot redrawn, headless Chromium, default view; {len(records)} presses on")
     print(f"{', '.join(sliders)} (ms):")
     print(f"  latency                    {summary([r['latency'] for r in records])}")
-    print(f"    key -> request sent      {summary([r['to_request'] for r in records])}")
-    print(f"    request round trip       {summary([r['request'] for r in records])}")
-    print(f"    response -> last redraw  {summary([r['after_response'] for r in records])}")
+    print(f"    key -> page's draw       {summary([r['to_draw'] for r in records])}")
+    print(f"    the draw (live_curves)   {summary([r['draw'] for r in records])}")
+    print(f"    draw -> last redraw      {summary([r['after_draw'] for r in records])}")
     print(
-        f"  update requests per press: {statistics.mean(r['requests'] for r in records):.1f}, "
+        f"  requests per press (after the redraw): {statistics.mean(r['requests'] for r in records):.1f}, "
+        f"handed to the server: {sum(r['handed_over'] for r in records)} of {len(records)} presses; "
         f"redraw events per press: {statistics.mean(r['afterplots'] for r in records):.1f} "
         f"(of them plotly_animated: {statistics.mean(r['animated'] for r in records):.1f})"
     )
@@ -335,9 +340,9 @@ def main() -> None:
         print(f"Input-mode switch (whole figures redrawn) click -> last plot, {len(switches)} switches (ms):")
         print(f"  latency                    {summary(switches)}")
     print("Server side, the callbacks called directly (new design each call), ms:")
-    print(f"  update_plots               {summary(server['callback'])}")
-    print(f"  JSON of its figures        {summary(server['json'])}")
-    print(f"  update_readouts (after)    {summary(server['readouts'])}")
+    print(f"  update_readouts (after a press) {summary(server['readouts'])}")
+    print(f"  update_plots (whole figures)    {summary(server['update_plots'])}")
+    print(f"  JSON of its figures and model   {summary(server['json'])}")
     print(f"Load average (1 min) {load_before:.1f} before, {load_after:.1f} after, on {os.cpu_count()} cores", end="")
     print(": other work on the machine inflated these figures." if max(load_before, load_after) > 1.5 else ".")
     latencies = np.array([r["latency"] for r in records])

@@ -5,22 +5,27 @@ the tests (`tests/test_load.py`). Loopback only: the server binds 127.0.0.1 and 
 goes there.
 
 Each simulated client loads the page as the Dash renderer does (`/_dash-layout`,
-`/_dash-dependencies`), finds the full-car update callback among the dependencies (the one
-whose outputs include the design store), and then posts to `/_dash-update-component` the body
-the renderer posts: `output`, `outputs`, `inputs`, `state`, `changedPropIds`, with every
+`/_dash-dependencies`) and builds, from that layout, the bodies the renderer posts to
+`/_dash-update-component` (`output`, `outputs`, `inputs`, `state`, `changedPropIds`, with every
 pattern-matching ALL dependency expanded to the components of the served layout, in layout
-order. Its ids and values come from that layout, so the payload follows the layout if it
-changes. A client has a design of its own: it drags the heave stiffness slider through a band
-of values no other client uses, and now and then switches the magnitude scale (which redraws
-whole figures instead of patching them). After each update, like the page once its plots are
-drawn, it posts the callbacks that follow the drawn-design store (the read-outs and the share
-link) with the design the update stored.
+order), so the payloads follow the layout if it changes. The bodies are those of the server's
+full-car callback (`update_plots`: the server callback whose outputs include the design store;
+a clientside one writes it too) and of the callbacks that follow the drawn-design store (the
+read-outs and the share link).
 
-Every response is checked against the design that request sent: the design store must hold
-that design, the body heave trace of the body figure (a patch or a whole figure) must be
-the library's |body_heave / road heave| of that design at the plotted frequencies, and the
-modes table that follows must show that design's body heave frequency. A response computed
-for another client's design, or served from a cache entry of another design, fails.
+A client has a design of its own: it drags the heave stiffness slider through a band of values
+no other client uses. The page draws a rate move itself (`assets/live_curves.js`), so a move
+costs the server only what follows it: the client posts the followers with the drawn-design
+store holding its new design (the layout's vehicle, its rates with the dragged value), as the
+page does once it has drawn the move. Now and then it switches the magnitude scale instead,
+which the server redraws: `update_plots` with the slider values as State, then its followers
+with the design it stored.
+
+Every step is checked against the design its requests sent: the modes table that follows must
+show that design's body heave frequency, and a redraw's design store must hold that design and
+its body heave trace be the library's |body_heave / road heave| of it at the plotted
+frequencies. A response computed for another client's design, or served from a cache entry of
+another design, fails.
 """
 
 from __future__ import annotations
@@ -49,6 +54,7 @@ import numpy as np
 import vehicle_model as vm
 from components import ids
 from components.callbacks import VIEW_INPUTS, view_from_controls
+from components.design import Design
 from components.figures import figure_spec, trace_specs
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -212,26 +218,42 @@ def layout_components(layout: Any) -> list[tuple[str | dict, dict]]:
     return found
 
 
+def _writes(cb: dict, component_id: str, prop: str) -> bool:
+    """Whether callback `cb` outputs `component_id.prop` (an output shared with allow_duplicate
+    carries an '@hash' after the prop)."""
+    return any(
+        spec["id"] == component_id and spec["property"].split("@", 1)[0] == prop
+        for spec in _parse_outputs(cb["output"])
+    )
+
+
+def _runs_on_server(cb: dict) -> bool:
+    return not cb.get("clientside_function")
+
+
 class Page:
-    """The served layout and callbacks; builds update requests for the full-car callback."""
+    """The served layout and callbacks; builds the requests of the full-car update callback and
+    of the callbacks that follow the drawn design."""
 
     def __init__(self, layout: Any, dependencies: list[dict]):
         self.components = layout_components(layout)
+        # The page's own drawing of a rate move (assets/live_curves.js) writes the design store
+        # too: the server's update is the one that runs on the server.
         callbacks = [
             cb
             for cb in dependencies
-            if not cb.get("no_output") and {"id": ids.DESIGN, "property": "data"} in _parse_outputs(cb["output"])
+            if _runs_on_server(cb) and not cb.get("no_output") and _writes(cb, ids.DESIGN, "data")
         ]
         if len(callbacks) != 1:
-            raise LookupError(f"expected one callback with output {ids.DESIGN}.data, found {len(callbacks)}")
+            raise LookupError(f"expected one server callback with output {ids.DESIGN}.data, found {len(callbacks)}")
         self.callback = callbacks[0]
         self.followers = [
             cb
             for cb in dependencies
-            if not cb.get("clientside_function")
+            if _runs_on_server(cb)
             and any(i["id"] == ids.DRAWN_DESIGN and i["property"] == "data" for i in cb["inputs"])
         ]
-        """The server callbacks the page posts once an update's plots are drawn."""
+        """The server callbacks the page posts once it has drawn a design (itself or the server's)."""
 
     def _matches(self, pattern: str | dict) -> list[tuple[str | dict, dict]]:
         if not isinstance(pattern, dict):
@@ -264,7 +286,8 @@ class Page:
         return entries[0]
 
     def initial_body(self) -> dict:
-        """The update request for the page as served, without `changedPropIds` (set per request)."""
+        """The update request for the page as served, without `changedPropIds` (set per request):
+        the controls as they stand, the rates among its State."""
         return self.body_of(self.callback)
 
     def follower_bodies(self) -> list[dict]:
@@ -281,29 +304,42 @@ class Page:
         }
 
 
-def _entries(body: dict) -> Iterator[dict]:
-    for group in (*body["inputs"], *body.get("state", [])):
-        yield from group if isinstance(group, list) else [group]
+def _entries(body: dict, groups: tuple[str, ...] = ("inputs", "state")) -> Iterator[dict]:
+    """The {id, property, value} items of a request, ALL groups flattened."""
+    for key in groups:
+        for group in body.get(key, []):
+            yield from group if isinstance(group, list) else [group]
 
 
-def input_value(body: dict, component_id: str | dict, prop: str) -> Any:
-    for entry in body["inputs"]:
-        for item in entry if isinstance(entry, list) else [entry]:
-            if item["id"] == component_id and item["property"] == prop:
-                return item.get("value")
-    raise KeyError(f"{stringify_id(component_id)}.{prop} is not an input of the callback")
+def _is(item: dict, component_id: str | dict, prop: str) -> bool:
+    return item["id"] == component_id and item["property"] == prop
+
+
+def request_value(body: dict, component_id: str | dict, prop: str) -> Any:
+    """The value a request carries for `component_id.prop`, as an input or as State."""
+    for item in _entries(body):
+        if _is(item, component_id, prop):
+            return item.get("value")
+    raise KeyError(f"{stringify_id(component_id)}.{prop} is not in the callback's request")
+
+
+def set_value(body: dict, component_id: str | dict, prop: str, value: Any) -> None:
+    """Set `component_id.prop` wherever the request carries it (inputs and State), as the page
+    now shows it: e.g. a rate the page drew itself, which the next update sends as State."""
+    items = [item for item in _entries(body) if _is(item, component_id, prop)]
+    if not items:
+        raise KeyError(f"{stringify_id(component_id)}.{prop} is not in the callback's request")
+    for item in items:
+        item["value"] = value
 
 
 def set_input(body: dict, component_id: str | dict, prop: str, value: Any) -> str:
-    """Set an input's value (and any state of the same prop) as a user would; returns the prop
-    id that the renderer lists in `changedPropIds`."""
-    found = False
-    for item in _entries(body):
-        if item["id"] == component_id and item["property"] == prop:
-            item["value"] = value
-            found = True
-    if not found:
-        raise KeyError(f"{stringify_id(component_id)}.{prop} is not in the callback's request")
+    """Set an input's value (and any State of the same prop) as a user would; returns the prop
+    id that the renderer lists in `changedPropIds`. A value the request carries only as State
+    sets nothing off, so it is no input here: set it with `set_value`."""
+    if not any(_is(item, component_id, prop) for item in _entries(body, ("inputs",))):
+        raise KeyError(f"{stringify_id(component_id)}.{prop} is not an input of the callback")
+    set_value(body, component_id, prop, value)
     return f"{stringify_id(component_id)}.{prop}"
 
 
@@ -317,17 +353,18 @@ def with_changed(body: dict, changed: list[str]) -> dict:
 
 
 def sent_design(body: dict) -> tuple[dict, dict]:
-    """(vehicle, modal rates) as named values, as the request carries them."""
+    """(vehicle, modal rates) as named values, as the request carries them (the vehicle among
+    the inputs of the update, the rates among its State)."""
     values: dict[str, dict] = {ids.VEHICLE: {}, ids.RATE: {}}
-    for entry in body["inputs"]:
-        for item in entry if isinstance(entry, list) else []:
-            if item["property"] == "value" and isinstance(item["id"], dict) and item["id"].get("type") in values:
-                values[item["id"]["type"]][item["id"]["name"]] = item["value"]
+    for item in _entries(body):
+        component_id = item["id"]
+        if item["property"] == "value" and isinstance(component_id, dict) and component_id.get("type") in values:
+            values[component_id["type"]][component_id["name"]] = item.get("value")
     return values[ids.VEHICLE], values[ids.RATE]
 
 
 def sent_view(body: dict):
-    return view_from_controls(*[input_value(body, i.component_id, i.component_property) for i in VIEW_INPUTS])
+    return view_from_controls(*[request_value(body, i.component_id, i.component_property) for i in VIEW_INPUTS])
 
 
 def decode_array(value: Any) -> np.ndarray:
@@ -339,80 +376,102 @@ def decode_array(value: Any) -> np.ndarray:
 
 
 def figure_trace(figure: dict, index: int) -> tuple[np.ndarray, np.ndarray]:
-    """(x, y) of trace `index` of a whole figure or of a `dash.Patch` of one."""
-    if "operations" in figure:  # a patch: its assignments to data[index].x / .y
-        arrays = {}
-        for op in figure["operations"]:
-            location = op["location"]
-            if op["operation"] == "Assign" and location[:2] == ["data", index] and location[2:] in (["x"], ["y"]):
-                arrays[location[2]] = decode_array(op["params"]["value"])
-        return arrays["x"], arrays["y"]
+    """(x, y) of trace `index` of a whole figure (the server sends no patches: the page patches
+    the figures itself)."""
+    if "data" not in figure:
+        raise ValueError(f"not a whole figure (keys {sorted(figure)})")
     trace = figure["data"][index]
     return decode_array(trace["x"]), decode_array(trace["y"])
 
 
+def body_heave_index(view) -> int:
+    """The index of the body figure's |body_heave / road heave| trace in `view`."""
+    spec = figure_spec("body", view)
+    return next(
+        k
+        for k, trace in enumerate(trace_specs(spec, view))
+        if trace.channel.output == "body_heave" and trace.channel.input == "heave" and trace.quantity == "magnitude"
+    )
+
+
 @dataclasses.dataclass
 class Sample:
-    """What one response showed, kept for checking after the run (so that the library's
-    computation does not compete with the clients for time while they are measured)."""
+    """What one step of a client (a rate move or a redraw) showed, kept for checking after the
+    run (so that the library's computation does not compete with the clients for time while
+    they are measured)."""
 
     client: int
     request: int
     redraw: bool
     latency_s: float
+    """The server's part of the step, as round trips of its requests: for a move, the followers'
+    (the page drew the move itself); for a redraw, `update_plots` and then the followers'."""
     vehicle: dict
     rates: dict
-    input_mode: str
-    scale: str
-    trace_index: int
-    stored: dict | None
-    freq_hz: np.ndarray
-    plotted: np.ndarray
-    follow_latency_s: float | None = None
-    """From the update's response to the last response of the callbacks that follow it."""
+    """The design the step's requests sent."""
     modes_text: str | None = None
     """The modes table the read-outs sent, as JSON."""
+    update_s: float | None = None
+    """A redraw's `update_plots` round trip alone; None for a move."""
+    stored: dict | None = None
+    """A redraw's design store."""
+    input_mode: str | None = None
+    scale: str | None = None
+    freq_hz: np.ndarray | None = None
+    plotted: np.ndarray | None = None
+    """A redraw's body heave trace: its frequencies, Hz, and magnitudes as plotted (ratio or dB)."""
 
 
-def sample_from(client: int, request: int, redraw: bool, latency_s: float, body: dict, response: dict) -> Sample:
-    vehicle, rates = sent_design(body)
+def redrawn(body: dict, response: dict) -> dict:
+    """From an update's response, what `Sample` keeps of a redraw: its design store and the body
+    heave trace, with the view the request sent."""
     view = sent_view(body)
-    spec = figure_spec("body", view)
-    index = next(
-        k
-        for k, trace in enumerate(trace_specs(spec, view))
-        if trace.channel.output == "body_heave" and trace.channel.input == "heave" and trace.quantity == "magnitude"
-    )
     updates = response["response"]
     figure = updates[stringify_id(ids.figure("body"))]["figure"]
-    x, y = figure_trace(figure, index)
+    freq_hz, plotted = figure_trace(figure, body_heave_index(view))
     stored = updates.get(ids.DESIGN, {}).get("data")
-    return Sample(client, request, redraw, latency_s, vehicle, rates, view.input_mode, view.scale, index, stored, x, y)
+    return {
+        "stored": stored,
+        "input_mode": view.input_mode,
+        "scale": view.scale,
+        "freq_hz": freq_hz,
+        "plotted": plotted,
+    }
 
 
 def check_sample(sample: Sample, vehicle: dict | None = None, rates: dict | None = None) -> str | None:
-    """None if the response is that of the design (by default, the one its request sent);
-    otherwise what differs."""
+    """None if the step's responses are those of the design (by default, the one its requests
+    sent); otherwise what differs."""
     vehicle = sample.vehicle if vehicle is None else vehicle
     rates = sample.rates if rates is None else rates
-    where = f"client {sample.client} request {sample.request}"
+    problem = _check_redraw(sample, vehicle, rates) if sample.redraw else None
+    problem = problem or _check_modes_table(sample, vehicle, rates)
+    return f"client {sample.client} request {sample.request}: {problem}" if problem else None
+
+
+def _check_redraw(sample: Sample, vehicle: dict, rates: dict) -> str | None:
+    """The design store and the body heave curve of a whole-figure redraw."""
     if sample.stored is None:
-        return f"{where}: no design in the response"
+        return "no design in the response"
     if sample.stored.get("vehicle") != vehicle or sample.stored.get("modal_rates") != rates:
         got = sample.stored.get("modal_rates", {}).get(DRAGGED)
-        return f"{where}: design store holds {DRAGGED}={got}, sent {rates.get(DRAGGED)}"
-    if sample.input_mode != "heave" or sample.freq_hz.size == 0:
-        return f"{where}: no body heave curve to check"
+        return f"design store holds {DRAGGED}={got}, sent {rates.get(DRAGGED)}"
+    if sample.input_mode != "heave" or sample.freq_hz is None or sample.freq_hz.size == 0:
+        return "no body heave curve to check"
     response = vm.frequency_response(vm.Vehicle(**vehicle), vm.ModalRates(**rates).to_suspension(), sample.freq_hz)
     magnitude = np.abs(response["body_heave", "heave"])
     expected = vm.magnitude_db(magnitude) if sample.scale == "db" else magnitude
     if not np.allclose(sample.plotted, expected, rtol=CHECK_RTOL, atol=0.0):
         worst = float(np.nanmax(np.abs(sample.plotted / expected - 1.0)))
-        return f"{where}: body heave differs from the library's for its design by up to {worst:.2e} (relative)"
+        return f"body heave differs from the library's for its design by up to {worst:.2e} (relative)"
+    return None
+
+
+def _check_modes_table(sample: Sample, vehicle: dict, rates: dict) -> str | None:
     modes = vm.modes(vm.Vehicle(**vehicle), vm.ModalRates(**rates).to_suspension()).set_index("name")
     heave_hz = f"{modes.at['body heave', 'natural_freq_hz']:.3f}"  # as the modes table writes it
     if sample.modes_text is None or heave_hz not in sample.modes_text:
-        return f"{where}: the modes table that followed does not show its design's body heave at {heave_hz} Hz"
+        return f"the modes table that followed does not show its design's body heave at {heave_hz} Hz"
     return None
 
 
@@ -423,12 +482,12 @@ def check_sample(sample: Sample, vehicle: dict | None = None, rates: dict | None
 class Report:
     clients: int
     requests_per_client: int
+    """Steps per client: rate moves, and every `redraw_every`th a whole-figure redraw."""
     workers: int
     redraw_every: int
     followers: int = 0
-    """Requests that follow each update (the read-outs and the share link)."""
+    """Requests that follow each drawn design (the read-outs and the share link)."""
     wall_s: float = 0.0
-    latencies_s: list[float] = dataclasses.field(default_factory=list)
     page_load_s: list[float] = dataclasses.field(default_factory=list)
     errors: list[str] = dataclasses.field(default_factory=list)
     mismatches: list[str] = dataclasses.field(default_factory=list)
@@ -439,22 +498,25 @@ class Report:
 
     @property
     def completed(self) -> int:
-        return len(self.latencies_s)
+        """Steps completed (moves and redraws)."""
+        return len(self.samples)
 
     @property
-    def requests_per_s(self) -> float:
-        return self.completed / self.wall_s if self.wall_s > 0 else 0.0
+    def requests_posted(self) -> int:
+        """Update requests of the completed steps: the followers of each, and a redraw's `update_plots`."""
+        return sum(self.followers + (1 if s.redraw else 0) for s in self.samples)
 
-    def follow_ms(self, percentile: float) -> float:
-        """A percentile of the time the read-outs and link took after an update's response."""
-        follows = [s.follow_latency_s for s in self.samples if s.follow_latency_s is not None]
-        return float(np.percentile(follows, percentile) * 1e3) if follows else float("nan")
+    def per_s(self, count: int) -> float:
+        return count / self.wall_s if self.wall_s > 0 else 0.0
 
-    def latency_ms(self, percentile: float, redraw: bool | None = None) -> float:
-        """A percentile of the update latency: of all requests, or of slider patches (False) or
-        whole-figure redraws (True) only."""
-        latencies = self.latencies_s if redraw is None else [s.latency_s for s in self.samples if s.redraw == redraw]
-        return float(np.percentile(latencies, percentile) * 1e3) if latencies else float("nan")
+    def latency_ms(self, percentile: float, redraw: bool) -> float:
+        """A percentile of the steps' server time: of moves (False: the followers' round trips) or
+        of redraws (True: `update_plots` and then the followers)."""
+        return _percentile_ms([s.latency_s for s in self.samples if s.redraw == redraw], percentile)
+
+    def update_ms(self, percentile: float) -> float:
+        """A percentile of the redraws' `update_plots` round trip alone."""
+        return _percentile_ms([s.update_s for s in self.samples if s.update_s is not None], percentile)
 
     @property
     def ok(self) -> bool:
@@ -466,26 +528,33 @@ class Report:
         )
 
     def summary(self) -> str:
+        moves = sum(not s.redraw for s in self.samples)
         lines = [
             f"gunicorn, {self.workers} sync workers on {HOST}; {self.clients} concurrent clients x "
-            f"{self.requests_per_client} update requests (every {self.redraw_every}th a whole-figure redraw)",
-            f"  completed {self.completed} updates in {self.wall_s:.2f} s: {self.requests_per_s:.1f} updates/s, "
-            f"{self.requests_per_s * (1 + self.followers):.1f} requests/s with those that follow them",
-            f"  update latency: median {self.latency_ms(50):.0f} ms, 95th percentile {self.latency_ms(95):.0f} ms, "
-            f"max {self.latency_ms(100):.0f} ms",
-            f"    slider patches: median {self.latency_ms(50, False):.0f} ms, p95 {self.latency_ms(95, False):.0f} ms; "
-            f"whole-figure redraws: median {self.latency_ms(50, True):.0f} ms, p95 {self.latency_ms(95, True):.0f} ms",
-            f"  then the read-outs and link ({self.followers} requests): median {self.follow_ms(50):.0f} ms, "
-            f"p95 {self.follow_ms(95):.0f} ms",
+            f"{self.requests_per_client} steps: rate-slider moves, drawn in the page, and every "
+            f"{self.redraw_every}th a whole-figure redraw (a change of scale)",
+            f"  completed {self.completed} steps ({moves} moves, {self.completed - moves} redraws) in "
+            f"{self.wall_s:.2f} s: {self.per_s(self.completed):.1f} steps/s, "
+            f"{self.per_s(self.requests_posted):.1f} requests/s",
+            f"  moves, the server's part (the read-outs and link, {self.followers} requests): "
+            f"median {self.latency_ms(50, False):.0f} ms, p95 {self.latency_ms(95, False):.0f} ms, "
+            f"max {self.latency_ms(100, False):.0f} ms",
+            f"  redraws (update_plots, then the read-outs and link): median {self.latency_ms(50, True):.0f} ms, "
+            f"p95 {self.latency_ms(95, True):.0f} ms, max {self.latency_ms(100, True):.0f} ms; "
+            f"update_plots alone: median {self.update_ms(50):.0f} ms, p95 {self.update_ms(95):.0f} ms",
             f"  page loads (layout + dependencies): median {np.median(self.page_load_s) * 1e3:.0f} ms"
             if self.page_load_s
             else "  page loads: none completed",
             f"  errors: {len(self.errors)}; server log errors: {len(self.server_errors)}",
-            f"  own design back: {self.checked - len(self.mismatches)} of {self.checked} responses checked, "
+            f"  own design back: {self.checked - len(self.mismatches)} of {self.checked} steps checked, "
             f"{self.clients_checked} of {self.clients} clients; mismatches: {len(self.mismatches)}",
         ]
         lines += [f"  ! {message}" for message in (self.errors + self.mismatches + self.server_errors)[:10]]
         return "\n".join(lines)
+
+
+def _percentile_ms(values_s: list[float], percentile: float) -> float:
+    return float(np.percentile(values_s, percentile) * 1e3) if values_s else float("nan")
 
 
 def _client_values(base: float, client: int, clients: int, requests: int) -> list[float]:
@@ -495,35 +564,99 @@ def _client_values(base: float, client: int, clients: int, requests: int) -> lis
     return [float(f"{base * (low + width * (client + (j + 0.5) / requests)):.6g}") for j in range(requests)]
 
 
-def _post(connection: http.client.HTTPConnection, body: dict) -> tuple[int, bytes]:
-    data = json.dumps(body).encode()
-    headers = {"Content-Type": "application/json", "Accept": "application/json"}
-    connection.request("POST", UPDATE_PATH, body=data, headers=headers)
-    response = connection.getresponse()
-    return response.status, response.read()
+@dataclasses.dataclass
+class Tab:
+    """One client's page: its connection, the controls as they stand (the body of the full-car
+    update, the rates among its State) and the bodies of the callbacks that follow it."""
+
+    connection: http.client.HTTPConnection
+    controls: dict
+    followers: list[dict]
+    deadline: float
+
+    def post(self, body: dict) -> tuple[float, dict]:
+        """Post one callback's request: (its round trip, s, from sending it to reading the whole
+        response, JSON response). Raises on anything but HTTP 200."""
+        timeout = max(1.0, self.deadline - time.monotonic())
+        self.connection.timeout = timeout  # for the next connect
+        if self.connection.sock is not None:  # a connection kept alive
+            self.connection.sock.settimeout(timeout)
+        data = json.dumps(body).encode()
+        headers = {"Content-Type": "application/json", "Accept": "application/json"}
+        t0 = time.perf_counter()
+        self.connection.request("POST", UPDATE_PATH, body=data, headers=headers)
+        response = self.connection.getresponse()
+        payload = response.read()
+        round_trip_s = time.perf_counter() - t0
+        if response.status != 200:
+            raise RuntimeError(f"HTTP {response.status}: {payload[:200]!r}")
+        return round_trip_s, json.loads(payload)
 
 
-def _follow(connection: http.client.HTTPConnection, followers: list[dict], update: dict, stored: dict) -> str:
-    """Post the callbacks that follow the drawn design, as the page does once an update's plots
-    are drawn: with the design the update stored, and the update's view. The modes table's JSON."""
-    values = {(stringify_id(i["id"]), i["property"]): i.get("value") for i in _entries(update)}
-    modes_text = None
-    for follower in followers:
+def open_page(connection: http.client.HTTPConnection, deadline: float) -> tuple[Tab, float]:
+    """Load the page as the renderer does: the tab, and how long the layout and dependencies took (s)."""
+    t0 = time.perf_counter()
+    pieces = []
+    for path in ("/_dash-layout", "/_dash-dependencies"):
+        connection.request("GET", path)
+        response = connection.getresponse()
+        payload = response.read()
+        if response.status != 200:
+            raise RuntimeError(f"GET {path}: HTTP {response.status}")
+        pieces.append(json.loads(payload))
+    page_load_s = time.perf_counter() - t0
+    page = Page(*pieces)
+    return Tab(connection, page.initial_body(), page.follower_bodies(), deadline), page_load_s
+
+
+def follow(tab: Tab, design: dict) -> tuple[float, str]:
+    """Post the callbacks that follow the drawn design, as the page does once it has drawn
+    `design`: with it in the drawn-design store and the view of the controls, one after the
+    other. Their round trips, s, summed, and the modes table's JSON."""
+    values = {(stringify_id(i["id"]), i["property"]): i.get("value") for i in _entries(tab.controls)}
+    round_trips_s, modes_text = 0.0, None
+    for follower in tab.followers:
         body = copy.deepcopy(follower)
         for item in _entries(body):
-            item["value"] = values.get((stringify_id(item["id"]), item["property"]), item.get("value"))
+            key = (stringify_id(item["id"]), item["property"])
+            if key in values:
+                item["value"] = values[key]
             if item["id"] == ids.URL_APPLIED:
                 item["value"] = True  # the page has read its address
-        changed = set_input(body, ids.DRAWN_DESIGN, "data", stored)
-        status, payload = _post(connection, with_changed(body, [changed]))
-        if status != 200:
-            raise RuntimeError(f"HTTP {status}: {payload[:200]!r}")
-        updates = json.loads(payload)["response"]
+        changed = set_input(body, ids.DRAWN_DESIGN, "data", design)
+        round_trip_s, response = tab.post(with_changed(body, [changed]))
+        round_trips_s += round_trip_s
+        updates = response["response"]
         if ids.MODES_TABLE in updates:
             modes_text = json.dumps(updates[ids.MODES_TABLE]["children"])
     if modes_text is None:
         raise RuntimeError("no callback that follows the drawn design sent the modes table")
-    return modes_text
+    return round_trips_s, modes_text
+
+
+DRAGGED_ID = ids.control(ids.RATE, DRAGGED)
+
+
+def move(tab: Tab, client: int, request: int, value: float) -> Sample:
+    """A move of the dragged slider to `value`. The page draws it itself and stores the design
+    (the controls' vehicle, the rates with `value`), so the server sees only the followers."""
+    set_value(tab.controls, DRAGGED_ID, "value", value)  # the slider's state: the next redraw sends it
+    vehicle, rates = sent_design(tab.controls)
+    latency_s, modes_text = follow(tab, Design.from_values(vehicle, rates).to_dict())
+    return Sample(client, request, False, latency_s, vehicle, rates, modes_text)
+
+
+def redraw(tab: Tab, client: int, request: int) -> Sample:
+    """A change of the magnitude scale: `update_plots` redraws whole figures of the controls'
+    design (the rates as State), then the followers follow with the design it stored."""
+    scale = request_value(tab.controls, ids.SCALE, "value")
+    changed = set_input(tab.controls, ids.SCALE, "value", "db" if scale == "log" else "log")
+    posted = with_changed(copy.deepcopy(tab.controls), [changed])
+    update_s, response = tab.post(posted)
+    drawn = redrawn(posted, response)
+    follow_s, modes_text = follow(tab, drawn["stored"])
+    vehicle, rates = sent_design(posted)
+    return Sample(client, request, True, update_s + follow_s, vehicle, rates, modes_text, update_s, **drawn)
 
 
 def _client(
@@ -541,69 +674,29 @@ def _client(
     connection = http.client.HTTPConnection(HOST, server.port, timeout=max(1.0, deadline - time.monotonic()))
     try:
         try:
-            t0 = time.perf_counter()
-            pieces = []
-            for path in ("/_dash-layout", "/_dash-dependencies"):
-                connection.request("GET", path)
-                response = connection.getresponse()
-                payload = response.read()
-                if response.status != 200:
-                    raise RuntimeError(f"GET {path}: HTTP {response.status}")
-                pieces.append(json.loads(payload))
-            page_load = time.perf_counter() - t0
-            page = Page(*pieces)
-            body, followers = page.initial_body(), page.follower_bodies()
-            dragged_id = ids.control(ids.RATE, DRAGGED)
-            base = float(input_value(body, dragged_id, "value"))
+            tab, page_load_s = open_page(connection, deadline)
+            base = float(request_value(tab.controls, DRAGGED_ID, "value"))
             values = _client_values(base, client, report.clients, report.requests_per_client)
         except Exception as error:  # a page that cannot be loaded is a failed client, not a crash
             fail(f"page load: {error!r}")
             start.abort()
             return
         with lock:
-            report.page_load_s.append(page_load)
-            report.followers = len(followers)
+            report.page_load_s.append(page_load_s)
+            report.followers = len(tab.followers)
         start.wait()
         for request, value in enumerate(values):
             if time.monotonic() > deadline:
                 fail(f"stopped at the time limit after {request} requests")
                 return
-            redraw = request % report.redraw_every == report.redraw_every - 1
-            if redraw:
-                scale = input_value(body, ids.SCALE, "value")
-                changed = set_input(body, ids.SCALE, "value", "db" if scale == "log" else "log")
-            else:
-                changed = set_input(body, dragged_id, "value", value)
-            posted = with_changed(copy.deepcopy(body), [changed])
-            connection.timeout = max(1.0, deadline - time.monotonic())  # for the next connect
-            if connection.sock is not None:  # a connection kept alive
-                connection.sock.settimeout(connection.timeout)
-            t0 = time.perf_counter()
+            is_redraw = request % report.redraw_every == report.redraw_every - 1
             try:
-                status, payload = _post(connection, posted)
-            except (OSError, http.client.HTTPException) as error:
-                connection.close()
+                sample = redraw(tab, client, request) if is_redraw else move(tab, client, request, value)
+            except Exception as error:  # a failed or malformed response is an error of this step, not a crash
+                connection.close()  # the next request opens a fresh connection
                 fail(f"request {request}: {error!r}")
                 continue
-            latency = time.perf_counter() - t0
-            if status != 200:
-                fail(f"request {request}: HTTP {status}: {payload[:200]!r}")
-                continue
-            try:
-                sample = sample_from(client, request, redraw, latency, posted, json.loads(payload))
-            except Exception as error:  # any malformed response is an error of this request
-                fail(f"request {request}: unreadable response ({error!r})")
-                continue
-            t0 = time.perf_counter()
-            try:
-                sample.modes_text = _follow(connection, followers, posted, sample.stored)
-            except Exception as error:  # as above: an error of this request, not a crash
-                connection.close()
-                fail(f"request {request}: the callbacks that follow it: {error!r}")
-                continue
-            sample.follow_latency_s = time.perf_counter() - t0
             with lock:
-                report.latencies_s.append(latency)
                 report.samples.append(sample)
     except threading.BrokenBarrierError:
         fail("another client failed to load the page")
@@ -614,8 +707,9 @@ def _client(
 def run_load(
     server: Server, clients: int = 30, requests_per_client: int = 20, time_limit_s: float = 60.0, redraw_every: int = 10
 ) -> Report:
-    """`clients` concurrent clients, each posting `requests_per_client` updates of its own design,
-    all stopped by `time_limit_s`; then every response is checked against its design."""
+    """`clients` concurrent clients, each taking `requests_per_client` steps through a design of
+    its own (rate moves; every `redraw_every`th a whole-figure redraw), all stopped by
+    `time_limit_s`; then every step is checked against its design."""
     report = Report(clients, requests_per_client, server.workers, redraw_every)
     lock = threading.Lock()
     start = threading.Barrier(clients + 1)
@@ -639,14 +733,20 @@ def run_load(
     with lock:
         samples = sorted(report.samples, key=lambda s: (s.client, s.request))
     report.samples = samples
+    _check_all(report)
+    report.server_errors = server.logged_errors()
+    return report
+
+
+def _check_all(report: Report) -> None:
+    """Check every sample against its design; count the clients whose every step came back right."""
     bad_clients = set()
-    for sample in samples:
+    for sample in report.samples:
         problem = check_sample(sample)
         if problem:
             report.mismatches.append(problem)
             bad_clients.add(sample.client)
-    report.checked = len(samples)
-    complete = {k for k in range(clients) if sum(s.client == k for s in samples) == requests_per_client}
+    report.checked = len(report.samples)
+    steps = [sum(s.client == k for s in report.samples) for k in range(report.clients)]
+    complete = {k for k, n in enumerate(steps) if n == report.requests_per_client}
     report.clients_checked = len(complete - bad_clients)
-    report.server_errors = server.logged_errors()
-    return report

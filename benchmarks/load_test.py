@@ -4,17 +4,25 @@ clients the way browsers drive it, each with a design of its own (issue 5's load
     python3 benchmarks/load_test.py [--workers 4] [--clients 30] [--requests 20] [--time-limit 60]
 
 Starts gunicorn on a free 127.0.0.1 port (killed at the end), waits until it answers, lets every
-client load the page and then post its update requests with no pause between them (a student
-dragging a slider: the renderer keeps one request in flight), and prints requests per second,
-median and 95th-percentile latency and the errors, and whether every client got its own design's
-numbers back. Bounded in count (clients x requests) and in time (--time-limit, a hard stop).
-Exits non-zero on any error or mismatch. The tests run a short form (tests/test_load.py).
+client load the page and then take its steps with no pause between them (a student dragging a
+slider). The page draws a rate move itself, so a move costs the server only the callbacks that
+follow it (the read-outs and the share link, posted with the new design); every
+--redraw-every'th step changes the magnitude scale instead, which the server redraws
+(`update_plots`, then those followers). Prints steps and requests per second; the median and
+95th-percentile server time of a move (the followers' round trips) and of a redraw
+(`update_plots` and then the followers, and `update_plots` alone); the errors; and whether every
+client got its own design's numbers back. Bounded in count (clients x requests) and in time
+(--time-limit, a hard stop). Exits non-zero on any error or mismatch. The tests run a short form
+(tests/test_load.py).
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the checkout, installed or not
 
 from load_driver import gunicorn_server, run_load
 
@@ -23,10 +31,10 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--workers", type=int, default=4, help="gunicorn sync workers (default 4)")
     parser.add_argument("--clients", type=int, default=30, help="concurrent clients (default 30)")
-    parser.add_argument("--requests", type=int, default=20, help="update requests per client (default 20)")
+    parser.add_argument("--requests", type=int, default=20, help="steps (moves and redraws) per client (default 20)")
     parser.add_argument("--time-limit", type=float, default=60.0, help="hard stop, seconds (default 60)")
     parser.add_argument(
-        "--redraw-every", type=int, default=10, help="every Nth request changes the view: whole figures (default 10)"
+        "--redraw-every", type=int, default=10, help="every Nth step changes the scale: a server redraw (default 10)"
     )
     args = parser.parse_args()
     with gunicorn_server(workers=args.workers) as server:

@@ -2,10 +2,11 @@
 
 Data flows one way. Everything that loads a design (a preset, reset, an upload, a shared
 link, the conventional sliders) writes it to the pending-design store; one callback moves
-it into the controls; the controls define the design, which one callback turns into the
-plots. A slider move sends only the current design's arrays (`dash.Patch`); a change of
-view, baseline or overlays redraws whole figures. Tables and slider ranges follow the design
-store in a second callback, after the plots.
+it into the controls; the controls define the design. A rate slider's move is drawn in the
+page itself from the live model (assets/live_curves.js, components/live.py), with no request;
+anything else (vehicle, view, baseline, overlays, or a move the page hands over) has the
+server draw whole figures (`update_plots`). Tables and slider ranges follow the design store
+in a second callback, after the plots.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import dataclasses
 import math
 
 import numpy as np
-from dash import ALL, Input, Output, State, callback, clientside_callback, ctx, dcc, no_update
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, dcc, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -36,7 +37,7 @@ from .design import (
     design_to_query,
 )
 from .export import curves_frame, html_report
-from .figures import FIGURE_GROUPS, bode_patch, figure_labels, figure_spec, full_car_curves
+from .figures import FIGURE_GROUPS, figure_spec
 from .layout import (
     FULL_CAR_PRESETS,
     QUARTER_CAR_PRESETS,
@@ -49,6 +50,7 @@ from .layout import (
     rate_bounds,
     vehicle_bounds,
 )
+from .live import live_model
 from .results import full_car_results
 from .tables import baseline_summary, derived_quantities, design_status, full_car_modes_table
 
@@ -135,19 +137,19 @@ def _overlays(names) -> tuple[str, ...]:
         "design": Output(ids.DESIGN, "data"),
         "status": Output(ids.DESIGN_STATUS, "children"),
         "status_class": Output(ids.DESIGN_STATUS, "className"),
+        "live": Output(ids.LIVE_MODEL, "data"),
     },
     inputs=[
-        _control(ids.RATE, "value"),
         _control(ids.VEHICLE, "value"),
         *VIEW_INPUTS,
         Input(ids.BASELINE, "data"),
         Input(ids.OVERLAYS, "value"),
+        Input(ids.SERVER_DRAW, "data"),
     ],
-    state=[_control(ids.RATE, "id", State), _control(ids.VEHICLE, "id", State), State(ids.DESIGN, "data")],
+    state=[_control(ids.RATE, "value", State), _control(ids.RATE, "id", State), _control(ids.VEHICLE, "id", State)],
     prevent_initial_call=True,
 )
 def update_plots(
-    rate_values,
     vehicle_values,
     input_mode,
     scale,
@@ -156,19 +158,19 @@ def update_plots(
     tire_unit,
     baseline_data,
     overlays,
+    _server_draw,
+    rate_values,
     rate_ids,
     vehicle_ids,
-    shown=None,
 ):
-    """Compute the design once and draw it: patch the current curves after a slider move
-    (drawn by dcc.Graph's animate, traces only); redraw whole figures after anything else
-    (view, baseline, overlays) or when a move changes a title or legend name (`_same_labels`).
-    This is all a slider move waits for: the design store it writes sets off the tables and
-    slider ranges (`update_readouts`) once the plots are drawn."""
+    """Draw whole figures of the design in the controls, after a change of vehicle, view,
+    baseline or overlays, and for a rate move the page handed over (`ids.SERVER_DRAW`: it
+    failed a check, was not clearly stable or changed a legend). With them goes the live model
+    from which the page draws the next rate moves itself (assets/live_curves.js). The design
+    store it writes sets off the tables and slider ranges (`update_readouts`)."""
     rates = payload.named_values(ids.RATE, rate_ids, rate_values, RATE_FIELDS)
     vehicle = payload.named_values(ids.VEHICLE, vehicle_ids, vehicle_values, VEHICLE_FIELDS)
     baseline, overlays = _baseline(baseline_data), _overlays(overlays)
-    previous = payload.stored_design("design-store", shown, required=False)
 
     def not_applied(message: str) -> dict:
         unchanged = [no_update] * len(FIGURE_GROUPS)
@@ -178,6 +180,7 @@ def update_plots(
             "design": no_update,
             "status": f"Not applied: {message}",
             "status_class": "status error",
+            "live": no_update,
         }
 
     try:
@@ -185,33 +188,41 @@ def update_plots(
         view = view_from_controls(input_mode, scale, phase, freq_range, tire_unit)
     except ValueError as error:
         return not_applied(str(error))
-    triggers = {t["prop_id"].rsplit(".", 1)[0] for t in ctx.triggered}
-    only_sliders = all(t.startswith("{") for t in triggers)
     try:
         results = full_car_results(design, view.f_min_hz, view.f_max_hz)
-        current = full_car_curves(results)
-        specs = [figure_spec(group, view) for group in FIGURE_GROUPS]
-        patchable = only_sliders and _same_labels(specs, view, current, previous)
-        if patchable:
-            others = comparison_curves(view, baseline, overlays)
-            figures = [bode_patch(spec, view, current, others) for spec in specs]
-        elif only_sliders and previous is None:
-            # No design store (a hand-made request; the page always sends it): a plain patch,
-            # applied by a full Plotly.react.
-            figures = [bode_patch(spec, view, current) for spec in specs]
-        else:
-            built = full_car_figures(design, view, baseline, overlays)
-            figures = [built[group] for group in FIGURE_GROUPS]
+        built = full_car_figures(design, view, baseline, overlays)
+        live = live_model(design, view, comparison_curves(view, baseline, overlays))
     except ANALYSIS_ERRORS as error:
         return not_applied(f"the design cannot be analysed: {error}")
     status, status_class = design_status(results.stability)
     return {
-        "figures": figures,
-        "animate": [patchable] * len(FIGURE_GROUPS),
+        "figures": [built[group] for group in FIGURE_GROUPS],
+        "animate": [False] * len(FIGURE_GROUPS),
         "design": design.to_dict(),
         "status": status,
         "status_class": status_class,
+        "live": live,
     }
+
+
+# A rate move, drawn in the page: assets/live_curves.js computes the new curves from the live
+# model and patches the figures (drawn by dcc.Graph's animate, traces only), or hands the move
+# to the server (`update_plots`) when it cannot draw it as the server would.
+clientside_callback(
+    ClientsideFunction(namespace="liveCurves", function_name="draw"),
+    [Output(ids.figure(group), "figure", allow_duplicate=True) for group in FIGURE_GROUPS],
+    [Output(ids.figure(group), "animate", allow_duplicate=True) for group in FIGURE_GROUPS],
+    Output(ids.DESIGN, "data", allow_duplicate=True),
+    Output(ids.DESIGN_STATUS, "children", allow_duplicate=True),
+    Output(ids.DESIGN_STATUS, "className", allow_duplicate=True),
+    Output(ids.SERVER_DRAW, "data"),
+    _control(ids.RATE, "value"),
+    Input(ids.LIVE_MODEL, "data"),
+    _control(ids.RATE, "id", State),
+    _control(ids.VEHICLE, "value", State),
+    _control(ids.VEHICLE, "id", State),
+    prevent_initial_call=True,
+)
 
 
 # Plumbing, so it runs in the browser: pass the design on once its plots are drawn. dcc.Graph's
@@ -287,20 +298,6 @@ def update_readouts(design_data, baseline_data, *view_values):
         "seat_min": [vehicle_ranges[name][0] for name in SEAT_FIELDS],
         "seat_max": [vehicle_ranges[name][1] for name in SEAT_FIELDS],
     }
-
-
-def _same_labels(specs, view: View, current, previous: Design | None) -> bool:
-    """Whether the titles and legend names of the design shown stay as they are: a patch is
-    applied by redrawing the traces only (dcc.Graph's animate), which leaves the text as drawn,
-    so a move that changes it (a design turning unstable, a cross term becoming exactly zero)
-    sends whole figures instead."""
-    if previous is None:
-        return False
-    try:
-        shown = design_curves(previous, view)
-    except ANALYSIS_ERRORS:
-        return False
-    return all(figure_labels(spec, view, current) == figure_labels(spec, view, shown) for spec in specs)
 
 
 @callback(
@@ -448,13 +445,16 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
     rates, vehicle = dataclasses.asdict(design.rates), dataclasses.asdict(design.vehicle)
     bounds, vehicle_ranges = rate_bounds(design.rates), vehicle_bounds(design.vehicle)
     conventional = conventional_values(design) if source != "conventional" else None
+    # The conventional sliders keep the vehicle: leaving its controls alone leaves the move to
+    # the page, which draws rate changes itself (a changed vehicle has the server redraw).
+    unchanged_vehicle = [no_update] * len(vehicle_ids) if source == "conventional" else None
     return (
         [rates[i["name"]] for i in rate_ids],
         [bounds[i["name"]][0] for i in rate_ids],
         [bounds[i["name"]][1] for i in rate_ids],
-        [vehicle[i["name"]] for i in vehicle_ids],
-        [vehicle_ranges[i["name"]][0] for i in vehicle_ids],
-        [vehicle_ranges[i["name"]][1] for i in vehicle_ids],
+        unchanged_vehicle or [vehicle[i["name"]] for i in vehicle_ids],
+        unchanged_vehicle or [vehicle_ranges[i["name"]][0] for i in vehicle_ids],
+        unchanged_vehicle or [vehicle_ranges[i["name"]][1] for i in vehicle_ids],
         [conventional[i["name"]] for i in conventional_ids] if conventional else [no_update] * len(conventional_ids),
         *(view_to_controls(view) if view else [no_update] * len(VIEW_INPUTS)),
     )

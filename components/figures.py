@@ -1,20 +1,19 @@
 """Bode figures of the full car and the quarter car: pure functions of results and a view.
 
 A figure is a row of panels (one y unit each), magnitude on top and phase below on demand.
-Its traces come in a fixed order, the current design's first, so that a slider move sends
-only their new arrays (`bode_patch`) while baselines and overlays stay in the browser.
+Its traces come in a fixed order, the current design's first, so that a rate move replaces
+only their arrays (the page does it itself, `components/live.py`) while baselines and
+overlays stay as drawn.
 """
 
 from __future__ import annotations
 
-import base64
 import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 import plotly.graph_objects as go
-from dash import Patch
 
 import vehicle_model as vm
 
@@ -214,7 +213,8 @@ ROUND_OFF = 1e-9
 laterally symmetric car due to road heave, say); it is left out of the plot, not drawn as noise."""
 
 
-def _is_zero(curves: Curves, channel: Channel) -> bool:
+def is_exact_zero(curves: Curves, channel: Channel) -> bool:
+    """Whether the design leaves the channel exactly zero (round-off at every frequency)."""
     if curves.response is None:
         return False
     return bool(curves.exact_zeros[curves.response.channel_index(channel.output, channel.input)])
@@ -226,14 +226,9 @@ def _trace_unit(trace: TraceSpec, view: View) -> str:
     return f"dB re 1 {trace.panel.unit}" if view.scale == "db" else trace.panel.unit
 
 
-def typed_array(values: np.ndarray) -> dict[str, str]:
-    """A float64 array in Plotly's base64 typed-array form: a quarter of the JSON of a list."""
-    return {"dtype": "f8", "bdata": base64.b64encode(np.ascontiguousarray(values, dtype="<f8")).decode("ascii")}
-
-
 def _trace_name(trace: TraceSpec, curves: Curves, suffix: str = "") -> str:
     """The legend name: the channel's label, marked "≡ 0" when the design leaves it exactly zero."""
-    return trace.channel.label + (" ≡ 0" if _is_zero(curves, trace.channel) else "") + suffix
+    return trace.channel.label + (" ≡ 0" if is_exact_zero(curves, trace.channel) else "") + suffix
 
 
 def _hovertemplate(name: str, trace: TraceSpec, view: View) -> str:
@@ -259,7 +254,7 @@ def _axis_suffix(row: int, col: int, n_cols: int) -> str:
     return "" if index == 1 else str(index)
 
 
-def _axis_name(trace: TraceSpec, spec: FigureSpec) -> str:
+def trace_axis(trace: TraceSpec, spec: FigureSpec) -> str:
     """The layout key of a trace's y axis."""
     return "yaxis" + _axis_suffix(trace.row, trace.col, len(spec.panels))
 
@@ -386,19 +381,22 @@ def _snapped_range(low: float, high: float, step: float) -> list[float]:
     return [step * math.floor((low - margin) / step), step * math.ceil((high + margin) / step)]
 
 
-def y_ranges(
-    spec: FigureSpec, view: View, current: Curves, others: list[Curves] | tuple[Curves, ...] = ()
-) -> dict[str, list[float]]:
-    """Each y axis's range in axis units (log10 for a log axis), from the finite values of every
-    design drawn on it, snapped to `RANGE_STEPS`. Explicit rather than autoranged, since a slider
-    move redraws the traces only (`bode_patch`, dcc.Graph's animate) and that does not autorange.
-    An axis with nothing finite to show is left out (autoranged)."""
+def axis_kinds(spec: FigureSpec, view: View) -> dict[str, str]:
+    """Each y axis of the figure and how its range is found: "log" (in decades), "db" or "phase"."""
+    return {
+        trace_axis(trace, spec): "phase" if trace.quantity == "phase" else view.scale
+        for trace in trace_specs(spec, view)
+    }
+
+
+def axis_extremes(spec: FigureSpec, view: View, designs: list[Curves] | tuple[Curves, ...]) -> dict[str, list[float]]:
+    """Each y axis's [lowest, highest] finite value in axis units (log10 for a log axis) over
+    every design's curves on it; an axis with nothing finite to show is left out."""
+    kinds = axis_kinds(spec, view)
     extremes: dict[str, list[float]] = {}
-    kinds: dict[str, str] = {}
     for trace in trace_specs(spec, view):
-        axis = _axis_name(trace, spec)
-        kinds[axis] = "phase" if trace.quantity == "phase" else view.scale
-        for curves in (current, *others):
+        axis = trace_axis(trace, spec)
+        for curves in designs:
             _x, y = _channel_values(trace, curves, view)
             if kinds[axis] == "log":
                 y = y[y > 0]
@@ -407,36 +405,22 @@ def y_ranges(
             if y.size:
                 low, high = extremes.get(axis, [math.inf, -math.inf])
                 extremes[axis] = [min(low, float(y.min())), max(high, float(y.max()))]
-    return {axis: _snapped_range(low, high, RANGE_STEPS[kinds[axis]]) for axis, (low, high) in extremes.items()}
+    return extremes
 
 
-def figure_labels(spec: FigureSpec, view: View, current: Curves) -> tuple[str, ...]:
-    """The title and the current design's legend names: what a trace-only redraw leaves as drawn."""
-    return (_title(spec, current), *(_trace_name(trace, current) for trace in trace_specs(spec, view)))
-
-
-def bode_patch(
-    spec: FigureSpec, view: View, current: Curves, others: list[Curves] | tuple[Curves, ...] | None = None
-) -> Patch:
-    """Only the current design's arrays, names and the title, for a figure already drawn by
-    `bode_figure` with the same spec and view; with `others` (the baseline's and overlays'
-    curves drawn, possibly none), the y ranges too (`y_ranges`), which a patch drawn by
-    Plotly.animate needs. The names go too, since a slider can make a cross term exactly zero
-    (a fore/aft symmetric car) or no longer so."""
-    patch = Patch()
-    for index, trace in enumerate(trace_specs(spec, view)):
-        x, y = _channel_values(trace, current, view)
-        name = _trace_name(trace, current)
-        patch["data"][index]["x"] = typed_array(x)
-        patch["data"][index]["y"] = typed_array(y)
-        patch["data"][index]["name"] = name
-        patch["data"][index]["legendgroup"] = name
-        patch["data"][index]["hovertemplate"] = _hovertemplate(name, trace, view)
-    patch["layout"]["title"]["text"] = _title(spec, current)
-    if others is not None:
-        for axis, axis_range in y_ranges(spec, view, current, others).items():
-            patch["layout"][axis]["range"] = axis_range
-    return patch
+def y_ranges(
+    spec: FigureSpec, view: View, current: Curves, others: list[Curves] | tuple[Curves, ...] = ()
+) -> dict[str, list[float]]:
+    """Each y axis's range in axis units (log10 for a log axis), from the finite values of every
+    design drawn on it, snapped to `RANGE_STEPS`. Explicit rather than autoranged, since a slider
+    move redraws the traces only (dcc.Graph's animate, in the browser: assets/live_curves.js
+    snaps the same way) and that does not autorange. An axis with nothing finite to show is
+    left out (autoranged)."""
+    kinds = axis_kinds(spec, view)
+    return {
+        axis: _snapped_range(low, high, RANGE_STEPS[kinds[axis]])
+        for axis, (low, high) in axis_extremes(spec, view, [current, *others]).items()
+    }
 
 
 def shown_curves(

@@ -13,6 +13,7 @@ from . import ids
 from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds
 from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
+from .live import live_model
 from .results import full_car_results, quarter_car_results
 from .road_view import road_tab
 from .tables import derived_quantities, design_status, full_car_modes_table, modes_table
@@ -246,9 +247,10 @@ def full_car_figures(
 
 
 TRACE_ONLY_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
-"""How dcc.Graph applies a slider move's patch while its `animate` is on (`update_plots` turns
-it on for patches, off for whole figures): Plotly.animate redraws the traces only, no full
-Plotly.react; the patch carries the y ranges, since that path does not autorange."""
+"""How dcc.Graph applies a rate move's patch while its `animate` is on (the page turns it on
+for its patches, assets/live_curves.js; `update_plots` off for whole figures): Plotly.animate
+redraws the traces only, no full Plotly.react; the patch carries the y ranges, since that
+path does not autorange."""
 
 PLOT_TABS = (
     ("body", "Body & driver", ("body", "driver")),
@@ -396,6 +398,8 @@ def serve_layout() -> html.Div:
             dcc.Location(id=ids.URL, refresh=False),
             dcc.Store(id=ids.DESIGN, data=design.to_dict()),
             dcc.Store(id=ids.DRAWN_DESIGN, data=design.to_dict()),
+            dcc.Store(id=ids.LIVE_MODEL, data=live_model(design, view, [])),
+            dcc.Store(id=ids.SERVER_DRAW, data=None),
             dcc.Store(id=ids.BASELINE, data=None),
             dcc.Store(id=ids.PENDING_DESIGN, data=None),
             dcc.Store(id=ids.URL_APPLIED, data=False),

@@ -8,11 +8,15 @@ the browser must make no background requests and keep its profile out of the hom
 import atexit
 import os
 import shutil
+import sys
 import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
 from chromium import CHROMIUM_FLAGS
+from dash.testing.application_runners import ThreadedRunner
+from dash.testing.composite import DashComposite
 from reference import SEDAN_CORNERS, SEDAN_NUMBERS, SYMMETRIC_NUMBERS
 from selenium.webdriver import ChromeOptions
 
@@ -61,3 +65,36 @@ def pytest_setup_options():
     for flag in CHROMIUM_FLAGS:
         options.add_argument(flag)
     return options
+
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:  # app.py is a script at the project root, not an installed module
+    sys.path.insert(0, str(ROOT))
+
+
+@pytest.fixture(scope="module")
+def dash_duo(request, tmp_path_factory):
+    """dash.testing's `dash_duo` (a `DashComposite`), started once for the module instead of
+    once per test: the app in a threaded server and one Chromium with this project's options
+    (`pytest_setup_options` above) and a download folder of its own."""
+    from app import app
+
+    config = request.config
+    options = config.hook.pytest_setup_options()
+    flags = options[0].arguments if options else []
+    assert any(f.startswith("--host-resolver-rules") for f in flags), (
+        "tests/conftest.py must give the browser its options (pytest_setup_options): see the browser-tests recipe"
+    )
+    with (
+        ThreadedRunner() as server,
+        DashComposite(
+            server=server,
+            browser=config.getoption("webdriver"),
+            headless=config.getoption("headless"),
+            options=options,
+            download_path=str(tmp_path_factory.mktemp("download")),
+            percy_run=False,
+        ) as duo,
+    ):
+        duo.start_server(app)
+        yield duo

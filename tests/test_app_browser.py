@@ -12,7 +12,6 @@ import base64
 import dataclasses
 import json
 import math
-import sys
 import time
 from pathlib import Path
 
@@ -20,8 +19,6 @@ import numpy as np
 import pandas as pd
 import pytest
 from dash.testing import errors as dash_testing_errors
-from dash.testing.application_runners import ThreadedRunner
-from dash.testing.composite import DashComposite
 from dash.testing.wait import until
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
@@ -30,10 +27,6 @@ import vehicle_model as vm
 from components.design import DEFAULT_DESIGN, Design
 from components.ids import plot_tab
 from components.layout import PLOT_TABS
-
-ROOT = Path(__file__).resolve().parents[1]
-if str(ROOT) not in sys.path:  # app.py is a script at the project root, not an installed module
-    sys.path.insert(0, str(ROOT))
 
 pytestmark = pytest.mark.browser
 
@@ -53,34 +46,6 @@ CHECKED_CURVES = (
     ("tires", 0, "tire 1 LF", "tire_load_1", "heave"),
 )
 """A curve of every figure, each compared with the library after a change."""
-
-
-@pytest.fixture(scope="module")
-def dash_duo(request, tmp_path_factory):
-    """dash.testing's `dash_duo` (a `DashComposite`), started once for the module instead of
-    once per test: the app in a threaded server and one Chromium with this project's options
-    (tests/conftest.py) and a download folder of its own."""
-    from app import app
-
-    config = request.config
-    options = config.hook.pytest_setup_options()
-    flags = options[0].arguments if options else []
-    assert any(f.startswith("--host-resolver-rules") for f in flags), (
-        "tests/conftest.py must give the browser its options (pytest_setup_options): see the browser-tests recipe"
-    )
-    with (
-        ThreadedRunner() as server,
-        DashComposite(
-            server=server,
-            browser=config.getoption("webdriver"),
-            headless=config.getoption("headless"),
-            options=options,
-            download_path=str(tmp_path_factory.mktemp("download")),
-            percy_run=False,
-        ) as duo,
-    ):
-        duo.start_server(app)
-        yield duo
 
 
 # --- the page -------------------------------------------------------------------------------
@@ -367,10 +332,12 @@ def test_csv_and_json_downloads_hold_the_design_shown(dash_duo):
         assert len(rows) > 50, f"no {output}/{input} curve in the CSV"
         expected = library_magnitude(SEDAN.vehicle, rates, output, input, rows["freq_hz"].to_numpy())
         np.testing.assert_allclose(rows["value"].to_numpy(), expected, rtol=1e-6)
+    # The page drew the move itself (assets/live_curves.js) on a grid from its own eigenvalues,
+    # which agree with LAPACK's to round-off: the same points and values to many digits.
     shown = plot(dash_duo, "body")["traces"][0]
     body_heave = frame[(frame["figure"] == "body") & (frame["output"] == "body_heave")]
-    np.testing.assert_allclose(body_heave["freq_hz"].to_numpy(), shown["x"], rtol=1e-12)
-    np.testing.assert_allclose(body_heave["value"].to_numpy(), shown["y"], rtol=1e-12)
+    np.testing.assert_allclose(body_heave["freq_hz"].to_numpy(), shown["x"], rtol=1e-9)
+    np.testing.assert_allclose(body_heave["value"].to_numpy(), shown["y"], rtol=1e-8)
 
     dash_duo.find_element("#download-json-button").click()
     design = json.loads(downloaded(dash_duo, "ride-lab_design.json").read_text())

@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 import plotly.graph_objects as go
 import pytest
-from dash import Patch, no_update
+from dash import no_update
 from dash._callback_context import context_value
 from dash._utils import AttributeDict
 from dash.exceptions import PreventUpdate
@@ -41,7 +41,9 @@ from components.design import (
     design_to_json,
     design_to_query,
 )
-from components.figures import FIGURE_GROUPS, bode_patch, figure_spec, full_car_curves
+from components.figures import FIGURE_GROUPS, figure_spec, trace_specs
+from components.layout import comparison_curves
+from components.live import live_model
 from components.payload import BadRequestPayload
 from components.results import full_car_results
 
@@ -158,6 +160,15 @@ def test_load_design_from_the_conventional_controls_leaves_them_alone():
     out = split_load(load(pending(SEDAN, source="conventional")))
     assert out["conventional"] == [no_update] * len(CONVENTIONAL_IDS)
     assert out["rates"] == dataclasses.asdict(SEDAN.rates)
+    # and the vehicle's controls too (the conventional sliders keep it), so that the page
+    # draws the new rates itself instead of the server redrawing for an unchanged vehicle
+    for key in ("vehicle", "vehicle_min", "vehicle_max"):
+        assert set(out[key].values()) == {no_update}, key
+
+
+def test_load_design_of_a_preset_sets_the_vehicle():
+    out = split_load(load(pending(SKYHOOK, source="preset")))
+    assert out["vehicle"] == dataclasses.asdict(SKYHOOK.vehicle)
 
 
 def test_load_design_sets_the_view_a_link_carries():
@@ -445,49 +456,26 @@ def test_apply_conventional_accepts_a_zero_damper():
 # --- update_plots and update_readouts -----------------------------------------------------
 
 
-def full_car_args(design: Design, view: View, baseline: Design | None = None, overlays=()) -> tuple:
+def full_car_args(design: Design, view: View, baseline: Design | None = None, overlays=(), server_draw=None) -> tuple:
+    """update_plots's arguments for the page showing `design` in `view`: its inputs, then its
+    states (the rate values and the controls' ids)."""
     rates, vehicle = dataclasses.asdict(design.rates), dataclasses.asdict(design.vehicle)
     return (
-        [rates[i["name"]] for i in RATE_IDS],
         [vehicle[i["name"]] for i in VEHICLE_IDS],
         *view_controls(view),
         baseline.to_dict() if baseline else None,
         list(overlays),
+        server_draw,
+        [rates[i["name"]] for i in RATE_IDS],
         RATE_IDS,
         VEHICLE_IDS,
     )
 
 
-def test_a_slider_move_sends_only_patches_of_the_current_curves():
-    view = View(input_mode="roll", show_phase=True)
-    args = full_car_args(SKYHOOK, view, baseline=SEDAN)
-    result = with_trigger([slider_prop(ids.RATE, "roll_stiffness")], cb.update_plots, *args, SEDAN.to_dict())
-    curves = full_car_curves(full_car_results(SKYHOOK, view.f_min_hz, view.f_max_hz))
-    baseline = full_car_curves(full_car_results(SEDAN, view.f_min_hz, view.f_max_hz))
-    for group, patch in zip(FIGURE_GROUPS, result["figures"], strict=True):
-        assert isinstance(patch, Patch)
-        expected = bode_patch(figure_spec(group, view), view, curves, [baseline])
-        assert patch.to_plotly_json() == expected.to_plotly_json()
-    assert result["animate"] == [True] * len(FIGURE_GROUPS), "drawn as traces only"
-    assert design_from_dict(result["design"]) == SKYHOOK
-    assert result["status"] == "Design is stable." and result["status_class"] == "status ok"
-
-
-def test_a_slider_move_that_changes_a_title_redraws_whole_figures():
-    """An animated patch redraws traces only, so a move from an unstable design (whose titles
-    say so) to a stable one sends whole figures."""
-    unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
-    args = full_car_args(SEDAN, View())
-    move = [slider_prop(ids.RATE, "heave_absolute_damping")]
-    result = with_trigger(move, cb.update_plots, *args, unstable.to_dict())
-    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
-    assert result["animate"] == [False] * len(FIGURE_GROUPS)
-
-
 def test_a_view_change_redraws_whole_figures_with_the_baseline():
     view = View(scale="db")
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
-    result = with_trigger([f"{ids.SCALE}.value"], cb.update_plots, *args, SKYHOOK.to_dict())
+    result = with_trigger([f"{ids.SCALE}.value"], cb.update_plots, *args)
     for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
         assert isinstance(figure, go.Figure), group
         names = [trace.name for trace in figure.data]
@@ -495,27 +483,51 @@ def test_a_view_change_redraws_whole_figures_with_the_baseline():
         assert any(name.endswith("(sedan_warp_damped)") for name in names)
         assert figure.layout.yaxis.title.text.startswith("dB re 1 ")
     assert result["animate"] == [False] * len(FIGURE_GROUPS), "a whole figure is drawn by Plotly.react"
+    assert design_from_dict(result["design"]) == SKYHOOK
+    assert result["status"] == "Design is stable." and result["status_class"] == "status ok"
+
+
+def test_a_redraw_sends_the_live_model_of_the_figures_drawn():
+    """With whole figures goes the recipe from which the page draws the next rate moves: for
+    the design and view drawn, with the baseline's and overlays' extremes for the y ranges."""
+    view = View(input_mode="roll", show_phase=True)
+    args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
+    result = with_trigger([f"{ids.SHOW_PHASE}.value"], cb.update_plots, *args)
+    others = comparison_curves(view, SEDAN, ("sedan_warp_damped",))
+    assert result["live"] == live_model(SKYHOOK, view, others)
+    assert design_from_dict(result["live"]["design"]) == SKYHOOK
+    for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
+        recipe = result["live"]["figures"][group]
+        assert len(recipe["traces"]) == len(trace_specs(figure_spec(group, view), view)) < len(figure.data), group
+
+
+def test_a_move_the_page_hands_over_is_drawn_whole():
+    """A rate move the page could not draw itself (here: to an unstable design) comes as a new
+    server-draw request; the server draws whole figures, whose titles say what is wrong, and
+    sends no live model (every move is then the server's until the design is stable again)."""
+    unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
+    request = {"reason": "not clearly stable", "at": 1}
+    result = with_trigger(
+        [f"{ids.SERVER_DRAW}.data"], cb.update_plots, *full_car_args(unstable, View(), server_draw=request)
+    )
+    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
+    assert all("unstable" in figure.layout.title.text for figure in result["figures"])
+    assert "unstable" in result["status"] and "error" in result["status_class"]
+    assert design_from_dict(result["design"]) == unstable
+    assert result["live"] is None
 
 
 def test_update_plots_reports_a_design_it_cannot_build():
     rates = dataclasses.asdict(SEDAN.rates)
     rates["heave_stiffness"] = 1000.0  # the heave-pitch coupling is now beyond its limit
-    args = list(full_car_args(SEDAN, View()))
-    args[0] = [rates[i["name"]] for i in RATE_IDS]
-    result = with_trigger([slider_prop(ids.RATE, "heave_stiffness")], cb.update_plots, *args, SEDAN.to_dict())
+    args = list(full_car_args(SEDAN, View(), server_draw={"reason": "out of its block", "at": 2}))
+    args[9] = [rates[i["name"]] for i in RATE_IDS]  # the rates, a State
+    result = with_trigger([f"{ids.SERVER_DRAW}.data"], cb.update_plots, *args)
     assert result["status"].startswith("Not applied: ") and "positive definite" in result["status"]
     assert "error" in result["status_class"]
     assert all(figure is no_update for figure in result["figures"])
     assert result["design"] is no_update, "the design store keeps the last good design"
-
-
-def test_update_plots_of_an_unstable_design_says_so():
-    unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
-    result = with_trigger(
-        [slider_prop(ids.RATE, "heave_absolute_damping")], cb.update_plots, *full_car_args(unstable, View())
-    )
-    assert "unstable" in result["status"] and "error" in result["status_class"]
-    assert design_from_dict(result["design"]) == unstable
+    assert result["live"] is no_update, "the page keeps drawing from the last good design's model"
 
 
 def readouts(design: Design, baseline: Design | None = None) -> dict:

@@ -8,7 +8,6 @@ spelled out here, not read from `figure_spec`.
 
 from __future__ import annotations
 
-import base64
 import dataclasses
 import functools
 import math
@@ -29,11 +28,11 @@ from components.figures import (
     ROW_HEIGHTS,
     VERTICAL_SPACING,
     Curves,
+    axis_extremes,
+    axis_kinds,
     bode_figure,
-    bode_patch,
     figure_spec,
     subplot_grid,
-    trace_specs,
     y_ranges,
 )
 from components.layout import design_curves
@@ -130,15 +129,6 @@ def arrays(trace) -> tuple[np.ndarray, np.ndarray]:
 def yaxis_title(figure: go.Figure, trace) -> str:
     name = "yaxis" + trace.yaxis[1:]
     return figure.layout[name].title.text
-
-
-def decode(typed: dict) -> np.ndarray:
-    assert typed["dtype"] == "f8"
-    return np.frombuffer(base64.b64decode(typed["bdata"]), dtype="<f8")
-
-
-def patch_operations(patch) -> dict[tuple, object]:
-    return {tuple(op["location"]): op["params"]["value"] for op in patch.to_plotly_json()["operations"]}
 
 
 # --- traces and their numbers ------------------------------------------------------------
@@ -335,56 +325,30 @@ def test_overlays_follow_the_baseline_each_with_its_own_dash():
     assert arrays(figure.data[0])[0].size == 0  # the unstable current design draws nothing
 
 
-# --- bode_patch -------------------------------------------------------------------------
+# --- y ranges and names the page's own redraws rely on -------------------------------------
 
 
-@pytest.mark.parametrize("view_name", list(VIEWS))
-@pytest.mark.parametrize("group", FIGURE_GROUPS)
-def test_patch_arrays_decode_to_the_full_figures_numbers(group, view_name):
-    """A figure drawn for one design and patched to another shows what a full redraw of the
-    other would: same arrays (NaN gaps included), names and title."""
-    view = VIEWS[view_name]
-    spec = figure_spec(group, view)
-    patch = bode_patch(spec, view, curves_of(SKYHOOK, view))
-    full = figure_of(group, view, SKYHOOK)
-    operations = patch_operations(patch)
-    n = len(trace_specs(spec, view))
-    assert n == len(expected_traces(group, view))
-    data_indices = {location[1] for location in operations if location[0] == "data"}
-    assert data_indices == set(range(n)), "the patch touches the current design's traces only"
-    for index in range(n):
-        x, y = arrays(full.data[index])
-        np.testing.assert_array_equal(decode(operations["data", index, "x"]), x)
-        np.testing.assert_array_equal(decode(operations["data", index, "y"]), y)  # NaN gaps included
-        assert operations["data", index, "name"] == full.data[index].name
-    assert operations["layout", "title", "text"] == full.layout.title.text
-
-
-def test_patch_names_follow_a_cross_term_that_becomes_zero():
-    """Moving a slider can make pitch due to heave exactly zero (a fore/aft symmetric car);
-    the patched legend must then say so, as a full redraw would."""
+def test_a_cross_term_that_becomes_zero_is_named_so():
+    """Moving a slider can make pitch due to heave exactly zero (a fore/aft symmetric car); the
+    legend then says so (the page hands such a move to the server, assets/live_curves.js)."""
     view = View()
     spec = figure_spec("body", view)
-    operations = patch_operations(bode_patch(spec, view, curves_of(fore_aft_symmetric_car(0.0), view)))
-    assert operations["data", 1, "name"] == "pitch (cross) ≡ 0"
-    operations = patch_operations(bode_patch(spec, view, curves_of(fore_aft_symmetric_car(0.3), view)))
-    assert operations["data", 1, "name"] == "pitch (cross)"
+    zero = bode_figure(spec, view, curves_of(fore_aft_symmetric_car(0.0), view))
+    assert zero.data[1].name == "pitch (cross) ≡ 0"
+    coupled = bode_figure(spec, view, curves_of(fore_aft_symmetric_car(0.3), view))
+    assert coupled.data[1].name == "pitch (cross)"
 
 
 @pytest.mark.parametrize("view_name", list(VIEWS))
 @pytest.mark.parametrize("group", FIGURE_GROUPS)
-def test_patch_y_ranges_hold_every_design_drawn(group, view_name):
-    """A patch drawn by Plotly.animate (traces only, no autorange) sets each y axis's range;
-    it must hold the current design's curves and the baseline's, which the patch does not carry,
-    and be the range a full redraw of the same designs has."""
+def test_y_ranges_hold_every_design_drawn(group, view_name):
+    """Each y axis's range is explicit (a rate move redraws the traces only, which does not
+    autorange) and holds every finite value of the current design's and the baseline's curves."""
     view = VIEWS[view_name]
     spec = figure_spec(group, view)
     current, baseline = curves_of(SKYHOOK, view), curves_of(SEDAN, view)
-    operations = patch_operations(bode_patch(spec, view, current, [baseline]))
-    ranges = {location[1]: value for location, value in operations.items() if location[0] == "layout"}
-    ranges.pop("title")
-    assert ranges == y_ranges(spec, view, current, [baseline])
-    full = figure_of(group, view, SKYHOOK, baseline=curves_of(SEDAN, view))
+    ranges = y_ranges(spec, view, current, [baseline])
+    full = figure_of(group, view, SKYHOOK, baseline=baseline)
     for trace in full.data:
         axis = "yaxis" + trace.yaxis[1:]
         _x, y = arrays(trace)
@@ -399,10 +363,15 @@ def test_patch_y_ranges_hold_every_design_drawn(group, view_name):
         assert np.all((low <= y) & (y <= high)), (axis, trace.name)
 
 
-def test_a_patch_without_the_designs_drawn_leaves_the_ranges_alone():
+def test_axis_extremes_leave_out_an_axis_with_nothing_finite():
     view = View()
-    operations = patch_operations(bode_patch(figure_spec("body", view), view, curves_of(SKYHOOK, view)))
-    assert not any(location[0] == "layout" and location[1].startswith("yaxis") for location in operations)
+    spec = figure_spec("body", view)
+    assert axis_extremes(spec, view, []) == {}
+    assert axis_extremes(spec, view, [curves_of(UNSTABLE, view)]) == {}
+    extremes = axis_extremes(spec, view, [curves_of(SEDAN, view)])
+    assert set(extremes) == set(axis_kinds(spec, view)) == {"yaxis", "yaxis2"}
+    low, high = extremes["yaxis"]
+    assert low < 0 < high  # log10 of |body heave / road heave|: below and above 1
 
 
 # --- unstable designs --------------------------------------------------------------------
@@ -427,12 +396,6 @@ def test_unstable_design_draws_empty_traces_and_says_so(group, view_name):
     assert "unstable" in figure.layout.title.text
     assert "no frequency response" in figure.layout.title.text
     figure.to_json()  # still a valid figure
-
-    operations = patch_operations(bode_patch(figure_spec(group, view), view, curves_of(UNSTABLE, view)))
-    for location, value in operations.items():
-        if location[0] == "data" and location[2] in ("x", "y"):
-            assert decode(value).size == 0
-    assert operations["layout", "title", "text"] == figure.layout.title.text
 
 
 def test_a_stable_design_has_no_instability_in_its_title():

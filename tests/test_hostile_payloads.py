@@ -19,8 +19,6 @@ import pytest
 
 import vehicle_model as vm
 from components import ids
-from components.design import DEFAULT_DESIGN, View
-from components.layout import full_car_figures
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
@@ -28,8 +26,8 @@ import load_driver
 
 from app import app
 
-RATE_ID = ids.control(ids.RATE, "heave_stiffness")
-SLIDER_MOVE = f"{load_driver.stringify_id(RATE_ID)}.value"
+HANDED_OVER = f"{ids.SERVER_DRAW}.data"
+"""The trigger of a rate move the page hands to the server (it draws the others itself)."""
 
 
 @pytest.fixture(scope="module")
@@ -49,9 +47,13 @@ def post(client, data: dict | bytes, headers: dict | None = None):
     return client.post(load_driver.UPDATE_PATH, data=raw, content_type="application/json", headers=headers)
 
 
-def group(body: dict, key: str, kind: str) -> list[dict]:
-    """The expanded ALL group of control type `kind` in the body's inputs or state."""
-    (found,) = [g for g in body[key] if isinstance(g, list) and g and g[0]["id"].get("type") == kind]
+def group(body: dict, key: str, kind: str, prop: str = "value") -> list[dict]:
+    """The expanded ALL group of property `prop` of control type `kind` in the body's inputs or state."""
+    (found,) = [
+        g
+        for g in body[key]
+        if isinstance(g, list) and g and g[0]["id"].get("type") == kind and g[0]["property"] == prop
+    ]
     return found
 
 
@@ -63,21 +65,22 @@ def set_value(component_id, prop, value):
 
 
 def rename_rate(b):
-    for entry in (group(b, "inputs", ids.RATE)[0], group(b, "state", ids.RATE)[0]):
-        entry["id"] = entry["value"] = ids.control(ids.RATE, "bogus")
+    for entry in (group(b, "state", ids.RATE)[0], group(b, "state", ids.RATE, "id")[0]):
+        entry["id"] = ids.control(ids.RATE, "bogus")
+    group(b, "state", ids.RATE, "id")[0]["value"] = ids.control(ids.RATE, "bogus")
 
 
 def rename_rate_state_only(b):
-    group(b, "state", ids.RATE)[0]["value"] = ids.control(ids.RATE, "bogus")
+    group(b, "state", ids.RATE, "id")[0]["value"] = ids.control(ids.RATE, "bogus")
 
 
 def drop_rate(b):
-    group(b, "inputs", ids.RATE).pop()
+    group(b, "state", ids.RATE).pop()
 
 
 def rate_value(value):
     def mutate(b):
-        group(b, "inputs", ids.RATE)[0]["value"] = value
+        group(b, "state", ids.RATE)[0]["value"] = value
 
     return mutate
 
@@ -96,7 +99,6 @@ HOSTILE = {
     "overlay unhashable": set_value(ids.OVERLAYS, "value", [["sedan"]]),
     "baseline-store not a design": set_value(ids.BASELINE, "data", {"x": 1}),
     "baseline-store a list": set_value(ids.BASELINE, "data", [1, 2]),
-    "design-store not a design": set_value(ids.DESIGN, "data", {"vehicle": {}, "modal_rates": {}}),
     "show-phase as a string": set_value(ids.SHOW_PHASE, "value", "phase"),
     "show-phase unknown item": set_value(ids.SHOW_PHASE, "value", ["phase", "x"]),
     "unknown input mode": set_value(ids.INPUT_MODE, "value", "yaw"),
@@ -120,7 +122,7 @@ HOSTILE = {
 
 @pytest.mark.parametrize("case", HOSTILE)
 def test_hostile_update_is_a_bad_request(client, body, case):
-    hostile = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    hostile = load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER])
     HOSTILE[case](hostile)
     response = post(client, hostile)
     assert response.status_code == 400, response.data[:300]
@@ -144,7 +146,7 @@ def gzipped(body: dict, padding: int = 0) -> bytes:
 
 
 def test_compressed_request_is_answered_like_a_plain_one(client, body):
-    move = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    move = load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER])
     plain = post(client, move)
     compressed = post(client, gzipped(move), headers={"Content-Encoding": "gzip"})
     assert plain.status_code == compressed.status_code == 200
@@ -161,7 +163,7 @@ def test_compressed_request_is_answered_like_a_plain_one(client, body):
     ids=["cut short", "trailing bytes", "not gzip"],
 )
 def test_broken_compressed_body_is_a_bad_request(client, body, tamper, reason):
-    move = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    move = load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER])
     response = post(client, tamper(gzipped(move)), headers={"Content-Encoding": "gzip"})
     assert response.status_code == 400 and reason in response.get_data(as_text=True)
     assert_valid_request_works(client, body)
@@ -169,7 +171,7 @@ def test_broken_compressed_body_is_a_bad_request(client, body, tamper, reason):
 
 def test_compressed_body_that_inflates_past_the_limit_is_a_bad_request(client, body):
     """A few kB on the wire that would unpack into 5 MB."""
-    move = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    move = load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER])
     bomb = gzipped(move, padding=5_000_000)
     assert len(bomb) < 20_000
     response = post(client, bomb, headers={"Content-Encoding": "gzip"})
@@ -178,7 +180,7 @@ def test_compressed_body_that_inflates_past_the_limit_is_a_bad_request(client, b
 
 
 def test_huge_body_is_too_large(client, body):
-    huge = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    huge = load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER])
     huge["padding"] = "x" * 2_000_000
     assert post(client, huge).status_code == 413
     assert_valid_request_works(client, body)
@@ -186,8 +188,8 @@ def test_huge_body_is_too_large(client, body):
 
 def test_out_of_range_number_box_is_reported_in_the_page(client, body):
     """A value a person can type: reported in the page, the design store left as it is."""
-    typed = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
-    group(typed, "inputs", ids.RATE)[0]["value"] = -5.0
+    typed = load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER])
+    group(typed, "state", ids.RATE)[0]["value"] = -5.0
     response = post(client, typed)
     assert response.status_code == 200
     out = response.get_json()["response"]
@@ -213,17 +215,18 @@ def test_other_callbacks_reject_unknown_choices(client):
 
 
 def assert_valid_request_works(client, body):
-    valid = load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE])
+    valid = load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER])
     response = post(client, valid)
     assert response.status_code == 200
     assert response.get_json()["response"][ids.DESIGN]["data"]["format"] == "ride-lab-design"
+    assert response.get_json()["response"][ids.LIVE_MODEL]["data"]["design"]["format"] == "ride-lab-design"
 
 
 # --- extreme but legal designs ------------------------------------------------------------------
 
 
 def _rates(body: dict) -> dict:
-    return {item["id"]["name"]: item["value"] for item in group(body, "inputs", ids.RATE)}
+    return {item["id"]["name"]: item["value"] for item in group(body, "state", ids.RATE)}
 
 
 def zero_damping(rates, _vehicle):
@@ -274,7 +277,7 @@ def _set_design(body: dict, change) -> dict:
     rates = _rates(design)
     vehicle = {item["id"]["name"]: item["value"] for item in group(design, "inputs", ids.VEHICLE)}
     change(rates, vehicle)
-    for item in group(design, "inputs", ids.RATE):
+    for item in group(design, "state", ids.RATE):
         item["value"] = rates[item["id"]["name"]]
     for item in group(design, "inputs", ids.VEHICLE):
         item["value"] = vehicle[item["id"]["name"]]
@@ -282,11 +285,10 @@ def _set_design(body: dict, change) -> dict:
 
 
 @pytest.mark.parametrize("case", EXTREME)
-@pytest.mark.parametrize("redraw", [False, True], ids=["patch", "redraw"])
-def test_extreme_design_gives_finite_plots_or_an_unstable_state(client, body, case, redraw):
+@pytest.mark.parametrize("trigger", [HANDED_OVER, f"{ids.SCALE}.value"], ids=["handed over", "view change"])
+def test_extreme_design_gives_finite_plots_or_an_unstable_state(client, body, case, trigger):
     extreme = _set_design(body, EXTREME[case])
-    changed = f"{ids.SCALE}.value" if redraw else SLIDER_MOVE
-    response = post(client, load_driver.with_changed(extreme, [changed]))
+    response = post(client, load_driver.with_changed(extreme, [trigger]))
     assert response.status_code == 200, response.data[:300]
     out = response.get_json()["response"]
     status = out[ids.DESIGN_STATUS]["children"]
@@ -295,33 +297,12 @@ def test_extreme_design_gives_finite_plots_or_an_unstable_state(client, body, ca
         assert "unstable" in status and out[ids.DESIGN_STATUS]["className"] == "status error"
     for group_name in ("body", "driver", "suspension", "transfer", "tires"):
         figure = out[load_driver.stringify_id(ids.figure(group_name))]["figure"]
-        n_traces = len(figure["data"]) if "data" in figure else _patched_traces(figure)
-        for index in range(n_traces):
+        for index, trace in enumerate(figure["data"]):
             x, y = load_driver.figure_trace(figure, index)
             assert np.all(np.isfinite(x))
             assert not np.any(np.isinf(y)), (group_name, index)
             # NaN only as the gaps of a cross term that is zero but for round-off
-            assert np.all(np.isfinite(y)) or "(cross)" in _trace_name(figure, group_name, index)
-
-
-def _trace_name(figure: dict, group_name: str, index: int) -> str:
-    """A trace's legend name; a patch leaves names as the page has them (the served layout's)."""
-    if "data" in figure:
-        return figure["data"][index].get("name", "")
-    return _served_names(group_name)[index]
-
-
-def _served_names(group_name: str) -> list[str]:
-    return [trace.name or "" for trace in full_car_figures(DEFAULT_DESIGN, View())[group_name].data]
-
-
-def _patched_traces(patch: dict) -> int:
-    indices = {
-        op["location"][1]
-        for op in patch["operations"]
-        if op["operation"] == "Assign" and len(op["location"]) == 3 and op["location"][0] == "data"
-    }
-    return max(indices) + 1 if indices else 0
+            assert np.all(np.isfinite(y)) or "(cross)" in trace.get("name", "")
 
 
 def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
@@ -332,7 +313,7 @@ def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
         raise np.linalg.LinAlgError("Singular matrix")
 
     monkeypatch.setattr(callbacks, "full_car_results", fail)
-    response = post(client, load_driver.with_changed(copy.deepcopy(body), [SLIDER_MOVE]))
+    response = post(client, load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER]))
     assert response.status_code == 200
     status = response.get_json()["response"][ids.DESIGN_STATUS]["children"]
     assert status == "Not applied: the design cannot be analysed: Singular matrix"

@@ -1,6 +1,7 @@
 """Many users, in short: gunicorn with several workers, concurrent clients each dragging a slider
-through a design of its own (each update followed by the read-outs and the link, as in the page);
-no errors, and every client gets its own design's numbers back.
+through a design of its own (each move drawn in the page, so the server gets only what follows
+it: the read-outs and the link) and now and then redrawing whole figures (`update_plots`, then
+the read-outs and the link); no errors, and every client gets its own design's numbers back.
 
 The driver is shared with the load benchmark (`benchmarks/load_test.py`, the full figures).
 """
@@ -29,15 +30,22 @@ def report() -> load_driver.Report:
         )
 
 
+def first(report: load_driver.Report, client: int, *, redraw: bool) -> load_driver.Sample:
+    return next(s for s in report.samples if s.client == client and s.redraw == redraw)
+
+
 def test_concurrent_clients_get_no_errors(report):
     print("\n" + report.summary())
     assert report.errors == []
     assert report.server_errors == []
     assert report.completed == CLIENTS * REQUESTS
-    assert report.followers == 2, "the read-outs and the share link follow each update"
-    assert all(s.follow_latency_s is not None for s in report.samples)
-    # each client posted slider patches and one whole-figure redraw (a change of view)
+    assert report.followers == 2, "the read-outs and the share link follow each drawn design"
+    # each client made rate moves and one whole-figure redraw (a change of view)
     assert {s.redraw for s in report.samples} == {False, True}
+    redraws = [s for s in report.samples if s.redraw]
+    assert len(redraws) == CLIENTS
+    assert all(0 < s.update_s < s.latency_s for s in redraws), "a redraw's time holds update_plots and its followers"
+    assert all(s.update_s is None and s.stored is None for s in report.samples if not s.redraw)
 
 
 def test_every_client_gets_its_own_design_back(report):
@@ -48,17 +56,27 @@ def test_every_client_gets_its_own_design_back(report):
     for sample in report.samples:
         owners.setdefault(sample.rates[load_driver.DRAGGED], set()).add(sample.client)
     assert all(len(clients) == 1 for clients in owners.values())  # no two clients share a design
-    assert len(owners) == CLIENTS * (REQUESTS - 1)  # a new design per slider move (the redraw keeps it)
+    assert len(owners) == CLIENTS * (REQUESTS - 1)  # a new design per move (the redraw keeps the last)
+
+
+def test_a_redraw_sends_the_rates_the_page_drew(report):
+    """The rates are State of `update_plots`: a redraw sends the last move's, not the layout's."""
+    for client in range(CLIENTS):
+        steps = [s for s in report.samples if s.client == client]
+        assert steps[-1].redraw and steps[-1].rates == steps[-2].rates
 
 
 def test_the_check_tells_another_clients_design(report):
-    """Checked against a neighbour's design, a response fails: on the design store, and on the
-    plotted curve alone."""
-    mine = next(s for s in report.samples if s.client == 0 and not s.redraw)
-    theirs = next(s for s in report.samples if s.client == 1 and not s.redraw)
+    """Checked against a neighbour's design, a step fails: a move on its modes table; a redraw on
+    the design store, on the plotted curve alone, and on its modes table."""
+    mine, theirs = first(report, 0, redraw=False), first(report, 1, redraw=False)
+    assert load_driver.check_sample(mine) is None
+    assert "modes table" in load_driver.check_sample(mine, theirs.vehicle, theirs.rates)
+    assert "modes table" in load_driver.check_sample(dataclasses.replace(mine, modes_text=theirs.modes_text))
+
+    mine, theirs = first(report, 0, redraw=True), first(report, 1, redraw=True)
     assert load_driver.check_sample(mine) is None
     assert "design store" in load_driver.check_sample(mine, theirs.vehicle, theirs.rates)
     relabelled = dataclasses.replace(mine, rates=theirs.rates, stored={**mine.stored, "modal_rates": theirs.rates})
     assert "body heave differs" in load_driver.check_sample(relabelled)
-    other_table = dataclasses.replace(mine, modes_text=theirs.modes_text)
-    assert "modes table" in load_driver.check_sample(other_table)
+    assert "modes table" in load_driver.check_sample(dataclasses.replace(mine, modes_text=theirs.modes_text))

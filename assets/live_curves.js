@@ -1,0 +1,557 @@
+/*
+ * Live curves: a rate slider's move drawn in the page, with no request to the server.
+ *
+ * The server sends, with every whole figure it draws, a live model (components/live.py): the
+ * full car's matrices as affine functions of the modal rates, the checks a design must pass,
+ * and a recipe per figure. From the rates in the sliders this file does what the library
+ * does for a design (vehicle_model: rate_terms, stability_of, resonance_grid,
+ * SecondOrderSystem.frequency_response; components/figures.py: _channel_values, y_ranges)
+ * and patches the figures' current-design traces and y ranges. Whatever it cannot decide as
+ * the server would (a design that fails a check, is not clearly stable, or would change a
+ * legend or title) it hands to the server, which draws whole figures (update_plots).
+ * tests/test_live_curves.py checks every step against numpy and the library.
+ */
+(function () {
+    'use strict';
+
+    var TINY = 2.2250738585072014e-308; // numpy's finfo(float).tiny, the floor of a dB magnitude
+    var PEAK_DAMPING_FLOOR = 1e-4; // vehicle_model.frequency_grid: zeta is floored for the grid
+    var PEAK_OFFSETS_HALF_WIDTH = 3.0;
+    var PEAK_REACH_HALF_WIDTHS = 4.0;
+    var CLEARLY_STABLE = 1e-6;
+    // A design is drawn here only if every eigenvalue's real part is below -1e-6 of the largest
+    // eigenvalue's size: far from the library's marginal band (1e-9), so both agree it is stable.
+
+    // --- small dense linear algebra ------------------------------------------------------
+
+    /* Solve A X = B in place for complex A (n x n) and B (n x m), row-major re/im arrays,
+       by Gaussian elimination with partial pivoting; X overwrites B. */
+    function solveComplex(n, m, aRe, aIm, bRe, bIm) {
+        for (var k = 0; k < n; k++) {
+            var pivot = k, best = -1;
+            for (var i = k; i < n; i++) {
+                var size = Math.abs(aRe[i * n + k]) + Math.abs(aIm[i * n + k]);
+                if (size > best) { best = size; pivot = i; }
+            }
+            if (!(best > 0)) { throw new Error('singular dynamic stiffness'); }
+            if (pivot !== k) {
+                swapRows(aRe, n, k, pivot); swapRows(aIm, n, k, pivot);
+                swapRows(bRe, m, k, pivot); swapRows(bIm, m, k, pivot);
+            }
+            var pr = aRe[k * n + k], pi = aIm[k * n + k], norm = pr * pr + pi * pi;
+            var invRe = pr / norm, invIm = -pi / norm;
+            for (var r = k + 1; r < n; r++) {
+                var xr = aRe[r * n + k], xi = aIm[r * n + k];
+                if (xr === 0 && xi === 0) { continue; }
+                var fr = xr * invRe - xi * invIm, fi = xr * invIm + xi * invRe;
+                for (var c = k; c < n; c++) {
+                    var ur = aRe[k * n + c], ui = aIm[k * n + c];
+                    aRe[r * n + c] -= fr * ur - fi * ui;
+                    aIm[r * n + c] -= fr * ui + fi * ur;
+                }
+                for (var j = 0; j < m; j++) {
+                    var vr = bRe[k * m + j], vi = bIm[k * m + j];
+                    bRe[r * m + j] -= fr * vr - fi * vi;
+                    bIm[r * m + j] -= fr * vi + fi * vr;
+                }
+            }
+        }
+        for (var row = n - 1; row >= 0; row--) {
+            var dr = aRe[row * n + row], di = aIm[row * n + row], dn = dr * dr + di * di;
+            for (var col = 0; col < m; col++) {
+                var sr = bRe[row * m + col], si = bIm[row * m + col];
+                for (var q = row + 1; q < n; q++) {
+                    var ar = aRe[row * n + q], ai = aIm[row * n + q];
+                    var yr = bRe[q * m + col], yi = bIm[q * m + col];
+                    sr -= ar * yr - ai * yi;
+                    si -= ar * yi + ai * yr;
+                }
+                bRe[row * m + col] = (sr * dr + si * di) / dn;
+                bIm[row * m + col] = (si * dr - sr * di) / dn;
+            }
+        }
+    }
+
+    function swapRows(a, width, i, j) {
+        for (var c = 0; c < width; c++) {
+            var t = a[i * width + c]; a[i * width + c] = a[j * width + c]; a[j * width + c] = t;
+        }
+    }
+
+    /* Eigenvalues of a real n x n matrix (array of rows): balanced, reduced to Hessenberg form
+       by elimination, then the shifted QR algorithm (EISPACK balanc, elmhes, hqr, as in
+       Numerical Recipes; 1-based here to follow them line by line). {re, im} arrays. */
+    function eigenvalues(matrix) {
+        var n = matrix.length, a = [], i, j;
+        for (i = 0; i <= n; i++) { a.push(new Float64Array(n + 1)); }
+        for (i = 1; i <= n; i++) { for (j = 1; j <= n; j++) { a[i][j] = matrix[i - 1][j - 1]; } }
+        balance(a, n);
+        hessenberg(a, n);
+        for (i = 1; i <= n; i++) { for (j = 1; j < i - 1; j++) { a[i][j] = 0; } }
+        return hessenbergQR(a, n);
+    }
+
+    function balance(a, n) {
+        var radix = 2, sqrdx = radix * radix, done = false;
+        while (!done) {
+            done = true;
+            for (var i = 1; i <= n; i++) {
+                var r = 0, c = 0, j;
+                for (j = 1; j <= n; j++) {
+                    if (j !== i) { c += Math.abs(a[j][i]); r += Math.abs(a[i][j]); }
+                }
+                if (c && r) {
+                    var g = r / radix, f = 1, s = c + r;
+                    while (c < g) { f *= radix; c *= sqrdx; }
+                    g = r * radix;
+                    while (c > g) { f /= radix; c /= sqrdx; }
+                    if ((c + r) / f < 0.95 * s) {
+                        done = false;
+                        g = 1 / f;
+                        for (j = 1; j <= n; j++) { a[i][j] *= g; }
+                        for (j = 1; j <= n; j++) { a[j][i] *= f; }
+                    }
+                }
+            }
+        }
+    }
+
+    function hessenberg(a, n) {
+        for (var m = 2; m < n; m++) {
+            var x = 0, i = m, j, t;
+            for (j = m; j <= n; j++) {
+                if (Math.abs(a[j][m - 1]) > Math.abs(x)) { x = a[j][m - 1]; i = j; }
+            }
+            if (i !== m) {
+                for (j = m - 1; j <= n; j++) { t = a[i][j]; a[i][j] = a[m][j]; a[m][j] = t; }
+                for (j = 1; j <= n; j++) { t = a[j][i]; a[j][i] = a[j][m]; a[j][m] = t; }
+            }
+            if (x) {
+                for (i = m + 1; i <= n; i++) {
+                    var y = a[i][m - 1];
+                    if (y !== 0) {
+                        y /= x;
+                        a[i][m - 1] = y;
+                        for (j = m; j <= n; j++) { a[i][j] -= y * a[m][j]; }
+                        for (j = 1; j <= n; j++) { a[j][m] += y * a[j][i]; }
+                    }
+                }
+            }
+        }
+    }
+
+    function sign(a, b) { return b >= 0 ? Math.abs(a) : -Math.abs(a); }
+
+    function hessenbergQR(a, n) {
+        var wr = new Float64Array(n + 1), wi = new Float64Array(n + 1);
+        var nn, m, l, k, j, its, i, mmin, z = 0, y, x, w, v, u, t, s, r = 0, q = 0, p = 0, anorm = 0;
+        for (i = 1; i <= n; i++) { for (j = Math.max(i - 1, 1); j <= n; j++) { anorm += Math.abs(a[i][j]); } }
+        nn = n;
+        t = 0;
+        while (nn >= 1) {
+            its = 0;
+            do {
+                for (l = nn; l >= 2; l--) {
+                    s = Math.abs(a[l - 1][l - 1]) + Math.abs(a[l][l]);
+                    if (s === 0) { s = anorm; }
+                    if (Math.abs(a[l][l - 1]) + s === s) { a[l][l - 1] = 0; break; }
+                }
+                x = a[nn][nn];
+                if (l === nn) {
+                    wr[nn] = x + t; wi[nn] = 0; nn--;
+                } else {
+                    y = a[nn - 1][nn - 1];
+                    w = a[nn][nn - 1] * a[nn - 1][nn];
+                    if (l === nn - 1) {
+                        p = 0.5 * (y - x);
+                        q = p * p + w;
+                        z = Math.sqrt(Math.abs(q));
+                        x += t;
+                        if (q >= 0) {
+                            z = p + sign(z, p);
+                            wr[nn - 1] = wr[nn] = x + z;
+                            if (z) { wr[nn] = x - w / z; }
+                            wi[nn - 1] = wi[nn] = 0;
+                        } else {
+                            wr[nn - 1] = wr[nn] = x + p;
+                            wi[nn] = z;
+                            wi[nn - 1] = -z;
+                        }
+                        nn -= 2;
+                    } else {
+                        if (its === 30) { throw new Error('eigenvalues: no convergence'); }
+                        if (its === 10 || its === 20) {
+                            t += x;
+                            for (i = 1; i <= nn; i++) { a[i][i] -= x; }
+                            s = Math.abs(a[nn][nn - 1]) + Math.abs(a[nn - 1][nn - 2]);
+                            y = x = 0.75 * s;
+                            w = -0.4375 * s * s;
+                        }
+                        ++its;
+                        for (m = nn - 2; m >= l; m--) {
+                            z = a[m][m];
+                            r = x - z;
+                            s = y - z;
+                            p = (r * s - w) / a[m + 1][m] + a[m][m + 1];
+                            q = a[m + 1][m + 1] - z - r - s;
+                            r = a[m + 2][m + 1];
+                            s = Math.abs(p) + Math.abs(q) + Math.abs(r);
+                            p /= s; q /= s; r /= s;
+                            if (m === l) { break; }
+                            u = Math.abs(a[m][m - 1]) * (Math.abs(q) + Math.abs(r));
+                            v = Math.abs(p) * (Math.abs(a[m - 1][m - 1]) + Math.abs(z) + Math.abs(a[m + 1][m + 1]));
+                            if (u + v === v) { break; }
+                        }
+                        for (i = m + 2; i <= nn; i++) {
+                            a[i][i - 2] = 0;
+                            if (i !== m + 2) { a[i][i - 3] = 0; }
+                        }
+                        for (k = m; k <= nn - 1; k++) {
+                            if (k !== m) {
+                                p = a[k][k - 1];
+                                q = a[k + 1][k - 1];
+                                r = 0;
+                                if (k !== nn - 1) { r = a[k + 2][k - 1]; }
+                                x = Math.abs(p) + Math.abs(q) + Math.abs(r);
+                                if (x !== 0) { p /= x; q /= x; r /= x; }
+                            }
+                            s = sign(Math.sqrt(p * p + q * q + r * r), p);
+                            if (s !== 0) {
+                                if (k === m) {
+                                    if (l !== m) { a[k][k - 1] = -a[k][k - 1]; }
+                                } else {
+                                    a[k][k - 1] = -s * x;
+                                }
+                                p += s;
+                                x = p / s; y = q / s; z = r / s;
+                                q /= p; r /= p;
+                                for (j = k; j <= nn; j++) {
+                                    p = a[k][j] + q * a[k + 1][j];
+                                    if (k !== nn - 1) { p += r * a[k + 2][j]; a[k + 2][j] -= p * z; }
+                                    a[k + 1][j] -= p * y;
+                                    a[k][j] -= p * x;
+                                }
+                                mmin = nn < k + 3 ? nn : k + 3;
+                                for (i = l; i <= mmin; i++) {
+                                    p = x * a[i][k] + y * a[i][k + 1];
+                                    if (k !== nn - 1) { p += z * a[i][k + 2]; a[i][k + 2] -= p * r; }
+                                    a[i][k + 1] -= p * q;
+                                    a[i][k] -= p;
+                                }
+                            }
+                        }
+                    }
+                }
+            } while (l < nn - 1);
+        }
+        return {re: Array.from(wr.subarray(1)), im: Array.from(wi.subarray(1))};
+    }
+
+    // --- the full car of a design ---------------------------------------------------------
+
+    /* Mass, damping and stiffness (arrays of rows) of the design with `rates` (name -> value). */
+    function systemMatrices(system, rates) {
+        var stiffness = system.stiffness.map(function (row) { return row.slice(); });
+        var damping = system.damping.map(function (row) { return row.slice(); });
+        Object.keys(system.terms).forEach(function (name) {
+            var value = rates[name], term = system.terms[name];
+            [['stiffness', stiffness], ['damping', damping]].forEach(function (pair) {
+                var matrix = term[pair[0]];
+                if (!matrix || value === 0) { return; }
+                for (var i = 0; i < matrix.length; i++) {
+                    for (var j = 0; j < matrix.length; j++) { pair[1][i][j] += value * matrix[i][j]; }
+                }
+            });
+        });
+        return {mass: system.mass, damping: damping, stiffness: stiffness};
+    }
+
+    /* The state matrix A of x = (q, q'): [[0, I], [-M^-1 K, -M^-1 C]]. */
+    function stateMatrix(matrices) {
+        var n = matrices.mass.length, a = [], i, j;
+        var massInvK = solveRealRows(matrices.mass, matrices.stiffness);
+        var massInvC = solveRealRows(matrices.mass, matrices.damping);
+        for (i = 0; i < 2 * n; i++) { a.push(new Array(2 * n).fill(0)); }
+        for (i = 0; i < n; i++) {
+            a[i][n + i] = 1;
+            for (j = 0; j < n; j++) { a[n + i][j] = -massInvK[i][j]; a[n + i][n + j] = -massInvC[i][j]; }
+        }
+        return a;
+    }
+
+    function solveRealRows(a, b) { // M^-1 B for real M (arrays of rows)
+        var n = a.length, m = b[0].length;
+        var aRe = Float64Array.from([].concat.apply([], a)), aIm = new Float64Array(n * n);
+        var bRe = Float64Array.from([].concat.apply([], b)), bIm = new Float64Array(n * m);
+        solveComplex(n, m, aRe, aIm, bRe, bIm);
+        var rows = [];
+        for (var i = 0; i < n; i++) { rows.push(Array.from(bRe.subarray(i * m, (i + 1) * m))); }
+        return rows;
+    }
+
+    /* vehicle_model.stability_of, with the page's stricter bound for "stable". */
+    function isClearlyStable(eig) {
+        var largest = 1;
+        for (var i = 0; i < eig.re.length; i++) { largest = Math.max(largest, Math.hypot(eig.re[i], eig.im[i])); }
+        return eig.re.every(function (re) { return re < -CLEARLY_STABLE * largest; });
+    }
+
+    function geomspace(low, high, count) {
+        var out = new Array(count), a = Math.log10(low), b = Math.log10(high);
+        for (var k = 0; k < count; k++) { out[k] = Math.pow(10, a + (b - a) * k / (count - 1)); }
+        out[0] = low;
+        out[count - 1] = high;
+        return out;
+    }
+
+    /* vehicle_model.resonance_grid over the peaks of the eigenvalues (one per complex pair). */
+    function resonanceGrid(grid, eig) {
+        var points = geomspace(grid.f_min_hz, grid.f_max_hz, grid.n_base);
+        var offsets = [], count = grid.n_per_peak, k;
+        for (k = 0; k < count; k++) {
+            var u = -PEAK_OFFSETS_HALF_WIDTH + 2 * PEAK_OFFSETS_HALF_WIDTH * k / (count - 1);
+            offsets.push(Math.sinh(u) / Math.sinh(PEAK_OFFSETS_HALF_WIDTH) * PEAK_REACH_HALF_WIDTHS);
+        }
+        for (var i = 0; i < eig.re.length; i++) {
+            if (!(eig.im[i] > 0)) { continue; }
+            var omega = Math.hypot(eig.re[i], eig.im[i]);
+            var naturalHz = omega / (2 * Math.PI), ratio = -eig.re[i] / omega;
+            if (!(isFinite(naturalHz) && naturalHz > 0) || !isFinite(ratio) || ratio >= 1) { continue; }
+            var zeta = Math.max(ratio, PEAK_DAMPING_FLOOR);
+            var peakHz = naturalHz * Math.sqrt(Math.max(1 - 2 * zeta * zeta, 0)) || naturalHz;
+            for (k = 0; k < count; k++) { points.push(peakHz * (1 + offsets[k] * zeta)); }
+        }
+        points = points.filter(function (f) { return f >= grid.f_min_hz && f <= grid.f_max_hz; });
+        points.sort(function (p, q) { return p - q; });
+        return points.filter(function (f, index) { return index === 0 || f !== points[index - 1]; });
+    }
+
+    /* SecondOrderSystem.frequency_response: H[f][out][in] as {re, im} Float64Arrays, flat. */
+    function frequencyResponse(system, matrices, freqHz) {
+        var n = matrices.mass.length, nIn = system.input[0].length, nOut = system.output_displacement.length;
+        var re = new Float64Array(freqHz.length * nOut * nIn), im = new Float64Array(re.length);
+        var aRe = new Float64Array(n * n), aIm = new Float64Array(n * n);
+        var xRe = new Float64Array(n * nIn), xIm = new Float64Array(n * nIn);
+        var cq = system.output_displacement, cv = system.output_velocity, ca = system.output_acceleration;
+        var du = system.output_feedthrough, i, j, o;
+        for (var f = 0; f < freqHz.length; f++) {
+            var w = 2 * Math.PI * freqHz[f], w2 = w * w;
+            for (i = 0; i < n; i++) {
+                for (j = 0; j < n; j++) {
+                    aRe[i * n + j] = matrices.stiffness[i][j] - w2 * matrices.mass[i][j];
+                    aIm[i * n + j] = w * matrices.damping[i][j];
+                }
+                for (j = 0; j < nIn; j++) { xRe[i * nIn + j] = system.input[i][j]; xIm[i * nIn + j] = 0; }
+            }
+            solveComplex(n, nIn, aRe, aIm, xRe, xIm);
+            for (o = 0; o < nOut; o++) {
+                for (j = 0; j < nIn; j++) {
+                    var sr = du[o][j], si = 0;
+                    for (i = 0; i < n; i++) {
+                        var mr = cq[o][i] - w2 * ca[o][i], mi = w * cv[o][i];
+                        sr += mr * xRe[i * nIn + j] - mi * xIm[i * nIn + j];
+                        si += mr * xIm[i * nIn + j] + mi * xRe[i * nIn + j];
+                    }
+                    var at = (f * nOut + o) * nIn + j;
+                    re[at] = sr;
+                    im[at] = si;
+                }
+            }
+        }
+        return {re: re, im: im, nOut: nOut, nIn: nIn, freqHz: freqHz};
+    }
+
+    // --- what the figures show ------------------------------------------------------------
+
+    function unwrap(phases) { // numpy.unwrap with the default period 2 pi
+        var out = phases.slice(), correction = 0, twoPi = 2 * Math.PI;
+        for (var k = 1; k < phases.length; k++) {
+            var dd = phases[k] - phases[k - 1];
+            var ddmod = ((dd + Math.PI) % twoPi + twoPi) % twoPi - Math.PI;
+            if (ddmod === -Math.PI && dd > 0) { ddmod = Math.PI; }
+            if (Math.abs(dd) >= Math.PI) { correction += ddmod - dd; }
+            out[k] = phases[k] + correction;
+        }
+        return out;
+    }
+
+    /* figures._channel_values and Curves.negligible for one trace: y per frequency, NaN where
+       the channel is round-off beside its output's largest response at that frequency. */
+    function traceValues(response, trace, scale, roundOff) {
+        var nF = response.freqHz.length, nIn = response.nIn, nOut = response.nOut;
+        var values = new Array(nF), negligible = new Array(nF), angles = new Array(nF);
+        for (var f = 0; f < nF; f++) {
+            var base = (f * nOut + trace.output) * nIn, largest = 0;
+            for (var j = 0; j < nIn; j++) { largest = Math.max(largest, Math.hypot(response.re[base + j], response.im[base + j])); }
+            var re = response.re[base + trace.input], im = response.im[base + trace.input];
+            var magnitude = Math.hypot(re, im);
+            negligible[f] = magnitude <= roundOff * largest;
+            angles[f] = Math.atan2(im, re);
+            var shown = magnitude / Math.abs(trace.divisor);
+            values[f] = scale === 'db' ? 20 * Math.log10(Math.max(shown, TINY)) : shown;
+        }
+        if (trace.quantity === 'phase') {
+            values = unwrap(angles).map(function (radians) { return radians * 180 / Math.PI; });
+        }
+        return {
+            y: values.map(function (value, f) { return negligible[f] ? NaN : value; }),
+            exactZero: negligible.every(Boolean),
+        };
+    }
+
+    function snappedRange(low, high, step) { // figures._snapped_range
+        var margin = 0.04 * Math.max(high - low, step);
+        return [step * Math.floor((low - margin) / step), step * Math.ceil((high + margin) / step)];
+    }
+
+    /* figures.y_ranges: the current design's finite values merged with the other designs'. */
+    function yRanges(recipe, ys) {
+        var ranges = {};
+        Object.keys(recipe.axes).forEach(function (axis) {
+            var spec = recipe.axes[axis], low = Infinity, high = -Infinity;
+            if (spec.others) { low = spec.others[0]; high = spec.others[1]; }
+            recipe.traces.forEach(function (trace, index) {
+                if (trace.axis !== axis) { return; }
+                ys[index].forEach(function (y) {
+                    if (spec.log) { if (!(y > 0)) { return; } y = Math.log10(y); }
+                    if (isFinite(y)) { low = Math.min(low, y); high = Math.max(high, y); }
+                });
+            });
+            if (low <= high) { ranges[axis] = snappedRange(low, high, spec.step); }
+        });
+        return ranges;
+    }
+
+    // --- checks a design must pass (vehicle_model.ModalRates) -----------------------------
+
+    /* Why the page cannot draw these rates itself, or null: a value out of its range, or a
+       block of the stiffness not clearly positive definite or of the damping not clearly
+       positive semi-definite (the server then says what is wrong). */
+    function rateProblem(model, rates) {
+        var checks = model.rate_checks, names = Object.keys(checks);
+        for (var k = 0; k < names.length; k++) {
+            var name = names[k], value = rates[name], check = checks[name];
+            if (typeof value !== 'number' || !isFinite(value)) { return name + ' is not a number'; }
+            var below = check.low !== null && (check.low_inclusive ? value < check.low : value <= check.low);
+            if (below || (check.high !== null && value > check.high)) { return name + ' is out of range'; }
+        }
+        var kinds = Object.keys(model.coupled_blocks);
+        for (var b = 0; b < kinds.length; b++) {
+            var blocks = model.coupled_blocks[kinds[b]], semi = kinds[b] === 'damping';
+            for (var i = 0; i < blocks.length; i++) {
+                var p = rates[blocks[i][0]], q = rates[blocks[i][1]], c = rates[blocks[i][2]];
+                if (semi && c === 0) { continue; } // the diagonal rates are >= 0 (checked above)
+                var smallest = (p + q) / 2 - Math.hypot((p - q) / 2, c);
+                if (!(smallest > 1e-9 * Math.max(Math.abs(p), Math.abs(q)))) {
+                    return blocks[i][2] + ' is at or beyond the limit of its block';
+                }
+            }
+        }
+        return null;
+    }
+
+    // --- the page's callback ---------------------------------------------------------------
+
+    /* The curves of the design with `rates`, as patches of the figures `model` was made for;
+       or {problem} when the server must draw it. */
+    function designPatches(model, rates) {
+        var problem = rateProblem(model, rates);
+        if (problem) { return {problem: problem}; }
+        var matrices = systemMatrices(model.system, rates), eig;
+        try {
+            eig = eigenvalues(stateMatrix(matrices));
+        } catch (error) {
+            return {problem: String(error.message || error)};
+        }
+        if (!isClearlyStable(eig)) { return {problem: 'not clearly stable'}; }
+        var freqHz = resonanceGrid(model.grid, eig);
+        var response = frequencyResponse(model.system, matrices, freqHz);
+        var patches = {};
+        var groups = Object.keys(model.figures);
+        for (var g = 0; g < groups.length; g++) {
+            var recipe = model.figures[groups[g]], ys = [], patch = new window.dash_clientside.Patch();
+            for (var t = 0; t < recipe.traces.length; t++) {
+                var trace = recipe.traces[t], shown = traceValues(response, trace, model.scale, model.round_off);
+                if (shown.exactZero !== trace.exact_zero) { return {problem: 'a channel turns exactly zero or no longer is'}; }
+                ys.push(shown.y);
+                patch.assign(['data', t, 'x'], freqHz.slice());
+                patch.assign(['data', t, 'y'], shown.y);
+            }
+            var ranges = yRanges(recipe, ys);
+            Object.keys(ranges).forEach(function (axis) { patch.assign(['layout', axis, 'range'], ranges[axis]); });
+            patches[groups[g]] = patch.build();
+        }
+        return {patches: patches, freqHz: freqHz};
+    }
+
+    function named(ids, values) {
+        var out = {};
+        ids.forEach(function (id, k) { out[id.name] = values[k]; });
+        return out;
+    }
+
+    function sameValues(a, b) {
+        return Object.keys(b).every(function (name) { return a[name] === b[name]; });
+    }
+
+    var DRAW_MEASURE = 'live-curves draw';
+
+    /* The page's callback (components/callbacks.py). Inputs: the rate sliders' values and the
+       live model; states: the sliders' ids, the vehicle's values and ids. Outputs: each
+       figure, then each figure's animate flag, the design store, the status line's text and
+       class, and the server's request store (written only to hand a move to the server). */
+    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds) {
+        var started = performance.now();
+        try {
+            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds);
+        } finally {
+            // The latest draw's time, for benchmarks/bench_slider_latency.py.
+            performance.clearMeasures(DRAW_MEASURE);
+            performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
+        }
+    }
+
+    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds) {
+        var clientside = window.dash_clientside, none = clientside.no_update;
+        var context = clientside.callback_context;
+        var figureCount = (context.outputs_list.length - 4) / 2;
+        var unchanged = new Array(figureCount).fill(none);
+        var toServer = function (reason) {
+            return unchanged.concat(unchanged, [none, none, none, {reason: reason, at: Date.now()}]);
+        };
+        if (!model) { return toServer('the design drawn has no response'); }
+        if (!sameValues(named(vehicleIds, vehicleValues), model.design.vehicle)) { return toServer('the vehicle changed'); }
+        var rates = named(rateIds, rateValues);
+        // Set off by a new live model (the server drew whole figures): nothing to do unless
+        // the rates moved on while the server drew them.
+        var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
+        if (!bySlider && sameValues(rates, model.design.modal_rates)) { return unchanged.concat(unchanged, [none, none, none, none]); }
+        var result = designPatches(model, rates);
+        if (result.problem) { return toServer(result.problem); }
+        var modalRates = {};
+        Object.keys(model.design.modal_rates).forEach(function (name) { modalRates[name] = rates[name]; });
+        var design = Object.assign({}, model.design, {modal_rates: modalRates});
+        var figures = Object.keys(model.figures).map(function (group) { return result.patches[group]; });
+        var status = model.stable_status;
+        return figures.concat(new Array(figureCount).fill(true), [design, status.text, status.class_name, none]);
+    }
+
+    window.dash_clientside = window.dash_clientside || {};
+    window.dash_clientside.liveCurves = {draw: draw};
+
+    window.rideLab = {
+        solveComplex: solveComplex,
+        eigenvalues: eigenvalues,
+        systemMatrices: systemMatrices,
+        stateMatrix: stateMatrix,
+        resonanceGrid: resonanceGrid,
+        frequencyResponse: frequencyResponse,
+        unwrap: unwrap,
+        traceValues: traceValues,
+        yRanges: yRanges,
+        rateProblem: rateProblem,
+        designPatches: designPatches,
+        named: named,
+        sameValues: sameValues,
+    };
+}());

@@ -1,0 +1,151 @@
+"""What the browser needs to redraw the current design's curves itself as a rate slider moves.
+
+A slider move is drawn in the page, with no request: `assets/live_curves.js` rebuilds the
+full car's matrices from the rates (the system is affine in them, `vm.rate_terms`), finds
+the eigenvalues, the frequency grid and every channel's response as the library does, and
+patches the figures the server drew last. This module writes down, for those figures, all
+the page needs for that: the system's terms, the checks a design must pass, and a recipe per
+figure (which channel each current-design trace shows, and how: magnitude or phase, per
+static load, on which axis). Whatever the page cannot decide as the server would (a design
+that fails a check, is not clearly stable, or changes a legend or title) it sends to the
+server instead, which redraws whole figures (`update_plots`).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+
+import vehicle_model as vm
+
+from .design import Design, View
+from .figures import (
+    FIGURE_GROUPS,
+    RANGE_STEPS,
+    ROUND_OFF,
+    Curves,
+    axis_extremes,
+    axis_kinds,
+    figure_spec,
+    full_car_curves,
+    is_exact_zero,
+    trace_axis,
+    trace_specs,
+)
+from .results import BASE_POINTS, POINTS_PER_PEAK, full_car_results
+from .tables import design_status
+
+STABLE_STATUS = design_status(
+    vm.Stability(stable=True, marginal=False, max_real_part_per_s=-1.0, growing_eigenvalues=())
+)
+"""The status line of a stable design: the only kind the page draws by itself."""
+
+
+@functools.lru_cache(maxsize=16)
+def system_terms(vehicle: vm.Vehicle) -> dict:
+    """The full car of `vehicle` as the page rebuilds it: M, the tires' stiffness, each rate's
+    stiffness and damping terms (only those that are not zero), the road input and the output
+    maps, as nested lists; in the order of `vm.OUTPUT_NAMES` and `vm.INPUT_NAMES`."""
+    terms = vm.rate_terms(vehicle)
+    base = terms.base
+    nonzero = {
+        name: {
+            kind: matrix.tolist()
+            for kind, matrix in (("stiffness", terms.stiffness[name]), ("damping", terms.damping[name]))
+            if np.any(matrix)
+        }
+        for name in terms.stiffness
+    }
+    return {
+        "mass": base.mass.tolist(),
+        "stiffness": base.stiffness.tolist(),
+        "damping": base.damping.tolist(),
+        "terms": nonzero,
+        "input": base.input_matrix.tolist(),
+        "output_displacement": base.output_displacement.tolist(),
+        "output_velocity": base.output_velocity.tolist(),
+        "output_acceleration": base.output_acceleration.tolist(),
+        "output_feedthrough": base.output_feedthrough.tolist(),
+        "outputs": list(base.output_names),
+        "inputs": list(base.input_names),
+    }
+
+
+def _bound(value: float) -> float | None:
+    return value if math.isfinite(value) else None  # JSON has no infinity
+
+
+RATE_CHECKS = {
+    spec.name: {"low": _bound(spec.low), "high": _bound(spec.high), "low_inclusive": spec.low_inclusive}
+    for spec in vm.parameter_specs(vm.ModalRates)
+}
+"""Each rate's allowed range as `vm.ModalRates` checks it (None: unbounded). The page also
+checks that the stiffness is positive definite and the relative damping positive
+semi-definite, a little more strictly than the library does, so that whatever it draws the
+server accepts."""
+
+COUPLED_BLOCKS = {
+    kind: [
+        [f"heave_{kind}", f"pitch_{kind}", f"heave_pitch_{kind}"],
+        [f"roll_{kind}", f"warp_{kind}", f"roll_warp_{kind}"],
+    ]
+    for kind in ("stiffness", "damping")
+}
+"""The 2x2 blocks of the modal matrices: (rate, rate, the coupling rate between them)."""
+
+
+def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]) -> dict:
+    spec = figure_spec(group, view)
+    response = current.response
+    traces = []
+    for trace in trace_specs(spec, view):
+        output, input_ = response.channel_index(trace.channel.output, trace.channel.input)
+        divisor = 1.0
+        if trace.panel.per_static_load:
+            divisor = float(current.static_loads_n[int(trace.channel.output.rsplit("_", 1)[1]) - 1])
+        traces.append(
+            {
+                "output": output,
+                "input": input_,
+                "quantity": trace.quantity,
+                "divisor": divisor,
+                "axis": trace_axis(trace, spec),
+                "exact_zero": is_exact_zero(current, trace.channel),
+            }
+        )
+    kinds = axis_kinds(spec, view)
+    others_extremes = axis_extremes(spec, view, others)
+    axes = {
+        axis: {"step": RANGE_STEPS[kind], "log": kind == "log", "others": others_extremes.get(axis)}
+        for axis, kind in kinds.items()
+    }
+    return {"traces": traces, "axes": axes}
+
+
+def live_model(design: Design, view: View, others: list[Curves]) -> dict | None:
+    """The page's recipe for redrawing the figures `full_car_figures(design, view, ...)` drew,
+    whose baseline and overlays have the curves `others`; None when the page cannot redraw
+    them (the design drawn has no response, being unstable), so every move goes to the server."""
+    results = full_car_results(design, view.f_min_hz, view.f_max_hz)
+    current = full_car_curves(results)
+    if current.response is None:
+        return None
+    text, class_name = STABLE_STATUS
+    return {
+        "design": design.to_dict(),
+        "system": system_terms(design.vehicle),
+        "rate_checks": RATE_CHECKS,
+        "coupled_blocks": COUPLED_BLOCKS,
+        "grid": {
+            "f_min_hz": view.f_min_hz,
+            "f_max_hz": view.f_max_hz,
+            "n_base": BASE_POINTS,
+            "n_per_peak": POINTS_PER_PEAK,
+        },
+        "round_off": ROUND_OFF,
+        "scale": view.scale,
+        "figures": {group: _figure_recipe(group, view, current, others) for group in FIGURE_GROUPS},
+        "stable_status": {"text": text, "class_name": class_name},
+    }

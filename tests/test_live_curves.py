@@ -1,0 +1,367 @@
+"""The page's own drawing of a rate move (assets/live_curves.js), run in the real Chromium and
+checked step by step against independent methods: eigenvalues against LAPACK (numpy), the
+frequency grid and responses against the library, and whole patches against the figures the
+server draws for the same design. Then the page itself: a move drawn with no server request,
+and the moves it must hand to the server (a value out of range, an unstable design).
+"""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import json
+import time
+
+import numpy as np
+import pytest
+from dash.testing.wait import until
+from selenium.webdriver.common.keys import Keys
+
+import vehicle_model as vm
+from components import ids
+from components.design import DEFAULT_DESIGN, Design, View, design_to_query
+from components.layout import comparison_curves, full_car_figures
+from components.live import live_model
+from components.results import full_car_results
+
+pytestmark = pytest.mark.browser
+
+SEDAN = DEFAULT_DESIGN
+SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
+UNSTABLE = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
+
+
+def coupled(design: Design, fraction: float) -> Design:
+    """`design` with every coupling rate at `fraction` of its limit."""
+    limits = design.rates.coupling_limits()
+    return Design(design.vehicle, dataclasses.replace(design.rates, **{k: fraction * v for k, v in limits.items()}))
+
+
+DESIGNS = {
+    "sedan": SEDAN,
+    "skyhook": SKYHOOK,
+    "coupled": coupled(SKYHOOK, 0.6),
+    "overdamped": Design(
+        SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=3e6, pitch_absolute_damping=5e6)
+    ),
+    "odd car": Design(
+        dataclasses.replace(SEDAN.vehicle, cg_to_front=0.9, cg_to_rear=1.9, half_track_front=0.85, driver_x=0.4),
+        coupled(SKYHOOK, -0.4).rates,
+    ),
+}
+
+
+@pytest.fixture(scope="module")
+def page(dash_duo):
+    """The app's page in Chromium, for calling `window.rideLab` (assets/live_curves.js)."""
+    dash_duo.driver.get(dash_duo.server_url)
+    until(lambda: dash_duo.driver.execute_script("return !!window.rideLab"), 10.0, msg="live_curves.js not loaded")
+    return dash_duo
+
+
+def js(page, body: str, *args):
+    """Run `body` (a function body; `lab` is window.rideLab) in the page with JSON arguments."""
+    return page.driver.execute_script(f"const lab = window.rideLab; {body}", *args)
+
+
+def as_float(values) -> np.ndarray:
+    """An array from the page (NaN comes back as None) or from a figure (a base64 typed array)."""
+    if isinstance(values, dict):
+        return np.frombuffer(base64.b64decode(values["bdata"]), dtype=np.dtype(values["dtype"])).astype(float)
+    return np.array([np.nan if v is None else v for v in values], dtype=float)
+
+
+def library_state_matrix(design: Design) -> np.ndarray:
+    return vm.full_car_system(design.vehicle, design.suspension).state_space().A
+
+
+def rates_of(design: Design) -> dict:
+    return dataclasses.asdict(design.rates)
+
+
+def model_of(design: Design, view: View, baseline: Design | None = None) -> dict:
+    """The live model as the page receives it (through JSON)."""
+    return json.loads(json.dumps(live_model(design, view, comparison_curves(view, baseline))))
+
+
+# --- the numerical pieces -------------------------------------------------------------------
+
+
+def sorted_eigenvalues(values) -> np.ndarray:
+    values = np.asarray(values)
+    return values[np.lexsort((values.imag, values.real))]
+
+
+@pytest.mark.parametrize("name", DESIGNS)
+def test_eigenvalues_of_the_full_car_agree_with_lapack(page, name):
+    a = library_state_matrix(DESIGNS[name])
+    eig = js(page, "return lab.eigenvalues(arguments[0]);", a.tolist())
+    mine = sorted_eigenvalues(np.array(eig["re"]) + 1j * np.array(eig["im"]))
+    lapack = sorted_eigenvalues(np.linalg.eigvals(a))
+    scale = np.abs(lapack).max()
+    assert np.abs(mine - lapack).max() < 1e-10 * scale
+
+
+def test_eigenvalues_of_random_and_awkward_matrices_agree_with_lapack(page):
+    rng = np.random.default_rng(7)
+    matrices = [rng.normal(size=(n, n)) for n in (1, 2, 3, 6, 14)]
+    matrices.append(np.diag([3.0, -1.0, 2.0]))  # already triangular
+    matrices.append(np.array([[0.0, 1.0], [-4.0, 0.0]]))  # purely imaginary pair
+    matrices.append(np.kron(np.eye(3), [[0.0, 1.0], [-1.0, -1e-3]]))  # repeated, lightly damped
+    matrices.append(np.diag(10.0 ** np.arange(-4, 5)) @ rng.normal(size=(9, 9)))  # badly scaled
+    for a in matrices:
+        eig = js(page, "return lab.eigenvalues(arguments[0]);", a.tolist())
+        mine = sorted_eigenvalues(np.array(eig["re"]) + 1j * np.array(eig["im"]))
+        lapack = sorted_eigenvalues(np.linalg.eigvals(a))
+        assert np.abs(mine - lapack).max() < 1e-9 * max(np.abs(lapack).max(), 1.0), a
+
+
+def test_complex_solve_agrees_with_numpy(page):
+    rng = np.random.default_rng(3)
+    a = rng.normal(size=(7, 7)) + 1j * rng.normal(size=(7, 7))
+    b = rng.normal(size=(7, 4)) + 1j * rng.normal(size=(7, 4))
+    x = js(
+        page,
+        """const [aRe, aIm, bRe, bIm] = arguments[0].map(v => Float64Array.from(v));
+        lab.solveComplex(7, 4, aRe, aIm, bRe, bIm);
+        return [Array.from(bRe), Array.from(bIm)];""",
+        [a.real.ravel().tolist(), a.imag.ravel().tolist(), b.real.ravel().tolist(), b.imag.ravel().tolist()],
+    )
+    mine = (np.array(x[0]) + 1j * np.array(x[1])).reshape(7, 4)
+    np.testing.assert_allclose(mine, np.linalg.solve(a, b), rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", DESIGNS)
+def test_grid_and_response_agree_with_the_library(page, name):
+    """The page's frequency grid is the library's resonance grid for its design (to the
+    round-off of the eigenvalues), and every channel's response is the library's there."""
+    design = DESIGNS[name]
+    view = View()
+    model = model_of(SEDAN if name == "sedan" else design, view)
+    result = js(
+        page,
+        """const [model, rates] = arguments;
+        const matrices = lab.systemMatrices(model.system, rates);
+        const eig = lab.eigenvalues(lab.stateMatrix(matrices));
+        const grid = lab.resonanceGrid(model.grid, eig);
+        const response = lab.frequencyResponse(model.system, matrices, grid);
+        return {grid: grid, re: Array.from(response.re), im: Array.from(response.im)};""",
+        model,
+        rates_of(design),
+    )
+    library = full_car_results(design, view.f_min_hz, view.f_max_hz).response
+    np.testing.assert_allclose(result["grid"], library.freq_hz, rtol=1e-9)
+    mine = (np.array(result["re"]) + 1j * np.array(result["im"])).reshape(library.values.shape)
+    expected = vm.frequency_response(design.vehicle, design.suspension, np.array(result["grid"])).values
+    # Each output to within round-off of its largest response (over frequencies and inputs):
+    # the two solves differ in pivoting only. The overdamped car's skyhook (5e6) makes the
+    # dynamic stiffness the worst conditioned, hence the bound.
+    scale = np.abs(expected).max(axis=(0, 2), keepdims=True)
+    assert np.all(np.abs(mine - expected) <= 1e-8 * scale)
+
+
+def test_unwrap_agrees_with_numpy(page):
+    phases = np.angle(np.exp(1j * np.cumsum(np.random.default_rng(5).normal(0, 1.4, size=400))))
+    mine = js(page, "return lab.unwrap(arguments[0]);", phases.tolist())
+    np.testing.assert_allclose(mine, np.unwrap(phases), rtol=0, atol=1e-12)
+
+
+# --- whole patches against the server's figures ---------------------------------------------
+
+VIEWS = {
+    "default": View(),
+    "dB, phase, roll input": View(input_mode="roll", scale="db", show_phase=True),
+    "pitch input, tire loads per static load, narrow band": View(
+        input_mode="pitch", tire_load_unit="fraction", f_min_hz=0.5, f_max_hz=30.0
+    ),
+    "warp input with phase": View(input_mode="warp", show_phase=True),
+}
+
+
+def patch_values(patch: dict) -> dict[tuple, object]:
+    return {tuple(op["location"]): op["params"]["value"] for op in patch["operations"]}
+
+
+@pytest.mark.parametrize("view_name", VIEWS)
+def test_patches_show_what_the_server_would_draw(page, view_name):
+    """The sedan drawn with the skyhook as baseline, then the sliders moved to a coupled
+    design: the page's patch of every figure holds the current traces and y ranges the server
+    draws for the coupled design with that baseline."""
+    view = VIEWS[view_name]
+    moved = coupled(SKYHOOK, 0.5)
+    model = model_of(SEDAN, view, baseline=SKYHOOK)
+    result = js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, rates_of(moved))
+    assert "problem" not in result, result.get("problem")
+    server = full_car_figures(moved, view, baseline=SKYHOOK)
+    for group, patch in result["patches"].items():
+        figure, values = server[group].to_plotly_json(), patch_values(patch)
+        n_current = len(model["figures"][group]["traces"])
+        for index in range(n_current):
+            trace = figure["data"][index]
+            x, y = as_float(values[("data", index, "x")]), as_float(values[("data", index, "y")])
+            np.testing.assert_allclose(x, as_float(trace["x"]), rtol=1e-9, err_msg=f"{group} {index}")
+            expected = as_float(trace["y"])
+            assert np.array_equal(np.isnan(y), np.isnan(expected)), f"{group} {index}: gaps differ"
+            finite = ~np.isnan(expected)
+            atol = 1e-7 if view.scale == "db" or (index % 2 and view.show_phase) else 0.0
+            np.testing.assert_allclose(y[finite], expected[finite], rtol=1e-7, atol=atol, err_msg=f"{group} {index}")
+        ranges = {location[1]: value for location, value in values.items() if location[0] == "layout"}
+        expected_ranges = {k: v["range"] for k, v in figure["layout"].items() if k.startswith("yaxis") and "range" in v}
+        assert ranges.keys() == expected_ranges.keys(), group
+        for axis, axis_range in ranges.items():
+            assert axis_range == pytest.approx(list(expected_ranges[axis]), abs=1e-9), (group, axis)
+
+
+def test_the_page_hands_over_what_it_cannot_draw_as_the_server_would(page):
+    model = model_of(SEDAN, View())
+    cases = {
+        "unstable": rates_of(UNSTABLE),
+        "heave-pitch coupling at its limit": {
+            **rates_of(SEDAN),
+            "heave_pitch_stiffness": SEDAN.rates.coupling_limits()["heave_pitch_stiffness"],
+        },
+        "heave stiffness of zero": {**rates_of(SEDAN), "heave_stiffness": 0.0},
+        "a rate that is not a number": {**rates_of(SEDAN), "roll_damping": None},
+        "negative damping": {**rates_of(SEDAN), "warp_damping": -1.0},
+        # a car symmetric fore/aft whose pitch due to heave is exactly zero: coupling it
+        # changes a legend name ("≡ 0"), which only a whole figure redraws
+    }
+    for name, rates in cases.items():
+        result = js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, rates)
+        assert result.get("problem"), name
+    symmetric_vehicle = dataclasses.replace(
+        SEDAN.vehicle, cg_to_front=1.3, cg_to_rear=1.3, unsprung_mass_rear=40.0, tire_rate_rear=200e3
+    )
+    uncoupled = Design(symmetric_vehicle, dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0))
+    uncoupled = Design(symmetric_vehicle, dataclasses.replace(uncoupled.rates, heave_pitch_damping=0.0))
+    now_coupled = dataclasses.replace(uncoupled.rates, heave_pitch_stiffness=20e3)
+    result = js(
+        page,
+        "return lab.designPatches(arguments[0], arguments[1]);",
+        model_of(uncoupled, View()),
+        dataclasses.asdict(now_coupled),
+    )
+    assert "exactly zero" in result["problem"]
+
+
+def test_the_page_draws_only_designs_the_library_accepts(page):
+    """Random designs near the limits of every check: whatever the page would draw, the
+    library builds (the page's checks are the stricter)."""
+    rng = np.random.default_rng(11)
+    specs = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
+    candidates = []
+    for _ in range(300):
+        rates = {name: float(rng.uniform(spec.slider_min, spec.slider_max)) for name, spec in specs.items()}
+        limits = {
+            "heave_pitch_stiffness": np.sqrt(rates["heave_stiffness"] * rates["pitch_stiffness"]),
+            "roll_warp_stiffness": np.sqrt(rates["roll_stiffness"] * rates["warp_stiffness"]),
+            "heave_pitch_damping": np.sqrt(rates["heave_damping"] * rates["pitch_damping"]),
+            "roll_warp_damping": np.sqrt(rates["roll_damping"] * rates["warp_damping"]),
+        }
+        for name, limit in limits.items():  # at a hair's breadth from the limit, or well inside
+            fraction = 1 - 10.0 ** rng.uniform(-15, -1) if rng.random() < 0.3 else rng.uniform(0, 0.95)
+            rates[name] = float(limit * rng.choice([-1, 1]) * fraction)
+        if rng.random() < 0.2:
+            rates[rng.choice(["heave_damping", "roll_damping"])] = 0.0
+        candidates.append(rates)
+    problems = js(
+        page,
+        "return arguments[1].map(r => lab.rateProblem(arguments[0], r));",
+        model_of(SEDAN, View()),
+        candidates,
+    )
+    drawn = 0
+    for rates, problem in zip(candidates, problems, strict=True):
+        if problem is None:
+            vm.ModalRates(**rates)  # raises if the library refuses it
+            drawn += 1
+    assert 30 < drawn < len(candidates) - 30, drawn  # both outcomes were exercised
+
+
+# --- the page ----------------------------------------------------------------------------------
+
+SHARE_LINK = "const el = document.getElementById('share-link'); return el && el.value;"
+
+
+def body_heave(page) -> tuple[np.ndarray, np.ndarray]:
+    trace = page.driver.execute_script(
+        "const el = document.getElementById(arguments[0]); const gd = el && el.querySelector('.js-plotly-plot');"
+        "if (!gd || !gd._fullData) return {x: [], y: []};"
+        "return {x: Array.from(gd._fullData[0].x || []), y: Array.from(gd._fullData[0].y || [])};",
+        json.dumps(ids.figure("body"), sort_keys=True, separators=(",", ":")),
+    )
+    return as_float(trace["x"]), as_float(trace["y"])
+
+
+def status(page) -> str:
+    script = "const el = document.getElementById(arguments[0]); return el && el.innerText;"
+    text = page.driver.execute_script(script, ids.DESIGN_STATUS)
+    return text or ""
+
+
+def number_box(page, name: str):
+    element_id = json.dumps(ids.control(ids.RATE, name), sort_keys=True, separators=(",", ":"))
+    return page.driver.execute_script(
+        "return document.getElementById(arguments[0]).querySelector('input[type=number]');", element_id
+    )
+
+
+def rate_handle(page, name: str):
+    element_id = json.dumps(ids.control(ids.RATE, name), sort_keys=True, separators=(",", ":"))
+    return page.driver.execute_script(
+        "return document.getElementById(arguments[0]).querySelector('[role=slider]');", element_id
+    )
+
+
+def type_value(page, name: str, value: float) -> None:
+    box = number_box(page, name)
+    box.send_keys(Keys.CONTROL, "a")
+    box.send_keys(f"{value:g}", Keys.ENTER)
+
+
+def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page):
+    page.driver.get(page.server_url)
+    until(lambda: "?v=" in (page.driver.execute_script(SHARE_LINK) or ""), 10, msg="the page did not load")
+    time.sleep(0.5)  # the first round of callbacks
+    before = body_heave(page)
+    page.driver.execute_script("performance.clearResourceTimings();")
+    slider = rate_handle(page, "heave_stiffness")
+    slider.send_keys(Keys.ARROW_RIGHT)
+    until(lambda: not np.array_equal(body_heave(page)[1], before[1]), 10, msg="the move was not drawn")
+    x, y = body_heave(page)
+    moved = float(slider.get_attribute("aria-valuenow"))
+    design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_stiffness=moved))
+    expected = np.abs(vm.frequency_response(design.vehicle, design.suspension, x)["body_heave", "heave"])
+    np.testing.assert_allclose(y, expected, rtol=1e-9)
+    # Drawn before any request: the requests that follow are the read-outs and the link only.
+    until(lambda: "natural" in page.driver.execute_script("return document.body.innerText"), 10)
+    time.sleep(0.5)
+    requests = page.driver.execute_script(
+        "return performance.getEntriesByType('resource').filter(e => e.name.includes('_dash-update-component'))"
+        ".map(e => e.name);"
+    )
+    assert len(requests) == 2, requests
+    assert status(page) == "Design is stable."
+
+    # A design the library refuses: the heave-pitch coupling at the top of its slider, then
+    # the heave rate at the bottom of its own, which shrinks the coupling's limit below it.
+    # Handed to the server, which says why; the curves stay.
+    rate_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
+    until(lambda: status(page) == "Design is stable.", 10)
+    time.sleep(0.5)
+    drawn = body_heave(page)
+    rate_handle(page, "heave_stiffness").send_keys(Keys.HOME)
+    until(lambda: status(page).startswith("Not applied: "), 10, msg="no message for a design refused")
+    assert "positive definite" in status(page)
+    assert np.array_equal(body_heave(page)[1], drawn[1], equal_nan=True)
+
+    # An unstable design (from a link: the slider cannot go below zero) is drawn by the server,
+    # its figures empty; moving back to a stable one, the page hands the move over once (it
+    # has no live model of an unstable design), and then draws again by itself.
+    page.driver.get(page.server_url + design_to_query(UNSTABLE, View()))
+    until(lambda: "unstable" in status(page), 10, msg="an unstable design was not reported")
+    until(lambda: body_heave(page)[0].size == 0, 10, msg="an unstable design still shows curves")
+    type_value(page, "heave_absolute_damping", 0)
+    until(lambda: status(page) == "Design is stable.", 10, msg="the design did not come back")
+    until(lambda: body_heave(page)[0].size > 100, 10, msg="the curves did not come back")
+    assert page.get_logs() == []
