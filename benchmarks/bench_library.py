@@ -6,9 +6,13 @@ so compare the ratios within one run).
 
 from __future__ import annotations
 
+import sys
 import timeit
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the checkout, installed or not
 
 import vehicle_model as vm
 
