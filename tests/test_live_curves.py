@@ -10,7 +10,6 @@ from __future__ import annotations
 import base64
 import dataclasses
 import json
-import time
 
 import numpy as np
 import pytest
@@ -282,6 +281,28 @@ def test_the_page_draws_only_designs_the_library_accepts(page):
 
 SHARE_LINK = "const el = document.getElementById('share-link'); return el && el.value;"
 
+RECORD_UPDATES = """
+window.__updates = [];
+const fetch0 = window.fetch;
+window.fetch = function(resource, init) {
+    if (String(resource).includes('_dash-update-component') && init && typeof init.body === 'string') {
+        window.__updates.push(JSON.parse(init.body).output);
+    }
+    return fetch0.apply(this, arguments);
+};
+"""
+"""Keep the output of every callback request the page posts from now on."""
+
+
+def updates_posted(page) -> list[str]:
+    """Which server callbacks the page has asked for since RECORD_UPDATES: "update_plots", "modes"
+    (the read-outs), "link", or the output itself."""
+    names = {ids.LIVE_MODEL: "update_plots", ids.MODES_TABLE: "modes", ids.SHARE_LINK: "link"}
+    posted = []
+    for output in page.driver.execute_script("return window.__updates;"):
+        posted.append(next((name for key, name in names.items() if f"{key}." in output), output))
+    return posted
+
 
 def body_heave(page) -> tuple[np.ndarray, np.ndarray]:
     trace = page.driver.execute_script(
@@ -322,9 +343,8 @@ def type_value(page, name: str, value: float) -> None:
 def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page):
     page.driver.get(page.server_url)
     until(lambda: "?v=" in (page.driver.execute_script(SHARE_LINK) or ""), 10, msg="the page did not load")
-    time.sleep(0.5)  # the first round of callbacks
+    page.driver.execute_script(RECORD_UPDATES)
     before = body_heave(page)
-    page.driver.execute_script("performance.clearResourceTimings();")
     slider = rate_handle(page, "heave_stiffness")
     slider.send_keys(Keys.ARROW_RIGHT)
     until(lambda: not np.array_equal(body_heave(page)[1], before[1]), 10, msg="the move was not drawn")
@@ -333,22 +353,16 @@ def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page
     design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_stiffness=moved))
     expected = np.abs(vm.frequency_response(design.vehicle, design.suspension, x)["body_heave", "heave"])
     np.testing.assert_allclose(y, expected, rtol=1e-9)
-    # Drawn before any request: the requests that follow are the read-outs and the link only.
-    until(lambda: "natural" in page.driver.execute_script("return document.body.innerText"), 10)
-    time.sleep(0.5)
-    requests = page.driver.execute_script(
-        "return performance.getEntriesByType('resource').filter(e => e.name.includes('_dash-update-component'))"
-        ".map(e => e.name);"
-    )
-    assert len(requests) == 2, requests
+    # Drawn in the page: what the server is asked after the move is the read-outs and the link.
+    until(lambda: {"modes", "link"} <= set(updates_posted(page)), 10, msg="the read-outs and link did not follow")
+    assert "update_plots" not in updates_posted(page)
     assert status(page) == "Design is stable."
 
     # A design the library refuses: the heave-pitch coupling at the top of its slider, then
     # the heave rate at the bottom of its own, which shrinks the coupling's limit below it.
     # Handed to the server, which says why; the curves stay.
     rate_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
-    until(lambda: status(page) == "Design is stable.", 10)
-    time.sleep(0.5)
+    until(lambda: not np.array_equal(body_heave(page)[1], y), 10, msg="the coupling's move was not drawn")
     drawn = body_heave(page)
     rate_handle(page, "heave_stiffness").send_keys(Keys.HOME)
     until(lambda: status(page).startswith("Not applied: "), 10, msg="no message for a design refused")
