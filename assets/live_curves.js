@@ -382,7 +382,9 @@
         var values = new Array(nF), negligible = new Array(nF), angles = new Array(nF);
         for (var f = 0; f < nF; f++) {
             var base = (f * nOut + trace.output) * nIn, largest = 0;
-            for (var j = 0; j < nIn; j++) { largest = Math.max(largest, Math.hypot(response.re[base + j], response.im[base + j])); }
+            for (var j = 0; j < nIn; j++) {
+                largest = Math.max(largest, Math.hypot(response.re[base + j], response.im[base + j]));
+            }
             var re = response.re[base + trace.input], im = response.im[base + trace.input];
             var magnitude = Math.hypot(re, im);
             negligible[f] = magnitude <= roundOff * largest;
@@ -438,11 +440,18 @@
         var kinds = Object.keys(model.coupled_blocks);
         for (var b = 0; b < kinds.length; b++) {
             var blocks = model.coupled_blocks[kinds[b]], semi = kinds[b] === 'damping';
+            // validation.check_definite measures the smallest eigenvalue against the largest
+            // diagonal rate of the whole matrix: so does this, with a margin, and also against
+            // the block's own rates.
+            var scale = 0;
+            blocks.forEach(function (block) {
+                scale = Math.max(scale, Math.abs(rates[block[0]]), Math.abs(rates[block[1]]));
+            });
             for (var i = 0; i < blocks.length; i++) {
                 var p = rates[blocks[i][0]], q = rates[blocks[i][1]], c = rates[blocks[i][2]];
                 if (semi && c === 0) { continue; } // the diagonal rates are >= 0 (checked above)
                 var smallest = (p + q) / 2 - Math.hypot((p - q) / 2, c);
-                if (!(smallest > 1e-9 * Math.max(Math.abs(p), Math.abs(q)))) {
+                if (!(smallest > 1e-9 * Math.max(Math.abs(p), Math.abs(q)) && smallest > 1e-10 * scale)) {
                     return blocks[i][2] + ' is at or beyond the limit of its block';
                 }
             }
@@ -457,12 +466,16 @@
     function designPatches(model, rates) {
         var problem = rateProblem(model, rates);
         if (problem) { return {problem: problem}; }
-        var matrices = systemMatrices(model.system, rates), eig;
         try {
-            eig = eigenvalues(stateMatrix(matrices));
-        } catch (error) {
+            return patchesOf(model, rates);
+        } catch (error) { // a singular solve or an eigenvalue search that did not converge
             return {problem: String(error.message || error)};
         }
+    }
+
+    function patchesOf(model, rates) {
+        var matrices = systemMatrices(model.system, rates);
+        var eig = eigenvalues(stateMatrix(matrices));
         if (!isClearlyStable(eig)) { return {problem: 'not clearly stable'}; }
         var freqHz = resonanceGrid(model.grid, eig);
         var response = frequencyResponse(model.system, matrices, freqHz);
@@ -472,7 +485,9 @@
             var recipe = model.figures[groups[g]], ys = [], patch = new window.dash_clientside.Patch();
             for (var t = 0; t < recipe.traces.length; t++) {
                 var trace = recipe.traces[t], shown = traceValues(response, trace, model.scale, model.round_off);
-                if (shown.exactZero !== trace.exact_zero) { return {problem: 'a channel turns exactly zero or no longer is'}; }
+                if (shown.exactZero !== trace.exact_zero) {
+                    return {problem: 'a channel turns exactly zero or no longer is'};
+                }
                 ys.push(shown.y);
                 patch.assign(['data', t, 'x'], freqHz.slice());
                 patch.assign(['data', t, 'y'], shown.y);
@@ -505,9 +520,10 @@
         try {
             return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds);
         } finally {
-            // The latest draw's time, for benchmarks/bench_slider_latency.py.
-            performance.clearMeasures(DRAW_MEASURE);
-            performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
+            try { // the latest draw's time, for benchmarks/bench_slider_latency.py
+                performance.clearMeasures(DRAW_MEASURE);
+                performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
+            } catch (error) { /* a browser without User Timing level 3: no figure, same draw */ }
         }
     }
 
@@ -519,13 +535,17 @@
         var toServer = function (reason) {
             return unchanged.concat(unchanged, [none, none, none, {reason: reason, at: Date.now()}]);
         };
-        if (!model) { return toServer('the design drawn has no response'); }
-        if (!sameValues(named(vehicleIds, vehicleValues), model.design.vehicle)) { return toServer('the vehicle changed'); }
-        var rates = named(rateIds, rateValues);
-        // Set off by a new live model (the server drew whole figures): nothing to do unless
-        // the rates moved on while the server drew them.
+        var nothing = unchanged.concat(unchanged, [none, none, none, none]);
+        // Set off by a new live model (the server drew whole figures, or could not): nothing to
+        // do unless the rates moved on while the server drew them. Never hand that over: the
+        // server has just answered for these controls.
         var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
-        if (!bySlider && sameValues(rates, model.design.modal_rates)) { return unchanged.concat(unchanged, [none, none, none, none]); }
+        if (!model) { return bySlider ? toServer('no live model of the figures shown') : nothing; }
+        if (!sameValues(named(vehicleIds, vehicleValues), model.design.vehicle)) {
+            return bySlider ? toServer('the vehicle changed') : nothing;
+        }
+        var rates = named(rateIds, rateValues);
+        if (!bySlider && sameValues(rates, model.design.modal_rates)) { return nothing; }
         var result = designPatches(model, rates);
         if (result.problem) { return toServer(result.problem); }
         var modalRates = {};

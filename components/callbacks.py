@@ -173,6 +173,9 @@ def update_plots(
     baseline, overlays = _baseline(baseline_data), _overlays(overlays)
 
     def not_applied(message: str) -> dict:
+        # The figures stay as drawn, but no longer show what the controls say (a view, baseline
+        # or overlay may have changed too): no live model, so the page hands every move to the
+        # server until it draws again.
         unchanged = [no_update] * len(FIGURE_GROUPS)
         return {
             "figures": unchanged,
@@ -180,7 +183,7 @@ def update_plots(
             "design": no_update,
             "status": f"Not applied: {message}",
             "status_class": "status error",
-            "live": no_update,
+            "live": None,
         }
 
     try:
@@ -393,17 +396,24 @@ def apply_link(search, already_applied):
     Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
     _control(ids.CONVENTIONAL, "value"),
     _control(ids.CONVENTIONAL, "id", State),
-    State(ids.DESIGN, "data"),
+    _control(ids.VEHICLE, "value", State),
+    _control(ids.VEHICLE, "id", State),
+    _control(ids.RATE, "value", State),
+    _control(ids.RATE, "id", State),
     prevent_initial_call=True,
 )
-def apply_conventional(values, control_ids, design_data):
-    """Conventional parameters set the modal rates; absolute damping and the vehicle stay."""
+def apply_conventional(values, control_ids, vehicle_values, vehicle_ids, rate_values, rate_ids):
+    """Conventional parameters set the modal rates; absolute damping and the vehicle stay as
+    the controls hold them (not the design store, which lags while the server redraws a
+    vehicle change, and behind a preset the controls have just taken)."""
     named = payload.named_values(ids.CONVENTIONAL, control_ids, values, CONVENTIONAL_FIELDS)
-    current = _stored_design(design_data)
+    vehicle = payload.named_values(ids.VEHICLE, vehicle_ids, vehicle_values, VEHICLE_FIELDS)
+    held = payload.named_values(ids.RATE, rate_ids, rate_values, RATE_FIELDS)
     try:
+        current = Design.from_values(vehicle, held)
         conventional = vm.ConventionalSuspension(**named)
         rates = conventional.to_suspension(current.vehicle).to_modal_rates()
-    except ValueError:
+    except ValueError:  # the controls hold no design yet (a value out of range): nothing to set
         raise PreventUpdate from None
     absolute = {
         k: getattr(current.rates, k)

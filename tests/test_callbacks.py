@@ -414,8 +414,21 @@ def conventional_values(values: dict) -> list:
     return [values[control_id["name"]] for control_id in CONVENTIONAL_IDS]
 
 
+def apply_conventional(values: dict | list, held: Design) -> dict:
+    """apply_conventional with the controls holding design `held` (vehicle and rate sliders)."""
+    vehicle, rates = dataclasses.asdict(held.vehicle), dataclasses.asdict(held.rates)
+    return cb.apply_conventional(
+        conventional_values(values) if isinstance(values, dict) else values,
+        CONVENTIONAL_IDS,
+        [vehicle[i["name"]] for i in VEHICLE_IDS],
+        VEHICLE_IDS,
+        [rates[i["name"]] for i in RATE_IDS],
+        RATE_IDS,
+    )
+
+
 def test_apply_conventional_sets_the_librarys_modal_rates():
-    result = cb.apply_conventional(conventional_values(CONVENTIONAL), CONVENTIONAL_IDS, SKYHOOK.to_dict())
+    result = apply_conventional(CONVENTIONAL, SKYHOOK)
     assert result["source"] == "conventional"
     design = design_from_dict(result["design"])
     assert design.vehicle == SKYHOOK.vehicle
@@ -430,14 +443,28 @@ def test_apply_conventional_sets_the_librarys_modal_rates():
 def test_apply_conventional_does_nothing_when_the_controls_hold_the_design():
     out = split_load(load(pending(SEDAN)))
     with pytest.raises(PreventUpdate):
-        cb.apply_conventional(out["conventional"], CONVENTIONAL_IDS, SEDAN.to_dict())
+        apply_conventional(out["conventional"], SEDAN)
+
+
+def test_apply_conventional_reads_the_car_from_the_controls():
+    """The vehicle and skyhook of the controls, not of the design store: right after a vehicle
+    change (whose redraw is in flight) or a preset, the controls already hold the new ones."""
+    moved = Design(dataclasses.replace(SKYHOOK.vehicle, cg_to_front=0.95), SKYHOOK.rates)
+    design = design_from_dict(apply_conventional(CONVENTIONAL, moved)["design"])
+    assert design.vehicle == moved.vehicle
+    expected = vm.ConventionalSuspension(**CONVENTIONAL).to_suspension(moved.vehicle)
+    np.testing.assert_allclose(design.suspension.stiffness, expected.stiffness, rtol=1e-12, atol=1e-6)
+    # a preset the controls have just taken: its own conventional equivalent sets nothing new
+    out = split_load(load(pending(SKYHOOK, source="preset")))
+    with pytest.raises(PreventUpdate):
+        apply_conventional(out["conventional"], SKYHOOK)
 
 
 @pytest.mark.parametrize("name, value", [("wheel_rate_front", -1.0), ("damping_rear", -5.0), ("wheel_rate_rear", 0.0)])
 def test_apply_conventional_ignores_impossible_values(name, value):
     values = CONVENTIONAL | {name: value}
     with pytest.raises(PreventUpdate):
-        cb.apply_conventional(conventional_values(values), CONVENTIONAL_IDS, SEDAN.to_dict())
+        apply_conventional(values, SEDAN)
 
 
 def test_apply_conventional_accepts_a_zero_damper():
@@ -449,7 +476,7 @@ def test_apply_conventional_accepts_a_zero_damper():
         "damping_front": 0.0,
         "damping_rear": 7720.0,
     }
-    result = cb.apply_conventional(conventional_values(values), CONVENTIONAL_IDS, SEDAN.to_dict())
+    result = apply_conventional(values, SEDAN)
     assert design_from_dict(result["design"]).rates.heave_damping > 0
 
 
@@ -527,7 +554,7 @@ def test_update_plots_reports_a_design_it_cannot_build():
     assert "error" in result["status_class"]
     assert all(figure is no_update for figure in result["figures"])
     assert result["design"] is no_update, "the design store keeps the last good design"
-    assert result["live"] is no_update, "the page keeps drawing from the last good design's model"
+    assert result["live"] is None, "the page draws no move from figures that no longer match the controls"
 
 
 def readouts(design: Design, baseline: Design | None = None) -> dict:

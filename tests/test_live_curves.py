@@ -25,6 +25,9 @@ from components.results import full_car_results
 
 pytestmark = pytest.mark.browser
 
+TIMEOUT = 10.0
+"""Seconds to wait for the page to react."""
+
 SEDAN = DEFAULT_DESIGN
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
 UNSTABLE = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
@@ -54,7 +57,7 @@ DESIGNS = {
 def page(dash_duo):
     """The app's page in Chromium, for calling `window.rideLab` (assets/live_curves.js)."""
     dash_duo.driver.get(dash_duo.server_url)
-    until(lambda: dash_duo.driver.execute_script("return !!window.rideLab"), 10.0, msg="live_curves.js not loaded")
+    until(lambda: dash_duo.driver.execute_script("return !!window.rideLab"), TIMEOUT, msg="live_curves.js not loaded")
     return dash_duo
 
 
@@ -222,12 +225,21 @@ def test_the_page_hands_over_what_it_cannot_draw_as_the_server_would(page):
         "heave stiffness of zero": {**rates_of(SEDAN), "heave_stiffness": 0.0},
         "a rate that is not a number": {**rates_of(SEDAN), "roll_damping": None},
         "negative damping": {**rates_of(SEDAN), "warp_damping": -1.0},
+        # a block a hair inside its limit, which the library measures against the stiffest
+        # rate of the whole matrix (here 3e9 N/m) and refuses
+        "roll-warp coupling within round-off of a stiff heave": {
+            **rates_of(SEDAN),
+            "heave_stiffness": 3e9,
+            "roll_warp_stiffness": SEDAN.rates.coupling_limits()["roll_warp_stiffness"] - 0.0015,
+        },
         # a car symmetric fore/aft whose pitch due to heave is exactly zero: coupling it
         # changes a legend name ("≡ 0"), which only a whole figure redraws
     }
     for name, rates in cases.items():
         result = js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, rates)
         assert result.get("problem"), name
+    with pytest.raises(ValueError, match="smallest eigenvalue"):
+        vm.ModalRates(**cases["roll-warp coupling within round-off of a stiff heave"])
     symmetric_vehicle = dataclasses.replace(
         SEDAN.vehicle, cg_to_front=1.3, cg_to_rear=1.3, unsprung_mass_rear=40.0, tire_rate_rear=200e3
     )
@@ -241,6 +253,25 @@ def test_the_page_hands_over_what_it_cannot_draw_as_the_server_would(page):
         dataclasses.asdict(now_coupled),
     )
     assert "exactly zero" in result["problem"]
+
+
+def test_a_symmetric_car_keeps_its_exact_zeros_through_the_page(page):
+    """Pitch and fore/aft transfer due to road heave are exactly zero on a car symmetric fore
+    and aft: summed from the rate terms in the page they must stay round-off over a wide band,
+    or every move would be handed to the server for a legend that does not change."""
+    symmetric = Design(
+        dataclasses.replace(
+            SEDAN.vehicle, cg_to_front=1.3, cg_to_rear=1.3, unsprung_mass_rear=40.0, tire_rate_rear=200e3
+        ),
+        dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0, heave_pitch_damping=0.0),
+    )
+    view = View(f_min_hz=0.01, f_max_hz=1000.0)
+    model = model_of(symmetric, view)
+    assert model["figures"]["transfer"]["traces"][0]["exact_zero"]
+    for name, factor in (("heave_stiffness", 1.3), ("pitch_damping", 0.5), ("roll_warp_stiffness", 0.0)):
+        moved = {**dataclasses.asdict(symmetric.rates), name: getattr(symmetric.rates, name) * factor}
+        result = js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, moved)
+        assert "problem" not in result, (name, result.get("problem"))
 
 
 def test_the_page_draws_only_designs_the_library_accepts(page):
@@ -294,6 +325,15 @@ window.fetch = function(resource, init) {
 """Keep the output of every callback request the page posts from now on."""
 
 
+def open_page(page, query: str = "") -> None:
+    """Load the page afresh and wait for its first round of callbacks (the share link is
+    written once the page has read its URL) and for its controls and figures."""
+    page.driver.get(page.server_url + query.lstrip("/"))
+    loaded = "return !!document.querySelector('[role=slider]') && !!document.querySelector('.js-plotly-plot');"
+    until(lambda: page.driver.execute_script(loaded), TIMEOUT, msg="the page did not load")
+    until(lambda: "?v=" in (page.driver.execute_script(SHARE_LINK) or ""), TIMEOUT, msg="the link was not written")
+
+
 def updates_posted(page) -> list[str]:
     """Which server callbacks the page has asked for since RECORD_UPDATES: "update_plots", "modes"
     (the read-outs), "link", or the output itself."""
@@ -341,20 +381,19 @@ def type_value(page, name: str, value: float) -> None:
 
 
 def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page):
-    page.driver.get(page.server_url)
-    until(lambda: "?v=" in (page.driver.execute_script(SHARE_LINK) or ""), 10, msg="the page did not load")
+    open_page(page)
     page.driver.execute_script(RECORD_UPDATES)
     before = body_heave(page)
     slider = rate_handle(page, "heave_stiffness")
     slider.send_keys(Keys.ARROW_RIGHT)
-    until(lambda: not np.array_equal(body_heave(page)[1], before[1]), 10, msg="the move was not drawn")
+    until(lambda: not np.array_equal(body_heave(page)[1], before[1]), TIMEOUT, msg="the move was not drawn")
     x, y = body_heave(page)
     moved = float(slider.get_attribute("aria-valuenow"))
     design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_stiffness=moved))
     expected = np.abs(vm.frequency_response(design.vehicle, design.suspension, x)["body_heave", "heave"])
     np.testing.assert_allclose(y, expected, rtol=1e-9)
     # Drawn in the page: what the server is asked after the move is the read-outs and the link.
-    until(lambda: {"modes", "link"} <= set(updates_posted(page)), 10, msg="the read-outs and link did not follow")
+    until(lambda: {"modes", "link"} <= set(updates_posted(page)), TIMEOUT, msg="the read-outs and link did not follow")
     assert "update_plots" not in updates_posted(page)
     assert status(page) == "Design is stable."
 
@@ -362,20 +401,45 @@ def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page
     # the heave rate at the bottom of its own, which shrinks the coupling's limit below it.
     # Handed to the server, which says why; the curves stay.
     rate_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
-    until(lambda: not np.array_equal(body_heave(page)[1], y), 10, msg="the coupling's move was not drawn")
+    until(lambda: not np.array_equal(body_heave(page)[1], y), TIMEOUT, msg="the coupling's move was not drawn")
     drawn = body_heave(page)
     rate_handle(page, "heave_stiffness").send_keys(Keys.HOME)
-    until(lambda: status(page).startswith("Not applied: "), 10, msg="no message for a design refused")
+    until(lambda: status(page).startswith("Not applied: "), TIMEOUT, msg="no message for a design refused")
     assert "positive definite" in status(page)
     assert np.array_equal(body_heave(page)[1], drawn[1], equal_nan=True)
 
     # An unstable design (from a link: the slider cannot go below zero) is drawn by the server,
     # its figures empty; moving back to a stable one, the page hands the move over once (it
     # has no live model of an unstable design), and then draws again by itself.
-    page.driver.get(page.server_url + design_to_query(UNSTABLE, View()))
-    until(lambda: "unstable" in status(page), 10, msg="an unstable design was not reported")
-    until(lambda: body_heave(page)[0].size == 0, 10, msg="an unstable design still shows curves")
+    open_page(page, design_to_query(UNSTABLE, View()))
+    until(lambda: "unstable" in status(page), TIMEOUT, msg="an unstable design was not reported")
+    until(lambda: body_heave(page)[0].size == 0, TIMEOUT, msg="an unstable design still shows curves")
     type_value(page, "heave_absolute_damping", 0)
-    until(lambda: status(page) == "Design is stable.", 10, msg="the design did not come back")
-    until(lambda: body_heave(page)[0].size > 100, 10, msg="the curves did not come back")
+    until(lambda: status(page) == "Design is stable.", TIMEOUT, msg="the design did not come back")
+    until(lambda: body_heave(page)[0].size > 100, TIMEOUT, msg="the curves did not come back")
+    assert page.get_logs() == []
+
+
+def body_title(page) -> str:
+    return page.driver.execute_script(
+        "const el = document.getElementById(arguments[0]); const gd = el && el.querySelector('.js-plotly-plot');"
+        "return gd && gd.layout && gd.layout.title ? gd.layout.title.text : '';",
+        json.dumps(ids.figure("body"), sort_keys=True, separators=(",", ":")),
+    )
+
+
+def test_a_view_changed_while_the_design_is_refused_is_drawn_once_it_is_not(page):
+    """The server keeps the figures of a design it refuses; a view change then is refused too.
+    Back to a design it accepts, the page must not patch the figures of the old view: the move
+    goes to the server, which draws the new view."""
+    open_page(page)
+    held = float(rate_handle(page, "heave_stiffness").get_attribute("aria-valuenow"))
+    rate_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
+    rate_handle(page, "heave_stiffness").send_keys(Keys.HOME)
+    until(lambda: status(page).startswith("Not applied: "), TIMEOUT, msg="the design was not refused")
+    page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='roll']]").click()
+    until(lambda: "road roll" not in body_title(page) and status(page).startswith("Not applied"), TIMEOUT)
+    type_value(page, "heave_stiffness", held)
+    until(lambda: status(page) == "Design is stable.", TIMEOUT, msg="the design did not come back")
+    until(lambda: "road roll" in body_title(page), TIMEOUT, msg="the figures still show the old view")
     assert page.get_logs() == []

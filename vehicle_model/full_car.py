@@ -94,17 +94,25 @@ def full_car_system(vehicle: Vehicle, suspension: Suspension) -> SecondOrderSyst
     return _assemble(vehicle, suspension.corner_matrices(vehicle))
 
 
+def _suspension_share(vehicle: Vehicle, corner: CornerMatrices) -> tuple[np.ndarray, np.ndarray]:
+    """The suspension's damping S^T Cc S + S^T Bc Sb and stiffness S^T Kc S, each (7, 7)."""
+    jacobian = body_corner_jacobian(vehicle)
+    compression = np.hstack([jacobian, -np.eye(4)])  # zs = S q
+    body_at_corners = np.hstack([jacobian, np.zeros((4, 4))])  # zb = Sb q
+    damping = compression.T @ corner.damping @ compression + compression.T @ corner.absolute_damping @ body_at_corners
+    return damping, compression.T @ corner.stiffness @ compression
+
+
 def _assemble(vehicle: Vehicle, corner: CornerMatrices) -> SecondOrderSystem:
     """`full_car_system` for the suspension's corner matrices, unchecked (see `rate_terms`)."""
     jacobian = body_corner_jacobian(vehicle)
     tf, tf_inv = modal_transform(vehicle), inverse_modal_transform(vehicle)
     compression = np.hstack([jacobian, -np.eye(4)])  # zs = S q
-    body_at_corners = np.hstack([jacobian, np.zeros((4, 4))])  # zb = Sb q
     wheels = np.hstack([np.zeros((4, 3)), np.eye(4)])  # zu = U q
     tire_rates = np.diag(vehicle.tire_rates)
 
-    damping = compression.T @ corner.damping @ compression + compression.T @ corner.absolute_damping @ body_at_corners
-    stiffness = compression.T @ corner.stiffness @ compression + wheels.T @ tire_rates @ wheels
+    damping, suspension_stiffness = _suspension_share(vehicle, corner)
+    stiffness = suspension_stiffness + wheels.T @ tire_rates @ wheels
     road_to_force = wheels.T @ tire_rates @ tf_inv
 
     # Each output y = Cq q + Cv q' + Ca q'' + Du u; rows in the order of OUTPUT_NAMES.
@@ -161,20 +169,18 @@ class RateTerms(NamedTuple):
 
 
 def rate_terms(vehicle: Vehicle) -> RateTerms:
-    """The `RateTerms` of `vehicle`: each rate's contribution, from the system with that rate
-    alone at 1 (the assembly is linear in the suspension's matrices)."""
+    """The `RateTerms` of `vehicle`: each rate's contribution is the suspension's share of the
+    matrices with that rate alone at 1 (the assembly is linear in the suspension's matrices).
+    Computed apart from the tires, so that no term carries their round-off: a response that is
+    exactly zero by symmetry stays zero to round-off when the terms are summed."""
 
-    def system_of(rates: dict[str, float]) -> SecondOrderSystem:
-        modal = modal_rate_matrices(rates)
-        corner = CornerMatrices(*(modal_to_corner_matrix(vehicle, matrix) for matrix in modal))
-        return _assemble(vehicle, corner)
+    def corner_matrices(rates: dict[str, float]) -> CornerMatrices:
+        return CornerMatrices(*(modal_to_corner_matrix(vehicle, matrix) for matrix in modal_rate_matrices(rates)))
 
-    base = system_of({})
+    base = _assemble(vehicle, corner_matrices({}))
     stiffness, damping = {}, {}
     for name in MODAL_RATE_FIELDS:
-        unit = system_of({name: 1.0})
-        stiffness[name] = unit.stiffness - base.stiffness
-        damping[name] = unit.damping - base.damping
+        damping[name], stiffness[name] = _suspension_share(vehicle, corner_matrices({name: 1.0}))
     return RateTerms(base, stiffness, damping)
 
 
