@@ -511,6 +511,11 @@
 
     var DRAW_MEASURE = 'live-curves draw';
 
+    // Whether the figures shown are no longer those of any live model: the server kept them
+    // when it could not draw (no model), and a model of a vehicle move alone (figures_drawn
+    // false) describes figures the server did not draw, so it cannot vouch for them.
+    var figuresAreStale = false;
+
     /* The page's callback (components/callbacks.py). Inputs: the rate sliders' values and the
        live model; states: the sliders' ids, the vehicle's values and ids. Outputs: each
        figure, then each figure's animate flag, the design store, the status line's text and
@@ -530,24 +535,35 @@
     function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds) {
         var clientside = window.dash_clientside, none = clientside.no_update;
         var context = clientside.callback_context;
+        var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
+        var byModel = context.triggered.some(function (t) { return t.prop_id.charAt(0) !== '{'; });
         var figureCount = (context.outputs_list.length - 4) / 2;
         var unchanged = new Array(figureCount).fill(none);
-        var toServer = function (reason) {
-            return unchanged.concat(unchanged, [none, none, none, {reason: reason, at: Date.now()}]);
-        };
         var nothing = unchanged.concat(unchanged, [none, none, none, none]);
-        // Set off by a new live model (the server drew whole figures, or could not): nothing to
-        // do unless the rates moved on while the server drew them. Never hand that over: the
-        // server has just answered for these controls.
-        var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
+        var request = context.outputs_list[context.outputs_list.length - 1].id;
+        var toServer = function (reason) {
+            var asked = {reason: reason, at: Date.now()};
+            if (bySlider) { return unchanged.concat(unchanged, [none, none, none, asked]); }
+            // Set off by the server's own answer: the renderer would not run update_plots again
+            // in the same chain of callbacks, so the request goes out as a chain of its own.
+            setTimeout(function () { clientside.set_props(request, {data: asked}); }, 0);
+            return nothing;
+        };
+        // Set off by a new live model: the server drew whole figures (or could not draw), and
+        // there is nothing to do unless the rates moved on meanwhile (a vehicle that moved on
+        // has the server called anyway). Or the server sent the model of a vehicle move
+        // alone, which the page draws, or hands back to be drawn whole.
+        var mayHandOver = bySlider || (model && !model.figures_drawn);
+        if (byModel) { figuresAreStale = !model || (figuresAreStale && !model.figures_drawn); }
         if (!model) { return bySlider ? toServer('no live model of the figures shown') : nothing; }
+        if (figuresAreStale) { return toServer('the figures shown are not those of a live model'); }
         if (!sameValues(named(vehicleIds, vehicleValues), model.design.vehicle)) {
-            return bySlider ? toServer('the vehicle changed') : nothing;
+            return mayHandOver ? toServer('the vehicle changed') : nothing;
         }
         var rates = named(rateIds, rateValues);
-        if (!bySlider && sameValues(rates, model.design.modal_rates)) { return nothing; }
+        if (!mayHandOver && sameValues(rates, model.design.modal_rates)) { return nothing; }
         var result = designPatches(model, rates);
-        if (result.problem) { return toServer(result.problem); }
+        if (result.problem) { return toServer(result.problem); } // rates the server has not drawn
         var modalRates = {};
         Object.keys(model.design.modal_rates).forEach(function (name) { modalRates[name] = rates[name]; });
         var design = Object.assign({}, model.design, {modal_rates: modalRates});

@@ -1,6 +1,7 @@
 """Slider latency in a real headless Chromium: from a key press on a rate slider to the last plot
 redrawn, with the default view (issue 3's target: median < 60 ms, 95th percentile < 120 ms);
-and from a click on the input mode to its whole figures redrawn.
+from a click on the input mode to its whole figures redrawn; and from a key press on a vehicle
+slider (whose new live model the server sends) to the last plot.
 
     python benchmarks/bench_slider_latency.py [--presses 60] [--sliders heave_stiffness,...]
 
@@ -163,8 +164,9 @@ def chromium():
         shutil.rmtree(home, ignore_errors=True)
 
 
-def slider_handle(driver, name: str):
-    element_id = json.dumps({"name": name, "type": "rate"}, separators=(",", ":"))
+def slider_handle(driver, kind: str, name: str):
+    """The handle of the slider of `name`, a control of type `kind` (ids.RATE or ids.VEHICLE)."""
+    element_id = json.dumps({"name": name, "type": kind}, separators=(",", ":"))
     return driver.execute_script(
         "return document.getElementById(arguments[0]).querySelector('[role=slider]');", element_id
     )
@@ -185,48 +187,57 @@ def open_app(driver, url: str) -> None:
 
 
 def measure_browser(
-    url: str, sliders: tuple[str, ...], presses: int, warmup: int, view_switches: int
-) -> tuple[list[dict], list[float]]:
-    """One record per press (latency and its parts, in ms), then the view switches' latencies."""
-    from selenium.webdriver.common.keys import Keys
-
-    records = []
+    url: str, sliders: tuple[str, ...], presses: int, warmup: int, view_switches: int, vehicle: tuple[str, ...] = ()
+) -> tuple[list[dict], list[float], list[dict]]:
+    """Records of rate-slider presses (latency and its parts, in ms), the view switches'
+    latencies, and records of vehicle-slider presses (whose live model the server sends)."""
     with chromium() as driver:
         driver.set_script_timeout(30)
         open_app(driver, url)
+        driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")  # the vehicle's
         driver.execute_script(INSTRUMENT, list(FIGURE_GROUPS))
-        per_slider = -(-presses // len(sliders))
-        for name in sliders:
-            handle = slider_handle(driver, name)
-            for k in range(per_slider + warmup):
-                driver.execute_script(RESET)
-                handle.send_keys(Keys.ARROW_RIGHT)  # every press a new design: no cache hits
-                result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 10_000)
-                if k < warmup:
-                    continue
-                if not result["complete"] or result["keydown"] is None:
-                    raise RuntimeError(f"press {k} on {name}: not every figure redrew: {result}")
-                key, draw = result["keydown"], result["draw"]
-                last_plot = max(a["t"] for a in result["afterplots"])
-                updates = [r for r in result["requests"] if "_dash-update-component" in r["url"]]
-                if draw is None:
-                    raise RuntimeError(f"press {k} on {name}: the page did not draw it: {result}")
-                records.append(
-                    {
-                        "slider": name,
-                        "latency": last_plot - key,
-                        "to_draw": draw["startTime"] - key,
-                        "draw": draw["duration"],
-                        "after_draw": last_plot - (draw["startTime"] + draw["duration"]),
-                        "requests": len(updates),
-                        "handed_over": sum(r["whole"] for r in updates),
-                        "afterplots": len(result["afterplots"]),
-                        "animated": sum(a["event"] == "plotly_animated" for a in result["afterplots"]),
-                    }
-                )
-        records = records[: max(presses, 1)]
+        records = measure_presses(driver, "rate", sliders, presses, warmup)
         switches = measure_view_switches(driver, view_switches, warmup)
-    return records, switches
+        vehicle_records = measure_presses(driver, "vehicle", vehicle, presses // 3, warmup) if vehicle else []
+    return records, switches, vehicle_records
+
+
+def measure_presses(driver, kind: str, sliders: tuple[str, ...], presses: int, warmup: int) -> list[dict]:
+    """`presses` right-arrow presses shared over `sliders` of control type `kind`, each a new
+    design; one record per press, in ms."""
+    from selenium.webdriver.common.keys import Keys
+
+    records = []
+    per_slider = -(-presses // len(sliders))
+    for name in sliders:
+        handle = slider_handle(driver, kind, name)
+        for k in range(per_slider + warmup):
+            driver.execute_script(RESET)
+            handle.send_keys(Keys.ARROW_RIGHT)  # every press a new design: no cache hits
+            result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 10_000)
+            if k < warmup:
+                continue
+            if not result["complete"] or result["keydown"] is None:
+                raise RuntimeError(f"press {k} on {name}: not every figure redrew: {result}")
+            key, draw = result["keydown"], result["draw"]
+            last_plot = max(a["t"] for a in result["afterplots"])
+            updates = [r for r in result["requests"] if "_dash-update-component" in r["url"]]
+            if draw is None:
+                raise RuntimeError(f"press {k} on {name}: the page did not draw it: {result}")
+            records.append(
+                {
+                    "slider": name,
+                    "latency": last_plot - key,
+                    "to_draw": draw["startTime"] - key,
+                    "draw": draw["duration"],
+                    "after_draw": last_plot - (draw["startTime"] + draw["duration"]),
+                    "requests": len(updates),
+                    "handed_over": sum(r["whole"] for r in updates),
+                    "afterplots": len(result["afterplots"]),
+                    "animated": sum(a["event"] == "plotly_animated" for a in result["afterplots"]),
+                }
+            )
+    return records[: max(presses, 1)]
 
 
 def measure_view_switches(driver, switches: int, warmup: int) -> list[float]:
@@ -315,12 +326,20 @@ def main() -> None:
     parser.add_argument("--sliders", default=",".join(DEFAULT_SLIDERS), help="comma-separated modal rate names")
     parser.add_argument("--warmup", type=int, default=2, help="presses per slider not counted (default 2)")
     parser.add_argument("--view-switches", type=int, default=20, help="input-mode switches timed (default 20)")
+    parser.add_argument(
+        "--vehicle-sliders",
+        default="sprung_mass,tire_rate_front",
+        help="comma-separated vehicle parameter names, pressed a third as often (default sprung_mass,tire_rate_front)",
+    )
     args = parser.parse_args()
     sliders = tuple(s.strip() for s in args.sliders.split(",") if s.strip())
+    vehicle_sliders = tuple(s.strip() for s in args.vehicle_sliders.split(",") if s.strip())
 
     load_before = os.getloadavg()[0]
     with app_server(free_port()) as url:
-        records, switches = measure_browser(url, sliders, args.presses, args.warmup, args.view_switches)
+        records, switches, vehicle_records = measure_browser(
+            url, sliders, args.presses, args.warmup, args.view_switches, vehicle_sliders
+        )
     server = measure_server(sliders, args.presses)
     load_after = os.getloadavg()[0]
 
@@ -339,6 +358,15 @@ def main() -> None:
     if switches:
         print(f"Input-mode switch (whole figures redrawn) click -> last plot, {len(switches)} switches (ms):")
         print(f"  latency                    {summary(switches)}")
+    if vehicle_records:
+        print(
+            f"Vehicle slider key press -> last plot ({', '.join(vehicle_sliders)}, {len(vehicle_records)} presses; "
+            "the server sends the new car's live model, the page draws it), ms:"
+        )
+        print(f"  latency                    {summary([r['latency'] for r in vehicle_records])}")
+        print(f"    key -> page's draw       {summary([r['to_draw'] for r in vehicle_records])}")
+        drawn_whole = sum(r["animated"] < len(FIGURE_GROUPS) for r in vehicle_records)
+        print(f"  presses redrawn as whole figures (a label changed): {drawn_whole} of {len(vehicle_records)}")
     print("Server side, the callbacks called directly (new design each call), ms:")
     print(f"  update_readouts (after a press) {summary(server['readouts'])}")
     print(f"  update_plots (whole figures)    {summary(server['update_plots'])}")

@@ -4,9 +4,10 @@ Data flows one way. Everything that loads a design (a preset, reset, an upload, 
 link, the conventional sliders) writes it to the pending-design store; one callback moves
 it into the controls; the controls define the design. A rate slider's move is drawn in the
 page itself from the live model (assets/live_curves.js, components/live.py), with no request;
-anything else (vehicle, view, baseline, overlays, or a move the page hands over) has the
-server draw whole figures (`update_plots`). Tables and slider ranges follow the design store
-in a second callback, after the plots.
+a vehicle slider's move gets the new car's live model from the server and is drawn the same
+way; anything else (view, baseline, overlays, a move that changes a label, or one the page
+hands over) has the server draw whole figures (`update_plots`). Tables and slider ranges
+follow the design store in a second callback, after the plots.
 """
 
 from __future__ import annotations
@@ -14,10 +15,11 @@ from __future__ import annotations
 import base64
 import binascii
 import dataclasses
+import json
 import math
 
 import numpy as np
-from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, dcc, no_update
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, dcc, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -37,7 +39,7 @@ from .design import (
     design_to_query,
 )
 from .export import curves_frame, html_report
-from .figures import FIGURE_GROUPS, figure_spec
+from .figures import FIGURE_GROUPS, figure_labels, figure_spec
 from .layout import (
     FULL_CAR_PRESETS,
     QUARTER_CAR_PRESETS,
@@ -146,7 +148,12 @@ def _overlays(names) -> tuple[str, ...]:
         Input(ids.OVERLAYS, "value"),
         Input(ids.SERVER_DRAW, "data"),
     ],
-    state=[_control(ids.RATE, "value", State), _control(ids.RATE, "id", State), _control(ids.VEHICLE, "id", State)],
+    state=[
+        _control(ids.RATE, "value", State),
+        _control(ids.RATE, "id", State),
+        _control(ids.VEHICLE, "id", State),
+        State(ids.DESIGN, "data"),
+    ],
     prevent_initial_call=True,
 )
 def update_plots(
@@ -162,15 +169,19 @@ def update_plots(
     rate_values,
     rate_ids,
     vehicle_ids,
+    shown=None,
 ):
-    """Draw whole figures of the design in the controls, after a change of vehicle, view,
-    baseline or overlays, and for a rate move the page handed over (`ids.SERVER_DRAW`: it
-    failed a check, was not clearly stable or changed a legend). With them goes the live model
-    from which the page draws the next rate moves itself (assets/live_curves.js). The design
-    store it writes sets off the tables and slider ranges (`update_readouts`)."""
+    """Draw whole figures of the design in the controls, after a change of view, baseline or
+    overlays, and for a rate move the page handed over (`ids.SERVER_DRAW`: it failed a check,
+    was not clearly stable or changed a legend). With them goes the live model from which the
+    page draws the next rate moves itself (assets/live_curves.js). A vehicle slider's move
+    that leaves every title and legend as drawn gets the new vehicle's live model alone, and
+    the page draws it too. The design store it writes sets off the tables and slider ranges
+    (`update_readouts`)."""
     rates = payload.named_values(ids.RATE, rate_ids, rate_values, RATE_FIELDS)
     vehicle = payload.named_values(ids.VEHICLE, vehicle_ids, vehicle_values, VEHICLE_FIELDS)
     baseline, overlays = _baseline(baseline_data), _overlays(overlays)
+    previous = payload.stored_design("design-store", shown, required=False)
 
     def not_applied(message: str) -> dict:
         # The figures stay as drawn, but no longer show what the controls say (a view, baseline
@@ -193,8 +204,18 @@ def update_plots(
         return not_applied(str(error))
     try:
         results = full_car_results(design, view.f_min_hz, view.f_max_hz)
-        built = full_car_figures(design, view, baseline, overlays)
         live = live_model(design, view, comparison_curves(view, baseline, overlays))
+        if live is not None and _vehicle_moved_alone() and _same_labels(view, design, previous):
+            unchanged = [no_update] * len(FIGURE_GROUPS)
+            return {
+                "figures": unchanged,
+                "animate": unchanged,
+                "design": no_update,  # the page writes it once it has drawn the design
+                "status": no_update,
+                "status_class": no_update,
+                "live": {**live, "figures_drawn": False},
+            }
+        built = full_car_figures(design, view, baseline, overlays)
     except ANALYSIS_ERRORS as error:
         return not_applied(f"the design cannot be analysed: {error}")
     status, status_class = design_status(results.stability)
@@ -206,6 +227,26 @@ def update_plots(
         "status_class": status_class,
         "live": live,
     }
+
+
+def _vehicle_moved_alone() -> bool:
+    """Whether what set `update_plots` off is a vehicle control and nothing else."""
+    triggers = [t["prop_id"].rsplit(".", 1)[0] for t in ctx.triggered]
+    return bool(triggers) and all(t.startswith("{") and json.loads(t).get("type") == ids.VEHICLE for t in triggers)
+
+
+def _same_labels(view: View, design: Design, previous: Design | None) -> bool:
+    """Whether the figures drawn for `previous` have the titles and legend names `design`'s
+    would: the page's patches redraw the traces only, and leave the text as drawn."""
+    if previous is None:
+        return False
+    try:
+        drawn = design_curves(previous, view)
+    except ANALYSIS_ERRORS:
+        return False
+    current = design_curves(design, view)
+    specs = [figure_spec(group, view) for group in FIGURE_GROUPS]
+    return all(figure_labels(spec, view, current) == figure_labels(spec, view, drawn) for spec in specs)
 
 
 # A rate move, drawn in the page: assets/live_curves.js computes the new curves from the live

@@ -423,6 +423,12 @@ def y_ranges(
     }
 
 
+def figure_labels(spec: FigureSpec, view: View, current: Curves) -> tuple[str, ...]:
+    """The title and the current design's legend names: what a redraw of the traces only
+    (dcc.Graph's animate) leaves as drawn."""
+    return (_title(spec, current), *(_trace_name(trace, current) for trace in trace_specs(spec, view)))
+
+
 def shown_curves(
     spec: FigureSpec, view: View, curves: Curves
 ) -> list[tuple[Channel, str, str, np.ndarray, np.ndarray]]:

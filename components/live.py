@@ -148,4 +148,7 @@ def live_model(design: Design, view: View, others: list[Curves]) -> dict | None:
         "scale": view.scale,
         "figures": {group: _figure_recipe(group, view, current, others) for group in FIGURE_GROUPS},
         "stable_status": {"text": text, "class_name": class_name},
+        "figures_drawn": True,
+        # False: the server did not draw these figures for this design (a vehicle move that
+        # keeps every label); the page draws them from this model.
     }

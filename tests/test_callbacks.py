@@ -483,9 +483,11 @@ def test_apply_conventional_accepts_a_zero_damper():
 # --- update_plots and update_readouts -----------------------------------------------------
 
 
-def full_car_args(design: Design, view: View, baseline: Design | None = None, overlays=(), server_draw=None) -> tuple:
-    """update_plots's arguments for the page showing `design` in `view`: its inputs, then its
-    states (the rate values and the controls' ids)."""
+def full_car_args(
+    design: Design, view: View, baseline: Design | None = None, overlays=(), server_draw=None, shown=None
+) -> tuple:
+    """update_plots's arguments for the controls holding `design` in `view`: its inputs, then
+    its states (the rate values, the controls' ids, and the design store: `shown`)."""
     rates, vehicle = dataclasses.asdict(design.rates), dataclasses.asdict(design.vehicle)
     return (
         [vehicle[i["name"]] for i in VEHICLE_IDS],
@@ -496,6 +498,7 @@ def full_car_args(design: Design, view: View, baseline: Design | None = None, ov
         [rates[i["name"]] for i in RATE_IDS],
         RATE_IDS,
         VEHICLE_IDS,
+        shown.to_dict() if shown else None,
     )
 
 
@@ -542,6 +545,37 @@ def test_a_move_the_page_hands_over_is_drawn_whole():
     assert "unstable" in result["status"] and "error" in result["status_class"]
     assert design_from_dict(result["design"]) == unstable
     assert result["live"] is None
+
+
+def test_a_vehicle_move_that_keeps_the_labels_sends_the_live_model_alone():
+    """The page draws it from the new vehicle's model, as it draws a rate move."""
+    heavier = Design(dataclasses.replace(SKYHOOK.vehicle, sprung_mass=1500.0), SKYHOOK.rates)
+    view = View(tire_load_unit="fraction")  # a divisor that moves with the vehicle
+    args = full_car_args(heavier, view, baseline=SEDAN, shown=SKYHOOK)
+    result = with_trigger([slider_prop(ids.VEHICLE, "sprung_mass")], cb.update_plots, *args)
+    assert all(figure is no_update for figure in result["figures"])
+    assert result["design"] is no_update and result["status"] is no_update
+    others = comparison_curves(view, SEDAN)
+    assert result["live"] == {**live_model(heavier, view, others), "figures_drawn": False}
+
+
+def test_a_vehicle_move_that_changes_a_label_redraws_whole_figures():
+    """Moving the CG to mid-wheelbase on a car with equal wheels makes pitch due to heave
+    exactly zero: its legend says so, which only a whole figure redraws."""
+    even = dataclasses.replace(
+        SEDAN.vehicle, cg_to_front=1.3, cg_to_rear=1.35, unsprung_mass_rear=40.0, tire_rate_rear=200e3
+    )
+    uncoupled = dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0, heave_pitch_damping=0.0)
+    before, after = Design(even, uncoupled), Design(dataclasses.replace(even, cg_to_rear=1.3), uncoupled)
+    args = full_car_args(after, View(), shown=before)
+    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], cb.update_plots, *args)
+    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
+    assert "≡ 0" in result["figures"][0].data[1].name
+    assert result["live"]["figures_drawn"] is True
+    # without the design drawn (a hand-made request) a vehicle move is drawn whole too
+    args = full_car_args(after, View())
+    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], cb.update_plots, *args)
+    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
 
 
 def test_update_plots_reports_a_design_it_cannot_build():

@@ -367,8 +367,9 @@ def number_box(page, name: str):
     )
 
 
-def rate_handle(page, name: str):
-    element_id = json.dumps(ids.control(ids.RATE, name), sort_keys=True, separators=(",", ":"))
+def slider_handle(page, name: str, kind: str = ids.RATE):
+    """The handle of the slider of `name`, a control of type `kind` (arrow, Home and End keys move it)."""
+    element_id = json.dumps(ids.control(kind, name), sort_keys=True, separators=(",", ":"))
     return page.driver.execute_script(
         "return document.getElementById(arguments[0]).querySelector('[role=slider]');", element_id
     )
@@ -384,7 +385,7 @@ def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page
     open_page(page)
     page.driver.execute_script(RECORD_UPDATES)
     before = body_heave(page)
-    slider = rate_handle(page, "heave_stiffness")
+    slider = slider_handle(page, "heave_stiffness")
     slider.send_keys(Keys.ARROW_RIGHT)
     until(lambda: not np.array_equal(body_heave(page)[1], before[1]), TIMEOUT, msg="the move was not drawn")
     x, y = body_heave(page)
@@ -400,10 +401,10 @@ def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page
     # A design the library refuses: the heave-pitch coupling at the top of its slider, then
     # the heave rate at the bottom of its own, which shrinks the coupling's limit below it.
     # Handed to the server, which says why; the curves stay.
-    rate_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
+    slider_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
     until(lambda: not np.array_equal(body_heave(page)[1], y), TIMEOUT, msg="the coupling's move was not drawn")
     drawn = body_heave(page)
-    rate_handle(page, "heave_stiffness").send_keys(Keys.HOME)
+    slider_handle(page, "heave_stiffness").send_keys(Keys.HOME)
     until(lambda: status(page).startswith("Not applied: "), TIMEOUT, msg="no message for a design refused")
     assert "positive definite" in status(page)
     assert np.array_equal(body_heave(page)[1], drawn[1], equal_nan=True)
@@ -433,13 +434,60 @@ def test_a_view_changed_while_the_design_is_refused_is_drawn_once_it_is_not(page
     Back to a design it accepts, the page must not patch the figures of the old view: the move
     goes to the server, which draws the new view."""
     open_page(page)
-    held = float(rate_handle(page, "heave_stiffness").get_attribute("aria-valuenow"))
-    rate_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
-    rate_handle(page, "heave_stiffness").send_keys(Keys.HOME)
+    held = float(slider_handle(page, "heave_stiffness").get_attribute("aria-valuenow"))
+    slider_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
+    slider_handle(page, "heave_stiffness").send_keys(Keys.HOME)
     until(lambda: status(page).startswith("Not applied: "), TIMEOUT, msg="the design was not refused")
     page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='roll']]").click()
     until(lambda: "road roll" not in body_title(page) and status(page).startswith("Not applied"), TIMEOUT)
     type_value(page, "heave_stiffness", held)
+    until(lambda: status(page) == "Design is stable.", TIMEOUT, msg="the design did not come back")
+    until(lambda: "road roll" in body_title(page), TIMEOUT, msg="the figures still show the old view")
+    assert page.get_logs() == []
+
+
+def test_a_vehicle_move_is_drawn_by_the_page_from_the_servers_model(page):
+    """A vehicle slider's move asks the server for the new vehicle's live model only (the
+    labels stay), and the page draws the curves from it: the library's for the new car."""
+    open_page(page)
+    page.driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")
+    page.driver.execute_script(RECORD_UPDATES)
+    before = body_heave(page)
+    handle = slider_handle(page, "sprung_mass", ids.VEHICLE)
+    handle.send_keys(Keys.ARROW_RIGHT)
+    until(lambda: not np.array_equal(body_heave(page)[1], before[1]), TIMEOUT, msg="the move was not drawn")
+    mass = float(handle.get_attribute("aria-valuenow"))
+    assert mass != SEDAN.vehicle.sprung_mass
+    vehicle = dataclasses.replace(SEDAN.vehicle, sprung_mass=mass)
+    x, y = body_heave(page)
+    expected = np.abs(vm.frequency_response(vehicle, SEDAN.suspension, x)["body_heave", "heave"])
+    np.testing.assert_allclose(y, expected, rtol=1e-9)
+    np.testing.assert_allclose(
+        x, full_car_results(Design(vehicle, SEDAN.rates), 0.1, 100.0).response.freq_hz, rtol=1e-9
+    )
+    until(lambda: {"modes", "link"} <= set(updates_posted(page)), TIMEOUT, msg="the read-outs and link did not follow")
+    assert updates_posted(page).count("update_plots") == 1
+    assert f"sprung_mass={mass!r}" in page.driver.execute_script(SHARE_LINK)
+    assert status(page) == "Design is stable."
+    assert page.get_logs() == []
+
+
+def test_a_vehicle_move_onto_figures_the_server_kept_is_drawn_whole(page):
+    """A car too short for its driver's seat is refused, and a view change then too, so the
+    figures shown are still of the old view. Lengthening the car again is a vehicle move that
+    keeps every label, but the page must not patch those figures from the new view's model:
+    it hands the move back, and the server draws the new view."""
+    open_page(page)
+    page.driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")
+    slider_handle(page, "driver_x", ids.VEHICLE).send_keys(Keys.END)  # the seat forward, 1.5 m
+    slider_handle(page, "cg_to_front", ids.VEHICLE).send_keys(Keys.HOME)
+    until(lambda: status(page) == "Design is stable.", TIMEOUT)
+    slider_handle(page, "cg_to_rear", ids.VEHICLE).send_keys(Keys.HOME)  # wheelbase 1.2 m: no seat at 1.5 m
+    until(lambda: status(page).startswith("Not applied: "), TIMEOUT, msg="the seat off the car was not refused")
+    assert "driver_x" in status(page)
+    page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='roll']]").click()
+    until(lambda: "road roll" not in body_title(page) and status(page).startswith("Not applied"), TIMEOUT)
+    slider_handle(page, "cg_to_rear", ids.VEHICLE).send_keys(Keys.END)
     until(lambda: status(page) == "Design is stable.", TIMEOUT, msg="the design did not come back")
     until(lambda: "road roll" in body_title(page), TIMEOUT, msg="the figures still show the old view")
     assert page.get_logs() == []
