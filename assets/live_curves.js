@@ -511,19 +511,20 @@
 
     var DRAW_MEASURE = 'live-curves draw';
 
-    // Whether the figures shown are no longer those of any live model: the server kept them
-    // when it could not draw (no model), and a model of a vehicle move alone (figures_drawn
-    // false) describes figures the server did not draw, so it cannot vouch for them.
-    var figuresAreStale = false;
+    // What the figures shown were drawn for (view, baseline, overlays): the figures_key of the
+    // last model that came with whole figures. The server keeps the figures when it cannot
+    // draw, and the renderer drops an answer overtaken by a newer request, so a model of a
+    // vehicle move alone (figures_drawn false) may describe other figures than those shown.
+    var drawnFiguresKey = null;
 
     /* The page's callback (components/callbacks.py). Inputs: the rate sliders' values and the
-       live model; states: the sliders' ids, the vehicle's values and ids. Outputs: each
-       figure, then each figure's animate flag, the design store, the status line's text and
-       class, and the server's request store (written only to hand a move to the server). */
-    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds) {
+       live model; states: the sliders' ids, the vehicle's values and ids, and the id of the
+       store that hands a move to the server. Outputs: each figure, then each figure's animate
+       flag, the design store, and the status line's text and class. */
+    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId) {
         var started = performance.now();
         try {
-            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds);
+            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId);
         } finally {
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
@@ -532,31 +533,31 @@
         }
     }
 
-    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds) {
+    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId) {
         var clientside = window.dash_clientside, none = clientside.no_update;
         var context = clientside.callback_context;
         var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
-        var byModel = context.triggered.some(function (t) { return t.prop_id.charAt(0) !== '{'; });
-        var figureCount = (context.outputs_list.length - 4) / 2;
+        var figureCount = (context.outputs_list.length - 3) / 2;
         var unchanged = new Array(figureCount).fill(none);
-        var nothing = unchanged.concat(unchanged, [none, none, none, none]);
-        var request = context.outputs_list[context.outputs_list.length - 1].id;
+        var nothing = unchanged.concat(unchanged, [none, none, none]);
         var toServer = function (reason) {
+            // In a task of its own: the store is no output of this callback, since update_plots
+            // (its reader) writes the live model (its input), and the renderer would hold such
+            // a request back as a loop, or drop it from the chain of the server's own answer.
             var asked = {reason: reason, at: Date.now()};
-            if (bySlider) { return unchanged.concat(unchanged, [none, none, none, asked]); }
-            // Set off by the server's own answer: the renderer would not run update_plots again
-            // in the same chain of callbacks, so the request goes out as a chain of its own.
-            setTimeout(function () { clientside.set_props(request, {data: asked}); }, 0);
+            setTimeout(function () { clientside.set_props(serverDrawId, {data: asked}); }, 0);
             return nothing;
         };
+        if (model && model.figures_drawn) { drawnFiguresKey = model.figures_key; }
         // Set off by a new live model: the server drew whole figures (or could not draw), and
         // there is nothing to do unless the rates moved on meanwhile (a vehicle that moved on
         // has the server called anyway). Or the server sent the model of a vehicle move
         // alone, which the page draws, or hands back to be drawn whole.
         var mayHandOver = bySlider || (model && !model.figures_drawn);
-        if (byModel) { figuresAreStale = !model || (figuresAreStale && !model.figures_drawn); }
         if (!model) { return bySlider ? toServer('no live model of the figures shown') : nothing; }
-        if (figuresAreStale) { return toServer('the figures shown are not those of a live model'); }
+        if (!model.figures_drawn && model.figures_key !== drawnFiguresKey) {
+            return toServer('the figures shown were drawn for another view, baseline or overlays');
+        }
         if (!sameValues(named(vehicleIds, vehicleValues), model.design.vehicle)) {
             return mayHandOver ? toServer('the vehicle changed') : nothing;
         }
@@ -569,7 +570,7 @@
         var design = Object.assign({}, model.design, {modal_rates: modalRates});
         var figures = Object.keys(model.figures).map(function (group) { return result.patches[group]; });
         var status = model.stable_status;
-        return figures.concat(new Array(figureCount).fill(true), [design, status.text, status.class_name, none]);
+        return figures.concat(new Array(figureCount).fill(true), [design, status.text, status.class_name]);
     }
 
     window.dash_clientside = window.dash_clientside || {};

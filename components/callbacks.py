@@ -52,7 +52,7 @@ from .layout import (
     rate_bounds,
     vehicle_bounds,
 )
-from .live import live_model
+from .live import figures_key, live_model
 from .results import full_car_results
 from .tables import baseline_summary, derived_quantities, design_status, full_car_modes_table
 
@@ -204,7 +204,9 @@ def update_plots(
         return not_applied(str(error))
     try:
         results = full_car_results(design, view.f_min_hz, view.f_max_hz)
-        live = live_model(design, view, comparison_curves(view, baseline, overlays))
+        live = live_model(
+            design, view, comparison_curves(view, baseline, overlays), figures_key(view, baseline, overlays)
+        )
         if live is not None and _vehicle_moved_alone() and _same_labels(view, design, previous):
             unchanged = [no_update] * len(FIGURE_GROUPS)
             return {
@@ -259,12 +261,12 @@ clientside_callback(
     Output(ids.DESIGN, "data", allow_duplicate=True),
     Output(ids.DESIGN_STATUS, "children", allow_duplicate=True),
     Output(ids.DESIGN_STATUS, "className", allow_duplicate=True),
-    Output(ids.SERVER_DRAW, "data"),
     _control(ids.RATE, "value"),
     Input(ids.LIVE_MODEL, "data"),
     _control(ids.RATE, "id", State),
     _control(ids.VEHICLE, "value", State),
     _control(ids.VEHICLE, "id", State),
+    State(ids.SERVER_DRAW, "id"),  # where it hands a move over: set_props, not an output (a loop)
     prevent_initial_call=True,
 )
 

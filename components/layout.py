@@ -13,7 +13,7 @@ from . import ids
 from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds
 from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
-from .live import live_model
+from .live import figures_key, live_model
 from .results import full_car_results, quarter_car_results
 from .road_view import road_tab
 from .tables import derived_quantities, design_status, full_car_modes_table, modes_table
@@ -398,7 +398,7 @@ def serve_layout() -> html.Div:
             dcc.Location(id=ids.URL, refresh=False),
             dcc.Store(id=ids.DESIGN, data=design.to_dict()),
             dcc.Store(id=ids.DRAWN_DESIGN, data=design.to_dict()),
-            dcc.Store(id=ids.LIVE_MODEL, data=live_model(design, view, [])),
+            dcc.Store(id=ids.LIVE_MODEL, data=live_model(design, view, [], figures_key(view))),
             dcc.Store(id=ids.SERVER_DRAW, data=None),
             dcc.Store(id=ids.BASELINE, data=None),
             dcc.Store(id=ids.PENDING_DESIGN, data=None),

@@ -13,7 +13,10 @@ server instead, which redraws whole figures (`update_plots`).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
+import hashlib
+import json
 import math
 
 import numpy as np
@@ -124,10 +127,19 @@ def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]
     return {"traces": traces, "axes": axes}
 
 
-def live_model(design: Design, view: View, others: list[Curves]) -> dict | None:
+def figures_key(view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()) -> str:
+    """What whole figures were drawn for besides the current design (the view, the baseline and
+    the overlays), as a short key: the page draws a vehicle move from a model whose figures
+    the server did not draw only onto figures of the same key."""
+    drawn_for = [dataclasses.asdict(view), baseline.to_dict() if baseline else None, list(overlays)]
+    return hashlib.sha256(json.dumps(drawn_for, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def live_model(design: Design, view: View, others: list[Curves], key: str) -> dict | None:
     """The page's recipe for redrawing the figures `full_car_figures(design, view, ...)` drew,
-    whose baseline and overlays have the curves `others`; None when the page cannot redraw
-    them (the design drawn has no response, being unstable), so every move goes to the server."""
+    whose baseline and overlays have the curves `others`, and whose `figures_key` is `key`;
+    None when the page cannot redraw them (the design drawn has no response, being unstable),
+    so every move goes to the server."""
     results = full_car_results(design, view.f_min_hz, view.f_max_hz)
     current = full_car_curves(results)
     if current.response is None:
@@ -148,7 +160,8 @@ def live_model(design: Design, view: View, others: list[Curves]) -> dict | None:
         "scale": view.scale,
         "figures": {group: _figure_recipe(group, view, current, others) for group in FIGURE_GROUPS},
         "stable_status": {"text": text, "class_name": class_name},
+        "figures_key": key,
         "figures_drawn": True,
         # False: the server did not draw these figures for this design (a vehicle move that
-        # keeps every label); the page draws them from this model.
+        # keeps every label); the page draws them from this model onto figures of the same key.
     }

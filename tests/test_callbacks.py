@@ -43,7 +43,7 @@ from components.design import (
 )
 from components.figures import FIGURE_GROUPS, figure_spec, trace_specs
 from components.layout import comparison_curves
-from components.live import live_model
+from components.live import figures_key, live_model
 from components.payload import BadRequestPayload
 from components.results import full_car_results
 
@@ -524,7 +524,8 @@ def test_a_redraw_sends_the_live_model_of_the_figures_drawn():
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
     result = with_trigger([f"{ids.SHOW_PHASE}.value"], cb.update_plots, *args)
     others = comparison_curves(view, SEDAN, ("sedan_warp_damped",))
-    assert result["live"] == live_model(SKYHOOK, view, others)
+    key = figures_key(view, SEDAN, ("sedan_warp_damped",))
+    assert result["live"] == live_model(SKYHOOK, view, others, key)
     assert design_from_dict(result["live"]["design"]) == SKYHOOK
     for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
         recipe = result["live"]["figures"][group]
@@ -556,7 +557,8 @@ def test_a_vehicle_move_that_keeps_the_labels_sends_the_live_model_alone():
     assert all(figure is no_update for figure in result["figures"])
     assert result["design"] is no_update and result["status"] is no_update
     others = comparison_curves(view, SEDAN)
-    assert result["live"] == {**live_model(heavier, view, others), "figures_drawn": False}
+    expected = live_model(heavier, view, others, figures_key(view, SEDAN))
+    assert result["live"] == {**expected, "figures_drawn": False}
 
 
 def test_a_vehicle_move_that_changes_a_label_redraws_whole_figures():

@@ -20,7 +20,7 @@ import vehicle_model as vm
 from components import ids
 from components.design import DEFAULT_DESIGN, Design, View, design_to_query
 from components.layout import comparison_curves, full_car_figures
-from components.live import live_model
+from components.live import figures_key, live_model
 from components.results import full_car_results
 
 pytestmark = pytest.mark.browser
@@ -83,7 +83,8 @@ def rates_of(design: Design) -> dict:
 
 def model_of(design: Design, view: View, baseline: Design | None = None) -> dict:
     """The live model as the page receives it (through JSON)."""
-    return json.loads(json.dumps(live_model(design, view, comparison_curves(view, baseline))))
+    key = figures_key(view, baseline)
+    return json.loads(json.dumps(live_model(design, view, comparison_curves(view, baseline), key)))
 
 
 # --- the numerical pieces -------------------------------------------------------------------
@@ -344,14 +345,21 @@ def updates_posted(page) -> list[str]:
     return posted
 
 
-def body_heave(page) -> tuple[np.ndarray, np.ndarray]:
+def body_trace(page, index: int) -> tuple[np.ndarray, np.ndarray]:
+    """(x, y) of trace `index` of the body figure as drawn; empty if it is not drawn."""
     trace = page.driver.execute_script(
         "const el = document.getElementById(arguments[0]); const gd = el && el.querySelector('.js-plotly-plot');"
-        "if (!gd || !gd._fullData) return {x: [], y: []};"
-        "return {x: Array.from(gd._fullData[0].x || []), y: Array.from(gd._fullData[0].y || [])};",
+        "const t = gd && gd._fullData && gd._fullData[arguments[1]];"
+        "return t ? {x: Array.from(t.x || []), y: Array.from(t.y || [])} : {x: [], y: []};",
         json.dumps(ids.figure("body"), sort_keys=True, separators=(",", ":")),
+        index,
     )
     return as_float(trace["x"]), as_float(trace["y"])
+
+
+def body_heave(page) -> tuple[np.ndarray, np.ndarray]:
+    """The body figure's first trace: body heave (due to road heave in the default view)."""
+    return body_trace(page, 0)
 
 
 def status(page) -> str:
@@ -490,4 +498,51 @@ def test_a_vehicle_move_onto_figures_the_server_kept_is_drawn_whole(page):
     slider_handle(page, "cg_to_rear", ids.VEHICLE).send_keys(Keys.END)
     until(lambda: status(page) == "Design is stable.", TIMEOUT, msg="the design did not come back")
     until(lambda: "road roll" in body_title(page), TIMEOUT, msg="the figures still show the old view")
+    assert page.get_logs() == []
+
+
+DELAY_ANSWERS = """
+const [changed, delayMs] = arguments;
+const fetch0 = window.fetch;
+window.fetch = function(resource, init) {
+    const body = init && typeof init.body === 'string' ? init.body : '';
+    const slow = body && JSON.parse(body).changedPropIds.some(p => p.startsWith(changed));
+    const answer = fetch0.apply(this, arguments);
+    return slow ? answer.then(r => new Promise(resolve => setTimeout(() => resolve(r), delayMs))) : answer;
+};
+"""
+"""Hold back the answers to requests set off by a prop id starting with arguments[0], as a slow
+network would: the renderer then drops an answer that a newer request overtakes."""
+
+
+def test_a_vehicle_move_overtaking_a_redraw_in_flight_ends_with_the_servers_figures(page):
+    """A view change whose whole figures are still on their way, overtaken by a vehicle move:
+    the renderer drops the older answer, so the figures shown are still of the old view and
+    the vehicle move's model (of the new view) must not be drawn onto them. Then two vehicle
+    moves in quick succession, the first answer held back: the second is not lost."""
+    open_page(page)
+    page.driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")
+    page.driver.execute_script(DELAY_ANSWERS, ids.INPUT_MODE, 1500)
+    page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='roll']]").click()
+    mass = slider_handle(page, "sprung_mass", ids.VEHICLE)
+    mass.send_keys(Keys.ARROW_RIGHT)
+    until(lambda: "road roll" in body_title(page), TIMEOUT, msg="the figures still show the old view")
+    until(lambda: status(page) == "Design is stable.", TIMEOUT)
+
+    page.driver.execute_script(DELAY_ANSWERS, '{"name":"sprung_mass"', 800)
+    mass.send_keys(Keys.ARROW_RIGHT)
+    mass.send_keys(Keys.ARROW_RIGHT)
+    final = float(mass.get_attribute("aria-valuenow"))
+    vehicle = dataclasses.replace(SEDAN.vehicle, sprung_mass=final)
+    design = Design(vehicle, SEDAN.rates)
+
+    def shows_final() -> bool:
+        x, y = body_trace(page, 2)  # body roll due to road roll
+        if x.size == 0:
+            return False
+        expected = np.abs(vm.frequency_response(vehicle, design.suspension, x)["body_roll", "roll"])
+        return bool(np.allclose(y, expected, rtol=1e-9))
+
+    until(shows_final, TIMEOUT, msg="the last vehicle move was not drawn")
+    assert "road roll" in body_title(page)
     assert page.get_logs() == []
