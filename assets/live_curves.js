@@ -511,20 +511,15 @@
 
     var DRAW_MEASURE = 'live-curves draw';
 
-    // What the figures shown were drawn for (view, baseline, overlays): the figures_key of the
-    // last model that came with whole figures. The server keeps the figures when it cannot
-    // draw, and the renderer drops an answer overtaken by a newer request, so a model of a
-    // vehicle move alone (figures_drawn false) may describe other figures than those shown.
-    var drawnFiguresKey = null;
-
     /* The page's callback (components/callbacks.py). Inputs: the rate sliders' values and the
-       live model; states: the sliders' ids, the vehicle's values and ids, and the id of the
-       store that hands a move to the server. Outputs: each figure, then each figure's animate
-       flag, the design store, and the status line's text and class. */
-    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId) {
+       live model; states: the sliders' ids, the vehicle's values and ids, the id of the store
+       that hands a move to the server, and the figures_key of the whole figures shown.
+       Outputs: each figure, then each figure's animate flag, the design store, and the status
+       line's text and class. */
+    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey) {
         var started = performance.now();
         try {
-            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId);
+            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey);
         } finally {
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
@@ -533,7 +528,7 @@
         }
     }
 
-    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId) {
+    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey) {
         var clientside = window.dash_clientside, none = clientside.no_update;
         var context = clientside.callback_context;
         var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
@@ -548,14 +543,16 @@
             setTimeout(function () { clientside.set_props(serverDrawId, {data: asked}); }, 0);
             return nothing;
         };
-        if (model && model.figures_drawn) { drawnFiguresKey = model.figures_key; }
         // Set off by a new live model: the server drew whole figures (or could not draw), and
         // there is nothing to do unless the rates moved on meanwhile (a vehicle that moved on
         // has the server called anyway). Or the server sent the model of a vehicle move
         // alone, which the page draws, or hands back to be drawn whole.
         var mayHandOver = bySlider || (model && !model.figures_drawn);
         if (!model) { return bySlider ? toServer('no live model of the figures shown') : nothing; }
-        if (!model.figures_drawn && model.figures_key !== drawnFiguresKey) {
+        // The server keeps the figures when it cannot draw, and the renderer drops an answer
+        // that a newer request overtakes: a model of a vehicle move alone may describe other
+        // figures than those shown (whose key comes with them).
+        if (!model.figures_drawn && model.figures_key !== drawnKey) {
             return toServer('the figures shown were drawn for another view, baseline or overlays');
         }
         if (!sameValues(named(vehicleIds, vehicleValues), model.design.vehicle)) {

@@ -140,6 +140,7 @@ def _overlays(names) -> tuple[str, ...]:
         "status": Output(ids.DESIGN_STATUS, "children"),
         "status_class": Output(ids.DESIGN_STATUS, "className"),
         "live": Output(ids.LIVE_MODEL, "data"),
+        "figures_key": Output(ids.DRAWN_FIGURES, "data"),
     },
     inputs=[
         _control(ids.VEHICLE, "value"),
@@ -195,6 +196,7 @@ def update_plots(
             "status": f"Not applied: {message}",
             "status_class": "status error",
             "live": None,
+            "figures_key": no_update,  # the figures stay, and so does what they were drawn for
         }
 
     try:
@@ -204,9 +206,8 @@ def update_plots(
         return not_applied(str(error))
     try:
         results = full_car_results(design, view.f_min_hz, view.f_max_hz)
-        live = live_model(
-            design, view, comparison_curves(view, baseline, overlays), figures_key(view, baseline, overlays)
-        )
+        key = figures_key(view, baseline, overlays)
+        live = live_model(design, view, comparison_curves(view, baseline, overlays), key)
         if live is not None and _vehicle_moved_alone() and _same_labels(view, design, previous):
             unchanged = [no_update] * len(FIGURE_GROUPS)
             return {
@@ -216,6 +217,7 @@ def update_plots(
                 "status": no_update,
                 "status_class": no_update,
                 "live": {**live, "figures_drawn": False},
+                "figures_key": no_update,
             }
         built = full_car_figures(design, view, baseline, overlays)
     except ANALYSIS_ERRORS as error:
@@ -228,6 +230,7 @@ def update_plots(
         "status": status,
         "status_class": status_class,
         "live": live,
+        "figures_key": key,  # with the figures: an answer the renderer drops leaves the old key
     }
 
 
@@ -267,6 +270,7 @@ clientside_callback(
     _control(ids.VEHICLE, "value", State),
     _control(ids.VEHICLE, "id", State),
     State(ids.SERVER_DRAW, "id"),  # where it hands a move over: set_props, not an output (a loop)
+    State(ids.DRAWN_FIGURES, "data"),
     prevent_initial_call=True,
 )
 

@@ -400,6 +400,7 @@ def serve_layout() -> html.Div:
             dcc.Store(id=ids.DRAWN_DESIGN, data=design.to_dict()),
             dcc.Store(id=ids.LIVE_MODEL, data=live_model(design, view, [], figures_key(view))),
             dcc.Store(id=ids.SERVER_DRAW, data=None),
+            dcc.Store(id=ids.DRAWN_FIGURES, data=figures_key(view)),
             dcc.Store(id=ids.BASELINE, data=None),
             dcc.Store(id=ids.PENDING_DESIGN, data=None),
             dcc.Store(id=ids.URL_APPLIED, data=False),

@@ -526,6 +526,7 @@ def test_a_redraw_sends_the_live_model_of_the_figures_drawn():
     others = comparison_curves(view, SEDAN, ("sedan_warp_damped",))
     key = figures_key(view, SEDAN, ("sedan_warp_damped",))
     assert result["live"] == live_model(SKYHOOK, view, others, key)
+    assert result["figures_key"] == key, "what the figures were drawn for comes with them"
     assert design_from_dict(result["live"]["design"]) == SKYHOOK
     for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
         recipe = result["live"]["figures"][group]
@@ -559,6 +560,7 @@ def test_a_vehicle_move_that_keeps_the_labels_sends_the_live_model_alone():
     others = comparison_curves(view, SEDAN)
     expected = live_model(heavier, view, others, figures_key(view, SEDAN))
     assert result["live"] == {**expected, "figures_drawn": False}
+    assert result["figures_key"] is no_update, "the figures shown stay those drawn"
 
 
 def test_a_vehicle_move_that_changes_a_label_redraws_whole_figures():
@@ -591,6 +593,7 @@ def test_update_plots_reports_a_design_it_cannot_build():
     assert all(figure is no_update for figure in result["figures"])
     assert result["design"] is no_update, "the design store keeps the last good design"
     assert result["live"] is None, "the page draws no move from figures that no longer match the controls"
+    assert result["figures_key"] is no_update
 
 
 def readouts(design: Design, baseline: Design | None = None) -> dict:
