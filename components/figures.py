@@ -191,6 +191,15 @@ def full_car_curves(results: DesignResults) -> Curves:
     return Curves(results.response, results.static_loads_n, results.stability.message)
 
 
+def trace_divisor(trace: TraceSpec, curves: Curves) -> float:
+    """What a trace's response is divided by: its tire's static load [N] on a panel of loads per
+    static load, otherwise 1."""
+    if not trace.panel.per_static_load:
+        return 1.0
+    corner = int(trace.channel.output.rsplit("_", 1)[1]) - 1
+    return float(curves.static_loads_n[corner])
+
+
 def _channel_values(trace: TraceSpec, curves: Curves, view: View) -> tuple[np.ndarray, np.ndarray]:
     """(freq_hz, y) of one trace, in the view's scale; empty for an unstable design."""
     response = curves.response
@@ -201,8 +210,7 @@ def _channel_values(trace: TraceSpec, curves: Curves, view: View) -> tuple[np.nd
     if trace.quantity == "phase":
         return response.freq_hz, np.where(negligible, np.nan, vm.phase_deg(values))
     if trace.panel.per_static_load:
-        corner = int(trace.channel.output.rsplit("_", 1)[1]) - 1
-        values = values / curves.static_loads_n[corner]
+        values = values / trace_divisor(trace, curves)
     magnitude = np.abs(values)
     shown = vm.magnitude_db(magnitude) if view.scale == "db" else magnitude
     return response.freq_hz, np.where(negligible, np.nan, shown)

@@ -35,6 +35,7 @@ from .figures import (
     full_car_curves,
     is_exact_zero,
     trace_axis,
+    trace_divisor,
     trace_specs,
 )
 from .results import BASE_POINTS, POINTS_PER_PEAK, full_car_results
@@ -90,10 +91,7 @@ semi-definite, a little more strictly than the library does, so that whatever it
 server accepts."""
 
 COUPLED_BLOCKS = {
-    kind: [
-        [f"heave_{kind}", f"pitch_{kind}", f"heave_pitch_{kind}"],
-        [f"roll_{kind}", f"warp_{kind}", f"roll_warp_{kind}"],
-    ]
+    kind: [[a, b, coupling] for coupling, (a, b) in vm.COUPLED_RATES.items() if coupling.endswith(f"_{kind}")]
     for kind in ("stiffness", "damping")
 }
 """The 2x2 blocks of the modal matrices: (rate, rate, the coupling rate between them)."""
@@ -105,15 +103,12 @@ def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]
     traces = []
     for trace in trace_specs(spec, view):
         output, input_ = response.channel_index(trace.channel.output, trace.channel.input)
-        divisor = 1.0
-        if trace.panel.per_static_load:
-            divisor = float(current.static_loads_n[int(trace.channel.output.rsplit("_", 1)[1]) - 1])
         traces.append(
             {
                 "output": output,
                 "input": input_,
                 "quantity": trace.quantity,
-                "divisor": divisor,
+                "divisor": trace_divisor(trace, current),
                 "axis": trace_axis(trace, spec),
                 "exact_zero": is_exact_zero(current, trace.channel),
             }

@@ -67,7 +67,14 @@ from .road import (
     isotropic_coherence,
 )
 from .stability import Stability, UnstableDesignError
-from .suspension import ConventionalSuspension, CornerMatrices, ModalRates, Suspension, modal_rate_matrices
+from .suspension import (
+    COUPLED_RATES,
+    ConventionalSuspension,
+    CornerMatrices,
+    ModalRates,
+    Suspension,
+    modal_rate_matrices,
+)
 from .tradeoff import TradeoffSweep, tradeoff_sweep
 
 __all__ = [
@@ -75,6 +82,7 @@ __all__ = [
     "COMFORT_REACTIONS",
     "CORNER_COMPRESSION_NAMES",
     "CORNER_NAMES",
+    "COUPLED_RATES",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
     "MODAL_NAMES",

@@ -280,10 +280,7 @@ class ModalRates:
         """The largest magnitude each coupling rate may have, the geometric mean of the two
         rates it couples (a design at or beyond it is not positive definite)."""
         return {
-            "heave_pitch_stiffness": float(np.sqrt(self.heave_stiffness * self.pitch_stiffness)),
-            "roll_warp_stiffness": float(np.sqrt(self.roll_stiffness * self.warp_stiffness)),
-            "heave_pitch_damping": float(np.sqrt(self.heave_damping * self.pitch_damping)),
-            "roll_warp_damping": float(np.sqrt(self.roll_damping * self.warp_damping)),
+            coupling: float(np.sqrt(getattr(self, a) * getattr(self, b))) for coupling, (a, b) in COUPLED_RATES.items()
         }
 
     def to_suspension(self) -> Suspension:
@@ -310,3 +307,10 @@ def modal_rate_matrices(rates: Mapping[str, float]) -> tuple[np.ndarray, np.ndar
 
 
 MODAL_RATE_FIELDS: tuple[str, ...] = tuple(field.name for field in dataclasses.fields(ModalRates))
+
+COUPLED_RATES: dict[str, tuple[str, str]] = {
+    f"{a}_{b}_{kind}": (f"{a}_{kind}", f"{b}_{kind}")
+    for kind in ("stiffness", "damping")
+    for a, b in (("heave", "pitch"), ("roll", "warp"))
+}
+"""Each coupling rate of `ModalRates` and the two rates whose 2x2 block it couples."""
