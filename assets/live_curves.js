@@ -573,6 +573,7 @@
     window.dash_clientside = window.dash_clientside || {};
     window.dash_clientside.liveCurves = {draw: draw};
 
+    // The pieces tests/test_live_curves.py checks against numpy and the library.
     window.rideLab = {
         solveComplex: solveComplex,
         eigenvalues: eigenvalues,
@@ -581,11 +582,7 @@
         resonanceGrid: resonanceGrid,
         frequencyResponse: frequencyResponse,
         unwrap: unwrap,
-        traceValues: traceValues,
-        yRanges: yRanges,
         rateProblem: rateProblem,
         designPatches: designPatches,
-        named: named,
-        sameValues: sameValues,
     };
 }());

@@ -39,6 +39,13 @@ def coupled(design: Design, fraction: float) -> Design:
     return Design(design.vehicle, dataclasses.replace(design.rates, **{k: fraction * v for k, v in limits.items()}))
 
 
+FORE_AFT_SYMMETRIC = Design(
+    dataclasses.replace(SEDAN.vehicle, cg_to_front=1.3, cg_to_rear=1.3, unsprung_mass_rear=40.0, tire_rate_rear=200e3),
+    dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0, heave_pitch_damping=0.0),
+)
+"""A car symmetric fore and aft, uncoupled: pitch and fore/aft transfer due to road heave are
+exactly zero."""
+
 DESIGNS = {
     "sedan": SEDAN,
     "skyhook": SKYHOOK,
@@ -85,6 +92,11 @@ def model_of(design: Design, view: View, baseline: Design | None = None) -> dict
     """The live model as the page receives it (through JSON)."""
     key = figures_key(view, baseline)
     return json.loads(json.dumps(live_model(design, view, comparison_curves(view, baseline), key)))
+
+
+def design_patches(page, model: dict, rates: dict) -> dict:
+    """The page's patches of the figures of `model` for `rates`, or {problem}."""
+    return js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, rates)
 
 
 # --- the numerical pieces -------------------------------------------------------------------
@@ -193,7 +205,7 @@ def test_patches_show_what_the_server_would_draw(page, view_name):
     view = VIEWS[view_name]
     moved = coupled(SKYHOOK, 0.5)
     model = model_of(SEDAN, view, baseline=SKYHOOK)
-    result = js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, rates_of(moved))
+    result = design_patches(page, model, rates_of(moved))
     assert "problem" not in result, result.get("problem")
     server = full_car_figures(moved, view, baseline=SKYHOOK)
     for group, patch in result["patches"].items():
@@ -233,26 +245,15 @@ def test_the_page_hands_over_what_it_cannot_draw_as_the_server_would(page):
             "heave_stiffness": 3e9,
             "roll_warp_stiffness": SEDAN.rates.coupling_limits()["roll_warp_stiffness"] - 0.0015,
         },
-        # a car symmetric fore/aft whose pitch due to heave is exactly zero: coupling it
-        # changes a legend name ("≡ 0"), which only a whole figure redraws
     }
     for name, rates in cases.items():
-        result = js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, rates)
-        assert result.get("problem"), name
+        assert design_patches(page, model, rates).get("problem"), name
     with pytest.raises(ValueError, match="smallest eigenvalue"):
         vm.ModalRates(**cases["roll-warp coupling within round-off of a stiff heave"])
-    symmetric_vehicle = dataclasses.replace(
-        SEDAN.vehicle, cg_to_front=1.3, cg_to_rear=1.3, unsprung_mass_rear=40.0, tire_rate_rear=200e3
-    )
-    uncoupled = Design(symmetric_vehicle, dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0))
-    uncoupled = Design(symmetric_vehicle, dataclasses.replace(uncoupled.rates, heave_pitch_damping=0.0))
-    now_coupled = dataclasses.replace(uncoupled.rates, heave_pitch_stiffness=20e3)
-    result = js(
-        page,
-        "return lab.designPatches(arguments[0], arguments[1]);",
-        model_of(uncoupled, View()),
-        dataclasses.asdict(now_coupled),
-    )
+    # Coupling the car symmetric fore/aft makes pitch due to heave no longer exactly zero: a
+    # legend name ("≡ 0") changes, which only a whole figure redraws.
+    now_coupled = {**rates_of(FORE_AFT_SYMMETRIC), "heave_pitch_stiffness": 20e3}
+    result = design_patches(page, model_of(FORE_AFT_SYMMETRIC, View()), now_coupled)
     assert "exactly zero" in result["problem"]
 
 
@@ -260,18 +261,12 @@ def test_a_symmetric_car_keeps_its_exact_zeros_through_the_page(page):
     """Pitch and fore/aft transfer due to road heave are exactly zero on a car symmetric fore
     and aft: summed from the rate terms in the page they must stay round-off over a wide band,
     or every move would be handed to the server for a legend that does not change."""
-    symmetric = Design(
-        dataclasses.replace(
-            SEDAN.vehicle, cg_to_front=1.3, cg_to_rear=1.3, unsprung_mass_rear=40.0, tire_rate_rear=200e3
-        ),
-        dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0, heave_pitch_damping=0.0),
-    )
     view = View(f_min_hz=0.01, f_max_hz=1000.0)
-    model = model_of(symmetric, view)
+    model = model_of(FORE_AFT_SYMMETRIC, view)
     assert model["figures"]["transfer"]["traces"][0]["exact_zero"]
+    rates = rates_of(FORE_AFT_SYMMETRIC)
     for name, factor in (("heave_stiffness", 1.3), ("pitch_damping", 0.5), ("roll_warp_stiffness", 0.0)):
-        moved = {**dataclasses.asdict(symmetric.rates), name: getattr(symmetric.rates, name) * factor}
-        result = js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, moved)
+        result = design_patches(page, model, {**rates, name: rates[name] * factor})
         assert "problem" not in result, (name, result.get("problem"))
 
 
@@ -333,6 +328,15 @@ def open_page(page, query: str = "") -> None:
     loaded = "return !!document.querySelector('[role=slider]') && !!document.querySelector('.js-plotly-plot');"
     until(lambda: page.driver.execute_script(loaded), TIMEOUT, msg="the page did not load")
     until(lambda: "?v=" in (page.driver.execute_script(SHARE_LINK) or ""), TIMEOUT, msg="the link was not written")
+
+
+def open_sections(page) -> None:
+    """Open the collapsed control sections (the vehicle's), so that their sliders take keys."""
+    page.driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")
+
+
+def choose_input_mode(page, mode: str) -> None:
+    page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='{mode}']]").click()
 
 
 def updates_posted(page) -> list[str]:
@@ -446,7 +450,7 @@ def test_a_view_changed_while_the_design_is_refused_is_drawn_once_it_is_not(page
     slider_handle(page, "heave_pitch_stiffness").send_keys(Keys.END)
     slider_handle(page, "heave_stiffness").send_keys(Keys.HOME)
     until(lambda: status(page).startswith("Not applied: "), TIMEOUT, msg="the design was not refused")
-    page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='roll']]").click()
+    choose_input_mode(page, "roll")
     until(lambda: "road roll" not in body_title(page) and status(page).startswith("Not applied"), TIMEOUT)
     type_value(page, "heave_stiffness", held)
     until(lambda: status(page) == "Design is stable.", TIMEOUT, msg="the design did not come back")
@@ -458,7 +462,7 @@ def test_a_vehicle_move_is_drawn_by_the_page_from_the_servers_model(page):
     """A vehicle slider's move asks the server for the new vehicle's live model only (the
     labels stay), and the page draws the curves from it: the library's for the new car."""
     open_page(page)
-    page.driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")
+    open_sections(page)
     page.driver.execute_script(RECORD_UPDATES)
     before = body_heave(page)
     handle = slider_handle(page, "sprung_mass", ids.VEHICLE)
@@ -486,14 +490,14 @@ def test_a_vehicle_move_onto_figures_the_server_kept_is_drawn_whole(page):
     keeps every label, but the page must not patch those figures from the new view's model:
     it hands the move back, and the server draws the new view."""
     open_page(page)
-    page.driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")
+    open_sections(page)
     slider_handle(page, "driver_x", ids.VEHICLE).send_keys(Keys.END)  # the seat forward, 1.5 m
     slider_handle(page, "cg_to_front", ids.VEHICLE).send_keys(Keys.HOME)
     until(lambda: status(page) == "Design is stable.", TIMEOUT)
     slider_handle(page, "cg_to_rear", ids.VEHICLE).send_keys(Keys.HOME)  # wheelbase 1.2 m: no seat at 1.5 m
     until(lambda: status(page).startswith("Not applied: "), TIMEOUT, msg="the seat off the car was not refused")
     assert "driver_x" in status(page)
-    page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='roll']]").click()
+    choose_input_mode(page, "roll")
     until(lambda: "road roll" not in body_title(page) and status(page).startswith("Not applied"), TIMEOUT)
     slider_handle(page, "cg_to_rear", ids.VEHICLE).send_keys(Keys.END)
     until(lambda: status(page) == "Design is stable.", TIMEOUT, msg="the design did not come back")
@@ -521,9 +525,9 @@ def test_a_vehicle_move_overtaking_a_redraw_in_flight_ends_with_the_servers_figu
     the vehicle move's model (of the new view) must not be drawn onto them. Then two vehicle
     moves in quick succession, the first answer held back: the second is not lost."""
     open_page(page)
-    page.driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")
+    open_sections(page)
     page.driver.execute_script(DELAY_ANSWERS, ids.INPUT_MODE, 1500)
-    page.driver.find_element("xpath", f"//*[@id='{ids.INPUT_MODE}']//label[.//input[@value='roll']]").click()
+    choose_input_mode(page, "roll")
     mass = slider_handle(page, "sprung_mass", ids.VEHICLE)
     mass.send_keys(Keys.ARROW_RIGHT)
     until(lambda: "road roll" in body_title(page), TIMEOUT, msg="the figures still show the old view")
