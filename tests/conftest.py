@@ -8,6 +8,7 @@ the browser must make no background requests and keep its profile out of the hom
 import atexit
 import os
 import shutil
+import socket
 import sys
 import tempfile
 from pathlib import Path
@@ -96,5 +97,12 @@ def dash_duo(request, tmp_path_factory):
             percy_run=False,
         ) as duo,
     ):
-        duo.start_server(app)
+        duo.start_server(app, port=free_port())
         yield duo
+
+
+def free_port() -> int:
+    """A loopback port nobody listens on, so that several checkouts can run their browser tests at once."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
