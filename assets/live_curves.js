@@ -574,7 +574,7 @@
     window.dash_clientside.liveCurves = {draw: draw};
 
     // The pieces tests/test_live_curves.py checks against numpy and the library.
-    window.rideLab = {
+    window.rideLab = Object.assign(window.rideLab || {}, {
         solveComplex: solveComplex,
         eigenvalues: eigenvalues,
         systemMatrices: systemMatrices,
@@ -584,5 +584,5 @@
         unwrap: unwrap,
         rateProblem: rateProblem,
         designPatches: designPatches,
-    };
+    });
 }());

@@ -26,45 +26,90 @@ def nice_step(span: float) -> float:
     return 10 * power
 
 
+def slider_step(spec: vm.ParameterSpec) -> float:
+    """The step of the slider of `spec`: the same for the whole life of the page."""
+    return nice_step(spec.slider_max - spec.slider_min)
+
+
+def on_grid(value: float, step: float, rounding=math.floor) -> float:
+    """`value` moved to a whole number of `step`s (down by default, up with `math.ceil`), so that
+    a slider whose ends lie on the grid of its step stops at zero and at round numbers."""
+    return rounding(value / step) * step
+
+
 def slider_bounds(
     spec: vm.ParameterSpec, value: float, reach: tuple[float, float] | None = None
 ) -> tuple[float, float]:
     """The slider's range: `reach` (by default the spec's slider range), widened to include
-    `value` (a loaded design may lie outside)."""
+    `value` (a loaded or typed value may lie outside). A widened end lies on the step's grid,
+    so the positions a drag visits stay round numbers."""
     low, high = reach if reach is not None else (spec.slider_min, spec.slider_max)
-    return min(low, value), max(high, value)
+    step = slider_step(spec)
+    if value < low:
+        low = on_grid(value, step)
+        low = low if allowed(spec, low) else value
+    if value > high:
+        high = on_grid(value, step, math.ceil)
+        high = high if allowed(spec, high) else value
+    return low, high
 
 
-def coupling_bounds(limit: float) -> tuple[float, float]:
-    """Slider range of a coupling rate: strictly inside +/- the geometric mean of the rates it
-    couples, so that no slider position is a design that is not positive (semi-)definite."""
+def allowed(spec: vm.ParameterSpec, value: float) -> bool:
+    """Whether `value` lies in the physical range of `spec` (the library's own check)."""
+    above_low = value >= spec.low if spec.low_inclusive else value > spec.low
+    return above_low and value <= spec.high
+
+
+def coupling_bounds(limit: float, step: float | None = None) -> tuple[float, float]:
+    """Range of a coupling rate: strictly inside +/- the geometric mean of the rates it couples,
+    so that no position is a design that is not positive (semi-)definite; for a slider, on the
+    grid of its `step`, so that zero and round values are positions of it."""
     reach = 0.995 * limit
+    if step is not None and on_grid(reach, step) > 0:  # a limit under one step keeps its own end
+        reach = on_grid(reach, step)
     return -reach, reach
 
 
 def parameter_row(
     kind: str, spec: vm.ParameterSpec, value: float, bounds: tuple[float, float] | None = None
 ) -> html.Div:
-    """A labelled slider with its unit and a number box, for field `spec.name`."""
+    """A labelled slider with its unit, a number box and the line that explains a refused entry,
+    for field `spec.name`. The slider holds the value the model uses; the box shows it and takes
+    typed values, applied exactly when confirmed (components/number_boxes.py)."""
     low, high = bounds if bounds is not None else slider_bounds(spec, value)
-    control_id = ids.control(kind, spec.name)
     return html.Div(
         className="param-row",
         title=spec.description or None,
         children=[
             # One component for label and unit (the unit drawn from data-unit by the style sheet).
             html.Div(spec.label, className="param-label", **{"data-unit": f"[{spec.unit}]"}),
-            dcc.Slider(
-                id=control_id,
-                min=low,
-                max=high,
-                step=nice_step(spec.slider_max - spec.slider_min),
-                value=value,
-                marks=None,
-                updatemode="drag",
-                allow_direct_input=True,
-                className="param-slider",
+            html.Div(
+                className="param-inputs",
+                children=[
+                    dcc.Slider(
+                        id=ids.control(kind, spec.name),
+                        min=low,
+                        max=high,
+                        step=slider_step(spec),
+                        value=value,
+                        marks=None,
+                        updatemode="drag",
+                        # The slider's own box applies only values on its steps, inside its range.
+                        allow_direct_input=False,
+                        className="param-slider",
+                    ),
+                    dcc.Input(
+                        id=ids.box(kind, spec.name),
+                        type="text",
+                        inputMode="decimal",
+                        value="",  # filled from the slider (number_boxes.py), in one format
+                        debounce=False,  # the value is read when Enter or leaving the box confirms it
+                        autoComplete="off",
+                        className="param-box",
+                    ),
+                ],
             ),
+            html.Div(id=ids.box_message(kind, spec.name), className="box-message"),
         ],
     )
 

@@ -11,12 +11,27 @@ RATE = "rate"  # vehicle_model.ModalRates fields
 VEHICLE = "vehicle"  # vehicle_model.Vehicle fields
 CONVENTIONAL = "conventional"  # vehicle_model.ConventionalSuspension fields
 QUARTER = "quarter"  # vehicle_model.QuarterCar fields
+ROAD = "road"  # the road view's number controls (components/road_view.py ROAD_SPECS)
 FIGURE = "figure"  # full-car Bode figures, by group name
 
 
 def control(kind: str, name: str) -> dict[str, str]:
     """The id of the control for field `name` of parameter kind `kind`."""
     return {"type": kind, "name": name}
+
+
+def box(kind: str, name: str) -> dict[str, str]:
+    """The number box beside the slider of field `name` of kind `kind`: what a person types."""
+    return {"type": box_type(kind), "name": name}
+
+
+def box_type(kind: str) -> str:
+    return f"{kind}-box"
+
+
+def box_message(kind: str, name: str) -> dict[str, str]:
+    """Where a typed value that cannot be applied is explained, under its box."""
+    return {"type": f"{kind}-box-message", "name": name}
 
 
 def figure(group: str) -> dict[str, str]:
@@ -82,7 +97,6 @@ QUARTER_OVERLAYS = "quarter-overlays"
 
 # Road and comfort view
 ROAD_CLASS = "road-class"
-ROAD_SPEED = "road-speed-kmh"
 ROAD_COHERENCE = "road-coherence"
 ROAD_SCORECARD = "road-scorecard"
 ROAD_SPECTRA = "road-spectra-figure"

@@ -10,7 +10,7 @@ from dash import dcc, html
 import vehicle_model as vm
 
 from . import ids
-from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds
+from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds, slider_step
 from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
 from .live import figures_key, live_model
@@ -52,7 +52,9 @@ def rate_bounds(rates: vm.ModalRates) -> dict[str, tuple[float, float]]:
     limits = rates.coupling_limits()
     return {
         spec.name: slider_bounds(
-            spec, values[spec.name], coupling_bounds(limits[spec.name]) if spec.name in limits else None
+            spec,
+            values[spec.name],
+            coupling_bounds(limits[spec.name], slider_step(spec)) if spec.name in limits else None,
         )
         for spec in RATE_SPECS
     }

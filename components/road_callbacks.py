@@ -38,7 +38,7 @@ clientside_callback(
     Input(ids.TABS, "value"),
     Input(ids.BASELINE, "data"),
     Input(ids.ROAD_CLASS, "value"),
-    Input(ids.ROAD_SPEED, "value"),
+    Input(ids.control(ids.ROAD, "speed_kmh"), "value"),
     Input(ids.ROAD_COHERENCE, "value"),
     Input(ids.TRADEOFF_PARAMETER, "value"),
     Input(ids.ROAD_DESIGN, "data"),

@@ -14,7 +14,7 @@ from plotly.subplots import make_subplots
 import vehicle_model as vm
 
 from . import ids
-from .controls import coupling_bounds
+from .controls import coupling_bounds, parameter_row
 from .design import Design
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
@@ -23,6 +23,21 @@ SWEEP_POINTS = 21
 DEFAULT_ROAD = {"road_class": "C", "speed_kmh": 90.0, "coherence": "isotropic"}
 COMFORT_LINES = ((0.315, "not uncomfortable"), (0.63, "a little"), (1.0, "fairly"), (1.6, "uncomfortable"))
 """ISO 2631-1 Annex C boundaries [m/s^2] drawn on the trade-off plot, with the reaction below each."""
+
+
+_SPEED_MS = {spec.name: spec for spec in vm.parameter_specs(vm.Road)}["speed"]
+ROAD_SPEED_SPEC = vm.ParameterSpec(
+    name="speed_kmh",
+    label="Speed",
+    unit="km/h",
+    low=_SPEED_MS.low * 3.6,
+    high=_SPEED_MS.high * 3.6,
+    low_inclusive=_SPEED_MS.low_inclusive,
+    slider_min=10.0,
+    slider_max=160.0,
+    description="the speed the car drives over the road at",
+)
+"""The road speed's control, in km/h, within the library's bounds of `vm.Road.speed` [m/s]."""
 
 
 def make_road(road_class: str, speed_kmh: float, coherence: str) -> vm.Road:
@@ -228,18 +243,8 @@ def road_tab() -> html.Div:
                         clearable=False,
                         className="road-class-menu",
                     ),
-                    html.Span("speed [km/h]", className="control-label"),
                     html.Div(
-                        dcc.Slider(
-                            id=ids.ROAD_SPEED,
-                            min=10,
-                            max=160,
-                            step=5,
-                            value=DEFAULT_ROAD["speed_kmh"],
-                            marks={v: str(v) for v in (10, 50, 90, 130, 160)},
-                            allow_direct_input=True,
-                        ),
-                        className="road-speed",
+                        parameter_row(ids.ROAD, ROAD_SPEED_SPEC, DEFAULT_ROAD["speed_kmh"]), className="road-speed"
                     ),
                     html.Span("left/right coherence", className="control-label"),
                     dcc.RadioItems(

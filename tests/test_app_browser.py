@@ -24,6 +24,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 import vehicle_model as vm
+from components.controls import slider_step
 from components.design import DEFAULT_DESIGN, Design
 from components.ids import plot_tab
 from components.layout import PLOT_TABS
@@ -35,6 +36,7 @@ TIMEOUT = 10.0
 
 SEDAN = vm.presets["sedan"]  # the design a new page shows
 SEDAN_RATES = dataclasses.asdict(SEDAN.suspension.to_modal_rates())
+RATE_SPECS = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
 
 CHECKED_CURVES = (
     # (figure group, trace index, trace name, output, input) for the default view, road heave.
@@ -216,7 +218,7 @@ def test_page_loads_without_console_errors(dash_duo):
     assert plot(dash_duo, "body")["title"] == "Body motion due to road heave"
     assert dash_duo.find_element("#design-status").text == "Design is stable."
     assert rate_value(dash_duo, "heave_stiffness") == pytest.approx(SEDAN_RATES["heave_stiffness"])
-    number_box = by_id(dash_duo, {"type": "rate", "name": "heave_stiffness"}, "input[type=number]")
+    number_box = by_id(dash_duo, {"type": "rate-box", "name": "heave_stiffness"})
     assert number_box.is_displayed()
     assert float(number_box.get_attribute("value")) == pytest.approx(SEDAN_RATES["heave_stiffness"])
     assert plotted_curves_match(dash_duo, SEDAN_RATES), "the first page does not show the sedan"
@@ -238,10 +240,12 @@ def test_slider_redraws_curves_with_library_values(dash_duo):
     modes = vm.modes(SEDAN.vehicle, vm.ModalRates(**rates).to_suspension()).set_index("name")
     heave_hz = f"{modes.at['body heave', 'natural_freq_hz']:.3f}"
     wait_until(lambda: heave_hz in by_id(dash_duo, "modes-table").text, "the modes table did not follow the move")
-    limit = math.sqrt(rates["heave_stiffness"] * rates["pitch_stiffness"])
+    # Its end is the last step of the slider inside 0.995 of the limit, so that 0 is a step too.
+    reach = 0.995 * math.sqrt(rates["heave_stiffness"] * rates["pitch_stiffness"])
+    step = slider_step(RATE_SPECS["heave_pitch_stiffness"])
     coupling = rate_slider(dash_duo, "heave_pitch_stiffness")
     wait_until(
-        lambda: float(coupling.get_attribute("aria-valuemax")) == pytest.approx(0.995 * limit, rel=1e-9),
+        lambda: float(coupling.get_attribute("aria-valuemax")) == pytest.approx(step * (reach // step), rel=1e-12),
         "the coupling slider's range did not follow the rates it couples",
     )
     assert_no_console_errors(dash_duo)
@@ -457,20 +461,20 @@ def test_road_class_speed_and_coherence_change_the_scorecard(dash_duo):
     wait_until(lambda: scorecard_matches(dash_duo, library_scorecard(90.0)), "the scorecard is not the library's")
     assert "uncomfortable" in dash_duo.find_element("#road-scorecard td.comfort").text
     # Faster on the same road: more of the road's roughness reaches the car each second.
-    speed = by_id(dash_duo, "road-speed-kmh", "[role=slider]")
+    speed = by_id(dash_duo, {"type": "road", "name": "speed_kmh"}, "[role=slider]")
     speed.send_keys(Keys.ARROW_RIGHT)
-    wait_until(lambda: scorecard_matches(dash_duo, library_scorecard(95.0)), "the speed did not change the scorecard")
+    wait_until(lambda: scorecard_matches(dash_duo, library_scorecard(91.0)), "the speed did not change the scorecard")
     # Identical left and right tracks: no road roll or warp, so no lateral load transfer difference.
     click_radio(dash_duo, "road-coherence", "full")
     wait_until(
-        lambda: scorecard_matches(dash_duo, library_scorecard(95.0, "full")), "coherence did not change the scorecard"
+        lambda: scorecard_matches(dash_duo, library_scorecard(91.0, "full")), "coherence did not change the scorecard"
     )
     assert float(scorecard_value(dash_duo, "Lateral load transfer difference")) < 1e-3  # N, round-off of zero
     # A preset chosen while the road view is open reaches it (through the drawn-design gate).
     dash_duo.select_dcc_dropdown("#preset-menu", value="sedan_skyhook")
     skyhook = Design.from_preset(vm.presets["sedan_skyhook"])
     wait_until(
-        lambda: scorecard_matches(dash_duo, library_scorecard(95.0, "full", skyhook)),
+        lambda: scorecard_matches(dash_duo, library_scorecard(91.0, "full", skyhook)),
         "a preset chosen on the road tab did not reach the scorecard",
     )
     assert_no_console_errors(dash_duo)

@@ -30,6 +30,7 @@ from plotly.utils import PlotlyJSONEncoder
 import vehicle_model as vm
 from components import callbacks as cb
 from components import ids
+from components.controls import slider_step
 from components.design import (
     DEFAULT_DESIGN,
     MAX_FILE_BYTES,
@@ -46,6 +47,8 @@ from components.layout import comparison_curves
 from components.live import figures_key, live_model
 from components.payload import BadRequestPayload
 from components.results import full_car_results
+
+RATE_SPECS = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
 
 SEDAN = DEFAULT_DESIGN
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
@@ -608,7 +611,10 @@ def test_readouts_move_coupling_ranges_with_the_rates():
     assert limits["heave_pitch_stiffness"] < SKYHOOK.rates.coupling_limits()["heave_pitch_stiffness"]
     for name, low, high in zip(cb.COUPLING_FIELDS, result["coupling_min"], result["coupling_max"], strict=True):
         assert -limits[name] < low < high < limits[name], name
-        assert high == pytest.approx(limits[name], rel=0.01) and low == pytest.approx(-high)
+        # The end is the slider's last step inside 0.995 of the limit: zero and round values are steps.
+        step = slider_step(RATE_SPECS[name])
+        assert 0.995 * limits[name] - step < high <= 0.995 * limits[name] and low == -high
+        assert (high / step) == pytest.approx(round(high / step), abs=1e-9), name
     assert set(cb.COUPLING_FIELDS) == set(limits)
 
 

@@ -373,10 +373,8 @@ def status(page) -> str:
 
 
 def number_box(page, name: str):
-    element_id = json.dumps(ids.control(ids.RATE, name), sort_keys=True, separators=(",", ":"))
-    return page.driver.execute_script(
-        "return document.getElementById(arguments[0]).querySelector('input[type=number]');", element_id
-    )
+    element_id = json.dumps(ids.box(ids.RATE, name), sort_keys=True, separators=(",", ":"))
+    return page.driver.execute_script("return document.getElementById(arguments[0]);", element_id)
 
 
 def slider_handle(page, name: str, kind: str = ids.RATE):
@@ -390,7 +388,7 @@ def slider_handle(page, name: str, kind: str = ids.RATE):
 def type_value(page, name: str, value: float) -> None:
     box = number_box(page, name)
     box.send_keys(Keys.CONTROL, "a")
-    box.send_keys(f"{value:g}", Keys.ENTER)
+    box.send_keys(repr(float(value)), Keys.ENTER)
 
 
 def test_a_move_is_drawn_with_no_update_request_and_hands_over_what_it_must(page):
