@@ -1,7 +1,7 @@
 """Speed of the library's hot paths, printed as figures (not a test: machines here are noisy,
 so compare the ratios within one run).
 
-    python3 benchmarks/bench_library.py
+    .venv/bin/python benchmarks/bench_library.py
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@ redrawn, with the default view (issue 3's target: median < 60 ms, 95th percentil
 from a click on the input mode to its whole figures redrawn; and from a key press on a vehicle
 slider (whose new live model the server sends) to the last plot.
 
-    python benchmarks/bench_slider_latency.py [--presses 60] [--sliders heave_stiffness,...]
+    .venv/bin/python benchmarks/bench_slider_latency.py [--presses 60] [--sliders heave_stiffness,...]
 
 Starts `app.py` on a free loopback port, drives Debian's Chromium headless through chromedriver,
 and for each press records in the page (performance.now()) the keydown, the page's own draw

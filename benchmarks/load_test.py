@@ -1,7 +1,7 @@
 """Many users at once: the app under gunicorn with several workers, driven by many concurrent
 clients the way browsers drive it, each with a design of its own (issue 5's load test).
 
-    python3 benchmarks/load_test.py [--workers 4] [--clients 30] [--requests 20] [--time-limit 60]
+    .venv/bin/python benchmarks/load_test.py [--workers 4] [--clients 30] [--requests 20] [--time-limit 60]
 
 Starts gunicorn on a free 127.0.0.1 port (killed at the end), waits until it answers, lets every
 client load the page and then take its steps with no pause between them (a student dragging a

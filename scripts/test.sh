@@ -4,8 +4,8 @@
 # This is the README's test command; .ci/run calls it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-python3 -m pip install --quiet --disable-pip-version-check -e ".[test]"
+source scripts/venv.sh
+venv_install test
 
 if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then
     # Browser tests need Debian's Chromium and its driver; a test tool's own browser download fails here.
@@ -18,6 +18,6 @@ fi
 export SE_CHROMEDRIVER="${SE_CHROMEDRIVER:-$(command -v chromedriver)}"
 export SE_AVOID_STATS=true
 
-python3 -m ruff check .
-python3 -m ruff format --check .
-python3 -m pytest "$@"
+"$VENV_PYTHON" -m ruff check .
+"$VENV_PYTHON" -m ruff format --check .
+"$VENV_PYTHON" -m pytest "$@"
