@@ -89,19 +89,28 @@ def in_user_terms(message: str, specs: tuple[vm.ParameterSpec, ...]) -> str:
 
 
 def coupling_refusal(name: str, value: float, values: dict[str, float]) -> str | None:
-    """Why a modal coupling rate cannot take `value` beside the rates it couples, or None."""
-    if name not in vm.COUPLED_RATES:
-        return None
+    """Why modal rate `name` cannot take `value` (the others at `values`): a coupling rate at or
+    beyond the geometric mean of the two rates it couples, typed or left there by a lower rate.
+    None if every coupling stays inside its limit."""
     specs = {spec.name: spec for spec in BOX_KINDS[ids.RATE][0]}
-    first, second = vm.COUPLED_RATES[name]
-    limit = math.sqrt(max(values[first], 0.0) * max(values[second], 0.0))
-    if abs(value) < limit or value == 0.0:
-        return None
-    return (
-        f"{specs[name].label} must lie strictly between -{number_text(limit)} and {number_text(limit)} "
-        f"{specs[name].unit}, the geometric mean of {specs[first].label} and {specs[second].label}; "
-        f"{number_text(value)} is outside"
-    )
+    values = {**values, name: value}
+    for coupling, (first, second) in vm.COUPLED_RATES.items():
+        if name not in (coupling, first, second):
+            continue
+        limit = math.sqrt(max(values[first], 0.0) * max(values[second], 0.0))
+        if abs(values[coupling]) < limit or values[coupling] == 0.0:
+            continue
+        bound = (
+            f"{specs[coupling].label} must lie strictly between -{number_text(limit)} and {number_text(limit)} "
+            f"{specs[coupling].unit}, the geometric mean of {specs[first].label} and {specs[second].label}"
+        )
+        if name == coupling:
+            return f"{bound}; {number_text(value)} is outside"
+        return (
+            f"{specs[name].label} = {number_text(value)} cannot be applied: {bound}, and it is "
+            f"{number_text(values[coupling])}; lower the coupling first"
+        )
+    return None
 
 
 def apply_typed(kind: str, name: str, text: Any, values: dict[str, float]) -> float:
@@ -111,7 +120,7 @@ def apply_typed(kind: str, name: str, text: Any, values: dict[str, float]) -> fl
     spec = {s.name: s for s in specs}[name]
     value = typed_number(spec, text)
     if kind == ids.RATE:
-        refusal = coupling_refusal(name, value, {**values, name: value})
+        refusal = coupling_refusal(name, value, values)
         if refusal:
             raise RefusedValue(refusal)
     try:

@@ -26,8 +26,13 @@ def test_a_number_is_applied_exactly_as_typed(text, value):
 def test_zero_damping_is_applied_where_no_coupling_needs_it():
     decoupled = {**RATES, "heave_pitch_damping": 0.0}
     assert apply_typed(ids.RATE, "heave_damping", "0", decoupled) == 0.0
-    with pytest.raises(RefusedValue, match="^Heave damping = 0 cannot be applied: .*positive semi-definite"):
+    with pytest.raises(RefusedValue) as refused:
         apply_typed(ids.RATE, "heave_damping", "0", RATES)  # the sedan couples heave and pitch damping
+    assert str(refused.value) == (
+        "Heave damping = 0 cannot be applied: Heave-pitch coupling damping must lie strictly between -0 and 0 "
+        f"N s/rad, the geometric mean of Heave damping and Pitch damping, and it is "
+        f"{number_text(RATES['heave_pitch_damping'])}; lower the coupling first"
+    )
 
 
 @pytest.mark.parametrize(
@@ -64,14 +69,15 @@ def test_a_coupling_beyond_the_geometric_mean_of_its_rates_is_refused_with_the_l
     assert "the geometric mean of Heave stiffness and Pitch stiffness" in message
 
 
-def test_a_rate_that_makes_a_coupling_too_large_is_refused_by_the_library_in_labels():
+def test_a_rate_that_leaves_a_coupling_too_large_is_refused_naming_the_coupling():
     rates = {**RATES, "heave_pitch_stiffness": 100e3}
     # 100e3^2 / pitch stiffness: below it the heave-pitch block is not positive definite.
     floor = 100e3**2 / rates["pitch_stiffness"]
     with pytest.raises(RefusedValue) as refused:
         apply_typed(ids.RATE, "heave_stiffness", f"{0.9 * floor}", rates)
     assert str(refused.value).startswith(f"Heave stiffness = {number_text(0.9 * floor)} cannot be applied: ")
-    assert "positive definite" in str(refused.value)
+    assert "Heave-pitch coupling stiffness must lie strictly between" in str(refused.value)
+    assert str(refused.value).endswith("and it is 100000; lower the coupling first")
 
 
 def test_a_seat_off_the_car_is_refused_with_the_label_not_the_field_name():
