@@ -11,7 +11,7 @@ import argparse
 
 import dash
 
-from components import callbacks, number_boxes, road_callbacks  # noqa: F401  (register the callbacks)
+from components import callbacks, link_callbacks, number_boxes, road_callbacks  # noqa: F401  (register the callbacks)
 from components.layout import serve_layout
 from components.payload import protect
 

@@ -286,7 +286,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
             rates[name] += step
             design = Design.from_values(vehicle_values, rates).to_dict()
             start = time.perf_counter()
-            callbacks.update_readouts(design, None, *view)
+            callbacks.update_readouts(design, None, "sedan", *view)
             readouts = time.perf_counter()
 
             def call(rates=rates):

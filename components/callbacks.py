@@ -28,15 +28,14 @@ from . import ids, payload
 from .comparison import peak_changes
 from .design import (
     DEFAULT_DESIGN,
+    DEFAULT_PRESET,
     RATE_FIELDS,
     VEHICLE_FIELDS,
     Design,
     DesignFormatError,
     View,
     design_from_json,
-    design_from_query,
     design_to_json,
-    design_to_query,
 )
 from .export import curves_frame, html_report
 from .figures import FIGURE_GROUPS, figure_labels, figure_spec
@@ -113,6 +112,17 @@ def _baseline_readout(current, baseline: Design | None, view: View):
     if not rows:
         return "Baseline pinned; no response to compare (a design is unstable)."
     return baseline_summary(rows)
+
+
+PRESET_DESIGNS = {name: Design.from_preset(preset) for name, preset in FULL_CAR_PRESETS.items()}
+
+
+def preset_of(design: Design) -> str | None:
+    """The full-car preset `design` is, to round-off, or None."""
+    for name, loaded in PRESET_DESIGNS.items():
+        if loaded.vehicle == design.vehicle and _same_rates(loaded.rates, design.rates, rtol=1e-9):
+            return name
+    return None
 
 
 def _same_rates(a: vm.ModalRates, b: vm.ModalRates, rtol: float = 1e-5) -> bool:
@@ -313,12 +323,14 @@ SEAT_FIELDS = tuple(DEFAULT_DESIGN.vehicle.seat_limits())
         "coupling_max": [Output(ids.control(ids.RATE, n), "max", allow_duplicate=True) for n in COUPLING_FIELDS],
         "seat_min": [Output(ids.control(ids.VEHICLE, n), "min", allow_duplicate=True) for n in SEAT_FIELDS],
         "seat_max": [Output(ids.control(ids.VEHICLE, n), "max", allow_duplicate=True) for n in SEAT_FIELDS],
+        "preset": Output(ids.PRESET, "value", allow_duplicate=True),
+        "preset_placeholder": Output(ids.PRESET, "placeholder"),
     },
     inputs=[Input(ids.DRAWN_DESIGN, "data")],
-    state=[State(ids.BASELINE, "data"), *VIEW_STATES],
+    state=[State(ids.BASELINE, "data"), State(ids.PRESET, "value"), *VIEW_STATES],
     prevent_initial_call=True,
 )
-def update_readouts(design_data, baseline_data, *view_values):
+def update_readouts(design_data, baseline_data, preset, *view_values):
     """What follows from the design drawn: the modes table, derived quantities, the baseline
     summary, the conventional equivalent, and the ranges of the coupling sliders (which follow
     the rates they couple) and of the seat sliders (which follow the car's size). A callback
@@ -336,7 +348,12 @@ def update_readouts(design_data, baseline_data, *view_values):
         raise PreventUpdate from None
     bounds, vehicle_ranges = rate_bounds(design.rates), vehicle_bounds(design.vehicle)
     equivalent = conventional_values(design)
+    edited = preset is not None and payload.choice("preset-menu", preset, FULL_CAR_PRESETS) != preset_of(design)
     return {
+        # Once the design differs from the preset it was loaded from, the menu says so and
+        # holds no choice, so that choosing that preset again reloads it.
+        "preset": None if edited else no_update,
+        "preset_placeholder": f"{preset} (edited)" if edited else no_update,
         "modes": full_car_modes_table(results),
         "derived": derived_quantities(results),
         "baseline": baseline_readout,
@@ -370,24 +387,27 @@ def clear_baseline(_clicks):
 PENDING_SOURCES = ("preset", "reset", "upload", "link", "conventional")
 
 
-def _pending(design: Design, source: str, view: View | None = None) -> dict:
+def pending_design(design: Design, source: str, view: View | None = None) -> dict:
     return {"design": design.to_dict(), "source": source, "view": dataclasses.asdict(view) if view else None}
 
 
-@callback(Output(ids.PENDING_DESIGN, "data"), Input(ids.PRESET, "value"), prevent_initial_call=True)
-def apply_preset(name):
-    name = payload.choice("preset-menu", name, FULL_CAR_PRESETS)
-    return _pending(Design.from_preset(FULL_CAR_PRESETS[name]), "preset")
-
-
 @callback(
-    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Output(ids.PENDING_DESIGN, "data"),
     Output(ids.PRESET, "value"),
+    Input(ids.PRESET, "value"),
     Input(ids.RESET, "n_clicks"),
     prevent_initial_call=True,
 )
-def reset_design(_clicks):
-    return _pending(DEFAULT_DESIGN, "reset", View()), "sedan"
+def load_named_design(name, _reset_clicks):
+    """Load a preset chosen in the menu, or, on Reset, the default design in the default view.
+    One callback, so that Reset showing "sedan" in the menu does not load the preset again over
+    the view it resets."""
+    if ctx.triggered_id == ids.RESET:
+        return pending_design(DEFAULT_DESIGN, "reset", View()), DEFAULT_PRESET
+    if name is None:  # the menu cleared because the design was edited (update_readouts)
+        raise PreventUpdate
+    name = payload.choice("preset-menu", name, FULL_CAR_PRESETS)
+    return pending_design(Design.from_preset(FULL_CAR_PRESETS[name]), "preset"), no_update
 
 
 @callback(
@@ -408,35 +428,7 @@ def upload_design(contents, filename):
         design = design_from_json(base64.b64decode(encoded, validate=True))
     except (DesignFormatError, ValueError, binascii.Error) as error:
         return no_update, f"Could not load {filename!s}: {error}. The design is unchanged.", "load-message error"
-    return _pending(design, "upload"), f"Loaded {filename}.", "load-message ok"
-
-
-@callback(
-    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
-    Output(ids.URL_APPLIED, "data"),
-    Output(ids.LOAD_MESSAGE, "children", allow_duplicate=True),
-    Output(ids.LOAD_MESSAGE, "className", allow_duplicate=True),
-    Input(ids.URL, "search"),
-    State(ids.URL_APPLIED, "data"),
-    prevent_initial_call="initial_duplicate",
-)
-def apply_link(search, already_applied):
-    """Once per page load, restore the design and view a shared link carries."""
-    search, already_applied = payload.text("url.search", search), payload.flag("url-applied-store", already_applied)
-    if already_applied or search is None:  # None: the page has not read its address yet
-        raise PreventUpdate
-    if not search or search == "?":
-        return no_update, True, no_update, no_update
-    try:
-        design, view = design_from_query(search)
-    except DesignFormatError as error:
-        return (
-            no_update,
-            True,
-            f"The link could not be read: {error}. Showing the default design.",
-            "load-message error",
-        )
-    return _pending(design, "link", view), True, "Design restored from the link.", "load-message ok"
+    return pending_design(design, "upload"), f"Loaded {filename}.", "load-message ok"
 
 
 @callback(
@@ -469,7 +461,7 @@ def apply_conventional(values, control_ids, vehicle_values, vehicle_ids, rate_va
     design = Design(current.vehicle, dataclasses.replace(rates, **absolute))
     if _same_rates(design.rates, current.rates):
         raise PreventUpdate  # the controls already hold this design (it was just loaded)
-    return _pending(design, "conventional")
+    return pending_design(design, "conventional")
 
 
 @callback(
@@ -515,29 +507,6 @@ def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
         [conventional[i["name"]] for i in conventional_ids] if conventional else [no_update] * len(conventional_ids),
         *(view_to_controls(view) if view else [no_update] * len(VIEW_INPUTS)),
     )
-
-
-@callback(
-    Output(ids.ADDRESS_QUERY, "data"),
-    Output(ids.SHARE_LINK, "value"),
-    Input(ids.DRAWN_DESIGN, "data"),
-    *VIEW_INPUTS,
-    Input(ids.URL_APPLIED, "data"),
-    State(ids.URL, "href"),
-    prevent_initial_call=True,
-)
-def write_link(design_data, input_mode, scale, phase, freq_range, tire_unit, applied, href):
-    """Keep the copyable link, and the query the address bar shows, in step with the design and view."""
-    design, href = _stored_design(design_data, ids.DRAWN_DESIGN), payload.text("url.href", href)
-    if not payload.flag("url-applied-store", applied):
-        raise PreventUpdate  # the link has not been read yet: do not overwrite it
-    try:
-        view = view_from_controls(input_mode, scale, phase, freq_range, tire_unit)
-    except ValueError:
-        raise PreventUpdate from None
-    search = design_to_query(design, view)
-    base = (href or "").split("?", 1)[0]
-    return search, base + search
 
 
 # A pure view update, so it runs in the browser: the address bar shows the design's query.

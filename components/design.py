@@ -35,7 +35,7 @@ _SHORT.maxstring = _SHORT.maxother = _SHORT.maxlong = 40
 _SHORT.maxlevel = 2
 
 
-def _brief(value: Any) -> str:
+def brief(value: Any) -> str:
     """A repr short enough for a message in the page, however large the value read from outside."""
     try:
         return _SHORT.repr(value)
@@ -83,7 +83,8 @@ class Design:
         return cls(vm.Vehicle(**vehicle), vm.ModalRates(**rates))
 
 
-DEFAULT_DESIGN = Design.from_preset(vm.presets["sedan"])
+DEFAULT_PRESET = "sedan"
+DEFAULT_DESIGN = Design.from_preset(vm.presets[DEFAULT_PRESET])
 
 
 def _check_fields(section: str, given: Any, allowed: tuple[str, ...], *, partial: bool = False) -> dict[str, float]:
@@ -102,7 +103,7 @@ def _check_fields(section: str, given: Any, allowed: tuple[str, ...], *, partial
         except OverflowError:  # an integer literal beyond the float range
             number = math.inf
         if not math.isfinite(number):
-            raise DesignFormatError(f"'{section}.{name}' must be a finite number, got {_brief(value)}")
+            raise DesignFormatError(f"'{section}.{name}' must be a finite number, got {brief(value)}")
         values[name] = number
     return values
 
@@ -112,19 +113,17 @@ def design_from_dict(data: Any) -> Design:
     if not isinstance(data, dict):
         raise DesignFormatError(f"a design file holds a JSON object, got {type(data).__name__}")
     if data.get("format") != FORMAT_NAME:
-        raise DesignFormatError(
-            f"not a design file: 'format' must be {FORMAT_NAME!r}, got {_brief(data.get('format'))}"
-        )
+        raise DesignFormatError(f"not a design file: 'format' must be {FORMAT_NAME!r}, got {brief(data.get('format'))}")
     version = data.get("version")
     if isinstance(version, bool) or not isinstance(version, int):
-        raise DesignFormatError(f"'version' must be a whole number, got {_brief(version)}")
+        raise DesignFormatError(f"'version' must be a whole number, got {brief(version)}")
     if version > FORMAT_VERSION:
         raise DesignFormatError(
-            f"this design file is format version {_brief(version)}, made by a newer release; this app reads "
+            f"this design file is format version {brief(version)}, made by a newer release; this app reads "
             f"versions up to {FORMAT_VERSION}"
         )
     if version < 1:
-        raise DesignFormatError(f"'version' {_brief(version)} does not exist: versions start at 1")
+        raise DesignFormatError(f"'version' {brief(version)} does not exist: versions start at 1")
     unknown = sorted(set(data) - {"format", "version", "vehicle", "modal_rates"})
     if unknown:
         raise DesignFormatError(f"unknown top-level field(s): {_names(unknown)}")
@@ -174,9 +173,7 @@ class View:
         choices = {"input_mode": vm.MODAL_NAMES, "scale": ("log", "db"), "tire_load_unit": ("N", "fraction")}
         for name, allowed in choices.items():
             if getattr(self, name) not in allowed:
-                raise DesignFormatError(
-                    f"{name} must be one of {', '.join(allowed)}, got {_brief(getattr(self, name))}"
-                )
+                raise DesignFormatError(f"{name} must be one of {', '.join(allowed)}, got {brief(getattr(self, name))}")
         if not (0.01 <= self.f_min_hz < self.f_max_hz <= 1000.0):
             raise DesignFormatError(
                 f"the frequency range must satisfy 0.01 <= f_min < f_max <= 1000 Hz, "
@@ -209,9 +206,7 @@ def design_from_query(search: str, base: Design = DEFAULT_DESIGN) -> tuple[Desig
     flat = {key: values[0] for key, values in query.items()}
     version = flat.pop("v", str(FORMAT_VERSION))
     if version != str(FORMAT_VERSION):
-        raise DesignFormatError(
-            f"the link is format version {_brief(version)}; this app reads version {FORMAT_VERSION}"
-        )
+        raise DesignFormatError(f"the link is format version {brief(version)}; this app reads version {FORMAT_VERSION}")
     view_values: dict[str, Any] = {}
     for key in list(flat):
         if key in VIEW_KEYS:
@@ -219,10 +214,10 @@ def design_from_query(search: str, base: Design = DEFAULT_DESIGN) -> tuple[Desig
             name = VIEW_KEYS[key]
             if name == "show_phase":
                 if raw not in ("0", "1"):
-                    raise DesignFormatError(f"link parameter 'phase' must be 0 or 1, got {_brief(raw)}")
+                    raise DesignFormatError(f"link parameter 'phase' must be 0 or 1, got {brief(raw)}")
                 view_values[name] = raw == "1"
             elif name in ("f_min_hz", "f_max_hz"):
-                view_values[name] = _parse_number(key, raw)
+                view_values[name] = parse_link_number(key, raw)
             else:
                 view_values[name] = raw
     unknown = sorted(set(flat) - set(VEHICLE_FIELDS) - set(RATE_FIELDS))
@@ -231,7 +226,7 @@ def design_from_query(search: str, base: Design = DEFAULT_DESIGN) -> tuple[Desig
     vehicle = dataclasses.asdict(base.vehicle)
     rates = dataclasses.asdict(base.rates)
     for key, raw in flat.items():
-        (vehicle if key in VEHICLE_FIELDS else rates)[key] = _parse_number(key, raw)
+        (vehicle if key in VEHICLE_FIELDS else rates)[key] = parse_link_number(key, raw)
     try:
         design = Design.from_values(vehicle, rates)
     except ValueError as error:
@@ -239,11 +234,11 @@ def design_from_query(search: str, base: Design = DEFAULT_DESIGN) -> tuple[Desig
     return design, View(**view_values)
 
 
-def _parse_number(key: str, raw: str) -> float:
+def parse_link_number(key: str, raw: str) -> float:
     try:
         value = float(raw)
     except ValueError:
-        raise DesignFormatError(f"link parameter {key!r} must be a number, got {_brief(raw)}") from None
+        raise DesignFormatError(f"link parameter {key!r} must be a number, got {brief(raw)}") from None
     if not math.isfinite(value):
-        raise DesignFormatError(f"link parameter {key!r} must be finite, got {_brief(raw)}")
+        raise DesignFormatError(f"link parameter {key!r} must be finite, got {brief(raw)}")
     return value

@@ -11,7 +11,7 @@ import vehicle_model as vm
 
 from . import ids
 from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds, slider_step
-from .design import DEFAULT_DESIGN, Design, View
+from .design import DEFAULT_DESIGN, DEFAULT_PRESET, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
 from .live import figures_key, live_model
 from .results import full_car_results, quarter_car_results
@@ -194,7 +194,7 @@ def action_bar() -> html.Div:
                 options=[
                     {"label": name, "value": name, "title": p.description} for name, p in FULL_CAR_PRESETS.items()
                 ],
-                value="sedan",
+                value=DEFAULT_PRESET,
                 clearable=False,
                 className="preset-menu",
             ),
@@ -253,6 +253,9 @@ TRACE_ONLY_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition":
 for its patches, assets/live_curves.js; `update_plots` off for whole figures): Plotly.animate
 redraws the traces only, no full Plotly.react; the patch carries the y ranges, since that
 path does not autorange."""
+
+VIEW_TABS = (("full", "Full car"), ("quarter", "Quarter car"), ("road", "Road & comfort"))
+"""The page's tabs: (value, label)."""
 
 PLOT_TABS = (
     ("body", "Body & driver", ("body", "driver")),
@@ -428,11 +431,12 @@ def serve_layout() -> html.Div:
             ),
             dcc.Tabs(
                 id=ids.TABS,
-                value="full",
+                value=VIEW_TABS[0][0],
                 children=[
-                    dcc.Tab(label="Full car", value="full", children=full_car_tab(design, view)),
-                    dcc.Tab(label="Quarter car", value="quarter", children=quarter_car_tab(view)),
-                    dcc.Tab(label="Road & comfort", value="road", children=road_tab()),
+                    dcc.Tab(label=label, value=value, children=content)
+                    for (value, label), content in zip(
+                        VIEW_TABS, (full_car_tab(design, view), quarter_car_tab(view), road_tab()), strict=True
+                    )
                 ],
             ),
         ],

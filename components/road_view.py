@@ -20,7 +20,7 @@ from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 CACHE_SIZE = 32
 SWEEP_POINTS = 21
-DEFAULT_ROAD = {"road_class": "C", "speed_kmh": 90.0, "coherence": "isotropic"}
+DEFAULT_ROAD = {"road_class": "C", "speed_kmh": 90.0, "coherence": "isotropic", "sweep": "heave_absolute_damping"}
 COMFORT_LINES = ((0.315, "not uncomfortable"), (0.63, "a little"), (1.0, "fairly"), (1.6, "uncomfortable"))
 """ISO 2631-1 Annex C boundaries [m/s^2] drawn on the trade-off plot, with the reaction below each."""
 
@@ -275,7 +275,7 @@ def road_tab() -> html.Div:
                                     dcc.Dropdown(
                                         id=ids.TRADEOFF_PARAMETER,
                                         options=rate_options,
-                                        value="heave_absolute_damping",
+                                        value=DEFAULT_ROAD["sweep"],
                                         clearable=False,
                                         className="tradeoff-menu",
                                     ),

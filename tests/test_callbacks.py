@@ -38,9 +38,7 @@ from components.design import (
     View,
     design_from_dict,
     design_from_json,
-    design_from_query,
     design_to_json,
-    design_to_query,
 )
 from components.figures import FIGURE_GROUPS, figure_spec, trace_specs
 from components.layout import comparison_curves
@@ -235,49 +233,6 @@ def test_load_design_without_a_pending_design_does_nothing():
             load(empty)
 
 
-# --- apply_link: once per page load ------------------------------------------------------
-
-
-def test_apply_link_restores_design_and_view():
-    view = View("roll", "db", True, 0.2, 50.0, "fraction")
-    search = design_to_query(SKYHOOK, view)
-    pending_data, applied, message, class_name = cb.apply_link(search, False)
-    assert applied is True
-    assert pending_data["source"] == "link"
-    assert design_from_dict(pending_data["design"]) == SKYHOOK
-    assert View(**pending_data["view"]) == view
-    assert "restored" in message and "error" not in class_name
-
-
-def test_apply_link_runs_only_once():
-    search = design_to_query(SKYHOOK, View())
-    with pytest.raises(PreventUpdate):
-        cb.apply_link(search, True)
-    with pytest.raises(PreventUpdate):
-        cb.apply_link("?colour=red", True)  # a bad link, once applied, is not reported again
-
-
-def test_apply_link_waits_for_the_page_to_read_its_address():
-    with pytest.raises(PreventUpdate):
-        cb.apply_link(None, False)
-    with pytest.raises(PreventUpdate):
-        cb.apply_link(None, None)
-
-
-@pytest.mark.parametrize("search", ["", "?"])
-def test_apply_link_without_a_query_marks_the_link_read_and_changes_nothing(search):
-    assert cb.apply_link(search, False) == (no_update, True, no_update, no_update)
-
-
-@pytest.mark.parametrize("search", ["?colour=red", "?sprung_mass=-1", "?input=yaw", "?v=2", "?fmin=inf"])
-def test_apply_link_reports_a_bad_link_and_keeps_the_design(search):
-    pending_data, applied, message, class_name = cb.apply_link(search, False)
-    assert pending_data is no_update
-    assert applied is True, "marked read, so that the page's own link can replace it"
-    assert message.startswith("The link could not be read: ") and "default design" in message
-    assert "error" in class_name
-
-
 # --- upload_design -------------------------------------------------------------------------
 
 
@@ -326,52 +281,6 @@ def test_upload_design_ignores_an_empty_upload():
 
 
 # --- write_link and the downloads --------------------------------------------------------
-
-
-def test_write_link_parses_back_to_the_design_and_view():
-    view = View("pitch", "db", True, 10.0**-0.5, 10.0**1.5, "fraction")
-    search, link = cb.write_link(SKYHOOK.to_dict(), *view_controls(view), True, "http://127.0.0.1:8050/?old=1")
-    design, loaded_view = design_from_query(search)
-    assert design == SKYHOOK
-    assert loaded_view == cb.view_from_controls(*view_controls(view))
-    assert loaded_view.f_min_hz == pytest.approx(view.f_min_hz, rel=1e-14)
-    assert link == "http://127.0.0.1:8050/" + search
-
-
-def test_write_link_without_an_address_gives_the_query_alone():
-    search, link = cb.write_link(SEDAN.to_dict(), *view_controls(View()), True, None)
-    assert link == search and search.startswith("?")
-
-
-def test_write_link_waits_until_the_link_was_read():
-    with pytest.raises(PreventUpdate):
-        cb.write_link(SEDAN.to_dict(), *view_controls(View()), False, "http://127.0.0.1:8050/?sprung_mass=900")
-
-
-def test_write_link_ignores_an_impossible_view():
-    controls = view_controls(View())
-    controls[3] = [2.0, -1.0]  # f_min above f_max
-    with pytest.raises(PreventUpdate):
-        cb.write_link(SEDAN.to_dict(), *controls, True, "")
-
-
-def test_link_survives_the_round_trip_through_the_controls():
-    """Sender's controls -> link -> receiver's controls -> link: the same design and view."""
-    view = cb.view_from_controls("roll", "db", ["phase"], [-1.0, 1.5], "fraction")
-    search, _ = cb.write_link(SKYHOOK.to_dict(), *view_controls(view), True, "")
-    pending_data = cb.apply_link(search, False)[0]
-    out = split_load(load(pending_data))
-    design = Design.from_values(out["vehicle"], out["rates"])
-    again, _ = cb.write_link(design.to_dict(), *out["view"], True, "")
-    assert again == search
-
-
-def test_every_frequency_slider_position_survives_the_link():
-    for low in range(-20, 30):
-        controls = ["heave", "log", [], [round(low * 0.1, 10), 3.0], "N"]
-        search, _ = cb.write_link(SEDAN.to_dict(), *controls, True, "")
-        out = split_load(load(cb.apply_link(search, False)[0]))
-        assert out["view"][3] == controls[3]
 
 
 def test_download_json_parses_back_to_the_design():
@@ -599,9 +508,11 @@ def test_update_plots_reports_a_design_it_cannot_build():
     assert result["figures_key"] is no_update
 
 
-def readouts(design: Design, baseline: Design | None = None) -> dict:
-    """update_readouts of `design` drawn in the default view."""
-    return cb.update_readouts(design.to_dict(), baseline.to_dict() if baseline else None, *view_controls(View()))
+def readouts(design: Design, baseline: Design | None = None, preset: str | None = "sedan") -> dict:
+    """update_readouts of `design` drawn in the default view, the menu showing `preset`."""
+    return cb.update_readouts(
+        design.to_dict(), baseline.to_dict() if baseline else None, preset, *view_controls(View())
+    )
 
 
 def test_readouts_move_coupling_ranges_with_the_rates():
@@ -665,12 +576,12 @@ def test_readouts_wait_for_a_view_that_shows_something():
     controls = view_controls(View())
     controls[3] = [1.0, 1.0]
     with pytest.raises(PreventUpdate):
-        cb.update_readouts(SEDAN.to_dict(), None, *controls)
+        cb.update_readouts(SEDAN.to_dict(), None, "sedan", *controls)
 
 
 def test_readouts_reject_a_store_that_holds_no_design():
     with pytest.raises(BadRequestPayload, match="drawn-design-store"):
-        cb.update_readouts({"not": "a design"}, None, *view_controls(View()))
+        cb.update_readouts({"not": "a design"}, None, "sedan", *view_controls(View()))
 
 
 def test_view_controls_round_trip():

@@ -202,11 +202,14 @@ def test_other_callbacks_reject_unknown_choices(client):
     """The same checks guard the other callbacks: an unknown preset name, a store of the wrong shape."""
     dependencies = client.get("/_dash-dependencies").get_json()
     by_output = {cb["output"]: cb for cb in dependencies}
-    preset_cb = by_output[f"{ids.PENDING_DESIGN}.data"]
+    preset_cb = by_output[f"..{ids.PENDING_DESIGN}.data...{ids.PRESET}.value.."]
     bad_preset = {
         "output": preset_cb["output"],
-        "outputs": {"id": ids.PENDING_DESIGN, "property": "data"},
-        "inputs": [{"id": ids.PRESET, "property": "value", "value": "no_such_car"}],
+        "outputs": [{"id": ids.PENDING_DESIGN, "property": "data"}, {"id": ids.PRESET, "property": "value"}],
+        "inputs": [
+            {"id": ids.PRESET, "property": "value", "value": "no_such_car"},
+            {"id": ids.RESET, "property": "n_clicks", "value": None},
+        ],
         "changedPropIds": [f"{ids.PRESET}.value"],
     }
     assert post(client, bad_preset).status_code == 400

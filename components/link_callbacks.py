@@ -1,0 +1,163 @@
+"""The page link: read once when the page opens, written whenever what it restores changes.
+
+What it carries is `page_link.PageState`: the design and view (loaded through the pending
+design store, like any other design), and the baseline, overlays, open tabs, road settings
+and quarter car, set directly in their controls and stores.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from dash import ALL, Input, Output, State, callback, ctx, no_update
+from dash.exceptions import PreventUpdate
+
+import vehicle_model as vm
+
+from . import ids, payload
+from .callbacks import VIEW_INPUTS, pending_design, view_from_controls
+from .controls import slider_bounds
+from .design import DesignFormatError
+from .layout import FULL_CAR_PRESETS, QUARTER_SPECS
+from .page_link import QUARTER_FIELDS, PageState, RoadSettings, page_from_query, page_to_query
+from .road_view import ROAD_SPEED_SPEC
+
+KEPT = "kept"
+"""The link-read store's value after a link that could not be read: the address bar keeps it,
+so that the user can correct it, until something on the page changes."""
+
+ROAD_SPEED = ids.control(ids.ROAD, "speed_kmh")
+QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
+PAGE_CONTROLS = {
+    "baseline": (ids.BASELINE, "data"),
+    "overlays": (ids.OVERLAYS, "value"),
+    "tab": (ids.TABS, "value"),
+    "plot_tab": (ids.PLOT_TABS, "value"),
+    "road_class": (ids.ROAD_CLASS, "value"),
+    "speed_kmh": (ROAD_SPEED, "value"),
+    "coherence": (ids.ROAD_COHERENCE, "value"),
+    "sweep": (ids.TRADEOFF_PARAMETER, "value"),
+}
+"""What the link restores beside the design and view, and where each lives on the page."""
+
+
+def _listed(names: list[str], limit: int = 6) -> str:
+    more = f" and {len(names) - limit} more" if len(names) > limit else ""
+    return ", ".join(names[:limit]) + more
+
+
+@callback(
+    output={
+        "pending": Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+        "applied": Output(ids.URL_APPLIED, "data"),
+        "message": Output(ids.LOAD_MESSAGE, "children", allow_duplicate=True),
+        "message_class": Output(ids.LOAD_MESSAGE, "className", allow_duplicate=True),
+        **{key: Output(*where, allow_duplicate=True) for key, where in PAGE_CONTROLS.items()},
+        "speed_min": Output(ROAD_SPEED, "min", allow_duplicate=True),
+        "speed_max": Output(ROAD_SPEED, "max", allow_duplicate=True),
+        "quarter": Output(QUARTER_VALUES, "value", allow_duplicate=True),
+        "quarter_min": Output(QUARTER_VALUES, "min", allow_duplicate=True),
+        "quarter_max": Output(QUARTER_VALUES, "max", allow_duplicate=True),
+    },
+    inputs={
+        "search": Input(ids.URL, "search"),
+        "already_applied": State(ids.URL_APPLIED, "data"),
+        "quarter_ids": State(QUARTER_VALUES, "id"),
+    },
+    prevent_initial_call="initial_duplicate",
+)
+def apply_link(search, already_applied, quarter_ids):
+    """Once per page load, restore what a shared link carries. A link that cannot be read
+    changes nothing, says which parameter is wrong, and stays in the address bar."""
+    search = payload.text("url.search", search)
+    if already_applied not in (False, None) or search is None:  # None: the page has not read its address yet
+        raise PreventUpdate
+    names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
+    nothing = {key: no_update for key in (*PAGE_CONTROLS, "speed_min", "speed_max", "pending")}
+    nothing |= {key: [no_update] * len(names) for key in ("quarter", "quarter_min", "quarter_max")}
+    if not search or search == "?":
+        return {**nothing, "applied": True, "message": no_update, "message_class": no_update}
+    try:
+        page, missing = page_from_query(search, tuple(FULL_CAR_PRESETS))
+    except DesignFormatError as error:
+        return {
+            **nothing,
+            "applied": KEPT,
+            "message": f"The link could not be read: {error}. Showing the default design; the address is kept.",
+            "message_class": "load-message error",
+        }
+    message = "Design restored from the link."
+    if missing:
+        message += f" The link does not give {_listed(missing)}: they are the default design's."
+    speed_min, speed_max = slider_bounds(ROAD_SPEED_SPEC, page.road.speed_kmh)
+    quarter = dataclasses.asdict(page.quarter_car)
+    specs = {spec.name: spec for spec in QUARTER_SPECS}
+    quarter_bounds = {name: slider_bounds(specs[name], quarter[name]) for name in names}
+    return {
+        "pending": pending_design(page.design, "link", page.view),
+        "applied": True,
+        "message": message,
+        "message_class": "load-message warning" if missing else "load-message ok",
+        "baseline": page.baseline.to_dict() if page.baseline else None,
+        "overlays": list(page.overlays),
+        "tab": page.tab,
+        "plot_tab": page.plot_tab,
+        "road_class": page.road.road_class,
+        "speed_kmh": page.road.speed_kmh,
+        "coherence": page.road.coherence,
+        "sweep": page.road.sweep,
+        "speed_min": speed_min,
+        "speed_max": speed_max,
+        "quarter": [quarter[name] for name in names],
+        "quarter_min": [quarter_bounds[name][0] for name in names],
+        "quarter_max": [quarter_bounds[name][1] for name in names],
+    }
+
+
+@callback(
+    Output(ids.ADDRESS_QUERY, "data"),
+    Output(ids.SHARE_LINK, "value"),
+    inputs={
+        "design_data": Input(ids.DRAWN_DESIGN, "data"),
+        "view_values": [Input(i.component_id, i.component_property) for i in VIEW_INPUTS],
+        "applied": Input(ids.URL_APPLIED, "data"),
+        "controls": {key: Input(*where) for key, where in PAGE_CONTROLS.items()},
+        "quarter_values": Input(QUARTER_VALUES, "value"),
+        "quarter_ids": State(QUARTER_VALUES, "id"),
+        "href": State(ids.URL, "href"),
+    },
+    prevent_initial_call=True,
+)
+def write_link(design_data, view_values, applied, controls, quarter_values, quarter_ids, href):
+    """Keep the copyable link, and the query the address bar shows, in step with the page."""
+    design = payload.stored_design(ids.DRAWN_DESIGN, design_data)
+    href = payload.text("url.href", href)
+    if applied not in (True, KEPT):
+        raise PreventUpdate  # the link has not been read yet: do not overwrite it
+    if applied == KEPT and f"{ids.URL_APPLIED}.data" in {t["prop_id"] for t in ctx.triggered}:
+        # A link that could not be read stays until the page changes. (Dash lists the page's
+        # first values beside the link-read store as triggers of this first call.)
+        raise PreventUpdate
+    try:
+        view = view_from_controls(*view_values)
+        quarter = payload.named_values(ids.QUARTER, quarter_ids, quarter_values, QUARTER_FIELDS)
+        page = PageState(
+            design=design,
+            view=view,
+            baseline=payload.stored_design(ids.BASELINE, controls["baseline"], required=False),
+            overlays=payload.choices(ids.OVERLAYS, controls["overlays"], FULL_CAR_PRESETS),
+            tab=controls["tab"],
+            plot_tab=controls["plot_tab"],
+            road=RoadSettings(
+                controls["road_class"],
+                payload.number_or_empty("road speed", controls["speed_kmh"]),
+                controls["coherence"],
+                controls["sweep"],
+            ),
+            quarter_car=vm.QuarterCar(**quarter),
+        )
+    except (ValueError, TypeError):  # a view that shows nothing, a quarter car the model refuses
+        raise PreventUpdate from None
+    search = page_to_query(page)
+    base = (href or "").split("?", 1)[0]
+    return search, base + search

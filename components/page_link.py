@@ -1,0 +1,170 @@
+"""The page link: everything on screen, as a URL query that restores it in a fresh page.
+
+The design and the plots' view are read and written by `design.design_to_query` and
+`design.design_from_query`. Beside them the link carries what else the page shows:
+
+    tab, plots          the open tab and the open plot tab of the full car
+    overlays            the preset overlays, comma separated
+    baseline=1, b.NAME  a pinned baseline: its fields that differ from the design's
+    road, speed, coherence, sweep
+                        the road tab's class, speed [km/h], left/right coherence and swept rate
+    q.NAME              the quarter car's parameters
+
+Each is optional when read, so that a link made before it existed still opens; a link that
+leaves out a field of the design opens with that field at the default design's value and
+says so. A bad value raises `DesignFormatError` naming the parameter and what is allowed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import urllib.parse
+from dataclasses import dataclass, field
+
+import vehicle_model as vm
+
+from .design import (
+    DEFAULT_DESIGN,
+    RATE_FIELDS,
+    VEHICLE_FIELDS,
+    VIEW_KEYS,
+    Design,
+    DesignFormatError,
+    View,
+    brief,
+    design_from_query,
+    design_to_query,
+    parse_link_number,
+)
+from .layout import DEFAULT_QUARTER_CAR, PLOT_TABS, VIEW_TABS
+from .road_view import DEFAULT_ROAD, make_road
+
+TABS = tuple(value for value, _label in VIEW_TABS)
+PLOT_TAB_NAMES = tuple(value for value, _label, _groups in PLOT_TABS)
+QUARTER_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.QuarterCar))
+BASELINE_PREFIX, QUARTER_PREFIX = "b.", "q."
+
+
+@dataclass(frozen=True)
+class RoadSettings:
+    """The road tab's controls."""
+
+    road_class: str = DEFAULT_ROAD["road_class"]
+    speed_kmh: float = DEFAULT_ROAD["speed_kmh"]
+    coherence: str = DEFAULT_ROAD["coherence"]
+    sweep: str = DEFAULT_ROAD["sweep"]
+
+    def __post_init__(self) -> None:
+        _choice("road", self.road_class, vm.ROAD_CLASSES)
+        _choice("coherence", self.coherence, vm.COHERENCE_MODELS)
+        _choice("sweep", self.sweep, RATE_FIELDS)
+        try:
+            make_road(self.road_class, self.speed_kmh, self.coherence)
+        except ValueError as error:
+            raise DesignFormatError(f"link parameter 'speed': {error}") from None
+
+
+@dataclass(frozen=True)
+class PageState:
+    """What a page link restores."""
+
+    design: Design = DEFAULT_DESIGN
+    view: View = field(default_factory=View)
+    baseline: Design | None = None
+    overlays: tuple[str, ...] = ()
+    tab: str = TABS[0]
+    plot_tab: str = PLOT_TAB_NAMES[0]
+    road: RoadSettings = field(default_factory=RoadSettings)
+    quarter_car: vm.QuarterCar = DEFAULT_QUARTER_CAR
+
+    def __post_init__(self) -> None:
+        _choice("tab", self.tab, TABS)
+        _choice("plots", self.plot_tab, PLOT_TAB_NAMES)
+
+
+def page_to_query(page: PageState) -> str:
+    """The query ('?...') of the page link that restores `page`."""
+    pairs = urllib.parse.parse_qsl(design_to_query(page.design, page.view).lstrip("?"))
+    pairs += [("tab", page.tab), ("plots", page.plot_tab)]
+    if page.overlays:
+        pairs.append(("overlays", ",".join(page.overlays)))
+    if page.baseline is not None:
+        pairs.append(("baseline", "1"))
+        pairs += [(BASELINE_PREFIX + name, repr(value)) for name, value in _differences(page.baseline, page.design)]
+    road = page.road
+    pairs += [("road", road.road_class), ("speed", repr(road.speed_kmh)), ("coherence", road.coherence)]
+    pairs.append(("sweep", road.sweep))
+    pairs += [(QUARTER_PREFIX + name, repr(value)) for name, value in dataclasses.asdict(page.quarter_car).items()]
+    return "?" + urllib.parse.urlencode(pairs)
+
+
+def _differences(design: Design, reference: Design) -> list[tuple[str, float]]:
+    values = {**dataclasses.asdict(design.vehicle), **dataclasses.asdict(design.rates)}
+    others = {**dataclasses.asdict(reference.vehicle), **dataclasses.asdict(reference.rates)}
+    return [(name, value) for name, value in values.items() if value != others[name]]
+
+
+def page_from_query(search: str, overlay_names: tuple[str, ...]) -> tuple[PageState, list[str]]:
+    """The page a link restores, and the design fields the link leaves out (they keep the
+    default design's values). `overlay_names` are the presets an overlay may name."""
+    query = urllib.parse.parse_qs(search.lstrip("?"), keep_blank_values=True)
+    repeated = sorted(key for key, values in query.items() if len(values) > 1)
+    if repeated:
+        raise DesignFormatError(f"the link names {', '.join(repeated[:6])} more than once")
+    flat = {key: values[0] for key, values in query.items()}
+    baseline_values = {k[len(BASELINE_PREFIX) :]: flat.pop(k) for k in list(flat) if k.startswith(BASELINE_PREFIX)}
+    quarter_values = {k[len(QUARTER_PREFIX) :]: flat.pop(k) for k in list(flat) if k.startswith(QUARTER_PREFIX)}
+    page_keys = ("tab", "plots", "overlays", "baseline", "road", "speed", "coherence", "sweep")
+    page = {key: flat.pop(key) for key in page_keys if key in flat}
+    design, view = design_from_query("?" + urllib.parse.urlencode(flat))
+    given = set(flat) - set(VIEW_KEYS) - {"v"}
+    missing = [name for name in (*VEHICLE_FIELDS, *RATE_FIELDS) if name not in given] if given else []
+
+    tab, plot_tab = page.get("tab", TABS[0]), page.get("plots", PLOT_TAB_NAMES[0])
+    overlays = tuple(name for name in page.get("overlays", "").split(",") if name)
+    for name in overlays:
+        _choice("overlays", name, overlay_names)
+    baseline = None
+    if page.get("baseline") not in (None, "1"):
+        shown = brief(page["baseline"])
+        raise DesignFormatError(f"link parameter 'baseline' must be 1 (a baseline is pinned), got {shown}")
+    if page.get("baseline") == "1":
+        baseline = _changed_design("baseline", design, baseline_values)
+    elif baseline_values:
+        raise DesignFormatError("the link gives baseline values (b.…) but no 'baseline=1'")
+    road = RoadSettings(
+        road_class=page.get("road", DEFAULT_ROAD["road_class"]),
+        speed_kmh=parse_link_number("speed", page["speed"]) if "speed" in page else DEFAULT_ROAD["speed_kmh"],
+        coherence=page.get("coherence", DEFAULT_ROAD["coherence"]),
+        sweep=page.get("sweep", DEFAULT_ROAD["sweep"]),
+    )
+    unknown = sorted(set(quarter_values) - set(QUARTER_FIELDS))
+    if unknown:
+        raise DesignFormatError(f"unknown quarter-car parameter(s) q.{', q.'.join(unknown[:6])}")
+    quarter = dataclasses.asdict(DEFAULT_QUARTER_CAR)
+    quarter.update({name: parse_link_number(QUARTER_PREFIX + name, raw) for name, raw in quarter_values.items()})
+    try:
+        quarter_car = vm.QuarterCar(**quarter)
+    except ValueError as error:
+        raise DesignFormatError(f"the link's quarter car: {error}") from None
+    state = PageState(design, view, baseline, overlays, tab, plot_tab, road, quarter_car)
+    return state, missing
+
+
+def _choice(key: str, value: str, allowed: tuple[str, ...]) -> str:
+    if value not in allowed:
+        raise DesignFormatError(f"link parameter {key!r} must be one of {', '.join(allowed)}, got {brief(value)}")
+    return value
+
+
+def _changed_design(section: str, design: Design, raw: dict[str, str]) -> Design:
+    unknown = sorted(set(raw) - set(VEHICLE_FIELDS) - set(RATE_FIELDS))
+    if unknown:
+        raise DesignFormatError(f"unknown {section} parameter(s) b.{', b.'.join(unknown[:6])}")
+    vehicle, rates = dataclasses.asdict(design.vehicle), dataclasses.asdict(design.rates)
+    for name, text in raw.items():
+        (vehicle if name in VEHICLE_FIELDS else rates)[name] = parse_link_number(BASELINE_PREFIX + name, text)
+    try:
+        return Design.from_values(vehicle, rates)
+    except ValueError as error:
+        raise DesignFormatError(f"the link's {section}: {error}") from None
