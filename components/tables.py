@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import cmath
 import math
 
 import numpy as np
@@ -10,6 +9,7 @@ import pandas as pd
 from dash import dcc, html
 
 import vehicle_model as vm
+from vehicle_model.display import format_shape
 
 from .results import DesignResults
 
@@ -22,16 +22,6 @@ SHAPE_HEADINGS = {
     "wheel_roll": "RU [rad]",
     "wheel_warp": "WU [rad]",
 }
-
-
-def format_shape(value: complex) -> str:
-    """A mode-shape entry: a signed number when nearly real, else magnitude and phase."""
-    magnitude = abs(value)
-    if magnitude < 5e-4:
-        return "0"
-    if abs(value.imag) <= 0.05 * magnitude:
-        return f"{value.real:+.3f}"
-    return f"{magnitude:.3f}∠{math.degrees(cmath.phase(value)):+.0f}°"
 
 
 def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.Markdown:

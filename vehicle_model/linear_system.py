@@ -10,10 +10,14 @@ x = (q, q'), and its eigenvalues are those of the state matrix A.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.linalg
 import scipy.signal
+
+from .display import name_list, summary
+from .stability import stability_of
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,9 +35,53 @@ class StateSpace:
     input_names: tuple[str, ...]
     output_names: tuple[str, ...]
 
+    def __repr__(self) -> str:
+        n_out, n_in = self.D.shape
+        return summary(
+            "StateSpace",
+            f"{len(self.state_names)} states, {n_in} inputs, {n_out} outputs, continuous time",
+            [
+                ("states", name_list(self.state_names)),
+                ("inputs", name_list(self.input_names)),
+                ("outputs", name_list(self.output_names)),
+                ("eigenvalues", stability_of(np.linalg.eigvals(self.A)).message),
+                ("hand-off", ".to_scipy(), .to_control()"),
+            ],
+        )
+
     def to_scipy(self) -> scipy.signal.StateSpace:
         """The same system as a `scipy.signal.StateSpace` (continuous time)."""
         return scipy.signal.StateSpace(self.A, self.B, self.C, self.D)
+
+    def to_control(self, name: str | None = None) -> Any:
+        """The same system as a python-control `StateSpace` (continuous time), its states,
+        inputs and outputs named as here, so that `sys["body_pitch", "heave"]` works.
+
+        The signs are the model's (SAE, z down): a positive road heave input moves the road
+        down, away from the car, so the step response of a tire load to road heave starts
+        negative (the tire unloads at once, by the tire rate times the step) and that of body
+        heave settles at +1 (the body follows the road down).
+
+        Needs the optional dependency python-control (`pip install control`, or the
+        `control` extra); raises `ImportError` saying so when it is missing.
+        """
+        try:
+            import control  # optional: the core of the library does not need it
+        except ImportError:
+            raise ImportError(
+                "StateSpace.to_control() needs python-control: pip install control "
+                "(or install this package with its 'control' extra)"
+            ) from None
+        return control.ss(
+            self.A,
+            self.B,
+            self.C,
+            self.D,
+            states=list(self.state_names),
+            inputs=list(self.input_names),
+            outputs=list(self.output_names),
+            name=name,
+        )
 
 
 @dataclass(frozen=True, eq=False)

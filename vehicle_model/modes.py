@@ -7,6 +7,7 @@ and no damped frequency rather than as two spurious modes.
 
 from __future__ import annotations
 
+import html
 import itertools
 from dataclasses import dataclass
 
@@ -14,6 +15,7 @@ import numpy as np
 import pandas as pd
 import scipy.optimize
 
+from .display import name_list
 from .full_car import full_car_system
 from .linear_system import SecondOrderSystem
 from .modal import modal_transform
@@ -117,12 +119,55 @@ def _mode_row(name: str, group: list[_Candidate], coordinates: tuple[str, ...], 
         "natural_freq_hz": natural / (2 * np.pi),
         "damped_freq_hz": damped / (2 * np.pi),
         "damping_ratio": ratio,
-        "overdamped": len(group) == 2,
         "energy_share": float(energy[index]),
+        "overdamped": len(group) == 2,
         "eigenvalues": eigenvalues,
     }
     row.update({coordinate: complex(shape[k]) for k, coordinate in enumerate(coordinates)})
     return row
+
+
+MODE_SUMMARY_COLUMNS: tuple[str, ...] = ("name", "natural_freq_hz", "damped_freq_hz", "damping_ratio", "energy_share")
+"""The columns of a modes table a person reads first, in the order it prints them."""
+
+
+class ModesTable(pd.DataFrame):
+    """The modes as a DataFrame (one row per mode) that prints only `MODE_SUMMARY_COLUMNS`.
+
+    Every column is still there: `table["body_pitch"]`, `table.eigenvalues`; `table.shapes` is
+    the complex mode shapes alone, indexed by mode name, and `table.summary()` the printed
+    columns as a plain DataFrame. A frame derived from it (a selection, a sort) is a plain
+    DataFrame and prints in full.
+    """
+
+    @property
+    def _constructor(self) -> type[pd.DataFrame]:
+        return pd.DataFrame
+
+    def summary(self) -> pd.DataFrame:
+        """Name, natural and damped frequency [Hz], damping ratio and energy share of each mode."""
+        return pd.DataFrame(self[list(MODE_SUMMARY_COLUMNS)])
+
+    @property
+    def shapes(self) -> pd.DataFrame:
+        """The complex mode shapes, one row per mode (by name), one column per coordinate."""
+        return pd.DataFrame(self.set_index("name")[list(self.attrs["shape_columns"])])
+
+    def _footer(self) -> str:
+        shapes = self.attrs["shape_columns"]
+        hidden = [c for c in self.columns if c not in MODE_SUMMARY_COLUMNS and c not in shapes]
+        return (
+            f"{self.attrs['stability'].message}; not shown: {', '.join(hidden)} and the complex mode shapes "
+            f"({name_list(shapes, 4)}) in .shapes"
+        )
+
+    def __repr__(self) -> str:
+        table = self.summary().to_string(index=False, float_format=lambda x: f"{x:.4g}")
+        return f"{table}\n{self._footer()}"
+
+    def _repr_html_(self) -> str:
+        table = self.summary().to_html(index=False, float_format=lambda x: f"{x:.4g}")
+        return f"<div>{table}<p>{html.escape(self._footer())}</p></div>"
 
 
 def system_modes(
@@ -130,7 +175,7 @@ def system_modes(
     coordinate_transform: np.ndarray,
     mode_names: tuple[str, ...],
     coordinates: tuple[str, ...],
-) -> pd.DataFrame:
+) -> ModesTable:
     """The modes of `system`, shapes expressed in y = coordinate_transform @ q, mode k named
     `mode_names[k]` after coordinate k. Sorted by natural frequency."""
     values, vectors = system.eigen()
@@ -139,8 +184,9 @@ def system_modes(
     modal_mass = inverse.T @ system.mass @ inverse
     groups = _assign(_candidates(values, shapes, modal_mass), len(mode_names))
     rows = [_mode_row(mode_names[k], group, coordinates, k) for k, group in enumerate(groups)]
-    frame = pd.DataFrame(rows).sort_values("natural_freq_hz", ignore_index=True)
+    frame = ModesTable(pd.DataFrame(rows).sort_values("natural_freq_hz", ignore_index=True))
     frame.attrs["stability"] = stability_of(values)
+    frame.attrs["shape_columns"] = coordinates
     return frame
 
 
@@ -152,13 +198,13 @@ def _full_car_coordinates(vehicle: Vehicle) -> np.ndarray:
     return transform
 
 
-def modes(vehicle: Vehicle, suspension: Suspension) -> pd.DataFrame:
+def modes(vehicle: Vehicle, suspension: Suspension) -> ModesTable:
     """The seven natural modes of the full car, sorted by natural frequency.
 
     Columns: `name` (where the mode's kinetic energy is: body heave, pitch, roll; wheel hop
     heave, pitch, roll, warp), `natural_freq_hz`, `damped_freq_hz` (0 if overdamped),
-    `damping_ratio`, `overdamped`, `energy_share` (of the named coordinate: 1 means
-    uncoupled), `eigenvalues` [1/s], and the complex mode shape in modal coordinates
+    `damping_ratio`, `energy_share` (of the named coordinate: 1 means uncoupled),
+    `overdamped`, `eigenvalues` [1/s], and the complex mode shape in modal coordinates
     `body_heave` [m], `body_pitch`, `body_roll` [rad], `wheel_heave` [m], `wheel_pitch`,
     `wheel_roll`, `wheel_warp` [rad], scaled so the dominant coordinate is 1.
     `frame.attrs["stability"]` is the design's `Stability`.

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from .display import freq_range, name_list, summary
 from .linear_system import SecondOrderSystem
 from .stability import UnstableDesignError, stability_of
 
@@ -58,9 +59,30 @@ class FrequencyResponse:
         """Phase [deg], unwrapped along frequency."""
         return phase_deg(self[output, input])
 
-    def to_frame(self) -> pd.DataFrame:
-        """One row per frequency: `freq_hz`, then `"<output>/<input> magnitude"` and
-        `"<output>/<input> phase_deg"` for every pair; units in `frame.attrs["units"]`."""
+    def __repr__(self) -> str:
+        return summary(
+            "FrequencyResponse",
+            f"{freq_range(self.freq_hz)}, {len(self.outputs)} outputs x {len(self.inputs)} inputs",
+            [
+                ("outputs", name_list(self.outputs)),
+                ("inputs", name_list(self.inputs)),
+                ("values", f"complex, shape {self.values.shape}; fr[output, input] is one channel"),
+            ],
+        )
+
+    def to_frame(self, form: str = "wide") -> pd.DataFrame:
+        """The responses as a table.
+
+        `form="wide"`: one row per frequency: `freq_hz`, then `"<output>/<input> magnitude"` and
+        `"<output>/<input> phase_deg"` for every pair; units in `frame.attrs["units"]`.
+        `form="long"` (tidy): one row per frequency, output, input and quantity (`magnitude`,
+        `magnitude_db`, `phase_deg`), columns `freq_hz`, `output`, `input`, `quantity`,
+        `value`, `unit`: what plotly express and seaborn take directly.
+        """
+        if form == "long":
+            return self._long_frame()
+        if form != "wide":
+            raise ValueError(f"form = {form!r} is not a frame form: allowed 'wide', 'long'")
         columns: dict[str, np.ndarray] = {"freq_hz": self.freq_hz}
         units = {"freq_hz": "Hz"}
         for i, output in enumerate(self.outputs):
@@ -73,6 +95,29 @@ class FrequencyResponse:
         frame = pd.DataFrame(columns)
         frame.attrs["units"] = units
         return frame
+
+    def _long_frame(self) -> pd.DataFrame:
+        n_freq, n_out, n_in = self.values.shape
+        along_freq = np.moveaxis(self.values, 0, -1)  # (n_out, n_in, n_freq): a channel's curve is contiguous
+        channel_units = np.array([[self.unit(output, input) for input in self.inputs] for output in self.outputs])
+        quantities = {
+            "magnitude": (np.abs(along_freq), channel_units),
+            "magnitude_db": (magnitude_db(along_freq), np.full((n_out, n_in), "dB")),
+            "phase_deg": (phase_deg(along_freq), np.full((n_out, n_in), "deg")),
+        }
+        shape = (len(quantities), n_out, n_in, n_freq)
+        which, output, input, freq = np.indices(shape).reshape(4, -1)
+        units = np.stack([unit for _, unit in quantities.values()])
+        return pd.DataFrame(
+            {
+                "freq_hz": self.freq_hz[freq],
+                "output": np.array(self.outputs)[output],
+                "input": np.array(self.inputs)[input],
+                "quantity": np.array(list(quantities))[which],
+                "value": np.stack([value for value, _ in quantities.values()]).reshape(-1),
+                "unit": units[which, output, input],
+            }
+        )
 
 
 def channel_unit(output_unit: str, input_unit: str) -> str:

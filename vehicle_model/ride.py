@@ -36,6 +36,7 @@ import pandas as pd
 import scipy.special
 
 from .comfort import comfort_reaction, wk_weighting
+from .display import freq_range, html_summary, name_list, quantities, quantity, summary
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import CORNER_NAMES, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
@@ -193,6 +194,18 @@ class RoadResponse:
         """R.m.s. of every channel, by name."""
         return dict(zip(self.channels, integrate_rms(self.psd, self.freq_hz).tolist(), strict=True))
 
+    def __repr__(self) -> str:
+        return summary(
+            "RoadResponse",
+            f"PSDs of {len(self.channels)} channels at {freq_range(self.freq_hz)}",
+            [
+                ("road", str(self.road)),
+                ("channels", name_list(self.channels)),
+                ("driver a_w", f"{quantity(self.rms('driver_accel_weighted'), 'm/s^2')} r.m.s. (W_k weighted)"),
+                ("psd", f"shape {self.psd.shape}; resp[channel] is one PSD, resp.rms(channel) its r.m.s."),
+            ],
+        )
+
     def to_frame(self) -> pd.DataFrame:
         """One row per frequency: `freq_hz`, then each channel's PSD; units in `frame.attrs["units"]`."""
         frame = pd.DataFrame({"freq_hz": self.freq_hz, **{c: self.psd[:, i] for i, c in enumerate(self.channels)}})
@@ -260,6 +273,30 @@ class RideMetrics:
     fore_aft_transfer_rms: float
     lltd_rms: float
     response: RoadResponse
+
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
+        worst = int(np.argmax(self.dynamic_load_coefficient))
+        pitch, roll = (quantity(np.degrees(angle), "deg", 3) for angle in (self.body_pitch_rms, self.body_roll_rms))
+        return (
+            "RideMetrics",
+            f"a_w = {quantity(self.weighted_accel_rms, 'm/s^2')} ({self.comfort})",
+            [
+                ("road", str(self.road)),
+                ("band", f"{self.band_hz[0]:g}-{self.band_hz[1]:g} Hz"),
+                ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
+                ("contact loss", f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"),
+                ("travel r.m.s.", quantities(np.array(self.suspension_travel_rms) * 1e3, "mm")),
+                ("body r.m.s.", f"heave {quantity(self.body_heave_rms * 1e3, 'mm', 3)}, pitch {pitch}, roll {roll}"),
+                ("more", ".scorecard() is every number as a table; .response the PSDs"),
+            ],
+        )  # fmt: skip
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
+
+    def _repr_html_(self) -> str:
+        title, headline, _ = self._summary()
+        return html_summary(title, headline, [("road", str(self.road))], self.scorecard())
 
     def scorecard(self) -> pd.DataFrame:
         """One row per number: `metric`, `label`, `value`, `unit` (for a table)."""

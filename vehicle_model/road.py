@@ -183,6 +183,12 @@ class Road:
         """The road of ISO 8608 class `road_class` ('A'..'H', its geometric mean) at `speed` [m/s]."""
         return cls(_roughness_of(road_class, None), speed, waviness, coherence)
 
+    def __str__(self) -> str:
+        return (
+            f"ISO 8608 class {self.road_class} road (Gd(n0) = {self.roughness:.4g} m^3) at {self.speed_kmh:.4g} km/h "
+            f"({self.speed:.4g} m/s), {self.coherence} left/right"
+        )
+
     def with_speed(self, speed: float) -> Road:
         return dataclasses.replace(self, speed=speed)
 

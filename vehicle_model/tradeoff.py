@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from .comfort import wk_weighting
+from .display import quantity, summary
 from .full_car import OUTPUT_NAMES, full_car_system
 from .modal import inverse_modal_transform
 from .parameters import ParameterSpec, Vehicle, parameter_specs, static_tire_loads
@@ -63,6 +64,26 @@ class TradeoffSweep:
     def worst_dynamic_load_coefficient(self) -> np.ndarray:
         """The largest of the four tires' DLC for each value, shape (n,)."""
         return np.max(self.dynamic_load_coefficient, axis=1)
+
+    def __repr__(self) -> str:
+        lines = [
+            ("road", str(self.road)),
+            ("current", quantity(self.current_value, self.unit)),
+            ("stable", f"{int(np.sum(self.stable))} of {self.values.size} values"),
+        ]
+        if np.any(self.stable):
+            best_comfort = int(np.nanargmin(self.weighted_accel_rms))
+            best_grip = int(np.nanargmin(self.worst_dynamic_load_coefficient))
+            lines += [
+                ("lowest a_w", f"{quantity(self.weighted_accel_rms[best_comfort], 'm/s^2')} "
+                 f"at {quantity(self.values[best_comfort], self.unit)}"),
+                ("lowest worst DLC", f"{quantity(self.worst_dynamic_load_coefficient[best_grip])} "
+                 f"at {quantity(self.values[best_grip], self.unit)}"),
+            ]  # fmt: skip
+        span = f"{quantity(self.values.min())}..{quantity(self.values.max(), self.unit)}"
+        return summary(
+            "TradeoffSweep", f"{self.parameter} ({self.label}) over {self.values.size} values, {span}", lines
+        )
 
     def to_frame(self) -> pd.DataFrame:
         """One row per value: the value, `stable`, a_w, unweighted r.m.s., and per-tire DLC and load."""

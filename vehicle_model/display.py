@@ -1,0 +1,88 @@
+"""Compact views of results for a console or a notebook: what a result is, its shape, its
+channels and its headline numbers, never its raw arrays.
+
+A result class writes its `__repr__` as one call::
+
+    def __repr__(self) -> str:
+        return summary("FrequencyResponse", f"{n} frequencies", [("outputs", name_list(self.outputs))])
+
+and, where a table is the natural view, its `_repr_html_` as `html_summary(...)` with that table.
+"""
+
+from __future__ import annotations
+
+import cmath
+import html
+import math
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+import pandas as pd
+
+MAX_LISTED = 6
+"""How many names a list shows before it is cut short."""
+
+
+def name_list(names: Sequence[str], limit: int = MAX_LISTED) -> str:
+    """'a, b, c' or, past `limit` names, 'a, b, ..., z (17)'."""
+    names = list(names)
+    if len(names) <= limit:
+        return ", ".join(names)
+    head = ", ".join(names[: limit - 1])
+    return f"{head}, ..., {names[-1]} ({len(names)})"
+
+
+def quantity(value: float, unit: str = "", digits: int = 4) -> str:
+    """A number to `digits` significant digits with its unit: '0.8123 m/s^2'."""
+    text = f"{value:.{digits}g}"
+    return f"{text} {unit}" if unit and unit != "-" else text
+
+
+def quantities(values: Iterable[float], unit: str = "", digits: int = 3) -> str:
+    """Several numbers sharing a unit: '0.12, 0.13, 0.11, 0.12 -'."""
+    text = ", ".join(f"{value:.{digits}g}" for value in values)
+    return f"{text} {unit}" if unit else text
+
+
+def freq_range(freq_hz: np.ndarray) -> str:
+    """'400 frequencies, 0.1-100 Hz'."""
+    freq = np.asarray(freq_hz)
+    noun = "frequency" if freq.size == 1 else "frequencies"
+    if freq.size == 0:
+        return "no frequencies"
+    return f"{freq.size} {noun}, {freq.min():.4g}-{freq.max():.4g} Hz"
+
+
+def summary(title: str, headline: str, lines: Iterable[tuple[str, str]] = ()) -> str:
+    """The compact repr: 'Title: headline', then one indented, aligned 'label: text' line each."""
+    lines = list(lines)
+    width = max((len(label) for label, _ in lines), default=0)
+    body = [f"  {label + ':':<{width + 1}} {text}" for label, text in lines]
+    return "\n".join([f"{title}: {headline}", *body])
+
+
+def html_summary(
+    title: str, headline: str, lines: Iterable[tuple[str, str]] = (), table: pd.DataFrame | None = None
+) -> str:
+    """The same summary as HTML for a notebook, followed by `table` if given."""
+    cell = "style='text-align:left'"
+    items = "".join(
+        f"<tr><th {cell}>{html.escape(label)}</th><td {cell}>{html.escape(text)}</td></tr>" for label, text in lines
+    )
+    parts = [f"<div><strong>{html.escape(title)}</strong>: {html.escape(headline)}"]
+    if items:
+        parts.append(f"<table>{items}</table>")
+    if table is not None:
+        parts.append(table.to_html(index=False, float_format=lambda x: f"{x:.4g}"))
+    parts.append("</div>")
+    return "".join(parts)
+
+
+def format_shape(value: complex) -> str:
+    """A mode-shape entry: a signed number when nearly real, else magnitude and phase."""
+    magnitude = abs(value)
+    if magnitude < 5e-4:
+        return "0"
+    if abs(value.imag) <= 0.05 * magnitude:
+        return f"{value.real:+.3f}"
+    return f"{magnitude:.3f}∠{math.degrees(cmath.phase(value)):+.0f}°"
