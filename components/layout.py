@@ -33,8 +33,8 @@ RATE_SECTIONS = (
     ),
 )
 
-FULL_CAR_PRESETS = {name: p for name, p in vm.presets.items() if isinstance(p, vm.FullCarPreset)}
-QUARTER_CAR_PRESETS = {name: p for name, p in vm.presets.items() if isinstance(p, vm.QuarterCarPreset)}
+FULL_CAR_PRESETS = vm.full_car_presets
+QUARTER_CAR_PRESETS = vm.quarter_car_presets
 DEFAULT_QUARTER_CAR = QUARTER_CAR_PRESETS["quarter_car_25"].quarter_car
 
 

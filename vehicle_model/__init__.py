@@ -40,7 +40,7 @@ from .modal import (
 )
 from .modes import body_mode_nodes, modes, pitch_and_bounce_centres, stability
 from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
-from .presets import FullCarPreset, QuarterCarPreset, presets
+from .presets import FullCarPreset, PresetCatalogue, QuarterCarPreset, full_car_presets, presets, quarter_car_presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
 from .ride import (
@@ -104,6 +104,7 @@ __all__ = [
     "FullCarPreset",
     "ModalRates",
     "ParameterSpec",
+    "PresetCatalogue",
     "QuarterCar",
     "QuarterCarPreset",
     "RateTerms",
@@ -125,6 +126,7 @@ __all__ = [
     "contact_loss_share",
     "corner_to_modal_matrix",
     "frequency_response",
+    "full_car_presets",
     "full_car_system",
     "inverse_modal_transform",
     "iso8608_psd",
@@ -140,6 +142,7 @@ __all__ = [
     "pitch_and_bounce_centres",
     "presets",
     "quarter_car_modes",
+    "quarter_car_presets",
     "quarter_car_response",
     "quarter_car_system",
     "rate_terms",

@@ -111,8 +111,23 @@ def validate_fields(instance: Any) -> None:
         object.__setattr__(instance, spec.name, value)
 
 
+class Replaceable:
+    """The `replace` method of the parameter classes (frozen dataclasses)."""
+
+    def replace(self, **changes: Any) -> Any:
+        """A copy with the named fields changed, validated as any new object is:
+        `vehicle.replace(sprung_mass=1500.0)`. Raises `ValueError` for an unknown field."""
+        names = [field.name for field in dataclasses.fields(self)]  # type: ignore[arg-type]
+        unknown = [name for name in changes if name not in names]
+        if unknown:
+            raise ValueError(
+                f"{type(self).__name__} has no field {', '.join(map(repr, unknown))}: allowed {', '.join(names)}"
+            )
+        return dataclasses.replace(self, **changes)  # type: ignore[type-var]
+
+
 @dataclass(frozen=True)
-class Vehicle:
+class Vehicle(Replaceable):
     """A car on its suspension: the rigid sprung mass, four unsprung masses, four tire springs.
 
     SI units throughout; masses and rates of the wheels and tires are per wheel. The driver's

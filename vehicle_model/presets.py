@@ -1,12 +1,16 @@
 """Named designs, each with a line on what it teaches.
 
-`presets` maps a name to a `FullCarPreset` (a vehicle and its suspension) or a
-`QuarterCarPreset` (the seed's Chapter 1 quarter car).
+`full_car_presets` maps a name to a `FullCarPreset` (a vehicle and its suspension),
+`quarter_car_presets` to a `QuarterCarPreset` (the seed's Chapter 1 quarter car); `presets`
+holds both, each preset saying which it is in `kind`. An unknown name raises a `KeyError`
+listing the valid ones.
 """
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -21,6 +25,7 @@ class FullCarPreset:
     description: str
     vehicle: Vehicle
     suspension: Suspension
+    kind: ClassVar[str] = "full_car"
 
 
 @dataclass(frozen=True)
@@ -28,6 +33,16 @@ class QuarterCarPreset:
     name: str
     description: str
     quarter_car: QuarterCar
+    kind: ClassVar[str] = "quarter_car"
+
+
+class PresetCatalogue(dict):
+    """Presets by name; an unknown name raises a `KeyError` that lists the valid ones."""
+
+    def __missing__(self, name: object) -> FullCarPreset | QuarterCarPreset:
+        close = difflib.get_close_matches(str(name).lower(), list(self), n=1)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise KeyError(f"unknown preset {name!r}{hint}: allowed {', '.join(self)}")
 
 
 SEDAN = Vehicle(
@@ -127,5 +142,12 @@ _PRESETS: tuple[FullCarPreset | QuarterCarPreset, ...] = (
     ),
 )
 
-presets: dict[str, FullCarPreset | QuarterCarPreset] = {preset.name: preset for preset in _PRESETS}
-"""Every named design, by name; `presets["sedan"]` is the default."""
+presets: PresetCatalogue = PresetCatalogue((p.name, p) for p in _PRESETS)
+"""Every named design, by name; `presets["sedan"]` is the default. Filter on `preset.kind`
+('full_car' or 'quarter_car'), or use the two catalogues below."""
+
+full_car_presets: PresetCatalogue = PresetCatalogue((p.name, p) for p in _PRESETS if isinstance(p, FullCarPreset))
+"""The full-car presets (vehicle and suspension), by name."""
+
+quarter_car_presets: PresetCatalogue = PresetCatalogue((p.name, p) for p in _PRESETS if isinstance(p, QuarterCarPreset))
+"""The quarter-car presets, by name."""

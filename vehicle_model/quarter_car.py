@@ -28,7 +28,7 @@ import pandas as pd
 
 from .linear_system import SecondOrderSystem
 from .modes import system_modes
-from .parameters import parameter, validate_fields
+from .parameters import Replaceable, parameter, validate_fields
 from .response import FrequencyResponse, system_response
 
 QUARTER_CAR_OUTPUT_UNITS: dict[str, str] = {
@@ -45,7 +45,7 @@ QUARTER_CAR_INPUT_UNITS: dict[str, str] = {"road": "m"}
 
 
 @dataclass(frozen=True)
-class QuarterCar:
+class QuarterCar(Replaceable):
     """Body mass on a spring and damper, on a wheel mass, on a tire spring (SI units)."""
 
     sprung_mass: float = parameter("Body mass M", "kg", (100.0, 3000.0))

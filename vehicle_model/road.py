@@ -35,7 +35,7 @@ import numpy as np
 import scipy.special
 
 from .modal import modal_transform
-from .parameters import Vehicle, parameter, validate_fields
+from .parameters import Replaceable, Vehicle, parameter, validate_fields
 from .validation import check_number
 
 REFERENCE_SPATIAL_FREQ = 0.1
@@ -48,6 +48,9 @@ ROAD_CLASSES: dict[str, float] = {letter: 16e-6 * 4.0**k for k, letter in enumer
 """The geometric-mean roughness Gd(n0) [m^3] of each ISO 8608 class: A 16e-6, B 64e-6, C 256e-6,
 D 1024e-6, E 4096e-6, F 16384e-6, G 65536e-6, H 262144e-6. A class spans a factor of two either
 side of its mean (B: 32e-6 to 128e-6)."""
+
+KMH_PER_MS = 3.6
+"""km/h in one m/s."""
 
 COHERENCE_MODELS: tuple[str, ...] = ("isotropic", "full", "independent")
 """How the left and right wheel paths are related; see `track_coherence`."""
@@ -151,10 +154,11 @@ def isotropic_coherence(spatial_freq: object, separation: float, waviness: float
 
 
 @dataclass(frozen=True)
-class Road:
+class Road(Replaceable):
     """A random road driven at a constant speed: roughness, waviness, left/right coherence.
 
-    `Road.iso8608("C", speed=25.0)` is a class C road at 25 m/s (90 km/h). Frozen and
+    `Road.iso8608("C", speed=25.0)` is a class C road at 25 m/s, `Road.iso8608("C",
+    speed_kmh=90)` the same road given in km/h. Frozen and
     hashable, so a result can be cached by road. `coherence` is one of `COHERENCE_MODELS`:
     'isotropic' (the Dodds-Robson isotropic surface, `isotropic_coherence`, at the mean track
     tf + tr), 'full' (both paths the same: no road roll or warp) or 'independent'.
@@ -178,9 +182,22 @@ class Road:
 
     @classmethod
     def iso8608(
-        cls, road_class: str, speed: float, *, waviness: float = ISO8608_WAVINESS, coherence: str = "isotropic"
+        cls,
+        road_class: str,
+        speed: float | None = None,
+        *,
+        speed_kmh: float | None = None,
+        waviness: float = ISO8608_WAVINESS,
+        coherence: str = "isotropic",
     ) -> Road:
-        """The road of ISO 8608 class `road_class` ('A'..'H', its geometric mean) at `speed` [m/s]."""
+        """The road of ISO 8608 class `road_class` ('A'..'H', its geometric mean) at `speed`
+        [m/s] or `speed_kmh` [km/h] (give one of the two)."""
+        if (speed is None) == (speed_kmh is None):
+            raise ValueError(
+                f"give exactly one of speed [m/s] or speed_kmh [km/h], got speed={speed!r}, speed_kmh={speed_kmh!r}"
+            )
+        if speed is None:
+            speed = check_number("speed_kmh [km/h]", speed_kmh, 0.0, math.inf) / KMH_PER_MS
         return cls(_roughness_of(road_class, None), speed, waviness, coherence)
 
     def __str__(self) -> str:
@@ -195,7 +212,7 @@ class Road:
     @property
     def speed_kmh(self) -> float:
         """Speed [km/h]."""
-        return self.speed * 3.6
+        return self.speed * KMH_PER_MS
 
     @property
     def road_class(self) -> str:

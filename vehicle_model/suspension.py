@@ -25,7 +25,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .modal import MODAL_NAMES, corner_to_modal_matrix, modal_to_corner_matrix
-from .parameters import INF, Vehicle, parameter, validate_fields
+from .parameters import INF, Replaceable, Vehicle, parameter, validate_fields
 from .validation import check_definite, check_matrix, check_symmetric
 
 
@@ -38,7 +38,7 @@ class CornerMatrices(NamedTuple):
 
 
 @dataclass(frozen=True, eq=False)
-class Suspension:
+class Suspension(Replaceable):
     """Modal stiffness K, relative damping C and absolute damping B, each shape (4, 4).
 
     Order (heave, pitch, roll, warp). Units: heave rows/columns in N/m and N s/m, pitch, roll
@@ -144,7 +144,7 @@ class Suspension:
                 "ModalRates holds only absolute heave, pitch and roll damping: this design has "
                 f"absolute damping {b.tolist()}"
             )
-        k, c = self.stiffness, self.damping
+        k, c, b = (_without_round_off(matrix) for matrix in (self.stiffness, self.damping, b))
         return ModalRates(
             heave_stiffness=k[0, 0], pitch_stiffness=k[1, 1], roll_stiffness=k[2, 2], warp_stiffness=k[3, 3],
             heave_pitch_stiffness=k[0, 1], roll_warp_stiffness=k[2, 3],
@@ -152,6 +152,20 @@ class Suspension:
             heave_pitch_damping=c[0, 1], roll_warp_damping=c[2, 3],
             heave_absolute_damping=b[0, 0], pitch_absolute_damping=b[1, 1], roll_absolute_damping=b[2, 2],
         )  # fmt: skip
+
+
+ROUND_OFF = 1e-12
+"""Relative size, on a matrix's largest entry, of what the conversions between corner and modal
+matrices leave as round-off (about 1e-16 per operation, with margin)."""
+
+
+def _without_round_off(matrix: np.ndarray) -> np.ndarray:
+    """`matrix` with the round-off of a conversion taken out, so that round inputs read back
+    round (20000, not 19999.999999999993): entries within `ROUND_OFF` of the largest entry
+    become 0, the rest keep 12 significant digits (a change of at most 5e-13 of each)."""
+    scale = float(np.max(np.abs(matrix)))
+    cleaned = np.array([float(f"{x:.12g}") for x in matrix.ravel()]).reshape(matrix.shape)
+    return np.where(np.abs(matrix) <= ROUND_OFF * scale, 0.0, cleaned)
 
 
 def _check_block_diagonal(label: str, matrix: np.ndarray) -> None:
@@ -185,9 +199,10 @@ def _axle_rates(corner: np.ndarray, label: str, rate_name: str, bar_name: str | 
                 f"the {axle} corner {label} differs left to right ({corner[i, i]:g} vs {corner[j, j]:g}): "
                 "a conventional suspension is left-right symmetric"
             )
+    corner = _without_round_off(corner)
     rates = {}
     for axle, (i, j) in (("front", (0, 1)), ("rear", (2, 3))):
-        bar = -corner[i, j] if bar_name else 0.0
+        bar = 0.0 - corner[i, j] if bar_name else 0.0  # 0.0 - 0.0 is +0.0, where -0.0 would print
         rates[f"{rate_name}_{axle}"] = corner[i, i] - bar
         if bar_name:
             rates[f"{bar_name}_{axle}"] = bar
@@ -195,7 +210,7 @@ def _axle_rates(corner: np.ndarray, label: str, rate_name: str, bar_name: str | 
 
 
 @dataclass(frozen=True)
-class ConventionalSuspension:
+class ConventionalSuspension(Replaceable):
     """Wheel rates, anti-roll bars (N/m at the wheel, on the difference of an axle's two
     compressions) and dampers, all per wheel."""
 
@@ -243,7 +258,7 @@ def _rate(label: str, unit: str, slider: tuple[float, float], *, zero_allowed: b
 
 
 @dataclass(frozen=True)
-class ModalRates:
+class ModalRates(Replaceable):
     """The scalar rates of a laterally symmetric, fully interconnected suspension.
 
     Each field is one entry of a modal matrix: the diagonal rates, the heave-pitch and
