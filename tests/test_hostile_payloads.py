@@ -286,6 +286,7 @@ def _set_design(body: dict, change) -> dict:
 
 @pytest.mark.parametrize("case", EXTREME)
 @pytest.mark.parametrize("trigger", [HANDED_OVER, f"{ids.SCALE}.value"], ids=["handed over", "view change"])
+@pytest.mark.filterwarnings("ignore::vehicle_model.UnitSlipWarning")  # these designs are far outside real cars
 def test_extreme_design_gives_finite_plots_or_an_unstable_state(client, body, case, trigger):
     extreme = _set_design(body, EXTREME[case])
     response = post(client, load_driver.with_changed(extreme, [trigger]))

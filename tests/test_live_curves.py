@@ -46,13 +46,16 @@ FORE_AFT_SYMMETRIC = Design(
 """A car symmetric fore and aft, uncoupled: pitch and fore/aft transfer due to road heave are
 exactly zero."""
 
+with pytest.warns(vm.UnitSlipWarning, match="absolute_damping"):  # far more than any real car's
+    OVERDAMPED = Design(
+        SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=3e6, pitch_absolute_damping=5e6)
+    )
+
 DESIGNS = {
     "sedan": SEDAN,
     "skyhook": SKYHOOK,
     "coupled": coupled(SKYHOOK, 0.6),
-    "overdamped": Design(
-        SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=3e6, pitch_absolute_damping=5e6)
-    ),
+    "overdamped": OVERDAMPED,
     "odd car": Design(
         dataclasses.replace(SEDAN.vehicle, cg_to_front=0.9, cg_to_rear=1.9, half_track_front=0.85, driver_x=0.4),
         coupled(SKYHOOK, -0.4).rates,

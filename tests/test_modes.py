@@ -187,7 +187,8 @@ def olley_two_spring_beam(m, inertia, kf, kr, a, b):
 
 
 def test_pitch_and_bounce_centres_are_olleys(sedan):
-    car = stiff_tire_car(1e10)  # the tires hardly move: the wheels stay on the road
+    with pytest.warns(vm.UnitSlipWarning, match="tire_rate"):  # no real tire is this stiff: the limit
+        car = stiff_tire_car(1e10)  # the tires hardly move: the wheels stay on the road
     kf, kr = 2 * 26e3, 2 * 24e3  # axle rates; kr b - kf a = 14.8 kN: mildly coupled
     susp = vm.Suspension.from_corners(car, wheel_rate_front=26e3, wheel_rate_rear=24e3, damping_front=0, damping_rear=0)
     centres = vm.pitch_and_bounce_centres(car, susp)

@@ -33,7 +33,8 @@ def test_psd_falls_as_the_waviness_power():
 def test_class_of_a_custom_roughness():
     assert vm.Road(roughness=31e-6, speed=10.0).road_class == "A"
     assert vm.Road(roughness=33e-6, speed=10.0).road_class == "B"
-    assert vm.Road(roughness=5.0, speed=10.0).road_class == "H"
+    with pytest.warns(vm.UnitSlipWarning, match="roughness"):  # rougher than any class H road
+        assert vm.Road(roughness=5.0, speed=10.0).road_class == "H"
 
 
 def test_temporal_psd_conserves_the_road_variance():

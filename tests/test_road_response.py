@@ -113,8 +113,10 @@ def test_response_vanishes_as_speed_goes_to_zero():
     """At fixed temporal frequency G(f) = Gd(n0) n0^2 V / f^2: every PSD, so every mean square, ~ V."""
     car = SEDAN
     reference = vm.road_response(car.vehicle, car.suspension, vm.Road.iso8608("C", 20.0)).rms_all()
-    slow = vm.road_response(car.vehicle, car.suspension, vm.Road.iso8608("C", 2e-3)).rms_all()
-    slower = vm.road_response(car.vehicle, car.suspension, vm.Road.iso8608("C", 2e-4)).rms_all()
+    with pytest.warns(vm.UnitSlipWarning, match="speed"):  # a crawl no car drives at: the limit
+        slow_road, slower_road = vm.Road.iso8608("C", 2e-3), vm.Road.iso8608("C", 2e-4)
+    slow = vm.road_response(car.vehicle, car.suspension, slow_road).rms_all()
+    slower = vm.road_response(car.vehicle, car.suspension, slower_road).rms_all()
     for channel, value in reference.items():
         assert value > 0
         assert slower[channel] < 0.02 * value, channel

@@ -38,8 +38,8 @@ from .modal import (
     modal_transform,
     unit_road_inputs,
 )
-from .modes import body_mode_nodes, modes, pitch_and_bounce_centres, stability
-from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
+from .modes import ModesTable, body_mode_nodes, modes, pitch_and_bounce_centres, stability
+from .parameters import STANDARD_GRAVITY, ParameterSet, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
 from .presets import FullCarPreset, PresetCatalogue, QuarterCarPreset, full_car_presets, presets, quarter_car_presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
@@ -76,6 +76,7 @@ from .suspension import (
     modal_rate_matrices,
 )
 from .tradeoff import TradeoffSweep, tradeoff_sweep
+from .unit_slips import UnitSlipWarning
 
 __all__ = [
     "COHERENCE_MODELS",
@@ -103,6 +104,8 @@ __all__ = [
     "FrequencyResponse",
     "FullCarPreset",
     "ModalRates",
+    "ModesTable",
+    "ParameterSet",
     "ParameterSpec",
     "PresetCatalogue",
     "QuarterCar",
@@ -116,6 +119,7 @@ __all__ = [
     "StateSpace",
     "Suspension",
     "TradeoffSweep",
+    "UnitSlipWarning",
     "UnstableDesignError",
     "Vehicle",
     "axle_wheel_rates",

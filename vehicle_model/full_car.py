@@ -194,7 +194,12 @@ def frequency_response(
     (n_freq,). Raises `UnstableDesignError` for an unstable design unless `allow_unstable`.
     """
     return system_response(
-        full_car_system(vehicle, suspension), freq_hz, OUTPUT_UNITS, dict(MODAL_UNITS), allow_unstable=allow_unstable
+        full_car_system(vehicle, suspension),
+        freq_hz,
+        OUTPUT_UNITS,
+        dict(MODAL_UNITS),
+        allow_unstable=allow_unstable,
+        design=(vehicle, suspension),
     )
 
 

@@ -175,6 +175,7 @@ def system_modes(
     coordinate_transform: np.ndarray,
     mode_names: tuple[str, ...],
     coordinates: tuple[str, ...],
+    design: tuple = (),
 ) -> ModesTable:
     """The modes of `system`, shapes expressed in y = coordinate_transform @ q, mode k named
     `mode_names[k]` after coordinate k. Sorted by natural frequency."""
@@ -185,7 +186,7 @@ def system_modes(
     groups = _assign(_candidates(values, shapes, modal_mass), len(mode_names))
     rows = [_mode_row(mode_names[k], group, coordinates, k) for k, group in enumerate(groups)]
     frame = ModesTable(pd.DataFrame(rows).sort_values("natural_freq_hz", ignore_index=True))
-    frame.attrs["stability"] = stability_of(values)
+    frame.attrs["stability"] = stability_of(values, design)
     frame.attrs["shape_columns"] = coordinates
     return frame
 
@@ -214,12 +215,13 @@ def modes(vehicle: Vehicle, suspension: Suspension) -> ModesTable:
         _full_car_coordinates(vehicle),
         FULL_CAR_MODE_NAMES,
         FULL_CAR_SHAPE_COORDINATES,
+        (vehicle, suspension),
     )
 
 
 def stability(vehicle: Vehicle, suspension: Suspension) -> Stability:
     """Whether the design is stable, marginally stable (undamped) or unstable."""
-    return stability_of(full_car_system(vehicle, suspension).eigen()[0])
+    return stability_of(full_car_system(vehicle, suspension).eigen()[0], (vehicle, suspension))
 
 
 def pitch_and_bounce_centres(vehicle: Vehicle, suspension: Suspension) -> dict[str, float]:

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from .unit_slips import unusual_value_message, warn_if_unusual
 from .validation import check_number
 
 INF = math.inf
@@ -23,7 +24,10 @@ class ParameterSpec:
     """What a control for one parameter needs to know.
 
     `low`/`high` are the physically allowed bounds (`low` exclusive unless `low_inclusive`);
-    `slider_min`/`slider_max` a sensible range for exploring designs of a passenger car.
+    `slider_min`/`slider_max` a sensible range for exploring designs of a passenger car;
+    `usual_min`/`usual_max` the range of real cars, wider than the slider's, outside which a
+    value draws a warning of a likely unit slip (`vehicle_model.unit_slips`); infinite where
+    other checks already catch a slip (couplings, the seat position).
     """
 
     name: str
@@ -35,6 +39,8 @@ class ParameterSpec:
     slider_min: float
     slider_max: float
     description: str = ""
+    usual_min: float = -INF
+    usual_max: float = INF
 
 
 def parameter(
@@ -48,14 +54,18 @@ def parameter(
     default: Any = dataclasses.MISSING,
     description: str = "",
     bounded: bool = True,
+    usual: tuple[float, float] = (-INF, INF),
 ) -> Any:
     """A dataclass field with its label, unit, allowed range and slider range as metadata.
 
     Unless `high` (or an infinite `low`) is given, or `bounded` is False, the allowed range
     stops at `PHYSICAL_REACH` (a million) times the slider's reach, and a positive quantity
     at the slider's low end divided by it: beyond that a value describes no vehicle and only
-    overflows the model (a sprung mass of 1e308 or 1e-300 kg).
+    overflows the model (a sprung mass of 1e308 or 1e-300 kg). `usual` is the range of real
+    cars (see `ParameterSpec`); it must hold the slider range.
     """
+    if not usual[0] <= slider[0] <= slider[1] <= usual[1]:
+        raise ValueError(f"{label}: the usual range {usual} must hold the slider range {slider}")
     reach = PHYSICAL_REACH * max(abs(slider[0]), abs(slider[1]))
     if bounded and high == INF:
         high = reach
@@ -71,6 +81,7 @@ def parameter(
         "low_inclusive": low_inclusive,
         "slider": slider,
         "description": description,
+        "usual": usual,
     }
     return dataclasses.field(default=default, metadata=metadata)
 
@@ -93,6 +104,8 @@ def parameter_specs(cls_or_instance: Any) -> tuple[ParameterSpec, ...]:
                 slider_min=meta["slider"][0],
                 slider_max=meta["slider"][1],
                 description=meta["description"],
+                usual_min=meta["usual"][0],
+                usual_max=meta["usual"][1],
             )
         )
     return tuple(specs)
@@ -111,8 +124,15 @@ def validate_fields(instance: Any) -> None:
         object.__setattr__(instance, spec.name, value)
 
 
-class Replaceable:
-    """The `replace` method of the parameter classes (frozen dataclasses)."""
+def warn_of_unusual_values(instance: Any) -> None:
+    """Warn of each field outside its usual range (a likely unit slip): the last step of
+    building a parameter object, so that only an object that exists warns."""
+    for spec in parameter_specs(instance):
+        warn_if_unusual(type(instance).__name__, spec, getattr(instance, spec.name))
+
+
+class ParameterSet:
+    """What every parameter class (a frozen dataclass) can do: `replace` and `unusual_values`."""
 
     def replace(self, **changes: Any) -> Any:
         """A copy with the named fields changed, validated as any new object is:
@@ -125,9 +145,15 @@ class Replaceable:
             )
         return dataclasses.replace(self, **changes)  # type: ignore[type-var]
 
+    def unusual_values(self) -> list[str]:
+        """A sentence for each field outside its usual range (a likely unit slip); [] if none."""
+        owner = type(self).__name__
+        messages = (unusual_value_message(owner, spec, getattr(self, spec.name)) for spec in parameter_specs(self))
+        return [message for message in messages if message is not None]
+
 
 @dataclass(frozen=True)
-class Vehicle(Replaceable):
+class Vehicle(ParameterSet):
     """A car on its suspension: the rigid sprung mass, four unsprung masses, four tire springs.
 
     SI units throughout; masses and rates of the wheels and tires are per wheel. The driver's
@@ -135,17 +161,17 @@ class Vehicle(Replaceable):
     to the right (SAE axes).
     """
 
-    sprung_mass: float = parameter("Sprung mass", "kg", (400.0, 3000.0))
-    pitch_inertia: float = parameter("Pitch inertia", "kg m^2", (500.0, 6000.0))
-    roll_inertia: float = parameter("Roll inertia", "kg m^2", (150.0, 1500.0))
-    cg_to_front: float = parameter("CG to front axle, a", "m", (0.6, 2.0))
-    cg_to_rear: float = parameter("CG to rear axle, b", "m", (0.6, 2.0))
-    half_track_front: float = parameter("Front half track", "m", (0.5, 1.0))
-    half_track_rear: float = parameter("Rear half track", "m", (0.5, 1.0))
-    unsprung_mass_front: float = parameter("Front unsprung mass, per wheel", "kg", (15.0, 120.0))
-    unsprung_mass_rear: float = parameter("Rear unsprung mass, per wheel", "kg", (15.0, 120.0))
-    tire_rate_front: float = parameter("Front tire rate, per wheel", "N/m", (100e3, 600e3))
-    tire_rate_rear: float = parameter("Rear tire rate, per wheel", "N/m", (100e3, 600e3))
+    sprung_mass: float = parameter("Sprung mass", "kg", (400.0, 3000.0), usual=(100.0, 10e3))
+    pitch_inertia: float = parameter("Pitch inertia", "kg m^2", (500.0, 6000.0), usual=(50.0, 50e3))
+    roll_inertia: float = parameter("Roll inertia", "kg m^2", (150.0, 1500.0), usual=(15.0, 15e3))
+    cg_to_front: float = parameter("CG to front axle, a", "m", (0.6, 2.0), usual=(0.2, 5.0))
+    cg_to_rear: float = parameter("CG to rear axle, b", "m", (0.6, 2.0), usual=(0.2, 5.0))
+    half_track_front: float = parameter("Front half track", "m", (0.5, 1.0), usual=(0.25, 2.0))
+    half_track_rear: float = parameter("Rear half track", "m", (0.5, 1.0), usual=(0.25, 2.0))
+    unsprung_mass_front: float = parameter("Front unsprung mass, per wheel", "kg", (15.0, 120.0), usual=(3.0, 500.0))
+    unsprung_mass_rear: float = parameter("Rear unsprung mass, per wheel", "kg", (15.0, 120.0), usual=(3.0, 500.0))
+    tire_rate_front: float = parameter("Front tire rate, per wheel", "N/m", (100e3, 600e3), usual=(20e3, 5e6))
+    tire_rate_rear: float = parameter("Rear tire rate, per wheel", "N/m", (100e3, 600e3), usual=(20e3, 5e6))
     driver_x: float = parameter(
         "Driver position forward of CG", "m", (-1.0, 1.5), low=-INF, description="measured forward from the CG"
     )
@@ -168,6 +194,7 @@ class Vehicle(Replaceable):
                 f"Vehicle.driver_y = {self.driver_y:g} m puts the driver outside the track: "
                 f"allowed [{left_limit:g}, {right_limit:g}] m"
             )
+        warn_of_unusual_values(self)
 
     def seat_limits(self) -> dict[str, tuple[float, float]]:
         """Where the driver's seat may be [m], (lowest, highest) of `driver_x` and `driver_y`:

@@ -28,7 +28,7 @@ import pandas as pd
 
 from .linear_system import SecondOrderSystem
 from .modes import system_modes
-from .parameters import Replaceable, parameter, validate_fields
+from .parameters import ParameterSet, parameter, validate_fields, warn_of_unusual_values
 from .response import FrequencyResponse, system_response
 
 QUARTER_CAR_OUTPUT_UNITS: dict[str, str] = {
@@ -45,18 +45,21 @@ QUARTER_CAR_INPUT_UNITS: dict[str, str] = {"road": "m"}
 
 
 @dataclass(frozen=True)
-class QuarterCar(Replaceable):
+class QuarterCar(ParameterSet):
     """Body mass on a spring and damper, on a wheel mass, on a tire spring (SI units)."""
 
-    sprung_mass: float = parameter("Body mass M", "kg", (100.0, 3000.0))
-    unsprung_mass: float = parameter("Wheel mass m", "kg", (10.0, 400.0))
-    spring_rate: float = parameter("Suspension spring k", "N/m", (5e3, 300e3))
-    tire_rate: float = parameter("Tire spring kT", "N/m", (100e3, 6000e3))
-    damping: float = parameter("Relative damper c", "N s/m", (0.0, 30e3), low_inclusive=True)
-    absolute_damping: float = parameter("Absolute (skyhook) damper b", "N s/m", (0.0, 30e3), low=-math.inf, default=0.0)
+    sprung_mass: float = parameter("Body mass M", "kg", (100.0, 3000.0), usual=(20.0, 10e3))
+    unsprung_mass: float = parameter("Wheel mass m", "kg", (10.0, 400.0), usual=(2.0, 2000.0))
+    spring_rate: float = parameter("Suspension spring k", "N/m", (5e3, 300e3), usual=(500.0, 3e6))
+    tire_rate: float = parameter("Tire spring kT", "N/m", (100e3, 6000e3), usual=(10e3, 6e7))
+    damping: float = parameter("Relative damper c", "N s/m", (0.0, 30e3), low_inclusive=True, usual=(0.0, 3e5))
+    absolute_damping: float = parameter(
+        "Absolute (skyhook) damper b", "N s/m", (0.0, 30e3), low=-math.inf, default=0.0, usual=(-3e5, 3e5)
+    )
 
     def __post_init__(self) -> None:
         validate_fields(self)
+        warn_of_unusual_values(self)
 
     @classmethod
     def with_damping_ratios(
@@ -124,10 +127,11 @@ def quarter_car_response(car: QuarterCar, freq_hz: object, *, allow_unstable: bo
         QUARTER_CAR_OUTPUT_UNITS,
         QUARTER_CAR_INPUT_UNITS,
         allow_unstable=allow_unstable,
+        design=(car,),
     )
 
 
 def quarter_car_modes(car: QuarterCar) -> pd.DataFrame:
     """The body mode and the wheel hop mode, with the columns of `modes`; shape columns
     `body` and `wheel` [m], scaled so the dominant one is 1."""
-    return system_modes(quarter_car_system(car), np.eye(2), ("body", "wheel hop"), ("body", "wheel"))
+    return system_modes(quarter_car_system(car), np.eye(2), ("body", "wheel hop"), ("body", "wheel"), (car,))

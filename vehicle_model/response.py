@@ -156,11 +156,13 @@ def system_response(
     input_units: dict[str, str],
     *,
     allow_unstable: bool = False,
+    design: tuple = (),
 ) -> FrequencyResponse:
-    """The `FrequencyResponse` of `system`, refusing an unstable one unless asked."""
+    """The `FrequencyResponse` of `system`, refusing an unstable one unless asked; `design`
+    is the parameter objects it was built from (their unusual values go into the error)."""
     freq = check_frequencies(freq_hz)
     if not allow_unstable:
-        verdict = stability_of(system.eigen()[0])
+        verdict = stability_of(system.eigen()[0], design)
         if not (verdict.stable or verdict.marginal):
             raise UnstableDesignError(
                 f"the design is {verdict.message}; its frequency response has no physical meaning "

@@ -232,7 +232,7 @@ def road_response(
     """
     system = full_car_system(vehicle, suspension)
     eigenvalues = system.eigen()[0]
-    verdict = stability_of(eigenvalues)
+    verdict = stability_of(eigenvalues, (vehicle, suspension))
     if not verdict.stable:
         raise UnstableDesignError(
             f"the design is {verdict.message}; on a random road its response variance is unbounded "

@@ -35,7 +35,7 @@ import numpy as np
 import scipy.special
 
 from .modal import modal_transform
-from .parameters import Replaceable, Vehicle, parameter, validate_fields
+from .parameters import ParameterSet, Vehicle, parameter, validate_fields, warn_of_unusual_values
 from .validation import check_number
 
 REFERENCE_SPATIAL_FREQ = 0.1
@@ -154,7 +154,7 @@ def isotropic_coherence(spatial_freq: object, separation: float, waviness: float
 
 
 @dataclass(frozen=True)
-class Road(Replaceable):
+class Road(ParameterSet):
     """A random road driven at a constant speed: roughness, waviness, left/right coherence.
 
     `Road.iso8608("C", speed=25.0)` is a class C road at 25 m/s, `Road.iso8608("C",
@@ -165,9 +165,13 @@ class Road(Replaceable):
     """
 
     roughness: float = parameter(
-        "Road roughness Gd(n0)", "m^3", (16e-6, 16384e-6), description="ISO 8608 displacement PSD at 0.1 cycles/m"
+        "Road roughness Gd(n0)",
+        "m^3",
+        (16e-6, 16384e-6),
+        description="ISO 8608 displacement PSD at 0.1 cycles/m",
+        usual=(1e-7, 1.0),  # class H reaches 0.52 m^3
     )
-    speed: float = parameter("Vehicle speed", "m/s", (2.0, 45.0), high=150.0)
+    speed: float = parameter("Vehicle speed", "m/s", (2.0, 45.0), high=150.0, usual=(0.3, 70.0))
     waviness: float = parameter(
         "Road waviness w", "-", (1.5, 3.0), low=1.0, high=4.0, default=ISO8608_WAVINESS, description="ISO 8608: 2"
     )
@@ -179,6 +183,7 @@ class Road(Replaceable):
             raise ValueError(
                 f"Road.coherence = {self.coherence!r} is not a coherence model: allowed {', '.join(COHERENCE_MODELS)}"
             )
+        warn_of_unusual_values(self)
 
     @classmethod
     def iso8608(

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+
+from .unit_slips import unit_slip_note
 
 
 class UnstableDesignError(ValueError):
@@ -19,31 +23,37 @@ class Stability:
     `marginal`: none grows, but some do not decay (an undamped mode); responses are finite
     except exactly at that mode's frequency.
     `max_real_part_per_s`: the largest eigenvalue real part [1/s].
+    `note`: for a design that is not stable, which of its values are far outside the usual
+    range of real cars (a likely unit slip, and a likely cause); '' if none is.
     """
 
     stable: bool
     marginal: bool
     max_real_part_per_s: float
     growing_eigenvalues: tuple[complex, ...]
+    note: str = ""
 
     @property
     def message(self) -> str:
         if self.stable:
             return "stable"
         if self.marginal:
-            return "marginally stable: at least one mode has no damping"
+            return "marginally stable: at least one mode has no damping" + self.note
         rates = ", ".join(f"{value:.4g}" for value in self.growing_eigenvalues)
-        return f"unstable: eigenvalues with positive real part {rates} [1/s]"
+        return f"unstable: eigenvalues with positive real part {rates} [1/s]" + self.note
 
 
-def stability_of(eigenvalues: np.ndarray) -> Stability:
-    """Classify eigenvalues [1/s]; real parts within a relative 1e-9 of zero count as zero."""
+def stability_of(eigenvalues: np.ndarray, design: Iterable[Any] = ()) -> Stability:
+    """Classify eigenvalues [1/s]; real parts within a relative 1e-9 of zero count as zero.
+    `design` is the parameter objects the system was built from, for the `note`."""
     tolerance = 1e-9 * max(float(np.max(np.abs(eigenvalues))), 1.0)
     real = eigenvalues.real
     growing = tuple(complex(v) for v in eigenvalues[real > tolerance])
+    stable = bool(np.all(real < -tolerance))
     return Stability(
-        stable=bool(np.all(real < -tolerance)),
-        marginal=not growing and not bool(np.all(real < -tolerance)),
+        stable=stable,
+        marginal=not growing and not stable,
         max_real_part_per_s=float(np.max(real)),
         growing_eigenvalues=growing,
+        note="" if stable else unit_slip_note(design),
     )

@@ -25,7 +25,8 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .modal import MODAL_NAMES, corner_to_modal_matrix, modal_to_corner_matrix
-from .parameters import INF, Replaceable, Vehicle, parameter, validate_fields
+from .parameters import INF, ParameterSet, Vehicle, parameter, parameter_specs, validate_fields, warn_of_unusual_values
+from .unit_slips import unusual_value_message
 from .validation import check_definite, check_matrix, check_symmetric
 
 
@@ -38,7 +39,7 @@ class CornerMatrices(NamedTuple):
 
 
 @dataclass(frozen=True, eq=False)
-class Suspension(Replaceable):
+class Suspension(ParameterSet):
     """Modal stiffness K, relative damping C and absolute damping B, each shape (4, 4).
 
     Order (heave, pitch, roll, warp). Units: heave rows/columns in N/m and N s/m, pitch, roll
@@ -108,6 +109,17 @@ class Suspension(Replaceable):
             damping_rear=damping_rear,
         )
         return conventional.to_suspension(vehicle, absolute_damping)
+
+    def unusual_values(self) -> list[str]:
+        """A sentence for each diagonal rate outside the usual range of its `ModalRates` field."""
+        specs = {spec.name: spec for spec in parameter_specs(ModalRates)}
+        diagonals = {
+            **{f"{mode}_stiffness": self.stiffness[i, i] for i, mode in enumerate(MODAL_NAMES)},
+            **{f"{mode}_damping": self.damping[i, i] for i, mode in enumerate(MODAL_NAMES)},
+            **{f"{mode}_absolute_damping": self.absolute_damping[i, i] for i, mode in enumerate(MODAL_NAMES[:3])},
+        }
+        messages = (unusual_value_message("Suspension", specs[name], value) for name, value in diagonals.items())
+        return [message for message in messages if message is not None]
 
     def corner_matrices(self, vehicle: Vehicle) -> CornerMatrices:
         """Kc, Cc, Bc = TF^T Xm TF for this vehicle's geometry."""
@@ -210,19 +222,24 @@ def _axle_rates(corner: np.ndarray, label: str, rate_name: str, bar_name: str | 
 
 
 @dataclass(frozen=True)
-class ConventionalSuspension(Replaceable):
+class ConventionalSuspension(ParameterSet):
     """Wheel rates, anti-roll bars (N/m at the wheel, on the difference of an axle's two
     compressions) and dampers, all per wheel."""
 
-    wheel_rate_front: float = parameter("Front wheel rate", "N/m", (5e3, 80e3))
-    wheel_rate_rear: float = parameter("Rear wheel rate", "N/m", (5e3, 80e3))
-    anti_roll_front: float = parameter("Front anti-roll bar, at the wheel", "N/m", (0.0, 50e3), low_inclusive=True)
-    anti_roll_rear: float = parameter("Rear anti-roll bar, at the wheel", "N/m", (0.0, 50e3), low_inclusive=True)
-    damping_front: float = parameter("Front damper", "N s/m", (0.0, 8000.0), low_inclusive=True)
-    damping_rear: float = parameter("Rear damper", "N s/m", (0.0, 8000.0), low_inclusive=True)
+    wheel_rate_front: float = parameter("Front wheel rate", "N/m", (5e3, 80e3), usual=(500.0, 1e6))
+    wheel_rate_rear: float = parameter("Rear wheel rate", "N/m", (5e3, 80e3), usual=(500.0, 1e6))
+    anti_roll_front: float = parameter(
+        "Front anti-roll bar, at the wheel", "N/m", (0.0, 50e3), low_inclusive=True, usual=(0.0, 1e6)
+    )
+    anti_roll_rear: float = parameter(
+        "Rear anti-roll bar, at the wheel", "N/m", (0.0, 50e3), low_inclusive=True, usual=(0.0, 1e6)
+    )
+    damping_front: float = parameter("Front damper", "N s/m", (0.0, 8000.0), low_inclusive=True, usual=(0.0, 1e5))
+    damping_rear: float = parameter("Rear damper", "N s/m", (0.0, 8000.0), low_inclusive=True, usual=(0.0, 1e5))
 
     def __post_init__(self) -> None:
         validate_fields(self)
+        warn_of_unusual_values(self)
 
     def corner_matrices(self) -> tuple[np.ndarray, np.ndarray]:
         """Kc and Cc at the corners (LF, RF, RR, LR), each shape (4, 4)."""
@@ -253,43 +270,54 @@ def _coupling(label: str, unit: str, slider: tuple[float, float]) -> Any:
     )
 
 
-def _rate(label: str, unit: str, slider: tuple[float, float], *, zero_allowed: bool = False) -> Any:
-    return parameter(label, unit, slider, low_inclusive=zero_allowed)
+def _rate(
+    label: str, unit: str, slider: tuple[float, float], usual: tuple[float, float], *, zero_allowed: bool = False
+) -> Any:
+    return parameter(label, unit, slider, low_inclusive=zero_allowed, usual=usual)
+
+
+def _absolute(label: str, unit: str, slider: tuple[float, float], usual_magnitude: float) -> Any:
+    return parameter(
+        label,
+        unit,
+        slider,
+        low=-INF,
+        description="skyhook: active, may destabilise",
+        usual=(-usual_magnitude, usual_magnitude),
+    )
 
 
 @dataclass(frozen=True)
-class ModalRates(Replaceable):
+class ModalRates(ParameterSet):
     """The scalar rates of a laterally symmetric, fully interconnected suspension.
 
     Each field is one entry of a modal matrix: the diagonal rates, the heave-pitch and
     roll-warp coupling rates, and absolute body damping in heave, pitch and roll.
     """
 
-    heave_stiffness: float = _rate("Heave stiffness", "N/m", (20e3, 300e3))
-    pitch_stiffness: float = _rate("Pitch stiffness", "N m/rad", (30e3, 500e3))
-    roll_stiffness: float = _rate("Roll stiffness", "N m/rad", (15e3, 300e3))
-    warp_stiffness: float = _rate("Warp stiffness", "N m/rad", (15e3, 300e3))
+    # The usual ranges hold every design the conventional sliders make on every car the
+    # vehicle sliders make (a wheel rate of 80 kN/m at a half track of 1 m is a roll
+    # stiffness of 1.8e6 N m/rad), with room to spare.
+    heave_stiffness: float = _rate("Heave stiffness", "N/m", (20e3, 300e3), (2e3, 2e6))
+    pitch_stiffness: float = _rate("Pitch stiffness", "N m/rad", (30e3, 500e3), (1e3, 2e7))
+    roll_stiffness: float = _rate("Roll stiffness", "N m/rad", (15e3, 300e3), (500.0, 2e7))
+    warp_stiffness: float = _rate("Warp stiffness", "N m/rad", (15e3, 300e3), (500.0, 2e7))
     heave_pitch_stiffness: float = _coupling("Heave-pitch coupling stiffness", "N/rad", (-150e3, 150e3))
     roll_warp_stiffness: float = _coupling("Roll-warp coupling stiffness", "N m/rad", (-150e3, 150e3))
-    heave_damping: float = _rate("Heave damping", "N s/m", (0.0, 30e3), zero_allowed=True)
-    pitch_damping: float = _rate("Pitch damping", "N m s/rad", (0.0, 50e3), zero_allowed=True)
-    roll_damping: float = _rate("Roll damping", "N m s/rad", (0.0, 20e3), zero_allowed=True)
-    warp_damping: float = _rate("Warp damping", "N m s/rad", (0.0, 20e3), zero_allowed=True)
+    heave_damping: float = _rate("Heave damping", "N s/m", (0.0, 30e3), (0.0, 5e5), zero_allowed=True)
+    pitch_damping: float = _rate("Pitch damping", "N m s/rad", (0.0, 50e3), (0.0, 2e6), zero_allowed=True)
+    roll_damping: float = _rate("Roll damping", "N m s/rad", (0.0, 20e3), (0.0, 1e6), zero_allowed=True)
+    warp_damping: float = _rate("Warp damping", "N m s/rad", (0.0, 20e3), (0.0, 1e6), zero_allowed=True)
     heave_pitch_damping: float = _coupling("Heave-pitch coupling damping", "N s/rad", (-20e3, 20e3))
     roll_warp_damping: float = _coupling("Roll-warp coupling damping", "N m s/rad", (-10e3, 10e3))
-    heave_absolute_damping: float = parameter(
-        "Absolute heave damping", "N s/m", (0.0, 30e3), low=-INF, description="skyhook: active, may destabilise"
-    )
-    pitch_absolute_damping: float = parameter(
-        "Absolute pitch damping", "N m s/rad", (0.0, 50e3), low=-INF, description="skyhook: active, may destabilise"
-    )
-    roll_absolute_damping: float = parameter(
-        "Absolute roll damping", "N m s/rad", (0.0, 20e3), low=-INF, description="skyhook: active, may destabilise"
-    )
+    heave_absolute_damping: float = _absolute("Absolute heave damping", "N s/m", (0.0, 30e3), 5e5)
+    pitch_absolute_damping: float = _absolute("Absolute pitch damping", "N m s/rad", (0.0, 50e3), 2e6)
+    roll_absolute_damping: float = _absolute("Absolute roll damping", "N m s/rad", (0.0, 20e3), 1e6)
 
     def __post_init__(self) -> None:
         validate_fields(self)
         self.to_suspension()  # the matrix checks name the coupling rate that is too large
+        warn_of_unusual_values(self)
 
     def coupling_limits(self) -> dict[str, float]:
         """The largest magnitude each coupling rate may have, the geometric mean of the two
