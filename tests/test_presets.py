@@ -127,3 +127,24 @@ def test_quarter_car_skyhook_preset():
     assert car.absolute_damping > 0
     assert car.damping == pytest.approx(0.25 * critical, rel=1e-12)
     assert car.absolute_damping == pytest.approx(0.5 * critical, rel=1e-12)
+
+
+def test_full_car_and_quarter_car_presets_are_kept_apart():
+    assert tuple(vm.full_car_presets) == FULL_CAR and tuple(vm.quarter_car_presets) == QUARTER_CAR
+    for preset in vm.full_car_presets.values():
+        assert preset.kind == "full_car"
+        vm.modes(preset.vehicle, preset.suspension)  # a loop over full cars needs no filter
+    for preset in vm.quarter_car_presets.values():
+        assert preset.kind == "quarter_car"
+    assert {name for name, p in vm.presets.items() if p.kind == "full_car"} == set(FULL_CAR)
+    assert dict(vm.presets) == {**vm.full_car_presets, **vm.quarter_car_presets}
+
+
+def test_an_unknown_preset_lists_the_valid_names():
+    with pytest.raises(KeyError, match=r"unknown preset 'Sedan' \(did you mean 'sedan'\?\): allowed sedan, ") as caught:
+        vm.presets["Sedan"]
+    for name in FULL_CAR + QUARTER_CAR:
+        assert name in str(caught.value)
+    with pytest.raises(KeyError, match=r"unknown preset 'quarter_car_25': allowed sedan, sedan_skyhook"):
+        vm.full_car_presets["quarter_car_25"]
+    assert vm.presets.get("Sedan") is None and "Sedan" not in vm.presets
