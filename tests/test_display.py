@@ -95,6 +95,8 @@ def test_tradeoff_repr_names_the_best_values(results):
     best = int(np.argmin(sweep.weighted_accel_rms))
     assert f"{sweep.weighted_accel_rms[best]:.4g} m/s^2 at {sweep.values[best]:.4g} N s/m" in text
     assert f"{sweep.values.size} of {sweep.values.size} values" in text
+    page = sweep._repr_html_()
+    assert page.count("<tr") >= sweep.values.size and "weighted_accel_rms" in page
 
 
 def test_modes_table_prints_the_headline_columns_and_keeps_the_shapes(results):

@@ -81,3 +81,9 @@ def test_modal_rates_of_a_round_conventional_design_are_round():
     assert repr(rates.heave_pitch_damping) == "790.0"
     # What the rounding removed is round-off, not information: the design is the same to 1e-12.
     np.testing.assert_allclose(rates.to_suspension().stiffness, SEDAN.suspension.stiffness, rtol=1e-12, atol=1e-7)
+
+
+def test_a_suspension_prints_without_round_off():
+    text = repr(SEDAN.suspension)
+    assert text.startswith("Suspension(stiffness=[[94000.0, 21900.0, 0.0, 0.0], [21900.0, 163315.0, 0.0, 0.0]")
+    assert "damping=[[7000.0, 790.0, 0.0, 0.0]" in text

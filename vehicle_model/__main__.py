@@ -8,10 +8,9 @@ import vehicle_model as vm
 def main() -> None:
     car = vm.presets["sedan"]
     table = vm.modes(car.vehicle, car.suspension)
-    columns = ["name", "natural_freq_hz", "damped_freq_hz", "damping_ratio", "energy_share"]
     with pd.option_context("display.float_format", "{:.3f}".format, "display.width", 120):
         print(f"{car.name}: {car.description}\n")
-        print(table[columns].to_string(index=False))
+        print(table.summary().to_string(index=False))
     centres = vm.pitch_and_bounce_centres(car.vehicle, car.suspension)
     print(
         f"\nbounce centre {centres['bounce_centre_x_m']:+.2f} m, pitch centre {centres['pitch_centre_x_m']:+.2f} m "

@@ -73,10 +73,9 @@ class Suspension(ParameterSet):
         return hash(self._key())
 
     def __repr__(self) -> str:
-        return (
-            f"Suspension(stiffness={self.stiffness.tolist()}, damping={self.damping.tolist()}, "
-            f"absolute_damping={self.absolute_damping.tolist()})"
-        )
+        # Shown without the round-off of a conversion (12 significant digits, as `to_modal_rates` reads them).
+        matrices = (_without_round_off(m).tolist() for m in (self.stiffness, self.damping, self.absolute_damping))
+        return "Suspension(stiffness={}, damping={}, absolute_damping={})".format(*matrices)
 
     @classmethod
     def from_modal(cls, stiffness: Any, damping: Any, absolute_damping: Any = None) -> Suspension:

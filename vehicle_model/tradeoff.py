@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 
 from .comfort import wk_weighting
-from .display import quantity, summary
+from .display import html_summary, quantity, summary
 from .full_car import OUTPUT_NAMES, full_car_system
 from .modal import inverse_modal_transform
 from .parameters import ParameterSpec, Vehicle, parameter_specs, static_tire_loads
@@ -66,6 +66,14 @@ class TradeoffSweep:
         return np.max(self.dynamic_load_coefficient, axis=1)
 
     def __repr__(self) -> str:
+        return summary(*self._summary())
+
+    def _repr_html_(self) -> str:
+        title, headline, lines = self._summary()
+        columns = [self.parameter, "stable", "weighted_accel_rms", "worst_dlc"]
+        return html_summary(title, headline, lines, self.to_frame()[columns])
+
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         lines = [
             ("road", str(self.road)),
             ("current", quantity(self.current_value, self.unit)),
@@ -81,9 +89,7 @@ class TradeoffSweep:
                  f"at {quantity(self.values[best_grip], self.unit)}"),
             ]  # fmt: skip
         span = f"{quantity(self.values.min())}..{quantity(self.values.max(), self.unit)}"
-        return summary(
-            "TradeoffSweep", f"{self.parameter} ({self.label}) over {self.values.size} values, {span}", lines
-        )
+        return "TradeoffSweep", f"{self.parameter} ({self.label}) over {self.values.size} values, {span}", lines
 
     def to_frame(self) -> pd.DataFrame:
         """One row per value: the value, `stable`, a_w, unweighted r.m.s., and per-tire DLC and load."""
