@@ -7,6 +7,7 @@ valid one. The app builds its controls from `parameter_specs(cls)`.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -88,8 +89,13 @@ def parameter(
 
 def parameter_specs(cls_or_instance: Any) -> tuple[ParameterSpec, ...]:
     """The `ParameterSpec` of every field declared with `parameter`, in declaration order."""
+    return _specs_of(cls_or_instance if isinstance(cls_or_instance, type) else type(cls_or_instance))
+
+
+@functools.cache
+def _specs_of(cls: type) -> tuple[ParameterSpec, ...]:
     specs = []
-    for field in dataclasses.fields(cls_or_instance):
+    for field in dataclasses.fields(cls):
         meta = field.metadata
         if "unit" not in meta:
             continue
