@@ -9,7 +9,7 @@ import pandas as pd
 from dash import dcc, html
 
 import vehicle_model as vm
-from vehicle_model.display import format_shape
+from vehicle_model.display import mode_cells
 
 from .results import DesignResults
 
@@ -41,18 +41,7 @@ def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.M
 
 def modes_table(modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str]) -> dcc.Markdown:
     """Damped and natural frequencies, damping ratios, energy share and mode shapes."""
-    rows = []
-    for mode in modes.itertuples(index=False):
-        damped = "overdamped" if mode.overdamped else f"{mode.damped_freq_hz:.3f}"
-        rows.append(
-            [mode.name, damped, f"{mode.natural_freq_hz:.3f}", f"{mode.damping_ratio:.3f}", f"{mode.energy_share:.0%}"]
-            + [format_shape(getattr(mode, column)) for column in shape_columns]
-        )
-    return _table(
-        ["mode", "damped [Hz]", "natural [Hz]", "ζ [-]", "energy share"] + [headings[c] for c in shape_columns],
-        rows,
-        "modes-table",
-    )
+    return _table(*mode_cells(modes, shape_columns, headings), "modes-table")
 
 
 def full_car_modes_table(results: DesignResults) -> html.Div:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import cmath
 import html
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -76,6 +76,32 @@ def html_summary(
         parts.append(table.to_html(index=False, float_format=lambda x: f"{x:.4g}"))
     parts.append("</div>")
     return "".join(parts)
+
+
+MODE_HEADINGS: dict[str, str] = {
+    "name": "mode",
+    "damped_freq_hz": "damped [Hz]",
+    "natural_freq_hz": "natural [Hz]",
+    "damping_ratio": "ζ [-]",
+    "energy_share": "energy share",
+}
+"""The headings of the modes table's first columns, as the app and `plotting.modes_table` show them."""
+
+
+def mode_cells(
+    modes: pd.DataFrame, shape_columns: Sequence[str], shape_headings: Mapping[str, str] | None = None
+) -> tuple[list[str], list[list[str]]]:
+    """The modes table as text: its headings (`MODE_HEADINGS`, then each of `shape_columns`
+    by its `shape_headings` entry or its name) and one row of cells per mode."""
+    rows = []
+    for mode in modes.itertuples(index=False):
+        damped = "overdamped" if mode.overdamped else f"{mode.damped_freq_hz:.3f}"
+        rows.append(
+            [mode.name, damped, f"{mode.natural_freq_hz:.3f}", f"{mode.damping_ratio:.3f}", f"{mode.energy_share:.0%}"]
+            + [format_shape(getattr(mode, column)) for column in shape_columns]
+        )
+    names = shape_headings or {}
+    return [*MODE_HEADINGS.values(), *(names.get(c, c) for c in shape_columns)], rows
 
 
 def format_shape(value: complex) -> str:

@@ -15,20 +15,12 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .display import format_shape
+from .display import mode_cells
 from .modes import MODE_SUMMARY_COLUMNS
 from .response import FrequencyResponse, magnitude_db, phase_deg
 
 COLORS = ("#1f5fa8", "#d1495b", "#2e933c", "#e09f3e", "#6f4e9c", "#3a8fb7", "#8c6d31", "#555555")
 """Trace colours, in order (the app's four first)."""
-
-MODE_HEADINGS = {
-    "name": "mode",
-    "damped_freq_hz": "damped [Hz]",
-    "natural_freq_hz": "natural [Hz]",
-    "damping_ratio": "ζ [-]",
-    "energy_share": "energy share",
-}
 
 
 def _plotly() -> Any:
@@ -103,10 +95,11 @@ def bode(
     return figure
 
 
-def modes_table(modes: pd.DataFrame, title: str | None = None) -> Any:
-    """The modes table as the app shows it: mode, damped and natural frequency [Hz], damping
-    ratio, energy share and each mode-shape coordinate (a signed number when nearly real, else
-    magnitude and phase). `modes` is a `vm.modes` or `vm.quarter_car_modes` table.
+def modes_table(modes: pd.DataFrame, title: str | None = None, shape_headings: dict[str, str] | None = None) -> Any:
+    """The modes table as the app shows it (`display.mode_cells`): mode, damped and natural
+    frequency [Hz], damping ratio, energy share and each mode-shape coordinate (a signed number
+    when nearly real, else magnitude and phase), headed by its `shape_headings` entry or its
+    name. `modes` is a `vm.modes` or `vm.quarter_car_modes` table.
 
     Returns a `plotly.graph_objects.Figure` holding one `Table`.
     """
@@ -115,20 +108,11 @@ def modes_table(modes: pd.DataFrame, title: str | None = None) -> Any:
     missing = [c for c in MODE_SUMMARY_COLUMNS if c not in modes.columns]
     if missing:
         raise ValueError(f"modes must be a modes table (vm.modes), missing column(s) {', '.join(missing)}")
-    damped = [
-        "overdamped" if over else f"{hz:.3f}" for hz, over in zip(modes.damped_freq_hz, modes.overdamped, strict=True)
-    ]
-    columns = {
-        MODE_HEADINGS["name"]: list(modes.name),
-        MODE_HEADINGS["damped_freq_hz"]: damped,
-        MODE_HEADINGS["natural_freq_hz"]: [f"{hz:.3f}" for hz in modes.natural_freq_hz],
-        MODE_HEADINGS["damping_ratio"]: [f"{zeta:.3f}" for zeta in modes.damping_ratio],
-        MODE_HEADINGS["energy_share"]: [f"{share:.0%}" for share in modes.energy_share],
-        **{column: [format_shape(complex(v)) for v in modes[column]] for column in shapes},
-    }
+    headings, rows = mode_cells(modes, shapes, shape_headings)
+    align = ["left"] + ["right"] * (len(headings) - 1)
     table = go.Table(
-        header={"values": list(columns), "align": ["left"] + ["right"] * (len(columns) - 1), "fill_color": "#eef2f7"},
-        cells={"values": list(columns.values()), "align": ["left"] + ["right"] * (len(columns) - 1)},
+        header={"values": headings, "align": align, "fill_color": "#eef2f7"},
+        cells={"values": [list(column) for column in zip(*rows, strict=True)], "align": align},
     )
     figure = go.Figure(table)
     stability = modes.attrs.get("stability")

@@ -70,13 +70,10 @@ def warn_if_unusual(owner: str, spec: HasUsualRange, value: float) -> None:
         warnings.warn(message, UnitSlipWarning, stacklevel=_stacklevel_outside_package())
 
 
-class ReportsUnusualValues(Protocol):
-    def unusual_values(self) -> list[str]: ...
-
-
-def unit_slip_note(objects: Iterable[ReportsUnusualValues | Any]) -> str:
-    """'' or, if any of `objects` holds an unusual value, a sentence naming them, to append
-    to an error whose cause may be that value."""
+def unit_slip_note(objects: Iterable[Any]) -> str:
+    """'' or, if any of `objects` (each with an `unusual_values()` method, as every parameter
+    object has) holds an unusual value, a sentence naming them, to append to an error whose
+    cause may be that value."""
     messages = [m for obj in objects for m in obj.unusual_values()]
     if not messages:
         return ""
