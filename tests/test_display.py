@@ -190,3 +190,13 @@ def test_the_core_imports_no_plotting_app_or_control_library():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     assert out.stdout.strip() == "[]"
+
+
+def test_summary_helpers_format_what_a_result_reports():
+    from vehicle_model.display import name_list, quantity, sample_range, summary
+
+    assert sample_range(np.linspace(0, 10, 2001), "s") == "2001 samples, 0-10 s"
+    assert name_list([f"c{i}" for i in range(17)]) == "c0, c1, c2, c3, c4, ..., c16 (17)"
+    assert quantity(0.812345, "m/s^2") == "0.8123 m/s^2" and quantity(0.25, "-") == "0.25"
+    text = summary("Thing", "3 values", [("a", "1"), ("longer", "2")])
+    assert text == "Thing: 3 values\n  a:      1\n  longer: 2"

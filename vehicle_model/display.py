@@ -1,12 +1,18 @@
 """Compact views of results for a console or a notebook: what a result is, its shape, its
 channels and its headline numbers, never its raw arrays.
 
-A result class writes its `__repr__` as one call::
+A result class writes its `__repr__` as one call: a title, a headline (its shape), then
+labelled lines (its channels and headline numbers, each formatted here)::
 
     def __repr__(self) -> str:
-        return summary("FrequencyResponse", f"{n} frequencies", [("outputs", name_list(self.outputs))])
+        return summary(
+            "Simulation",
+            f"{sample_range(self.time_s, 's')}, {len(self.channels)} channels",
+            [("channels", name_list(self.channels)), ("peak travel", quantity(peak, "m"))],
+        )
 
-and, where a table is the natural view, its `_repr_html_` as `html_summary(...)` with that table.
+and, where a table is the natural view, its `_repr_html_` as `html_summary(...)` with the
+same lines and that table.
 """
 
 from __future__ import annotations
@@ -44,13 +50,18 @@ def quantities(values: Iterable[float], unit: str = "", digits: int = 3) -> str:
     return f"{text} {unit}" if unit else text
 
 
+def sample_range(values: np.ndarray, unit: str, noun: str = "sample", plural: str | None = None) -> str:
+    """How many values and their span: '2001 samples, 0-10 s'."""
+    array = np.asarray(values)
+    nouns = plural or f"{noun}s"
+    if array.size == 0:
+        return f"no {nouns}"
+    return f"{array.size} {noun if array.size == 1 else nouns}, {array.min():.4g}-{array.max():.4g} {unit}"
+
+
 def freq_range(freq_hz: np.ndarray) -> str:
     """'400 frequencies, 0.1-100 Hz'."""
-    freq = np.asarray(freq_hz)
-    noun = "frequency" if freq.size == 1 else "frequencies"
-    if freq.size == 0:
-        return "no frequencies"
-    return f"{freq.size} {noun}, {freq.min():.4g}-{freq.max():.4g} Hz"
+    return sample_range(freq_hz, "Hz", "frequency", "frequencies")
 
 
 def summary(title: str, headline: str, lines: Iterable[tuple[str, str]] = ()) -> str:
