@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import cmath
 import math
 
 import numpy as np
@@ -10,6 +9,7 @@ import pandas as pd
 from dash import dcc, html
 
 import vehicle_model as vm
+from vehicle_model.display import mode_cells
 
 from .results import DesignResults
 
@@ -22,16 +22,6 @@ SHAPE_HEADINGS = {
     "wheel_roll": "RU [rad]",
     "wheel_warp": "WU [rad]",
 }
-
-
-def format_shape(value: complex) -> str:
-    """A mode-shape entry: a signed number when nearly real, else magnitude and phase."""
-    magnitude = abs(value)
-    if magnitude < 5e-4:
-        return "0"
-    if abs(value.imag) <= 0.05 * magnitude:
-        return f"{value.real:+.3f}"
-    return f"{magnitude:.3f}∠{math.degrees(cmath.phase(value)):+.0f}°"
 
 
 def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.Markdown:
@@ -51,18 +41,7 @@ def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.M
 
 def modes_table(modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str]) -> dcc.Markdown:
     """Damped and natural frequencies, damping ratios, energy share and mode shapes."""
-    rows = []
-    for mode in modes.itertuples(index=False):
-        damped = "overdamped" if mode.overdamped else f"{mode.damped_freq_hz:.3f}"
-        rows.append(
-            [mode.name, damped, f"{mode.natural_freq_hz:.3f}", f"{mode.damping_ratio:.3f}", f"{mode.energy_share:.0%}"]
-            + [format_shape(getattr(mode, column)) for column in shape_columns]
-        )
-    return _table(
-        ["mode", "damped [Hz]", "natural [Hz]", "ζ [-]", "energy share"] + [headings[c] for c in shape_columns],
-        rows,
-        "modes-table",
-    )
+    return _table(*mode_cells(modes, shape_columns, headings), "modes-table")
 
 
 def full_car_modes_table(results: DesignResults) -> html.Div:

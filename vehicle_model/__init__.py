@@ -38,9 +38,9 @@ from .modal import (
     modal_transform,
     unit_road_inputs,
 )
-from .modes import body_mode_nodes, modes, pitch_and_bounce_centres, stability
-from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
-from .presets import FullCarPreset, QuarterCarPreset, presets
+from .modes import ModesTable, body_mode_nodes, modes, pitch_and_bounce_centres, stability
+from .parameters import STANDARD_GRAVITY, ParameterSet, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
+from .presets import FullCarPreset, PresetCatalogue, QuarterCarPreset, full_car_presets, presets, quarter_car_presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
 from .ride import (
@@ -76,6 +76,7 @@ from .suspension import (
     modal_rate_matrices,
 )
 from .tradeoff import TradeoffSweep, tradeoff_sweep
+from .unit_slips import UnitSlipWarning
 
 __all__ = [
     "COHERENCE_MODELS",
@@ -103,7 +104,10 @@ __all__ = [
     "FrequencyResponse",
     "FullCarPreset",
     "ModalRates",
+    "ModesTable",
+    "ParameterSet",
     "ParameterSpec",
+    "PresetCatalogue",
     "QuarterCar",
     "QuarterCarPreset",
     "RateTerms",
@@ -115,6 +119,7 @@ __all__ = [
     "StateSpace",
     "Suspension",
     "TradeoffSweep",
+    "UnitSlipWarning",
     "UnstableDesignError",
     "Vehicle",
     "axle_wheel_rates",
@@ -125,6 +130,7 @@ __all__ = [
     "contact_loss_share",
     "corner_to_modal_matrix",
     "frequency_response",
+    "full_car_presets",
     "full_car_system",
     "inverse_modal_transform",
     "iso8608_psd",
@@ -140,6 +146,7 @@ __all__ = [
     "pitch_and_bounce_centres",
     "presets",
     "quarter_car_modes",
+    "quarter_car_presets",
     "quarter_car_response",
     "quarter_car_system",
     "rate_terms",
