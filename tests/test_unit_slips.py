@@ -130,7 +130,7 @@ def test_no_slider_end_of_the_app_warns():
         for spec in vm.parameter_specs(vm.QuarterCar):
             for value in (spec.slider_min, spec.slider_max):
                 quarter.replace(**{spec.name: value})
-        speed = find_component(road_view.road_tab(), ids.ROAD_SPEED)
+        speed = find_component(road_view.road_tab(), ids.control(ids.ROAD, "speed_kmh"))
         assert speed is not None, "the road tab has a speed slider"
         for road_class, speed_kmh in itertools.product(vm.ROAD_CLASSES, (speed.min, speed.max)):
             road_view.make_road(road_class, speed_kmh, "isotropic")
