@@ -13,11 +13,13 @@ import dash
 
 from components import callbacks, link_callbacks, number_boxes, road_callbacks  # noqa: F401  (register the callbacks)
 from components.layout import serve_layout
+from components.number_boxes import page_reports_unit_slips
 from components.payload import protect
 
 app = dash.Dash(__name__, title="Ride & handling lab", update_title=None)
 app.layout = serve_layout
 protect(app)
+page_reports_unit_slips(app.server)
 server = app.server
 
 

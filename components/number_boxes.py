@@ -115,7 +115,8 @@ def coupling_refusal(name: str, value: float, values: dict[str, float]) -> str |
 
 def apply_typed(kind: str, name: str, text: Any, values: dict[str, float]) -> float:
     """The value the box of field `name` applies, with the other fields at `values`; or
-    `RefusedValue`. What one field's range allows is checked here, the rest by the library."""
+    `RefusedValue`. What one field's range allows is checked here, the rest by the library.
+    A value far outside the usual range of real cars is applied (`unusual_note` says so)."""
     specs, check = BOX_KINDS[kind]
     spec = {s.name: s for s in specs}[name]
     value = typed_number(spec, text)
@@ -124,11 +125,25 @@ def apply_typed(kind: str, name: str, text: Any, values: dict[str, float]) -> fl
         if refusal:
             raise RefusedValue(refusal)
     try:
-        check({**values, name: value})
+        check({**values, name: value})  # the page says what is unusual itself (unusual_note)
     except ValueError as error:
         reason = in_user_terms(str(error), specs)
         raise RefusedValue(f"{spec.label} = {number_text(value)} cannot be applied: {reason}") from None
     return value
+
+
+def unusual_note(kind: str, name: str, value: float) -> str:
+    """'' or, for a value far outside the usual range of real cars, what a person is told
+    beside the applied value: the library's words, with the label (a unit slip is likely)."""
+    specs = {spec.name: spec for spec in BOX_KINDS[kind][0]}
+    message = vm.unit_slips.unusual_value_message("Box", specs[name], value)
+    return f"Applied, but {in_user_terms(message, tuple(specs.values()))}." if message else ""
+
+
+def page_reports_unit_slips(server) -> None:
+    """The page tells its users of unusual values itself (`unusual_note`); the library's
+    warnings would only reach the server's log, or fail a request where warnings are errors."""
+    server.before_request(lambda: vm.warn_of_unit_slips(False))
 
 
 def _register(kind: str) -> None:
@@ -142,6 +157,7 @@ def _register(kind: str) -> None:
         Output(every, "max", allow_duplicate=True),
         Output(boxes, "className", allow_duplicate=True),
         Output({"type": f"{kind}-box-message", "name": ALL}, "children"),
+        Output({"type": f"{kind}-box-message", "name": ALL}, "className"),
         Input(boxes, "n_submit"),
         Input(boxes, "n_blur"),
         State(boxes, "value"),
@@ -163,13 +179,14 @@ def _register(kind: str) -> None:
         current = payload.named_values(kind, control_ids, values, tuple(specs))
         unchanged = [no_update] * len(names)
         value_out, low_out, high_out = list(unchanged), list(unchanged), list(unchanged)
-        classes, messages = list(unchanged), list(unchanged)
+        classes, messages, message_classes = list(unchanged), list(unchanged), list(unchanged)
         try:
             value = apply_typed(kind, name, texts[index], current)
         except RefusedValue as refusal:
-            classes[index], messages[index] = "param-box refused", str(refusal)
-            return value_out, low_out, high_out, classes, messages
-        classes[index], messages[index] = "param-box", ""
+            classes[index], messages[index], message_classes[index] = "param-box refused", str(refusal), "box-message"
+            return value_out, low_out, high_out, classes, messages, message_classes
+        classes[index], messages[index] = "param-box", unusual_note(kind, name, value)
+        message_classes[index] = "box-message note"
         if value != current[name]:
             reach = (
                 payload.number_or_empty("slider min", lows[index]),
@@ -181,11 +198,18 @@ def _register(kind: str) -> None:
             value_out[index] = value
             low_out[index] = low if low != reach[0] else no_update
             high_out[index] = high if high != reach[1] else no_update
-        return value_out, low_out, high_out, classes, messages
+        return value_out, low_out, high_out, classes, messages, message_classes
 
     # The box shows the slider's value as it moves, in the page (no request while dragging).
     clientside_callback(
-        "function(value, text) { return [window.rideLab.boxText(value, text), 'param-box', '']; }",
+        """function(value, text) {
+            var shown = window.rideLab.boxText(value, text);
+            if (shown === text) {  // the value just typed and applied: its box and note stay
+                var keep = window.dash_clientside.no_update;
+                return [keep, keep, keep];
+            }
+            return [shown, 'param-box', ''];
+        }""",
         Output({"type": ids.box_type(kind), "name": MATCH}, "value"),
         Output({"type": ids.box_type(kind), "name": MATCH}, "className", allow_duplicate=True),
         Output({"type": f"{kind}-box-message", "name": MATCH}, "children", allow_duplicate=True),

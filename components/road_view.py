@@ -36,6 +36,8 @@ ROAD_SPEED_SPEC = vm.ParameterSpec(
     slider_min=10.0,
     slider_max=160.0,
     description="the speed the car drives over the road at",
+    usual_min=_SPEED_MS.usual_min * 3.6,
+    usual_max=_SPEED_MS.usual_max * 3.6,
 )
 """The road speed's control, in km/h, within the library's bounds of `vm.Road.speed` [m/s]."""
 

@@ -11,7 +11,7 @@ import vehicle_model as vm
 from components import ids
 from components.controls import coupling_bounds, slider_bounds, slider_step
 from components.design import DEFAULT_DESIGN
-from components.number_boxes import RefusedValue, apply_typed, number_text
+from components.number_boxes import RefusedValue, apply_typed, number_text, unusual_note
 
 RATES = dataclasses.asdict(DEFAULT_DESIGN.rates)
 VEHICLE = dataclasses.asdict(DEFAULT_DESIGN.vehicle)
@@ -117,3 +117,10 @@ def test_coupling_sliders_stop_at_zero():
     assert low == -high and high <= 0.995 * limit < high + step
     assert (0 - low) / step == pytest.approx(round((0 - low) / step), abs=1e-9), "zero is not a step"
     assert coupling_bounds(0.5 * step, step) == pytest.approx((-0.995 * 0.5 * step, 0.995 * 0.5 * step))
+
+
+def test_a_value_far_outside_real_cars_is_applied_with_a_note_naming_the_likely_slip():
+    assert unusual_note(ids.VEHICLE, "half_track_front", 0.72) == ""
+    note = unusual_note(ids.VEHICLE, "half_track_front", 720.0)
+    assert note.startswith("Applied, but Front half track = 720 m is far outside the usual range of real cars")
+    assert "mm" in note

@@ -92,18 +92,24 @@ def test_a_large_value_typed_key_by_key_applies_only_when_confirmed_and_widens_t
     open_page(dash_duo)
     element = box(dash_duo, ids.RATE, "heave_stiffness")
     element.send_keys(Keys.CONTROL, "a")
-    for key in "50000":  # a keystroke of 5000000 that is itself a valid value: not applied
+    for key in "15000":  # a keystroke of 1500000 that is itself a valid value: not applied
         element.send_keys(key)
     assert rate_value(dash_duo, "heave_stiffness") == pytest.approx(SEDAN_RATES["heave_stiffness"])
     for key in "00":
         element.send_keys(key)
     element.send_keys(Keys.ENTER)
-    rates = {**SEDAN_RATES, "heave_stiffness": 5e6}
-    wait_until(lambda: rate_value(dash_duo, "heave_stiffness") == 5e6, "the typed value did not reach the slider")
+    rates = {**SEDAN_RATES, "heave_stiffness": 1.5e6}
+    wait_until(lambda: rate_value(dash_duo, "heave_stiffness") == 1.5e6, "the typed value did not reach the slider")
     handle = by_id(dash_duo, ids.control(ids.RATE, "heave_stiffness"), "[role=slider]")
-    assert float(handle.get_attribute("aria-valuemax")) >= 5e6, "the slider's range did not widen to the value"
+    assert float(handle.get_attribute("aria-valuemax")) >= 1.5e6, "the slider's range did not widen to the value"
     wait_for_curves(dash_duo, rates, "the curves are not the library's for the typed value")
-    assert element.get_attribute("value") == "5000000"
+    assert element.get_attribute("value") == "1500000"
+    assert message(dash_duo, ids.RATE, "heave_stiffness") == ""
+    # Beyond the usual range of real cars: applied, and the page says a unit slip is likely.
+    type_into(dash_duo, ids.RATE, "heave_stiffness", "5e6")
+    wait_until(lambda: rate_value(dash_duo, "heave_stiffness") == 5e6, "a far-out value was not applied")
+    note = message(dash_duo, ids.RATE, "heave_stiffness")
+    assert note.startswith("Applied, but Heave stiffness = 5e+06 N/m is far outside the usual range of real cars")
 
 
 @pytest.mark.parametrize(

@@ -76,7 +76,7 @@ from .suspension import (
     modal_rate_matrices,
 )
 from .tradeoff import TradeoffSweep, tradeoff_sweep
-from .unit_slips import UnitSlipWarning
+from .unit_slips import UnitSlipWarning, warn_of_unit_slips
 
 __all__ = [
     "COHERENCE_MODELS",
@@ -160,6 +160,7 @@ __all__ = [
     "static_tire_loads",
     "tradeoff_sweep",
     "unit_road_inputs",
+    "warn_of_unit_slips",
     "wk_response",
     "wk_weighting",
 ]

@@ -11,6 +11,7 @@ m/s); an unstable or marginal verdict on such a design says the same (`unit_slip
 
 from __future__ import annotations
 
+import contextvars
 import dataclasses
 import math
 import os
@@ -63,9 +64,19 @@ def unusual_value_message(owner: str, spec: HasUsualRange, value: float) -> str 
     return f"{message}: check its unit"
 
 
+_WARNING = contextvars.ContextVar("unit_slip_warnings", default=True)
+
+
+def warn_of_unit_slips(enabled: bool) -> None:
+    """Whether parameter objects built from here on in this context (a thread, a task) warn of
+    unusual values. An app that tells its users in its own words (the lab's number boxes do)
+    turns the warnings off for each request it serves; `unusual_values()` still reports them."""
+    _WARNING.set(bool(enabled))
+
+
 def warn_if_unusual(owner: str, spec: HasUsualRange, value: float) -> None:
     """Warn (`UnitSlipWarning`, pointing at the caller's line) when `value` is unusual."""
-    message = unusual_value_message(owner, spec, value)
+    message = unusual_value_message(owner, spec, value) if _WARNING.get() else None
     if message is not None:
         warnings.warn(message, UnitSlipWarning, stacklevel=_stacklevel_outside_package())
 
