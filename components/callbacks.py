@@ -19,7 +19,7 @@ import json
 import math
 
 import numpy as np
-from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, dcc, no_update
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -38,8 +38,15 @@ from .design import (
     design_to_json,
     design_to_query,
 )
-from .export import curves_frame, html_report
-from .figures import FIGURE_GROUPS, figure_labels, figure_spec
+from .export import (
+    QuarterCarReport,
+    baseline_sentence,
+    comparison_csv,
+    full_car_compared,
+    html_report,
+    quarter_car_compared,
+)
+from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, figure_labels, figure_spec
 from .layout import (
     FULL_CAR_PRESETS,
     QUARTER_CAR_PRESETS,
@@ -54,6 +61,7 @@ from .layout import (
 )
 from .live import figures_key, live_model
 from .results import full_car_results
+from .road_view import make_road
 from .tables import baseline_summary, derived_quantities, design_status, full_car_modes_table
 
 
@@ -565,6 +573,10 @@ def _download_view(view_values: tuple) -> View:
         raise PreventUpdate from None
 
 
+def _csv_download(text: str, filename: str) -> dict:
+    return {"content": text, "filename": filename, "type": "text/csv"}
+
+
 @callback(
     Output(ids.DOWNLOAD_CSV, "data"),
     Input(ids.DOWNLOAD_CSV_BUTTON, "n_clicks"),
@@ -575,14 +587,18 @@ def _download_view(view_values: tuple) -> View:
     prevent_initial_call=True,
 )
 def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
+    """The full car's designs compared: current, baseline and overlays (components/export.py)."""
     view = _download_view(view_values)
     design, baseline, overlays = _stored_design(design_data), _baseline(baseline_data), _overlays(overlays)
-    names = ["current", *(["baseline"] if baseline else []), *overlays]  # in comparison_curves' order
-    curves = [design_curves(design, view), *comparison_curves(view, baseline, overlays)]
-    frame = curves_frame(
-        [figure_spec(group, view) for group in FIGURE_GROUPS], view, list(zip(names, curves, strict=True))
-    )
-    return dcc.send_data_frame(frame.to_csv, f"ride-lab_curves_{view.input_mode}-input.csv", index=False)
+    designs = [
+        full_car_compared("current", "current design", design, view),
+        *([full_car_compared("baseline", "pinned baseline", baseline, view)] if baseline else []),
+        *(full_car_compared(name, "overlay", Design.from_preset(FULL_CAR_PRESETS[name]), view) for name in overlays),
+    ]
+    fraction = view.tire_load_unit == "fraction"
+    title = f"full car, road {view.input_mode} input, tire loads {'per static load' if fraction else 'in N'}"
+    text = comparison_csv(title, [figure_spec(group, view) for group in FIGURE_GROUPS], designs)
+    return _csv_download(text, f"ride-lab_curves_{view.input_mode}-input.csv")
 
 
 @callback(
@@ -599,6 +615,72 @@ def download_json(_clicks, design_data):
     }
 
 
+QUARTER_VIEW_INPUTS = [
+    Input(ids.QUARTER_SCALE, "value"),
+    Input(ids.QUARTER_SHOW_PHASE, "value"),
+    Input(ids.QUARTER_FREQ_RANGE, "value"),
+]
+QUARTER_STATES = [
+    _control(ids.QUARTER, "value", State),
+    _control(ids.QUARTER, "id", State),
+    State(ids.QUARTER_BASELINE, "data"),
+    State(ids.QUARTER_OVERLAYS, "value"),
+    *(State(i.component_id, i.component_property) for i in QUARTER_VIEW_INPUTS),
+]
+
+
+def quarter_view(scale, phase, freq_range) -> View:
+    """The quarter-car tab's own view: the road's displacement is its one input."""
+    return view_from_controls("heave", scale, phase, freq_range, "N")
+
+
+def _quarter_car(values, control_ids) -> vm.QuarterCar:
+    """The quarter car of the tab's controls; `ValueError` for a value out of its range."""
+    return vm.QuarterCar(**payload.named_values(ids.QUARTER, control_ids, values, QUARTER_FIELDS))
+
+
+def _quarter_baseline(data) -> vm.QuarterCar | None:
+    """The pinned quarter car the store holds, or None."""
+    if data is None:
+        return None
+    if not isinstance(data, dict) or set(data) != set(QUARTER_FIELDS):
+        raise payload.BadRequestPayload("quarter-baseline-store does not hold a quarter car")
+    numbers = {name: payload.number_or_empty(f"quarter-baseline-store {name}", data[name]) for name in QUARTER_FIELDS}
+    try:
+        return vm.QuarterCar(**numbers)
+    except (TypeError, ValueError) as error:
+        raise payload.BadRequestPayload(f"quarter-baseline-store does not hold a quarter car: {error}") from None
+
+
+def _quarter_overlays(names) -> tuple[str, ...]:
+    return payload.choices("quarter-overlays", names, QUARTER_CAR_PRESETS)
+
+
+def _quarter_state(values, control_ids, baseline_data, overlays, scale, phase, freq_range) -> QuarterCarReport:
+    """The quarter-car tab as it stands (`QUARTER_STATES`), for a download."""
+    try:
+        car, view = _quarter_car(values, control_ids), quarter_view(scale, phase, freq_range)
+    except ValueError:  # a box out of range or a band that shows nothing: nothing to export
+        raise PreventUpdate from None
+    return QuarterCarReport(car, view, _quarter_baseline(baseline_data), _quarter_overlays(overlays))
+
+
+ROAD_STATES = [State(ids.ROAD_CLASS, "value"), State(ids.ROAD_SPEED, "value"), State(ids.ROAD_COHERENCE, "value")]
+
+
+def _report_road(road_class, speed_kmh, coherence) -> tuple[vm.Road | None, str]:
+    """The road of the road tab's settings, or None and why the report has no road results."""
+    road_class = payload.choice("road-class", road_class, vm.ROAD_CLASSES)
+    coherence = payload.choice("road-coherence", coherence, vm.COHERENCE_MODELS)
+    speed = payload.number_or_empty("road-speed-kmh", speed_kmh)
+    if speed is None:
+        return None, "the road tab's speed box is empty."
+    try:
+        return make_road(road_class, speed, coherence), ""
+    except ValueError as error:
+        return None, f"the road tab's settings are not applied ({error})."
+
+
 @callback(
     Output(ids.DOWNLOAD_REPORT, "data"),
     Input(ids.DOWNLOAD_REPORT_BUTTON, "n_clicks"),
@@ -606,52 +688,172 @@ def download_json(_clicks, design_data):
     State(ids.BASELINE, "data"),
     State(ids.OVERLAYS, "value"),
     *VIEW_STATES,
+    *ROAD_STATES,
+    *QUARTER_STATES,
     prevent_initial_call=True,
 )
-def download_report(_clicks, design_data, baseline_data, overlays, *view_values):
-    view = _download_view(view_values)
-    design = _stored_design(design_data)
-    figures = full_car_figures(design, view, _baseline(baseline_data), _overlays(overlays))
-    results = full_car_results(design, view.f_min_hz, view.f_max_hz)
-    report = html_report(design, results, [figures[group] for group in FIGURE_GROUPS])
+def download_report(_clicks, design_data, baseline_data, overlays, *values):
+    """The report of the page as it is: the full car in its view, the road tab's road, the quarter car."""
+    n_view, n_road = len(VIEW_INPUTS), len(ROAD_STATES)
+    view = _download_view(values[:n_view])
+    road, road_problem = _report_road(*values[n_view : n_view + n_road])
+    quarter = _quarter_state(*values[n_view + n_road :])
+    design, baseline, overlays = _stored_design(design_data), _baseline(baseline_data), _overlays(overlays)
+    figures = full_car_figures(design, view, baseline, overlays)
+    report = html_report(
+        design,
+        full_car_results(design, view.f_min_hz, view.f_max_hz),
+        [figures[group] for group in FIGURE_GROUPS],
+        baseline=baseline,
+        overlays=overlays,
+        presets={name: Design.from_preset(p) for name, p in FULL_CAR_PRESETS.items()},
+        road=road,
+        road_problem=road_problem,
+        quarter=quarter,
+        quarter_presets={name: p.quarter_car for name, p in QUARTER_CAR_PRESETS.items()},
+    )
     return {"content": report, "filename": "ride-lab_report.html", "type": "text/html"}
 
 
-# A pure view toggle, so it runs in the browser: the modebar camera exports PNG or SVG.
+EXPORTED_GRAPHS = [{"type": ids.FIGURE, "name": ALL}, ids.QUARTER_FIGURE, ids.TRADEOFF_FIGURE, ids.ROAD_SPECTRA]
+"""Every graph of the page (`graph_config` configures them all)."""
+
+# A pure view toggle, so it runs in the browser: the modebar camera of every graph exports PNG
+# or SVG. dcc.Graph re-plots when its figure changes, not its config: the new config is kept
+# in its props (for a graph drawn later, or drawn again) and handed to each graph already
+# drawn with Plotly.react, plotly.js's own way to change the config of a plotted graph.
 clientside_callback(
     """
-    function(format, configs) {
-        return configs.map(function(config) {
+    function(format, figureConfigs) {
+        var rest = Array.prototype.slice.call(arguments, 2);
+        var outputs = window.dash_clientside.callback_context.outputs_list;
+        var configFor = function(config) {
             var options = Object.assign({}, (config || {}).toImageButtonOptions, {format: format});
             return Object.assign({}, config, {toImageButtonOptions: options});
+        };
+        var domId = function(id) {  // as Dash writes a component id into the page
+            return typeof id === "string" ? id : JSON.stringify(id, Object.keys(id).sort());
+        };
+        var apply = function(output, config) {
+            var root = document.getElementById(domId(output.id));
+            var gd = root && root.querySelector(".js-plotly-plot");
+            if (gd && gd._context && window.Plotly) {  // drawn: the camera reads the config Plotly holds
+                var held = gd._context.toImageButtonOptions || {};
+                if (held.format !== format) {
+                    var plottedConfig = Object.assign({}, config, {typesetMath: gd._context.typesetMath});
+                    Plotly.react(gd, gd.data, gd.layout, plottedConfig);
+                }
+            }
+            return config;
+        };
+        var figures = figureConfigs.map(function(config, k) { return apply(outputs[0][k], configFor(config)); });
+        return [figures].concat(rest.map(function(config, k) { return apply(outputs[k + 1], configFor(config)); }));
+    }
+    """,
+    [Output(graph, "config") for graph in EXPORTED_GRAPHS],
+    Input(ids.EXPORT_FORMAT, "value"),
+    [State(graph, "config") for graph in EXPORTED_GRAPHS],
+    prevent_initial_call=True,
+)
+
+
+# Plumbing, so it runs in the browser: while the quarter-car tab is open, the action bar's
+# full-car actions are hidden (the tab has its own baseline and CSV), so that none of them
+# seems to act on the quarter car.
+clientside_callback(
+    """
+    function(tab) {
+        var style = tab === "quarter" ? {display: "none"} : {};
+        return Array.prototype.slice.call(window.dash_clientside.callback_context.outputs_list).map(function() {
+            return style;
         });
     }
     """,
-    Output({"type": ids.FIGURE, "name": ALL}, "config"),
-    Input(ids.EXPORT_FORMAT, "value"),
-    State({"type": ids.FIGURE, "name": ALL}, "config"),
-    prevent_initial_call=True,
+    [Output(action, "style") for action in ids.FULL_CAR_ACTIONS],
+    Input(ids.TABS, "value"),
 )
+
+
+# --- the quarter-car tab -------------------------------------------------------------------
+
+
+def quarter_baseline_note(car: vm.QuarterCar, baseline: vm.QuarterCar | None) -> str:
+    return baseline_sentence(
+        [car],
+        None if baseline is None else [baseline],
+        {n: [p.quarter_car] for n, p in QUARTER_CAR_PRESETS.items()},
+        "this tab",
+    ).replace("the report shows", "the plot shows")
 
 
 @callback(
     Output(ids.QUARTER_FIGURE, "figure"),
     Output(ids.QUARTER_MODES, "children"),
+    Output(ids.QUARTER_BASELINE_NOTE, "children"),
     _control(ids.QUARTER, "value"),
     Input(ids.QUARTER_OVERLAYS, "value"),
-    *VIEW_INPUTS[1:4],
+    Input(ids.QUARTER_BASELINE, "data"),
+    *QUARTER_VIEW_INPUTS,
     _control(ids.QUARTER, "id", State),
     prevent_initial_call=True,
 )
-def update_quarter_car(values, overlays, scale, phase, freq_range, control_ids):
-    named = payload.named_values(ids.QUARTER, control_ids, values, QUARTER_FIELDS)
-    overlays = payload.choices("quarter-overlays", overlays, QUARTER_CAR_PRESETS)
+def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range, control_ids):
+    """The quarter car's figure in the tab's own view, with its own baseline, and its modes."""
+    overlays, baseline = _quarter_overlays(overlays), _quarter_baseline(baseline_data)
     try:
-        car = vm.QuarterCar(**named)
-        view = view_from_controls("heave", scale, phase, freq_range, "N")
+        car, view = _quarter_car(values, control_ids), quarter_view(scale, phase, freq_range)
     except ValueError:
         raise PreventUpdate from None
-    return quarter_car_figure(car, view, overlays), quarter_modes_table(car)
+    figure = quarter_car_figure(car, view, overlays, baseline)
+    return figure, quarter_modes_table(car), quarter_baseline_note(car, baseline)
+
+
+@callback(
+    Output(ids.QUARTER_BASELINE, "data"),
+    Input(ids.QUARTER_PIN_BASELINE, "n_clicks"),
+    _control(ids.QUARTER, "value", State),
+    _control(ids.QUARTER, "id", State),
+    prevent_initial_call=True,
+)
+def pin_quarter_baseline(_clicks, values, control_ids):
+    try:
+        return dataclasses.asdict(_quarter_car(values, control_ids))
+    except ValueError:  # a box out of range: nothing to pin
+        raise PreventUpdate from None
+
+
+@callback(
+    Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
+    Input(ids.QUARTER_CLEAR_BASELINE, "n_clicks"),
+    prevent_initial_call=True,
+)
+def clear_quarter_baseline(_clicks):
+    return None
+
+
+@callback(
+    Output(ids.QUARTER_DOWNLOAD_CSV, "data"),
+    Input(ids.QUARTER_DOWNLOAD_CSV_BUTTON, "n_clicks"),
+    *QUARTER_STATES,
+    prevent_initial_call=True,
+)
+def download_quarter_csv(_clicks, *values):
+    """The quarter car's curves compared: the car, its baseline and overlays (components/export.py)."""
+    quarter = _quarter_state(*values)
+    designs = [
+        quarter_car_compared("current", "current quarter car", quarter.car, quarter.view),
+        *(
+            [quarter_car_compared("baseline", "pinned baseline", quarter.baseline, quarter.view)]
+            if quarter.baseline
+            else []
+        ),
+        *(
+            quarter_car_compared(name, "overlay", QUARTER_CAR_PRESETS[name].quarter_car, quarter.view)
+            for name in quarter.overlays
+        ),
+    ]
+    text = comparison_csv("quarter car, road displacement input", [QUARTER_CAR_SPEC], designs)
+    return _csv_download(text, "ride-lab_quarter-car_curves.csv")
 
 
 @callback(

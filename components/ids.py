@@ -79,6 +79,27 @@ QUARTER_PRESET = "quarter-preset-menu"
 QUARTER_FIGURE = "quarter-figure"
 QUARTER_MODES = "quarter-modes-table"
 QUARTER_OVERLAYS = "quarter-overlays"
+QUARTER_BASELINE = "quarter-baseline-store"  # the pinned quarter car (QuarterCar fields), or None
+QUARTER_SCALE = "quarter-magnitude-scale"
+QUARTER_SHOW_PHASE = "quarter-show-phase"
+QUARTER_FREQ_RANGE = "quarter-freq-range"
+QUARTER_PIN_BASELINE = "quarter-pin-baseline-button"
+QUARTER_CLEAR_BASELINE = "quarter-clear-baseline-button"
+QUARTER_BASELINE_NOTE = "quarter-baseline-note"
+QUARTER_DOWNLOAD_CSV_BUTTON = "quarter-download-csv-button"
+QUARTER_DOWNLOAD_CSV = "quarter-download-csv"
+
+FULL_CAR_ACTIONS = (
+    PRESET,
+    RESET,
+    PIN_BASELINE,
+    CLEAR_BASELINE,
+    OVERLAYS,
+    DOWNLOAD_CSV_BUTTON,
+    DOWNLOAD_JSON_BUTTON,
+    UPLOAD,
+)
+"""The action bar's controls that act on the full car: hidden while the quarter-car tab is open."""
 
 # Road and comfort view
 ROAD_CLASS = "road-class"

@@ -13,6 +13,7 @@ from . import ids
 from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds
 from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
+from .graphs import graph_config
 from .live import figures_key, live_model
 from .results import full_car_results, quarter_car_results
 from .road_view import road_tab
@@ -36,14 +37,6 @@ RATE_SECTIONS = (
 FULL_CAR_PRESETS = {name: p for name, p in vm.presets.items() if isinstance(p, vm.FullCarPreset)}
 QUARTER_CAR_PRESETS = {name: p for name, p in vm.presets.items() if isinstance(p, vm.QuarterCarPreset)}
 DEFAULT_QUARTER_CAR = QUARTER_CAR_PRESETS["quarter_car_25"].quarter_car
-
-
-def graph_config(group: str, image_format: str = "png") -> dict:
-    """Modebar export in the chosen format with a file name that says what the plot is."""
-    return {
-        "displaylogo": False,
-        "toImageButtonOptions": {"format": image_format, "filename": f"ride-lab_{group}", "width": 1200, "height": 520},
-    }
 
 
 def rate_bounds(rates: vm.ModalRates) -> dict[str, tuple[float, float]]:
@@ -135,6 +128,44 @@ def _radio(component_id: str, options: list[tuple[str, str]], value: str) -> dcc
     )
 
 
+def magnitude_scale(component_id: str, view: View) -> html.Div:
+    return html.Div(
+        [
+            html.Span("Magnitude", className="control-label"),
+            _radio(component_id, [("log", "log |H|"), ("db", "dB")], view.scale),
+        ]
+    )
+
+
+def phase_switch(component_id: str, view: View) -> dcc.Checklist:
+    return dcc.Checklist(
+        id=component_id,
+        options=[{"label": "phase", "value": "phase"}],
+        value=["phase"] if view.show_phase else [],
+        inline=True,
+        className="radio",
+    )
+
+
+def frequency_range(component_id: str, view: View) -> html.Div:
+    """The band plotted, on a slider of log10 frequency [Hz]."""
+    return html.Div(
+        className="freq-range",
+        children=[
+            html.Span("Frequency [Hz]", className="control-label"),
+            dcc.RangeSlider(
+                id=component_id,
+                min=-2,
+                max=3,
+                step=0.1,
+                value=[math.log10(view.f_min_hz), math.log10(view.f_max_hz)],
+                marks={k: f"{10.0**k:g}" for k in range(-2, 4)},
+                allow_direct_input=False,
+            ),
+        ],
+    )
+
+
 def view_controls(view: View) -> html.Div:
     return html.Div(
         className="view-controls",
@@ -145,40 +176,15 @@ def view_controls(view: View) -> html.Div:
                     _radio(ids.INPUT_MODE, [(m, m) for m in vm.MODAL_NAMES], view.input_mode),
                 ]
             ),
-            html.Div(
-                [
-                    html.Span("Magnitude", className="control-label"),
-                    _radio(ids.SCALE, [("log", "log |H|"), ("db", "dB")], view.scale),
-                ]
-            ),
-            dcc.Checklist(
-                id=ids.SHOW_PHASE,
-                options=[{"label": "phase", "value": "phase"}],
-                value=["phase"] if view.show_phase else [],
-                inline=True,
-                className="radio",
-            ),
+            magnitude_scale(ids.SCALE, view),
+            phase_switch(ids.SHOW_PHASE, view),
             html.Div(
                 [
                     html.Span("Tire load", className="control-label"),
                     _radio(ids.TIRE_LOAD_UNIT, [("N", "N"), ("fraction", "/ static")], view.tire_load_unit),
                 ]
             ),
-            html.Div(
-                className="freq-range",
-                children=[
-                    html.Span("Frequency [Hz]", className="control-label"),
-                    dcc.RangeSlider(
-                        id=ids.FREQ_RANGE,
-                        min=-2,
-                        max=3,
-                        step=0.1,
-                        value=[math.log10(view.f_min_hz), math.log10(view.f_max_hz)],
-                        marks={k: f"{10.0**k:g}" for k in range(-2, 4)},
-                        allow_direct_input=False,
-                    ),
-                ],
-            ),
+            frequency_range(ids.FREQ_RANGE, view),
         ],
     )
 
@@ -325,15 +331,17 @@ def full_car_tab(design: Design, view: View) -> html.Div:
     )
 
 
-def quarter_car_figure(car: vm.QuarterCar, view: View, overlays: tuple[str, ...] = ()):
-    response, _ = quarter_car_results(car, view.f_min_hz, view.f_max_hz)
-    extra = tuple(
-        (name, Curves(quarter_car_results(QUARTER_CAR_PRESETS[name].quarter_car, view.f_min_hz, view.f_max_hz)[0]))
-        for name in overlays
-    )
-    return bode_figure(
-        QUARTER_CAR_SPEC, view, Curves(response, status="unstable" if response is None else "stable"), None, extra
-    )
+def quarter_car_figure(
+    car: vm.QuarterCar, view: View, overlays: tuple[str, ...] = (), baseline: vm.QuarterCar | None = None
+):
+    """The quarter car's Bode figure: the car, then the pinned quarter car dashed, then overlays."""
+
+    def curves(quarter_car: vm.QuarterCar) -> Curves:
+        response, _ = quarter_car_results(quarter_car, view.f_min_hz, view.f_max_hz)
+        return Curves(response, status="unstable" if response is None else "stable")
+
+    extra = tuple((name, curves(QUARTER_CAR_PRESETS[name].quarter_car)) for name in overlays)
+    return bode_figure(QUARTER_CAR_SPEC, view, curves(car), None if baseline is None else curves(baseline), extra)
 
 
 def quarter_modes_table(car: vm.QuarterCar) -> dcc.Markdown:
@@ -341,7 +349,47 @@ def quarter_modes_table(car: vm.QuarterCar) -> dcc.Markdown:
     return modes_table(modes, ("body", "wheel"), {"body": "body [m]", "wheel": "wheel [m]"})
 
 
-def quarter_car_tab(view: View) -> html.Div:
+QUARTER_VIEW = View()
+"""The quarter-car tab's first view (its own controls, apart from the full car's)."""
+
+
+def quarter_actions() -> html.Div:
+    """The quarter-car tab's own bar: its baseline and its CSV (the page's action bar hides
+    its full-car actions while this tab is open)."""
+    return html.Div(
+        className="quarter-actions",
+        children=[
+            html.Button("Pin as baseline", id=ids.QUARTER_PIN_BASELINE, className="button primary"),
+            html.Button("Clear baseline", id=ids.QUARTER_CLEAR_BASELINE, className="button"),
+            html.Button(
+                "CSV", id=ids.QUARTER_DOWNLOAD_CSV_BUTTON, className="button", title="Download the quarter car's curves"
+            ),
+            html.Span(id=ids.QUARTER_BASELINE_NOTE, className="note"),
+            dcc.Download(id=ids.QUARTER_DOWNLOAD_CSV),
+            dcc.Store(id=ids.QUARTER_BASELINE, data=None),
+        ],
+    )
+
+
+def quarter_view_controls(view: View) -> html.Div:
+    return html.Div(
+        className="view-controls",
+        children=[
+            magnitude_scale(ids.QUARTER_SCALE, view),
+            phase_switch(ids.QUARTER_SHOW_PHASE, view),
+            frequency_range(ids.QUARTER_FREQ_RANGE, view),
+            dcc.Checklist(
+                id=ids.QUARTER_OVERLAYS,
+                options=[{"label": f"overlay {name}", "value": name} for name in QUARTER_CAR_PRESETS],
+                value=[],
+                inline=True,
+                className="radio",
+            ),
+        ],
+    )
+
+
+def quarter_car_tab(view: View = QUARTER_VIEW) -> html.Div:
     car = DEFAULT_QUARTER_CAR
     values = dataclasses.asdict(car)
     return html.Div(
@@ -360,7 +408,7 @@ def quarter_car_tab(view: View) -> html.Div:
                         clearable=False,
                     ),
                     html.P(
-                        "The seed's Chapter 1 quarter car (Fig. 1.6): damping as a fraction of 2√(kM), "
+                        "The thesis's Chapter 1 quarter car (Malek 1985, Fig. 1.6): damping as a fraction of 2√(kM), "
                         "relative across the suspension or absolute (skyhook, Fig. 1.11).",
                         className="note",
                     ),
@@ -370,13 +418,8 @@ def quarter_car_tab(view: View) -> html.Div:
             html.Main(
                 className="plots",
                 children=[
-                    dcc.Checklist(
-                        id=ids.QUARTER_OVERLAYS,
-                        options=[{"label": f"overlay {name}", "value": name} for name in QUARTER_CAR_PRESETS],
-                        value=[],
-                        inline=True,
-                        className="radio",
-                    ),
+                    quarter_actions(),
+                    quarter_view_controls(view),
                     dcc.Graph(
                         id=ids.QUARTER_FIGURE, figure=quarter_car_figure(car, view), config=graph_config("quarter-car")
                     ),
@@ -429,7 +472,7 @@ def serve_layout() -> html.Div:
                 value="full",
                 children=[
                     dcc.Tab(label="Full car", value="full", children=full_car_tab(design, view)),
-                    dcc.Tab(label="Quarter car", value="quarter", children=quarter_car_tab(view)),
+                    dcc.Tab(label="Quarter car", value="quarter", children=quarter_car_tab()),
                     dcc.Tab(label="Road & comfort", value="road", children=road_tab()),
                 ],
             ),

@@ -16,6 +16,7 @@ import vehicle_model as vm
 from . import ids
 from .controls import coupling_bounds
 from .design import Design
+from .graphs import graph_config
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 CACHE_SIZE = 32
@@ -278,10 +279,7 @@ def road_tab() -> html.Div:
                             ),
                             dcc.Graph(
                                 id=ids.TRADEOFF_FIGURE,
-                                config={
-                                    "displaylogo": False,
-                                    "toImageButtonOptions": {"filename": "ride-lab_tradeoff"},
-                                },
+                                config=graph_config("tradeoff", size=None),
                             ),
                         ]
                     ),
@@ -289,7 +287,7 @@ def road_tab() -> html.Div:
             ),
             dcc.Graph(
                 id=ids.ROAD_SPECTRA,
-                config={"displaylogo": False, "toImageButtonOptions": {"filename": "ride-lab_road-spectra"}},
+                config=graph_config("road-spectra", size=None),
             ),
             html.P(
                 className="note",

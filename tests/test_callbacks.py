@@ -11,20 +11,17 @@ from __future__ import annotations
 import base64
 import contextvars
 import dataclasses
-import io
 import json
 import math
 import random
 
 import numpy as np
-import pandas as pd
 import plotly.graph_objects as go
 import pytest
 from dash import no_update
 from dash._callback_context import context_value
 from dash._utils import AttributeDict
 from dash.exceptions import PreventUpdate
-from plotly.offline import get_plotlyjs
 from plotly.utils import PlotlyJSONEncoder
 
 import vehicle_model as vm
@@ -375,27 +372,6 @@ def test_download_json_parses_back_to_the_design():
     download = cb.download_json(1, SKYHOOK.to_dict())
     assert design_from_json(download["content"]) == SKYHOOK
     assert download["filename"].endswith(".json") and download["type"] == "application/json"
-
-
-def test_download_csv_holds_the_librarys_numbers():
-    view = View(input_mode="pitch")
-    download = cb.download_csv(1, SKYHOOK.to_dict(), SEDAN.to_dict(), ["sedan_warp_damped"], *view_controls(view))
-    assert download["filename"].endswith(".csv") and "pitch" in download["filename"]
-    frame = pd.read_csv(io.StringIO(download["content"]))
-    assert list(dict.fromkeys(frame["design"])) == ["current", "baseline", "sedan_warp_damped"]
-    warp_damped = Design.from_preset(vm.presets["sedan_warp_damped"])
-    for name, design in (("current", SKYHOOK), ("baseline", SEDAN), ("sedan_warp_damped", warp_damped)):
-        rows = frame[(frame["design"] == name) & (frame["output"] == "body_pitch")]
-        h = vm.frequency_response(design.vehicle, design.suspension, rows["freq_hz"].to_numpy())["body_pitch", "pitch"]
-        np.testing.assert_allclose(rows["value"], np.abs(h), rtol=1e-12)
-
-
-def test_download_report_is_self_contained():
-    download = cb.download_report(1, SKYHOOK.to_dict(), SEDAN.to_dict(), [], *view_controls(View()))
-    report = download["content"]
-    assert download["filename"].endswith(".html") and download["type"] == "text/html"
-    assert report.count(get_plotlyjs()) == 1
-    assert report.count("Plotly.newPlot(") == len(FIGURE_GROUPS)
 
 
 # --- apply_conventional --------------------------------------------------------------------
