@@ -320,24 +320,17 @@ def test_csv_and_json_downloads_hold_the_design_shown(dash_duo):
     wait_for_curves(dash_duo, rates, "the curves did not follow the slider")
 
     dash_duo.find_element("#download-csv-button").click()
-    frame = pd.read_csv(downloaded(dash_duo, "ride-lab_curves_heave-input.csv"))
-    assert set(frame["design"]) == {"current"}
-    for group, _index, _name, output, input in CHECKED_CURVES:
-        rows = frame[
-            (frame["figure"] == group)
-            & (frame["output"] == output)
-            & (frame["input"] == input)
-            & (frame["quantity"] == "magnitude")
-        ]
-        assert len(rows) > 50, f"no {output}/{input} curve in the CSV"
-        expected = library_magnitude(SEDAN.vehicle, rates, output, input, rows["freq_hz"].to_numpy())
-        np.testing.assert_allclose(rows["value"].to_numpy(), expected, rtol=1e-6)
+    frame = pd.read_csv(downloaded(dash_duo, "ride-lab_curves_heave-input.csv"), comment="#")
+    assert {column.split(":")[0] for column in frame.columns[1:]} == {"current"}
+    for _group, _index, _name, output, input in CHECKED_CURVES:
+        (column,) = [c for c in frame.columns if c.startswith(f"current:{output}/{input}:magnitude")]
+        expected = library_magnitude(SEDAN.vehicle, rates, output, input, frame["freq_hz"].to_numpy())
+        np.testing.assert_allclose(frame[column].to_numpy(), expected, rtol=1e-6)
     # The page drew the move itself (assets/live_curves.js) on a grid from its own eigenvalues,
     # which agree with LAPACK's to round-off: the same points and values to many digits.
     shown = plot(dash_duo, "body")["traces"][0]
-    body_heave = frame[(frame["figure"] == "body") & (frame["output"] == "body_heave")]
-    np.testing.assert_allclose(body_heave["freq_hz"].to_numpy(), shown["x"], rtol=1e-9)
-    np.testing.assert_allclose(body_heave["value"].to_numpy(), shown["y"], rtol=1e-8)
+    np.testing.assert_allclose(frame["freq_hz"].to_numpy(), shown["x"], rtol=1e-9)
+    np.testing.assert_allclose(frame["current:body_heave/heave:magnitude [m/m]"].to_numpy(), shown["y"], rtol=1e-8)
 
     dash_duo.find_element("#download-json-button").click()
     design = json.loads(downloaded(dash_duo, "ride-lab_design.json").read_text())
