@@ -40,7 +40,6 @@ from .design import (
 )
 from .export import (
     QuarterCarReport,
-    baseline_sentence,
     comparison_csv,
     full_car_compared,
     html_report,
@@ -54,6 +53,7 @@ from .layout import (
     conventional_values,
     design_curves,
     full_car_figures,
+    quarter_baseline_note,
     quarter_car_figure,
     quarter_modes_table,
     rate_bounds,
@@ -775,15 +775,6 @@ clientside_callback(
 
 
 # --- the quarter-car tab -------------------------------------------------------------------
-
-
-def quarter_baseline_note(car: vm.QuarterCar, baseline: vm.QuarterCar | None) -> str:
-    return baseline_sentence(
-        [car],
-        None if baseline is None else [baseline],
-        {n: [p.quarter_car] for n, p in QUARTER_CAR_PRESETS.items()},
-        "this tab",
-    ).replace("the report shows", "the plot shows")
 
 
 @callback(

@@ -32,6 +32,7 @@ from dash import dcc
 
 import vehicle_model as vm
 
+from .baselines import baseline_sentence, parameter_value
 from .design import Design, View
 from .figures import ROUND_OFF, Curves, FigureSpec, trace_divisor, trace_specs
 from .layout import quarter_car_figure, quarter_modes_table
@@ -188,46 +189,18 @@ def _markdown_table(text: str) -> str:
     return f"<table>{''.join(rows)}</table>"
 
 
-def _value(value: float) -> str:
-    return f"{value:.6g}"
-
-
 def _parameter_table(title: str, current, baseline=None) -> str:
     """The parameters by label and unit, the baseline's beside them when there is one."""
     now = dataclasses.asdict(current)
     base = dataclasses.asdict(baseline) if baseline is not None else None
     rows = "".join(
-        f"<tr><td>{html_text.escape(spec.label)}</td><td>{_value(now[spec.name])}</td>"
-        + (f"<td>{_value(base[spec.name])}</td>" if base is not None else "")
+        f"<tr><td>{html_text.escape(spec.label)}</td><td>{parameter_value(now[spec.name])}</td>"
+        + (f"<td>{parameter_value(base[spec.name])}</td>" if base is not None else "")
         + f"<td>{html_text.escape(spec.unit)}</td></tr>"
         for spec in vm.parameter_specs(current)
     )
     heading = "<th>parameter</th><th>current</th>" + ("<th>baseline</th>" if base is not None else "") + "<th>unit</th>"
     return f"<h3>{title}</h3><table><tr>{heading}</tr>{rows}</table>"
-
-
-def _changes(current, baseline) -> list[str]:
-    now, base = dataclasses.asdict(current), dataclasses.asdict(baseline)
-    return [
-        f"{spec.label} {_value(base[spec.name])} → {_value(now[spec.name])} {spec.unit}"
-        for spec in vm.parameter_specs(current)
-        if now[spec.name] != base[spec.name]
-    ]
-
-
-def baseline_sentence(current: list, baseline: list | None, presets: dict[str, list], where: str = "the page") -> str:
-    """Which baseline the report shows: none, or the pinned design, named after the preset it
-    equals if it equals one, with what sets the current design apart from it. `current`,
-    `baseline` and each preset are lists of parameter dataclass instances."""
-    if baseline is None:
-        return "No baseline is pinned: the report shows the current design alone."
-    same = [name for name, parameters in presets.items() if parameters == baseline]
-    named = f" (preset {same[0]} as loaded)" if same else ""
-    changes = [change for now, base in zip(current, baseline, strict=True) for change in _changes(now, base)]
-    differs = (
-        f"the current design differs from it in: {'; '.join(changes)}" if changes else "it equals the current design"
-    )
-    return f"Baseline: the design pinned on {where}{named}; {differs}."
 
 
 @dataclass(frozen=True)

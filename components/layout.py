@@ -10,6 +10,7 @@ from dash import dcc, html
 import vehicle_model as vm
 
 from . import ids
+from .baselines import baseline_sentence
 from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds
 from .design import DEFAULT_DESIGN, Design, View
 from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
@@ -344,6 +345,12 @@ def quarter_car_figure(
     return bode_figure(QUARTER_CAR_SPEC, view, curves(car), None if baseline is None else curves(baseline), extra)
 
 
+def quarter_baseline_note(car: vm.QuarterCar, baseline: vm.QuarterCar | None) -> str:
+    """Which quarter car the tab's baseline is, in words."""
+    presets = {name: [p.quarter_car] for name, p in QUARTER_CAR_PRESETS.items()}
+    return baseline_sentence([car], None if baseline is None else [baseline], presets, "this tab")
+
+
 def quarter_modes_table(car: vm.QuarterCar) -> dcc.Markdown:
     _, modes = quarter_car_results(car, 0.1, 100.0)
     return modes_table(modes, ("body", "wheel"), {"body": "body [m]", "wheel": "wheel [m]"})
@@ -364,7 +371,7 @@ def quarter_actions() -> html.Div:
             html.Button(
                 "CSV", id=ids.QUARTER_DOWNLOAD_CSV_BUTTON, className="button", title="Download the quarter car's curves"
             ),
-            html.Span(id=ids.QUARTER_BASELINE_NOTE, className="note"),
+            html.Span(quarter_baseline_note(DEFAULT_QUARTER_CAR, None), id=ids.QUARTER_BASELINE_NOTE, className="note"),
             dcc.Download(id=ids.QUARTER_DOWNLOAD_CSV),
             dcc.Store(id=ids.QUARTER_BASELINE, data=None),
         ],
