@@ -260,3 +260,28 @@ def test_quarter_tab_downloads_its_own_curves(dash_duo):
     on_grid = np.interp(shown["x"], frame["freq_hz"], frame["current:body_heave/road:magnitude [m/m]"])
     np.testing.assert_allclose(on_grid, shown["y"], rtol=1e-9)
     assert_no_console_errors(dash_duo)
+
+
+def test_report_holds_the_road_tabs_settings_and_the_quarter_tabs_car(dash_duo):
+    open_page(dash_duo)
+    open_tab(dash_duo, "Road & comfort")
+    click_radio(dash_duo, ids.ROAD_COHERENCE, "independent")
+    wait_until(
+        lambda: "independent" in (by_id(dash_duo, ids.ROAD_COHERENCE, "input:checked").get_attribute("value")), ""
+    )
+    open_tab(dash_duo, "Quarter car")
+    dash_duo.select_dcc_dropdown(f"#{ids.QUARTER_PRESET}", value="quarter_car_50")
+    wait_until(lambda: quarter_matches(dash_duo, "body / road", QUARTER_50, "body_heave"), "the preset was not drawn")
+    open_tab(dash_duo, "Full car")
+    dash_duo.find_element(f"#{ids.PIN_BASELINE}").click()
+    wait_until(lambda: any("(baseline)" in t["name"] for t in plot(dash_duo, "body")["traces"]), "no baseline drawn")
+    dash_duo.find_element(f"#{ids.DOWNLOAD_REPORT_BUTTON}").click()
+    report = downloaded(dash_duo, "ride-lab_report.html").read_text()
+    road = vm.Road.iso8608("C", speed=90.0 / 3.6, coherence="independent")
+    metrics = vm.ride_metrics(SEDAN.vehicle, SEDAN.suspension, road)
+    assert "class C road at 90 km/h, left/right coherence independent" in report
+    cell = report.split("Driver acceleration, W_k weighted (a_w)</td><td>", 1)[1].split("<", 1)[0]
+    assert float(cell) == pytest.approx(metrics.weighted_accel_rms, rel=5e-3)
+    assert "preset sedan as loaded); it equals the current design" in report
+    assert "<h2>Quarter car</h2>" in report and f"<td>Relative damper c</td><td>{QUARTER_50.damping:.6g}</td>" in report
+    assert_no_console_errors(dash_duo)
