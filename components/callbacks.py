@@ -657,12 +657,12 @@ def _quarter_overlays(names) -> tuple[str, ...]:
 
 
 def _quarter_state(values, control_ids, baseline_data, overlays, scale, phase, freq_range) -> QuarterCarReport:
-    """The quarter-car tab as it stands (`QUARTER_STATES`), for a download."""
-    try:
-        car, view = _quarter_car(values, control_ids), quarter_view(scale, phase, freq_range)
-    except ValueError:  # a box out of range or a band that shows nothing: nothing to export
-        raise PreventUpdate from None
-    return QuarterCarReport(car, view, _quarter_baseline(baseline_data), _quarter_overlays(overlays))
+    """The quarter-car tab as it stands (`QUARTER_STATES`), for a download; `ValueError` for a
+    box out of range or a band that shows nothing."""
+    baseline, overlays = _quarter_baseline(baseline_data), _quarter_overlays(overlays)
+    return QuarterCarReport(
+        _quarter_car(values, control_ids), quarter_view(scale, phase, freq_range), baseline, overlays
+    )
 
 
 ROAD_STATES = [State(ids.ROAD_CLASS, "value"), State(ids.ROAD_SPEED, "value"), State(ids.ROAD_COHERENCE, "value")]
@@ -697,7 +697,10 @@ def download_report(_clicks, design_data, baseline_data, overlays, *values):
     n_view, n_road = len(VIEW_INPUTS), len(ROAD_STATES)
     view = _download_view(values[:n_view])
     road, road_problem = _report_road(*values[n_view : n_view + n_road])
-    quarter = _quarter_state(*values[n_view + n_road :])
+    try:
+        quarter, quarter_problem = _quarter_state(*values[n_view + n_road :]), ""
+    except ValueError as error:
+        quarter, quarter_problem = None, f"the quarter-car tab's settings are not applied ({error})."
     design, baseline, overlays = _stored_design(design_data), _baseline(baseline_data), _overlays(overlays)
     figures = full_car_figures(design, view, baseline, overlays)
     report = html_report(
@@ -711,6 +714,7 @@ def download_report(_clicks, design_data, baseline_data, overlays, *values):
         road_problem=road_problem,
         quarter=quarter,
         quarter_presets={name: p.quarter_car for name, p in QUARTER_CAR_PRESETS.items()},
+        quarter_problem=quarter_problem,
     )
     return {"content": report, "filename": "ride-lab_report.html", "type": "text/html"}
 
@@ -830,7 +834,10 @@ def clear_quarter_baseline(_clicks):
 )
 def download_quarter_csv(_clicks, *values):
     """The quarter car's curves compared: the car, its baseline and overlays (components/export.py)."""
-    quarter = _quarter_state(*values)
+    try:
+        quarter = _quarter_state(*values)
+    except ValueError:  # nothing to export
+        raise PreventUpdate from None
     designs = [
         quarter_car_compared("current", "current quarter car", quarter.car, quarter.view),
         *(

@@ -244,6 +244,35 @@ def _road_section(design: Design, baseline: Design | None, road: vm.Road | None,
     return [*parts, static_html(scorecard(current, base))]
 
 
+def _baseline_paragraph(current: list, baseline: list | None, presets: dict, overlays: tuple, where: str) -> str:
+    sentence = baseline_sentence(current, baseline, presets, where)
+    shown = f" Overlaid presets: {', '.join(overlays)}." if overlays else ""
+    return f"<p>{html_text.escape(sentence + shown)}</p>"
+
+
+def _quarter_section(
+    quarter: QuarterCarReport | None, presets: dict[str, vm.QuarterCar], problem: str, include_plotlyjs: bool
+) -> list[str]:
+    parts = ["<h2>Quarter car</h2>"]
+    if quarter is None:
+        return [*parts, f"<p>No quarter-car results: {html_text.escape(problem)}</p>"]
+    figure = quarter_car_figure(quarter.car, quarter.view, quarter.overlays, quarter.baseline)
+    return [
+        *parts,
+        _baseline_paragraph(
+            [quarter.car],
+            None if quarter.baseline is None else [quarter.baseline],
+            {name: [car] for name, car in presets.items()},
+            quarter.overlays,
+            "the quarter-car tab",
+        ),
+        _parameter_table("Quarter car", quarter.car, quarter.baseline),
+        figure.to_html(full_html=False, include_plotlyjs=include_plotlyjs),
+        "<h3>Natural modes</h3>",
+        static_html(quarter_modes_table(quarter.car)),
+    ]
+
+
 def html_report(
     design: Design,
     results: DesignResults,
@@ -253,16 +282,17 @@ def html_report(
     overlays: tuple[str, ...],
     presets: dict[str, Design],
     road: vm.Road | None,
-    quarter: QuarterCarReport,
+    quarter: QuarterCarReport | None,
     quarter_presets: dict[str, vm.QuarterCar],
     road_problem: str = "",
+    quarter_problem: str = "",
 ) -> str:
     """One HTML file, with plotly.js inline so that it opens anywhere, offline: the full car
     (which baseline it shows, parameters, modes and `figures`), its scorecard on the road of
     the road tab (`road`, or None and why not in `road_problem`), and the quarter car (its
-    parameters, figure and modes). Tables are labelled as the page labels them."""
+    parameters, figure and modes; or None and why not in `quarter_problem`). Tables are
+    labelled as the page labels them; `presets` name a baseline that equals one."""
     ride = results.ride
-    quarter_figure = quarter_car_figure(quarter.car, quarter.view, quarter.overlays, quarter.baseline)
     parts = [
         "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Ride lab report</title>",
         f"<style>{REPORT_STYLE}</style></head><body>",
@@ -271,16 +301,13 @@ def html_report(
         "<h2>Full car</h2>",
         f"<p>Design: {html_text.escape(results.stability.message)}. Front ride {ride['front_hz']:.2f} Hz, "
         f"rear ride {ride['rear_hz']:.2f} Hz, ratio {ride['front_to_rear_ratio']:.2f}.</p>",
-        "<p>"
-        + html_text.escape(
-            baseline_sentence(
-                [design.vehicle, design.rates],
-                None if baseline is None else [baseline.vehicle, baseline.rates],
-                {name: [p.vehicle, p.rates] for name, p in presets.items()},
-            )
-        )
-        + (f" Overlaid presets: {html_text.escape(', '.join(overlays))}." if overlays else "")
-        + "</p>",
+        _baseline_paragraph(
+            [design.vehicle, design.rates],
+            None if baseline is None else [baseline.vehicle, baseline.rates],
+            {name: [p.vehicle, p.rates] for name, p in presets.items()},
+            overlays,
+            "the page",
+        ),
         _parameter_table("Vehicle", design.vehicle, baseline.vehicle if baseline else None),
         _parameter_table("Modal suspension rates", design.rates, baseline.rates if baseline else None),
         "<h3>Natural modes</h3>",
@@ -288,22 +315,7 @@ def html_report(
         "<h3>Frequency responses</h3>",
         *(figure.to_html(full_html=False, include_plotlyjs=k == 0) for k, figure in enumerate(figures)),
         *_road_section(design, baseline, road, road_problem),
-        "<h2>Quarter car</h2>",
-        "<p>"
-        + html_text.escape(
-            baseline_sentence(
-                [quarter.car],
-                None if quarter.baseline is None else [quarter.baseline],
-                {name: [car] for name, car in quarter_presets.items()},
-                "the quarter-car tab",
-            )
-        )
-        + (f" Overlaid presets: {html_text.escape(', '.join(quarter.overlays))}." if quarter.overlays else "")
-        + "</p>",
-        _parameter_table("Quarter car", quarter.car, quarter.baseline),
-        quarter_figure.to_html(full_html=False, include_plotlyjs=not figures),
-        "<h3>Natural modes</h3>",
-        static_html(quarter_modes_table(quarter.car)),
+        *_quarter_section(quarter, quarter_presets, quarter_problem, include_plotlyjs=not figures),
         "</body></html>",
     ]
     return "\n".join(parts)

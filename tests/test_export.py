@@ -323,6 +323,16 @@ def test_report_says_why_it_has_no_road_results():
     assert not tables_under(report, "Road and comfort")
 
 
+def test_report_says_why_it_has_no_quarter_car():
+    state = quarter_controls()
+    state[0] = [None if i["name"] == "damping" else value for i, value in zip(QUARTER_IDS, state[0], strict=True)]
+    download = cb.download_report(1, SEDAN.to_dict(), None, [], *view_controls(View()), *ROAD, *state)
+    text = text_of(download["content"])
+    assert "No quarter-car results: the quarter-car tab's settings are not applied" in text
+    assert "Relative damper c" in text, "the message names the box in the user's terms"
+    assert "Road and comfort" in text and "Frequency responses" in text, "the rest of the report is there"
+
+
 def test_report_holds_the_quarter_car_its_modes_and_its_baseline():
     report = report_of()
     (parameters,) = tables_under(report, "Quarter car")
