@@ -143,6 +143,8 @@ def test_svg_switch_reaches_the_figure_on_screen(dash_duo):
     body = ids.figure("body")
     show_plot_tab(dash_duo, "body")
     wait_until(lambda: modebar_titles(dash_duo, body), "the body figure was not drawn")
+    events = "return Object.keys((gd._ev && gd._ev._events) || {}).sort();"  # dcc.Graph's, for its props
+    bound = graph_script(dash_duo, body, events)
     click_radio(dash_duo, ids.EXPORT_FORMAT, "svg")
     wait_until(lambda: "Download plot" in modebar_titles(dash_duo, body), "the camera still says PNG")
     assert_svg(export_image(dash_duo, body, "ride-lab_body.svg"), "the body figure")
@@ -152,6 +154,7 @@ def test_svg_switch_reaches_the_figure_on_screen(dash_duo):
         "width": 1200,
         "height": 520,
     }
+    assert "plotly_relayout" in bound and graph_script(dash_duo, body, events) == bound, "events lost in the switch"
     assert_no_console_errors(dash_duo)
 
 
