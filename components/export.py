@@ -266,7 +266,7 @@ def _quarter_section(
             quarter.overlays,
             "the quarter-car tab",
         ),
-        _parameter_table("Quarter car", quarter.car, quarter.baseline),
+        _parameter_table("Quarter-car parameters", quarter.car, quarter.baseline),
         figure.to_html(full_html=False, include_plotlyjs=include_plotlyjs),
         "<h3>Natural modes</h3>",
         static_html(quarter_modes_table(quarter.car)),

@@ -335,7 +335,7 @@ def test_report_says_why_it_has_no_quarter_car():
 
 def test_report_holds_the_quarter_car_its_modes_and_its_baseline():
     report = report_of()
-    (parameters,) = tables_under(report, "Quarter car")
+    (parameters,) = tables_under(report, "Quarter-car parameters")
     assert parameters[0] == ["parameter", "current", "baseline", "unit"]
     for row, spec in zip(parameters[1:], vm.parameter_specs(vm.QuarterCar), strict=True):
         assert row[0] == spec.label and row[3] == spec.unit
