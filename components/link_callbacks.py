@@ -26,7 +26,6 @@ KEPT = "kept"
 """The link-read store's value after a link that could not be read: the address bar keeps it,
 so that the user can correct it, until something on the page changes."""
 
-ROAD_SPEED = ids.control(ids.ROAD, "speed_kmh")
 QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
 PAGE_CONTROLS = {
     "baseline": (ids.BASELINE, "data"),
@@ -34,7 +33,7 @@ PAGE_CONTROLS = {
     "tab": (ids.TABS, "value"),
     "plot_tab": (ids.PLOT_TABS, "value"),
     "road_class": (ids.ROAD_CLASS, "value"),
-    "speed_kmh": (ROAD_SPEED, "value"),
+    "speed_kmh": (ids.ROAD_SPEED, "value"),
     "coherence": (ids.ROAD_COHERENCE, "value"),
     "sweep": (ids.TRADEOFF_PARAMETER, "value"),
 }
@@ -53,8 +52,8 @@ def _listed(names: list[str], limit: int = 6) -> str:
         "message": Output(ids.LOAD_MESSAGE, "children", allow_duplicate=True),
         "message_class": Output(ids.LOAD_MESSAGE, "className", allow_duplicate=True),
         **{key: Output(*where, allow_duplicate=True) for key, where in PAGE_CONTROLS.items()},
-        "speed_min": Output(ROAD_SPEED, "min", allow_duplicate=True),
-        "speed_max": Output(ROAD_SPEED, "max", allow_duplicate=True),
+        "speed_min": Output(ids.ROAD_SPEED, "min", allow_duplicate=True),
+        "speed_max": Output(ids.ROAD_SPEED, "max", allow_duplicate=True),
         "quarter": Output(QUARTER_VALUES, "value", allow_duplicate=True),
         "quarter_min": Output(QUARTER_VALUES, "min", allow_duplicate=True),
         "quarter_max": Output(QUARTER_VALUES, "max", allow_duplicate=True),

@@ -15,6 +15,7 @@ import re
 from collections.abc import Callable
 from typing import Any
 
+import flask
 from dash import ALL, MATCH, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
@@ -140,10 +141,20 @@ def unusual_note(kind: str, name: str, value: float) -> str:
     return f"Applied, but {in_user_terms(message, tuple(specs.values()))}." if message else ""
 
 
-def page_reports_unit_slips(server) -> None:
+def page_reports_unit_slips(server: flask.Flask) -> None:
     """The page tells its users of unusual values itself (`unusual_note`); the library's
-    warnings would only reach the server's log, or fail a request where warnings are errors."""
-    server.before_request(lambda: vm.warn_of_unit_slips(False))
+    warnings would only reach the server's log, or fail a request where warnings are errors.
+    Off for each request, and back after it (a test client serves requests in its own thread)."""
+
+    @server.before_request
+    def _quiet() -> None:
+        flask.g.unit_slip_warnings = vm.warn_of_unit_slips(False)
+
+    @server.teardown_request
+    def _restore(_error: BaseException | None) -> None:
+        token = flask.g.pop("unit_slip_warnings", None)
+        if token is not None:
+            vm.restore_unit_slip_warnings(token)
 
 
 def _register(kind: str) -> None:

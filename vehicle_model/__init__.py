@@ -76,7 +76,7 @@ from .suspension import (
     modal_rate_matrices,
 )
 from .tradeoff import TradeoffSweep, tradeoff_sweep
-from .unit_slips import UnitSlipWarning, warn_of_unit_slips
+from .unit_slips import UnitSlipWarning, restore_unit_slip_warnings, warn_of_unit_slips
 
 __all__ = [
     "COHERENCE_MODELS",
@@ -151,6 +151,7 @@ __all__ = [
     "quarter_car_system",
     "rate_terms",
     "resonance_grid",
+    "restore_unit_slip_warnings",
     "ride_frequencies",
     "ride_frequency_grid",
     "ride_metrics",

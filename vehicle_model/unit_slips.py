@@ -67,11 +67,17 @@ def unusual_value_message(owner: str, spec: HasUsualRange, value: float) -> str 
 _WARNING = contextvars.ContextVar("unit_slip_warnings", default=True)
 
 
-def warn_of_unit_slips(enabled: bool) -> None:
+def warn_of_unit_slips(enabled: bool) -> contextvars.Token:
     """Whether parameter objects built from here on in this context (a thread, a task) warn of
     unusual values. An app that tells its users in its own words (the lab's number boxes do)
-    turns the warnings off for each request it serves; `unusual_values()` still reports them."""
-    _WARNING.set(bool(enabled))
+    turns the warnings off while it serves a request, and back with `restore_unit_slip_warnings`
+    and the token this returns; `unusual_values()` still reports them."""
+    return _WARNING.set(bool(enabled))
+
+
+def restore_unit_slip_warnings(token: contextvars.Token) -> None:
+    """Undo the `warn_of_unit_slips` call that returned `token`."""
+    _WARNING.reset(token)
 
 
 def warn_if_unusual(owner: str, spec: HasUsualRange, value: float) -> None:
