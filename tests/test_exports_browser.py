@@ -63,7 +63,11 @@ def export_image(duo, component_id, filename: str) -> bytes:
     graph_script(
         duo, component_id, "gd.querySelector('.modebar-btn[data-title^=\"Download plot\"]').click(); return true;"
     )
-    return downloaded(duo, filename).read_bytes()
+    image = downloaded(duo, filename).read_bytes()
+    # Plotly's "Taking snapshot" note lies over the plot tabs until it fades: wait it out.
+    notes = "return document.querySelectorAll('.plotly-notifier .notifier-note').length;"
+    wait_until(lambda: duo.driver.execute_script(notes) == 0, "Plotly's snapshot note did not fade", timeout=10)
+    return image
 
 
 def assert_svg(image: bytes, what: str) -> None:
