@@ -73,6 +73,12 @@ def expected_channels(car: vm.Vehicle, mode: str) -> dict[str, np.ndarray]:
     out["lltd"] = (loads[:, 1] - loads[:, 0]) / 2 - (loads[:, 2] - loads[:, 3]) / 2
     driver_lever = {"heave": 1.0, "pitch": -car.driver_x, "roll": car.driver_y, "warp": 0.0}[mode]
     out["driver_accel"] = s**2 * driver_lever * body
+    if mode != "warp":  # fa = TF^T B (H', P', R', 0); row `mode` of TF is its pattern over its squared length
+        pattern = corner_pattern(car, mode)
+        absolute = quarter_car_of(car, mode)[4]
+        forces = np.outer(absolute * s * body, pattern / (pattern @ pattern))
+        for i in range(4):
+            out[f"actuator_force_{i + 1}"] = forces[:, i]
     return out
 
 

@@ -116,6 +116,9 @@ def test_response_vanishes_as_speed_goes_to_zero():
     slow = vm.road_response(car.vehicle, car.suspension, vm.Road.iso8608("C", 2e-3)).rms_all()
     slower = vm.road_response(car.vehicle, car.suspension, vm.Road.iso8608("C", 2e-4)).rms_all()
     for channel, value in reference.items():
+        if channel.startswith("actuator_force"):  # the passive car has no actuator
+            assert value == slow[channel] == 0.0
+            continue
         assert value > 0
         assert slower[channel] < 0.02 * value, channel
         assert slower[channel] / slow[channel] == pytest.approx(np.sqrt(0.1), rel=0.1), channel

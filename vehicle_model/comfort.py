@@ -54,16 +54,35 @@ acceleration a_w [m/s^2] in public transport, as (from, to, reaction). The range
 on purpose: reactions depend on the person and the circumstances."""
 
 
-def _wk_complex(freq_hz: np.ndarray) -> np.ndarray:
-    p = 2j * np.pi * freq_hz
+def _wk_factors() -> list[tuple[np.ndarray, np.ndarray]]:
+    """The four filters of W_k as (numerator, denominator) polynomials in p = j 2 pi f,
+    highest power first (the polynomial forms, so that f = 0 needs no division by p)."""
     w1, w2, w3, w4, w5, w6 = (2 * np.pi * WK_PARAMETERS[key] for key in ("f1", "f2", "f3", "f4", "f5", "f6"))
     q1, q2, q4, q5, q6 = (WK_PARAMETERS[key] for key in ("Q1", "Q2", "Q4", "Q5", "Q6"))
-    # Polynomial forms of the same filters, so that f = 0 needs no division by p.
-    high_pass = p**2 / (p**2 + p * w1 / q1 + w1**2)
-    low_pass = w2**2 / (p**2 + p * w2 / q2 + w2**2)
-    transition = (1 + p / w3) / (1 + p / (q4 * w4) + (p / w4) ** 2)
-    upward_step = (1 + p / (q5 * w5) + (p / w5) ** 2) / (1 + p / (q6 * w6) + (p / w6) ** 2) * (w5 / w6) ** 2
-    return WK_PARAMETERS["K"] * high_pass * low_pass * transition * upward_step
+    return [
+        (np.array([1.0, 0.0, 0.0]), np.array([1.0, w1 / q1, w1**2])),  # high-pass
+        (np.array([w2**2]), np.array([1.0, w2 / q2, w2**2])),  # low-pass
+        (np.array([1 / w3, 1.0]), np.array([1 / w4**2, 1 / (q4 * w4), 1.0])),  # a-v transition
+        (np.array([1 / w5**2, 1 / (q5 * w5), 1.0]) * (w5 / w6) ** 2, np.array([1 / w6**2, 1 / (q6 * w6), 1.0])),
+    ]
+
+
+def _wk_complex(freq_hz: np.ndarray) -> np.ndarray:
+    p = 2j * np.pi * freq_hz
+    response = np.full(np.shape(p), WK_PARAMETERS["K"], dtype=complex)
+    for numerator, denominator in _wk_factors():
+        response = response * np.polyval(numerator, p) / np.polyval(denominator, p)
+    return response
+
+
+def wk_transfer_function() -> tuple[np.ndarray, np.ndarray]:
+    """W_k(p) as one rational function: (numerator, denominator) coefficients in p [rad/s],
+    highest power first, of degrees 5 and 8; for filtering a signal in time (its state space
+    discretised, as `simulate` does)."""
+    numerator, denominator = np.array([WK_PARAMETERS["K"]]), np.array([1.0])
+    for num, den in _wk_factors():
+        numerator, denominator = np.polymul(numerator, num), np.polymul(denominator, den)
+    return numerator, denominator
 
 
 def _check_freq(freq_hz: object) -> np.ndarray:

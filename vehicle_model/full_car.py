@@ -60,6 +60,7 @@ OUTPUT_UNITS: dict[str, str] = {
     **{f"tire_load_{corner}": "N" for corner in range(1, 5)},
     "fore_aft_transfer": "N",
     "lltd": "N",
+    **{f"actuator_force_{corner}": "N" for corner in range(1, 5)},
 }
 """Every output channel of the full car, with its unit (per unit of the input's unit)."""
 
@@ -75,6 +76,10 @@ OUTPUT_LABELS: dict[str, str] = {
     **{f"tire_load_{i}": f"Tire load {i} ({name})" for i, name in enumerate(("LF", "RF", "RR", "LR"), start=1)},
     "fore_aft_transfer": "Fore/aft load transfer (to the rear axle)",
     "lltd": "Lateral load transfer difference (front - rear)",
+    **{
+        f"actuator_force_{i}": f"Actuator force {i} ({name})"
+        for i, name in enumerate(("LF", "RF", "RR", "LR"), start=1)
+    },
 }
 
 FORE_AFT_WEIGHTS = np.array([-0.5, -0.5, 0.5, 0.5])
@@ -101,6 +106,12 @@ def _suspension_share(vehicle: Vehicle, corner: CornerMatrices) -> tuple[np.ndar
     body_at_corners = np.hstack([jacobian, np.zeros((4, 4))])  # zb = Sb q
     damping = compression.T @ corner.damping @ compression + compression.T @ corner.absolute_damping @ body_at_corners
     return damping, compression.T @ corner.stiffness @ compression
+
+
+def actuator_force_map(vehicle: Vehicle, corner: CornerMatrices) -> np.ndarray:
+    """Bc Sb, shape (4, 7): the actuator (absolute damping) force at each corner per unit of
+    the coordinate rates q' (fa = Bc zb', compression positive like every corner force)."""
+    return corner.absolute_damping @ np.hstack([body_corner_jacobian(vehicle), np.zeros((4, 4))])
 
 
 def _assemble(vehicle: Vehicle, corner: CornerMatrices) -> SecondOrderSystem:
@@ -132,10 +143,13 @@ def _assemble(vehicle: Vehicle, corner: CornerMatrices) -> SecondOrderSystem:
         (tf @ wheels, np.zeros((4, n_dof)), -np.eye(4)),  # QT = TF (zu - zr) = TF U q - QR
         (tire_load_q, np.zeros((4, n_dof)), tire_load_u),
         (transfer @ tire_load_q, np.zeros((2, n_dof)), transfer @ tire_load_u),
+        (np.zeros((4, n_dof)), np.zeros((4, n_dof)), np.zeros((4, 4))),  # actuator force: velocity only
     ]
     output_displacement = np.vstack([r[0] for r in rows])
     output_acceleration = np.vstack([r[1] for r in rows])
     output_feedthrough = np.vstack([r[2] for r in rows])
+    output_velocity = np.zeros_like(output_displacement)
+    output_velocity[-4:] = actuator_force_map(vehicle, corner)
     assert output_displacement.shape[0] == len(OUTPUT_NAMES)
     return SecondOrderSystem(
         mass=mass_matrix(vehicle),
@@ -143,7 +157,7 @@ def _assemble(vehicle: Vehicle, corner: CornerMatrices) -> SecondOrderSystem:
         stiffness=stiffness,
         input_matrix=road_to_force,
         output_displacement=output_displacement,
-        output_velocity=np.zeros_like(output_displacement),
+        output_velocity=output_velocity,
         output_acceleration=output_acceleration,
         output_feedthrough=output_feedthrough,
         coordinate_names=COORDINATE_NAMES,
@@ -159,8 +173,10 @@ class RateTerms(NamedTuple):
         damping   = base.damping   + sum_k p_k damping[k]
 
     `base` is the car with no suspension (its tires only); every other matrix of the system
-    (mass, road input, outputs) does not depend on the rates. Each term is (7, 7), keyed by
-    rate name. What a client needs to redraw the response itself as a rate moves.
+    (mass, road input, outputs) does not depend on the rates, except the rows of the
+    `actuator_force_*` outputs, which are Bc Sb (`actuator_force_map`): zero in `base`, so a
+    client that redraws from these terms must not draw those channels. Each term is (7, 7),
+    keyed by rate name. What a client needs to redraw the response itself as a rate moves.
     """
 
     base: SecondOrderSystem

@@ -21,6 +21,13 @@ r.m.s. (body heave, pitch, roll) include the road's own long wavelengths down to
 lower edge, so they depend on that edge; accelerations, tire loads and suspension travel
 hardly do.
 
+Cost of an active design: `actuator_force_1..4` is the absolute-damping force fa = Bc zb' at
+each corner (a channel of `OUTPUT_NAMES`), and the mean power the actuator delivers to the car,
+E[-fa zs'], comes from the cross-spectrum of the force and the compression rate zs',
+-int Re(H_fa S_QR H_zs'^*) df with H_zs' = j 2 pi f H_zs. It can be negative: the body's
+absolute velocity and the compression rate are correlated, so on average the actuator may
+absorb more than it supplies.
+
 Road holding: the dynamic load coefficient of tire i is DLC_i = rms(F_i) / F_static,i; a
 Gaussian dynamic load leaves the tire unloaded (F_i < -F_static,i) for the share of time
 Phi(-1 / DLC_i).
@@ -70,6 +77,8 @@ ROAD_RESPONSE_LABELS: dict[str, str] = {
 _DRIVER = OUTPUT_NAMES.index("driver_accel")
 _SUSP = [OUTPUT_NAMES.index(f"susp_{mode}") for mode in ("heave", "pitch", "roll", "warp")]
 _TIRE_LOADS = [OUTPUT_NAMES.index(f"tire_load_{i}") for i in range(1, 5)]
+_ACTUATORS = [OUTPUT_NAMES.index(f"actuator_force_{i}") for i in range(1, 5)]
+_CORNERS = [ROAD_RESPONSE_CHANNELS.index(name) for name in CORNER_COMPRESSION_NAMES]
 
 _POINTS_PER_DECADE = 50
 _POINTS_PER_RIPPLE = 8
@@ -148,6 +157,16 @@ def output_psd(h: np.ndarray, input_csd: np.ndarray) -> np.ndarray:
     return np.einsum("...fik,...fik->...fi", h @ input_csd, h.conj()).real
 
 
+def actuator_power_mean(h: np.ndarray, input_csd: np.ndarray, freq_hz: np.ndarray) -> np.ndarray:
+    """Mean power E[-fa_i zs_i'] [W] each corner's actuator delivers, shape (..., 4), for channel
+    responses `h` (..., n_freq, len(ROAD_RESPONSE_CHANNELS), 4) and input cross-spectra
+    `input_csd` (..., n_freq, 4, 4): minus the integral of Re S_{fa, zs'} over frequency."""
+    force = h[..., _ACTUATORS, :]
+    rate = 2j * np.pi * freq_hz[:, None, None] * h[..., _CORNERS, :]
+    cross = np.einsum("...fik,...fik->...fi", force @ input_csd, rate.conj()).real
+    return -np.trapezoid(cross, freq_hz, axis=-2)
+
+
 def integrate_rms(psd: np.ndarray, freq_hz: np.ndarray) -> np.ndarray:
     """sqrt of the trapezoidal integral over frequency of one-sided PSDs (..., n_freq, n_ch)."""
     return np.sqrt(np.maximum(np.trapezoid(psd, freq_hz, axis=-2), 0.0))
@@ -161,6 +180,7 @@ class RoadResponse:
     psd : ndarray, shape (n_freq, n_channel): one-sided PSD of each channel of `channels`,
         in unit^2/Hz with unit = `units[channel]` (e.g. (m/s^2)^2/Hz).
     input_csd : complex ndarray, shape (n_freq, 4, 4): S_QR of the modal road inputs.
+    actuator_power_mean : ndarray, shape (4,): E[-fa zs'] [W] at each corner (LF, RF, RR, LR).
     `resp["driver_accel"]` is one PSD, shape (n_freq,); `resp.rms("driver_accel")` its r.m.s.
     over `freq_hz`.
     """
@@ -171,6 +191,7 @@ class RoadResponse:
     units: dict[str, str]
     input_csd: np.ndarray
     road: Road
+    actuator_power_mean: np.ndarray
 
     def _index(self, channel: str) -> int:
         if channel not in self.channels:
@@ -229,7 +250,9 @@ def road_response(
     input_csd = road.modal_csd(vehicle, freq)  # validates freq: finite, > 0
     freq = np.asarray(freq, dtype=float).ravel()
     h = _channel_transfer(system.frequency_response(freq), vehicle, freq)
-    return RoadResponse(freq, output_psd(h, input_csd), ROAD_RESPONSE_CHANNELS, ROAD_RESPONSE_UNITS, input_csd, road)
+    power = actuator_power_mean(h, input_csd, freq)
+    psd = output_psd(h, input_csd)
+    return RoadResponse(freq, psd, ROAD_RESPONSE_CHANNELS, ROAD_RESPONSE_UNITS, input_csd, road, power)
 
 
 @dataclass(frozen=True, eq=False)
@@ -259,7 +282,16 @@ class RideMetrics:
     """R.m.s. suspension compression at each corner [m]."""
     fore_aft_transfer_rms: float
     lltd_rms: float
+    actuator_force_rms: tuple[float, float, float, float]
+    """R.m.s. actuator (absolute damping) force fa = Bc zb' at each corner [N]."""
+    actuator_power_mean: tuple[float, float, float, float]
+    """Mean power E[-fa zs'] each corner's actuator delivers [W]: > 0 supplied, < 0 absorbed."""
     response: RoadResponse
+
+    @property
+    def actuator_power_mean_total(self) -> float:
+        """Mean power of the four actuators together [W]."""
+        return float(sum(self.actuator_power_mean))
 
     def scorecard(self) -> pd.DataFrame:
         """One row per number: `metric`, `label`, `value`, `unit` (for a table)."""
@@ -279,6 +311,9 @@ class RideMetrics:
             )
         rows.append(("fore_aft_transfer_rms", "Fore/aft load transfer", self.fore_aft_transfer_rms, "N"))
         rows.append(("lltd_rms", "Lateral load transfer difference", self.lltd_rms, "N"))
+        for i, corner in enumerate(CORNER_NAMES):
+            rows.append((f"actuator_force_rms_{i + 1}", f"Actuator force {corner}", self.actuator_force_rms[i], "N"))
+        rows.append(("actuator_power_mean", "Actuator mean power, all four", self.actuator_power_mean_total, "W"))
         frame = pd.DataFrame(rows, columns=["metric", "label", "value", "unit"])
         frame.attrs["comfort"] = self.comfort
         return frame
@@ -308,6 +343,7 @@ def _metrics_from_rms(rms: np.ndarray, vehicle: Vehicle) -> dict[str, np.ndarray
         "suspension_travel_rms": np.stack([column[name] for name in CORNER_COMPRESSION_NAMES], axis=-1),
         "fore_aft_transfer_rms": column["fore_aft_transfer"],
         "lltd_rms": column["lltd"],
+        "actuator_force_rms": rms[..., _ACTUATORS],
     }
 
 
@@ -341,5 +377,7 @@ def ride_metrics(
         suspension_travel_rms=four("suspension_travel_rms"),
         fore_aft_transfer_rms=float(numbers["fore_aft_transfer_rms"]),
         lltd_rms=float(numbers["lltd_rms"]),
+        actuator_force_rms=four("actuator_force_rms"),
+        actuator_power_mean=tuple(float(x) for x in response.actuator_power_mean),  # type: ignore[arg-type]
         response=response,
     )

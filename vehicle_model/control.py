@@ -1,0 +1,166 @@
+r"""Control beyond the linear model: semi-active dampers, actuator saturation, bump stops.
+
+Each element changes the corner force of the design, f = Kc zs + Cc zs' + fa, at the four
+corners (compression positive: pushes the body up and the wheel down):
+
+- `SemiActive`: a continuously variable damper per corner **replaces the absolute (skyhook)
+  force** fa = Bc zb' of the design; the springs and the relative dampers Cc stay beside it
+  (the design choice this product makes: the variable damper is added to the passive one, so
+  the semi-active car with the damper at its minimum is the design's passive part plus that
+  minimum). The damper can only give f = c zs' with c_min <= c <= c_max, which never puts
+  energy into the car (f zs' >= 0). The law asks for a demand d per corner:
+  skyhook d = (Bc zb')_i, the design's own absolute damping force; groundhook d = -g zu'_i,
+  a damper from the wheel to the ground. Clipped: where d zs' > 0 the damper gives
+  c = clip(d / zs', c_min, c_max), else c_min; on/off: c_max where d zs' > 0, else c_min.
+- `ActuatorLimit`: the design's active force, saturated at +/- a limit per axle.
+- `BumpStop`: past a rattle space r per axle, in compression or extension, a spring of
+  stiffness k_stop acts on the excess, f = k_stop (|zs| - r) sign(zs); every engagement is counted.
+
+`simulate(..., control=...)` takes one of these or a tuple of them (at most one damper law,
+SemiActive or ActuatorLimit, and at most one BumpStop).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from .parameters import parameter, validate_fields
+
+SEMI_ACTIVE_LAWS: tuple[str, ...] = ("clipped_skyhook", "on_off_skyhook", "groundhook")
+"""The demand and how the damper follows it; see the module docstring."""
+
+
+def _per_corner(front: float, rear: float) -> np.ndarray:
+    return np.array([front, front, rear, rear])
+
+
+@dataclass(frozen=True)
+class SemiActive:
+    """A continuously variable damper per corner between `min_damping_*` and `max_damping_*`
+    [N s/m] per axle, following `law` (one of `SEMI_ACTIVE_LAWS`); `groundhook_*` [N s/m] is
+    the wheel-to-ground damping the groundhook law asks for (unused by the skyhook laws)."""
+
+    law: str = "clipped_skyhook"
+    min_damping_front_Nspm: float = parameter(
+        "Semi-active damping, minimum, front", "N s/m", (0.0, 5000.0), low_inclusive=True, default=200.0
+    )
+    max_damping_front_Nspm: float = parameter(
+        "Semi-active damping, maximum, front", "N s/m", (0.0, 20000.0), low_inclusive=True, default=8000.0
+    )
+    min_damping_rear_Nspm: float = parameter(
+        "Semi-active damping, minimum, rear", "N s/m", (0.0, 5000.0), low_inclusive=True, default=200.0
+    )
+    max_damping_rear_Nspm: float = parameter(
+        "Semi-active damping, maximum, rear", "N s/m", (0.0, 20000.0), low_inclusive=True, default=8000.0
+    )
+    groundhook_front_Nspm: float = parameter(
+        "Groundhook damping, front", "N s/m", (0.0, 10000.0), low_inclusive=True, default=0.0
+    )
+    groundhook_rear_Nspm: float = parameter(
+        "Groundhook damping, rear", "N s/m", (0.0, 10000.0), low_inclusive=True, default=0.0
+    )
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        if self.law not in SEMI_ACTIVE_LAWS:
+            raise ValueError(f"SemiActive.law = {self.law!r} is not a law: allowed {', '.join(SEMI_ACTIVE_LAWS)}")
+        for axle in ("front", "rear"):
+            low, high = getattr(self, f"min_damping_{axle}_Nspm"), getattr(self, f"max_damping_{axle}_Nspm")
+            if low > high:
+                raise ValueError(
+                    f"SemiActive.min_damping_{axle}_Nspm = {low:g} N s/m exceeds max_damping_{axle}_Nspm "
+                    f"= {high:g}: allowed [0, {high:g}] N s/m"
+                )
+
+    @cached_property
+    def min_damping(self) -> np.ndarray:
+        """c_min at corners 1..4 [N s/m], shape (4,)."""
+        return _per_corner(self.min_damping_front_Nspm, self.min_damping_rear_Nspm)
+
+    @cached_property
+    def max_damping(self) -> np.ndarray:
+        """c_max at corners 1..4 [N s/m], shape (4,)."""
+        return _per_corner(self.max_damping_front_Nspm, self.max_damping_rear_Nspm)
+
+    @cached_property
+    def groundhook(self) -> np.ndarray:
+        return _per_corner(self.groundhook_front_Nspm, self.groundhook_rear_Nspm)
+
+    def force(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
+        """The damper force [N] for the demand and compression rate zs' [m/s], same shapes (..., 4)."""
+        low, high = self.min_damping, self.max_damping
+        wanted = demand * rate > 0  # the demand opposes the compression rate: a damper can give it
+        if self.law == "on_off_skyhook":
+            damping = np.where(wanted, high, low)
+        else:
+            safe_rate = np.where(wanted, rate, 1.0)
+            damping = np.where(wanted, np.clip(demand / safe_rate, low, high), low)
+        return damping * rate
+
+
+@dataclass(frozen=True)
+class ActuatorLimit:
+    """The design's active force saturated at +/- `max_force_*_N` [N] per corner, front and rear."""
+
+    max_force_front_N: float = parameter("Actuator force limit, front", "N", (50.0, 5000.0), default=1000.0)
+    max_force_rear_N: float = parameter("Actuator force limit, rear", "N", (50.0, 5000.0), default=1000.0)
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+
+    @cached_property
+    def limit(self) -> np.ndarray:
+        return _per_corner(self.max_force_front_N, self.max_force_rear_N)
+
+    def force(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
+        return np.clip(demand, -self.limit, self.limit)
+
+
+@dataclass(frozen=True)
+class BumpStop:
+    """A stop past `rattle_space_*_m` [m] of suspension travel from the static position, in
+    compression and extension alike, of stiffness `stiffness_Npm` [N/m] on the excess."""
+
+    rattle_space_front_m: float = parameter("Rattle space, front", "m", (0.01, 0.2), default=0.08)
+    rattle_space_rear_m: float = parameter("Rattle space, rear", "m", (0.01, 0.2), default=0.08)
+    stiffness_Npm: float = parameter("Bump stop stiffness", "N/m", (1e4, 1e6), default=2e5)
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+
+    @cached_property
+    def rattle_space(self) -> np.ndarray:
+        """r at corners 1..4 [m], shape (4,)."""
+        return _per_corner(self.rattle_space_front_m, self.rattle_space_rear_m)
+
+    def force(self, compression: np.ndarray) -> np.ndarray:
+        """The stop's force [N] (compression +) at suspension compressions zs [m], shape (..., 4)."""
+        excess = np.maximum(np.abs(compression) - self.rattle_space, 0.0)
+        return self.stiffness_Npm * excess * np.sign(compression)
+
+
+DamperLaw = SemiActive | ActuatorLimit
+
+
+def split_control(control: object) -> tuple[DamperLaw | None, BumpStop | None]:
+    """The damper law and the bump stop of `control` (None, one element, or a tuple of them)."""
+    items = () if control is None else control if isinstance(control, (tuple, list)) else (control,)
+    law: DamperLaw | None = None
+    stop: BumpStop | None = None
+    for item in items:
+        if isinstance(item, (SemiActive, ActuatorLimit)):
+            if law is not None:
+                raise ValueError("control: give at most one damper law (SemiActive or ActuatorLimit)")
+            law = item
+        elif isinstance(item, BumpStop):
+            if stop is not None:
+                raise ValueError("control: give at most one BumpStop")
+            stop = item
+        else:
+            raise ValueError(
+                f"control must be SemiActive, ActuatorLimit, BumpStop or a tuple of them, got {type(item).__name__}"
+            )
+    return law, stop

@@ -1,0 +1,469 @@
+r"""Road events in the time domain: bumps, potholes, kerbs, ramps, humps, a rig sweep, random
+and measured roads, each a validated value object.
+
+Distance x [m] is measured along the road from where the front axle is at t = 0 (the rear
+axle is then at x = -w); the car drives at a constant speed V, so the front wheels are at
+x = V t and the rear wheels at V t - w: the rear sees the front profile w / V later.
+Elevations are given up-positive (a bump of height h is +h), and every profile returned is
+the road displacement zr under the wheels, z **down** (a bump is negative), as in the model::
+
+    left path  (corners 1 LF, 4 LR)      zr1(t) = zL(V t)    zr4(t) = zL(V t - w)
+    right path (corners 2 RF, 3 RR)      zr2(t) = zR(V t)    zr3(t) = zR(V t - w)
+
+Every event has `corner_profiles(vehicle, speed_mps, time_s)`, shape (n_time, 4), the zr of
+corners 1..4 [m]. A single event (bump, pothole, step, ramp, hump) lies under the left path,
+the right path or both (`side`), so one side excites roll and warp. `RigSweep` is a four-post
+rig: its posts move the four corners in one road mode, whatever the speed. `RandomRoad` is a
+realization of an ISO 8608 road (`vm.Road`) and `MeasuredProfile` a road of the user's own;
+`EventOnRoad` lays an event on either.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from .modal import MODAL_NAMES, MODAL_UNITS, inverse_modal_transform
+from .parameters import Vehicle, parameter, validate_fields
+from .road import COHERENCE_MODELS, ISO8608_WAVINESS, ROAD_CLASSES, Road
+from .validation import check_number
+
+SIDES: tuple[str, ...] = ("both", "left", "right")
+"""Which wheel paths an event lies under."""
+
+RANDOM_ROAD_SPATIAL_BAND: tuple[float, float] = (0.011, 20.0)
+"""Spatial frequencies [cycles/m] a `RandomRoad` realization holds: from ISO 8608's lowest
+(0.011, a 90 m wavelength) to 20 (5 cm, shorter than a tire's contact patch). A simulation
+sees them up to the Nyquist frequency of its sample spacing, V / (2 fs)."""
+
+MAX_ROAD_LENGTH_M = 20_000.0
+"""The longest random or measured road [m]."""
+
+MAX_PROFILE_POINTS = 1_000_000
+"""The most rows a measured profile may have."""
+
+_FINE_GRID_FACTOR = 8
+"""A random road is synthesized on a grid this many times finer than the simulation's sample
+spacing, then interpolated: 16 points or more per wavelength of its shortest line."""
+
+
+class RoadInput(Protocol):
+    """What `simulate` needs of an event: the road under the four wheels at given instants."""
+
+    def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
+        """zr of corners 1..4 [m, down +], shape (n_time, 4)."""
+        ...
+
+
+def _check_side(owner: object, side: object) -> None:
+    if side not in SIDES:
+        raise ValueError(f"{type(owner).__name__}.side = {side!r} is not a side: allowed {', '.join(SIDES)}")
+
+
+class _TrackEvent:
+    """An event given as two wheel-path profiles; the corners follow from the speed and wheelbase."""
+
+    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
+        """zr [m, down +] of the left and right paths at distances `x_m`, shape (n, 2)."""
+        raise NotImplementedError
+
+    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
+        """Raise `ValueError` if the road ends before the car has driven `travel_m` [m]."""
+
+    def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
+        """zr of corners 1..4 [m, down +], shape (n_time, 4), at `time_s` [s]."""
+        time_s = np.asarray(time_s, dtype=float)
+        spacing = speed_mps * (time_s[1] - time_s[0]) if time_s.size > 1 else speed_mps
+        self.check_reach(vehicle, speed_mps * float(time_s[-1]))
+        front = self.track_profiles(speed_mps * time_s, vehicle, spacing)
+        rear = self.track_profiles(speed_mps * time_s - vehicle.wheelbase, vehicle, spacing)
+        return np.column_stack([front[:, 0], front[:, 1], rear[:, 1], rear[:, 0]])
+
+
+class _SingleEvent(_TrackEvent):
+    """A shape of elevation e(s) on 0 <= s <= `length_m` (or a level beyond it), `start_m` ahead
+    of the front axle, under the paths `side` names."""
+
+    start_m: float
+    side: str
+
+    def elevation(self, s_m: np.ndarray) -> np.ndarray:
+        """Elevation [m, up +] at `s_m` from the event's start."""
+        raise NotImplementedError
+
+    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
+        zr = -self.elevation(np.asarray(x_m, dtype=float) - self.start_m)
+        left = zr if self.side in ("both", "left") else np.zeros_like(zr)
+        right = zr if self.side in ("both", "right") else np.zeros_like(zr)
+        return np.column_stack([left, right])
+
+
+def _cosine(s_m: np.ndarray, length_m: float) -> np.ndarray:
+    """(1 - cos(2 pi s / L)) / 2 on 0 <= s <= L, else 0: a raised cosine of unit height."""
+    inside = (s_m >= 0) & (s_m <= length_m)
+    return np.where(inside, 0.5 * (1 - np.cos(2 * np.pi * np.clip(s_m, 0, length_m) / length_m)), 0.0)
+
+
+def _start() -> float:
+    return parameter("Distance ahead of the front axle at t = 0", "m", (0.0, 20.0), low_inclusive=True, default=1.0)
+
+
+@dataclass(frozen=True)
+class CosineBump(_SingleEvent):
+    """A raised-cosine bump: elevation (h/2)(1 - cos(2 pi s / L)) on 0 <= s <= L."""
+
+    height_m: float = parameter("Bump height", "m", (0.005, 0.15), default=0.05)
+    length_m: float = parameter("Bump length", "m", (0.1, 10.0), default=0.5)
+    side: str = "both"
+    start_m: float = _start()
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        _check_side(self, self.side)
+
+    def elevation(self, s_m: np.ndarray) -> np.ndarray:
+        return self.height_m * _cosine(s_m, self.length_m)
+
+
+@dataclass(frozen=True)
+class CosinePothole(_SingleEvent):
+    """A raised-cosine pothole: elevation -(d/2)(1 - cos(2 pi s / L)) on 0 <= s <= L."""
+
+    depth_m: float = parameter("Pothole depth", "m", (0.005, 0.15), default=0.05)
+    length_m: float = parameter("Pothole length", "m", (0.1, 10.0), default=0.5)
+    side: str = "both"
+    start_m: float = _start()
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        _check_side(self, self.side)
+
+    def elevation(self, s_m: np.ndarray) -> np.ndarray:
+        return -self.depth_m * _cosine(s_m, self.length_m)
+
+
+@dataclass(frozen=True)
+class Step(_SingleEvent):
+    """A kerb: the road rises by `height_m` at s = 0 (falls, for a negative height). Sampled,
+    it is a ramp one sample spacing long, the shortest the simulation can take."""
+
+    height_m: float = parameter("Step height (up +, down -)", "m", (-0.15, 0.15), low=-0.5, high=0.5, default=0.05)
+    side: str = "both"
+    start_m: float = _start()
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        if self.height_m == 0:
+            raise ValueError("Step.height_m = 0 m is no step: allowed [-0.5, 0.5] m except 0")
+        _check_side(self, self.side)
+
+    def elevation(self, s_m: np.ndarray) -> np.ndarray:
+        return np.where(s_m >= 0, self.height_m, 0.0)
+
+
+@dataclass(frozen=True)
+class Ramp(_SingleEvent):
+    """A ramp: the road rises linearly by `height_m` over `length_m`, then stays there."""
+
+    height_m: float = parameter("Ramp rise (up +, down -)", "m", (-0.15, 0.15), low=-0.5, high=0.5, default=0.05)
+    length_m: float = parameter("Ramp length", "m", (0.1, 10.0), default=1.0)
+    side: str = "both"
+    start_m: float = _start()
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        if self.height_m == 0:
+            raise ValueError("Ramp.height_m = 0 m is no ramp: allowed [-0.5, 0.5] m except 0")
+        _check_side(self, self.side)
+
+    def elevation(self, s_m: np.ndarray) -> np.ndarray:
+        return self.height_m * np.clip(s_m / self.length_m, 0.0, 1.0)
+
+
+@dataclass(frozen=True)
+class SpeedHump(_SingleEvent):
+    """A round-top speed hump: a circular-arc segment `length_m` long and `height_m` high (the
+    common round-top road hump is 3.7 m long and 50-100 mm high). The arc's radius is
+    R = (L^2 / 4 + h^2) / (2 h)."""
+
+    height_m: float = parameter("Hump height", "m", (0.025, 0.15), default=0.075)
+    length_m: float = parameter("Hump length", "m", (1.0, 10.0), default=3.7)
+    side: str = "both"
+    start_m: float = _start()
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        if self.height_m >= self.length_m / 2:
+            raise ValueError(
+                f"SpeedHump.height_m = {self.height_m:g} m is too high for a circular arc {self.length_m:g} m "
+                f"long: allowed below length_m / 2 = {self.length_m / 2:g} m"
+            )
+        _check_side(self, self.side)
+
+    def elevation(self, s_m: np.ndarray) -> np.ndarray:
+        h, half = self.height_m, self.length_m / 2
+        radius = (half**2 + h**2) / (2 * h)
+        offset = np.clip(s_m - half, -half, half)
+        return np.where((s_m >= 0) & (s_m <= self.length_m), np.sqrt(radius**2 - offset**2) - (radius - h), 0.0)
+
+
+@dataclass(frozen=True)
+class RigSweep:
+    """A four-post rig's exponential swept sine in one road mode: the input of mode `mode` is
+    a sin(phi(t)), phi = 2 pi f0 T / ln(f1/f0) (exp(t ln(f1/f0) / T) - 1), sweeping from
+    `start_hz` to `end_hz` over `sweep_s`; then the posts stop (the phase is held). The speed
+    plays no part. `amplitude` is in m for heave, rad for pitch, roll and warp."""
+
+    mode: str = "heave"
+    amplitude: float = parameter("Sweep amplitude", "m or rad", (1e-4, 0.05), high=0.2, default=0.01)
+    start_hz: float = parameter("Sweep start frequency", "Hz", (0.2, 30.0), high=200.0, default=0.5)
+    end_hz: float = parameter("Sweep end frequency", "Hz", (0.2, 30.0), high=200.0, default=20.0)
+    sweep_s: float = parameter("Sweep duration", "s", (1.0, 60.0), high=600.0, default=10.0)
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        if self.mode not in MODAL_NAMES:
+            raise ValueError(f"RigSweep.mode = {self.mode!r} is not a road mode: allowed {', '.join(MODAL_NAMES)}")
+        if self.end_hz == self.start_hz:
+            raise ValueError(f"RigSweep.end_hz = {self.end_hz:g} Hz must differ from start_hz: allowed != start_hz")
+
+    @property
+    def unit(self) -> str:
+        return MODAL_UNITS[self.mode]
+
+    def modal_input(self, time_s: np.ndarray) -> np.ndarray:
+        """The input of `mode` [m or rad] at `time_s` [s], shape (n_time,)."""
+        rate = math.log(self.end_hz / self.start_hz) / self.sweep_s
+        t = np.clip(np.asarray(time_s, dtype=float), 0.0, self.sweep_s)
+        phase = 2 * np.pi * self.start_hz * np.expm1(rate * t) / rate
+        return np.where(np.asarray(time_s) <= self.sweep_s, self.amplitude * np.sin(phase), 0.0)
+
+    def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
+        column = inverse_modal_transform(vehicle)[:, MODAL_NAMES.index(self.mode)]
+        return np.outer(self.modal_input(time_s), column)
+
+
+@dataclass(frozen=True)
+class RandomRoad(_TrackEvent):
+    """A reproducible realization of an ISO 8608 random road, `length_m` long, from `seed`.
+
+    Spectral synthesis with random phases (amplitudes from the spectrum, the usual method for
+    road profiles): on the lines n_k = k / L within `RANDOM_ROAD_SPATIAL_BAND`, the left path is
+    sum_k A_k cos(2 pi n_k s + phi_k), A_k = sqrt(2 Gd(n_k) / L), and the right path
+    sum_k A_k (rho_k cos(2 pi n_k s + phi_k) + sqrt(1 - rho_k^2) cos(2 pi n_k s + psi_k)),
+    with rho the left/right coherence of `vm.Road` (`coherence`) at the vehicle's mean track
+    tf + tr; phi, psi uniform from `seed`. So its spectrum is Gd and its left/right coherence
+    rho, and the same seed gives the same road. The realization is periodic over L; the car
+    starts with its rear axle at the road's start and must not drive past its end. A simulation
+    sees the lines below the Nyquist frequency of its sample spacing.
+    """
+
+    roughness_m3: float = parameter(
+        "Road roughness Gd(n0)", "m^3", (16e-6, 16384e-6), default=ROAD_CLASSES["C"], description="ISO 8608"
+    )
+    length_m: float = parameter("Road length", "m", (10.0, 5000.0), high=MAX_ROAD_LENGTH_M, default=500.0)
+    seed: int = 0
+    waviness: float = parameter("Road waviness w", "-", (1.5, 3.0), low=1.0, high=4.0, default=ISO8608_WAVINESS)
+    coherence: str = "isotropic"
+
+    def __post_init__(self) -> None:
+        validate_fields(self)
+        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or self.seed < 0:
+            raise ValueError(f"RandomRoad.seed = {self.seed!r} must be an integer >= 0")
+        if self.coherence not in COHERENCE_MODELS:
+            raise ValueError(
+                f"RandomRoad.coherence = {self.coherence!r} is not a coherence model: "
+                f"allowed {', '.join(COHERENCE_MODELS)}"
+            )
+
+    @classmethod
+    def iso8608(cls, road_class: str, length_m: float = 500.0, seed: int = 0, **kwargs: object) -> RandomRoad:
+        """A realization of the road of ISO 8608 class `road_class` ('A'..'H', its geometric mean)."""
+        roughness = Road.iso8608(road_class, speed=10.0).roughness  # validates the class
+        return cls(roughness_m3=roughness, length_m=length_m, seed=seed, **kwargs)  # type: ignore[arg-type]
+
+    def road(self, speed_mps: float) -> Road:
+        """The `vm.Road` this is a realization of, driven at `speed_mps` (for `ride_metrics`)."""
+        return Road(self.roughness_m3, speed_mps, self.waviness, self.coherence)
+
+    def lines(self, max_spatial_freq: float = RANDOM_ROAD_SPATIAL_BAND[1]) -> np.ndarray:
+        """The line numbers k (n_k = k / length_m) of the realization up to `max_spatial_freq`."""
+        low, high = RANDOM_ROAD_SPATIAL_BAND
+        first = max(math.ceil(low * self.length_m), 1)
+        last = math.floor(min(high, max_spatial_freq) * self.length_m * (1 - 1e-12))
+        return np.arange(first, last + 1)
+
+    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
+        needed = travel_m + vehicle.wheelbase
+        if needed > self.length_m:
+            raise ValueError(
+                f"RandomRoad.length_m = {self.length_m:g} m is too short: the car covers {needed:g} m "
+                "(distance driven plus the wheelbase); allowed length_m >= that"
+            )
+
+    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
+        all_lines = self.lines()
+        rng = np.random.default_rng(self.seed)
+        phases = 2 * np.pi * rng.random((2, all_lines.size))  # drawn for every line: one road per seed
+        keep = all_lines < self.length_m / (2 * sample_spacing_m)
+        k, phi, psi = all_lines[keep], phases[0, keep], phases[1, keep]
+        n = k / self.length_m
+        amplitude = np.sqrt(2 * self.road(1.0).spatial_psd(n) / self.length_m) if k.size else np.zeros(0)
+        rho = self.road(1.0).track_coherence(n, vehicle.half_track_front + vehicle.half_track_rear) if k.size else n
+        n_grid = max(2 * int(k.max(initial=1)) + 2, math.ceil(_FINE_GRID_FACTOR * self.length_m / sample_spacing_m))
+        n_grid += n_grid % 2
+        spectra = np.zeros((2, n_grid // 2 + 1), dtype=complex)
+        spectra[0, k] = amplitude * np.exp(1j * phi)
+        spectra[1, k] = amplitude * (rho * np.exp(1j * phi) + np.sqrt(1 - rho**2) * np.exp(1j * psi))
+        tracks = np.fft.irfft(spectra * (n_grid / 2), n_grid, axis=1)  # sum_k A_k cos(2 pi k j / N + phase)
+        grid = np.arange(n_grid + 1) * (self.length_m / n_grid)
+        s = np.asarray(x_m, dtype=float) + vehicle.wheelbase  # the rear axle starts at the road's start
+        periodic = np.concatenate([tracks, tracks[:, :1]], axis=1)
+        elevation = np.column_stack([np.interp(s, grid, periodic[0]), np.interp(s, grid, periodic[1])])
+        return -elevation
+
+
+@dataclass(frozen=True, eq=False)
+class MeasuredProfile(_TrackEvent):
+    """A measured road: distance [m] and elevation [m, up +] of the left and right paths.
+
+    distance_m : ndarray, shape (n,), strictly increasing, finite, at most `MAX_ROAD_LENGTH_M`
+    long and `MAX_PROFILE_POINTS` points. elevation_left_m, elevation_right_m : shape (n,).
+    For one track give the same elevation to both (`from_csv` does). The profile's first point
+    is under the rear axle at t = 0; it is resampled at the simulation's positions by linear
+    interpolation (content shorter than two sample spacings is not resolved there).
+    """
+
+    distance_m: np.ndarray
+    elevation_left_m: np.ndarray
+    elevation_right_m: np.ndarray
+
+    def __post_init__(self) -> None:
+        arrays = {}
+        for name in ("distance_m", "elevation_left_m", "elevation_right_m"):
+            try:
+                value = np.array(getattr(self, name), dtype=float)
+            except (TypeError, ValueError):
+                raise ValueError(f"MeasuredProfile.{name} must be an array of numbers [m]") from None
+            if value.ndim != 1 or not 2 <= value.size <= MAX_PROFILE_POINTS:
+                raise ValueError(
+                    f"MeasuredProfile.{name} must be 1-D with 2 to {MAX_PROFILE_POINTS} points, got shape {value.shape}"
+                )
+            bad = np.flatnonzero(~np.isfinite(value))
+            if bad.size:
+                raise ValueError(f"MeasuredProfile.{name}[{bad[0]}] = {value[bad[0]]!r} is not finite")
+            value.setflags(write=False)
+            arrays[name] = value
+        if not arrays["distance_m"].size == arrays["elevation_left_m"].size == arrays["elevation_right_m"].size:
+            raise ValueError("MeasuredProfile: distance_m and the elevations must have the same length")
+        steps = np.diff(arrays["distance_m"])
+        if np.any(steps <= 0):
+            i = int(np.flatnonzero(steps <= 0)[0])
+            raise ValueError(
+                f"MeasuredProfile.distance_m must increase strictly: row {i + 1} ({arrays['distance_m'][i + 1]:g} m) "
+                f"follows {arrays['distance_m'][i]:g} m"
+            )
+        span = float(arrays["distance_m"][-1] - arrays["distance_m"][0])
+        check_number("MeasuredProfile length (last minus first distance_m) [m]", span, 0.0, MAX_ROAD_LENGTH_M)
+        for name, value in arrays.items():
+            object.__setattr__(self, name, value)
+
+    @classmethod
+    def from_csv(cls, source: str | os.PathLike | io.TextIOBase) -> MeasuredProfile:
+        """Read a CSV with a header: `distance_m` and either `elevation_m` (one track, for both
+        paths) or `elevation_left_m` and `elevation_right_m`."""
+        if isinstance(source, (str, os.PathLike)):
+            with open(source, newline="") as handle:
+                rows = list(csv.reader(handle))
+        else:
+            rows = list(csv.reader(source))
+        if not rows:
+            raise ValueError("the measured profile CSV is empty: expected a header and rows")
+        header = [name.strip() for name in rows[0]]
+        if len(rows) - 1 > MAX_PROFILE_POINTS:
+            raise ValueError(f"the measured profile has {len(rows) - 1} rows: allowed at most {MAX_PROFILE_POINTS}")
+        columns = {}
+        for name in ("distance_m", "elevation_m", "elevation_left_m", "elevation_right_m"):
+            if name in header:
+                j = header.index(name)
+                try:
+                    columns[name] = [float(row[j]) for row in rows[1:]]
+                except (ValueError, IndexError):
+                    raise ValueError(f"the measured profile's column {name} holds a non-number") from None
+        if "distance_m" not in columns:
+            raise ValueError(f"the measured profile CSV needs a distance_m column; got {', '.join(header)}")
+        if "elevation_left_m" in columns and "elevation_right_m" in columns:
+            left, right = columns["elevation_left_m"], columns["elevation_right_m"]
+        elif "elevation_m" in columns:
+            left = right = columns["elevation_m"]
+        else:
+            raise ValueError(
+                "the measured profile CSV needs elevation_m (one track) or elevation_left_m and elevation_right_m"
+            )
+        return cls(np.array(columns["distance_m"]), np.array(left), np.array(right))
+
+    @property
+    def length_m(self) -> float:
+        return float(self.distance_m[-1] - self.distance_m[0])
+
+    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
+        needed = travel_m + vehicle.wheelbase
+        if needed > self.length_m:
+            raise ValueError(
+                f"the measured profile is {self.length_m:g} m long, too short: the car covers {needed:g} m "
+                "(distance driven plus the wheelbase)"
+            )
+
+    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
+        d = np.asarray(x_m, dtype=float) + vehicle.wheelbase + self.distance_m[0]
+        left = np.interp(d, self.distance_m, self.elevation_left_m)
+        right = np.interp(d, self.distance_m, self.elevation_right_m)
+        return -np.column_stack([left, right])
+
+
+SingleEvent = CosineBump | CosinePothole | Step | Ramp | SpeedHump
+
+
+@dataclass(frozen=True, eq=False)
+class EventOnRoad(_TrackEvent):
+    """An event (bump, pothole, step, ramp, hump) laid on a random or measured road: their
+    elevations add."""
+
+    road: RandomRoad | MeasuredProfile
+    event: SingleEvent
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.road, (RandomRoad, MeasuredProfile)):
+            raise ValueError(f"EventOnRoad.road must be a RandomRoad or MeasuredProfile: {type(self.road).__name__}")
+        if not isinstance(self.event, (CosineBump, CosinePothole, Step, Ramp, SpeedHump)):
+            raise ValueError(
+                f"EventOnRoad.event must be a bump, pothole, step, ramp or hump, got {type(self.event).__name__}"
+            )
+
+    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
+        self.road.check_reach(vehicle, travel_m)
+
+    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
+        return self.road.track_profiles(x_m, vehicle, sample_spacing_m) + self.event.track_profiles(
+            x_m, vehicle, sample_spacing_m
+        )
+
+
+EVENT_TYPES: tuple[type, ...] = (
+    CosineBump,
+    CosinePothole,
+    Step,
+    Ramp,
+    SpeedHump,
+    RigSweep,
+    RandomRoad,
+    MeasuredProfile,
+    EventOnRoad,
+)
+"""Every kind of event `simulate` takes."""

@@ -1,0 +1,398 @@
+r"""The car on a road event in time: `simulate`.
+
+Linear designs (no `control`) are integrated exactly for a road input that is linear between
+samples (first-order hold): with h the sample spacing and
+
+    expm([[A h, B h, 0], [0, 0, I], [0, 0, 0]]) = [[Phi, G0, G1], [0, I, I], [0, 0, I]],
+    x[k+1] = Phi x[k] + G0 u[k] + G1 (u[k+1] - u[k])
+
+the state at every sample is the exact solution of x' = A x + B u (no integration error, at
+any sample rate). With `control` the corner forces are nonlinear in the state: the design's
+passive part (springs, relative dampers, tires) stays linear and the controlled force f
+enters as an input, x' = A_p x + B_p u + B_f f(x); this is integrated by the classical
+fourth-order Runge-Kutta method on substeps of the sample spacing short enough that
+|lambda| h_sub <= 0.25 for the fastest mode of the stiffest linear system the control can
+make (checked in the tests against the exact solution and against a halved substep).
+
+The car starts at rest in static equilibrium on the road under its wheels at t = 0.
+The ISO 2631-1 W_k weighted driver acceleration is the analogue W_k filter (its rational form,
+`vm.wk_transfer_function`) discretised the same exact way and run over the driver's
+acceleration (linear between samples: within 0.5 % of |W_k| up to fs / 25), from rest.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import scipy.linalg
+import scipy.signal
+
+from .comfort import wk_transfer_function
+from .control import BumpStop, SemiActive, split_control
+from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
+from .modal import (
+    CORNER_NAMES,
+    body_corner_jacobian,
+    corner_to_modal_matrix,
+    modal_to_corner_matrix,
+    modal_transform,
+)
+from .parameters import Vehicle, static_tire_loads
+from .road_events import EVENT_TYPES
+from .stability import UnstableDesignError, stability_of
+from .suspension import Suspension
+from .validation import check_number
+
+MAX_SAMPLES = 200_000
+"""The most samples one simulation may have (duration x sample rate + 1): about 0.1 s of work
+for a linear design and 10 s for a controlled one, so no request can tie up a server."""
+
+MAX_DURATION_S = 120.0
+SAMPLE_RATE_RANGE_HZ: tuple[float, float] = (50.0, 5000.0)
+SPEED_RANGE_MPS: tuple[float, float] = (0.5, 70.0)
+
+_RK4_STEP = 0.25
+"""|lambda| h_sub of the fastest mode on a Runge-Kutta substep."""
+
+_CORNERS = range(1, 5)
+TIME_CHANNEL_UNITS: dict[str, str] = {
+    **OUTPUT_UNITS,
+    "driver_accel_weighted": "m/s^2",
+    **{f"susp_compression_{i}": "m" for i in _CORNERS},
+    **{f"susp_rate_{i}": "m/s" for i in _CORNERS},
+    **{f"actuator_demand_{i}": "N" for i in _CORNERS},
+    **{f"actuator_power_{i}": "W" for i in _CORNERS},
+    **{f"bump_stop_force_{i}": "N" for i in _CORNERS},
+    **{f"road_{i}": "m" for i in _CORNERS},
+}
+"""Every channel of a `TimeResponse`, with its unit."""
+
+TIME_CHANNELS: tuple[str, ...] = tuple(TIME_CHANNEL_UNITS)
+
+_CORNER_LABELS = {
+    "susp_compression": "Suspension compression",
+    "susp_rate": "Suspension compression rate",
+    "actuator_demand": "Actuator force asked for",
+    "actuator_power": "Actuator power (supplied +)",
+    "bump_stop_force": "Bump stop force",
+    "road": "Road under wheel (down +)",
+}
+
+TIME_CHANNEL_LABELS: dict[str, str] = {
+    **OUTPUT_LABELS,
+    "driver_accel_weighted": "Driver vertical acceleration, ISO 2631-1 W_k weighted",
+    **{
+        f"{stem}_{i}": f"{label} {i} ({corner})"
+        for stem, label in _CORNER_LABELS.items()
+        for i, corner in enumerate(CORNER_NAMES, start=1)
+    },
+}
+
+
+@dataclass(frozen=True, eq=False)
+class TimeResponse:
+    """Every channel of the car against time on one event, indexed by channel name.
+
+    time_s : ndarray, shape (n_time,)
+    values : ndarray, shape (n_time, n_channel), channels in the order of `channels`
+        (`TIME_CHANNELS`: those of `frequency_response` plus the W_k weighted driver
+        acceleration, corner compressions and rates, the actuator force asked for, actuator
+        power -fa zs' [W, supplied +], bump stop forces and the road under each wheel, z down).
+    `resp["body_pitch"]` is one channel, shape (n_time,).
+
+    The linear model keeps every tire on the road: `contact_loss_s[i]` is the first instant
+    tire i's total load (static plus dynamic) is below zero, or None; past `physical_until_s`
+    the results are not physical.
+    """
+
+    time_s: np.ndarray
+    values: np.ndarray
+    channels: tuple[str, ...]
+    units: dict[str, str]
+    speed_mps: float
+    event: object
+    control: object
+    static_tire_load: tuple[float, float, float, float]
+    contact_loss_s: tuple[float | None, ...]
+    bump_stop_engagements: tuple[int, ...]
+    """How many times each corner's travel went past its rattle space (0 without a BumpStop)."""
+    rattle_space_m: tuple[float, ...] | None
+    """The BumpStop's rattle space at corners 1..4 [m], if one was given."""
+
+    def _index(self, channel: str) -> int:
+        if channel not in self.channels:
+            raise KeyError(f"unknown channel {channel!r}: allowed {', '.join(self.channels)}")
+        return self.channels.index(channel)
+
+    def __getitem__(self, channel: str) -> np.ndarray:
+        return self.values[:, self._index(channel)]
+
+    @property
+    def sample_rate_hz(self) -> float:
+        return float((self.time_s.size - 1) / (self.time_s[-1] - self.time_s[0]))
+
+    @property
+    def physical_until_s(self) -> float | None:
+        """The first instant a tire would need a negative load, or None if none does."""
+        lost = [t for t in self.contact_loss_s if t is not None]
+        return min(lost) if lost else None
+
+    def total_tire_load(self, corner: int) -> np.ndarray:
+        """Static plus dynamic load on tire `corner` (1..4) [N], shape (n_time,)."""
+        return self.static_tire_load[corner - 1] + self[f"tire_load_{corner}"]
+
+    def to_frame(self) -> pd.DataFrame:
+        """One row per sample: `time_s`, then every channel; units in `frame.attrs["units"]`."""
+        frame = pd.DataFrame({"time_s": self.time_s, **{c: self.values[:, i] for i, c in enumerate(self.channels)}})
+        frame.attrs["units"] = {"time_s": "s", **self.units}
+        return frame
+
+    def __repr__(self) -> str:
+        peak = float(np.max(np.abs(self["driver_accel"])))
+        until = self.physical_until_s
+        contact = "all tires keep contact" if until is None else f"a tire lifts off at {until:.3f} s"
+        control = "linear design" if self.control is None else type(self.control).__name__
+        return (
+            f"<TimeResponse {type(self.event).__name__} at {self.speed_mps:g} m/s, {control}: "
+            f"{self.time_s.size} samples x {len(self.channels)} channels over {self.time_s[-1]:g} s "
+            f"at {self.sample_rate_hz:g} Hz; peak driver accel {peak:.3g} m/s^2; {contact}>"
+        )
+
+
+def _foh_matrices(a: np.ndarray, b: np.ndarray, step_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Phi, G0, G1 of the exact first-order-hold discretisation (module docstring)."""
+    n, m = b.shape
+    block = np.zeros((n + 2 * m, n + 2 * m))
+    block[:n, :n] = a * step_s
+    block[:n, n : n + m] = b * step_s
+    block[n : n + m, n + m :] = np.eye(m)
+    exponential = scipy.linalg.expm(block)
+    return exponential[:n, :n], exponential[:n, n : n + m], exponential[:n, n + m :]
+
+
+def foh_simulate(a: np.ndarray, b: np.ndarray, u: np.ndarray, step_s: float, x0: np.ndarray) -> np.ndarray:
+    """States of x' = A x + B u at every sample, shape (n_time, n_state), for inputs `u`
+    (n_time, n_in) linear between samples spaced `step_s` [s], from `x0`: exact."""
+    return _foh_run(*_foh_matrices(a, b, step_s), u, x0)
+
+
+def _foh_run(phi: np.ndarray, g0: np.ndarray, g1: np.ndarray, u: np.ndarray, x0: np.ndarray) -> np.ndarray:
+    drive = u[:-1] @ g0.T + np.diff(u, axis=0) @ g1.T
+    states = np.empty((u.shape[0], phi.shape[0]))
+    states[0] = x = x0
+    phi_t = phi.T
+    for k in range(u.shape[0] - 1):
+        x = x @ phi_t + drive[k]
+        states[k + 1] = x
+    return states
+
+
+def wk_filter(accel: np.ndarray, sample_rate_hz: float) -> np.ndarray:
+    """The ISO 2631-1 W_k weighted acceleration of `accel` (n_time,) sampled at `sample_rate_hz`,
+    from rest (the car stood still before t = 0), shape (n_time,)."""
+    (phi, g0, g1), c, d = _wk_discrete(float(sample_rate_hz))
+    states = _foh_run(phi, g0, g1, accel[:, None], np.zeros(phi.shape[0]))
+    return states @ c + d * accel
+
+
+@functools.lru_cache(maxsize=8)
+def _wk_discrete(sample_rate_hz: float) -> tuple[tuple[np.ndarray, ...], np.ndarray, float]:
+    a, b, c, d = scipy.signal.tf2ss(*wk_transfer_function())
+    return _foh_matrices(a, b, 1.0 / sample_rate_hz), c[0], float(d[0, 0])
+
+
+def _check_event(event: object) -> None:
+    if not isinstance(event, EVENT_TYPES):
+        allowed = ", ".join(t.__name__ for t in EVENT_TYPES)
+        raise ValueError(f"event must be one of {allowed}; got {type(event).__name__}")
+
+
+def sample_times(duration_s: float, sample_rate_hz: float) -> np.ndarray:
+    """0, 1/fs, ..., duration [s]; `ValueError` past `MAX_SAMPLES`."""
+    duration = check_number("duration_s [s]", duration_s, 0.0, MAX_DURATION_S)
+    rate = check_number("sample_rate_hz [Hz]", sample_rate_hz, *SAMPLE_RATE_RANGE_HZ, low_inclusive=True)
+    n_samples = math.floor(duration * rate + 1e-9) + 1
+    if n_samples > MAX_SAMPLES:
+        raise ValueError(
+            f"duration_s x sample_rate_hz = {duration:g} s x {rate:g} Hz asks for {n_samples} samples: "
+            f"allowed at most {MAX_SAMPLES} per simulation"
+        )
+    if n_samples < 3:
+        raise ValueError(f"duration_s = {duration:g} s gives {n_samples} samples at {rate:g} Hz: allowed >= 3")
+    return np.arange(n_samples) / rate
+
+
+class _ControlledCar:
+    """The passive part of the design as a state space plus the controlled corner force."""
+
+    def __init__(self, vehicle: Vehicle, suspension: Suspension, law: object, stop: BumpStop | None) -> None:
+        passive = Suspension(suspension.stiffness, suspension.damping)
+        system = full_car_system(vehicle, passive)
+        self.space = system.state_space()
+        n = system.mass.shape[0]
+        jacobian = body_corner_jacobian(vehicle)
+        self.compression = np.hstack([jacobian, -np.eye(4)])  # zs = S q
+        self.body = np.hstack([jacobian, np.zeros((4, 4))])  # zb = Sb q
+        self.wheels = np.hstack([np.zeros((4, 3)), np.eye(4)])  # zu = U q
+        generalized = -np.linalg.solve(system.mass, self.compression.T)  # q'' per unit corner force
+        self.force_input = np.vstack([np.zeros((n, 4)), generalized])  # B_f
+        self.force_output = system.output_acceleration @ generalized  # D_f: accelerations feel f
+        self.absolute = modal_to_corner_matrix(vehicle, suspension.absolute_damping)  # Bc
+        self.law, self.stop, self.n = law, stop, n
+        if isinstance(law, SemiActive) and law.law == "groundhook":
+            demand_map = -law.groundhook[:, None] * np.hstack([np.zeros((4, n)), self.wheels])
+        else:
+            demand_map = np.hstack([np.zeros((4, n)), self.absolute @ self.body])
+        # One product of the state gives what the control reads: demand, zs' and zs.
+        self.reads = np.vstack([demand_map, np.hstack([np.zeros((4, n)), self.compression]),
+                                np.hstack([self.compression, np.zeros((4, n))])])  # fmt: skip
+
+    def forces(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(demand, actuator force, bump stop force), each (..., 4), at states (..., 14)."""
+        read = state @ self.reads.T
+        demand, rate, compression = read[..., :4], read[..., 4:8], read[..., 8:]
+        actuator = demand if self.law is None else self.law.force(demand, rate)
+        stop = np.zeros_like(demand) if self.stop is None else self.stop.force(compression)
+        return demand, actuator, stop
+
+    def fastest_rate(self, vehicle: Vehicle, suspension: Suspension) -> float:
+        """|lambda| of the fastest mode of the stiffest linear car the control can make [1/s]."""
+        extra_damping = np.zeros((4, 4))
+        if isinstance(self.law, SemiActive):
+            extra_damping = np.diag(self.law.max_damping + self.law.groundhook)
+        extra_stiffness = np.zeros((4, 4)) if self.stop is None else self.stop.stiffness_Npm * np.eye(4)
+        stiff = Suspension(
+            suspension.stiffness + corner_to_modal_matrix(vehicle, extra_stiffness),
+            suspension.damping + corner_to_modal_matrix(vehicle, extra_damping),
+            np.zeros((4, 4)) if isinstance(self.law, SemiActive) else suspension.absolute_damping,
+        )
+        return float(np.max(np.abs(full_car_system(vehicle, stiff).eigen()[0])))
+
+    def simulate(self, u: np.ndarray, step_s: float, x0: np.ndarray, substeps: int) -> np.ndarray:
+        """States at every sample by RK4 on `substeps` per sample, inputs linear between samples."""
+        a, bf = self.space.A, self.force_input
+        drive = u @ self.space.B.T  # B u, linear between samples like u
+        h = step_s / substeps
+        law, stop, reads = self.law, self.stop, self.reads
+
+        def derivative(x: np.ndarray, bu: np.ndarray) -> np.ndarray:
+            read = reads @ x
+            force = read[:4] if law is None else law.force(read[:4], read[4:8])
+            if stop is not None:
+                force = force + stop.force(read[8:])
+            return a @ x + bu + bf @ force
+
+        states = np.empty((u.shape[0], a.shape[0]))
+        states[0] = x = x0
+        for k in range(u.shape[0] - 1):
+            slope = (drive[k + 1] - drive[k]) / substeps
+            for j in range(substeps):
+                start = drive[k] + j * slope
+                middle, end = start + 0.5 * slope, start + slope
+                k1 = derivative(x, start)
+                k2 = derivative(x + 0.5 * h * k1, middle)
+                k3 = derivative(x + 0.5 * h * k2, middle)
+                k4 = derivative(x + h * k3, end)
+                x = x + (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4)
+            states[k + 1] = x
+        return states
+
+
+def simulate(
+    vehicle: Vehicle,
+    suspension: Suspension,
+    event: object,
+    speed: float,
+    *,
+    duration_s: float = 3.0,
+    sample_rate_hz: float = 500.0,
+    control: object = None,
+    substeps: int | None = None,
+) -> TimeResponse:
+    """The car driven over `event` at `speed` [m/s] for `duration_s` [s], sampled at
+    `sample_rate_hz` [Hz].
+
+    Parameters
+    ----------
+    event : one of `vm.road_events.EVENT_TYPES`
+        A bump, pothole, step, ramp, speed hump, rig sweep, random or measured road.
+    control : SemiActive, ActuatorLimit, BumpStop or a tuple of them, optional
+        None simulates the linear design exactly; see `vm.control`.
+    substeps : int, optional
+        Runge-Kutta substeps per sample with `control` (by default from the fastest mode).
+
+    Raises `ValueError` for bad input (at most `MAX_SAMPLES` samples) and
+    `UnstableDesignError` for a design with a growing mode.
+    """
+    _check_event(event)
+    speed = check_number("speed [m/s]", speed, *SPEED_RANGE_MPS, low_inclusive=True)
+    time_s = sample_times(duration_s, sample_rate_hz)
+    step = 1.0 / sample_rate_hz
+    law, stop = split_control(control)
+    zr = event.corner_profiles(vehicle, speed, time_s)  # type: ignore[attr-defined]
+    tf = modal_transform(vehicle)
+    u = zr @ tf.T  # modal road inputs QR = TF zr
+    car = _ControlledCar(vehicle, suspension, law, stop)
+    full = full_car_system(vehicle, suspension)
+    verdict = stability_of(full.eigen()[0])
+    if not (verdict.stable or verdict.marginal):
+        raise UnstableDesignError(f"the design is {verdict.message}; its time response grows without bound")
+
+    n = car.n
+    q0 = np.linalg.solve(full.stiffness, full.input_matrix @ u[0])  # static equilibrium, at rest
+    x0 = np.concatenate([q0, np.zeros(n)])
+    if law is None and stop is None:
+        space = full.state_space()
+        states = foh_simulate(space.A, space.B, u, step, x0)
+        outputs = states @ space.C.T + u @ space.D.T
+        demand = actuator = car.forces(states)[0]
+        stop_force = np.zeros_like(actuator)
+    else:
+        if substeps is None:
+            substeps = max(1, math.ceil(car.fastest_rate(vehicle, suspension) * step / _RK4_STEP))
+        elif isinstance(substeps, bool) or not isinstance(substeps, int) or not 1 <= substeps <= 1000:
+            raise ValueError(f"substeps = {substeps!r} must be an integer in [1, 1000]")
+        states = car.simulate(u, step, x0, substeps)
+        demand, actuator, stop_force = car.forces(states)
+        total = actuator + stop_force
+        space = car.space
+        outputs = states @ space.C.T + u @ space.D.T + total @ car.force_output.T
+        outputs[:, [OUTPUT_NAMES.index(f"actuator_force_{i}") for i in _CORNERS]] = actuator
+
+    compression = states[:, :n] @ car.compression.T
+    rate = states[:, n:] @ car.compression.T
+    columns = [
+        outputs,
+        wk_filter(outputs[:, OUTPUT_NAMES.index("driver_accel")], sample_rate_hz)[:, None],
+        compression,
+        rate,
+        demand,
+        -actuator * rate,
+        stop_force,
+        zr,
+    ]
+    values = np.hstack(columns)
+    static = static_tire_loads(vehicle)
+    loads = outputs[:, [OUTPUT_NAMES.index(f"tire_load_{i}") for i in _CORNERS]] + np.array(static)
+    contact = tuple(float(time_s[np.argmax(col < 0)]) if np.any(col < 0) else None for col in loads.T)
+    engagements = (0, 0, 0, 0)
+    if stop is not None:
+        engaged = np.abs(compression) > stop.rattle_space
+        engagements = tuple(int(np.count_nonzero(np.diff(col.astype(int)) == 1) + col[0]) for col in engaged.T)
+    return TimeResponse(
+        time_s=time_s,
+        values=values,
+        channels=TIME_CHANNELS,
+        units=TIME_CHANNEL_UNITS,
+        speed_mps=speed,
+        event=event,
+        control=control,
+        static_tire_load=static,
+        contact_loss_s=contact,
+        bump_stop_engagements=engagements,
+        rattle_space_m=None if stop is None else tuple(float(r) for r in stop.rattle_space),
+    )
