@@ -12,7 +12,16 @@ loads. Conventions: SAE axes (z down), corners 1..4 = LF, RF, RR, LR.
 (2,)
 """
 
-from .comfort import COMFORT_REACTIONS, WK_PARAMETERS, comfort_reaction, wk_response, wk_weighting
+from .comfort import (
+    COMFORT_REACTIONS,
+    WK_PARAMETERS,
+    comfort_reaction,
+    wk_response,
+    wk_transfer_function,
+    wk_weighting,
+)
+from .control import SEMI_ACTIVE_LAWS, ActuatorLimit, BumpStop, SemiActive
+from .event_metrics import EventMetrics, event_metrics
 from .frequency_grid import resonance_grid
 from .full_car import (
     INPUT_NAMES,
@@ -66,6 +75,19 @@ from .road import (
     iso8608_psd,
     isotropic_coherence,
 )
+from .road_events import (
+    SIDES,
+    CosineBump,
+    CosinePothole,
+    EventOnRoad,
+    MeasuredProfile,
+    Ramp,
+    RandomRoad,
+    RigSweep,
+    SpeedHump,
+    Step,
+)
+from .simulated_ride import SimulatedRideMetrics, simulated_ride_metrics
 from .stability import Stability, UnstableDesignError
 from .suspension import (
     COUPLED_RATES,
@@ -75,6 +97,7 @@ from .suspension import (
     Suspension,
     modal_rate_matrices,
 )
+from .time_response import MAX_SAMPLES, TIME_CHANNEL_UNITS, TIME_CHANNELS, TimeResponse, simulate
 from .tradeoff import TradeoffSweep, tradeoff_sweep
 
 __all__ = [
@@ -85,6 +108,7 @@ __all__ = [
     "COUPLED_RATES",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
+    "MAX_SAMPLES",
     "MODAL_NAMES",
     "MODAL_UNITS",
     "OUTPUT_LABELS",
@@ -96,24 +120,43 @@ __all__ = [
     "ROAD_RESPONSE_CHANNELS",
     "ROAD_RESPONSE_LABELS",
     "ROAD_RESPONSE_UNITS",
+    "SEMI_ACTIVE_LAWS",
+    "SIDES",
     "STANDARD_GRAVITY",
+    "TIME_CHANNELS",
+    "TIME_CHANNEL_UNITS",
     "WK_PARAMETERS",
+    "ActuatorLimit",
+    "BumpStop",
     "ConventionalSuspension",
     "CornerMatrices",
+    "CosineBump",
+    "CosinePothole",
+    "EventMetrics",
+    "EventOnRoad",
     "FrequencyResponse",
     "FullCarPreset",
+    "MeasuredProfile",
     "ModalRates",
     "ParameterSpec",
     "QuarterCar",
     "QuarterCarPreset",
+    "Ramp",
+    "RandomRoad",
     "RateTerms",
     "RideMetrics",
+    "RigSweep",
     "Road",
     "RoadResponse",
     "SecondOrderSystem",
+    "SemiActive",
+    "SimulatedRideMetrics",
+    "SpeedHump",
     "Stability",
     "StateSpace",
+    "Step",
     "Suspension",
+    "TimeResponse",
     "TradeoffSweep",
     "UnstableDesignError",
     "Vehicle",
@@ -124,6 +167,7 @@ __all__ = [
     "comfort_reaction",
     "contact_loss_share",
     "corner_to_modal_matrix",
+    "event_metrics",
     "frequency_response",
     "full_car_system",
     "inverse_modal_transform",
@@ -148,11 +192,14 @@ __all__ = [
     "ride_frequency_grid",
     "ride_metrics",
     "road_response",
+    "simulate",
+    "simulated_ride_metrics",
     "stability",
     "state_space",
     "static_tire_loads",
     "tradeoff_sweep",
     "unit_road_inputs",
     "wk_response",
+    "wk_transfer_function",
     "wk_weighting",
 ]

@@ -92,13 +92,13 @@ class SemiActive:
     def force(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
         """The damper force [N] for the demand and compression rate zs' [m/s], same shapes (..., 4)."""
         low, high = self.min_damping, self.max_damping
-        wanted = demand * rate > 0  # the demand opposes the compression rate: a damper can give it
         if self.law == "on_off_skyhook":
-            damping = np.where(wanted, high, low)
-        else:
-            safe_rate = np.where(wanted, rate, 1.0)
-            damping = np.where(wanted, np.clip(demand / safe_rate, low, high), low)
-        return damping * rate
+            return np.where(demand * rate > 0, high, low) * rate
+        # The damping the demand asks for, d / zs'; negative where the damper cannot give it,
+        # and clipping to [c_min, c_max] (c_min >= 0) then gives c_min there, as the law says.
+        # Where zs' = 0 the force is 0 whatever the damping.
+        asked = demand * rate / np.maximum(rate * rate, 1e-300)
+        return np.minimum(np.maximum(asked, low), high) * rate
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,118 @@
+r"""Ride on a random road in the time domain: the metrics of a design with nonlinear control.
+
+`ride_metrics` computes comfort, road holding, travel and actuator cost in the frequency domain,
+which holds for linear designs only. A semi-active damper, a saturating actuator or a bump stop
+is nonlinear, so `simulated_ride_metrics` drives the car over a realization of the same road
+(`RandomRoad`, random phases, same roughness, waviness and left/right coherence) with
+`simulate` and takes the statistics of the record after a settling time. For a linear design it
+agrees with `ride_metrics` over the band the realization holds (tested), which is what makes
+the comparison of active, semi-active and passive on one road honest.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .comfort import comfort_reaction
+from .parameters import Vehicle
+from .road import Road
+from .road_events import RandomRoad
+from .suspension import Suspension
+from .time_response import simulate
+from .validation import check_number
+
+Four = tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class SimulatedRideMetrics:
+    """Statistics of one simulated drive on a random road; per-corner tuples in order LF, RF, RR, LR."""
+
+    road: Road
+    control: object
+    record_s: float
+    """Length of the record the statistics are taken over [s] (after `settle_s`)."""
+    settle_s: float
+    seed: int
+    band_hz: tuple[float, float]
+    """The temporal band [Hz] the realization's lines cover at this speed and sample rate: compare
+    with `ride_metrics(..., band_hz=band_hz)`."""
+    weighted_accel_rms: float
+    driver_accel_rms: float
+    comfort: str
+    tire_load_rms: Four
+    dynamic_load_coefficient: Four
+    suspension_travel_rms: Four
+    actuator_force_rms: Four
+    actuator_power_mean: Four
+    """Mean of -fa zs' [W]: > 0 supplied on balance, < 0 absorbed."""
+
+    @property
+    def actuator_power_mean_total(self) -> float:
+        return float(sum(self.actuator_power_mean))
+
+    def __repr__(self) -> str:
+        control = "linear design" if self.control is None else type(self.control).__name__
+        return (
+            f"<SimulatedRideMetrics {control}, ISO 8608 class {self.road.road_class} at {self.road.speed:g} m/s, "
+            f"{self.record_s:g} s record: aw {self.weighted_accel_rms:.3g} m/s^2 ({self.comfort}), worst DLC "
+            f"{max(self.dynamic_load_coefficient):.3g}, actuator mean power {self.actuator_power_mean_total:.3g} W>"
+        )
+
+
+def simulated_ride_metrics(
+    vehicle: Vehicle,
+    suspension: Suspension,
+    road: Road,
+    *,
+    control: object = None,
+    record_s: float = 30.0,
+    settle_s: float = 5.0,
+    sample_rate_hz: float = 500.0,
+    seed: int = 0,
+) -> SimulatedRideMetrics:
+    """Comfort, road holding, travel and actuator cost of the design (with `control`, see
+    `simulate`) on a realization of `road` from `seed`, over `record_s` [s] after `settle_s` [s]
+    (the start from rest and the W_k filter's transient die out in it)."""
+    record = check_number("record_s [s]", record_s, 1.0, 600.0, low_inclusive=True)
+    settle = check_number("settle_s [s]", settle_s, 0.0, 60.0, low_inclusive=True)
+    duration = settle + record
+    length = math.ceil(road.speed * duration + vehicle.wheelbase + 1.0)
+    realization = RandomRoad(
+        roughness_m3=road.roughness, length_m=length, seed=seed, waviness=road.waviness, coherence=road.coherence
+    )
+    response = simulate(
+        vehicle, suspension, realization, road.speed, duration_s=duration, sample_rate_hz=sample_rate_hz,
+        control=control,
+    )  # fmt: skip
+    keep = response.time_s >= settle
+
+    def rms(channel: str) -> float:
+        return float(np.sqrt(np.mean(response[channel][keep] ** 2)))
+
+    def four(stem: str, statistic=rms) -> Four:
+        return tuple(statistic(f"{stem}_{i}") for i in range(1, 5))  # type: ignore[return-value]
+
+    tire = four("tire_load")
+    lines = realization.lines(sample_rate_hz / (2 * road.speed))
+    band = (float(lines[0] / length * road.speed), float(lines[-1] / length * road.speed))
+    weighted = rms("driver_accel_weighted")
+    return SimulatedRideMetrics(
+        road=road,
+        control=control,
+        record_s=record,
+        settle_s=settle,
+        seed=seed,
+        band_hz=band,
+        weighted_accel_rms=weighted,
+        driver_accel_rms=rms("driver_accel"),
+        comfort=comfort_reaction(weighted),
+        tire_load_rms=tire,
+        dynamic_load_coefficient=tuple(t / s for t, s in zip(tire, response.static_tire_load, strict=True)),  # type: ignore[arg-type]
+        suspension_travel_rms=four("susp_compression"),
+        actuator_force_rms=four("actuator_force"),
+        actuator_power_mean=four("actuator_power", lambda c: float(np.mean(response[c][keep]))),
+    )
