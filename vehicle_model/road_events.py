@@ -357,7 +357,7 @@ class MeasuredProfile(_TrackEvent):
                 )
             bad = np.flatnonzero(~np.isfinite(value))
             if bad.size:
-                raise ValueError(f"MeasuredProfile.{name}[{bad[0]}] = {value[bad[0]]!r} is not finite")
+                raise ValueError(f"MeasuredProfile.{name}[{bad[0]}] = {float(value[bad[0]])!r} is not finite")
             value.setflags(write=False)
             arrays[name] = value
         if not arrays["distance_m"].size == arrays["elevation_left_m"].size == arrays["elevation_right_m"].size:

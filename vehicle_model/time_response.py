@@ -12,7 +12,10 @@ passive part (springs, relative dampers, tires) stays linear and the controlled 
 enters as an input, x' = A_p x + B_p u + B_f f(x); this is integrated by the classical
 fourth-order Runge-Kutta method on substeps of the sample spacing short enough that
 |lambda| h_sub <= 0.25 for the fastest mode of the stiffest linear system the control can
-make (checked in the tests against the exact solution and against a halved substep).
+make (checked in the tests against the exact solution and against a halved substep: the
+clipped laws and saturation agree with a halved substep to 1e-4 of the peak at 500 Hz, a
+stiff bump stop, whose stiffness changes abruptly, to 2e-3). The on/off law switches its force discontinuously, where the method is only first
+order; it takes substeps half as long, and agrees with a halved substep to 1e-2 of the peak.
 
 The car starts at rest in static equilibrium on the road under its wheels at t = 0.
 The ISO 2631-1 W_k weighted driver acceleration is the analogue W_k filter (its rational form,
@@ -57,6 +60,9 @@ SPEED_RANGE_MPS: tuple[float, float] = (0.5, 70.0)
 
 _RK4_STEP = 0.25
 """|lambda| h_sub of the fastest mode on a Runge-Kutta substep."""
+
+_RK4_STEP_SWITCHING = 0.125
+"""The same for the on/off law, whose force jumps: there the method is only first order."""
 
 _CORNERS = range(1, 5)
 TIME_CHANNEL_UNITS: dict[str, str] = {
@@ -122,6 +128,8 @@ class TimeResponse:
     """How many times each corner's travel went past its rattle space (0 without a BumpStop)."""
     rattle_space_m: tuple[float, ...] | None
     """The BumpStop's rattle space at corners 1..4 [m], if one was given."""
+    substeps: int | None
+    """Runge-Kutta substeps per sample with a control; None: the exact first-order hold."""
 
     def _index(self, channel: str) -> int:
         if channel not in self.channels:
@@ -353,7 +361,9 @@ def simulate(
         stop_force = np.zeros_like(actuator)
     else:
         if substeps is None:
-            substeps = max(1, math.ceil(car.fastest_rate(vehicle, suspension) * step / _RK4_STEP))
+            switching = isinstance(law, SemiActive) and law.law == "on_off_skyhook"
+            reach = _RK4_STEP_SWITCHING if switching else _RK4_STEP
+            substeps = max(1, math.ceil(car.fastest_rate(vehicle, suspension) * step / reach))
         elif isinstance(substeps, bool) or not isinstance(substeps, int) or not 1 <= substeps <= 1000:
             raise ValueError(f"substeps = {substeps!r} must be an integer in [1, 1000]")
         states = car.simulate(u, step, x0, substeps)
@@ -395,4 +405,5 @@ def simulate(
         contact_loss_s=contact,
         bump_stop_engagements=engagements,
         rattle_space_m=None if stop is None else tuple(float(r) for r in stop.rattle_space),
+        substeps=substeps if law is not None or stop is not None else None,
     )

@@ -1,0 +1,192 @@
+"""Road events: shapes from the conventions' formulas, the wheelbase delay, one-sided events,
+the random road's spectrum and coherence (Welch), measured profiles and their validation."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+import scipy.signal
+from numpy.testing import assert_allclose
+
+import vehicle_model as vm
+
+SEDAN = vm.presets["sedan"].vehicle
+SPEED = 10.0
+TIME = np.arange(0, 1.5, 1e-3)
+
+
+def test_cosine_bump_is_the_conventions_formula_and_the_rear_sees_it_a_wheelbase_later():
+    bump = vm.CosineBump(height_m=0.05, length_m=0.5, start_m=2.0)
+    zr = bump.corner_profiles(SEDAN, SPEED, TIME)
+
+    def formula(x):  # docs/model-conventions.md: zr = -(h/2)(1 - cos(2 pi x / L)) on 0 <= x <= L
+        s = x - 2.0
+        return np.where((s >= 0) & (s <= 0.5), -0.025 * (1 - np.cos(2 * np.pi * s / 0.5)), 0.0)
+
+    front, rear = formula(SPEED * TIME), formula(SPEED * TIME - SEDAN.wheelbase)
+    assert_allclose(zr, np.column_stack([front, front, rear, rear]), atol=1e-15)
+    assert zr.min() == pytest.approx(-0.05, abs=1e-4)  # a bump is negative (z down)
+    delay = round(SEDAN.wheelbase / SPEED / 1e-3)
+    assert_allclose(zr[delay:, 3], zr[:-delay, 0], atol=2e-3 * 0.05)  # the delay is w / V
+
+
+def test_pothole_is_the_bump_with_the_other_sign_and_one_side_leaves_the_other_flat():
+    bump = vm.CosineBump(height_m=0.04, length_m=1.0, side="left")
+    hole = vm.CosinePothole(depth_m=0.04, length_m=1.0, side="left")
+    zb, zh = bump.corner_profiles(SEDAN, SPEED, TIME), hole.corner_profiles(SEDAN, SPEED, TIME)
+    assert_allclose(zh, -zb)
+    assert np.all(zb[:, [1, 2]] == 0) and zb[:, 0].min() < 0 and zb[:, 3].min() < 0  # left path: 1 LF, 4 LR
+    right = vm.CosineBump(height_m=0.04, length_m=1.0, side="right").corner_profiles(SEDAN, SPEED, TIME)
+    assert_allclose(right[:, [1, 2]], zb[:, [0, 3]]) and np.all(right[:, [0, 3]] == 0)
+    # one side excites road roll and warp, both sides none
+    modal = zb @ vm.modal_transform(SEDAN).T
+    both = vm.CosineBump(height_m=0.04, length_m=1.0).corner_profiles(SEDAN, SPEED, TIME) @ vm.modal_transform(SEDAN).T
+    assert np.abs(modal[:, 2]).max() > 0.01 and np.abs(both[:, 2:]).max() < 1e-15
+
+
+def test_step_and_ramp_levels():
+    step = vm.Step(height_m=0.1, start_m=1.0).corner_profiles(SEDAN, SPEED, TIME)
+    assert step[0, 0] == 0 and step[-1, 0] == -0.1 and np.all(np.isin(step, [0.0, -0.1]))
+    down = vm.Step(height_m=-0.05).corner_profiles(SEDAN, SPEED, TIME)
+    assert down[-1, 0] == 0.05
+    ramp = vm.Ramp(height_m=0.1, length_m=2.0, start_m=1.0).corner_profiles(SEDAN, SPEED, TIME)
+    x = SPEED * TIME
+    assert_allclose(ramp[:, 0], -0.1 * np.clip((x - 1.0) / 2.0, 0, 1), atol=1e-15)
+
+
+def test_speed_hump_is_a_circular_arc():
+    hump = vm.SpeedHump(height_m=0.075, length_m=3.7, start_m=0.0)
+    s = np.linspace(0, 3.7, 101)
+    y = hump.elevation(s)
+    # the circle through the ends and the top, by a linear solve: x^2 + y^2 + D x + E y + F = 0
+    points = np.array([[0.0, 0.0], [1.85, 0.075], [3.7, 0.0]])
+    d, e, f = np.linalg.solve(np.column_stack([points, np.ones(3)]), -(points**2).sum(axis=1))
+    assert_allclose(s**2 + y**2 + d * s + e * y + f, 0.0, atol=1e-12)
+    assert y.max() == pytest.approx(0.075) and hump.elevation(np.array([-0.1, 3.8])).tolist() == [0.0, 0.0]
+
+
+def test_rig_sweep_moves_the_corners_in_one_mode_at_the_instantaneous_frequency():
+    sweep = vm.RigSweep(mode="roll", amplitude=0.01, start_hz=1.0, end_hz=8.0, sweep_s=3.0)
+    t = np.arange(0, 4.0, 1e-4)
+    zr = sweep.corner_profiles(SEDAN, 5.0, t)
+    modal = zr @ vm.modal_transform(SEDAN).T
+    assert np.abs(modal[:, [0, 1, 3]]).max() < 1e-15 and np.abs(modal[:, 2]).max() == pytest.approx(0.01, rel=1e-3)
+    # zero crossings: the instantaneous frequency f0 (f1/f0)^(t/T) rises from 1 to 8 Hz
+    u = modal[:, 2]
+    crossings = t[1:][(u[1:] > 0) & (u[:-1] <= 0) & (t[1:] < 3.0)]
+    mid = 0.5 * (crossings[1:] + crossings[:-1])
+    assert_allclose(1 / np.diff(crossings), 1.0 * 8.0 ** (mid / 3.0), rtol=0.02)
+    assert np.all(u[t > 3.0] == 0)
+
+
+def _tracks(road: vm.RandomRoad, spacing: float) -> np.ndarray:
+    x = np.arange(0, road.length_m - SEDAN.wheelbase - 1, spacing)
+    return -road.track_profiles(x, SEDAN, spacing)  # elevations
+
+
+def test_random_road_spectrum_is_iso8608_and_its_coherence_the_road_model():
+    road = vm.RandomRoad.iso8608("C", length_m=4000.0, seed=3)
+    spacing = 0.05
+    left, right = _tracks(road, spacing).T
+    n, p_left = scipy.signal.welch(left, fs=1 / spacing, nperseg=8192)
+    _, p_right = scipy.signal.welch(right, fs=1 / spacing, nperseg=8192)
+    _, cross = scipy.signal.csd(left, right, fs=1 / spacing, nperseg=8192)
+    band = (n > 0.05) & (n < 5.0)
+    expected = vm.iso8608_psd(n[band], "C")
+    for psd in (p_left, p_right):
+        ratio = psd[band] / expected
+        # per octave, averaged over the Welch bins in it
+        octaves = np.floor(np.log2(n[band] / 0.05))
+        for k in np.unique(octaves):
+            assert np.mean(ratio[octaves == k]) == pytest.approx(1.0, rel=0.15), k
+    rho = vm.isotropic_coherence(n[band], SEDAN.half_track_front + SEDAN.half_track_rear)
+    estimate = cross[band].real / np.sqrt(p_left[band] * p_right[band])
+    octaves = np.floor(np.log2(n[band] / 0.05))
+    for k in np.unique(octaves):
+        assert np.mean(estimate[octaves == k]) == pytest.approx(np.mean(rho[octaves == k]), abs=0.08), k
+    assert rho[0] > 0.8 and rho[-1] < 0.1  # the band spans coherent and incoherent wavelengths
+
+
+def test_random_road_is_reproducible_and_seeds_differ():
+    a, b = vm.RandomRoad.iso8608("B", 300.0, seed=1), vm.RandomRoad.iso8608("B", 300.0, seed=1)
+    assert_allclose(_tracks(a, 0.05), _tracks(b, 0.05))
+    other = _tracks(vm.RandomRoad.iso8608("B", 300.0, seed=2), 0.05)
+    assert np.corrcoef(_tracks(a, 0.05)[:, 0], other[:, 0])[0, 1] < 0.5
+    full = vm.RandomRoad.iso8608("B", 300.0, seed=1, coherence="full")
+    tracks = _tracks(full, 0.05)
+    assert_allclose(tracks[:, 0], tracks[:, 1])
+
+
+def test_random_road_must_be_long_enough():
+    road = vm.RandomRoad.iso8608("C", 50.0)
+    with pytest.raises(ValueError, match="length_m = 50 m is too short"):
+        vm.simulate(SEDAN, vm.presets["sedan"].suspension, road, 25.0, duration_s=3.0)
+
+
+def test_measured_profile_from_csv_one_and_two_tracks():
+    x = np.linspace(0, 50, 501)
+    text = "distance_m,elevation_m\n" + "\n".join(f"{a},{0.01 * np.sin(a)}" for a in x)
+    profile = vm.MeasuredProfile.from_csv(io.StringIO(text))
+    t = np.arange(0, 2.0, 0.01)
+    zr = profile.corner_profiles(SEDAN, 10.0, t)
+    # the first point is under the rear axle at t = 0: the front starts a wheelbase in
+    assert_allclose(zr[:, 0], -np.interp(10.0 * t + SEDAN.wheelbase, x, 0.01 * np.sin(x)))
+    assert_allclose(zr[:, 3], -np.interp(10.0 * t, x, 0.01 * np.sin(x)))
+    two = "distance_m,elevation_left_m,elevation_right_m\n0,0,0.01\n10,0.02,0.01\n20,0,0\n"
+    zr = vm.MeasuredProfile.from_csv(io.StringIO(two)).corner_profiles(SEDAN, 5.0, np.array([0.0, 1.0]))
+    assert zr[1, 0] == pytest.approx(-0.02 * (5.0 + SEDAN.wheelbase) / 10) and zr[1, 1] == pytest.approx(-0.01)
+
+
+@pytest.mark.parametrize(
+    ("text", "match"),
+    [
+        ("distance_m,elevation_m\n0,0\n1,0\n1,0\n", "increase strictly: row 2"),
+        ("distance_m,elevation_m\n0,0\n1,nan\n2,0\n", r"elevation_left_m\[1\] = nan is not finite"),
+        ("distance,elevation_m\n0,0\n1,0\n", "needs a distance_m column"),
+        ("distance_m,height\n0,0\n1,0\n", "needs elevation_m"),
+        ("distance_m,elevation_m\n0,0\n1,x\n", "holds a non-number"),
+        ("distance_m,elevation_m\n0,0\n30000,0\n", r"length .* = 30000 is out of range"),
+        ("", "empty"),
+    ],
+)
+def test_measured_profile_validation(text, match):
+    with pytest.raises(ValueError, match=match):
+        vm.MeasuredProfile.from_csv(io.StringIO(text))
+
+
+def test_measured_profile_too_short_for_the_drive():
+    profile = vm.MeasuredProfile(np.array([0.0, 10.0]), np.zeros(2), np.zeros(2))
+    with pytest.raises(ValueError, match="too short"):
+        profile.corner_profiles(SEDAN, 10.0, np.arange(0, 2.0, 0.01))
+
+
+def test_event_on_road_adds_the_elevations():
+    road = vm.RandomRoad.iso8608("C", 200.0, seed=5)
+    bump = vm.CosineBump(height_m=0.05, length_m=0.5, side="right", start_m=3.0)
+    both = vm.EventOnRoad(road, bump).corner_profiles(SEDAN, 10.0, TIME)
+    assert_allclose(both, road.corner_profiles(SEDAN, 10.0, TIME) + bump.corner_profiles(SEDAN, 10.0, TIME))
+    with pytest.raises(ValueError, match=r"EventOnRoad\.event"):
+        vm.EventOnRoad(road, road)
+
+
+@pytest.mark.parametrize(
+    ("build", "match"),
+    [
+        (lambda: vm.CosineBump(height_m=-0.01), r"CosineBump.height_m \(Bump height \[m\]\) = -0.01 is out of range"),
+        (lambda: vm.CosineBump(length_m=1e9), r"CosineBump.length_m .* out of range: allowed"),
+        (lambda: vm.CosinePothole(side="middle"), "CosinePothole.side = 'middle' is not a side: allowed both, left"),
+        (lambda: vm.Step(height_m=0.0), "no step"),
+        (lambda: vm.SpeedHump(height_m=2.0, length_m=3.0), "too high for a circular arc"),
+        (lambda: vm.RigSweep(mode="yaw"), "RigSweep.mode = 'yaw' is not a road mode"),
+        (lambda: vm.RigSweep(start_hz=2.0, end_hz=2.0), "must differ"),
+        (lambda: vm.RandomRoad(seed=-1), "seed = -1 must be an integer >= 0"),
+        (lambda: vm.RandomRoad(length_m=1e6), r"RandomRoad.length_m \(Road length \[m\]\) = 1e\+06 is out of range"),
+        (lambda: vm.RandomRoad(coherence="some"), "not a coherence model"),
+        (lambda: vm.RandomRoad.iso8608("Z"), "not an ISO 8608 class"),
+    ],
+)
+def test_event_validation_names_the_field_its_value_and_the_range(build, match):
+    with pytest.raises(ValueError, match=match):
+        build()
