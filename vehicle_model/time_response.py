@@ -12,10 +12,11 @@ passive part (springs, relative dampers, tires) stays linear and the controlled 
 enters as an input, x' = A_p x + B_p u + B_f f(x); this is integrated by the classical
 fourth-order Runge-Kutta method on substeps of the sample spacing short enough that
 |lambda| h_sub <= 0.25 for the fastest mode of the stiffest linear system the control can
-make (checked in the tests against the exact solution and against a halved substep: the
-clipped laws and saturation agree with a halved substep to 1e-4 of the peak at 500 Hz, a
-stiff bump stop, whose stiffness changes abruptly, to 2e-3). The on/off law switches its force discontinuously, where the method is only first
-order; it takes substeps half as long, and agrees with a halved substep to 1e-2 of the peak.
+make. Checked in the tests against the exact solution and against a halved substep: the
+clipped laws and saturation agree with a halved substep to 1e-4 of the peak at 500 Hz, a stiff
+bump stop (its stiffness changes abruptly) to 2e-3. The on/off law switches its force
+discontinuously, where the method is only first order; it takes substeps half as long and
+agrees with a halved substep to 1e-2 of the peak.
 
 The car starts at rest in static equilibrium on the road under its wheels at t = 0.
 The ISO 2631-1 W_k weighted driver acceleration is the analogue W_k filter (its rational form,
