@@ -47,11 +47,18 @@ STABLE_STATUS = design_status(
 """The status line of a stable design: the only kind the page draws by itself."""
 
 
+LIVE_OUTPUTS: tuple[str, ...] = tuple(name for name in vm.OUTPUT_NAMES if not name.startswith("actuator_force_"))
+"""The outputs the page redraws itself, by name: all but the actuator forces, whose output map
+depends on the absolute damping rates (`vm.RateTerms`), which the page's model does not carry."""
+
+_LIVE_ROWS = [vm.OUTPUT_NAMES.index(name) for name in LIVE_OUTPUTS]
+
+
 @functools.lru_cache(maxsize=16)
 def system_terms(vehicle: vm.Vehicle) -> dict:
     """The full car of `vehicle` as the page rebuilds it: M, the tires' stiffness, each rate's
     stiffness and damping terms (only those that are not zero), the road input and the output
-    maps, as nested lists; in the order of `vm.OUTPUT_NAMES` and `vm.INPUT_NAMES`."""
+    maps, as nested lists; outputs in the order of `LIVE_OUTPUTS`, inputs of `vm.INPUT_NAMES`."""
     terms = vm.rate_terms(vehicle)
     base = terms.base
     nonzero = {
@@ -68,11 +75,11 @@ def system_terms(vehicle: vm.Vehicle) -> dict:
         "damping": base.damping.tolist(),
         "terms": nonzero,
         "input": base.input_matrix.tolist(),
-        "output_displacement": base.output_displacement.tolist(),
-        "output_velocity": base.output_velocity.tolist(),
-        "output_acceleration": base.output_acceleration.tolist(),
-        "output_feedthrough": base.output_feedthrough.tolist(),
-        "outputs": list(base.output_names),
+        "output_displacement": base.output_displacement[_LIVE_ROWS].tolist(),
+        "output_velocity": base.output_velocity[_LIVE_ROWS].tolist(),
+        "output_acceleration": base.output_acceleration[_LIVE_ROWS].tolist(),
+        "output_feedthrough": base.output_feedthrough[_LIVE_ROWS].tolist(),
+        "outputs": list(LIVE_OUTPUTS),
         "inputs": list(base.input_names),
     }
 
@@ -102,10 +109,10 @@ def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]
     response = current.response
     traces = []
     for trace in trace_specs(spec, view):
-        output, input_ = response.channel_index(trace.channel.output, trace.channel.input)
+        _, input_ = response.channel_index(trace.channel.output, trace.channel.input)
         traces.append(
             {
-                "output": output,
+                "output": LIVE_OUTPUTS.index(trace.channel.output),
                 "input": input_,
                 "quantity": trace.quantity,
                 "divisor": trace_divisor(trace, current),

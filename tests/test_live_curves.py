@@ -20,7 +20,7 @@ import vehicle_model as vm
 from components import ids
 from components.design import DEFAULT_DESIGN, Design, View, design_to_query
 from components.layout import comparison_curves, full_car_figures
-from components.live import figures_key, live_model
+from components.live import LIVE_OUTPUTS, figures_key, live_model
 from components.results import full_car_results
 
 pytestmark = pytest.mark.browser
@@ -166,8 +166,9 @@ def test_grid_and_response_agree_with_the_library(page, name):
     )
     library = full_car_results(design, view.f_min_hz, view.f_max_hz).response
     np.testing.assert_allclose(result["grid"], library.freq_hz, rtol=1e-9)
-    mine = (np.array(result["re"]) + 1j * np.array(result["im"])).reshape(library.values.shape)
-    expected = vm.frequency_response(design.vehicle, design.suspension, np.array(result["grid"])).values
+    rows = [vm.OUTPUT_NAMES.index(name) for name in LIVE_OUTPUTS]  # the outputs the page redraws
+    mine = (np.array(result["re"]) + 1j * np.array(result["im"])).reshape(library.freq_hz.size, len(rows), 4)
+    expected = vm.frequency_response(design.vehicle, design.suspension, np.array(result["grid"])).values[:, rows]
     # Each output to within round-off of its largest response (over frequencies and inputs):
     # the two solves differ in pivoting only. The overdamped car's skyhook (5e6) makes the
     # dynamic stiffness the worst conditioned, hence the bound.

@@ -13,7 +13,7 @@ FREQ = np.logspace(-1, 2, 200)
 
 def test_shape_and_indexing(sedan, sedan_passive):
     fr = vm.frequency_response(sedan, sedan_passive, FREQ)
-    assert fr.values.shape == (FREQ.size, 18, 4)
+    assert fr.values.shape == (FREQ.size, 22, 4)  # 18 channels of the body, tires and transfer, 4 actuator forces
     assert fr["body_pitch", "heave"].shape == (FREQ.size,)
     assert_allclose(fr.freq_hz, FREQ)
     assert fr.inputs == ("heave", "pitch", "roll", "warp")
@@ -55,7 +55,7 @@ def test_to_frame(sedan, sedan_passive):
     frame = fr.to_frame()
     assert len(frame) == 3
     assert_allclose(frame["freq_hz"], freq)
-    assert frame.shape[1] == 1 + 2 * 18 * 4
+    assert frame.shape[1] == 1 + 2 * 22 * 4
     assert_allclose(frame["body_pitch/heave magnitude"], np.abs(fr["body_pitch", "heave"]))
     assert_allclose(frame["tire_load_3/roll phase_deg"], fr.phase_deg("tire_load_3", "roll"))
     assert frame.attrs["units"]["body_pitch/heave magnitude"] == "rad/m"

@@ -31,6 +31,10 @@ OUTPUTS = [
     "tire_load_4",
     "fore_aft_transfer",
     "lltd",
+    "actuator_force_1",
+    "actuator_force_2",
+    "actuator_force_3",
+    "actuator_force_4",
 ]
 
 
