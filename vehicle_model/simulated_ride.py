@@ -77,8 +77,8 @@ def simulated_ride_metrics(
     """Comfort, road holding, travel and actuator cost of the design (with `control`, see
     `simulate`) on a realization of `road` from `seed`, over `record_s` [s] after `settle_s` [s]
     (the start from rest and the W_k filter's transient die out in it)."""
-    record = check_number("record_s [s]", record_s, 1.0, 600.0, low_inclusive=True)
-    settle = check_number("settle_s [s]", settle_s, 0.0, 60.0, low_inclusive=True)
+    record = check_number("record_s [s]", record_s, 1.0, 100.0, low_inclusive=True)
+    settle = check_number("settle_s [s]", settle_s, 0.0, 20.0, low_inclusive=True)
     duration = settle + record
     length = math.ceil(road.speed * duration + vehicle.wheelbase + 1.0)
     realization = RandomRoad(
