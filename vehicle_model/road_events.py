@@ -43,14 +43,17 @@ RANDOM_ROAD_SPATIAL_BAND: tuple[float, float] = (0.011, 20.0)
 sees them up to the Nyquist frequency of its sample spacing, V / (2 fs)."""
 
 MAX_ROAD_LENGTH_M = 20_000.0
-"""The longest random or measured road [m]."""
+"""The longest measured road [m]."""
+
+MAX_RANDOM_ROAD_LENGTH_M = 10_000.0
+"""The longest random road [m]: at most 3.2 million points synthesized."""
 
 MAX_PROFILE_POINTS = 1_000_000
 """The most rows a measured profile may have."""
 
 _FINE_GRID_FACTOR = 8
-"""A random road is synthesized on a grid this many times finer than the simulation's sample
-spacing, then interpolated: 16 points or more per wavelength of its shortest line."""
+"""A random road is synthesized on a grid of 2 x this many points per wavelength of its shortest
+line, then interpolated linearly at the simulation's positions."""
 
 
 class RoadInput(Protocol):
@@ -267,7 +270,7 @@ class RandomRoad(_TrackEvent):
     roughness_m3: float = parameter(
         "Road roughness Gd(n0)", "m^3", (16e-6, 16384e-6), default=ROAD_CLASSES["C"], description="ISO 8608"
     )
-    length_m: float = parameter("Road length", "m", (10.0, 5000.0), high=MAX_ROAD_LENGTH_M, default=500.0)
+    length_m: float = parameter("Road length", "m", (10.0, 5000.0), high=MAX_RANDOM_ROAD_LENGTH_M, default=500.0)
     seed: int = 0
     waviness: float = parameter("Road waviness w", "-", (1.5, 3.0), low=1.0, high=4.0, default=ISO8608_WAVINESS)
     coherence: str = "isotropic"
@@ -313,17 +316,19 @@ class RandomRoad(_TrackEvent):
         phases = 2 * np.pi * rng.random((2, all_lines.size))  # drawn for every line: one road per seed
         keep = all_lines < self.length_m / (2 * sample_spacing_m)
         k, phi, psi = all_lines[keep], phases[0, keep], phases[1, keep]
+        s = np.asarray(x_m, dtype=float) + vehicle.wheelbase  # the rear axle starts at the road's start
+        if k.size == 0:  # a sample spacing too coarse for any line
+            return np.zeros((s.size, 2))
         n = k / self.length_m
-        amplitude = np.sqrt(2 * self.road(1.0).spatial_psd(n) / self.length_m) if k.size else np.zeros(0)
-        rho = self.road(1.0).track_coherence(n, vehicle.half_track_front + vehicle.half_track_rear) if k.size else n
-        n_grid = max(2 * int(k.max(initial=1)) + 2, math.ceil(_FINE_GRID_FACTOR * self.length_m / sample_spacing_m))
-        n_grid += n_grid % 2
+        amplitude = np.sqrt(2 * self.road(1.0).spatial_psd(n) / self.length_m)
+        rho = self.road(1.0).track_coherence(n, vehicle.half_track_front + vehicle.half_track_rear)
+        # 2 x _FINE_GRID_FACTOR points per wavelength of the shortest line kept, and no more
+        n_grid = 2 * _FINE_GRID_FACTOR * int(k[-1]) + 2
         spectra = np.zeros((2, n_grid // 2 + 1), dtype=complex)
         spectra[0, k] = amplitude * np.exp(1j * phi)
         spectra[1, k] = amplitude * (rho * np.exp(1j * phi) + np.sqrt(1 - rho**2) * np.exp(1j * psi))
         tracks = np.fft.irfft(spectra * (n_grid / 2), n_grid, axis=1)  # sum_k A_k cos(2 pi k j / N + phase)
         grid = np.arange(n_grid + 1) * (self.length_m / n_grid)
-        s = np.asarray(x_m, dtype=float) + vehicle.wheelbase  # the rear axle starts at the road's start
         periodic = np.concatenate([tracks, tracks[:, :1]], axis=1)
         elevation = np.column_stack([np.interp(s, grid, periodic[0]), np.interp(s, grid, periodic[1])])
         return -elevation
