@@ -82,6 +82,8 @@ def test_a_simulated_hump_and_the_table():
     m = vm.event_metrics(resp)
     assert m.peak_travel[0] == pytest.approx(np.abs(resp["susp_compression_1"]).max())
     assert m.rattle_space == (0.03, 0.03, 0.08, 0.08) and m.bump_stop_engagements == resp.bump_stop_engagements
+    assert m.rattle_space_used[0] == pytest.approx(m.peak_travel[0] / 0.03)
+    assert (m.rattle_space_used[0] > 1) == (resp.bump_stop_engagements[0] > 0)
     # the skyhook actuator both supplies and absorbs energy over the hump
     assert m.mean_power_supplied[0] > 0 and m.mean_power_absorbed[0] > 0
     frame = m.to_frame()

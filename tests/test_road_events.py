@@ -134,6 +134,7 @@ def test_measured_profile_from_csv_one_and_two_tracks():
     # the first point is under the rear axle at t = 0: the front starts a wheelbase in
     assert_allclose(zr[:, 0], -np.interp(10.0 * t + SEDAN.wheelbase, x, 0.01 * np.sin(x)))
     assert_allclose(zr[:, 3], -np.interp(10.0 * t, x, 0.01 * np.sin(x)))
+    assert repr(profile) == "<MeasuredProfile 501 points over 50 m, one track, elevation span 20.0 mm>"
     two = "distance_m,elevation_left_m,elevation_right_m\n0,0,0.01\n10,0.02,0.01\n20,0,0\n"
     zr = vm.MeasuredProfile.from_csv(io.StringIO(two)).corner_profiles(SEDAN, 5.0, np.array([0.0, 1.0]))
     assert zr[1, 0] == pytest.approx(-0.02 * (5.0 + SEDAN.wheelbase) / 10) and zr[1, 1] == pytest.approx(-0.01)

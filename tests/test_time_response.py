@@ -169,3 +169,18 @@ def test_bad_input(kwargs, match):
     args = {"event": vm.CosineBump(), "speed": 10.0, **kwargs}
     with pytest.raises(ValueError, match=match):
         vm.simulate(VEHICLE, SKYHOOK.suspension, args.pop("event"), args.pop("speed"), **args)
+
+
+def test_semi_active_damper_held_at_zero_on_a_random_road_is_the_passive_part():
+    """The nonlinear path (RK4) on a random road against the frequency domain: a variable damper
+    held at 0 leaves the design's passive part, whose ride_metrics are linear."""
+    road = vm.Road.iso8608("D", 20.0)
+    zero = vm.SemiActive(min_damping_front_Nspm=0.0, max_damping_front_Nspm=0.0,
+                         min_damping_rear_Nspm=0.0, max_damping_rear_Nspm=0.0)  # fmt: skip
+    sim = vm.simulated_ride_metrics(VEHICLE, SKYHOOK.suspension, road, control=zero, record_s=30.0, seed=2)
+    passive_part = vm.Suspension(SKYHOOK.suspension.stiffness, SKYHOOK.suspension.damping)
+    freq = vm.ride_metrics(VEHICLE, passive_part, road, band_hz=sim.band_hz)
+    assert sim.weighted_accel_rms == pytest.approx(freq.weighted_accel_rms, rel=0.04)
+    assert_allclose(sim.tire_load_rms, freq.tire_load_rms, rtol=0.04)
+    assert sim.actuator_force_rms == (0.0,) * 4
+    assert "SemiActive" in repr(sim) and len(repr(sim)) < 300

@@ -83,6 +83,13 @@ class EventMetrics:
         return bool(self.extra_measures_reasons)
 
     @property
+    def rattle_space_used(self) -> Four | None:
+        """Peak travel over rattle space at each corner (above 1: the bump stop was reached), or None."""
+        if self.rattle_space is None:
+            return None
+        return tuple(p / r for p, r in zip(self.peak_travel, self.rattle_space, strict=True))  # type: ignore[return-value]
+
+    @property
     def mean_actuator_power_total(self) -> float:
         return float(sum(self.mean_actuator_power))
 

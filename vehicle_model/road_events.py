@@ -417,6 +417,14 @@ class MeasuredProfile(_TrackEvent):
     def length_m(self) -> float:
         return float(self.distance_m[-1] - self.distance_m[0])
 
+    def __repr__(self) -> str:
+        one = np.array_equal(self.elevation_left_m, self.elevation_right_m)
+        span = max(np.ptp(self.elevation_left_m), np.ptp(self.elevation_right_m))
+        return (
+            f"<MeasuredProfile {self.distance_m.size} points over {self.length_m:g} m, "
+            f"{'one track' if one else 'left and right tracks'}, elevation span {span * 1e3:.1f} mm>"
+        )
+
     def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
         needed = travel_m + vehicle.wheelbase
         if needed > self.length_m:
