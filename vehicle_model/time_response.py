@@ -332,7 +332,8 @@ def simulate(
     control : SemiActive, ActuatorLimit, BumpStop or a tuple of them, optional
         None simulates the linear design exactly; see `vm.control`.
     substeps : int, optional
-        Runge-Kutta substeps per sample with `control` (by default from the fastest mode).
+        Runge-Kutta substeps per sample with `control` (by default from the fastest mode; a
+        linear design needs none).
 
     Raises `ValueError` for bad input (at most `MAX_SAMPLES` samples) and
     `UnstableDesignError` for a design with a growing mode.
@@ -340,38 +341,37 @@ def simulate(
     _check_event(event)
     speed = check_number("speed [m/s]", speed, *SPEED_RANGE_MPS, low_inclusive=True)
     time_s = sample_times(duration_s, sample_rate_hz)
-    step = 1.0 / sample_rate_hz
+    if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or
+                                 not 1 <= substeps <= 1000):  # fmt: skip
+        raise ValueError(f"substeps = {substeps!r} must be an integer in [1, 1000]")
     law, stop = split_control(control)
-    zr = event.corner_profiles(vehicle, speed, time_s)  # type: ignore[attr-defined]
-    tf = modal_transform(vehicle)
-    u = zr @ tf.T  # modal road inputs QR = TF zr
-    car = _ControlledCar(vehicle, suspension, law, stop)
     full = full_car_system(vehicle, suspension)
     verdict = stability_of(full.eigen()[0])
     if not (verdict.stable or verdict.marginal):
         raise UnstableDesignError(f"the design is {verdict.message}; its time response grows without bound")
-
+    zr = event.corner_profiles(vehicle, speed, time_s)  # type: ignore[attr-defined]
+    u = zr @ modal_transform(vehicle).T  # modal road inputs QR = TF zr
+    car = _ControlledCar(vehicle, suspension, law, stop)
     n = car.n
     q0 = np.linalg.solve(full.stiffness, full.input_matrix @ u[0])  # static equilibrium, at rest
     x0 = np.concatenate([q0, np.zeros(n)])
+    step = 1.0 / sample_rate_hz
     if law is None and stop is None:
         space = full.state_space()
         states = foh_simulate(space.A, space.B, u, step, x0)
         outputs = states @ space.C.T + u @ space.D.T
         demand = actuator = car.forces(states)[0]
         stop_force = np.zeros_like(actuator)
+        substeps = None
     else:
         if substeps is None:
             switching = isinstance(law, SemiActive) and law.law == "on_off_skyhook"
             reach = _RK4_STEP_SWITCHING if switching else _RK4_STEP
             substeps = max(1, math.ceil(car.fastest_rate(vehicle, suspension) * step / reach))
-        elif isinstance(substeps, bool) or not isinstance(substeps, int) or not 1 <= substeps <= 1000:
-            raise ValueError(f"substeps = {substeps!r} must be an integer in [1, 1000]")
         states = car.simulate(u, step, x0, substeps)
         demand, actuator, stop_force = car.forces(states)
-        total = actuator + stop_force
         space = car.space
-        outputs = states @ space.C.T + u @ space.D.T + total @ car.force_output.T
+        outputs = states @ space.C.T + u @ space.D.T + (actuator + stop_force) @ car.force_output.T
         outputs[:, [OUTPUT_NAMES.index(f"actuator_force_{i}") for i in _CORNERS]] = actuator
 
     compression = states[:, :n] @ car.compression.T
@@ -406,5 +406,5 @@ def simulate(
         contact_loss_s=contact,
         bump_stop_engagements=engagements,
         rattle_space_m=None if stop is None else tuple(float(r) for r in stop.rattle_space),
-        substeps=substeps if law is not None or stop is not None else None,
+        substeps=substeps,
     )
