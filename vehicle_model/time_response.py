@@ -46,7 +46,7 @@ from .modal import (
     modal_transform,
 )
 from .parameters import Vehicle, static_tire_loads
-from .road_events import EVENT_TYPES
+from .road_events import EVENT_TYPES, RoadInput
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
 from .validation import check_number
@@ -314,7 +314,7 @@ class _ControlledCar:
 def simulate(
     vehicle: Vehicle,
     suspension: Suspension,
-    event: object,
+    event: RoadInput,
     speed: float,
     *,
     duration_s: float = 3.0,
@@ -349,7 +349,7 @@ def simulate(
     verdict = stability_of(full.eigen()[0])
     if not (verdict.stable or verdict.marginal):
         raise UnstableDesignError(f"the design is {verdict.message}; its time response grows without bound")
-    zr = event.corner_profiles(vehicle, speed, time_s)  # type: ignore[attr-defined]
+    zr = event.corner_profiles(vehicle, speed, time_s)
     u = zr @ modal_transform(vehicle).T  # modal road inputs QR = TF zr
     car = _ControlledCar(vehicle, suspension, law, stop)
     n = car.n
