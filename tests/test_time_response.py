@@ -125,6 +125,7 @@ def test_passive_design_has_no_actuator_force_or_power():
     sedan = vm.presets["sedan"]
     metrics = vm.ride_metrics(sedan.vehicle, sedan.suspension, vm.Road.iso8608("C", 25.0))
     assert metrics.actuator_force_rms == (0.0,) * 4 and metrics.actuator_power_mean_total == 0.0
+    assert all(str(p) == "0.0" for p in metrics.actuator_power_mean)  # not -0.0
     assert "actuator_power_mean" in set(metrics.scorecard()["metric"])
 
 

@@ -164,7 +164,7 @@ def actuator_power_mean(h: np.ndarray, input_csd: np.ndarray, freq_hz: np.ndarra
     force = h[..., _ACTUATORS, :]
     rate = 2j * np.pi * freq_hz[:, None, None] * h[..., _CORNERS, :]
     cross = np.einsum("...fik,...fik->...fi", force @ input_csd, rate.conj()).real
-    return -np.trapezoid(cross, freq_hz, axis=-2)
+    return 0.0 - np.trapezoid(cross, freq_hz, axis=-2)  # 0.0 - x: no -0.0 for a passive car
 
 
 def integrate_rms(psd: np.ndarray, freq_hz: np.ndarray) -> np.ndarray:
