@@ -60,8 +60,9 @@ def test_a_repr_is_bounded_and_shows_no_raw_array(results, name):
 
 def test_frequency_response_repr_says_shape_and_channels(results):
     text = repr(results["frequency response"])
-    assert text.startswith("FrequencyResponse: 400 frequencies, 0.1-100 Hz, 18 outputs x 4 inputs")
-    assert "(400, 18, 4)" in text and "heave, pitch, roll, warp" in text and "body_heave" in text
+    n_out = len(vm.OUTPUT_NAMES)
+    assert text.startswith(f"FrequencyResponse: 400 frequencies, 0.1-100 Hz, {n_out} outputs x 4 inputs")
+    assert f"(400, {n_out}, 4)" in text and "heave, pitch, roll, warp" in text and "body_heave" in text
 
 
 def test_ride_metrics_repr_has_the_headline_numbers(results):
@@ -86,7 +87,7 @@ def test_road_response_and_state_space_reprs(results):
     assert f"{response.rms('driver_accel_weighted'):.4g} m/s^2" in repr(response)
     assert f"PSDs of {len(vm.ROAD_RESPONSE_CHANNELS)} channels" in repr(response)
     text = repr(results["state space"])
-    assert text.startswith("StateSpace: 14 states, 4 inputs, 18 outputs") and "stable" in text
+    assert text.startswith(f"StateSpace: 14 states, 4 inputs, {len(vm.OUTPUT_NAMES)} outputs") and "stable" in text
 
 
 def test_tradeoff_repr_names_the_best_values(results):
@@ -137,7 +138,7 @@ def test_tidy_frame_holds_every_channel_once_with_its_unit(results):
 def test_tidy_and_wide_frames_agree(results):
     fr = results["frequency response"]
     wide, tidy = fr.to_frame(), fr.to_frame("long")
-    assert wide.shape == (400, 1 + 2 * 18 * 4)
+    assert wide.shape == (400, 1 + 2 * len(vm.OUTPUT_NAMES) * 4)
     magnitude = tidy[tidy.quantity == "magnitude"].pivot_table(
         index="freq_hz", columns=["output", "input"], values="value"
     )
