@@ -133,8 +133,9 @@ def ride_frequency_grid(
 
 def _channel_transfer(h: np.ndarray, vehicle: Vehicle, freq_hz: np.ndarray) -> np.ndarray:
     """Append the derived channels to responses `h` of shape (..., n_freq, n_out, 4) in the
-    order of `OUTPUT_NAMES`; returns shape (..., n_freq, len(ROAD_RESPONSE_CHANNELS), 4)."""
-    weighted = wk_weighting(freq_hz)[:, None] * h[..., _DRIVER, :]  # |W_k| suffices for a PSD
+    order of `OUTPUT_NAMES`, at `freq_hz` (n_freq,) or one grid per design (..., n_freq);
+    returns shape (..., n_freq, len(ROAD_RESPONSE_CHANNELS), 4)."""
+    weighted = wk_weighting(freq_hz)[..., None] * h[..., _DRIVER, :]  # |W_k| suffices for a PSD
     corners = np.einsum("ck,...kj->...cj", inverse_modal_transform(vehicle), h[..., _SUSP, :])
     return np.concatenate([h, weighted[..., None, :], corners], axis=-2)
 

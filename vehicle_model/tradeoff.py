@@ -7,10 +7,9 @@ through TF and the kinematic maps S, Sb. So for the values v_k of the swept rate
     C(v_k) = C(v0) + (v_k - v0) dC/dv,     K(v_k) = K(v0) + (v_k - v0) dK/dv
 
 with dC/dv, dK/dv the difference of two assembled designs divided by their difference in v
-(exact: the assembly is linear). The dynamic stiffness s^2 M + s C(v_k) + K(v_k) is stacked
-for every value and every frequency, shape (n_values, n_freq, 7, 7), and solved once; the
-stability of every value comes from one batched eigenvalue call, and the output PSDs and
-r.m.s. values from the same einsum and quadrature as `ride_metrics`.
+(exact: the assembly is linear). The stacks C(v_k), K(v_k) go to `batch_ride`, which
+solves every (value, frequency) pair in batched calls and integrates each value on its own
+grid with the same quadrature as `ride_metrics`.
 """
 
 from __future__ import annotations
@@ -21,18 +20,13 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .comfort import wk_weighting
-from .full_car import OUTPUT_NAMES, full_car_system
-from .modal import inverse_modal_transform
-from .parameters import ParameterSpec, Vehicle, parameter_specs, static_tire_loads
-from .ride import RIDE_BAND_HZ, design_grids, integrate_rms, output_psd
+from .full_car import full_car_system
+from .parameters import ParameterSpec, Vehicle, parameter_specs
+from .ride import RIDE_BAND_HZ
+from .ride_batch import batch_ride
 from .road import Road
 from .suspension import ModalRates, Suspension
 from .validation import check_number
-
-_DRIVER = OUTPUT_NAMES.index("driver_accel")
-_SUSP = [OUTPUT_NAMES.index(f"susp_{mode}") for mode in ("heave", "pitch", "roll", "warp")]
-_TIRE_LOADS = [OUTPUT_NAMES.index(f"tire_load_{i}") for i in range(1, 5)]
 
 
 @dataclass(frozen=True, eq=False)
@@ -177,53 +171,19 @@ def tradeoff_sweep(
     damping = base.damping + delta * (moved.damping - base.damping) / step  # (n, 7, 7)
     stiffness = base.stiffness + delta * (moved.stiffness - base.stiffness) / step
 
-    eigenvalues = _eigenvalues(base.mass, damping, stiffness)  # (n, 14)
-    tolerance = 1e-9 * np.maximum(np.max(np.abs(eigenvalues), axis=1), 1.0)
-    stable = np.all(eigenvalues.real < -tolerance[:, None], axis=1)  # as `stability_of` judges it
-    freq = design_grids(vehicle, road, eigenvalues, band_hz)  # (n, n_freq): each design's own peaks
-    omega = (2 * np.pi * freq)[:, :, None, None]
-    dynamic_stiffness = np.empty((*freq.shape, *base.mass.shape), dtype=complex)  # (n, n_freq, 7, 7)
-    dynamic_stiffness.real = stiffness[:, None] - omega**2 * base.mass
-    dynamic_stiffness.imag = omega * damping[:, None]
-    displacement = np.linalg.solve(dynamic_stiffness, base.input_matrix)  # (n, n_freq, 7, 4)
-    # Only the rows the metrics need: driver acceleration, modal suspension, tire loads.
-    rows = [_DRIVER, *_SUSP, *_TIRE_LOADS]
-    s = 1j * omega
-    output_map = base.output_displacement[rows] + s * base.output_velocity[rows] + s**2 * base.output_acceleration[rows]
-    h = output_map @ displacement + base.output_feedthrough[rows]  # (n, n_freq, 9, 4)
-    channels = np.concatenate(
-        [
-            h[..., :1, :],
-            wk_weighting(freq)[..., None, None] * h[..., :1, :],
-            np.einsum("ck,...kj->...cj", inverse_modal_transform(vehicle), h[..., 1:5, :]),
-            h[..., 5:, :],
-        ],
-        axis=-2,
-    )  # driver, weighted, corner compression 1-4, tire load 1-4
-    input_csd = road.modal_csd(vehicle, freq.ravel()).reshape(*freq.shape, 4, 4)
-    rms = integrate_rms(output_psd(channels, input_csd), freq[..., None])  # (n, 10)
-    rms[~stable] = np.nan
-    tire_load_rms = rms[:, 6:]
+    batch = batch_ride(vehicle, base, damping, stiffness, road, band_hz=band_hz)
+    numbers = batch.numbers
     return TradeoffSweep(
         parameter=parameter,
         label=spec.label,
         unit=spec.unit,
         values=vals,
         current_value=float(getattr(rates, parameter)),
-        stable=stable,
-        weighted_accel_rms=rms[:, 1],
-        driver_accel_rms=rms[:, 0],
-        tire_load_rms=tire_load_rms,
-        dynamic_load_coefficient=tire_load_rms / np.array(static_tire_loads(vehicle)),
-        suspension_travel_rms=rms[:, 2:6],
+        stable=batch.stable,
+        weighted_accel_rms=numbers["weighted_accel_rms"],
+        driver_accel_rms=numbers["driver_accel_rms"],
+        tire_load_rms=numbers["tire_load_rms"],
+        dynamic_load_coefficient=numbers["dynamic_load_coefficient"],
+        suspension_travel_rms=numbers["suspension_travel_rms"],
         road=road,
     )
-
-
-def _eigenvalues(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
-    """Eigenvalues [1/s] of the state matrix of each design of the stacks (n, n_dof, n_dof): (n, 2 n_dof)."""
-    n_dof = mass.shape[0]
-    mass_inv = np.linalg.inv(mass)
-    top = np.broadcast_to(np.hstack([np.zeros((n_dof, n_dof)), np.eye(n_dof)]), (damping.shape[0], n_dof, 2 * n_dof))
-    state = np.concatenate([top, np.concatenate([-mass_inv @ stiffness, -mass_inv @ damping], axis=2)], axis=1)
-    return np.linalg.eigvals(state)

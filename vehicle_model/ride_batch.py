@@ -1,0 +1,145 @@
+r"""Ride metrics of many designs of one vehicle on one road, in batched numpy.
+
+The designs share the mass matrix, the road input and the output maps; they differ in the
+damping and stiffness matrices, stacked (n, 7, 7). Every design is integrated on its own
+`design_grids` row (the common grid plus points at its own peaks), exactly as `ride_metrics`
+integrates it, so a batch agrees with a loop over `ride_metrics` to round-off. The dynamic
+stiffness s^2 M + s C + K of every (design, frequency) pair is solved in one call per chunk;
+chunks hold about `CHUNK_PAIRS` pairs, which bounds the memory (about 10 kB a pair) and keeps
+the arrays small enough to stay in cache (larger chunks are slower per design, not faster).
+
+The channels, PSDs, r.m.s. integrals and the numbers of `RideMetrics` come from the very
+functions `ride_metrics` uses (`ride._channel_transfer`, `output_psd`, `integrate_rms`,
+`ride._metrics_from_rms`), so a new channel or number added there reaches the batch too.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+
+from .full_car import RateTerms, rate_terms
+from .linear_system import SecondOrderSystem
+from .parameters import Vehicle
+from .ride import (
+    RIDE_BAND_HZ,
+    ROAD_RESPONSE_CHANNELS,
+    _channel_transfer,
+    _check_band,
+    _metrics_from_rms,
+    design_grids,
+    integrate_rms,
+    output_psd,
+)
+from .road import Road
+from .suspension import MODAL_RATE_FIELDS
+
+CHUNK_PAIRS = 4096
+"""(design, frequency) pairs solved in one batched call."""
+
+
+@dataclass(frozen=True, eq=False)
+class BatchRide:
+    """The numbers of `RideMetrics` for n designs, from `batch_ride`.
+
+    eigenvalues : complex ndarray, shape (n, 14) [1/s]
+    stable : bool ndarray, shape (n,): every mode decays (as `stability_of` judges it).
+    numbers : dict of ndarray, keyed like the fields of `RideMetrics` (`weighted_accel_rms`,
+        `dynamic_load_coefficient`, ...), shape (n,) or (n, 4) per tire / corner; NaN where
+        the design is not stable.
+    """
+
+    eigenvalues: np.ndarray
+    stable: np.ndarray
+    numbers: dict[str, np.ndarray]
+
+
+def state_eigenvalues(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
+    """Eigenvalues [1/s] of the state matrix of each design of the stacks (n, n_dof, n_dof): (n, 2 n_dof)."""
+    n_dof = mass.shape[0]
+    mass_inv = np.linalg.inv(mass)
+    top = np.broadcast_to(np.hstack([np.zeros((n_dof, n_dof)), np.eye(n_dof)]), (damping.shape[0], n_dof, 2 * n_dof))
+    state = np.concatenate([top, np.concatenate([-mass_inv @ stiffness, -mass_inv @ damping], axis=2)], axis=1)
+    return np.linalg.eigvals(state)
+
+
+def decays(eigenvalues: np.ndarray) -> np.ndarray:
+    """Whether every eigenvalue of each row (n, n_state) has a negative real part, with the
+    relative tolerance of `stability_of`: shape (n,)."""
+    tolerance = 1e-9 * np.maximum(np.max(np.abs(eigenvalues), axis=1), 1.0)
+    return np.all(eigenvalues.real < -tolerance[:, None], axis=1)
+
+
+@functools.lru_cache(maxsize=32)
+def _terms(vehicle: Vehicle) -> RateTerms:
+    return rate_terms(vehicle)
+
+
+def rate_stacks(vehicle: Vehicle, rates: np.ndarray) -> tuple[SecondOrderSystem, np.ndarray, np.ndarray]:
+    """The car without suspension, and the damping and stiffness stacks (n, 7, 7) of the designs
+    whose `ModalRates` field values are the rows of `rates` (n, 15), in `MODAL_RATE_FIELDS` order.
+    The assembly is linear in the rates (`rate_terms`); the rows are not checked here."""
+    terms = _terms(vehicle)
+    damping_terms = np.stack([terms.damping[name] for name in MODAL_RATE_FIELDS])
+    stiffness_terms = np.stack([terms.stiffness[name] for name in MODAL_RATE_FIELDS])
+    damping = terms.base.damping + np.einsum("nk,kij->nij", rates, damping_terms)
+    stiffness = terms.base.stiffness + np.einsum("nk,kij->nij", rates, stiffness_terms)
+    return terms.base, damping, stiffness
+
+
+def batch_ride(
+    vehicle: Vehicle,
+    system: SecondOrderSystem,
+    damping: np.ndarray,
+    stiffness: np.ndarray,
+    road: Road,
+    *,
+    band_hz: object = RIDE_BAND_HZ,
+) -> BatchRide:
+    """`ride_metrics` numbers of the designs `system` with damping and stiffness taken from the
+    stacks `damping`, `stiffness` (n, 7, 7); every other matrix of `system` is shared."""
+    band = _check_band(band_hz)
+    eigenvalues = state_eigenvalues(system.mass, damping, stiffness)
+    stable = decays(eigenvalues)
+    template = _metrics_from_rms(np.zeros(len(ROAD_RESPONSE_CHANNELS)), vehicle)  # the keys and their shapes
+    numbers = {key: np.full((eigenvalues.shape[0], *np.shape(value)), np.nan) for key, value in template.items()}
+    stable_rows = np.flatnonzero(stable)
+    if stable_rows.size:
+        n_freq = design_grids(vehicle, road, eigenvalues[:1], band).shape[1]  # the same for every design
+        size = max(1, CHUNK_PAIRS // n_freq)
+        for start in range(0, stable_rows.size, size):
+            rows = stable_rows[start : start + size]
+            chunk = _chunk_numbers(vehicle, system, damping[rows], stiffness[rows], eigenvalues[rows], road, band)
+            for key, value in chunk.items():
+                numbers[key][rows] = value
+    return BatchRide(eigenvalues, stable, numbers)
+
+
+def _chunk_numbers(
+    vehicle: Vehicle,
+    system: SecondOrderSystem,
+    damping: np.ndarray,
+    stiffness: np.ndarray,
+    eigenvalues: np.ndarray,
+    road: Road,
+    band: tuple[float, float],
+) -> dict[str, np.ndarray]:
+    freq = design_grids(vehicle, road, eigenvalues, band)  # (m, n_freq)
+    omega = (2 * np.pi * freq)[:, :, None, None]
+    dynamic_stiffness = np.empty((*freq.shape, *system.mass.shape), dtype=complex)  # (m, n_freq, 7, 7)
+    dynamic_stiffness.real = stiffness[:, None] - omega**2 * system.mass
+    dynamic_stiffness.imag = omega * damping[:, None]
+    displacement = np.linalg.solve(dynamic_stiffness, system.input_matrix)  # (m, n_freq, 7, 4)
+    s = 1j * omega
+    h = (
+        system.output_displacement @ displacement
+        + s * (system.output_velocity @ displacement)
+        + s**2 * (system.output_acceleration @ displacement)
+        + system.output_feedthrough
+    )  # (m, n_freq, n_out, 4)
+    channels = _channel_transfer(h, vehicle, freq)
+    input_csd = road.modal_csd(vehicle, freq.ravel()).reshape(*freq.shape, 4, 4)
+    rms = integrate_rms(output_psd(channels, input_csd), freq[..., None])
+    return _metrics_from_rms(rms, vehicle)
