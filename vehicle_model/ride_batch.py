@@ -8,9 +8,12 @@ stiffness s^2 M + s C + K of every (design, frequency) pair is solved in one cal
 chunks hold about `CHUNK_PAIRS` pairs, which bounds the memory (about 10 kB a pair) and keeps
 the arrays small enough to stay in cache (larger chunks are slower per design, not faster).
 
-The channels, PSDs, r.m.s. integrals and the numbers of `RideMetrics` come from the very
-functions `ride_metrics` uses (`ride._channel_transfer`, `output_psd`, `integrate_rms`,
-`ride._metrics_from_rms`), so a new channel or number added there reaches the batch too.
+The road's input cross-spectrum has rank 2 (two wheel paths), so the batch solves for its
+factor U (S_QR = U U^H, `Road.modal_input_factor`) and takes the output PSDs as |H U|^2: the
+same numbers as diag(H S_QR H^H) with half the work. The channels, r.m.s. integrals and the
+numbers of `RideMetrics` come from the very functions `ride_metrics` uses
+(`ride._channel_transfer`, `integrate_rms`, `ride._metrics_from_rms`), so a new channel or
+number added there reaches the batch too.
 """
 
 from __future__ import annotations
@@ -31,7 +34,6 @@ from .ride import (
     _metrics_from_rms,
     design_grids,
     integrate_rms,
-    output_psd,
 )
 from .road import Road
 from .suspension import MODAL_RATE_FIELDS
@@ -131,15 +133,27 @@ def _chunk_numbers(
     dynamic_stiffness = np.empty((*freq.shape, *system.mass.shape), dtype=complex)  # (m, n_freq, 7, 7)
     dynamic_stiffness.real = stiffness[:, None] - omega**2 * system.mass
     dynamic_stiffness.imag = omega * damping[:, None]
-    displacement = np.linalg.solve(dynamic_stiffness, system.input_matrix)  # (m, n_freq, 7, 4)
-    s = 1j * omega
-    h = (
-        system.output_displacement @ displacement
-        + s * (system.output_velocity @ displacement)
-        + s**2 * (system.output_acceleration @ displacement)
-        + system.output_feedthrough
-    )  # (m, n_freq, n_out, 4)
-    channels = _channel_transfer(h, vehicle, freq)
-    input_csd = road.modal_csd(vehicle, freq.ravel()).reshape(*freq.shape, 4, 4)
-    rms = integrate_rms(output_psd(channels, input_csd), freq[..., None])
-    return _metrics_from_rms(rms, vehicle)
+    # The road enters through its rank-2 factor U (S_QR = U U^H): two right-hand sides, not four.
+    factor = road.modal_input_factor(vehicle, freq.ravel()).reshape(*freq.shape, 4, 2)
+    displacement = np.linalg.solve(dynamic_stiffness, system.input_matrix @ factor)  # (m, n_freq, 7, 2)
+    h = _outputs(system, displacement, 1j * omega) + system.output_feedthrough @ factor  # (m, n_freq, n_out, 2)
+    y = _channel_transfer(h, vehicle, freq)
+    psd = y.real**2 + y.imag**2  # |H U|^2 per path, summed below: diag(H S_QR H^H)
+    return _metrics_from_rms(integrate_rms(psd.sum(axis=-1), freq[..., None]), vehicle)
+
+
+def _outputs(system: SecondOrderSystem, displacement: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """(Cq + s Cv + s^2 Ca) q for displacements (m, n_freq, n_dof, n_rhs) at s (m, n_freq, 1, 1).
+
+    Each map is applied to the pairs as one 3-D stack (numpy's stacked matmul: faster here than
+    one large BLAS product, which contends for the cores), and only through its rows that are
+    not zero (the full car has one acceleration output and no velocity output)."""
+    stack = displacement.reshape(-1, *displacement.shape[-2:])
+    n_out = system.output_displacement.shape[0]
+    result = np.zeros((stack.shape[0], n_out, stack.shape[-1]), dtype=complex)
+    scale = s.reshape(-1, 1, 1)
+    for power, matrix in enumerate((system.output_displacement, system.output_velocity, system.output_acceleration)):
+        rows = np.flatnonzero(np.any(matrix, axis=1))
+        if rows.size:
+            result[:, rows] += (matrix[rows] @ stack) * scale**power if power else matrix[rows] @ stack
+    return result.reshape(*displacement.shape[:-2], n_out, -1)

@@ -258,3 +258,17 @@ class Road:
         cross = left[:, :, None] * right.conj()[:, None, :]
         auto = left[:, :, None] * left.conj()[:, None, :] + right[:, :, None] * right.conj()[:, None, :]
         return psd[:, None, None] * (auto + rho[:, None, None] * (cross + cross.conj().transpose(0, 2, 1)))
+
+    def modal_input_factor(self, vehicle: Vehicle, freq_hz: object) -> np.ndarray:
+        """U, shape (n_freq, 4, 2), with U U^H = `modal_csd` (the modal inputs are driven by the
+        two wheel paths, so S_QR has rank 2): U = sqrt(G) [bL + rho bR, sqrt(1 - rho^2) bR], from
+        the Cholesky factor of the paths' correlation [[1, rho], [rho, 1]]. A response H to the
+        modal inputs then has output PSDs sum_j |(H U)_ij|^2, with half the work of H S H^H."""
+        f = _check_positive_array("freq_hz", freq_hz, "Hz").ravel()
+        root = np.sqrt(self.temporal_psd(f))[:, None]
+        rho = self.track_coherence(f, vehicle.half_track_front + vehicle.half_track_rear)[:, None]
+        tf = modal_transform(vehicle)
+        delay = np.exp(-2j * np.pi * f * self.wheelbase_delay(vehicle))[:, None]
+        left = tf[:, 0] + tf[:, 3] * delay
+        right = tf[:, 1] + tf[:, 2] * delay
+        return np.stack([root * (left + rho * right), root * np.sqrt(1 - rho**2) * right], axis=-1)

@@ -1,0 +1,478 @@
+r"""Constrained design optimisation: the best value of one metric over chosen modal rates.
+
+`optimize` minimises (or, for a metric where higher is better, maximises) one metric of
+`DESIGN_METRICS` over a subset of the 15 `ModalRates` fields, each within a box, subject to
+limits on other metrics, by SLSQP (`scipy.optimize.minimize`). The rates are scaled to [0, 1]
+over their box; each metric is scaled by its value at the start (the objective) or by its
+limit (a constraint). Every coupling rate whose block has a free rate keeps inside its
+coupling limit, |c| <= (1 - 1e-3) sqrt(a b), as a further constraint.
+
+Gradients are forward differences, and the n + 1 designs of one gradient are computed as one
+batch (`batch_ride`). A design that is not stable has no ride metrics; it is given a value
+far worse than the start's, so that a line search steps back from it. The result is the best
+design met that satisfies every limit, so it is feasible and stable by construction.
+
+A start that breaks a limit is first moved to a feasible design by minimising the squared
+violations; if none is found, `InfeasibleRequestError` says which limits could not be met and
+how close the search came.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from .design_metrics import DESIGN_METRICS, check_limits, metric, metric_values
+from .parameters import Vehicle
+from .ride import RIDE_BAND_HZ, _check_band
+from .ride_batch import batch_ride, rate_stacks
+from .road import Road
+from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension
+from .tradeoff import _spec
+
+MAX_ITERATIONS = 200
+"""Most SLSQP iterations one request may ask for (each costs a batch of n_free + 1 designs)."""
+
+FTOL = 1e-7
+"""SLSQP's tolerance on the scaled objective (the objective over its value at the start)."""
+
+_COUPLING_MARGIN = 1e-3
+_LIMIT_MARGIN = 1e-6  # aim a hair inside each limit, so the design returned meets it exactly
+_STEP = 1e-6  # forward-difference step in the scaled rates
+_FEASIBLE_DEPTH = 1e-4  # how far inside its limits the search for a feasible start aims (scaled)
+_UNSTABLE_PENALTY = 1e3  # a non-stable design's scaled metrics: far worse than the start's
+
+
+class InfeasibleRequestError(ValueError):
+    """No design within the bounds was found that meets every limit of the request."""
+
+
+@dataclass(frozen=True, eq=False)
+class OptimizationResult:
+    """What `optimize` found.
+
+    start, optimum : the designs; `start_metrics`, `optimum_metrics` every metric of
+    `DESIGN_METRICS` at each (NaN ride metrics for an unstable start). `active_constraints`
+    are the limits the optimum sits on (within 0.1 %), `rates_at_bounds` the free rates on
+    an edge of their box. `iterations` SLSQP iterations, `evaluations` designs computed.
+    """
+
+    objective: str
+    constraints: dict[str, float]
+    free_rates: tuple[str, ...]
+    bounds: dict[str, tuple[float, float]]
+    start: ModalRates
+    optimum: ModalRates
+    start_metrics: dict[str, float]
+    optimum_metrics: dict[str, float]
+    active_constraints: tuple[str, ...]
+    rates_at_bounds: tuple[str, ...]
+    iterations: int
+    evaluations: int
+    converged: bool
+    message: str
+
+    @property
+    def objective_change(self) -> float:
+        """Relative change of the objective from start to optimum (negative: smaller)."""
+        before, after = self.start_metrics[self.objective], self.optimum_metrics[self.objective]
+        return (after - before) / abs(before) if before else math.nan
+
+    def __repr__(self) -> str:
+        unit = DESIGN_METRICS[self.objective].unit
+        active = ", ".join(metric(n).describe(self.constraints[n]) for n in self.active_constraints) or "none"
+        return (
+            f"OptimizationResult({self.objective} {self.start_metrics[self.objective]:.4g} -> "
+            f"{self.optimum_metrics[self.objective]:.4g} {unit} ({100 * self.objective_change:+.1f} %) over "
+            f"{len(self.free_rates)} rates in {self.iterations} iterations; active: {active}; "
+            f"{'converged' if self.converged else 'not converged: ' + self.message})"
+        )
+
+
+def _rates_of(design: ModalRates | Suspension) -> ModalRates:
+    if isinstance(design, ModalRates):
+        return design
+    if isinstance(design, Suspension):
+        return design.to_modal_rates()
+    raise ValueError(f"start must be a ModalRates or a Suspension, got {type(design).__name__}")
+
+
+def check_free_rates(free_rates: Iterable[str]) -> tuple[str, ...]:
+    """The free rates as a tuple, or `ValueError` for an unknown, repeated or empty choice."""
+    names = (free_rates,) if isinstance(free_rates, str) else tuple(free_rates)
+    for name in names:
+        if name not in MODAL_RATE_FIELDS:
+            raise ValueError(f"free rate {name!r} is not a ModalRates field: allowed {', '.join(MODAL_RATE_FIELDS)}")
+    if not names or len(set(names)) != len(names):
+        raise ValueError(f"free_rates must name each rate once, at least one: got {list(names)}")
+    return names
+
+
+def check_bounds(
+    free: tuple[str, ...], bounds: Mapping[str, tuple[float, float]] | None, start: ModalRates
+) -> dict[str, tuple[float, float]]:
+    """The box of each free rate: `bounds[name]` if given, else its slider range widened to hold
+    the start's value; each within the rate's physical range."""
+    given = dict(bounds or {})
+    not_free = [name for name in given if name not in free]
+    if not_free:
+        raise ValueError(
+            f"bounds given for {', '.join(map(repr, not_free))}, not free: free rates are {', '.join(free)}"
+        )
+    box = {}
+    for name in free:
+        spec = _spec(name)
+        value = getattr(start, name)
+        default = (min(spec.slider_min, value), max(spec.slider_max, value))
+        try:
+            low, high = (float(x) for x in given.get(name, default))
+        except (TypeError, ValueError):
+            raise ValueError(f"bounds[{name!r}] must be (low, high) in {spec.unit}, got {given[name]!r}") from None
+        too_low = low < spec.low if spec.low_inclusive else low <= spec.low
+        if not (math.isfinite(low) and math.isfinite(high)) or too_low or high > spec.high or not high > low:
+            raise ValueError(
+                f"bounds[{name!r}] = ({low:g}, {high:g}) {spec.unit}: need low < high within the allowed "
+                f"{'[' if spec.low_inclusive else '('}{spec.low:g}, {spec.high:g}]"
+            )
+        box[name] = (low, high)
+    return box
+
+
+class _Problem:
+    """The scaled problem: u in [0, 1]^n <-> the free rates; metric pieces by batch, cached by u."""
+
+    def __init__(
+        self,
+        vehicle: Vehicle,
+        road: Road,
+        band: tuple[float, float],
+        start: ModalRates,
+        free: tuple[str, ...],
+        box: dict[str, tuple[float, float]],
+        objective: str,
+        limits: dict[str, float],
+    ) -> None:
+        self.vehicle, self.road, self.band, self.start = vehicle, road, band, start
+        self.free, self.objective, self.limits = free, objective, limits
+        self.low = np.array([box[n][0] for n in free])
+        self.span = np.array([box[n][1] - box[n][0] for n in free])
+        self.base = np.array([getattr(start, n) for n in MODAL_RATE_FIELDS])
+        self.index = [MODAL_RATE_FIELDS.index(n) for n in free]
+        self.couplings = [c for c, pair in COUPLED_RATES.items() if {c, *pair} & set(free)]
+        self.cache: dict[bytes, dict[str, np.ndarray]] = {}
+        self.evaluations = 0
+        self.best: tuple[float, np.ndarray] | None = None  # (objective, u) of the best feasible design
+        self.objective_scale = 1.0
+
+    def rates(self, u: np.ndarray) -> np.ndarray:
+        """Full rate rows (m, 15) of scaled points u (m, n), moved into the coupling limits.
+
+        SLSQP may step outside a coupling limit between iterations; such a point is evaluated
+        at the nearest design inside it that changes free rates only (a free coupling shrunk to
+        its limit, else the free rates it couples raised to it), so that the metrics stay
+        defined and continuous. Inside the limits this is the identity."""
+        rows = np.tile(self.base, (u.shape[0], 1))
+        rows[:, self.index] = self.low + np.clip(u, 0.0, 1.0) * self.span
+        for coupling in self.couplings:
+            k = MODAL_RATE_FIELDS.index(coupling)
+            i, j = (MODAL_RATE_FIELDS.index(n) for n in COUPLED_RATES[coupling])
+            limit2 = (1 - _COUPLING_MARGIN) * rows[:, i] * rows[:, j]
+            over = rows[:, k] ** 2 > limit2
+            if not np.any(over):
+                continue
+            if k in self.index:
+                rows[over, k] = np.sign(rows[over, k]) * np.sqrt(limit2[over])
+                continue
+            need = rows[over, k] ** 2 / (1 - _COUPLING_MARGIN)  # the product a b must reach this
+            free_pair = [n for n in (i, j) if n in self.index]
+            if len(free_pair) == 2:
+                factor = np.sqrt(need / np.maximum(rows[over, i] * rows[over, j], 1e-300))
+                rows[over, i] *= factor
+                rows[over, j] *= factor
+            else:
+                (n,) = free_pair
+                other = j if n == i else i
+                rows[over, n] = need / np.maximum(rows[over, other], 1e-300)
+        return rows
+
+    def design(self, u: np.ndarray) -> ModalRates:
+        return ModalRates(**dict(zip(MODAL_RATE_FIELDS, self.rates(u[None])[0].tolist(), strict=True)))
+
+    def pieces(self, points: np.ndarray) -> list[dict[str, np.ndarray]]:
+        """The components of every metric at each scaled point (m, n); NaN ride metrics where
+        the design is not stable (or, should one slip through, not a valid design)."""
+        keys = [np.round(p, 15).tobytes() for p in points]
+        todo = [i for i, k in enumerate(keys) if k not in self.cache]
+        if todo:
+            rows = self.rates(points[todo])
+            valid = np.array([_valid(row) for row in rows])
+            system, damping, stiffness = rate_stacks(self.vehicle, rows[valid])
+            batch = batch_ride(self.vehicle, system, damping, stiffness, self.road, band_hz=self.band)
+            numbers = {**batch.numbers, "eigenvalues": batch.eigenvalues}
+            pieces = {name: m.components(numbers) for name, m in DESIGN_METRICS.items()}
+            self.evaluations += int(valid.sum())
+            position = np.cumsum(valid) - 1
+            for j, i in enumerate(todo):
+                self.cache[keys[i]] = {
+                    name: value[position[j]] if valid[j] else np.full(value.shape[1:], np.nan)
+                    for name, value in pieces.items()
+                }
+                self._note(points[i], self.cache[keys[i]])
+        return [self.cache[k] for k in keys]
+
+    def values(self, u: np.ndarray) -> dict[str, float]:
+        """Every metric at one scaled point u (n,)."""
+        (pieces,) = self.pieces(u[None])
+        return {name: _reduce(name, p) for name, p in pieces.items()}
+
+    def _note(self, u: np.ndarray, pieces: dict[str, np.ndarray]) -> None:
+        values = {name: _reduce(name, p) for name, p in pieces.items()}
+        if not all(np.isfinite(list(values.values()))):
+            return
+        if all(metric(n).satisfied(values[n], limit) for n, limit in self.limits.items()):
+            score = _sense(self.objective) * values[self.objective]
+            if self.best is None or score < self.best[0]:
+                self.best = (score, np.clip(u, 0.0, 1.0))
+
+    def scaled(self, pieces: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        """The objective's pieces, scaled and signed to be minimised, and the slack of every
+        piece of every limit (>= 0 where met), scaled by the limit."""
+        f = _sense(self.objective) * pieces[self.objective] / self.objective_scale
+        slacks = [
+            _sense(n) * (limit * (1 - _sense(n) * _LIMIT_MARGIN) - pieces[n]) / abs(limit)
+            for n, limit in self.limits.items()
+        ]
+        g = np.concatenate(slacks) if slacks else np.zeros(0)
+        return np.where(np.isfinite(f), f, _UNSTABLE_PENALTY), np.where(np.isfinite(g), g, -_UNSTABLE_PENALTY)
+
+    def coupling_slack(self, u: np.ndarray) -> np.ndarray:
+        """(1 - margin) a b - c^2 per coupling, scaled by the start's a b; >= 0 inside the limit."""
+        rows = self.rates(u[None])[0]
+        out = []
+        for coupling in self.couplings:
+            i, j = (MODAL_RATE_FIELDS.index(n) for n in COUPLED_RATES[coupling])
+            c = rows[MODAL_RATE_FIELDS.index(coupling)]
+            out.append(((1 - _COUPLING_MARGIN) * rows[i] * rows[j] - c * c) / max(self.base[i] * self.base[j], 1.0))
+        return np.array(out)
+
+    def with_gradient(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Scaled objective pieces (k,), slacks (K,), and their forward-difference Jacobians
+        (k, n) and (K, n), from one batch of n + 1 designs."""
+        steps = np.where(u + _STEP <= 1.0, _STEP, -_STEP)
+        scaled = [self.scaled(p) for p in self.pieces(np.vstack([u, u + np.diag(steps)]))]
+        f0, g0 = scaled[0]
+        df = np.array([f - f0 for f, _ in scaled[1:]]).T / steps
+        dg = np.array([g - g0 for _, g in scaled[1:]]).T / steps
+        return f0, g0, df.reshape(f0.size, u.size), dg.reshape(g0.size, u.size)
+
+
+def _sense(name: str) -> float:
+    return 1.0 if metric(name).better == "lower" else -1.0
+
+
+def _reduce(name: str, pieces: np.ndarray) -> float:
+    """The metric from its pieces: the worst of them."""
+    return float(np.max(pieces) if metric(name).better == "lower" else np.min(pieces))
+
+
+def _valid(row: np.ndarray) -> bool:
+    try:
+        ModalRates(**dict(zip(MODAL_RATE_FIELDS, row.tolist(), strict=True)))
+    except ValueError:
+        return False
+    return True
+
+
+def _slsqp(
+    problem: _Problem,
+    x0: np.ndarray,
+    objective: Callable[[np.ndarray], float],
+    gradient: Callable[[np.ndarray], np.ndarray],
+    constraints: list[dict],
+    bounds: list[tuple[float, float]],
+    max_iterations: int,
+) -> scipy.optimize.OptimizeResult:
+    n = len(problem.free)
+    if problem.couplings:
+        constraints = [*constraints, {"type": "ineq", "fun": lambda x: problem.coupling_slack(x[:n])}]
+    return scipy.optimize.minimize(
+        objective,
+        x0,
+        jac=gradient,
+        method="SLSQP",
+        bounds=bounds,
+        constraints=constraints,
+        options={"maxiter": max_iterations, "ftol": FTOL},
+    )
+
+
+def _find_feasible(problem: _Problem, u0: np.ndarray, max_iterations: int) -> np.ndarray:
+    """A feasible scaled point near u0, by minimising the squared limit violations (aiming a
+    little inside each limit, so that the search ends on a design that meets them all)."""
+
+    def violation(u: np.ndarray) -> float:
+        _, g, _, _ = problem.with_gradient(u)
+        return float(np.sum(np.minimum(g - _FEASIBLE_DEPTH, 0.0) ** 2))
+
+    def gradient(u: np.ndarray) -> np.ndarray:
+        _, g, _, dg = problem.with_gradient(u)
+        return 2 * np.minimum(g - _FEASIBLE_DEPTH, 0.0) @ dg
+
+    problem.best = None
+    _slsqp(problem, u0, violation, gradient, [], [(0.0, 1.0)] * u0.size, max_iterations)
+    if problem.best is None:
+        tried = [{n: _reduce(n, p) for n, p in pieces.items()} for pieces in problem.cache.values()]
+        closest = min(tried, key=lambda v: _total_violation(problem.limits, v))
+        unmet = [
+            f"{metric(n).describe(limit)} (closest {closest[n]:.4g})"
+            for n, limit in problem.limits.items()
+            if not metric(n).satisfied(closest[n], limit)
+        ]
+        raise InfeasibleRequestError(
+            "infeasible: no design found with the free rates "
+            f"{', '.join(problem.free)} within their bounds that meets {'; '.join(unmet)} "
+            f"({problem.evaluations} designs tried by a local search from the start)"
+        )
+    return problem.best[1]
+
+
+def _total_violation(limits: Mapping[str, float], values: Mapping[str, float]) -> float:
+    total = 0.0
+    for name, limit in limits.items():
+        v = values[name]
+        if not math.isfinite(v):
+            return math.inf
+        total += max(_sense(name) * (v - limit) / abs(limit), 0.0)
+    return total
+
+
+def optimize(
+    vehicle: Vehicle,
+    start: ModalRates | Suspension,
+    free_rates: Sequence[str],
+    road: Road,
+    objective: str,
+    constraints: Mapping[str, float] | None = None,
+    bounds: Mapping[str, tuple[float, float]] | None = None,
+    *,
+    max_iterations: int = 100,
+    band_hz: object = RIDE_BAND_HZ,
+) -> OptimizationResult:
+    """The design that minimises `objective` (maximises it where higher is better) over `free_rates`.
+
+    Parameters
+    ----------
+    start : ModalRates or Suspension
+        The design to start from; the rates not free keep its values.
+    free_rates : sequence of str
+        `ModalRates` fields the optimiser may move.
+    objective : str
+        A metric of `DESIGN_METRICS`.
+    constraints : mapping of str to float, optional
+        Limits on other metrics: an upper limit where lower is better, a lower limit where
+        higher is better (`min_body_damping_ratio`, `stability_margin_per_s`), in their units.
+    bounds : mapping of str to (float, float), optional
+        The box of a free rate, in its unit; by default its slider range, widened to hold the
+        start's value.
+    max_iterations : int
+        SLSQP iterations, 1 to `MAX_ITERATIONS`.
+
+    Raises `ValueError` for an unknown metric or rate, a limit out of its metric's range, bounds
+    for a rate that is not free or out of its allowed range, too many iterations; and
+    `InfeasibleRequestError` when no design meeting every limit is found.
+    """
+    rates = _rates_of(start)
+    free = check_free_rates(free_rates)
+    target = metric(objective).name
+    limits = check_limits(constraints)
+    box = check_bounds(free, bounds, rates)
+    if (
+        isinstance(max_iterations, bool)
+        or not isinstance(max_iterations, int)
+        or not 1 <= max_iterations <= MAX_ITERATIONS
+    ):
+        raise ValueError(f"max_iterations = {max_iterations!r}: allowed an integer in [1, {MAX_ITERATIONS}]")
+    problem = _Problem(vehicle, road, _check_band(band_hz), rates, free, box, target, limits)
+    u_start = np.clip((np.array([getattr(rates, n) for n in free]) - problem.low) / problem.span, 0.0, 1.0)
+    # The start as given (a start outside a user's box is not a design the search may return).
+    start_values = _start_metrics(vehicle, rates, road, problem.band)
+
+    u0 = u_start if _meets(problem, u_start) else _find_feasible(problem, u_start, max_iterations)
+    scale = problem.values(u0)[target]
+    problem.objective_scale = abs(scale) if math.isfinite(scale) and scale != 0 else 1.0
+    problem.best = None
+    problem._note(u0, problem.pieces(u0[None])[0])
+
+    # Epigraph form: minimise t subject to t >= every scaled piece of the objective, so that
+    # a worst-of objective (the worst tire's DLC) has no kinks for SLSQP to trip on.
+    n = u0.size
+    unit_t = np.zeros(n + 1)
+    unit_t[-1] = 1.0
+
+    def epigraph(x: np.ndarray) -> np.ndarray:
+        return x[-1] - problem.with_gradient(x[:n])[0]
+
+    def epigraph_jacobian(x: np.ndarray) -> np.ndarray:
+        df = problem.with_gradient(x[:n])[2]
+        return np.hstack([-df, np.ones((df.shape[0], 1))])
+
+    def slack(x: np.ndarray) -> np.ndarray:
+        return problem.with_gradient(x[:n])[1]
+
+    def slack_jacobian(x: np.ndarray) -> np.ndarray:
+        dg = problem.with_gradient(x[:n])[3]
+        return np.hstack([dg, np.zeros((dg.shape[0], 1))])
+
+    constraints = [{"type": "ineq", "fun": epigraph, "jac": epigraph_jacobian}]
+    if limits:
+        constraints.append({"type": "ineq", "fun": slack, "jac": slack_jacobian})
+    x0 = np.append(u0, np.max(problem.with_gradient(u0)[0]))
+    outcome = _slsqp(
+        problem,
+        x0,
+        lambda x: float(x[-1]),
+        lambda x: unit_t,
+        constraints,
+        [(0.0, 1.0)] * n + [(-_UNSTABLE_PENALTY, _UNSTABLE_PENALTY)],
+        max_iterations,
+    )
+    assert problem.best is not None  # u0 is feasible
+    u_best = problem.best[1]
+    optimum = problem.design(u_best)
+    optimum_values = problem.values(u_best)
+    active = tuple(n for n, limit in limits.items() if abs(optimum_values[n] - limit) <= 1e-3 * abs(limit))
+    at_bounds = tuple(n for n, x in zip(free, u_best, strict=True) if x <= 1e-6 or x >= 1 - 1e-6)
+    return OptimizationResult(
+        objective=target,
+        constraints=limits,
+        free_rates=free,
+        bounds=box,
+        start=rates,
+        optimum=optimum,
+        start_metrics=start_values,
+        optimum_metrics=optimum_values,
+        active_constraints=active,
+        rates_at_bounds=at_bounds,
+        iterations=int(outcome.nit),
+        evaluations=problem.evaluations,
+        converged=bool(outcome.success),
+        message=str(outcome.message),
+    )
+
+
+def _meets(problem: _Problem, u: np.ndarray) -> bool:
+    values = problem.values(u)
+    return all(np.isfinite(list(values.values()))) and all(
+        metric(n).satisfied(values[n], limit) for n, limit in problem.limits.items()
+    )
+
+
+def _start_metrics(vehicle: Vehicle, rates: ModalRates, road: Road, band: tuple[float, float]) -> dict[str, float]:
+    row = np.array([[getattr(rates, n) for n in MODAL_RATE_FIELDS]])
+    system, damping, stiffness = rate_stacks(vehicle, row)
+    batch = batch_ride(vehicle, system, damping, stiffness, road, band_hz=band)
+    return {n: float(v[0]) for n, v in metric_values({**batch.numbers, "eigenvalues": batch.eigenvalues}).items()}

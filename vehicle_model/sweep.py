@@ -1,0 +1,236 @@
+r"""Design sweeps: the metrics of many designs, batched in numpy, on one process or a Dask cluster.
+
+A sweep is a pandas DataFrame of `ModalRates` values, one row a design (`grid_designs` and
+`latin_hypercube_designs` build one); columns it leaves out are taken from a `base` design.
+`design_sweep` returns, for every row, `stable` and every metric of `DESIGN_METRICS`, computed
+by `batch_ride` (the same numbers as a loop over `ride_metrics`, to round-off).
+
+For sweeps that outgrow one machine, the same call runs on a Dask cluster: give it a
+`dask.distributed` client (the frame is cut into partitions of `partition_designs` rows, one
+task each) or a Dask DataFrame (each of its partitions is one task; the result is a lazy Dask
+DataFrame). Dask is optional (the `sweep` extra) and imported only by those paths' callers.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import scipy.stats
+
+from .design_metrics import DESIGN_METRICS, metric_values
+from .parameters import Vehicle
+from .ride import RIDE_BAND_HZ, _check_band
+from .ride_batch import batch_ride, rate_stacks
+from .road import Road
+from .suspension import MODAL_RATE_FIELDS, ModalRates, Suspension
+from .tradeoff import _check_values, _spec
+from .validation import check_number
+
+MAX_LOCAL_DESIGNS = 100_000
+"""Most designs one `design_sweep` computes on this process (a few minutes on one core)."""
+
+MAX_CLUSTER_DESIGNS = 10_000_000
+"""Most designs one `design_sweep` sends to a Dask client, and most rows a helper builds."""
+
+PARTITION_DESIGNS = 2_000
+"""Designs per task when a pandas frame is sent to a Dask client."""
+
+
+@dataclass(frozen=True, eq=False)
+class DesignSweep:
+    """The metrics of every design of a sweep, from `design_sweep`.
+
+    frame : DataFrame, one row per design (the index of the designs given): the swept rates,
+        `stable`, then one column per metric of `DESIGN_METRICS` (ride metrics NaN where not
+        stable); units in `frame.attrs["units"]`.
+    rates : the swept `ModalRates` fields (the columns of the designs given).
+    base : the design the other rates are taken from.
+    """
+
+    frame: pd.DataFrame
+    rates: tuple[str, ...]
+    base: ModalRates
+    road: Road
+
+    def design(self, label: Any) -> ModalRates:
+        """The `ModalRates` of the design in row `label` of `frame`."""
+        row = self.frame.loc[label, list(self.rates)]
+        return ModalRates(**{**vars(self.base), **{name: float(row[name]) for name in self.rates}})
+
+    def __repr__(self) -> str:
+        n, stable = len(self.frame), int(self.frame["stable"].sum())
+        comfort = self.frame["weighted_accel_rms"]
+        span = f"; a_w {comfort.min():.3g} to {comfort.max():.3g} m/s^2" if stable else ""
+        return (
+            f"DesignSweep({n} designs over {', '.join(self.rates)} on a class {self.road.road_class} road at "
+            f"{self.road.speed_kmh:.0f} km/h: {stable} stable{span})"
+        )
+
+
+def _base_rates(base: ModalRates | Suspension | None) -> ModalRates | None:
+    if base is None or isinstance(base, ModalRates):
+        return base
+    if isinstance(base, Suspension):
+        return base.to_modal_rates()
+    raise ValueError(f"base must be a ModalRates, a Suspension or None, got {type(base).__name__}")
+
+
+def _swept_columns(columns: Any, base: ModalRates | None) -> tuple[str, ...]:
+    names = tuple(str(c) for c in columns)
+    unknown = [c for c in names if c not in MODAL_RATE_FIELDS]
+    if unknown:
+        raise ValueError(
+            f"designs column(s) {', '.join(unknown)} are not ModalRates fields: allowed {', '.join(MODAL_RATE_FIELDS)}"
+        )
+    if not names:
+        raise ValueError("designs must have at least one ModalRates column")
+    missing = [name for name in MODAL_RATE_FIELDS if name not in names]
+    if missing and base is None:
+        raise ValueError(
+            f"designs lack the column(s) {', '.join(missing)}: give them or a base design to take them from"
+        )
+    return names
+
+
+def _rate_rows(designs: pd.DataFrame, base: ModalRates | None) -> np.ndarray:
+    """The rows of `designs` completed from `base`, shape (n, 15), each a valid `ModalRates`
+    (its own checks: bounds, coupling limits), or `ValueError` naming the first bad row."""
+    defaults = vars(base) if base is not None else {}
+    rows = np.empty((len(designs), len(MODAL_RATE_FIELDS)))
+    for k, name in enumerate(MODAL_RATE_FIELDS):
+        rows[:, k] = designs[name].to_numpy(dtype=float) if name in designs else defaults[name]
+    for label, row in zip(designs.index, rows, strict=True):
+        try:
+            ModalRates(**dict(zip(MODAL_RATE_FIELDS, row.tolist(), strict=True)))
+        except ValueError as error:
+            raise ValueError(f"designs row {label!r} is not a valid design: {error}") from None
+    return rows
+
+
+def _sweep_frame(
+    designs: pd.DataFrame, vehicle: Vehicle, road: Road, base: ModalRates | None, band_hz: tuple[float, float]
+) -> pd.DataFrame:
+    """The result frame of one partition of designs: the swept columns, `stable`, every metric."""
+    rows = _rate_rows(designs, base)
+    system, damping, stiffness = rate_stacks(vehicle, rows)
+    batch = batch_ride(vehicle, system, damping, stiffness, road, band_hz=band_hz)
+    values = metric_values({**batch.numbers, "eigenvalues": batch.eigenvalues})
+    frame = designs.astype(float).copy()
+    frame["stable"] = batch.stable
+    for name, value in values.items():
+        frame[name] = value
+    return frame
+
+
+def _units(rates: tuple[str, ...]) -> dict[str, str]:
+    specs = {name: _spec(name).unit for name in rates}
+    return {**specs, "stable": "-", **{name: m.unit for name, m in DESIGN_METRICS.items()}}
+
+
+def design_sweep(
+    vehicle: Vehicle,
+    designs: Any,
+    road: Road,
+    *,
+    base: ModalRates | Suspension | None = None,
+    band_hz: object = RIDE_BAND_HZ,
+    client: Any = None,
+    max_designs: int | None = None,
+    partition_designs: int = PARTITION_DESIGNS,
+) -> Any:
+    """Stability and every metric of `DESIGN_METRICS` for each design of `designs` on `road`.
+
+    Parameters
+    ----------
+    designs : pandas DataFrame or Dask DataFrame
+        One row per design, columns `ModalRates` fields; the fields it leaves out come from `base`.
+    base : ModalRates or Suspension, optional
+        Needed when `designs` does not hold all 15 rates.
+    client : dask.distributed.Client, optional
+        Compute the partitions of a pandas `designs` on this client's workers.
+    max_designs : int, optional
+        Refuse more designs than this; at most `MAX_LOCAL_DESIGNS` here, `MAX_CLUSTER_DESIGNS`
+        with a client (the default is that bound).
+    partition_designs : int
+        Designs per task on a client.
+
+    Returns
+    -------
+    DesignSweep for a pandas `designs`; for a Dask DataFrame, a lazy Dask DataFrame with the
+    columns of `DesignSweep.frame` (call `.compute()`).
+
+    Raises `ValueError` for an unknown column, a missing rate without `base`, a row that is
+    not a valid design (naming it), or too many designs.
+    """
+    rates_base = _base_rates(base)
+    band = _check_band(band_hz)
+    columns = _swept_columns(designs.columns, rates_base)
+    if hasattr(designs, "map_partitions") and hasattr(designs, "npartitions"):  # a Dask DataFrame
+        meta = pd.DataFrame({**{c: pd.Series(dtype=float) for c in columns}, "stable": pd.Series(dtype=bool),
+                             **{m: pd.Series(dtype=float) for m in DESIGN_METRICS}})  # fmt: skip
+        return designs.map_partitions(_sweep_frame, vehicle, road, rates_base, band, meta=meta)
+    if not isinstance(designs, pd.DataFrame):
+        raise ValueError(f"designs must be a pandas or Dask DataFrame, got {type(designs).__name__}")
+    bound = MAX_LOCAL_DESIGNS if client is None else MAX_CLUSTER_DESIGNS
+    limit = bound if max_designs is None else int(check_number("max_designs", max_designs, 0, bound))
+    if len(designs) == 0:
+        raise ValueError("designs has no rows: give at least one design")
+    if len(designs) > limit:
+        raise ValueError(
+            f"designs has {len(designs)} rows: at most {limit} designs per request (the bound here is {bound})"
+        )
+    if client is None:
+        frame = _sweep_frame(designs, vehicle, road, rates_base, band)
+    else:
+        size = int(check_number("partition_designs", partition_designs, 0, MAX_LOCAL_DESIGNS))
+        parts = [designs.iloc[i : i + size] for i in range(0, len(designs), size)] or [designs]
+        futures = client.map(_sweep_frame, parts, vehicle=vehicle, road=road, base=rates_base, band_hz=band, pure=False)
+        frame = pd.concat(client.gather(futures))
+    frame.attrs["units"] = _units(columns)
+    resolved = (
+        rates_base
+        if rates_base is not None
+        else ModalRates(**{n: float(designs[n].iloc[0]) for n in MODAL_RATE_FIELDS})
+    )
+    return DesignSweep(frame=frame, rates=columns, base=resolved, road=road)
+
+
+def grid_designs(values: Mapping[str, object]) -> pd.DataFrame:
+    """Every combination of the given values of some `ModalRates` fields, one row each.
+
+    `values` maps a field to a 1-D array of values in its unit (each within its allowed range).
+    """
+    if not isinstance(values, Mapping) or not values:
+        raise ValueError("values must map at least one ModalRates field to an array of values")
+    arrays = {name: _check_values(_spec(name), v) for name, v in values.items()}
+    size = int(np.prod([a.size for a in arrays.values()], dtype=float))
+    if size > MAX_CLUSTER_DESIGNS:
+        raise ValueError(f"the grid has {size} designs: at most {MAX_CLUSTER_DESIGNS}")
+    return pd.DataFrame(list(itertools.product(*arrays.values())), columns=list(arrays))
+
+
+def latin_hypercube_designs(ranges: Mapping[str, tuple[float, float]], n: int, *, seed: int | None = 0) -> pd.DataFrame:
+    """`n` designs spread over the box `ranges` (field -> (low, high), in its unit) by a Latin
+    hypercube: each field's range cut into `n` equal strata, each stratum used once."""
+    if not isinstance(ranges, Mapping) or not ranges:
+        raise ValueError("ranges must map at least one ModalRates field to (low, high)")
+    count = int(check_number("n (number of designs)", n, 0, MAX_CLUSTER_DESIGNS))
+    lows, highs = [], []
+    for name, bounds in ranges.items():
+        spec = _spec(name)
+        try:
+            low, high = (float(x) for x in bounds)
+        except (TypeError, ValueError):
+            raise ValueError(f"ranges[{name!r}] must be (low, high) in {spec.unit}, got {bounds!r}") from None
+        _check_values(spec, [low, high])
+        if not high > low:
+            raise ValueError(f"ranges[{name!r}] = ({low:g}, {high:g}): high must exceed low")
+        lows.append(low)
+        highs.append(high)
+    unit = scipy.stats.qmc.LatinHypercube(d=len(ranges), seed=seed).random(count)
+    return pd.DataFrame(scipy.stats.qmc.scale(unit, lows, highs), columns=list(ranges))
