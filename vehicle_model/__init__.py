@@ -13,6 +13,7 @@ loads. Conventions: SAE axes (z down), corners 1..4 = LF, RF, RR, LR.
 """
 
 from .comfort import COMFORT_REACTIONS, WK_PARAMETERS, comfort_reaction, wk_response, wk_weighting
+from .design_metrics import DESIGN_METRICS, DesignMetric, design_numbers, metric_values
 from .frequency_grid import resonance_grid
 from .full_car import (
     INPUT_NAMES,
@@ -27,6 +28,7 @@ from .full_car import (
     state_space,
 )
 from .linear_system import SecondOrderSystem, StateSpace
+from .lqr import CornerQuarterCar, LQRFrontier, corner_quarter_car, lqr_frontier, lqr_gain
 from .modal import (
     CORNER_NAMES,
     MODAL_NAMES,
@@ -39,7 +41,9 @@ from .modal import (
     unit_road_inputs,
 )
 from .modes import body_mode_nodes, modes, pitch_and_bounce_centres, stability
+from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationResult, optimize
 from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
+from .pareto import MAX_PARETO_POINTS, ParetoFront, pareto_front
 from .presets import FullCarPreset, QuarterCarPreset, presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
@@ -75,6 +79,14 @@ from .suspension import (
     Suspension,
     modal_rate_matrices,
 )
+from .sweep import (
+    MAX_CLUSTER_DESIGNS,
+    MAX_LOCAL_DESIGNS,
+    DesignSweep,
+    design_sweep,
+    grid_designs,
+    latin_hypercube_designs,
+)
 from .tradeoff import TradeoffSweep, tradeoff_sweep
 
 __all__ = [
@@ -83,8 +95,13 @@ __all__ = [
     "CORNER_COMPRESSION_NAMES",
     "CORNER_NAMES",
     "COUPLED_RATES",
+    "DESIGN_METRICS",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
+    "MAX_CLUSTER_DESIGNS",
+    "MAX_ITERATIONS",
+    "MAX_LOCAL_DESIGNS",
+    "MAX_PARETO_POINTS",
     "MODAL_NAMES",
     "MODAL_UNITS",
     "OUTPUT_LABELS",
@@ -100,10 +117,17 @@ __all__ = [
     "WK_PARAMETERS",
     "ConventionalSuspension",
     "CornerMatrices",
+    "CornerQuarterCar",
+    "DesignMetric",
+    "DesignSweep",
     "FrequencyResponse",
     "FullCarPreset",
+    "InfeasibleRequestError",
+    "LQRFrontier",
     "ModalRates",
+    "OptimizationResult",
     "ParameterSpec",
+    "ParetoFront",
     "QuarterCar",
     "QuarterCarPreset",
     "RateTerms",
@@ -123,19 +147,29 @@ __all__ = [
     "channel_unit",
     "comfort_reaction",
     "contact_loss_share",
+    "corner_quarter_car",
     "corner_to_modal_matrix",
+    "design_numbers",
+    "design_sweep",
     "frequency_response",
     "full_car_system",
+    "grid_designs",
     "inverse_modal_transform",
     "iso8608_psd",
     "isotropic_coherence",
+    "latin_hypercube_designs",
+    "lqr_frontier",
+    "lqr_gain",
     "magnitude_db",
     "mass_matrix",
+    "metric_values",
     "modal_rate_matrices",
     "modal_to_corner_matrix",
     "modal_transform",
     "modes",
+    "optimize",
     "parameter_specs",
+    "pareto_front",
     "phase_deg",
     "pitch_and_bounce_centres",
     "presets",

@@ -169,13 +169,14 @@ def design_sweep(
     """
     rates_base = _base_rates(base)
     band = _check_band(band_hz)
+    is_dask = hasattr(designs, "map_partitions") and hasattr(designs, "npartitions")
+    if not (is_dask or isinstance(designs, pd.DataFrame)):
+        raise ValueError(f"designs must be a pandas or Dask DataFrame, got {type(designs).__name__}")
     columns = _swept_columns(designs.columns, rates_base)
-    if hasattr(designs, "map_partitions") and hasattr(designs, "npartitions"):  # a Dask DataFrame
+    if is_dask:
         meta = pd.DataFrame({**{c: pd.Series(dtype=float) for c in columns}, "stable": pd.Series(dtype=bool),
                              **{m: pd.Series(dtype=float) for m in DESIGN_METRICS}})  # fmt: skip
         return designs.map_partitions(_sweep_frame, vehicle, road, rates_base, band, meta=meta)
-    if not isinstance(designs, pd.DataFrame):
-        raise ValueError(f"designs must be a pandas or Dask DataFrame, got {type(designs).__name__}")
     bound = MAX_LOCAL_DESIGNS if client is None else MAX_CLUSTER_DESIGNS
     limit = bound if max_designs is None else int(check_number("max_designs", max_designs, 0, bound))
     if len(designs) == 0:

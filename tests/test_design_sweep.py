@@ -1,0 +1,163 @@
+"""Design sweeps: the batched metrics against a loop over `ride_metrics` and the modes, the
+road's rank-2 factor against its cross-spectrum, the design helpers and the bad requests."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import vehicle_model as vm
+import vehicle_model.ride_batch as ride_batch
+
+SKYHOOK = vm.presets["sedan_skyhook"]
+ROAD = vm.Road.iso8608("C", 22.0)
+RATES = SKYHOOK.suspension.to_modal_rates()
+
+
+def _loop_metrics(vehicle: vm.Vehicle, rates: vm.ModalRates, road: vm.Road) -> dict[str, float]:
+    """Every named metric of one design the slow way: `ride_metrics`, and the eigenvalues of
+    the assembled state matrix (scipy), read through the same table."""
+    suspension = rates.to_suspension()
+    eigenvalues = vm.full_car_system(vehicle, suspension).eigen()[0]
+    numbers = vm.design_numbers(vm.ride_metrics(vehicle, suspension, road), eigenvalues)
+    return {name: float(value) for name, value in vm.metric_values(numbers).items()}
+
+
+@pytest.fixture(scope="module")
+def mixed_designs() -> pd.DataFrame:
+    """Stiffness, damping, a coupling and skyhook rates varied together, over wide ranges."""
+    designs = vm.latin_hypercube_designs(
+        {
+            "heave_stiffness": (30e3, 150e3),
+            "pitch_damping": (2e3, 20e3),
+            "heave_pitch_stiffness": (-20e3, 20e3),
+            "roll_absolute_damping": (0.0, 15e3),
+            "heave_absolute_damping": (0.0, 25e3),
+        },
+        12,
+        seed=3,
+    )
+    designs.index = [f"d{i}" for i in range(len(designs))]  # labels, not positions
+    return designs
+
+
+def test_batched_sweep_equals_a_loop_over_ride_metrics(mixed_designs):
+    sweep = vm.design_sweep(SKYHOOK.vehicle, mixed_designs, ROAD, base=RATES)
+    frame = sweep.frame
+    assert list(frame.index) == list(mixed_designs.index)
+    assert frame["stable"].all()
+    for label in mixed_designs.index:
+        expected = _loop_metrics(SKYHOOK.vehicle, sweep.design(label), ROAD)
+        for name, value in expected.items():
+            assert frame.at[label, name] == pytest.approx(value, rel=1e-9, abs=1e-15), (label, name)
+
+
+def test_sweep_of_complete_rows_needs_no_base_and_matches_the_loop():
+    rows = pd.DataFrame([dataclasses.asdict(vm.presets[name].suspension.to_modal_rates())
+                         for name in ("sedan", "sedan_skyhook", "sedan_decoupled_skyhook", "sedan_warp_damped")])  # fmt: skip
+    sweep = vm.design_sweep(SKYHOOK.vehicle, rows, ROAD)
+    for i in range(len(rows)):
+        expected = _loop_metrics(SKYHOOK.vehicle, vm.ModalRates(**rows.iloc[i].to_dict()), ROAD)
+        for name, value in expected.items():
+            assert sweep.frame.at[i, name] == pytest.approx(value, rel=1e-9), name
+
+
+def test_unstable_designs_are_flagged_as_the_modes_judge_them_and_have_no_ride_numbers():
+    designs = pd.DataFrame({"heave_absolute_damping": [-60e3, -30e3, 0.0, 9000.0]})
+    frame = vm.design_sweep(SKYHOOK.vehicle, designs, ROAD, base=RATES).frame
+    verdicts = [vm.stability(SKYHOOK.vehicle, dataclasses.replace(RATES, heave_absolute_damping=v).to_suspension())
+                for v in designs["heave_absolute_damping"]]  # fmt: skip
+    np.testing.assert_array_equal(frame["stable"], [v.stable for v in verdicts])
+    assert not frame["stable"].all() and frame["stable"].any()
+    unstable = ~frame["stable"]
+    assert frame.loc[unstable, "weighted_accel_rms"].isna().all()
+    # The stability margin is still defined, and negative, where a mode grows.
+    np.testing.assert_allclose(frame["stability_margin_per_s"], [-v.max_real_part_per_s for v in verdicts], rtol=1e-9)
+    assert (frame.loc[unstable, "stability_margin_per_s"] < 0).all()
+
+
+def test_chunking_does_not_change_the_numbers(mixed_designs, monkeypatch):
+    whole = vm.design_sweep(SKYHOOK.vehicle, mixed_designs, ROAD, base=RATES).frame
+    monkeypatch.setattr(ride_batch, "CHUNK_PAIRS", 1)  # one design per chunk
+    one_by_one = vm.design_sweep(SKYHOOK.vehicle, mixed_designs, ROAD, base=RATES).frame
+    pd.testing.assert_frame_equal(whole, one_by_one, rtol=1e-12)
+
+
+@pytest.mark.parametrize("coherence", vm.COHERENCE_MODELS)
+def test_road_factor_reproduces_the_modal_cross_spectrum(coherence):
+    road = vm.Road.iso8608("B", 17.0, coherence=coherence)
+    freq = np.geomspace(0.1, 100.0, 97)
+    factor = road.modal_input_factor(SKYHOOK.vehicle, freq)
+    assert factor.shape == (97, 4, 2)
+    csd = road.modal_csd(SKYHOOK.vehicle, freq)
+    np.testing.assert_allclose(factor @ factor.conj().transpose(0, 2, 1), csd, rtol=1e-12, atol=1e-12 * np.abs(csd).max())
+
+
+def test_mode_metrics_agree_with_the_named_modes():
+    """The body modes picked as the six slowest eigenvalues are the modes `modes` names body
+    heave, pitch and roll by their energy."""
+    for name in ("sedan", "sedan_skyhook", "sedan_decoupled_skyhook"):
+        car = vm.presets[name]
+        frame = vm.modes(car.vehicle, car.suspension).set_index("name")
+        body = frame.loc[["body heave", "body pitch", "body roll"], "damping_ratio"]
+        values = _loop_metrics(car.vehicle, car.suspension.to_modal_rates(), ROAD)
+        assert values["min_body_damping_ratio"] == pytest.approx(min(body.min(), 1.0), rel=1e-9)
+        verdict = frame.attrs["stability"]
+        assert values["stability_margin_per_s"] == pytest.approx(-verdict.max_real_part_per_s, rel=1e-9)
+
+
+def test_worst_of_metrics_read_the_worst_tire_and_corner():
+    m = vm.ride_metrics(SKYHOOK.vehicle, RATES.to_suspension(), ROAD)
+    values = _loop_metrics(SKYHOOK.vehicle, RATES, ROAD)
+    assert values["worst_dynamic_load_coefficient"] == max(m.dynamic_load_coefficient)
+    assert values["worst_suspension_travel_rms"] == max(m.suspension_travel_rms)
+    assert values["weighted_accel_rms"] == m.weighted_accel_rms
+    assert values["body_roll_rms"] == m.body_roll_rms
+
+
+def test_grid_designs_is_every_combination():
+    grid = vm.grid_designs({"heave_stiffness": [40e3, 60e3, 80e3], "heave_damping": [1e3, 2e3]})
+    assert len(grid) == 6
+    assert set(map(tuple, grid.to_numpy())) == {(k, c) for k in (40e3, 60e3, 80e3) for c in (1e3, 2e3)}
+
+
+def test_latin_hypercube_uses_each_stratum_of_each_rate_once():
+    n = 40
+    designs = vm.latin_hypercube_designs({"heave_stiffness": (40e3, 80e3), "roll_damping": (0.0, 4e3)}, n, seed=1)
+    assert designs.shape == (n, 2)
+    for name, (low, high) in {"heave_stiffness": (40e3, 80e3), "roll_damping": (0.0, 4e3)}.items():
+        strata = np.floor((designs[name].to_numpy() - low) / (high - low) * n).astype(int)
+        assert sorted(strata) == list(range(n))
+
+
+def test_sweep_repr_is_short_and_names_what_it_holds(mixed_designs):
+    text = repr(vm.design_sweep(SKYHOOK.vehicle, mixed_designs.iloc[:3], ROAD, base=RATES))
+    assert text.startswith("DesignSweep(3 designs over heave_stiffness")
+    assert "3 stable" in text and "[" not in text and len(text) < 300
+
+
+def test_bad_sweep_requests_are_refused_with_what_is_allowed(mixed_designs):
+    vehicle = SKYHOOK.vehicle
+    with pytest.raises(ValueError, match=r"heave_rate are not ModalRates fields: allowed heave_stiffness"):
+        vm.design_sweep(vehicle, pd.DataFrame({"heave_rate": [1.0]}), ROAD, base=RATES)
+    with pytest.raises(ValueError, match=r"lack the column\(s\) pitch_stiffness.*base design"):
+        vm.design_sweep(vehicle, pd.DataFrame({"heave_stiffness": [50e3]}), ROAD)
+    with pytest.raises(ValueError, match=r"designs row 'bad' is not a valid design: .*heave_stiffness"):
+        vm.design_sweep(vehicle, pd.DataFrame({"heave_stiffness": [50e3, -1.0]}, index=["ok", "bad"]), ROAD, base=RATES)
+    with pytest.raises(ValueError, match=r"row 1 is not a valid design: .*heave-pitch coupling"):
+        vm.design_sweep(vehicle, pd.DataFrame({"heave_pitch_stiffness": [0.0, 1e6]}), ROAD, base=RATES)
+    with pytest.raises(ValueError, match=r"12 rows: at most 5 designs per request \(the bound here is 100000\)"):
+        vm.design_sweep(vehicle, mixed_designs, ROAD, base=RATES, max_designs=5)
+    with pytest.raises(ValueError, match="no rows"):
+        vm.design_sweep(vehicle, mixed_designs.iloc[:0], ROAD, base=RATES)
+    with pytest.raises(ValueError, match="pandas or Dask DataFrame"):
+        vm.design_sweep(vehicle, {"heave_stiffness": [50e3]}, ROAD, base=RATES)
+    with pytest.raises(ValueError, match=r"parameter = 'stiffness' is not a ModalRates field"):
+        vm.grid_designs({"stiffness": [1.0]})
+    with pytest.raises(ValueError, match=r"high must exceed low"):
+        vm.latin_hypercube_designs({"heave_stiffness": (80e3, 40e3)}, 5)
+    with pytest.raises(ValueError, match=r"n \(number of designs\) = 0 is out of range"):
+        vm.latin_hypercube_designs({"heave_stiffness": (40e3, 80e3)}, 0)
