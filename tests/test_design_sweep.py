@@ -56,8 +56,8 @@ def test_batched_sweep_equals_a_loop_over_ride_metrics(mixed_designs):
 
 
 def test_sweep_of_complete_rows_needs_no_base_and_matches_the_loop():
-    rows = pd.DataFrame([dataclasses.asdict(vm.presets[name].suspension.to_modal_rates())
-                         for name in ("sedan", "sedan_skyhook", "sedan_decoupled_skyhook", "sedan_warp_damped")])  # fmt: skip
+    names = ("sedan", "sedan_skyhook", "sedan_decoupled_skyhook", "sedan_warp_damped")
+    rows = pd.DataFrame([dataclasses.asdict(vm.presets[name].suspension.to_modal_rates()) for name in names])
     sweep = vm.design_sweep(SKYHOOK.vehicle, rows, ROAD)
     for i in range(len(rows)):
         expected = _loop_metrics(SKYHOOK.vehicle, vm.ModalRates(**rows.iloc[i].to_dict()), ROAD)
@@ -93,7 +93,8 @@ def test_road_factor_reproduces_the_modal_cross_spectrum(coherence):
     factor = road.modal_input_factor(SKYHOOK.vehicle, freq)
     assert factor.shape == (97, 4, 2)
     csd = road.modal_csd(SKYHOOK.vehicle, freq)
-    np.testing.assert_allclose(factor @ factor.conj().transpose(0, 2, 1), csd, rtol=1e-12, atol=1e-12 * np.abs(csd).max())
+    product = factor @ factor.conj().transpose(0, 2, 1)
+    np.testing.assert_allclose(product, csd, rtol=1e-12, atol=1e-12 * np.abs(csd).max())
 
 
 def test_mode_metrics_agree_with_the_named_modes():
