@@ -3,14 +3,17 @@ r"""Constrained design optimisation: the best value of one metric over chosen mo
 `optimize` minimises (or, for a metric where higher is better, maximises) one metric of
 `DESIGN_METRICS` over a subset of the 15 `ModalRates` fields, each within a box, subject to
 limits on other metrics, by SLSQP (`scipy.optimize.minimize`). The rates are scaled to [0, 1]
-over their box; each metric is scaled by its value at the start (the objective) or by its
-limit (a constraint). Every coupling rate whose block has a free rate keeps inside its
-coupling limit, |c| <= (1 - 1e-3) sqrt(a b), as a further constraint.
+over their box; the objective is scaled by its value at the start, each limit's slack by the
+limit. A worst-of metric (the worst tire's DLC) has kinks where two of its pieces cross, which
+SLSQP trips on; so each piece is constrained on its own, and the objective is taken in epigraph
+form (minimise t with t >= every piece). Every coupling rate whose block has a free rate is
+kept inside its coupling limit, |c| <= (1 - 1e-3) sqrt(a b), as a further constraint; a point
+SLSQP tries outside it is evaluated at the nearest design inside (see `_Problem.rates`).
 
 Gradients are forward differences, and the n + 1 designs of one gradient are computed as one
 batch (`batch_ride`). A design that is not stable has no ride metrics; it is given a value
 far worse than the start's, so that a line search steps back from it. The result is the best
-design met that satisfies every limit, so it is feasible and stable by construction.
+design evaluated that meets every limit, so it is feasible and stable by construction.
 
 A start that breaks a limit is first moved to a feasible design by minimising the squared
 violations; if none is found, `InfeasibleRequestError` says which limits could not be met and
