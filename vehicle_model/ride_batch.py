@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .full_car import RateTerms, rate_terms
+from .full_car import RateTerms, full_car_system, rate_terms
 from .linear_system import SecondOrderSystem
 from .parameters import Vehicle
 from .ride import (
@@ -36,7 +36,7 @@ from .ride import (
     integrate_rms,
 )
 from .road import Road
-from .suspension import MODAL_RATE_FIELDS
+from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, Suspension, modal_rate_matrices
 
 CHUNK_PAIRS = 4096
 """(design, frequency) pairs solved in one batched call."""
@@ -76,7 +76,16 @@ def decays(eigenvalues: np.ndarray) -> np.ndarray:
 
 @functools.lru_cache(maxsize=32)
 def _terms(vehicle: Vehicle) -> RateTerms:
-    return rate_terms(vehicle)
+    """`rate_terms(vehicle)`, once it is checked that no output map depends on the rates (the
+    batch shares the car's output maps; an output whose map held a rate would come out wrong)."""
+    terms = rate_terms(vehicle)
+    rates = {name: 0.0 if name in COUPLED_RATES else 1.0 for name in MODAL_RATE_FIELDS}  # a valid design
+    some_design = Suspension(*modal_rate_matrices(rates))
+    system = full_car_system(vehicle, some_design)
+    for name in ("output_displacement", "output_velocity", "output_acceleration", "output_feedthrough"):
+        if not np.allclose(getattr(system, name), getattr(terms.base, name), rtol=1e-12, atol=0.0):
+            raise RuntimeError(f"the full car's {name} depends on the modal rates: batch_ride cannot share it")
+    return terms
 
 
 def rate_stacks(vehicle: Vehicle, rates: np.ndarray) -> tuple[SecondOrderSystem, np.ndarray, np.ndarray]:
