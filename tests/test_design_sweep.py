@@ -162,3 +162,20 @@ def test_bad_sweep_requests_are_refused_with_what_is_allowed(mixed_designs):
         vm.latin_hypercube_designs({"heave_stiffness": (80e3, 40e3)}, 5)
     with pytest.raises(ValueError, match=r"n \(number of designs\) = 0 is out of range"):
         vm.latin_hypercube_designs({"heave_stiffness": (40e3, 80e3)}, 0)
+
+
+def test_a_car_whose_outputs_depend_on_the_rates_is_refused(monkeypatch):
+    """The batch shares the car's output maps; it must not share one that holds a rate."""
+    real = ride_batch.full_car_system
+
+    def with_rate_in_outputs(vehicle, suspension):
+        system = real(vehicle, suspension)
+        return dataclasses.replace(system, output_velocity=system.output_velocity + suspension.absolute_damping[0, 0])
+
+    monkeypatch.setattr(ride_batch, "full_car_system", with_rate_in_outputs)
+    ride_batch._terms.cache_clear()
+    try:
+        with pytest.raises(RuntimeError, match="output_velocity depends on the modal rates"):
+            vm.design_sweep(SKYHOOK.vehicle, pd.DataFrame({"heave_damping": [2e3]}), ROAD, base=RATES)
+    finally:
+        ride_batch._terms.cache_clear()
