@@ -186,3 +186,18 @@ def test_pareto_front_is_non_dominated_and_its_ends_are_the_single_optima():
         vm.pareto_front(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD, metrics, n_points=40)
     with pytest.raises(ValueError, match=r"metrics must differ"):
         vm.pareto_front(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD, (metrics[0], metrics[0]))
+
+
+def test_a_higher_is_better_objective_is_maximised():
+    """Maximising the smallest body damping ratio lifts the weakest body modes until two of
+    them share it (a max-min optimum), as the named modes of the result show."""
+    car = vm.presets["sedan"]
+    limits = {"weighted_accel_rms": 0.8, "worst_dynamic_load_coefficient": 0.26}
+    free = ["heave_damping", "pitch_damping", "roll_damping"]
+    result = vm.optimize(car.vehicle, car.suspension, free, ROAD, "min_body_damping_ratio", limits)
+    _check_ride(car.vehicle, result.optimum, ROAD, limits)
+    ratios = vm.modes(car.vehicle, result.optimum.to_suspension()).set_index("name")["damping_ratio"]
+    body = ratios[["body heave", "body pitch", "body roll"]].sort_values()
+    assert body.iloc[0] == pytest.approx(result.optimum_metrics["min_body_damping_ratio"], rel=1e-9)
+    assert body.iloc[0] > result.start_metrics["min_body_damping_ratio"] * 1.02
+    assert body.iloc[1] == pytest.approx(body.iloc[0], rel=1e-3)

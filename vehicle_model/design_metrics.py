@@ -51,6 +51,9 @@ class DesignMetric:
     limit_range: tuple[float, float]
     components: Callable[[Numbers], np.ndarray]
 
+    def __repr__(self) -> str:
+        return f"DesignMetric({self.name}: {self.label} [{self.unit}], {self.better} is better)"
+
     def value(self, numbers: Numbers) -> np.ndarray:
         """The metric for the design(s) whose numbers are `numbers`, shape (...)."""
         pieces = self.components(numbers)

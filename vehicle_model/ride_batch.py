@@ -57,6 +57,11 @@ class BatchRide:
     stable: np.ndarray
     numbers: dict[str, np.ndarray]
 
+    def __repr__(self) -> str:
+        return (
+            f"BatchRide({self.stable.size} designs, {int(self.stable.sum())} stable; numbers {', '.join(self.numbers)})"
+        )
+
 
 def state_eigenvalues(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
     """Eigenvalues [1/s] of the state matrix of each design of the stacks (n, n_dof, n_dof): (n, 2 n_dof)."""
