@@ -149,25 +149,30 @@ def _chunk_numbers(
     dynamic_stiffness.imag = omega * damping[:, None]
     # The road enters through its rank-2 factor U (S_QR = U U^H): two right-hand sides, not four.
     factor = road.modal_input_factor(vehicle, freq.ravel()).reshape(*freq.shape, 4, 2)
-    displacement = np.linalg.solve(dynamic_stiffness, system.input_matrix @ factor)  # (m, n_freq, 7, 2)
-    h = _outputs(system, displacement, 1j * omega) + system.output_feedthrough @ factor  # (m, n_freq, n_out, 2)
-    y = _channel_transfer(h, vehicle, freq)
-    psd = y.real**2 + y.imag**2  # |H U|^2 per path, summed below: diag(H S_QR H^H)
-    return _metrics_from_rms(integrate_rms(psd.sum(axis=-1), freq[..., None]), vehicle)
+    displacement = np.linalg.solve(dynamic_stiffness, _real_times(system.input_matrix, factor))  # (m, n_freq, 7, 2)
+    h = _outputs(system, displacement, 1j * omega)
+    h += _real_times(system.output_feedthrough, factor)
+    y = _channel_transfer(h, vehicle, freq)  # (m, n_freq, n_channel, 2)
+    parts = y.view(np.float64)  # real and imaginary parts side by side
+    psd = np.einsum("...j,...j->...", parts, parts)  # sum over both paths of |H U|^2: diag(H S_QR H^H)
+    return _metrics_from_rms(integrate_rms(psd, freq[..., None]), vehicle)
+
+
+def _real_times(matrix: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """matrix @ z for a real matrix (n_out, n) and a complex stack z (..., n, k), as one real
+    product on z's real and imaginary parts side by side (numpy would otherwise make the matrix
+    complex and multiply zeros)."""
+    parts = np.ascontiguousarray(z).view(np.float64)  # (..., n, 2 k)
+    return (matrix @ parts).view(complex)
 
 
 def _outputs(system: SecondOrderSystem, displacement: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """(Cq + s Cv + s^2 Ca) q for displacements (m, n_freq, n_dof, n_rhs) at s (m, n_freq, 1, 1).
-
-    Each map is applied to the pairs as one 3-D stack (numpy's stacked matmul: faster here than
-    one large BLAS product, which contends for the cores), and only through its rows that are
-    not zero (the full car has one acceleration output and no velocity output)."""
-    stack = displacement.reshape(-1, *displacement.shape[-2:])
-    n_out = system.output_displacement.shape[0]
-    result = np.zeros((stack.shape[0], n_out, stack.shape[-1]), dtype=complex)
-    scale = s.reshape(-1, 1, 1)
-    for power, matrix in enumerate((system.output_displacement, system.output_velocity, system.output_acceleration)):
+    """(Cq + s Cv + s^2 Ca) q for displacements (m, n_freq, n_dof, n_rhs) at s (m, n_freq, 1, 1);
+    the velocity and acceleration maps only through their rows that are not zero (the full car
+    has one acceleration output and no velocity output)."""
+    result = _real_times(system.output_displacement, displacement)  # (m, n_freq, n_out, n_rhs)
+    for power, matrix in ((1, system.output_velocity), (2, system.output_acceleration)):
         rows = np.flatnonzero(np.any(matrix, axis=1))
         if rows.size:
-            result[:, rows] += (matrix[rows] @ stack) * scale**power if power else matrix[rows] @ stack
-    return result.reshape(*displacement.shape[:-2], n_out, -1)
+            result[..., rows, :] += _real_times(matrix[rows], displacement) * s**power
+    return result
