@@ -88,6 +88,23 @@ def test_no_passive_or_skyhook_design_beats_the_lqr_design_for_its_weights():
     assert checked == 7 * 7 * 4
 
 
+def test_no_passive_or_skyhook_design_has_less_acceleration_at_the_same_road_holding():
+    """With travel all but free (the default weight), the frontier bounds the acceleration of
+    every design of the grid at that design's own DLC (the frontier interpolated between weights)."""
+    frontier = vm.lqr_frontier(SEDAN, ROAD, "front", np.geomspace(1e-3, 1e5, 200))
+    car = frontier.car
+    compared = 0
+    for k, c, b in itertools.product(np.geomspace(5e3, 150e3, 9), np.geomspace(100.0, 2e4, 9), [0.0, 2e3, 8e3, 2e4]):
+        r = closed_loop_rms(car, car.passive_gain(k, c, b), ROAD)
+        dlc = r["dynamic_load_coefficient"]
+        if not frontier.dynamic_load_coefficient.min() <= dlc <= frontier.dynamic_load_coefficient.max():
+            continue
+        best = np.interp(dlc, frontier.dynamic_load_coefficient[::-1], frontier.accel_rms[::-1])
+        assert r["accel_rms"] >= best, (k, c, b)
+        compared += 1
+    assert compared > 300
+
+
 def test_frontier_trades_comfort_for_road_holding():
     frontier = vm.lqr_frontier(SEDAN, ROAD, "rear")
     assert np.all(np.diff(frontier.accel_rms) > 0)

@@ -21,7 +21,8 @@ control weight R = 1 / M^2. The closed-loop variances come from the Lyapunov equ
 Acl X + X Acl^T + q G G^T = 0 over all frequencies. Sweeping rho_load traces body acceleration
 against road holding (and travel, for the chosen rho_travel); no passive or skyhook setting of
 the same quarter car (a particular state feedback: u = k zs + c zs' + b zb') can have a
-smaller J for the same weights, which is what the frontier means.
+smaller J for the same weights, which is what the frontier means. With travel all but free
+(the default rho_travel), no such design has less acceleration at the same road holding.
 
 The frontier optimises the unweighted body acceleration. `weighted_accel_rms` gives the ISO
 2631-1 W_k-weighted r.m.s. of the same designs, integrated over `RIDE_BAND_HZ` (a reference
@@ -52,8 +53,11 @@ wheel velocity [m/s] (z down)."""
 DEFAULT_ROAD_HOLDING_WEIGHTS = np.geomspace(0.1, 1e4, 21)
 """rho_load [(m/s^2)^2] of the frontier by default: from comfort first to road holding first."""
 
-DEFAULT_TRAVEL_WEIGHT = 100.0
-"""rho_travel [1/s^4] by default: 1 cm of r.m.s. travel costs as much as 0.1 m/s^2 of acceleration."""
+DEFAULT_TRAVEL_WEIGHT = 0.01
+"""rho_travel [1/s^4] by default: travel all but free (1 m of r.m.s. travel costs as much as
+0.1 m/s^2 of acceleration), so the frontier bounds the acceleration of every linear design at
+its road holding whatever its travel; `travel_rms` says how much travel that takes. A larger
+weight gives designs with less travel, which then bound only designs with no more travel."""
 
 _WEIGHTED_POINTS = 4000
 
