@@ -201,3 +201,38 @@ def test_a_higher_is_better_objective_is_maximised():
     assert body.iloc[0] == pytest.approx(result.optimum_metrics["min_body_damping_ratio"], rel=1e-9)
     assert body.iloc[0] > result.start_metrics["min_body_damping_ratio"] * 1.02
     assert body.iloc[1] == pytest.approx(body.iloc[0], rel=1e-3)
+
+
+class _Cancelled(Exception):
+    pass
+
+
+def test_progress_is_reported_each_iteration_and_can_cancel():
+    reports = []
+    free, limits = ["heave_damping", "heave_absolute_damping"], {"worst_dynamic_load_coefficient": 0.242}
+    result = vm.optimize(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD, "weighted_accel_rms", limits,
+                         progress=reports.append)  # fmt: skip
+    optimum = [r for r in reports if r.phase == "optimum"]
+    assert [r.iteration for r in optimum] == list(range(1, result.iterations + 1))
+    assert {r.phase for r in reports} == {"feasible", "optimum"}  # the start breaks the limit
+    best = [r.best_objective for r in optimum]
+    assert all(b is not None for b in best) and best == sorted(best, reverse=True)
+    assert best[-1] == pytest.approx(result.optimum_metrics["weighted_accel_rms"], rel=1e-12)
+
+    def cancel(report):
+        if report.iteration == 2:
+            raise _Cancelled
+
+    with pytest.raises(_Cancelled):
+        vm.optimize(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD, "weighted_accel_rms", progress=cancel)
+    done = []
+
+    def cancel_front(k, n):
+        done.append((k, n))
+        if k == 2:
+            raise _Cancelled
+
+    with pytest.raises(_Cancelled):
+        vm.pareto_front(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD,
+                        ("weighted_accel_rms", "worst_dynamic_load_coefficient"), n_points=4, progress=cancel_front)  # fmt: skip
+    assert done == [(1, 4), (2, 4)]

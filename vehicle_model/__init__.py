@@ -41,7 +41,7 @@ from .modal import (
     unit_road_inputs,
 )
 from .modes import body_mode_nodes, modes, pitch_and_bounce_centres, stability
-from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationResult, optimize
+from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationProgress, OptimizationResult, optimize
 from .parameters import STANDARD_GRAVITY, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
 from .pareto import MAX_PARETO_POINTS, ParetoFront, pareto_front
 from .presets import FullCarPreset, QuarterCarPreset, presets
@@ -125,6 +125,7 @@ __all__ = [
     "InfeasibleRequestError",
     "LQRFrontier",
     "ModalRates",
+    "OptimizationProgress",
     "OptimizationResult",
     "ParameterSpec",
     "ParetoFront",

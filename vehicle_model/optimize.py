@@ -54,6 +54,22 @@ class InfeasibleRequestError(ValueError):
     """No design within the bounds was found that meets every limit of the request."""
 
 
+@dataclass(frozen=True)
+class OptimizationProgress:
+    """What `optimize` passes its `progress` callable after each SLSQP iteration.
+
+    phase : 'feasible' (moving an infeasible start inside the limits) or 'optimum'.
+    best_objective : the objective of the best design so far that meets every limit, in its
+    unit (None while there is none).
+    """
+
+    phase: str
+    iteration: int
+    max_iterations: int
+    best_objective: float | None
+    evaluations: int
+
+
 @dataclass(frozen=True, eq=False)
 class OptimizationResult:
     """What `optimize` found.
@@ -170,6 +186,15 @@ class _Problem:
         self.evaluations = 0
         self.best: tuple[float, np.ndarray] | None = None  # (objective, u) of the best feasible design
         self.objective_scale = 1.0
+        self.progress: Callable[[OptimizationProgress], None] | None = None
+        self.phase, self.iteration, self.max_iterations = "optimum", 0, 0
+
+    def report(self, _x: np.ndarray) -> None:
+        """SLSQP's callback: count the iteration and tell `progress` (which may raise to cancel)."""
+        self.iteration += 1
+        if self.progress is not None:
+            best = None if self.best is None else _sense(self.objective) * self.best[0]
+            self.progress(OptimizationProgress(self.phase, self.iteration, self.max_iterations, best, self.evaluations))
 
     def rates(self, u: np.ndarray) -> np.ndarray:
         """Full rate rows (m, 15) of scaled points u (m, n), moved into the coupling limits.
@@ -302,6 +327,7 @@ def _slsqp(
     n = len(problem.free)
     if problem.couplings:
         constraints = [*constraints, {"type": "ineq", "fun": lambda x: problem.coupling_slack(x[:n])}]
+    problem.iteration, problem.max_iterations = 0, max_iterations
     return scipy.optimize.minimize(
         objective,
         x0,
@@ -309,6 +335,7 @@ def _slsqp(
         method="SLSQP",
         bounds=bounds,
         constraints=constraints,
+        callback=problem.report,
         options={"maxiter": max_iterations, "ftol": FTOL},
     )
 
@@ -326,7 +353,9 @@ def _find_feasible(problem: _Problem, u0: np.ndarray, max_iterations: int) -> np
         return 2 * np.minimum(g - _FEASIBLE_DEPTH, 0.0) @ dg
 
     problem.best = None
+    problem.phase = "feasible"
     _slsqp(problem, u0, violation, gradient, [], [(0.0, 1.0)] * u0.size, max_iterations)
+    problem.phase = "optimum"
     if problem.best is None:
         tried = [{n: _reduce(n, p) for n, p in pieces.items()} for pieces in problem.cache.values()]
         closest = min(tried, key=lambda v: _total_violation(problem.limits, v))
@@ -364,6 +393,7 @@ def optimize(
     *,
     max_iterations: int = 100,
     band_hz: object = RIDE_BAND_HZ,
+    progress: Callable[[OptimizationProgress], None] | None = None,
 ) -> OptimizationResult:
     """The design that minimises `objective` (maximises it where higher is better) over `free_rates`.
 
@@ -382,7 +412,11 @@ def optimize(
         The box of a free rate, in its unit; by default its slider range, widened to hold the
         start's value.
     max_iterations : int
-        SLSQP iterations, 1 to `MAX_ITERATIONS`.
+        SLSQP iterations, 1 to `MAX_ITERATIONS` (for the optimum, and again for a feasible start
+        when the start breaks a limit).
+    progress : callable, optional
+        Called with an `OptimizationProgress` after each iteration; an exception it raises
+        ends the run (how a caller cancels) and propagates.
 
     Raises `ValueError` for an unknown metric or rate, a limit out of its metric's range, bounds
     for a rate that is not free or out of its allowed range, too many iterations; and
@@ -400,6 +434,7 @@ def optimize(
     ):
         raise ValueError(f"max_iterations = {max_iterations!r}: allowed an integer in [1, {MAX_ITERATIONS}]")
     problem = _Problem(vehicle, road, _check_band(band_hz), rates, free, box, target, limits)
+    problem.progress = progress
     u_start = np.clip((np.array([getattr(rates, n) for n in free]) - problem.low) / problem.span, 0.0, 1.0)
     # The start as given (a start outside a user's box is not a design the search may return).
     start_values = _start_metrics(vehicle, rates, road, problem.band)

@@ -9,7 +9,7 @@ found design beats in both metrics are the front.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -88,11 +88,14 @@ def pareto_front(
     n_points: int = 7,
     max_iterations: int = 60,
     band_hz: object = RIDE_BAND_HZ,
+    progress: Callable[[int, int], None] | None = None,
 ) -> ParetoFront:
     """The trade-off between two metrics over `free_rates`, e.g. ('weighted_accel_rms',
     'worst_dynamic_load_coefficient'): up to `n_points` (3 to `MAX_PARETO_POINTS`) optimisations.
 
-    `constraints` and `bounds` hold for every design of the front, as in `optimize`. Raises
+    `constraints` and `bounds` hold for every design of the front, as in `optimize`.
+    `progress(done, total)` is called after each optimisation (an exception it raises ends
+    the run and propagates, how a caller cancels). Raises
     `ValueError` as `optimize` does, for two equal metrics or a metric also constrained, and
     `InfeasibleRequestError` if not even the ends can be found.
     """
@@ -108,9 +111,17 @@ def pareto_front(
     if isinstance(n_points, bool) or not isinstance(n_points, int) or not 3 <= n_points <= MAX_PARETO_POINTS:
         raise ValueError(f"n_points = {n_points!r}: allowed an integer in [3, {MAX_PARETO_POINTS}]")
 
+    done = 0
+
     def run(begin: ModalRates | Suspension, objective: str, extra: dict[str, float]) -> OptimizationResult:
-        return optimize(vehicle, begin, free_rates, road, objective, {**limits, **extra}, bounds,
-                        max_iterations=max_iterations, band_hz=band_hz)  # fmt: skip
+        nonlocal done
+        try:
+            return optimize(vehicle, begin, free_rates, road, objective, {**limits, **extra}, bounds,
+                            max_iterations=max_iterations, band_hz=band_hz)  # fmt: skip
+        finally:
+            done += 1
+            if progress is not None:
+                progress(done, n_points)
 
     best_x = run(start, x_name, {})
     best_y = run(start, y_name, {})
