@@ -233,6 +233,6 @@ def test_progress_is_reported_each_iteration_and_can_cancel():
             raise _Cancelled
 
     with pytest.raises(_Cancelled):
-        vm.pareto_front(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD,
-                        ("weighted_accel_rms", "worst_dynamic_load_coefficient"), n_points=4, progress=cancel_front)  # fmt: skip
+        metrics = ("weighted_accel_rms", "worst_dynamic_load_coefficient")
+        vm.pareto_front(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD, metrics, n_points=4, progress=cancel_front)
     assert done == [(1, 4), (2, 4)]
