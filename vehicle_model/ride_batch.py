@@ -36,6 +36,7 @@ from .ride import (
     integrate_rms,
 )
 from .road import Road
+from .stability import decays
 from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, Suspension, modal_rate_matrices
 
 CHUNK_PAIRS = 4096
@@ -70,13 +71,6 @@ def state_eigenvalues(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarr
     top = np.broadcast_to(np.hstack([np.zeros((n_dof, n_dof)), np.eye(n_dof)]), (damping.shape[0], n_dof, 2 * n_dof))
     state = np.concatenate([top, np.concatenate([-mass_inv @ stiffness, -mass_inv @ damping], axis=2)], axis=1)
     return np.linalg.eigvals(state)
-
-
-def decays(eigenvalues: np.ndarray) -> np.ndarray:
-    """Whether every eigenvalue of each row (n, n_state) has a negative real part, with the
-    relative tolerance of `stability_of`: shape (n,)."""
-    tolerance = 1e-9 * np.maximum(np.max(np.abs(eigenvalues), axis=1), 1.0)
-    return np.all(eigenvalues.real < -tolerance[:, None], axis=1)
 
 
 @functools.lru_cache(maxsize=32)

@@ -36,14 +36,26 @@ class Stability:
         return f"unstable: eigenvalues with positive real part {rates} [1/s]"
 
 
+def zero_tolerance(eigenvalues: np.ndarray) -> np.ndarray:
+    """How close to zero [1/s] a real part counts as zero: 1e-9 of the largest |eigenvalue| (at
+    least 1e-9), for each design of eigenvalues (..., n_state); shape (...)."""
+    return 1e-9 * np.maximum(np.max(np.abs(eigenvalues), axis=-1), 1.0)
+
+
+def decays(eigenvalues: np.ndarray) -> np.ndarray:
+    """Whether every mode decays, for each design of eigenvalues (..., n_state): shape (...)."""
+    return np.all(eigenvalues.real < -zero_tolerance(eigenvalues)[..., None], axis=-1)
+
+
 def stability_of(eigenvalues: np.ndarray) -> Stability:
-    """Classify eigenvalues [1/s]; real parts within a relative 1e-9 of zero count as zero."""
-    tolerance = 1e-9 * max(float(np.max(np.abs(eigenvalues))), 1.0)
+    """Classify eigenvalues [1/s]; real parts within `zero_tolerance` of zero count as zero."""
+    tolerance = float(zero_tolerance(eigenvalues))
     real = eigenvalues.real
     growing = tuple(complex(v) for v in eigenvalues[real > tolerance])
+    stable = bool(decays(eigenvalues))
     return Stability(
-        stable=bool(np.all(real < -tolerance)),
-        marginal=not growing and not bool(np.all(real < -tolerance)),
+        stable=stable,
+        marginal=not growing and not stable,
         max_real_part_per_s=float(np.max(real)),
         growing_eigenvalues=growing,
     )
