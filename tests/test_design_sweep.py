@@ -152,6 +152,8 @@ def test_bad_sweep_requests_are_refused_with_what_is_allowed(mixed_designs):
         vm.design_sweep(vehicle, pd.DataFrame({"heave_pitch_stiffness": [0.0, 1e6]}), ROAD, base=RATES)
     with pytest.raises(ValueError, match=r"12 rows: at most 5 designs per request \(the bound here is 100000\)"):
         vm.design_sweep(vehicle, mixed_designs, ROAD, base=RATES, max_designs=5)
+    with pytest.raises(ValueError, match=r"designs column heave_damping must hold numbers in N s/m"):
+        vm.design_sweep(vehicle, pd.DataFrame({"heave_damping": ["soft"]}), ROAD, base=RATES)
     with pytest.raises(ValueError, match="no rows"):
         vm.design_sweep(vehicle, mixed_designs.iloc[:0], ROAD, base=RATES)
     with pytest.raises(ValueError, match="pandas or Dask DataFrame"):

@@ -32,7 +32,7 @@ import scipy.optimize
 from .design_metrics import DESIGN_METRICS, check_limits, metric, metric_values
 from .parameters import Vehicle
 from .ride import RIDE_BAND_HZ, _check_band
-from .ride_batch import batch_ride, rate_stacks
+from .ride_batch import batch_ride, rate_row, rate_stacks, row_design
 from .road import Road
 from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension
 from .tradeoff import _spec
@@ -179,7 +179,7 @@ class _Problem:
         self.free, self.objective, self.limits = free, objective, limits
         self.low = np.array([box[n][0] for n in free])
         self.span = np.array([box[n][1] - box[n][0] for n in free])
-        self.base = np.array([getattr(start, n) for n in MODAL_RATE_FIELDS])
+        self.base = rate_row(start)
         self.index = [MODAL_RATE_FIELDS.index(n) for n in free]
         self.couplings = [c for c, pair in COUPLED_RATES.items() if {c, *pair} & set(free)]
         self.cache: dict[bytes, dict[str, np.ndarray]] = {}
@@ -228,7 +228,7 @@ class _Problem:
         return rows
 
     def design(self, u: np.ndarray) -> ModalRates:
-        return ModalRates(**dict(zip(MODAL_RATE_FIELDS, self.rates(u[None])[0].tolist(), strict=True)))
+        return row_design(self.rates(u[None])[0])
 
     def pieces(self, points: np.ndarray) -> list[dict[str, np.ndarray]]:
         """The components of every metric at each scaled point (m, n); NaN ride metrics where
@@ -309,7 +309,7 @@ def _reduce(name: str, pieces: np.ndarray) -> float:
 
 def _valid(row: np.ndarray) -> bool:
     try:
-        ModalRates(**dict(zip(MODAL_RATE_FIELDS, row.tolist(), strict=True)))
+        row_design(row)
     except ValueError:
         return False
     return True
@@ -510,7 +510,7 @@ def _meets(problem: _Problem, u: np.ndarray) -> bool:
 
 
 def _start_metrics(vehicle: Vehicle, rates: ModalRates, road: Road, band: tuple[float, float]) -> dict[str, float]:
-    row = np.array([[getattr(rates, n) for n in MODAL_RATE_FIELDS]])
+    row = rate_row(rates)[None]
     system, damping, stiffness = rate_stacks(vehicle, row)
     batch = batch_ride(vehicle, system, damping, stiffness, road, band_hz=band)
     return {n: float(v[0]) for n, v in metric_values({**batch.numbers, "eigenvalues": batch.eigenvalues}).items()}

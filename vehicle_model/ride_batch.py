@@ -37,7 +37,7 @@ from .ride import (
 )
 from .road import Road
 from .stability import decays
-from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, Suspension, modal_rate_matrices
+from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension, modal_rate_matrices
 
 CHUNK_PAIRS = 4096
 """(design, frequency) pairs solved in one batched call."""
@@ -85,6 +85,16 @@ def _terms(vehicle: Vehicle) -> RateTerms:
         if not np.allclose(getattr(system, name), getattr(terms.base, name), rtol=1e-12, atol=0.0):
             raise RuntimeError(f"the full car's {name} depends on the modal rates: batch_ride cannot share it")
     return terms
+
+
+def rate_row(rates: ModalRates) -> np.ndarray:
+    """The field values of `rates` as one row (15,), in `MODAL_RATE_FIELDS` order."""
+    return np.array([getattr(rates, name) for name in MODAL_RATE_FIELDS])
+
+
+def row_design(row: np.ndarray) -> ModalRates:
+    """The `ModalRates` of one row (15,); raises its `ValueError` if the row is no valid design."""
+    return ModalRates(**dict(zip(MODAL_RATE_FIELDS, np.asarray(row, dtype=float).tolist(), strict=True)))
 
 
 def rate_stacks(vehicle: Vehicle, rates: np.ndarray) -> tuple[SecondOrderSystem, np.ndarray, np.ndarray]:

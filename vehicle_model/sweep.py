@@ -25,7 +25,7 @@ import scipy.stats
 from .design_metrics import DESIGN_METRICS, metric_values
 from .parameters import Vehicle
 from .ride import RIDE_BAND_HZ, _check_band
-from .ride_batch import batch_ride, rate_stacks
+from .ride_batch import batch_ride, rate_stacks, row_design
 from .road import Road
 from .suspension import MODAL_RATE_FIELDS, ModalRates, Suspension
 from .tradeoff import _check_values, _spec
@@ -103,10 +103,13 @@ def _rate_rows(designs: pd.DataFrame, base: ModalRates | None) -> np.ndarray:
     defaults = vars(base) if base is not None else {}
     rows = np.empty((len(designs), len(MODAL_RATE_FIELDS)))
     for k, name in enumerate(MODAL_RATE_FIELDS):
-        rows[:, k] = designs[name].to_numpy(dtype=float) if name in designs else defaults[name]
+        try:
+            rows[:, k] = designs[name].to_numpy(dtype=float) if name in designs else defaults[name]
+        except (TypeError, ValueError):
+            raise ValueError(f"designs column {name} must hold numbers in {_spec(name).unit}") from None
     for label, row in zip(designs.index, rows, strict=True):
         try:
-            ModalRates(**dict(zip(MODAL_RATE_FIELDS, row.tolist(), strict=True)))
+            row_design(row)
         except ValueError as error:
             raise ValueError(f"designs row {label!r} is not a valid design: {error}") from None
     return rows
