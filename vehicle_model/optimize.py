@@ -196,6 +196,12 @@ class _Problem:
             best = None if self.best is None else _sense(self.objective) * self.best[0]
             self.progress(OptimizationProgress(self.phase, self.iteration, self.max_iterations, best, self.evaluations))
 
+    def box_rates(self, u: np.ndarray) -> np.ndarray:
+        """Full rate rows (m, 15) of scaled points u (m, n), as they are (maybe past a coupling limit)."""
+        rows = np.tile(self.base, (u.shape[0], 1))
+        rows[:, self.index] = self.low + np.clip(u, 0.0, 1.0) * self.span
+        return rows
+
     def rates(self, u: np.ndarray) -> np.ndarray:
         """Full rate rows (m, 15) of scaled points u (m, n), moved into the coupling limits.
 
@@ -203,8 +209,7 @@ class _Problem:
         at the nearest design inside it that changes free rates only (a free coupling shrunk to
         its limit, else the free rates it couples raised to it), so that the metrics stay
         defined and continuous. Inside the limits this is the identity."""
-        rows = np.tile(self.base, (u.shape[0], 1))
-        rows[:, self.index] = self.low + np.clip(u, 0.0, 1.0) * self.span
+        rows = self.box_rates(u)
         for coupling in self.couplings:
             k = MODAL_RATE_FIELDS.index(coupling)
             i, j = (MODAL_RATE_FIELDS.index(n) for n in COUPLED_RATES[coupling])
@@ -278,8 +283,9 @@ class _Problem:
         return np.where(np.isfinite(f), f, _UNSTABLE_PENALTY), np.where(np.isfinite(g), g, -_UNSTABLE_PENALTY)
 
     def coupling_slack(self, u: np.ndarray) -> np.ndarray:
-        """(1 - margin) a b - c^2 per coupling, scaled by the start's a b; >= 0 inside the limit."""
-        rows = self.rates(u[None])[0]
+        """(1 - margin) a b - c^2 per coupling, scaled by the start's a b; >= 0 inside the limit
+        (of the point as SLSQP put it, before `rates` moves it inside)."""
+        rows = self.box_rates(u[None])[0]
         out = []
         for coupling in self.couplings:
             i, j = (MODAL_RATE_FIELDS.index(n) for n in COUPLED_RATES[coupling])
