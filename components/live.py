@@ -47,7 +47,7 @@ STABLE_STATUS = design_status(
 """The status line of a stable design: the only kind the page draws by itself."""
 
 
-LIVE_OUTPUTS: tuple[str, ...] = tuple(name for name in vm.OUTPUT_NAMES if not name.startswith("actuator_force_"))
+LIVE_OUTPUTS: tuple[str, ...] = tuple(name for name in vm.OUTPUT_NAMES if name not in vm.RATE_DEPENDENT_OUTPUTS)
 """The outputs the page redraws itself, by name: all but the actuator forces, whose output map
 depends on the absolute damping rates (`vm.RateTerms`), which the page's model does not carry."""
 

@@ -21,6 +21,7 @@ from .comfort import (
     wk_weighting,
 )
 from .control import SEMI_ACTIVE_LAWS, ActuatorLimit, BumpStop, SemiActive
+from .design_metrics import DESIGN_METRICS, DesignMetric, design_numbers, metric_values
 from .event_metrics import EventMetrics, event_metrics
 from .frequency_grid import resonance_grid
 from .full_car import (
@@ -28,6 +29,7 @@ from .full_car import (
     OUTPUT_LABELS,
     OUTPUT_NAMES,
     OUTPUT_UNITS,
+    RATE_DEPENDENT_OUTPUTS,
     RateTerms,
     frequency_response,
     full_car_system,
@@ -36,6 +38,7 @@ from .full_car import (
     state_space,
 )
 from .linear_system import SecondOrderSystem, StateSpace
+from .lqr import CornerQuarterCar, LQRFrontier, corner_quarter_car, lqr_frontier, lqr_gain
 from .modal import (
     CORNER_NAMES,
     MODAL_NAMES,
@@ -48,7 +51,9 @@ from .modal import (
     unit_road_inputs,
 )
 from .modes import ModesTable, body_mode_nodes, modes, pitch_and_bounce_centres, stability
+from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationProgress, OptimizationResult, optimize
 from .parameters import STANDARD_GRAVITY, ParameterSet, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
+from .pareto import MAX_PARETO_POINTS, ParetoFront, pareto_front
 from .presets import FullCarPreset, PresetCatalogue, QuarterCarPreset, full_car_presets, presets, quarter_car_presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
@@ -97,6 +102,14 @@ from .suspension import (
     Suspension,
     modal_rate_matrices,
 )
+from .sweep import (
+    MAX_CLUSTER_DESIGNS,
+    MAX_LOCAL_DESIGNS,
+    DesignSweep,
+    design_sweep,
+    grid_designs,
+    latin_hypercube_designs,
+)
 from .time_response import MAX_SAMPLES, TIME_CHANNEL_UNITS, TIME_CHANNELS, TimeResponse, simulate
 from .tradeoff import TradeoffSweep, tradeoff_sweep
 from .unit_slips import UnitSlipWarning, restore_unit_slip_warnings, warn_of_unit_slips
@@ -107,14 +120,20 @@ __all__ = [
     "CORNER_COMPRESSION_NAMES",
     "CORNER_NAMES",
     "COUPLED_RATES",
+    "DESIGN_METRICS",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
+    "MAX_CLUSTER_DESIGNS",
+    "MAX_ITERATIONS",
+    "MAX_LOCAL_DESIGNS",
+    "MAX_PARETO_POINTS",
     "MAX_SAMPLES",
     "MODAL_NAMES",
     "MODAL_UNITS",
     "OUTPUT_LABELS",
     "OUTPUT_NAMES",
     "OUTPUT_UNITS",
+    "RATE_DEPENDENT_OUTPUTS",
     "REFERENCE_SPATIAL_FREQ",
     "RIDE_BAND_HZ",
     "ROAD_CLASSES",
@@ -131,17 +150,25 @@ __all__ = [
     "BumpStop",
     "ConventionalSuspension",
     "CornerMatrices",
+    "CornerQuarterCar",
     "CosineBump",
     "CosinePothole",
+    "DesignMetric",
+    "DesignSweep",
     "EventMetrics",
     "EventOnRoad",
     "FrequencyResponse",
     "FullCarPreset",
+    "InfeasibleRequestError",
+    "LQRFrontier",
     "MeasuredProfile",
     "ModalRates",
     "ModesTable",
+    "OptimizationProgress",
+    "OptimizationResult",
     "ParameterSet",
     "ParameterSpec",
+    "ParetoFront",
     "PresetCatalogue",
     "QuarterCar",
     "QuarterCarPreset",
@@ -171,21 +198,31 @@ __all__ = [
     "channel_unit",
     "comfort_reaction",
     "contact_loss_share",
+    "corner_quarter_car",
     "corner_to_modal_matrix",
+    "design_numbers",
+    "design_sweep",
     "event_metrics",
     "frequency_response",
     "full_car_presets",
     "full_car_system",
+    "grid_designs",
     "inverse_modal_transform",
     "iso8608_psd",
     "isotropic_coherence",
+    "latin_hypercube_designs",
+    "lqr_frontier",
+    "lqr_gain",
     "magnitude_db",
     "mass_matrix",
+    "metric_values",
     "modal_rate_matrices",
     "modal_to_corner_matrix",
     "modal_transform",
     "modes",
+    "optimize",
     "parameter_specs",
+    "pareto_front",
     "phase_deg",
     "pitch_and_bounce_centres",
     "presets",

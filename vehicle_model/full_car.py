@@ -108,6 +108,11 @@ def _suspension_share(vehicle: Vehicle, corner: CornerMatrices) -> tuple[np.ndar
     return damping, compression.T @ corner.stiffness @ compression
 
 
+RATE_DEPENDENT_OUTPUTS = tuple(f"actuator_force_{corner}" for corner in range(1, 5))
+"""The outputs whose maps hold a rate (the actuator forces, Bc Sb): every other output map of
+the full car is the same for every suspension (`rate_terms` leaves these at zero)."""
+
+
 def actuator_force_map(vehicle: Vehicle, corner: CornerMatrices) -> np.ndarray:
     """Bc Sb, shape (4, 7): the actuator (absolute damping) force at each corner per unit of
     the coordinate rates q' (fa = Bc zb', compression positive like every corner force)."""

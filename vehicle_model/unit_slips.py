@@ -11,13 +11,14 @@ m/s); an unstable or marginal verdict on such a design says the same (`unit_slip
 
 from __future__ import annotations
 
+import contextlib
 import contextvars
 import dataclasses
 import math
 import os
 import sys
 import warnings
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from typing import Any, Protocol
 
 UNIT_SLIPS: dict[str, tuple[tuple[str, float], ...]] = {
@@ -78,6 +79,17 @@ def warn_of_unit_slips(enabled: bool) -> contextvars.Token:
 def restore_unit_slip_warnings(token: contextvars.Token) -> None:
     """Undo the `warn_of_unit_slips` call that returned `token`."""
     _WARNING.reset(token)
+
+
+@contextlib.contextmanager
+def unit_slip_warnings(enabled: bool) -> Iterator[None]:
+    """Within the block (or the function it decorates), warn of unusual values or not: a search
+    that tries designs of its own (`optimize`, `design_sweep`) is not the user's input."""
+    token = warn_of_unit_slips(enabled)
+    try:
+        yield
+    finally:
+        restore_unit_slip_warnings(token)
 
 
 def warn_if_unusual(owner: str, spec: HasUsualRange, value: float) -> None:
