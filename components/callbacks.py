@@ -54,7 +54,7 @@ from .layout import (
 )
 from .live import figures_key, live_model
 from .results import full_car_results
-from .tables import baseline_summary, derived_quantities, design_status, full_car_modes_table
+from .tables import baseline_summary, conventional_equivalent, derived_quantities, design_status, full_car_modes_table
 
 
 def _control(kind: str, prop: str, dependency=Input, **kwargs):
@@ -340,9 +340,7 @@ def update_readouts(design_data, baseline_data, *view_values):
         "modes": full_car_modes_table(results),
         "derived": derived_quantities(results),
         "baseline": baseline_readout,
-        "equivalent": "Conventional equivalent: " + ", ".join(f"{k} {v:.0f}" for k, v in equivalent.items())
-        if equivalent
-        else "The current modal design has no conventional equivalent (interconnection or coupling beyond it).",
+        "equivalent": conventional_equivalent(equivalent),
         "coupling_min": [bounds[name][0] for name in COUPLING_FIELDS],
         "coupling_max": [bounds[name][1] for name in COUPLING_FIELDS],
         "seat_min": [vehicle_ranges[name][0] for name in SEAT_FIELDS],

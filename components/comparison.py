@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+
+import vehicle_model as vm
 
 from .results import DesignResults
 
@@ -24,22 +28,31 @@ def summary_channels(input_mode: str) -> list[tuple[str, str, str]]:
     ]
 
 
+@dataclass(frozen=True)
+class PeakChange:
+    """The largest |H| of one channel, now and in the baseline: (frequency [Hz], height [`unit`])."""
+
+    label: str
+    unit: str
+    now: tuple[float, float]
+    baseline: tuple[float, float]
+
+
 def _peak(results: DesignResults, output: str, input: str) -> tuple[float, float]:
     magnitude = np.abs(results.response[output, input])
     index = int(np.argmax(magnitude))
     return float(results.response.freq_hz[index]), float(magnitude[index])
 
 
-def peak_changes(
-    current: DesignResults, baseline: DesignResults, input_mode: str
-) -> list[tuple[str, tuple[float, float], tuple[float, float]]]:
-    """(label, (f_peak_hz, height) now, (f_peak_hz, height) baseline) for each summary
-    channel whose peak is not negligible; empty if either design has no response."""
+def peak_changes(current: DesignResults, baseline: DesignResults, input_mode: str) -> list[PeakChange]:
+    """The peaks of each summary channel whose peak is not negligible in either design;
+    empty if either design has no response."""
     if current.response is None or baseline.response is None:
         return []
     rows = []
     for output, input, label in summary_channels(input_mode):
         now, base = _peak(current, output, input), _peak(baseline, output, input)
         if max(now[1], base[1]) > NEGLIGIBLE:
-            rows.append((label, now, base))
+            unit = vm.channel_unit(vm.OUTPUT_UNITS[output], vm.MODAL_UNITS[input])
+            rows.append(PeakChange(label, unit, now, base))
     return rows

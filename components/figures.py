@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import math
+import textwrap
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,11 +18,14 @@ import plotly.graph_objects as go
 
 import vehicle_model as vm
 
+from . import glossary
 from .design import View
 from .results import CACHE_SIZE, DesignResults
-from .theme import BASELINE_COLOR, COLORS, TEMPLATE
+from .theme import COLORS, LEGEND_KEY_COLOR, TEMPLATE
 
+BASELINE_DASH = "dash"
 OVERLAY_DASHES = ("dot", "dashdot", "longdash", "longdashdot")
+"""Line styles of the designs drawn beside the current one (solid), each in the channel's colour."""
 MODE_LABELS = {"heave": "heave", "pitch": "pitch", "roll": "roll", "warp": "warp"}
 
 
@@ -148,8 +152,10 @@ class TraceSpec:
 def trace_specs(spec: FigureSpec, view: View) -> list[TraceSpec]:
     traces = []
     channels = [(col, panel, channel) for col, panel in enumerate(spec.panels, start=1) for channel in panel.channels]
+    if len(channels) > len(COLORS):
+        raise ValueError(f"figure {spec.group!r} has {len(channels)} channels, more than the {len(COLORS)} colours")
     for k, (col, panel, channel) in enumerate(channels):
-        color = COLORS[k % len(COLORS)]  # one colour per channel across the figure: the legend is shared
+        color = COLORS[k]  # one colour per channel across the figure: the legend is shared
         traces.append(TraceSpec(channel, panel, "magnitude", 1, col, color))
         if view.show_phase:
             traces.append(TraceSpec(channel, panel, "phase", 2, col, color))
@@ -240,7 +246,31 @@ def _trace_name(trace: TraceSpec, curves: Curves, suffix: str = "") -> str:
 
 
 def _hovertemplate(name: str, trace: TraceSpec, view: View) -> str:
-    return f"{name}<br>%{{x:.4g}} Hz<br>%{{y:.4g}} {_trace_unit(trace, view)}<extra></extra>"
+    notes = "".join(f"<br><i>{note}</i>" for note in _channel_notes(trace.channel))
+    return f"{name}<br>%{{x:.4g}} Hz<br>%{{y:.4g}} {_trace_unit(trace, view)}{notes}<extra></extra>"
+
+
+def _channel_notes(channel: Channel) -> tuple[str, ...]:
+    """What the hover over a channel's curve explains: a cross term, the thesis's LLTD."""
+    notes = []
+    if "(cross)" in channel.label:
+        notes.append(glossary.CROSS)
+    if channel.output == "lltd":
+        notes.append(glossary.LLTD_SHORT)
+    return tuple(notes)
+
+
+def legend_notes(spec: FigureSpec, names: list[str]) -> tuple[str, ...]:
+    """The terms a figure's legend entries use, explained in a line each under the legend's
+    title: "(cross)", "≡ 0" and the thesis's LLTD, where they appear."""
+    notes = []
+    if any("(cross)" in name for name in names):
+        notes.append(glossary.CROSS)
+    if any("≡ 0" in name for name in names):
+        notes.append(glossary.EXACT_ZERO)
+    if any(channel.output == "lltd" for panel in spec.panels for channel in panel.channels):
+        notes.append(glossary.LLTD_SHORT)
+    return tuple(notes)
 
 
 def _title(spec: FigureSpec, curves: Curves) -> str:
@@ -254,6 +284,9 @@ HORIZONTAL_SPACING = 0.09
 ROW_HEIGHTS = (0.62, 0.38)
 """Of magnitude and phase rows, when the phase is shown."""
 PANEL_TITLE_FONT = {"size": 16}
+NOTE_FONT = {"size": 11, "color": "#5d6675"}
+LEGEND_NOTE_HEIGHT_PX = 15
+"""Of one line of `legend_notes`, added to a figure's height so that the plot keeps its size."""
 
 
 def _axis_suffix(row: int, col: int, n_cols: int) -> str:
@@ -313,16 +346,18 @@ def bode_figure(
     baseline: Curves | None = None,
     overlays: tuple[tuple[str, Curves], ...] = (),
 ) -> go.Figure:
-    """The figure of `spec`: the current design, then a muted dashed baseline, then overlays."""
+    """The figure of `spec`: the current design (solid), then the baseline (dashed), then the
+    overlays (dotted and so on), every channel in its own colour whichever design draws it; and
+    last one legend entry per design beside the current one, for its line style."""
     traces = trace_specs(spec, view)
     rows, cols = (2 if view.show_phase else 1), len(spec.panels)
-    sets = [("", current, {}, True)]
+    sets = [("", "", current, {}, True)]
     if baseline is not None:
-        sets.append((" (baseline)", baseline, {"dash": "dash", "color": BASELINE_COLOR}, False))
+        sets.append(("baseline", " (baseline)", baseline, {"dash": BASELINE_DASH}, False))
     for k, (name, curves) in enumerate(overlays):
-        sets.append((f" ({name})", curves, {"dash": OVERLAY_DASHES[k % len(OVERLAY_DASHES)]}, False))
+        sets.append((name, f" ({name})", curves, {"dash": OVERLAY_DASHES[k % len(OVERLAY_DASHES)]}, False))
     data = []
-    for suffix, curves, line_style, is_current in sets:
+    for design, suffix, curves, line_style, is_current in sets:
         for trace in traces:
             x, y = _channel_values(trace, curves, view)
             name = _trace_name(trace, curves, suffix)
@@ -334,8 +369,9 @@ def bode_figure(
                     "y": y,
                     "mode": "lines",
                     "name": name,
-                    "legendgroup": name,
-                    "showlegend": trace.quantity == "magnitude",
+                    # A design beside the current one is one legend entry (below) for all its curves.
+                    "legendgroup": name if is_current else design,
+                    "showlegend": is_current and trace.quantity == "magnitude",
                     "line": {"color": trace.color, "width": 2 if is_current else 1.5, **line_style},
                     "opacity": 1.0 if is_current else 0.75,
                     "hovertemplate": _hovertemplate(name, trace, view),
@@ -343,23 +379,68 @@ def bode_figure(
                     "yaxis": f"y{axes}",
                 }
             )
+    data += [legend_key(design, style) for design, _suffix, _curves, style, is_current in sets if not is_current]
     layout = subplot_grid(rows, cols, [panel.title for panel in spec.panels])
+    _explain_panel_titles(layout, spec)
     _style_axes(layout, spec, view, rows)
-    others = [curves for _suffix, curves, _style, is_current in sets if not is_current]
+    others = [curves for *_rest, curves, _style, is_current in sets if not is_current]
     for axis, axis_range in y_ranges(spec, view, current, others).items():
         layout[axis]["range"] = axis_range
+    notes = legend_notes(spec, [trace["name"] for trace in data])
     layout |= {
         "title": {"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
         "template": TEMPLATE,
-        # The legend goes below the x axis title (about 60 px under the plot area), with room
-        # for two rows of entries in the bottom margin.
-        "margin": {"l": 64, "r": 16, "t": 64, "b": 110},
-        "height": 380 + (170 if view.show_phase else 0),
-        "legend": {"orientation": "h", "yanchor": "top", "y": -0.3 if not view.show_phase else -0.17, "x": 0},
+        # The bottom x axes make room for their tick labels and title (automargin), and the
+        # legend, at the foot of the figure, for itself below them: they never overlap.
+        "margin": {"l": 64, "r": 16, "t": 64, "b": 8},
+        "height": 330 + (170 if view.show_phase else 0) + LEGEND_NOTE_HEIGHT_PX * len(notes),
+        "legend": bottom_legend(notes),
         "hovermode": "closest",
         "uirevision": f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
     }
     return go.Figure({"data": data, "layout": layout})
+
+
+def bottom_legend(notes: tuple[str, ...] = (), x: float = 0.0) -> dict:
+    """A horizontal legend at the foot of the figure (below the x axis titles, which the
+    figure's bottom x axes must reserve with `automargin`), its notes as its title."""
+    legend = {"orientation": "h", "xref": "paper", "x": x, "yref": "container", "y": 0, "yanchor": "bottom"}
+    if notes:
+        legend["title"] = {"text": "<br>".join(notes), "font": NOTE_FONT, "side": "top"}
+    return legend
+
+
+def legend_key(design: str, line_style: dict, legend: str = "legend", axes: str = "", group: str | None = None) -> dict:
+    """A legend entry alone (no data) on the subplot of `axes` ("", "2", ...): a design beside
+    the current one, in its line style; clicking it shows or hides all its curves (legend
+    group `group`, by default the design's name)."""
+    return {
+        "type": "scatter",
+        "x": [],
+        "y": [],
+        "mode": "lines",
+        "name": design,
+        "legendgroup": group or design,
+        "legend": legend,
+        "showlegend": True,
+        "hoverinfo": "skip",
+        "line": {"color": LEGEND_KEY_COLOR, "width": 1.5, **line_style},
+        "xaxis": f"x{axes}",
+        "yaxis": f"y{axes}",
+    }
+
+
+def _explain_panel_titles(layout: dict, spec: FigureSpec) -> None:
+    """Hover help on a panel title that names a term (the thesis's LLTD)."""
+    for annotation, panel in zip(layout["annotations"], spec.panels, strict=True):
+        if any(channel.output == "lltd" for channel in panel.channels):
+            annotation["hovertext"] = hover_lines(glossary.lltd("N per unit road input"))
+
+
+def hover_lines(text: str, width: int = 72) -> str:
+    """A long explanation as hover text, in lines of about `width` characters (a hover box
+    does not wrap)."""
+    return "<br>".join(textwrap.wrap(text, width))
 
 
 def _style_axes(layout: dict, spec: FigureSpec, view: View, rows: int) -> None:
@@ -376,7 +457,7 @@ def _style_axes(layout: dict, spec: FigureSpec, view: View, rows: int) -> None:
             xaxis = layout["xaxis" + _axis_suffix(row, col, cols)]
             xaxis |= {"type": "log", "range": [np.log10(view.f_min_hz), np.log10(view.f_max_hz)]}
             if row == rows:
-                xaxis["title"] = {"text": "frequency [Hz]"}
+                xaxis |= {"title": {"text": "frequency [Hz]"}, "automargin": True}
 
 
 RANGE_STEPS = {"log": 0.25, "db": 5.0, "phase": 30.0}
@@ -456,4 +537,4 @@ QUARTER_CAR_SPEC = FigureSpec(
         Panel("Suspension travel", (Channel("susp_travel", "road", "travel / road"),), "m/m"),
     ),
 )
-"""The seed's Figs. 1.7 (body transmissibility) and 1.8 (tire load variation), and travel."""
+"""The thesis's Figs. 1.7 (body transmissibility) and 1.8 (tire load variation), and travel."""

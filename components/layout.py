@@ -360,7 +360,7 @@ def quarter_car_tab(view: View) -> html.Div:
                         clearable=False,
                     ),
                     html.P(
-                        "The seed's Chapter 1 quarter car (Fig. 1.6): damping as a fraction of 2√(kM), "
+                        "The thesis's Chapter 1 quarter car (Fig. 1.6): damping as a fraction of 2√(kM), "
                         "relative across the suspension or absolute (skyhook, Fig. 1.11).",
                         className="note",
                     ),

@@ -13,9 +13,11 @@ from plotly.subplots import make_subplots
 
 import vehicle_model as vm
 
-from . import ids
+from . import glossary, ids
 from .controls import coupling_bounds
 from .design import Design
+from .figures import BASELINE_DASH, bottom_legend, legend_key
+from .formatting import format_number
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 CACHE_SIZE = 32
@@ -71,20 +73,73 @@ def road_sweep(design: Design, road: vm.Road, parameter: str) -> vm.TradeoffSwee
     return vm.tradeoff_sweep(design.vehicle, design.rates, parameter, sweep_values(design.rates, parameter), road)
 
 
-SCORECARD_DISPLAY = {"m": ("mm", 1e3), "rad": ("mrad", 1e3), "-": ("", 1.0)}
+CONTACT_LOSS_LIMIT = 1e-3
+"""The share of time a tire may be without load (0.1 %) before the road view calls its
+results not physical. The linear model keeps every tire on the road, pulling it down when it
+would lift; at 0.1 % the dynamic load's r.m.s. is a third of the static load (a lift-off is
+3.1 standard deviations away) and, at the few hertz a tire load swings at, a wheel would
+leave the road a few times a minute: beyond that the tire loads, travel and comfort computed
+are not what the car would do."""
+
+SCORECARD_DISPLAY = {
+    "m": ("mm", 1e3, 1e-3),
+    "rad": ("mrad", 1e3, 1e-3),
+    "N": ("N", 1.0, 1e-2),
+    "m/s^2": ("m/s²", 1.0, 1e-4),
+    "-": ("", 1.0, 1e-4),
+}
+"""How a scorecard unit is shown: (unit shown, factor to it, resolution in it). The resolutions
+(1 µm, 1 µrad, 0.01 N, ...) are far below anything a road changes, and keep round-off out."""
+CONTACT_LOSS_DISPLAY = ("% of time", 100.0, 1e-3)
+"""Shares of time in %, to 0.001 % (what a Gaussian tail says below that is noise)."""
+
+LLTD_HELP = glossary.lltd("N r.m.s.")
+ROW_HELP = {
+    "lltd_rms": LLTD_HELP,
+    **{f"contact_loss_{i}": glossary.CONTACT_LOSS for i in range(1, 5)},
+    **{f"dlc_{i}": "Dynamic load coefficient (DLC): r.m.s. dynamic tire load / static tire load" for i in range(1, 5)},
+}
+"""Hover help on a scorecard row's label: what the thesis's or the standard's term means."""
 
 
 def _display(metric: str, value: float, unit: str) -> tuple[str, str]:
-    if metric.startswith("contact_loss"):
-        return f"{100 * value:.3g}", "% of time"
-    shown_unit, factor = SCORECARD_DISPLAY.get(unit, (unit, 1.0))
-    return f"{value * factor:.3g}", shown_unit
+    shown_unit, factor, resolution = (
+        CONTACT_LOSS_DISPLAY if metric.startswith("contact_loss") else SCORECARD_DISPLAY.get(unit, (unit, 1.0, 0.0))
+    )
+    return format_number(value * factor, 3, resolution=resolution), shown_unit
 
 
-def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.Table:
-    """The numbers of `RideMetrics.scorecard`, current beside baseline, in readable units."""
+def unloaded_tires(metrics: vm.RideMetrics) -> tuple[int, ...]:
+    """The corners (1..4) whose tire would be without load for more than `CONTACT_LOSS_LIMIT` of the time."""
+    return tuple(i + 1 for i, share in enumerate(metrics.contact_loss_share) if share > CONTACT_LOSS_LIMIT)
+
+
+def validity_warning(metrics: vm.RideMetrics, whose: str = "the current design") -> html.P | None:
+    """Where the linear model stops describing `metrics`' design on its road, in words; None
+    while every tire stays loaded for all but `CONTACT_LOSS_LIMIT` of the time."""
+    corners = unloaded_tires(metrics)
+    if not corners:
+        return None
+    worst = max(metrics.contact_loss_share[i - 1] for i in corners)
+    names = ", ".join(vm.CORNER_NAMES[i - 1] for i in corners)
+    limit = format_number(100 * CONTACT_LOSS_LIMIT)
+    return html.P(
+        className="status warn road-validity",
+        children=(
+            f"Not physical for {whose}: tire {names} would be without load up to "
+            f"{format_number(100 * worst, 3, resolution=CONTACT_LOSS_DISPLAY[2])} % of the time (more than {limit} %). "
+            "The linear model assumes every tire stays on the road, so on this road its tire loads, "
+            "suspension travel and comfort are not what the car would do."
+        ),
+    )
+
+
+def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.Div:
+    """The numbers of `RideMetrics.scorecard`, current beside baseline, in readable units;
+    above them, a warning for each design a tire of which would leave the road."""
     now = current.scorecard()
     base = baseline.scorecard() if baseline is not None else None
+    unloaded = {"current": unloaded_tires(current), "baseline": unloaded_tires(baseline) if baseline else ()}
     rows = [
         html.Tr(
             [
@@ -98,9 +153,28 @@ def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.
     for k, row in enumerate(now.itertuples(index=False)):
         value, unit = _display(row.metric, row.value, row.unit)
         base_value = _display(row.metric, base.value.iloc[k], row.unit)[0] if base is not None else ""
-        rows.append(html.Tr([html.Td(row.label), html.Td(value), html.Td(base_value), html.Td(unit)]))
+        corner = int(row.metric[-1]) if row.metric.startswith("contact_loss") else None
+        rows.append(
+            html.Tr(
+                [
+                    html.Td(row.label, title=ROW_HELP.get(row.metric)),
+                    html.Td(value, className="not-physical" if corner in unloaded["current"] else None),
+                    html.Td(base_value, className="not-physical" if corner in unloaded["baseline"] else None),
+                    html.Td(unit),
+                ]
+            )
+        )
     heading = html.Tr([html.Th("r.m.s. on this road"), html.Th("current"), html.Th("baseline"), html.Th("unit")])
-    return html.Table(className="scorecard", children=[html.Thead(heading), html.Tbody(rows)])
+    warnings = [validity_warning(current)]
+    if baseline is not None:
+        warnings.append(validity_warning(baseline, "the baseline"))
+    return html.Div(
+        [
+            *[w for w in warnings if w is not None],
+            html.Table(className="scorecard", children=[html.Thead(heading), html.Tbody(rows)]),
+            html.P(className="note", children=f"Lateral load transfer difference: {LLTD_HELP}."),
+        ]
+    )
 
 
 SPECTRA_PANELS = (
@@ -114,51 +188,75 @@ SPECTRA_PANELS = (
 
 
 def spectra_figure(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> go.Figure:
-    """One-sided PSDs of comfort and road-holding outputs on the road, log-log."""
+    """One-sided PSDs of comfort and road-holding outputs on the road, log-log. Each panel has
+    a legend of its own under it (a colour per channel of the panel); the baseline is dashed,
+    in the colour of its channel."""
     figure = make_subplots(rows=1, cols=len(SPECTRA_PANELS), subplot_titles=[p[0] for p in SPECTRA_PANELS])
+    designs = [(current, "", {})] + ([(baseline, " (baseline)", {"dash": BASELINE_DASH})] if baseline else [])
+    legends = {}
     for col, (_title, channels) in enumerate(SPECTRA_PANELS, start=1):
-        for k, (channel, label) in enumerate(channels):
-            for metrics, suffix, style in ((current, "", {}), (baseline, " (baseline)", {"dash": "dash"})):
-                if metrics is None:
-                    continue
-                response = metrics.response
-                color = COLORS[k % len(COLORS)] if not suffix else BASELINE_COLOR
+        legend = "legend" if col == 1 else f"legend{col}"
+        for metrics, suffix, style in designs:
+            response = metrics.response
+            for k, (channel, label) in enumerate(channels):
                 figure.add_trace(
                     go.Scatter(
                         x=response.freq_hz,
                         y=np.maximum(response[channel], 1e-30),
                         mode="lines",
                         name=label + suffix,
-                        line={"color": color, "width": 1.8 if not suffix else 1.3, **style},
+                        legend=legend,
+                        legendgroup=f"{legend}-baseline" if suffix else None,
+                        showlegend=not suffix,
+                        line={"color": COLORS[k], "width": 1.3 if suffix else 1.8, **style},
+                        opacity=0.75 if suffix else 1.0,
                         hovertemplate=f"{label}{suffix}<br>%{{x:.3g}} Hz<br>%{{y:.3g}} "
                         f"{response.psd_unit(channel)}<extra></extra>",
                     ),
                     row=1,
                     col=col,
                 )
+        if baseline is not None:
+            axes = "" if col == 1 else str(col)
+            figure.add_trace(
+                go.Scatter(legend_key("baseline", {"dash": BASELINE_DASH}, legend, axes, group=f"{legend}-baseline"))
+            )
         unit = current.response.psd_unit(channels[0][0])
         figure.update_yaxes(type="log", title_text=f"PSD [{unit}]", exponentformat="power", row=1, col=col)
-        figure.update_xaxes(type="log", title_text="frequency [Hz]", row=1, col=col)
+        figure.update_xaxes(type="log", title_text="frequency [Hz]", automargin=True, row=1, col=col)
+        domain = figure.layout[f"xaxis{'' if col == 1 else col}"].domain
+        legends[legend] = bottom_legend(x=domain[0])
     road = current.road
     figure.update_layout(
         title={"text": f"Spectra on an ISO 8608 class {road.road_class} road at {road.speed_kmh:.0f} km/h", "x": 0.01},
         template=TEMPLATE,
-        height=340,
-        margin={"l": 64, "r": 16, "t": 64, "b": 48},
-        legend={"orientation": "h", "y": -0.25},
+        height=360,
+        margin={"l": 64, "r": 16, "t": 64, "b": 8},
         uirevision="road-spectra",
+        **legends,
     )
     return figure
 
 
+SWEEP_LINE_COLOR = "#9aa3b2"
+TRADEOFF_NOTES = (
+    "a_w: ISO 2631-1 W_k-weighted r.m.s. driver acceleration. DLC: r.m.s. dynamic tire load / static load.",
+    f"Open circles: a tire without load more than {format_number(100 * CONTACT_LOSS_LIMIT)} % of the time "
+    "(not physical: the linear model assumes contact).",
+)
+
+
 def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> go.Figure:
     """Weighted comfort r.m.s. against the worst tire's dynamic load coefficient, as the
-    swept rate runs across its range; the current design and the baseline marked."""
+    swept rate runs across its range; the current design and the baseline marked, and the
+    swept designs a tire of which would leave the road (`CONTACT_LOSS_LIMIT`) drawn open."""
     stable = sweep.stable
+    worst = sweep.worst_dynamic_load_coefficient[stable]
+    unloaded = vm.contact_loss_share(worst) > CONTACT_LOSS_LIMIT
     figure = go.Figure()
     figure.add_trace(
         go.Scatter(
-            x=sweep.worst_dynamic_load_coefficient[stable],
+            x=worst,
             y=sweep.weighted_accel_rms[stable],
             mode="lines+markers",
             name=f"{sweep.label} swept",
@@ -166,13 +264,17 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
                 "color": sweep.values[stable],
                 "colorscale": "Viridis",
                 "size": 7,
+                "symbol": np.where(unloaded, "circle-open", "circle"),
                 "showscale": True,
                 "colorbar": {"title": {"text": sweep.unit}},
             },
-            line={"color": "#9aa3b2"},
-            customdata=sweep.values[stable],
-            hovertemplate=f"{sweep.label} %{{customdata:.4g}} {sweep.unit}<br>worst DLC %{{x:.3f}}<br>"
-            "a_w %{y:.3f} m/s^2<extra></extra>",
+            line={"color": SWEEP_LINE_COLOR},
+            customdata=[
+                [value, "<br>not physical: a tire leaves the road" if off else ""]
+                for value, off in zip(sweep.values[stable].tolist(), unloaded.tolist(), strict=True)
+            ],
+            hovertemplate=f"{sweep.label} %{{customdata[0]:.4g}} {sweep.unit}<br>worst DLC %{{x:.3f}}<br>"
+            "a_w %{y:.3f} m/s²%{customdata[1]}<extra></extra>",
         )
     )
     points = [(current, "current design", "star", COLORS[1])]
@@ -186,7 +288,7 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
                 mode="markers",
                 name=name,
                 marker={"symbol": symbol, "size": 15, "color": color, "line": {"width": 1, "color": "#222"}},
-                hovertemplate=f"{name}<br>worst DLC %{{x:.3f}}<br>a_w %{{y:.3f}} m/s^2<extra></extra>",
+                hovertemplate=f"{name}<br>worst DLC %{{x:.3f}}<br>a_w %{{y:.3f}} m/s²<extra></extra>",
             )
         )
     for level, reaction in COMFORT_LINES:
@@ -199,12 +301,13 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
         )
     figure.update_layout(
         title={"text": f"Comfort vs road holding as {sweep.label.lower()} varies", "x": 0.01},
-        xaxis_title="worst tire dynamic load coefficient, r.m.s. load / static load [-]",
-        yaxis_title="ISO 2631-1 weighted r.m.s. acceleration a_w [m/s^2]",
+        # Short axis titles: the y title runs along the plot's height and must not reach the title.
+        xaxis={"title": {"text": "worst tire's dynamic load coefficient DLC [-]"}, "automargin": True},
+        yaxis={"title": {"text": "a_w [m/s²]"}, "automargin": True},
         template=TEMPLATE,
-        height=420,
-        margin={"l": 64, "r": 16, "t": 64, "b": 48},
-        legend={"orientation": "h", "y": -0.2},
+        height=440,
+        margin={"l": 64, "r": 16, "t": 64, "b": 8},
+        legend=bottom_legend(TRADEOFF_NOTES),
         uirevision=f"tradeoff-{sweep.parameter}",
     )
     return figure
@@ -320,7 +423,7 @@ def road_outputs(design: Design, baseline: Design | None, road: vm.Road, paramet
     sweep = road_sweep(design, road, parameter)
     current_value = dataclasses.asdict(design.rates)[parameter]
     status = (
-        f"Swept {sweep.label.lower()} over {sweep.values[0]:.4g} to {sweep.values[-1]:.4g} {sweep.unit} "
-        f"(current {current_value:.4g})."
+        f"Swept {sweep.label.lower()} over {format_number(sweep.values[0], 4)} to "
+        f"{format_number(sweep.values[-1], 4)} {sweep.unit} (current {format_number(current_value, 4)})."
     )
     return scorecard(current, base), spectra_figure(current, base), tradeoff_figure(sweep, current, base), status

@@ -5,12 +5,14 @@ from __future__ import annotations
 import cmath
 import math
 
-import numpy as np
 import pandas as pd
 from dash import dcc, html
 
 import vehicle_model as vm
 
+from . import glossary
+from .comparison import PeakChange
+from .formatting import format_fixed, format_number, with_unit
 from .results import DesignResults
 
 SHAPE_HEADINGS = {
@@ -49,33 +51,43 @@ def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.M
     return dcc.Markdown("\n".join(lines), className=f"table {class_name}")
 
 
-def modes_table(modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str]) -> dcc.Markdown:
-    """Damped and natural frequencies, damping ratios, energy share and mode shapes."""
+def modes_table(
+    modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str], *legend: str
+) -> html.Div:
+    """Damped and natural frequencies, damping ratios, energy share and mode shapes; under
+    them a line that says what the energy share is, and the `legend` lines (the shapes')."""
     rows = []
     for mode in modes.itertuples(index=False):
-        damped = "overdamped" if mode.overdamped else f"{mode.damped_freq_hz:.3f}"
+        damped = "overdamped" if mode.overdamped else format_fixed(mode.damped_freq_hz, 3)
         rows.append(
-            [mode.name, damped, f"{mode.natural_freq_hz:.3f}", f"{mode.damping_ratio:.3f}", f"{mode.energy_share:.0%}"]
+            [
+                mode.name,
+                damped,
+                format_fixed(mode.natural_freq_hz, 3),
+                format_fixed(mode.damping_ratio, 3),
+                f"{format_number(100 * mode.energy_share, 3, resolution=1)} %",
+            ]
             + [format_shape(getattr(mode, column)) for column in shape_columns]
         )
-    return _table(
+    table = _table(
         ["mode", "damped [Hz]", "natural [Hz]", "ζ [-]", "energy share"] + [headings[c] for c in shape_columns],
         rows,
         "modes-table",
     )
+    return html.Div([table, html.P(className="note modes-legend", children=" ".join([glossary.ENERGY_SHARE, *legend]))])
 
 
 def full_car_modes_table(results: DesignResults) -> html.Div:
     centres = results.centres
     return html.Div(
         [
-            modes_table(results.modes, tuple(SHAPE_HEADINGS), SHAPE_HEADINGS),
+            modes_table(results.modes, tuple(SHAPE_HEADINGS), SHAPE_HEADINGS, glossary.SHAPE_COORDINATES),
             html.P(
                 className="note",
                 children=(
                     f"Bounce centre {_position(centres['bounce_centre_x_m'])}, pitch centre "
                     f"{_position(centres['pitch_centre_x_m'])}: the nodes of the two body heave-pitch modes "
-                    "(Olley). Shapes are scaled so the mode's own coordinate is 1."
+                    "(Olley)."
                 ),
             ),
         ]
@@ -85,7 +97,7 @@ def full_car_modes_table(results: DesignResults) -> html.Div:
 def _position(x_m: float) -> str:
     if not math.isfinite(x_m):
         return "at infinity (pure heave)"
-    return f"{abs(x_m):.2f} m {'ahead of' if x_m >= 0 else 'behind'} the CG"
+    return f"{format_number(abs(x_m), 3)} m {'ahead of' if x_m >= 0 else 'behind'} the CG"
 
 
 def design_status(stability: vm.Stability) -> tuple[str, str]:
@@ -102,12 +114,12 @@ def derived_quantities(results: DesignResults) -> html.Div:
     ride = results.ride
     by_name = results.modes.set_index("name")
     items = [
-        ("front ride", f"{ride['front_hz']:.2f} Hz"),
-        ("rear ride", f"{ride['rear_hz']:.2f} Hz"),
-        ("front/rear", f"{ride['front_to_rear_ratio']:.2f}"),
+        ("front ride", with_unit(ride["front_hz"], "Hz")),
+        ("rear ride", with_unit(ride["rear_hz"], "Hz")),
+        ("front/rear", format_number(ride["front_to_rear_ratio"])),
     ]
     for mode in ("body heave", "body pitch", "body roll"):
-        items.append((f"ζ {mode.split()[1]}", f"{by_name.at[mode, 'damping_ratio']:.2f}"))
+        items.append((f"ζ {mode.split()[1]}", format_number(by_name.at[mode, "damping_ratio"], 2)))
     return html.Div(
         className="derived",
         # One component per chip (its key drawn from data-key by the style sheet).
@@ -115,18 +127,35 @@ def derived_quantities(results: DesignResults) -> html.Div:
     )
 
 
-def peak(freq_hz: np.ndarray, magnitude: np.ndarray) -> tuple[float, float]:
-    """(frequency, height) of the largest value of a magnitude curve."""
-    index = int(np.argmax(magnitude))
-    return float(freq_hz[index]), float(magnitude[index])
+CHANGE_RESOLUTION_DB = 0.1
+"""A change of a peak's height is shown to 0.1 dB (about 1 %): finer is round-off of two solves."""
 
 
-def baseline_summary(rows: list[tuple[str, tuple[float, float], tuple[float, float]]]) -> dcc.Markdown:
-    """Peak height and frequency of each channel: current vs baseline, change in dB."""
+def _peak_cell(peak: tuple[float, float], unit: str) -> str:
+    freq_hz, height = peak
+    return f"{with_unit(height, unit)} @ {with_unit(freq_hz, 'Hz')}"
+
+
+def baseline_summary(rows: list[PeakChange]) -> html.Div:
+    """Peak height (with its unit) and frequency of each channel: current vs baseline, change
+    in dB; a line under the table says what LLTD means, if a row shows it."""
     cells = []
-    for label, (f_now, h_now), (f_base, h_base) in rows:
+    for row in rows:
+        (_f_now, h_now), (_f_base, h_base) = row.now, row.baseline
         change_db = 20 * math.log10(h_now / h_base) if h_now > 0 and h_base > 0 else float("nan")
-        cells.append(
-            [label, f"{h_base:.3g} @ {f_base:.2f} Hz", f"{h_now:.3g} @ {f_now:.2f} Hz", f"{change_db:+.1f} dB"]
-        )
-    return _table(["peak", "baseline", "current", "change"], cells, "summary-table")
+        change = format_number(change_db, 3, resolution=CHANGE_RESOLUTION_DB, signed=True)
+        cells.append([row.label, _peak_cell(row.baseline, row.unit), _peak_cell(row.now, row.unit), f"{change} dB"])
+    children = [_table(["peak", "baseline", "current", "change"], cells, "summary-table")]
+    if any(row.label.startswith("LLTD") for row in rows):
+        children.append(html.P(className="note", children=glossary.lltd("N per unit road input") + "."))
+    return html.Div(children)
+
+
+def conventional_equivalent(values: dict[str, float] | None) -> str:
+    """The conventional suspension equivalent to the design, in words: each parameter's label,
+    value and unit (`values` by field of `vm.ConventionalSuspension`; None: there is none)."""
+    if values is None:
+        return "The current modal design has no conventional equivalent (interconnection or coupling beyond it)."
+    specs = {spec.name: spec for spec in vm.parameter_specs(vm.ConventionalSuspension)}
+    parts = [f"{specs[name].label.lower()} {with_unit(value, specs[name].unit, 4)}" for name, value in values.items()]
+    return "Conventional equivalent: " + "; ".join(parts) + "."

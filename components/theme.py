@@ -9,7 +9,12 @@ from __future__ import annotations
 import plotly.graph_objects as go
 
 COLORS = ("#1f5fa8", "#d1495b", "#2e933c", "#e09f3e")
-BASELINE_COLOR = "#8a8f98"
+"""One per channel of a figure (or of a panel with a legend of its own); a design beside the
+current one draws each channel in the same colour, in its own line style."""
+LEGEND_KEY_COLOR = "#5d6675"
+"""Of a legend entry that stands for a line style (the baseline's dashes), not for a channel."""
+BASELINE_COLOR = "#3d4452"
+"""The baseline's marker where a design is one point (the trade-off plot)."""
 GRID_COLOR = "#e8ebef"
 AXIS_COLOR = "#b8bec8"
 

@@ -652,7 +652,7 @@ def test_readouts_compare_with_a_pinned_baseline():
 def test_readouts_of_a_coupled_design_say_it_has_no_conventional_equivalent():
     coupled = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=5e3))
     assert "no conventional equivalent" in readouts(coupled)["equivalent"]
-    assert readouts(SEDAN)["equivalent"].startswith("Conventional equivalent: wheel_rate_front ")
+    assert readouts(SEDAN)["equivalent"].startswith("Conventional equivalent: front wheel rate 22000 N/m; ")
 
 
 def test_readouts_wait_for_a_view_that_shows_something():

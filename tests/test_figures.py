@@ -20,7 +20,7 @@ from plotly.subplots import make_subplots
 import vehicle_model as vm
 from components.design import DEFAULT_DESIGN, Design, View
 from components.figures import (
-    BASELINE_COLOR,
+    BASELINE_DASH,
     FIGURE_GROUPS,
     HORIZONTAL_SPACING,
     OVERLAY_DASHES,
@@ -293,13 +293,16 @@ def test_baseline_traces_follow_dashed_muted_and_named(group):
     view = VIEWS["pitch-db-phase"]
     figure = figure_of(group, view, SKYHOOK, baseline=curves_of(SEDAN, view))
     n = len(expected_traces(group, view))
-    assert len(figure.data) == 2 * n
-    current, baseline = figure.data[:n], figure.data[n:]
+    assert len(figure.data) == 2 * n + 1  # and the baseline's legend entry
+    current, baseline, (key,) = figure.data[:n], figure.data[n : 2 * n], figure.data[2 * n :]
+    assert key.name == "baseline" and key.line.dash == BASELINE_DASH and key.showlegend
     for now, base, (output, input, quantity) in zip(current, baseline, expected_traces(group, view), strict=True):
         assert "(baseline)" not in now.name and now.line.dash is None
         assert base.name.endswith(" (baseline)")
         assert base.name.removesuffix(" (baseline)").replace(" ≡ 0", "") == now.name.replace(" ≡ 0", "")
-        assert base.line.dash == "dash" and base.line.color == BASELINE_COLOR
+        # Dashed, in the colour of its channel: which curve of the baseline is which reads at a glance.
+        assert base.line.dash == BASELINE_DASH and base.line.color == now.line.color
+        assert not base.showlegend and base.legendgroup == key.legendgroup
         assert base.line.width < now.line.width and base.opacity < now.opacity
         assert base.yaxis == now.yaxis and base.xaxis == now.xaxis
         if zero_by_symmetry(output, input):
@@ -318,8 +321,12 @@ def test_overlays_follow_the_baseline_each_with_its_own_dash():
         "driver seat (baseline)",
         "driver seat (sedan_skyhook)",
         "driver seat (sedan)",
+        "baseline",
+        "sedan_skyhook",
+        "sedan",
     ]
-    assert [t.line.dash for t in figure.data[2:]] == list(OVERLAY_DASHES[:2])
+    assert [t.line.dash for t in figure.data[2:4]] == list(OVERLAY_DASHES[:2])
+    assert [t.line.dash for t in figure.data[4:]] == [BASELINE_DASH, *OVERLAY_DASHES[:2]]  # their legend entries
     x, y = arrays(figure.data[2])
     np.testing.assert_allclose(y, library_values(SKYHOOK, "driver_accel", "heave", "magnitude", view, x), rtol=1e-10)
     assert arrays(figure.data[0])[0].size == 0  # the unstable current design draws nothing

@@ -8,6 +8,7 @@ import pytest
 from plotly.utils import PlotlyJSONEncoder
 
 from components import tables
+from components.comparison import PeakChange
 from components.design import DEFAULT_DESIGN
 from components.layout import serve_layout
 from components.results import full_car_results
@@ -22,7 +23,7 @@ def rows_of(markdown_text: str) -> list[list[str]]:
 
 def test_modes_table_has_a_row_per_mode_with_its_frequencies():
     results = full_car_results(DEFAULT_DESIGN, 0.1, 100.0)
-    table = tables.full_car_modes_table(results).children[0]
+    table = tables.full_car_modes_table(results).children[0].children[0]
     header, *rows = rows_of(table.children)
     assert header[:4] == ["mode", "damped [Hz]", "natural [Hz]", "ζ [-]"]
     assert len(rows) == len(results.modes) == 7
@@ -34,15 +35,15 @@ def test_modes_table_has_a_row_per_mode_with_its_frequencies():
 
 
 def test_first_column_left_the_rest_right():
-    table = tables.baseline_summary([("heave", (1.2, 2.0), (1.1, 1.0))])
+    table = tables.baseline_summary([PeakChange("heave", "m/m", (1.2, 2.0), (1.1, 1.0))]).children[0]
     alignment = table.children.splitlines()[1].strip("|").split("|")
     assert alignment == [":---", "---:", "---:", "---:"]
-    assert rows_of(table.children)[1] == ["heave", "1 @ 1.10 Hz", "2 @ 1.20 Hz", "+6.0 dB"]
+    assert rows_of(table.children)[1] == ["heave", "1 m/m @ 1.1 Hz", "2 m/m @ 1.2 Hz", "+6 dB"]
 
 
 def test_a_cell_that_would_break_the_table_is_refused():
     with pytest.raises(ValueError, match="cannot hold"):
-        tables.baseline_summary([("a | b", (1.0, 1.0), (1.0, 1.0))])
+        tables.baseline_summary([PeakChange("a | b", "m/m", (1.0, 1.0), (1.0, 1.0))])
 
 
 def test_the_first_page_shows_the_status_line_the_update_writes():

@@ -111,7 +111,7 @@ _PRESETS: tuple[FullCarPreset | QuarterCarPreset, ...] = (
     ),
     QuarterCarPreset(
         "quarter_car_25",
-        "The seed's quarter car (Fig. 1.6) at 25 % critical body damping: a sharp body resonance.",
+        "The thesis's quarter car (Fig. 1.6) at 25 % critical body damping: a sharp body resonance.",
         QuarterCar.with_damping_ratios(**SEEDS_QUARTER_CAR, damping_ratio=0.25),
     ),
     QuarterCarPreset(
