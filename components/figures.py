@@ -393,7 +393,7 @@ def bode_figure(
         # The bottom x axes make room for their tick labels and title (automargin), and the
         # legend, at the foot of the figure, for itself below them: they never overlap.
         "margin": {"l": 64, "r": 16, "t": 64, "b": 8},
-        "height": 330 + (170 if view.show_phase else 0) + LEGEND_NOTE_HEIGHT_PX * len(notes),
+        "height": 330 + (170 if view.show_phase else 0) + LEGEND_NOTE_HEIGHT_PX * len(note_lines(notes)),
         "legend": bottom_legend(notes),
         "hovermode": "closest",
         "uirevision": f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
@@ -401,12 +401,22 @@ def bode_figure(
     return go.Figure({"data": data, "layout": layout})
 
 
-def bottom_legend(notes: tuple[str, ...] = (), x: float = 0.0) -> dict:
-    """A horizontal legend at the foot of the figure (below the x axis titles, which the
-    figure's bottom x axes must reserve with `automargin`), its notes as its title."""
-    legend = {"orientation": "h", "xref": "paper", "x": x, "yref": "container", "y": 0, "yanchor": "bottom"}
+NOTE_LINE_CHARS = 80
+"""Characters per line of a legend's notes: about 450 px at their font, as narrow as a figure
+gets beside the controls (a legend's title does not wrap by itself)."""
+
+
+def note_lines(notes: tuple[str, ...]) -> list[str]:
+    """The notes of a legend, wrapped into lines that fit the narrowest figure."""
+    return [line for note in notes for line in textwrap.wrap(note, NOTE_LINE_CHARS, subsequent_indent="   ")]
+
+
+def bottom_legend(notes: tuple[str, ...] = (), x: float = 0.0, orientation: str = "h") -> dict:
+    """A legend at the foot of the figure (below the x axis titles, which the figure's bottom
+    x axes must reserve with `automargin`), its notes as its title."""
+    legend = {"orientation": orientation, "xref": "paper", "x": x, "yref": "container", "y": 0, "yanchor": "bottom"}
     if notes:
-        legend["title"] = {"text": "<br>".join(notes), "font": NOTE_FONT, "side": "top"}
+        legend["title"] = {"text": "<br>".join(note_lines(notes)), "font": NOTE_FONT, "side": "top"}
     return legend
 
 
@@ -416,8 +426,8 @@ def legend_key(design: str, line_style: dict, legend: str = "legend", axes: str 
     group `group`, by default the design's name)."""
     return {
         "type": "scatter",
-        "x": [],
-        "y": [],
+        "x": [None],  # one missing point: Plotly leaves a trace of no points out of the legend
+        "y": [None],
         "mode": "lines",
         "name": design,
         "legendgroup": group or design,

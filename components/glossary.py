@@ -8,16 +8,13 @@ from __future__ import annotations
 
 THESIS = "the thesis (K. M. Malek, MIT 1985)"
 
-LLTD_MEANING = (
-    "the thesis's (K. M. Malek, MIT 1985) lateral load transfer difference: the front axle's lateral tire "
-    "load transfer minus the rear's, (F2 − F1)/2 − (F3 − F4)/2"
-)
+LLTD_MEANING = "the front axle's lateral tire load transfer minus the rear's, (F2 − F1)/2 − (F3 − F4)/2"
 LLTD_NOT = "not the front axle's share of the total transfer in % that the handling literature calls LLTD"
 
 
 def lltd(unit: str) -> str:
     """What LLTD means, with the unit it is shown in ("N per unit road input", "N r.m.s.")."""
-    return f"LLTD, {LLTD_MEANING}, in {unit}; {LLTD_NOT}"
+    return f"LLTD, the lateral load transfer difference of {THESIS}: {LLTD_MEANING}, in {unit}; {LLTD_NOT}"
 
 
 LLTD_SHORT = "LLTD (the thesis's): front axle's lateral load transfer minus the rear's, N per unit input"

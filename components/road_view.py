@@ -172,7 +172,7 @@ def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.
         [
             *[w for w in warnings if w is not None],
             html.Table(className="scorecard", children=[html.Thead(heading), html.Tbody(rows)]),
-            html.P(className="note", children=f"Lateral load transfer difference: {LLTD_HELP}."),
+            html.P(className="note", children=f"{LLTD_HELP}."),
         ]
     )
 
@@ -225,12 +225,13 @@ def spectra_figure(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> 
         figure.update_yaxes(type="log", title_text=f"PSD [{unit}]", exponentformat="power", row=1, col=col)
         figure.update_xaxes(type="log", title_text="frequency [Hz]", automargin=True, row=1, col=col)
         domain = figure.layout[f"xaxis{'' if col == 1 else col}"].domain
-        legends[legend] = bottom_legend(x=domain[0])
+        # Under its own panel, one entry a line: a row of entries would run into the next panel's.
+        legends[legend] = bottom_legend(x=domain[0], orientation="v")
     road = current.road
     figure.update_layout(
         title={"text": f"Spectra on an ISO 8608 class {road.road_class} road at {road.speed_kmh:.0f} km/h", "x": 0.01},
         template=TEMPLATE,
-        height=360,
+        height=460,
         margin={"l": 64, "r": 16, "t": 64, "b": 8},
         uirevision="road-spectra",
         **legends,

@@ -415,7 +415,7 @@ def test_unstable_baseline_is_empty_while_the_current_design_is_drawn():
     view = View()
     figure = figure_of("body", view, SEDAN, baseline=curves_of(UNSTABLE, view))
     assert all(arrays(t)[1].size > 0 for t in figure.data[:3])
-    assert all(arrays(t)[1].size == 0 for t in figure.data[3:])
+    assert all(arrays(t)[1].size == 0 for t in figure.data[3:6])  # then the baseline's legend entry
     assert "unstable" not in figure.layout.title.text
 
 

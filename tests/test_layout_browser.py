@@ -133,7 +133,8 @@ for (const legend of legends) {
 for (const title of rects('.g-gtitle')) {  // the figure's title against the axis titles
     for (const axis of rects('.g-ytitle')) { if (overlap(title, axis)) clashes.push(['title', axis.text]); }
 }
-return {legends: legends.length, clashes: clashes};
+return {legends: legends.length, clashes: clashes,
+        entries: [...gd.querySelectorAll('.legendtext')].map(el => el.textContent)};
 """
 
 
@@ -143,15 +144,17 @@ def shown_figures(duo) -> list:
     )
 
 
-def assert_no_overlaps(duo, where: str) -> int:
+def assert_no_overlaps(duo, where: str, keys: tuple[str, ...] = ()) -> int:
     """No figure on view has a legend over an axis title or tick label, or an axis title over
-    its title; the number of figures checked."""
+    its title, and each legend has an entry for each of `keys` (the designs beside the current
+    one); the number of figures checked."""
     figures = shown_figures(duo)
     for gd in figures:
         found = duo.driver.execute_script(OVERLAP_SCRIPT, gd)
         title = duo.driver.execute_script("return arguments[0]._fullLayout.title.text", gd)
         assert found["legends"] >= 1, f"{where}: {title} has no legend"
         assert found["clashes"] == [], f"{where}: {title}: {found['clashes']}"
+        assert set(keys) <= set(found["entries"]), f"{where}: {title}: legend {found['entries']}"
     return len(figures)
 
 
@@ -187,7 +190,7 @@ def test_legends_never_cover_an_axis_title(window):
     for value, _label, _groups in PLOT_TABS:
         duo.driver.find_element(By.ID, ids.plot_tab(value)).click()
         until(lambda: figures_drawn(duo), TIMEOUT, msg=f"plot tab {value} was not drawn")
-        checked += assert_no_overlaps(duo, f"full car, {value}")
+        checked += assert_no_overlaps(duo, f"full car, {value}", ("baseline", *overlays))
     open_tab(duo, "Quarter car")
     for box in duo.driver.find_elements(By.CSS_SELECTOR, f"#{ids.QUARTER_OVERLAYS} input"):
         box.click()

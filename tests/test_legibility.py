@@ -217,7 +217,7 @@ def assert_colours_tell_channels_apart(figure: go.Figure) -> None:
     """In each panel: one colour per channel, never shared with another channel or with a
     legend entry that stands for a line style; and no two curves with the same colour and dash."""
     for axes, traces in panels_of(figure).items():
-        drawn = [t for t in traces if len(t.x) or t.hoverinfo != "skip"]
+        drawn = [t for t in traces if t.hoverinfo != "skip"]  # not the legend entries of line styles
         keys = [t for t in traces if t not in drawn]
         colours: dict[str, set[str]] = {}
         for trace in drawn:
