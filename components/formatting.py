@@ -30,9 +30,12 @@ def format_number(value: float, digits: int = 3, *, resolution: float = 0.0, sig
         return "–"
     if math.isinf(value):
         return ("-" if value < 0 else "+" if signed else "") + "∞"
-    if resolution:
-        value = round(value / resolution) * resolution
-    rounded = float(f"{value:.{digits - 1}e}")
+    # Round once, to whichever is coarser: the last significant digit or the resolution.
+    if value == 0:
+        return "0"
+    last_digit = 10.0 ** (math.floor(math.log10(abs(value))) - digits + 1)
+    coarse = resolution > last_digit
+    rounded = round(value / resolution) * resolution if coarse else float(f"{value:.{digits - 1}e}")
     if rounded == 0:
         return "0"
     sign = "-" if rounded < 0 else "+" if signed else ""

@@ -109,6 +109,14 @@ def test_a_shown_number_reads_back_within_half_its_last_digit(value, digits):
     assert float(shown) == pytest.approx(value, rel=0.5 * 10.0 ** (1 - digits) * (1 + 1e-9))
 
 
+@given(st.floats(min_value=1e-3, max_value=1e3), st.sampled_from([1e-4, 1e-3, 1e-2]))
+def test_a_fine_resolution_does_not_round_twice(value, resolution):
+    """Where the resolution is finer than the last significant digit, the number is what %g
+    writes (rounding first to the resolution, then to the digits, could move the last digit)."""
+    if resolution <= 10.0 ** (math.floor(math.log10(value)) - 2):
+        assert float(format_number(value, 3, resolution=resolution)) == float(f"{value:.3g}")
+
+
 def test_a_column_of_fixed_decimals_never_shows_minus_zero():
     assert format_fixed(-0.0001, 3) == "0.000"
     assert format_fixed(11.0519, 3) == "11.052"
