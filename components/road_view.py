@@ -126,7 +126,7 @@ def validity_warning(metrics: vm.RideMetrics, whose: str = "the current design")
     return html.P(
         className="status warn road-validity",
         children=(
-            f"Not physical for {whose}: tire {names} would be without load up to "
+            f"Not physical for {whose}: {'tire' if len(corners) == 1 else 'tires'} {names} would be without load up to "
             f"{format_number(100 * worst, 3, resolution=CONTACT_LOSS_DISPLAY[2])} % of the time (more than {limit} %). "
             "The linear model assumes every tire stays on the road, so on this road its tire loads, "
             "suspension travel and comfort are not what the car would do."

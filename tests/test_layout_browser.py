@@ -208,3 +208,32 @@ def test_legends_never_cover_an_axis_title(window):
     checked += assert_no_overlaps(duo, "road")
     assert checked >= 2 + 3, "not every figure was checked"
     assert duo.get_logs() == [], "browser console errors"
+
+
+def validity_warning(duo) -> str:
+    return duo.driver.execute_script(
+        "const el = document.querySelector('#road-scorecard .road-validity'); return el ? el.textContent : '';"
+    )
+
+
+@pytest.mark.parametrize("window", ["1280x720"], indirect=True)
+def test_the_road_tab_says_beside_the_numbers_when_they_are_not_physical(window):
+    """On class C at 90 km/h the sedan's tires stay loaded (no warning); on class E every tire
+    would be without load for more than 0.1 % of the time, and the scorecard says so above its
+    numbers, and marks them; back on class C the warning goes."""
+    duo = window
+    open_tab(duo, "Road & comfort")
+    until(lambda: duo.driver.execute_script("return !!document.querySelector('#road-scorecard table')"), TIMEOUT)
+    assert validity_warning(duo) == ""
+    duo.select_dcc_dropdown(f"#{ids.ROAD_CLASS}", value="class E")
+    until(lambda: "Not physical" in validity_warning(duo), TIMEOUT, msg="no warning on a class E road")
+    warning = validity_warning(duo)
+    assert "tires LF, RF, RR, LR would be without load" in warning and "more than 0.1 %" in warning
+    flagged = duo.driver.execute_script(
+        "return [...document.querySelectorAll('#road-scorecard td.not-physical')]"
+        ".map(td => td.parentElement.cells[0].textContent);"
+    )
+    assert flagged == [f"Time without load {corner}" for corner in ("LF", "RF", "RR", "LR")]
+    duo.select_dcc_dropdown(f"#{ids.ROAD_CLASS}", value="class C")
+    until(lambda: validity_warning(duo) == "", TIMEOUT, msg="the warning stayed on a class C road")
+    assert duo.get_logs() == [], "browser console errors"

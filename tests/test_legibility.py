@@ -383,7 +383,7 @@ def test_the_road_view_warns_where_a_tire_would_leave_the_road(road_class, speed
         return
     (warning,) = warnings
     assert "Not physical" in warning and "0.1 %" in warning and "stays on the road" in warning
-    assert f"tire {', '.join(unloaded)} would be" in warning
+    assert f"tires {', '.join(unloaded)} would be" in warning
     worst = format_number(100 * max(shares), 3, resolution=1e-3)
     assert f"up to {worst} % of the time" in warning
     table = card.children[len(warnings)]
