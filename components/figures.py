@@ -24,8 +24,9 @@ from .results import CACHE_SIZE, DesignResults
 from .theme import COLORS, LEGEND_KEY_COLOR, TEMPLATE
 
 BASELINE_DASH = "dash"
-OVERLAY_DASHES = ("dot", "dashdot", "longdash", "longdashdot")
-"""Line styles of the designs drawn beside the current one (solid), each in the channel's colour."""
+OVERLAY_DASHES = ("dot", "dashdot", "longdashdot", "6px,3px,2px,3px,2px,3px")
+"""Line styles of the designs drawn beside the current one (solid), each in the channel's colour;
+none a long dash alone, which a legend's short sample of the line shows as solid."""
 MODE_LABELS = {"heave": "heave", "pitch": "pitch", "roll": "roll", "warp": "warp"}
 
 

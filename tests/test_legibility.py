@@ -29,9 +29,10 @@ from components import callbacks as cb
 from components import road_view
 from components.comparison import PeakChange, peak_changes
 from components.design import DEFAULT_DESIGN, Design, View
-from components.figures import FIGURE_GROUPS
+from components.figures import BASELINE_DASH, FIGURE_GROUPS, OVERLAY_DASHES
 from components.formatting import format_fixed, format_number
 from components.layout import (
+    FULL_CAR_PRESETS,
     QUARTER_CAR_PRESETS,
     full_car_figures,
     quarter_car_figure,
@@ -281,8 +282,14 @@ def test_road_spectra_baseline_is_dashed_in_its_channels_colour(road_figures):
     assert legends == {"legend", "legend2", "legend3"}
 
 
-def test_palette_colours_are_distinct():
+def test_palette_colours_and_line_styles_are_distinct():
+    """Colours tell channels apart, line styles designs: the current design solid, the
+    baseline and each overlay (as many as there are presets) a style of its own, none a long
+    dash alone (which a legend's 40 px sample shows as a solid line)."""
     assert len(set(COLORS)) == len(COLORS)
+    styles = (BASELINE_DASH, *OVERLAY_DASHES)
+    assert len(set(styles)) == len(styles) and len(OVERLAY_DASHES) >= len(FULL_CAR_PRESETS)
+    assert not {"solid", "longdash", None} & set(styles)
 
 
 # --- the page's terms explained --------------------------------------------------------------
