@@ -33,7 +33,7 @@ def format_shape(value: complex) -> str:
         return "0"
     if abs(value.imag) <= 0.05 * magnitude:
         return f"{value.real:+.3f}"
-    return f"{magnitude:.3f}∠{math.degrees(cmath.phase(value)):+.0f}°"
+    return f"{magnitude:.3f}∠{format_number(math.degrees(cmath.phase(value)), 3, resolution=1)}°"
 
 
 def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.Markdown:
