@@ -387,7 +387,7 @@ def bode_figure(
     others = [curves for *_rest, curves, _style, is_current in sets if not is_current]
     for axis, axis_range in y_ranges(spec, view, current, others).items():
         layout[axis]["range"] = axis_range
-    notes = legend_notes(spec, [trace["name"] for trace in data])
+    notes = legend_notes(spec, [trace["name"] for trace in data if trace["showlegend"]])  # the names it shows
     layout |= {
         "title": {"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
         "template": TEMPLATE,
@@ -422,7 +422,7 @@ def bottom_legend(notes: tuple[str, ...] = (), x: float = 0.0, orientation: str 
 
 
 def legend_key(design: str, line_style: dict, legend: str = "legend", axes: str = "", group: str | None = None) -> dict:
-    """A legend entry alone (no data) on the subplot of `axes` ("", "2", ...): a design beside
+    """A legend entry alone (no curve) on the subplot of `axes` ("", "2", ...): a design beside
     the current one, in its line style; clicking it shows or hides all its curves (legend
     group `group`, by default the design's name)."""
     return {
