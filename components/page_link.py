@@ -55,6 +55,7 @@ class RoadSettings:
     sweep: str = DEFAULT_ROAD["sweep"]
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "speed_kmh", float(self.speed_kmh))  # 72 from a slider, 72.0 from a link
         _choice("road", self.road_class, vm.ROAD_CLASSES)
         _choice("coherence", self.coherence, vm.COHERENCE_MODELS)
         _choice("sweep", self.sweep, RATE_FIELDS)
