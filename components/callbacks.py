@@ -606,7 +606,7 @@ def _quarter_car(values, control_ids) -> vm.QuarterCar:
     return vm.QuarterCar(**payload.named_values(ids.QUARTER, control_ids, values, QUARTER_FIELDS))
 
 
-def _quarter_baseline(data) -> vm.QuarterCar | None:
+def stored_quarter_baseline(data) -> vm.QuarterCar | None:
     """The pinned quarter car the store holds, or None."""
     if data is None:
         return None
@@ -619,14 +619,14 @@ def _quarter_baseline(data) -> vm.QuarterCar | None:
         raise payload.BadRequestPayload(f"quarter-baseline-store does not hold a quarter car: {error}") from None
 
 
-def _quarter_overlays(names) -> tuple[str, ...]:
+def chosen_quarter_overlays(names) -> tuple[str, ...]:
     return payload.choices("quarter-overlays", names, QUARTER_CAR_PRESETS)
 
 
 def _quarter_state(values, control_ids, baseline_data, overlays, scale, phase, freq_range) -> QuarterCarReport:
     """The quarter-car tab as it stands (`QUARTER_STATES`), for a download; `ValueError` for a
     box out of range or a band that shows nothing."""
-    baseline, overlays = _quarter_baseline(baseline_data), _quarter_overlays(overlays)
+    baseline, overlays = stored_quarter_baseline(baseline_data), chosen_quarter_overlays(overlays)
     return QuarterCarReport(
         _quarter_car(values, control_ids), quarter_view(scale, phase, freq_range), baseline, overlays
     )
@@ -761,7 +761,7 @@ clientside_callback(
 )
 def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range, control_ids):
     """The quarter car's figure in the tab's own view, with its own baseline, and its modes."""
-    overlays, baseline = _quarter_overlays(overlays), _quarter_baseline(baseline_data)
+    overlays, baseline = chosen_quarter_overlays(overlays), stored_quarter_baseline(baseline_data)
     try:
         car, view = _quarter_car(values, control_ids), quarter_view(scale, phase, freq_range)
     except ValueError:

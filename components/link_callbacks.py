@@ -15,10 +15,18 @@ from dash.exceptions import PreventUpdate
 import vehicle_model as vm
 
 from . import ids, payload
-from .callbacks import VIEW_INPUTS, pending_design, view_from_controls
+from .callbacks import (
+    VIEW_INPUTS,
+    chosen_quarter_overlays,
+    pending_design,
+    quarter_view,
+    stored_quarter_baseline,
+    view_from_controls,
+    view_to_controls,
+)
 from .controls import slider_bounds
 from .design import DesignFormatError
-from .layout import FULL_CAR_PRESETS, QUARTER_SPECS
+from .layout import FULL_CAR_PRESETS, QUARTER_CAR_PRESETS, QUARTER_SPECS
 from .page_link import QUARTER_FIELDS, PageState, RoadSettings, page_from_query, page_to_query
 from .road_view import ROAD_SPEED_SPEC
 
@@ -36,6 +44,11 @@ PAGE_CONTROLS = {
     "speed_kmh": (ids.ROAD_SPEED, "value"),
     "coherence": (ids.ROAD_COHERENCE, "value"),
     "sweep": (ids.TRADEOFF_PARAMETER, "value"),
+    "quarter_baseline": (ids.QUARTER_BASELINE, "data"),
+    "quarter_overlays": (ids.QUARTER_OVERLAYS, "value"),
+    "quarter_scale": (ids.QUARTER_SCALE, "value"),
+    "quarter_phase": (ids.QUARTER_SHOW_PHASE, "value"),
+    "quarter_freq_range": (ids.QUARTER_FREQ_RANGE, "value"),
 }
 """What the link restores beside the design and view, and where each lives on the page."""
 
@@ -77,7 +90,7 @@ def apply_link(search, already_applied, quarter_ids):
     if not search or search == "?":
         return {**nothing, "applied": True, "message": no_update, "message_class": no_update}
     try:
-        page, missing = page_from_query(search, tuple(FULL_CAR_PRESETS))
+        page, missing = page_from_query(search, tuple(FULL_CAR_PRESETS), tuple(QUARTER_CAR_PRESETS))
     except DesignFormatError as error:
         return {
             **nothing,
@@ -89,6 +102,7 @@ def apply_link(search, already_applied, quarter_ids):
     if missing:
         message += f" The link does not give {_listed(missing)}: they are the default design's."
     speed_min, speed_max = slider_bounds(ROAD_SPEED_SPEC, page.road.speed_kmh)
+    quarter_view_controls = view_to_controls(page.quarter_view)[1:4]  # scale, phase, band: as the full car's
     quarter = dataclasses.asdict(page.quarter_car)
     specs = {spec.name: spec for spec in QUARTER_SPECS}
     quarter_bounds = {name: slider_bounds(specs[name], quarter[name]) for name in names}
@@ -105,6 +119,9 @@ def apply_link(search, already_applied, quarter_ids):
         "speed_kmh": page.road.speed_kmh,
         "coherence": page.road.coherence,
         "sweep": page.road.sweep,
+        "quarter_baseline": dataclasses.asdict(page.quarter_baseline) if page.quarter_baseline else None,
+        "quarter_overlays": list(page.quarter_overlays),
+        **dict(zip(("quarter_scale", "quarter_phase", "quarter_freq_range"), quarter_view_controls, strict=True)),
         "speed_min": speed_min,
         "speed_max": speed_max,
         "quarter": [quarter[name] for name in names],
@@ -154,6 +171,11 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
                 controls["sweep"],
             ),
             quarter_car=vm.QuarterCar(**quarter),
+            quarter_view=quarter_view(
+                controls["quarter_scale"], controls["quarter_phase"], controls["quarter_freq_range"]
+            ),
+            quarter_baseline=stored_quarter_baseline(controls["quarter_baseline"]),
+            quarter_overlays=chosen_quarter_overlays(controls["quarter_overlays"]),
         )
     except (ValueError, TypeError):  # a view that shows nothing, a quarter car the model refuses
         raise PreventUpdate from None

@@ -9,6 +9,9 @@ The design and the plots' view are read and written by `design.design_to_query` 
     road, speed, coherence, sweep
                         the road tab's class, speed [km/h], left/right coherence and swept rate
     q.NAME              the quarter car's parameters
+    qscale, qphase, qfmin, qfmax, qoverlays, qbaseline=1, qb.NAME
+                        the quarter-car tab's own view, overlays and pinned baseline (its
+                        parameters that differ from the quarter car's)
 
 Each is optional when read, so that a link made before it existed still opens; a link that
 leaves out a field of the design opens with that field at the default design's value and
@@ -42,7 +45,9 @@ from .road_view import DEFAULT_ROAD, make_road
 TABS = tuple(value for value, _label in VIEW_TABS)
 PLOT_TAB_NAMES = tuple(value for value, _label, _groups in PLOT_TABS)
 QUARTER_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.QuarterCar))
-BASELINE_PREFIX, QUARTER_PREFIX = "b.", "q."
+BASELINE_PREFIX, QUARTER_PREFIX, QUARTER_BASELINE_PREFIX = "b.", "q.", "qb."
+QUARTER_VIEW_KEYS = {"qscale": "scale", "qphase": "phase", "qfmin": "fmin", "qfmax": "fmax"}
+"""The quarter-car tab's view, by the full car's view keys (`design.VIEW_KEYS`) it reads as."""
 
 
 @dataclass(frozen=True)
@@ -77,6 +82,10 @@ class PageState:
     plot_tab: str = PLOT_TAB_NAMES[0]
     road: RoadSettings = field(default_factory=RoadSettings)
     quarter_car: vm.QuarterCar = DEFAULT_QUARTER_CAR
+    quarter_view: View = field(default_factory=View)
+    """The quarter-car tab's scale, phase and band (it has one input, and no tire-load unit)."""
+    quarter_baseline: vm.QuarterCar | None = None
+    quarter_overlays: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         _choice("tab", self.tab, TABS)
@@ -96,6 +105,14 @@ def page_to_query(page: PageState) -> str:
     pairs += [("road", road.road_class), ("speed", repr(road.speed_kmh)), ("coherence", road.coherence)]
     pairs.append(("sweep", road.sweep))
     pairs += [(QUARTER_PREFIX + name, repr(value)) for name, value in dataclasses.asdict(page.quarter_car).items()]
+    view = dict(urllib.parse.parse_qsl(design_to_query(page.design, page.quarter_view).lstrip("?")))
+    pairs += [(key, view[name]) for key, name in QUARTER_VIEW_KEYS.items()]
+    if page.quarter_overlays:
+        pairs.append(("qoverlays", ",".join(page.quarter_overlays)))
+    if page.quarter_baseline is not None:
+        pairs.append(("qbaseline", "1"))
+        baseline, car = dataclasses.asdict(page.quarter_baseline), dataclasses.asdict(page.quarter_car)
+        pairs += [(QUARTER_BASELINE_PREFIX + k, repr(v)) for k, v in baseline.items() if v != car[k]]
     return "?" + urllib.parse.urlencode(pairs)
 
 
@@ -105,17 +122,22 @@ def _differences(design: Design, reference: Design) -> list[tuple[str, float]]:
     return [(name, value) for name, value in values.items() if value != others[name]]
 
 
-def page_from_query(search: str, overlay_names: tuple[str, ...]) -> tuple[PageState, list[str]]:
+def page_from_query(
+    search: str, overlay_names: tuple[str, ...], quarter_overlay_names: tuple[str, ...]
+) -> tuple[PageState, list[str]]:
     """The page a link restores, and the design fields the link leaves out (they keep the
-    default design's values). `overlay_names` are the presets an overlay may name."""
+    default design's values). `overlay_names` are the presets an overlay may name, and
+    `quarter_overlay_names` those of the quarter-car tab."""
     query = urllib.parse.parse_qs(search.lstrip("?"), keep_blank_values=True)
     repeated = sorted(key for key, values in query.items() if len(values) > 1)
     if repeated:
         raise DesignFormatError(f"the link names {', '.join(repeated[:6])} more than once")
     flat = {key: values[0] for key, values in query.items()}
-    baseline_values = {k[len(BASELINE_PREFIX) :]: flat.pop(k) for k in list(flat) if k.startswith(BASELINE_PREFIX)}
-    quarter_values = {k[len(QUARTER_PREFIX) :]: flat.pop(k) for k in list(flat) if k.startswith(QUARTER_PREFIX)}
+    baseline_values = _prefixed(flat, BASELINE_PREFIX)
+    quarter_baseline_values = _prefixed(flat, QUARTER_BASELINE_PREFIX)
+    quarter_values = _prefixed(flat, QUARTER_PREFIX)
     page_keys = ("tab", "plots", "overlays", "baseline", "road", "speed", "coherence", "sweep")
+    page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS)
     page = {key: flat.pop(key) for key in page_keys if key in flat}
     design, view = design_from_query("?" + urllib.parse.urlencode(flat))
     given = set(flat) - set(VIEW_KEYS) - {"v"}
@@ -142,14 +164,54 @@ def page_from_query(search: str, overlay_names: tuple[str, ...]) -> tuple[PageSt
     unknown = sorted(set(quarter_values) - set(QUARTER_FIELDS))
     if unknown:
         raise DesignFormatError(f"unknown quarter-car parameter(s) q.{', q.'.join(unknown[:6])}")
-    quarter = dataclasses.asdict(DEFAULT_QUARTER_CAR)
-    quarter.update({name: parse_link_number(QUARTER_PREFIX + name, raw) for name, raw in quarter_values.items()})
-    try:
-        quarter_car = vm.QuarterCar(**quarter)
-    except ValueError as error:
-        raise DesignFormatError(f"the link's quarter car: {error}") from None
-    state = PageState(design, view, baseline, overlays, tab, plot_tab, road, quarter_car)
+    quarter_car = _changed_quarter_car("quarter car", DEFAULT_QUARTER_CAR, QUARTER_PREFIX, quarter_values)
+    _, quarter_view = design_from_query(
+        "?" + urllib.parse.urlencode({name: page[key] for key, name in QUARTER_VIEW_KEYS.items() if key in page})
+    )
+    quarter_overlays = tuple(name for name in page.get("qoverlays", "").split(",") if name)
+    for name in quarter_overlays:
+        _choice("qoverlays", name, quarter_overlay_names)
+    quarter_baseline = None
+    if page.get("qbaseline") not in (None, "1"):
+        shown = brief(page["qbaseline"])
+        raise DesignFormatError(f"link parameter 'qbaseline' must be 1 (a quarter car is pinned), got {shown}")
+    if page.get("qbaseline") == "1":
+        quarter_baseline = _changed_quarter_car(
+            "quarter-car baseline", quarter_car, QUARTER_BASELINE_PREFIX, quarter_baseline_values
+        )
+    elif quarter_baseline_values:
+        raise DesignFormatError("the link gives quarter-car baseline values (qb.…) but no 'qbaseline=1'")
+    state = PageState(
+        design,
+        view,
+        baseline,
+        overlays,
+        tab,
+        plot_tab,
+        road,
+        quarter_car,
+        quarter_view,
+        quarter_baseline,
+        quarter_overlays,
+    )
     return state, missing
+
+
+def _prefixed(flat: dict[str, str], prefix: str) -> dict[str, str]:
+    """The link's parameters PREFIX.NAME, taken out of `flat`, by NAME."""
+    return {key[len(prefix) :]: flat.pop(key) for key in list(flat) if key.startswith(prefix)}
+
+
+def _changed_quarter_car(what: str, car: vm.QuarterCar, prefix: str, raw: dict[str, str]) -> vm.QuarterCar:
+    unknown = sorted(set(raw) - set(QUARTER_FIELDS))
+    if unknown:
+        raise DesignFormatError(f"unknown {what} parameter(s) {prefix}{(', ' + prefix).join(unknown[:6])}")
+    values = dataclasses.asdict(car)
+    values.update({name: parse_link_number(prefix + name, text) for name, text in raw.items()})
+    try:
+        return vm.QuarterCar(**values)
+    except ValueError as error:
+        raise DesignFormatError(f"the link's {what}: {error}") from None
 
 
 def _choice(key: str, value: str, allowed: tuple[str, ...]) -> str:

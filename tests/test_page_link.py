@@ -13,12 +13,14 @@ from test_callbacks import SEDAN, SKYHOOK, load, shuffled_ids, split_load, view_
 import vehicle_model as vm
 from components import ids
 from components import link_callbacks as lc
+from components.callbacks import view_to_controls
 from components.design import Design, DesignFormatError, View, design_from_dict, design_to_query
-from components.layout import DEFAULT_QUARTER_CAR, FULL_CAR_PRESETS
+from components.layout import DEFAULT_QUARTER_CAR, FULL_CAR_PRESETS, QUARTER_CAR_PRESETS
 from components.page_link import PageState, RoadSettings, page_from_query, page_to_query
 
 QUARTER_IDS = shuffled_ids(ids.QUARTER, vm.QuarterCar)
 OVERLAY_NAMES = tuple(FULL_CAR_PRESETS)
+QUARTER_OVERLAY_NAMES = tuple(QUARTER_CAR_PRESETS)
 EVERYTHING = PageState(
     design=SKYHOOK,
     view=View("roll", "db", True, 0.2, 50.0, "fraction"),
@@ -28,12 +30,15 @@ EVERYTHING = PageState(
     plot_tab="tires",
     road=RoadSettings("E", 57.5, "independent", "roll_absolute_damping"),
     quarter_car=dataclasses.replace(DEFAULT_QUARTER_CAR, absolute_damping=2345.6, tire_rate=2.5e6),
+    quarter_view=View("heave", "db", True, 10**-0.5, 10**1.5),
+    quarter_baseline=dataclasses.replace(DEFAULT_QUARTER_CAR, damping=1234.5),
+    quarter_overlays=tuple(QUARTER_CAR_PRESETS)[:2],
 )
 """A page with every part of the link away from its default."""
 
 
 def test_the_link_restores_everything_on_the_page():
-    state, missing = page_from_query(page_to_query(EVERYTHING), OVERLAY_NAMES)
+    state, missing = page_from_query(page_to_query(EVERYTHING), OVERLAY_NAMES, QUARTER_OVERLAY_NAMES)
     assert state == EVERYTHING and missing == []
 
 
@@ -42,17 +47,17 @@ def test_a_baseline_is_carried_by_its_differences_from_the_design():
     assert query["baseline"] == "1" and query["b.heave_damping"] == "1234.5"
     assert [key for key in query if key.startswith("b.")] == ["b.heave_damping"]
     same = dataclasses.replace(EVERYTHING, baseline=EVERYTHING.design)
-    assert page_from_query(page_to_query(same), OVERLAY_NAMES)[0].baseline == EVERYTHING.design
+    assert page_from_query(page_to_query(same), OVERLAY_NAMES, QUARTER_OVERLAY_NAMES)[0].baseline == EVERYTHING.design
 
 
 def test_a_link_of_the_design_and_view_alone_still_opens():
     """Links written before the page link carried more: the rest is the page's default."""
-    state, missing = page_from_query(design_to_query(SKYHOOK, View("pitch")), OVERLAY_NAMES)
+    state, missing = page_from_query(design_to_query(SKYHOOK, View("pitch")), OVERLAY_NAMES, QUARTER_OVERLAY_NAMES)
     assert state == PageState(design=SKYHOOK, view=View("pitch")) and missing == []
 
 
 def test_a_link_that_leaves_design_fields_out_names_them():
-    state, missing = page_from_query("?heave_stiffness=50000&tab=quarter", OVERLAY_NAMES)
+    state, missing = page_from_query("?heave_stiffness=50000&tab=quarter", OVERLAY_NAMES, QUARTER_OVERLAY_NAMES)
     assert state.design.rates.heave_stiffness == 50000.0 and state.tab == "quarter"
     assert "sprung_mass" in missing and "heave_stiffness" not in missing
     assert len(missing) == len(dataclasses.fields(vm.Vehicle)) + len(dataclasses.fields(vm.ModalRates)) - 1
@@ -76,11 +81,17 @@ def test_a_link_that_leaves_design_fields_out_names_them():
         ("?q.damping=-3", ["quarter car", "damping"]),
         ("?q.colour=red", ["q.colour"]),
         ("?tab=road&tab=full", ["tab", "more than once"]),
+        ("?qscale=loud", ["scale", "'loud'"]),
+        ("?qfmin=0.001", ["frequency range"]),
+        ("?qoverlays=bicycle", ["'qoverlays'", "'bicycle'"]),
+        ("?qbaseline=2", ["'qbaseline'"]),
+        ("?qb.damping=100", ["qb.", "qbaseline=1"]),
+        ("?qbaseline=1&qb.mass=3", ["qb.mass"]),
     ],
 )
 def test_a_bad_link_names_the_parameter_that_is_wrong(search, names):
     with pytest.raises(DesignFormatError) as error:
-        page_from_query(search, OVERLAY_NAMES)
+        page_from_query(search, OVERLAY_NAMES, QUARTER_OVERLAY_NAMES)
     for name in names:
         assert name in str(error.value)
 
@@ -94,7 +105,13 @@ def apply(search: str | None, applied=False) -> dict:
 
 def controls_of(page: PageState) -> dict:
     road = page.road
+    scale, phase, band = view_to_controls(page.quarter_view)[1:4]
     return {
+        "quarter_baseline": dataclasses.asdict(page.quarter_baseline) if page.quarter_baseline else None,
+        "quarter_overlays": list(page.quarter_overlays),
+        "quarter_scale": scale,
+        "quarter_phase": phase,
+        "quarter_freq_range": band,
         "baseline": page.baseline.to_dict() if page.baseline else None,
         "overlays": list(page.overlays),
         "tab": page.tab,
@@ -175,7 +192,7 @@ def test_write_link_waits_until_the_link_was_read():
 def test_write_link_prefixes_the_address_and_parses_back():
     search, link = write(EVERYTHING, href="http://127.0.0.1:8050/?old=1")
     assert link == "http://127.0.0.1:8050/" + search
-    assert page_from_query(search, OVERLAY_NAMES)[0].design == EVERYTHING.design
+    assert page_from_query(search, OVERLAY_NAMES, QUARTER_OVERLAY_NAMES)[0].design == EVERYTHING.design
 
 
 def test_the_link_survives_the_round_trip_through_the_controls():

@@ -38,6 +38,9 @@ PAGE = PageState(
     plot_tab="suspension",
     road=RoadSettings("D", 72.0, "independent", "roll_absolute_damping"),
     quarter_car=dataclasses.replace(DEFAULT_QUARTER_CAR, absolute_damping=2500.0),
+    quarter_view=View(scale="db"),
+    quarter_baseline=DEFAULT_QUARTER_CAR,
+    quarter_overlays=("quarter_car_50",),
 )
 
 
@@ -93,6 +96,20 @@ def test_a_link_opened_in_a_fresh_page_restores_everything(dash_duo):
     # The quarter car's design.
     dash_duo.driver.find_element(By.XPATH, "//*[contains(@class, 'tab') and normalize-space()='Quarter car']").click()
     assert slider_value(dash_duo, ids.control(ids.QUARTER, "absolute_damping")) == 2500.0
+    assert checked_radio(dash_duo, ids.QUARTER_SCALE) == "db"
+    quarter_names = (
+        "const gd = document.getElementById(arguments[0]).querySelector('.js-plotly-plot');"
+        "return gd && gd.data ? gd.data.map(t => t.name) : [];"
+    )
+    wait_until(
+        lambda: (
+            any("baseline" in (n or "") for n in dash_duo.driver.execute_script(quarter_names, ids.QUARTER_FIGURE))
+            and any(
+                "quarter_car_50" in (n or "") for n in dash_duo.driver.execute_script(quarter_names, ids.QUARTER_FIGURE)
+            )
+        ),
+        "the quarter car's baseline and overlay were not restored",
+    )
     # The page's own link is the one it was opened with, but for the tabs now open (checking
     # the body curves opened the body plots).
     now = page_to_query(dataclasses.replace(PAGE, tab="quarter", plot_tab="body"))
