@@ -144,43 +144,26 @@ def page_from_query(
     missing = [name for name in (*VEHICLE_FIELDS, *RATE_FIELDS) if name not in given] if given else []
 
     tab, plot_tab = page.get("tab", TABS[0]), page.get("plots", PLOT_TAB_NAMES[0])
-    overlays = tuple(name for name in page.get("overlays", "").split(",") if name)
-    for name in overlays:
-        _choice("overlays", name, overlay_names)
+    overlays = _names(page, "overlays", overlay_names)
     baseline = None
-    if page.get("baseline") not in (None, "1"):
-        shown = brief(page["baseline"])
-        raise DesignFormatError(f"link parameter 'baseline' must be 1 (a baseline is pinned), got {shown}")
-    if page.get("baseline") == "1":
+    if _pinned(page, "baseline", BASELINE_PREFIX, baseline_values):
         baseline = _changed_design("baseline", design, baseline_values)
-    elif baseline_values:
-        raise DesignFormatError("the link gives baseline values (b.…) but no 'baseline=1'")
     road = RoadSettings(
         road_class=page.get("road", DEFAULT_ROAD["road_class"]),
         speed_kmh=parse_link_number("speed", page["speed"]) if "speed" in page else DEFAULT_ROAD["speed_kmh"],
         coherence=page.get("coherence", DEFAULT_ROAD["coherence"]),
         sweep=page.get("sweep", DEFAULT_ROAD["sweep"]),
     )
-    unknown = sorted(set(quarter_values) - set(QUARTER_FIELDS))
-    if unknown:
-        raise DesignFormatError(f"unknown quarter-car parameter(s) q.{', q.'.join(unknown[:6])}")
     quarter_car = _changed_quarter_car("quarter car", DEFAULT_QUARTER_CAR, QUARTER_PREFIX, quarter_values)
     _, quarter_view = design_from_query(
         "?" + urllib.parse.urlencode({name: page[key] for key, name in QUARTER_VIEW_KEYS.items() if key in page})
     )
-    quarter_overlays = tuple(name for name in page.get("qoverlays", "").split(",") if name)
-    for name in quarter_overlays:
-        _choice("qoverlays", name, quarter_overlay_names)
+    quarter_overlays = _names(page, "qoverlays", quarter_overlay_names)
     quarter_baseline = None
-    if page.get("qbaseline") not in (None, "1"):
-        shown = brief(page["qbaseline"])
-        raise DesignFormatError(f"link parameter 'qbaseline' must be 1 (a quarter car is pinned), got {shown}")
-    if page.get("qbaseline") == "1":
+    if _pinned(page, "qbaseline", QUARTER_BASELINE_PREFIX, quarter_baseline_values):
         quarter_baseline = _changed_quarter_car(
             "quarter-car baseline", quarter_car, QUARTER_BASELINE_PREFIX, quarter_baseline_values
         )
-    elif quarter_baseline_values:
-        raise DesignFormatError("the link gives quarter-car baseline values (qb.…) but no 'qbaseline=1'")
     state = PageState(
         design,
         view,
@@ -195,6 +178,24 @@ def page_from_query(
         quarter_overlays,
     )
     return state, missing
+
+
+def _names(page: dict[str, str], key: str, allowed: tuple[str, ...]) -> tuple[str, ...]:
+    """The comma-separated names of link parameter `key`, each one of `allowed`."""
+    names = tuple(name for name in page.get(key, "").split(",") if name)
+    for name in names:
+        _choice(key, name, allowed)
+    return names
+
+
+def _pinned(page: dict[str, str], key: str, prefix: str, values: dict[str, str]) -> bool:
+    """Whether link parameter `key` says a baseline is pinned (`key=1`); the baseline's own
+    values (`prefix`NAME) without it are an error."""
+    if page.get(key) not in (None, "1"):
+        raise DesignFormatError(f"link parameter {key!r} must be 1 (a baseline is pinned), got {brief(page[key])}")
+    if page.get(key) is None and values:
+        raise DesignFormatError(f"the link gives baseline values ({prefix}…) but no '{key}=1'")
+    return page.get(key) == "1"
 
 
 def _prefixed(flat: dict[str, str], prefix: str) -> dict[str, str]:
