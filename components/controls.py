@@ -7,6 +7,7 @@ import math
 from dash import dcc, html
 
 import vehicle_model as vm
+from vehicle_model.validation import check_number
 
 from . import ids
 
@@ -55,9 +56,12 @@ def slider_bounds(
 
 
 def allowed(spec: vm.ParameterSpec, value: float) -> bool:
-    """Whether `value` lies in the physical range of `spec` (the library's own check)."""
-    above_low = value >= spec.low if spec.low_inclusive else value > spec.low
-    return above_low and value <= spec.high
+    """Whether `value` lies in the physical range of `spec`, by the library's own check."""
+    try:
+        check_number(spec.name, value, spec.low, spec.high, low_inclusive=spec.low_inclusive)
+    except ValueError:
+        return False
+    return True
 
 
 def coupling_bounds(limit: float, step: float | None = None) -> tuple[float, float]:
