@@ -53,6 +53,13 @@ def link_values(duo) -> dict[str, str]:
     return dict(urllib.parse.parse_qsl(urllib.parse.urlsplit(share_link(duo)).query))
 
 
+def design_in_link(duo) -> dict[str, str]:
+    """The design's fields as the page link gives them (not the open tabs, which the page's
+    first round may still be writing)."""
+    fields = {spec.name for cls in (vm.Vehicle, vm.ModalRates) for spec in vm.parameter_specs(cls)}
+    return {key: value for key, value in link_values(duo).items() if key in fields}
+
+
 def open_section(duo, title: str) -> None:
     duo.driver.execute_script(
         "for (const d of document.querySelectorAll('details.section')) {"
@@ -123,13 +130,13 @@ def test_a_large_value_typed_key_by_key_applies_only_when_confirmed_and_widens_t
 )
 def test_a_value_that_cannot_be_applied_is_refused_in_words(dash_duo, text, says):
     open_page(dash_duo)
-    before = share_link(dash_duo)
+    before = design_in_link(dash_duo)
     type_into(dash_duo, ids.RATE, "heave_damping", text, Keys.TAB)
     wait_until(lambda: message(dash_duo, ids.RATE, "heave_damping") == says, f"no message for {text!r}")
     assert "refused" in box(dash_duo, ids.RATE, "heave_damping").find_element("xpath", "..").get_attribute("class")
     assert "None" not in message(dash_duo, ids.RATE, "heave_damping")
     assert rate_value(dash_duo, "heave_damping") == pytest.approx(SEDAN_RATES["heave_damping"]), "value lost"
-    assert share_link(dash_duo) == before
+    assert design_in_link(dash_duo) == before
     # Moving the slider clears the refusal and shows its value again.
     by_id(dash_duo, ids.control(ids.RATE, "heave_damping"), "[role=slider]").send_keys(Keys.ARROW_RIGHT)
     wait_until(lambda: message(dash_duo, ids.RATE, "heave_damping") == "", "the refusal stayed after a move")
