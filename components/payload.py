@@ -5,6 +5,22 @@ frequency range) is the callbacks' business: they report it in the page and chan
 Anything no page of this app sends (a wrong type, a list of the wrong length or ids, an unknown
 choice, a store that holds no design, a request body not shaped like the renderer's) is a
 hand-made request: `BadRequestPayload`, which `protect` answers with HTTP 400.
+
+The check of an update request's shape rests on this Dash behaviour (written against Dash 4.5;
+pyproject.toml pins the range, and `tests/test_request_format.py` fails, naming this module, if
+an upgrade changes any of it):
+
+- the renderer posts to `_dash-update-component` a JSON object (or, for a callback declared
+  with `compress_payload`, its gzip) with the keys `UPDATE_REQUEST_KEYS`: `output` (the key of
+  the callback in `app.callback_map`), `outputs` (one `{"id", "property"}`, or a list of them
+  for a multi-output callback), `inputs` and `state` (one entry per dependency, a list of
+  entries for an ALL or ALLSMALLER pattern) and `changedPropIds`, and `UNREAD_REQUEST_KEYS`,
+  which nothing on the server reads; it leaves out `state` for a callback without state;
+- `app.callback_map[output]` holds `output` (the callback's `dash.Output`, or a list of them),
+  `inputs` and `state` (each dependency's `DashDependency.to_dict()`, whose id is the JSON text
+  of a pattern-matching id, with each wildcard written as `Wildcard.to_json()`) and `no_output`;
+- an output declared with `allow_duplicate=True` is posted with its property followed by "@"
+  and a tag.
 """
 
 from __future__ import annotations
@@ -17,14 +33,13 @@ from typing import Any
 
 import dash
 import flask
+from dash.dependencies import ALL, MATCH, DashDependency, Output, Wildcard
 
 from .design import Design, DesignFormatError, View, design_from_dict
 
 MAX_REQUEST_BYTES = 1_000_000
 """Largest request body: an upload is at most 100 kB, a third more as base64, and an update
 request of the full-car callback is a few kB."""
-
-WILDCARDS = ('["ALL"]', '["MATCH"]', '["ALLSMALLER"]')
 
 
 def gunzip_json(data: bytes, max_bytes: int = MAX_REQUEST_BYTES) -> Any:
@@ -171,17 +186,35 @@ def stored_view(data: Any) -> View | None:
 
 # --- the shape of an update request ---------------------------------------------------------
 
+UPDATE_REQUEST_KEYS = frozenset({"output", "outputs", "inputs", "state", "changedPropIds"})
+"""The keys of the body the renderer posts to `_dash-update-component` that this module reads."""
 
-def _pattern(spec_id: str) -> tuple[str | dict, str | None]:
-    """(id, kind) of a dependency: kind "list" for ALL / ALLSMALLER ids, "one" for MATCH, None
-    for a plain id."""
+UNREAD_REQUEST_KEYS = frozenset({"parsedChangedPropsIds"})
+"""Keys the renderer also posts, which neither Dash's server nor this module reads."""
+
+STREAM_REQUEST_KEYS = frozenset({"streamDownlink", "streamCancel"})
+"""Keys of Dash's own stream requests, which it answers itself."""
+
+_WILDCARDS = {wildcard.to_json(): wildcard for wildcard in Wildcard}
+
+
+def dependency_id(spec_id: str) -> str | dict:
+    """The component id of a callback map's dependency (`DashDependency.to_dict()["id"]`): a
+    plain id as it is, a pattern-matching id (JSON text) as a dict whose wildcards are Dash's
+    `ALL`, `MATCH` and `ALLSMALLER`, as the callback was declared with."""
     if not spec_id.startswith("{"):
-        return spec_id, None
+        return spec_id
     pattern = json.loads(spec_id)
-    wild = {json.dumps(v) for v in pattern.values() if isinstance(v, list)}
-    if not wild & set(WILDCARDS):
-        return pattern, None
-    return pattern, "one" if wild == {'["MATCH"]'} else "list"
+    return {key: _WILDCARDS.get(json.dumps(value), value) for key, value in pattern.items()}
+
+
+def _kind(component_id: str | dict) -> str | None:
+    """ "list" for an ALL / ALLSMALLER pattern (the renderer sends a list), "one" for MATCH,
+    None for a plain id."""
+    wild = {v for v in component_id.values() if isinstance(v, Wildcard)} if isinstance(component_id, dict) else set()
+    if not wild:
+        return None
+    return "one" if wild == {MATCH} else "list"
 
 
 def _matches(pattern: str | dict, component_id: Any) -> bool:
@@ -190,26 +223,34 @@ def _matches(pattern: str | dict, component_id: Any) -> bool:
     return (
         isinstance(component_id, dict)
         and component_id.keys() == pattern.keys()
-        and all(isinstance(v, list) or component_id[k] == v for k, v in pattern.items())
+        and all(isinstance(v, Wildcard) or component_id[k] == v for k, v in pattern.items())
     )
 
 
-def _check_entry(spec: dict, entry: Any, where: str, expanded: dict) -> None:
-    pattern, kind = _pattern(spec["id"])
-    items = entry if kind == "list" else [entry]
+def _same_property(dependency: DashDependency, item: dict) -> bool:
+    """The renderer names an output declared with `allow_duplicate=True` by its property, an "@"
+    and a tag of Dash's own that tells the callbacks writing it apart."""
+    prop = item.get("property")
+    if not isinstance(prop, str):
+        return False
+    if dependency.allow_duplicate:
+        prop = prop.split("@", 1)[0]
+    return prop == dependency.component_property
+
+
+def _check_entry(dependency: DashDependency, entry: Any, where: str, expanded: dict) -> None:
+    pattern = dependency.component_id
+    kind = _kind(pattern)
     if kind == "list" and not isinstance(entry, list):
-        raise BadRequestPayload(f"{where} {spec['id']}.{spec['property']} must be a list")
+        raise BadRequestPayload(f"{where} {dependency} must be a list")
+    items = entry if kind == "list" else [entry]
     for item in items:
-        if (
-            not isinstance(item, dict)
-            or not _matches(pattern, item.get("id"))
-            or item.get("property") != spec["property"]
-        ):
-            raise BadRequestPayload(f"{where} do not match the callback at {spec['id']}.{spec['property']}")
-    if kind == "list" and '["ALL"]' in spec["id"]:
+        if not isinstance(item, dict) or not _matches(pattern, item.get("id")) or not _same_property(dependency, item):
+            raise BadRequestPayload(f"{where} do not match the callback at {dependency}")
+    if kind == "list" and ALL in pattern.values():
         found = [item["id"] for item in items]
-        if expanded.setdefault(spec["id"], found) != found:
-            raise BadRequestPayload(f"{spec['id']} is expanded to different components in one request")
+        if expanded.setdefault(str(dependency), found) != found:
+            raise BadRequestPayload(f"{dependency} is expanded to different components in one request")
 
 
 def check_update_request(body: Any, callback_map: dict) -> None:
@@ -218,7 +259,7 @@ def check_update_request(body: Any, callback_map: dict) -> None:
     for an ALL pattern, every ALL pattern expanded to the same components throughout)."""
     if not isinstance(body, dict):
         raise BadRequestPayload("the request body must be a JSON object")
-    if "streamDownlink" in body or "streamCancel" in body:
+    if STREAM_REQUEST_KEYS & body.keys():
         return  # Dash's own stream requests: it answers them itself
     output = body.get("output")
     if not isinstance(output, str) or output not in callback_map:
@@ -228,26 +269,23 @@ def check_update_request(body: Any, callback_map: dict) -> None:
     if not isinstance(changed, list) or not all(isinstance(p, str) for p in changed):
         raise BadRequestPayload("changedPropIds must be a list of strings")
     expanded: dict[str, list] = {}
-    for key, specs in (("inputs", callback["inputs"]), ("state", callback["state"])):
+    for key, make in (("inputs", dash.Input), ("state", dash.State)):
+        specs = callback[key]
         entries = body.get(key, [])
         if not isinstance(entries, list) or len(entries) != len(specs):
             raise BadRequestPayload(f"'{key}' must list the callback's {len(specs)} {key}")
         for spec, entry in zip(specs, entries, strict=True):
-            _check_entry(spec, entry, key, expanded)
-    if callback.get("no_output"):
+            _check_entry(make(dependency_id(spec["id"]), spec["property"]), entry, key, expanded)
+    if callback["no_output"]:
         return
-    output_specs = [
-        {"id": part.rsplit(".", 1)[0], "property": part.rsplit(".", 1)[1]}
-        for part in (output[2:-2].split("...") if output.startswith("..") else [output])
-    ]
+    declared = callback["output"]  # an Output, or a list of them for a multi-output callback
     outputs = body.get("outputs")
-    if output.startswith(".."):
-        if not isinstance(outputs, list) or len(outputs) != len(output_specs):
-            raise BadRequestPayload(f"'outputs' must list the callback's {len(output_specs)} outputs")
-    else:
-        outputs = [outputs]
-    for spec, entry in zip(output_specs, outputs, strict=True):
-        _check_entry(spec, entry, "outputs", expanded)
+    if isinstance(declared, Output):
+        declared, outputs = [declared], [outputs]
+    elif not isinstance(outputs, list) or len(outputs) != len(declared):
+        raise BadRequestPayload(f"'outputs' must list the callback's {len(declared)} outputs")
+    for dependency, entry in zip(declared, outputs, strict=True):
+        _check_entry(dependency, entry, "outputs", expanded)
 
 
 def protect(app: dash.Dash) -> None:
