@@ -249,7 +249,7 @@ def _check_entry(dependency: DashDependency, entry: Any, where: str, expanded: d
             raise BadRequestPayload(f"{where} do not match the callback at {dependency}")
     if kind == "list" and ALL in pattern.values():
         found = [item["id"] for item in items]
-        if expanded.setdefault(str(dependency), found) != found:
+        if expanded.setdefault(dependency.component_id_str(), found) != found:
             raise BadRequestPayload(f"{dependency} is expanded to different components in one request")
 
 

@@ -74,6 +74,13 @@ def rename_rate_state_only(b):
     group(b, "state", ids.RATE, "id")[0]["value"] = ids.control(ids.RATE, "bogus")
 
 
+def reorder_rate_values(b):
+    """The rate sliders' values listed in another order than their ids (one ALL pattern, two
+    properties): the values could no longer be told apart by name."""
+    values = group(b, "state", ids.RATE)
+    values.append(values.pop(0))
+
+
 def drop_rate(b):
     group(b, "state", ids.RATE).pop()
 
@@ -107,6 +114,7 @@ HOSTILE = {
     "unknown tire unit": set_value(ids.TIRE_LOAD_UNIT, "value", "kg"),
     "rate control not a rate": rename_rate,
     "rate id state not a rate": rename_rate_state_only,
+    "rate values and ids in different orders": reorder_rate_values,
     "rate value missing": drop_rate,
     "rate value as text": rate_value("94000"),
     "rate value as a list": rate_value([1]),
