@@ -6,9 +6,9 @@ Anything no page of this app sends (a wrong type, a list of the wrong length or 
 choice, a store that holds no design, a request body not shaped like the renderer's) is a
 hand-made request: `BadRequestPayload`, which `protect` answers with HTTP 400.
 
-The check of an update request's shape rests on this Dash behaviour (written against Dash 4.5;
-pyproject.toml pins the range, and `tests/test_request_format.py` fails, naming this module, if
-an upgrade changes any of it):
+The check of an update request's shape rests on this Dash behaviour (run against Dash 4.5.2,
+read in the source of 4.0.0; pyproject.toml pins the range, and `tests/test_request_format.py`
+fails, naming this module, if an upgrade changes any of it):
 
 - the renderer posts to `_dash-update-component` a JSON object (or, for a callback declared
   with `compress_payload`, its gzip) with the keys `UPDATE_REQUEST_KEYS`: `output` (the key of
