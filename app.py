@@ -11,7 +11,15 @@ import argparse
 
 import dash
 
-from components import callbacks, link_callbacks, number_boxes, road_callbacks  # noqa: F401  (register the callbacks)
+from components import (  # noqa: F401  (register the callbacks)
+    design_loading,
+    exports,
+    full_car_view,
+    link_callbacks,
+    number_boxes,
+    quarter_car_view,
+    road_callbacks,
+)
 from components.layout import serve_layout
 from components.number_boxes import page_reports_unit_slips
 from components.payload import protect

@@ -267,7 +267,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     from dash._utils import AttributeDict
 
     import vehicle_model as vm
-    from components import callbacks, ids, layout
+    from components import full_car_view, ids, layout
     from components.controls import nice_step
     from components.design import DEFAULT_DESIGN, Design
 
@@ -286,12 +286,12 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
             rates[name] += step
             design = Design.from_values(vehicle_values, rates).to_dict()
             start = time.perf_counter()
-            callbacks.update_readouts(design, None, "sedan", *view)
+            full_car_view.update_readouts(design, None, "sedan", *view)
             readouts = time.perf_counter()
 
             def call(rates=rates):
                 context_value.set(AttributeDict(triggered_inputs=[{"prop_id": f"{ids.SCALE}.value", "value": "log"}]))
-                return callbacks.update_plots(
+                return full_car_view.update_plots(
                     list(vehicle_values.values()),
                     *view,
                     None,

@@ -53,9 +53,9 @@ import numpy as np
 
 import vehicle_model as vm
 from components import ids
-from components.callbacks import VIEW_INPUTS, view_from_controls
 from components.design import Design
 from components.figures import figure_spec, trace_specs
+from components.page_inputs import VIEW_INPUTS, view_from_controls
 
 ROOT = Path(__file__).resolve().parents[1]
 """The checkout: gunicorn runs `app:server` from here."""

@@ -1,4 +1,5 @@
-"""Slider rows built from the library's parameter metadata (label, unit, range)."""
+"""Slider rows built from the library's parameter metadata (label, unit, range), and the view
+controls (scale, phase, band) that the full-car and quarter-car tabs share."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from dash import dcc, html
 import vehicle_model as vm
 
 from . import ids
+from .design import View
 
 SLIDER_STEPS = 200
 """About this many steps across a slider, so an arrow key moves a rate by ~0.5 %."""
@@ -119,3 +121,52 @@ def parameter_rows(
 ) -> list:
     by_name = {spec.name: spec for spec in specs}
     return [parameter_row(kind, by_name[name], values[name]) for name in names]
+
+
+def radio(component_id: str, options: list[tuple[str, str]], value: str) -> dcc.RadioItems:
+    """A row of radio buttons: (value, label) options."""
+    return dcc.RadioItems(
+        id=component_id,
+        options=[{"label": label, "value": v} for v, label in options],
+        value=value,
+        inline=True,
+        className="radio",
+    )
+
+
+def magnitude_scale(component_id: str, view: View) -> html.Div:
+    return html.Div(
+        [
+            html.Span("Magnitude", className="control-label"),
+            radio(component_id, [("log", "log |H|"), ("db", "dB")], view.scale),
+        ]
+    )
+
+
+def phase_switch(component_id: str, view: View) -> dcc.Checklist:
+    return dcc.Checklist(
+        id=component_id,
+        options=[{"label": "phase", "value": "phase"}],
+        value=["phase"] if view.show_phase else [],
+        inline=True,
+        className="radio",
+    )
+
+
+def frequency_range(component_id: str, view: View) -> html.Div:
+    """The band plotted, on a slider of log10 frequency [Hz]."""
+    return html.Div(
+        className="freq-range",
+        children=[
+            html.Span("Frequency [Hz]", className="control-label"),
+            dcc.RangeSlider(
+                id=component_id,
+                min=-2,
+                max=3,
+                step=0.1,
+                value=[math.log10(view.f_min_hz), math.log10(view.f_max_hz)],
+                marks={k: f"{10.0**k:g}" for k in range(-2, 4)},
+                allow_direct_input=False,
+            ),
+        ],
+    )

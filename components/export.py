@@ -35,7 +35,7 @@ import vehicle_model as vm
 from .baselines import baseline_sentence, parameter_value
 from .design import Design, View
 from .figures import ROUND_OFF, Curves, FigureSpec, trace_divisor, trace_specs
-from .layout import quarter_car_figure, quarter_modes_table
+from .quarter_car_view import quarter_car_figure, quarter_modes_table
 from .results import DesignResults, full_car_results, quarter_car_results
 from .road_view import road_metrics, scorecard
 from .tables import full_car_modes_table

@@ -1,7 +1,7 @@
 """How every graph of the page is configured: its modebar, and the image its camera exports.
 
 One function for every `dcc.Graph` (full car, quarter car, road view), so that a rule set
-here holds for all of them, and so that the export-format switch (components/callbacks.py)
+here holds for all of them, and so that the export-format switch (components/exports.py)
 knows what it changes.
 """
 

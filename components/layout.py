@@ -1,29 +1,41 @@
-"""The page: controls on the left, read-outs and plots on the right, a quarter-car tab."""
+"""The page and its full-car tab: controls on the left, read-outs and plots on the right.
+
+The other tabs are modules of their own (quarter_car_view.py, road_view.py); the full-car
+tab's callbacks are in full_car_view.py and design_loading.py (docs/data-flow.md).
+"""
 
 from __future__ import annotations
 
 import dataclasses
-import math
 
 from dash import dcc, html
 
 import vehicle_model as vm
 
 from . import ids
-from .baselines import baseline_sentence
-from .controls import coupling_bounds, parameter_row, parameter_rows, slider_bounds, slider_step
+from .controls import (
+    coupling_bounds,
+    frequency_range,
+    magnitude_scale,
+    parameter_row,
+    parameter_rows,
+    phase_switch,
+    radio,
+    slider_bounds,
+    slider_step,
+)
 from .design import DEFAULT_DESIGN, DEFAULT_PRESET, Design, View
-from .figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, Curves, bode_figure, figure_spec, full_car_curves
+from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_curves
 from .graphs import graph_config
 from .live import figures_key, live_model
-from .results import full_car_results, quarter_car_results
+from .quarter_car_view import quarter_car_tab
+from .results import full_car_results
 from .road_view import road_tab
-from .tables import derived_quantities, design_status, full_car_modes_table, modes_table
+from .tables import derived_quantities, design_status, full_car_modes_table
 
 RATE_SPECS = vm.parameter_specs(vm.ModalRates)
 VEHICLE_SPECS = vm.parameter_specs(vm.Vehicle)
 CONVENTIONAL_SPECS = vm.parameter_specs(vm.ConventionalSuspension)
-QUARTER_SPECS = vm.parameter_specs(vm.QuarterCar)
 
 RATE_SECTIONS = (
     ("Modal stiffness", ("heave_stiffness", "pitch_stiffness", "roll_stiffness", "warp_stiffness")),
@@ -36,8 +48,6 @@ RATE_SECTIONS = (
 )
 
 FULL_CAR_PRESETS = vm.full_car_presets
-QUARTER_CAR_PRESETS = vm.quarter_car_presets
-DEFAULT_QUARTER_CAR = QUARTER_CAR_PRESETS["quarter_car_25"].quarter_car
 
 
 def rate_bounds(rates: vm.ModalRates) -> dict[str, tuple[float, float]]:
@@ -121,54 +131,6 @@ def vehicle_controls(vehicle: vm.Vehicle) -> html.Details:
     return _section("Vehicle", rows, open_=False)
 
 
-def _radio(component_id: str, options: list[tuple[str, str]], value: str) -> dcc.RadioItems:
-    return dcc.RadioItems(
-        id=component_id,
-        options=[{"label": label, "value": v} for v, label in options],
-        value=value,
-        inline=True,
-        className="radio",
-    )
-
-
-def magnitude_scale(component_id: str, view: View) -> html.Div:
-    return html.Div(
-        [
-            html.Span("Magnitude", className="control-label"),
-            _radio(component_id, [("log", "log |H|"), ("db", "dB")], view.scale),
-        ]
-    )
-
-
-def phase_switch(component_id: str, view: View) -> dcc.Checklist:
-    return dcc.Checklist(
-        id=component_id,
-        options=[{"label": "phase", "value": "phase"}],
-        value=["phase"] if view.show_phase else [],
-        inline=True,
-        className="radio",
-    )
-
-
-def frequency_range(component_id: str, view: View) -> html.Div:
-    """The band plotted, on a slider of log10 frequency [Hz]."""
-    return html.Div(
-        className="freq-range",
-        children=[
-            html.Span("Frequency [Hz]", className="control-label"),
-            dcc.RangeSlider(
-                id=component_id,
-                min=-2,
-                max=3,
-                step=0.1,
-                value=[math.log10(view.f_min_hz), math.log10(view.f_max_hz)],
-                marks={k: f"{10.0**k:g}" for k in range(-2, 4)},
-                allow_direct_input=False,
-            ),
-        ],
-    )
-
-
 def view_controls(view: View) -> html.Div:
     return html.Div(
         className="view-controls",
@@ -176,7 +138,7 @@ def view_controls(view: View) -> html.Div:
             html.Div(
                 [
                     html.Span("Road input", className="control-label"),
-                    _radio(ids.INPUT_MODE, [(m, m) for m in vm.MODAL_NAMES], view.input_mode),
+                    radio(ids.INPUT_MODE, [(m, m) for m in vm.MODAL_NAMES], view.input_mode),
                 ]
             ),
             magnitude_scale(ids.SCALE, view),
@@ -184,7 +146,7 @@ def view_controls(view: View) -> html.Div:
             html.Div(
                 [
                     html.Span("Tire load", className="control-label"),
-                    _radio(ids.TIRE_LOAD_UNIT, [("N", "N"), ("fraction", "/ static")], view.tire_load_unit),
+                    radio(ids.TIRE_LOAD_UNIT, [("N", "N"), ("fraction", "/ static")], view.tire_load_unit),
                 ]
             ),
             frequency_range(ids.FREQ_RANGE, view),
@@ -226,7 +188,7 @@ def action_bar() -> html.Div:
                 accept=".json,application/json",
             ),
             html.Span("Image export", className="control-label"),
-            _radio(ids.EXPORT_FORMAT, [("png", "PNG"), ("svg", "SVG")], "png"),
+            radio(ids.EXPORT_FORMAT, [("png", "PNG"), ("svg", "SVG")], "png"),
             dcc.Download(id=ids.DOWNLOAD_CSV),
             dcc.Download(id=ids.DOWNLOAD_JSON),
             dcc.Download(id=ids.DOWNLOAD_REPORT),
@@ -331,112 +293,6 @@ def full_car_tab(design: Design, view: View) -> html.Div:
                     plot_tabs(figures),
                     html.H3("Natural modes"),
                     html.Div(id=ids.MODES_TABLE, children=full_car_modes_table(results)),
-                ],
-            ),
-        ],
-    )
-
-
-def quarter_car_figure(
-    car: vm.QuarterCar, view: View, overlays: tuple[str, ...] = (), baseline: vm.QuarterCar | None = None
-):
-    """The quarter car's Bode figure: the car, then the pinned quarter car dashed, then overlays."""
-
-    def curves(quarter_car: vm.QuarterCar) -> Curves:
-        response, _ = quarter_car_results(quarter_car, view.f_min_hz, view.f_max_hz)
-        return Curves(response, status="unstable" if response is None else "stable")
-
-    extra = tuple((name, curves(QUARTER_CAR_PRESETS[name].quarter_car)) for name in overlays)
-    return bode_figure(QUARTER_CAR_SPEC, view, curves(car), None if baseline is None else curves(baseline), extra)
-
-
-def quarter_baseline_note(car: vm.QuarterCar, baseline: vm.QuarterCar | None) -> str:
-    """Which quarter car the tab's baseline is, in words."""
-    presets = {name: [p.quarter_car] for name, p in QUARTER_CAR_PRESETS.items()}
-    return baseline_sentence([car], None if baseline is None else [baseline], presets, "this tab")
-
-
-def quarter_modes_table(car: vm.QuarterCar) -> dcc.Markdown:
-    _, modes = quarter_car_results(car, 0.1, 100.0)
-    return modes_table(modes, ("body", "wheel"), {"body": "body [m]", "wheel": "wheel [m]"})
-
-
-QUARTER_VIEW = View()
-"""The quarter-car tab's first view (its own controls, apart from the full car's)."""
-
-
-def quarter_actions() -> html.Div:
-    """The quarter-car tab's own bar: its baseline and its CSV (the page's action bar hides
-    its full-car actions while this tab is open)."""
-    return html.Div(
-        className="quarter-actions",
-        children=[
-            html.Button("Pin as baseline", id=ids.QUARTER_PIN_BASELINE, className="button primary"),
-            html.Button("Clear baseline", id=ids.QUARTER_CLEAR_BASELINE, className="button"),
-            html.Button(
-                "CSV", id=ids.QUARTER_DOWNLOAD_CSV_BUTTON, className="button", title="Download the quarter car's curves"
-            ),
-            html.Span(quarter_baseline_note(DEFAULT_QUARTER_CAR, None), id=ids.QUARTER_BASELINE_NOTE, className="note"),
-            dcc.Download(id=ids.QUARTER_DOWNLOAD_CSV),
-            dcc.Store(id=ids.QUARTER_BASELINE, data=None),
-        ],
-    )
-
-
-def quarter_view_controls(view: View) -> html.Div:
-    return html.Div(
-        className="view-controls",
-        children=[
-            magnitude_scale(ids.QUARTER_SCALE, view),
-            phase_switch(ids.QUARTER_SHOW_PHASE, view),
-            frequency_range(ids.QUARTER_FREQ_RANGE, view),
-            dcc.Checklist(
-                id=ids.QUARTER_OVERLAYS,
-                options=[{"label": f"overlay {name}", "value": name} for name in QUARTER_CAR_PRESETS],
-                value=[],
-                inline=True,
-                className="radio",
-            ),
-        ],
-    )
-
-
-def quarter_car_tab(view: View = QUARTER_VIEW) -> html.Div:
-    car = DEFAULT_QUARTER_CAR
-    values = dataclasses.asdict(car)
-    return html.Div(
-        className="workspace",
-        children=[
-            html.Aside(
-                className="controls",
-                children=[
-                    dcc.Dropdown(
-                        id=ids.QUARTER_PRESET,
-                        options=[
-                            {"label": name, "value": name, "title": p.description}
-                            for name, p in QUARTER_CAR_PRESETS.items()
-                        ],
-                        value="quarter_car_25",
-                        clearable=False,
-                    ),
-                    html.P(
-                        "The thesis's Chapter 1 quarter car (Malek 1985, Fig. 1.6): damping as a fraction of 2√(kM), "
-                        "relative across the suspension or absolute (skyhook, Fig. 1.11).",
-                        className="note",
-                    ),
-                    *parameter_rows(ids.QUARTER, QUARTER_SPECS, values, tuple(values)),
-                ],
-            ),
-            html.Main(
-                className="plots",
-                children=[
-                    quarter_actions(),
-                    quarter_view_controls(view),
-                    dcc.Graph(
-                        id=ids.QUARTER_FIGURE, figure=quarter_car_figure(car, view), config=graph_config("quarter-car")
-                    ),
-                    html.H3("Natural modes"),
-                    html.Div(id=ids.QUARTER_MODES, children=quarter_modes_table(car)),
                 ],
             ),
         ],

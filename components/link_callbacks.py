@@ -9,25 +9,25 @@ from __future__ import annotations
 
 import dataclasses
 
-from dash import ALL, Input, Output, State, callback, ctx, no_update
+from dash import ALL, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
 
 from . import ids, payload
-from .callbacks import (
-    VIEW_INPUTS,
-    chosen_quarter_overlays,
-    pending_design,
-    quarter_view,
-    stored_quarter_baseline,
-    view_from_controls,
-    view_to_controls,
-)
 from .controls import slider_bounds
 from .design import DesignFormatError
-from .layout import FULL_CAR_PRESETS, QUARTER_CAR_PRESETS, QUARTER_SPECS
-from .page_link import QUARTER_FIELDS, PageState, RoadSettings, page_from_query, page_to_query
+from .layout import FULL_CAR_PRESETS
+from .page_inputs import VIEW_INPUTS, pending_design, view_from_controls, view_to_controls
+from .page_link import PageState, RoadSettings, page_from_query, page_to_query
+from .quarter_car_view import (
+    QUARTER_CAR_PRESETS,
+    QUARTER_FIELDS,
+    QUARTER_SPECS,
+    chosen_quarter_overlays,
+    quarter_view,
+    stored_quarter_baseline,
+)
 from .road_view import ROAD_SPEED_SPEC
 
 KEPT = "kept"
@@ -182,3 +182,19 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
     search = page_to_query(page)
     base = (href or "").split("?", 1)[0]
     return search, base + search
+
+
+# A pure view update, so it runs in the browser: the address bar shows the design's query.
+# Replacing the history entry (not pushing one, as writing dcc.Location's search does) keeps
+# Back from stepping through every slider position, and sets off no server callback.
+clientside_callback(
+    """
+    function(search) {
+        if (search && window.location.search !== search) {
+            window.history.replaceState(window.history.state, "", search);
+        }
+    }
+    """,
+    Input(ids.ADDRESS_QUERY, "data"),
+    prevent_initial_call=True,
+)

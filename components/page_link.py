@@ -39,12 +39,12 @@ from .design import (
     design_to_query,
     parse_link_number,
 )
-from .layout import DEFAULT_QUARTER_CAR, PLOT_TABS, VIEW_TABS
+from .layout import PLOT_TABS, VIEW_TABS
+from .quarter_car_view import DEFAULT_QUARTER_CAR, QUARTER_FIELDS
 from .road_view import DEFAULT_ROAD, make_road
 
 TABS = tuple(value for value, _label in VIEW_TABS)
 PLOT_TAB_NAMES = tuple(value for value, _label, _groups in PLOT_TABS)
-QUARTER_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.QuarterCar))
 BASELINE_PREFIX, QUARTER_PREFIX, QUARTER_BASELINE_PREFIX = "b.", "q.", "qb."
 QUARTER_VIEW_KEYS = {"qscale": "scale", "qphase": "phase", "qfmin": "fmin", "qfmax": "fmax"}
 """The quarter-car tab's view, by the full car's view keys (`design.VIEW_KEYS`) it reads as."""

@@ -1,4 +1,4 @@
-"""Dash callbacks called as plain functions (components.callbacks).
+"""Dash callbacks called as plain functions (components.design_loading, full_car_view, exports).
 
 `@callback` leaves each function callable as written. Pattern-matching ids are passed in a
 shuffled order, so that a callback mapping values by position rather than by name fails.
@@ -25,8 +25,7 @@ from dash.exceptions import PreventUpdate
 from plotly.utils import PlotlyJSONEncoder
 
 import vehicle_model as vm
-from components import callbacks as cb
-from components import ids
+from components import design_loading, exports, full_car_view, ids, page_inputs
 from components.controls import slider_step
 from components.design import (
     DEFAULT_DESIGN,
@@ -104,7 +103,7 @@ def slider_prop(kind: str, name: str) -> str:
 
 
 def load(pending_data) -> tuple:
-    return cb.load_design(pending_data, RATE_IDS, VEHICLE_IDS, CONVENTIONAL_IDS)
+    return design_loading.load_design(pending_data, RATE_IDS, VEHICLE_IDS, CONVENTIONAL_IDS)
 
 
 def split_load(result: tuple) -> dict:
@@ -175,7 +174,7 @@ def test_load_design_sets_the_view_a_link_carries():
     input_mode, scale, phase, freq_range, tire = out["view"]
     assert (input_mode, scale, phase, tire) == ("warp", "db", ["phase"], "fraction")
     np.testing.assert_allclose(freq_range, [math.log10(0.5), math.log10(20.0)], rtol=0, atol=1e-15)
-    again = cb.view_from_controls(*out["view"])
+    again = page_inputs.view_from_controls(*out["view"])
     assert again.f_min_hz == pytest.approx(0.5, rel=1e-14) and again.f_max_hz == pytest.approx(20.0, rel=1e-14)
 
 
@@ -235,7 +234,7 @@ def test_load_design_without_a_pending_design_does_nothing():
 
 def test_upload_design_loads_a_design_file():
     contents = upload_contents(design_to_json(SKYHOOK).encode())
-    pending_data, message, class_name = cb.upload_design(contents, "mine.json")
+    pending_data, message, class_name = design_loading.upload_design(contents, "mine.json")
     assert pending_data["source"] == "upload" and pending_data["view"] is None
     assert design_from_dict(pending_data["design"]) == SKYHOOK
     assert "mine.json" in message and "ok" in class_name
@@ -264,7 +263,7 @@ BAD_UPLOADS = {
 
 @pytest.mark.parametrize("case", list(BAD_UPLOADS))
 def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
-    pending_data, message, class_name = cb.upload_design(BAD_UPLOADS[case], "bad.json")
+    pending_data, message, class_name = design_loading.upload_design(BAD_UPLOADS[case], "bad.json")
     assert pending_data is no_update
     assert message.startswith("Could not load bad.json: ") and message.endswith("The design is unchanged.")
     assert "error" in class_name
@@ -274,14 +273,14 @@ def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
 def test_upload_design_ignores_an_empty_upload():
     for contents in (None, ""):
         with pytest.raises(PreventUpdate):
-            cb.upload_design(contents, None)
+            design_loading.upload_design(contents, None)
 
 
 # --- write_link and the downloads --------------------------------------------------------
 
 
 def test_download_json_parses_back_to_the_design():
-    download = cb.download_json(1, SKYHOOK.to_dict())
+    download = exports.download_json(1, SKYHOOK.to_dict())
     assert design_from_json(download["content"]) == SKYHOOK
     assert download["filename"].endswith(".json") and download["type"] == "application/json"
 
@@ -305,7 +304,7 @@ def conventional_values(values: dict) -> list:
 def apply_conventional(values: dict | list, held: Design) -> dict:
     """apply_conventional with the controls holding design `held` (vehicle and rate sliders)."""
     vehicle, rates = dataclasses.asdict(held.vehicle), dataclasses.asdict(held.rates)
-    return cb.apply_conventional(
+    return design_loading.apply_conventional(
         conventional_values(values) if isinstance(values, dict) else values,
         CONVENTIONAL_IDS,
         [vehicle[i["name"]] for i in VEHICLE_IDS],
@@ -393,7 +392,7 @@ def full_car_args(
 def test_a_view_change_redraws_whole_figures_with_the_baseline():
     view = View(scale="db")
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
-    result = with_trigger([f"{ids.SCALE}.value"], cb.update_plots, *args)
+    result = with_trigger([f"{ids.SCALE}.value"], full_car_view.update_plots, *args)
     for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
         assert isinstance(figure, go.Figure), group
         names = [trace.name for trace in figure.data]
@@ -410,7 +409,7 @@ def test_a_redraw_sends_the_live_model_of_the_figures_drawn():
     the design and view drawn, with the baseline's and overlays' extremes for the y ranges."""
     view = View(input_mode="roll", show_phase=True)
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
-    result = with_trigger([f"{ids.SHOW_PHASE}.value"], cb.update_plots, *args)
+    result = with_trigger([f"{ids.SHOW_PHASE}.value"], full_car_view.update_plots, *args)
     others = comparison_curves(view, SEDAN, ("sedan_warp_damped",))
     key = figures_key(view, SEDAN, ("sedan_warp_damped",))
     assert result["live"] == live_model(SKYHOOK, view, others, key)
@@ -428,7 +427,7 @@ def test_a_move_the_page_hands_over_is_drawn_whole():
     unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
     request = {"reason": "not clearly stable", "at": 1}
     result = with_trigger(
-        [f"{ids.SERVER_DRAW}.data"], cb.update_plots, *full_car_args(unstable, View(), server_draw=request)
+        [f"{ids.SERVER_DRAW}.data"], full_car_view.update_plots, *full_car_args(unstable, View(), server_draw=request)
     )
     assert all(isinstance(figure, go.Figure) for figure in result["figures"])
     assert all("unstable" in figure.layout.title.text for figure in result["figures"])
@@ -442,7 +441,7 @@ def test_a_vehicle_move_that_keeps_the_labels_sends_the_live_model_alone():
     heavier = Design(dataclasses.replace(SKYHOOK.vehicle, sprung_mass=1500.0), SKYHOOK.rates)
     view = View(tire_load_unit="fraction")  # a divisor that moves with the vehicle
     args = full_car_args(heavier, view, baseline=SEDAN, shown=SKYHOOK)
-    result = with_trigger([slider_prop(ids.VEHICLE, "sprung_mass")], cb.update_plots, *args)
+    result = with_trigger([slider_prop(ids.VEHICLE, "sprung_mass")], full_car_view.update_plots, *args)
     assert all(figure is no_update for figure in result["figures"])
     assert result["design"] is no_update and result["status"] is no_update
     others = comparison_curves(view, SEDAN)
@@ -460,13 +459,13 @@ def test_a_vehicle_move_that_changes_a_label_redraws_whole_figures():
     uncoupled = dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0, heave_pitch_damping=0.0)
     before, after = Design(even, uncoupled), Design(dataclasses.replace(even, cg_to_rear=1.3), uncoupled)
     args = full_car_args(after, View(), shown=before)
-    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], cb.update_plots, *args)
+    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_view.update_plots, *args)
     assert all(isinstance(figure, go.Figure) for figure in result["figures"])
     assert "≡ 0" in result["figures"][0].data[1].name
     assert result["live"]["figures_drawn"] is True
     # without the design drawn (a hand-made request) a vehicle move is drawn whole too
     args = full_car_args(after, View())
-    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], cb.update_plots, *args)
+    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_view.update_plots, *args)
     assert all(isinstance(figure, go.Figure) for figure in result["figures"])
 
 
@@ -475,7 +474,7 @@ def test_update_plots_reports_a_design_it_cannot_build():
     rates["heave_stiffness"] = 1000.0  # the heave-pitch coupling is now beyond its limit
     args = list(full_car_args(SEDAN, View(), server_draw={"reason": "out of its block", "at": 2}))
     args[9] = [rates[i["name"]] for i in RATE_IDS]  # the rates, a State
-    result = with_trigger([f"{ids.SERVER_DRAW}.data"], cb.update_plots, *args)
+    result = with_trigger([f"{ids.SERVER_DRAW}.data"], full_car_view.update_plots, *args)
     assert result["status"].startswith("Not applied: ") and "positive definite" in result["status"]
     assert "error" in result["status_class"]
     assert all(figure is no_update for figure in result["figures"])
@@ -486,7 +485,7 @@ def test_update_plots_reports_a_design_it_cannot_build():
 
 def readouts(design: Design, baseline: Design | None = None, preset: str | None = "sedan") -> dict:
     """update_readouts of `design` drawn in the default view, the menu showing `preset`."""
-    return cb.update_readouts(
+    return full_car_view.update_readouts(
         design.to_dict(), baseline.to_dict() if baseline else None, preset, *view_controls(View())
     )
 
@@ -496,20 +495,22 @@ def test_readouts_move_coupling_ranges_with_the_rates():
     result = readouts(softer)
     limits = softer.rates.coupling_limits()
     assert limits["heave_pitch_stiffness"] < SKYHOOK.rates.coupling_limits()["heave_pitch_stiffness"]
-    for name, low, high in zip(cb.COUPLING_FIELDS, result["coupling_min"], result["coupling_max"], strict=True):
+    for name, low, high in zip(
+        full_car_view.COUPLING_FIELDS, result["coupling_min"], result["coupling_max"], strict=True
+    ):
         assert -limits[name] < low < high < limits[name], name
         # The end is the slider's last step inside 0.995 of the limit: zero and round values are steps.
         step = slider_step(RATE_SPECS[name])
         assert 0.995 * limits[name] - step < high <= 0.995 * limits[name] and low == -high
         assert (high / step) == pytest.approx(round(high / step), abs=1e-9), name
-    assert set(cb.COUPLING_FIELDS) == set(limits)
+    assert set(full_car_view.COUPLING_FIELDS) == set(limits)
 
 
 def test_readouts_move_the_seat_ranges_with_the_car():
     result = readouts(Design(SHORT_NARROW_CAR, SEDAN.rates))
-    low = dict(zip(cb.SEAT_FIELDS, result["seat_min"], strict=True))
-    high = dict(zip(cb.SEAT_FIELDS, result["seat_max"], strict=True))
-    assert set(cb.SEAT_FIELDS) == {"driver_x", "driver_y"}
+    low = dict(zip(full_car_view.SEAT_FIELDS, result["seat_min"], strict=True))
+    high = dict(zip(full_car_view.SEAT_FIELDS, result["seat_max"], strict=True))
+    assert set(full_car_view.SEAT_FIELDS) == {"driver_x", "driver_y"}
     assert high["driver_x"] == pytest.approx(1.2) and low["driver_y"] == pytest.approx(-0.5)
     assert_every_seat_position_is_on_the_car(SHORT_NARROW_CAR, low, high)
 
@@ -520,7 +521,7 @@ def test_readouts_keep_a_loaded_coupling_inside_its_slider():
     near = 0.999 * rates.coupling_limits()["roll_warp_stiffness"]
     design = Design(SEDAN.vehicle, dataclasses.replace(rates, roll_warp_stiffness=near))
     result = readouts(design)
-    k = cb.COUPLING_FIELDS.index("roll_warp_stiffness")
+    k = full_car_view.COUPLING_FIELDS.index("roll_warp_stiffness")
     assert result["coupling_min"][k] < near <= result["coupling_max"][k]
 
 
@@ -552,16 +553,16 @@ def test_readouts_wait_for_a_view_that_shows_something():
     controls = view_controls(View())
     controls[3] = [1.0, 1.0]
     with pytest.raises(PreventUpdate):
-        cb.update_readouts(SEDAN.to_dict(), None, "sedan", *controls)
+        full_car_view.update_readouts(SEDAN.to_dict(), None, "sedan", *controls)
 
 
 def test_readouts_reject_a_store_that_holds_no_design():
     with pytest.raises(BadRequestPayload, match="drawn-design-store"):
-        cb.update_readouts({"not": "a design"}, None, "sedan", *view_controls(View()))
+        full_car_view.update_readouts({"not": "a design"}, None, "sedan", *view_controls(View()))
 
 
 def test_view_controls_round_trip():
     view = View("warp", "db", True, 0.25, 40.0, "fraction")
-    again = cb.view_from_controls(*cb.view_to_controls(view))
+    again = page_inputs.view_from_controls(*page_inputs.view_to_controls(view))
     assert (again.input_mode, again.scale, again.show_phase, again.tire_load_unit) == ("warp", "db", True, "fraction")
     assert again.f_min_hz == pytest.approx(0.25, rel=1e-14) and again.f_max_hz == pytest.approx(40.0, rel=1e-14)

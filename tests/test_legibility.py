@@ -25,20 +25,13 @@ from plotly.utils import PlotlyJSONEncoder
 from reference import SEDAN_CORNERS
 
 import vehicle_model as vm
-from components import callbacks as cb
-from components import road_view
+from components import full_car_view, page_inputs, road_view
 from components.comparison import PeakChange, peak_changes
 from components.design import DEFAULT_DESIGN, Design, View
 from components.figures import BASELINE_DASH, FIGURE_GROUPS, OVERLAY_DASHES
 from components.formatting import format_fixed, format_number
-from components.layout import (
-    FULL_CAR_PRESETS,
-    QUARTER_CAR_PRESETS,
-    full_car_figures,
-    quarter_car_figure,
-    quarter_modes_table,
-    serve_layout,
-)
+from components.layout import FULL_CAR_PRESETS, full_car_figures, serve_layout
+from components.quarter_car_view import QUARTER_CAR_PRESETS, quarter_car_figure, quarter_modes_table
 from components.results import full_car_results
 from components.tables import baseline_summary, conventional_equivalent, full_car_modes_table
 from components.theme import COLORS
@@ -152,7 +145,9 @@ def test_the_scorecard_on_a_smooth_road_shows_no_round_off():
 def test_the_conventional_equivalent_uses_labels_and_units():
     """The sedan's modal rates are those of its conventional suspension (tests/reference.py):
     the line says each one by its label, with its unit, to four significant figures."""
-    text = cb.update_readouts(SEDAN.to_dict(), None, "sedan", *cb.view_to_controls(View()))["equivalent"]
+    text = full_car_view.update_readouts(SEDAN.to_dict(), None, "sedan", *page_inputs.view_to_controls(View()))[
+        "equivalent"
+    ]
     assert "_" not in text  # no field names
     expected = {
         "front wheel rate": (SEDAN_CORNERS["wheel_rate_front"], "N/m"),

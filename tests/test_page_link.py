@@ -13,10 +13,11 @@ from test_callbacks import SEDAN, SKYHOOK, load, shuffled_ids, split_load, view_
 import vehicle_model as vm
 from components import ids
 from components import link_callbacks as lc
-from components.callbacks import view_to_controls
 from components.design import Design, DesignFormatError, View, design_from_dict, design_to_query
-from components.layout import DEFAULT_QUARTER_CAR, FULL_CAR_PRESETS, QUARTER_CAR_PRESETS
+from components.layout import FULL_CAR_PRESETS
+from components.page_inputs import view_to_controls
 from components.page_link import PageState, RoadSettings, page_from_query, page_to_query
+from components.quarter_car_view import DEFAULT_QUARTER_CAR, QUARTER_CAR_PRESETS
 
 QUARTER_IDS = shuffled_ids(ids.QUARTER, vm.QuarterCar)
 OVERLAY_NAMES = tuple(FULL_CAR_PRESETS)

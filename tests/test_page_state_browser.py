@@ -23,8 +23,8 @@ from test_app_browser import (
 import vehicle_model as vm
 from components import ids
 from components.design import Design, View
-from components.layout import DEFAULT_QUARTER_CAR
 from components.page_link import PageState, RoadSettings, page_to_query
+from components.quarter_car_view import DEFAULT_QUARTER_CAR
 
 pytestmark = pytest.mark.browser
 

@@ -10,7 +10,7 @@ import warnings
 import pytest
 
 import vehicle_model as vm
-from components import ids, layout, road_view
+from components import ids, layout, quarter_car_view, road_view
 from components.design import Design
 
 SEDAN = vm.presets["sedan"]
@@ -110,7 +110,7 @@ def test_no_slider_end_of_the_app_warns():
     """Each slider of the app at each end of its range, the others at the default design."""
     design = Design.from_preset(SEDAN)
     conventional = layout.conventional_values(design)
-    quarter = layout.DEFAULT_QUARTER_CAR
+    quarter = quarter_car_view.DEFAULT_QUARTER_CAR
     with warnings.catch_warnings():
         warnings.simplefilter("error", vm.UnitSlipWarning)
         refused = []
