@@ -162,6 +162,7 @@ def download_report(_clicks, design_data, baseline_data, overlays, *values):
 EXPORTED_GRAPHS = [{"type": ids.FIGURE, "name": ALL}, ids.QUARTER_FIGURE, ids.TRADEOFF_FIGURE, ids.ROAD_SPECTRA]
 """Every graph of the page (`graph_config` configures them all)."""
 
+# set_export_format:
 # A pure view toggle, so it runs in the browser: the modebar camera of every graph exports PNG
 # or SVG. dcc.Graph re-plots when its figure changes, not its config: the new config is kept
 # in its props (for a graph drawn later, or drawn again) and handed to each graph already
@@ -201,6 +202,7 @@ clientside_callback(
 )
 
 
+# hide_full_car_actions:
 # Plumbing, so it runs in the browser: while the quarter-car tab is open, the action bar's
 # full-car actions are hidden (the tab has its own baseline and CSV), so that none of them
 # seems to act on the quarter car.

@@ -208,6 +208,7 @@ clientside_callback(
 )
 
 
+# pass_on_drawn_design (docs/data-flow.md):
 # Plumbing, so it runs in the browser: pass the design on once its plots are drawn. dcc.Graph's
 # animate draws in an animation frame; whatever the design store set off at once (tables, link,
 # road view) would run first and hold the redraw back. The timeout covers a hidden page, which

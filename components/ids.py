@@ -45,7 +45,7 @@ def plot_tab(name: str) -> str:
 PLOT_TABS = "plot-tabs"
 
 
-# Stores
+# Stores: what each holds, who writes and who reads it is in docs/data-flow.md.
 DESIGN = "design-store"  # the current full-car design, as design_to_dict gives it
 DRAWN_DESIGN = "drawn-design-store"  # the design store, passed on once its plots are drawn
 LIVE_MODEL = "live-model-store"  # what the page needs to draw a rate move itself (components/live.py)

@@ -2,7 +2,8 @@
 
 What it carries is `page_link.PageState`: the design and view (loaded through the pending
 design store, like any other design), and the baseline, overlays, open tabs, road settings
-and quarter car, set directly in their controls and stores.
+and quarter car, set directly in their controls and stores. The address bar shows the link's
+query without adding a history entry (`show_address_query`). docs/data-flow.md shows the stores.
 """
 
 from __future__ import annotations
@@ -184,6 +185,7 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
     return search, base + search
 
 
+# show_address_query (docs/data-flow.md):
 # A pure view update, so it runs in the browser: the address bar shows the design's query.
 # Replacing the history entry (not pushing one, as writing dcc.Location's search does) keeps
 # Back from stepping through every slider position, and sets off no server callback.

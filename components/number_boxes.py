@@ -211,7 +211,8 @@ def _register(kind: str) -> None:
             high_out[index] = high if high != reach[1] else no_update
         return value_out, low_out, high_out, classes, messages, message_classes
 
-    # The box shows the slider's value as it moves, in the page (no request while dragging).
+    # show_slider_value (docs/data-flow.md): the box shows the slider's value as it moves, in
+    # the page (no request while dragging).
     clientside_callback(
         """function(value, text) {
             var shown = window.rideLab.boxText(value, text);

@@ -14,6 +14,7 @@ from .road_view import make_road, road_outputs
 
 ROAD_TAB = "road"
 
+# pass_on_road_design (docs/data-flow.md):
 # Pure plumbing, so it runs in the browser: pass a design change on to the road view only
 # while its tab is open (a preset chosen there), so that a slider move on the full-car tab
 # costs no request here. The view reads the design itself when its tab opens.
