@@ -44,6 +44,7 @@ import scipy.special
 
 from .comfort import comfort_reaction, wk_weighting
 from .display import freq_range, html_summary, name_list, quantities, quantity, summary
+from .frequency_grid import peak_points
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import CORNER_NAMES, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
@@ -111,7 +112,7 @@ def design_grids(vehicle: Vehicle, road: Road, eigenvalues: np.ndarray, band_hz:
 
     Returns shape (n_design, n_freq), each row sorted: the common grid plus, for each
     oscillatory mode (at most n_dof), `_POINTS_PER_PEAK` points spread over four half-power
-    widths either side of its peak, densest at the peak (as `resonance_grid` does). Every row
+    widths either side of its peak, densest at the peak (`peak_points`, as `resonance_grid`). Every row
     has the same length: points of missing modes sit on the band's lower edge (a zero-width
     interval adds nothing to an integral).
     """
@@ -125,11 +126,8 @@ def design_grids(vehicle: Vehicle, road: Road, eigenvalues: np.ndarray, band_hz:
     lam = np.take_along_axis(lam, order, axis=1)
     valid = np.take_along_axis(oscillatory, order, axis=1)
     natural_hz = np.abs(lam) / (2 * np.pi)
-    zeta = np.clip(-lam.real / np.maximum(np.abs(lam), 1e-300), 1e-4, 1.0)
-    peak_hz = natural_hz * np.sqrt(np.maximum(1 - 2 * zeta**2, 0.0))
-    peak_hz = np.where(peak_hz > 0, peak_hz, natural_hz)
-    offsets = np.sinh(np.linspace(-3.0, 3.0, _POINTS_PER_PEAK)) / np.sinh(3.0) * 4.0
-    points = peak_hz[..., None] * (1 + offsets * zeta[..., None])  # (n_design, n_modes, n_per_peak)
+    zeta = np.minimum(-lam.real / np.maximum(np.abs(lam), 1e-300), 1.0)
+    points = peak_points(natural_hz, zeta, _POINTS_PER_PEAK)  # (n_design, n_modes, n_per_peak)
     points = np.where(valid[..., None], np.clip(points, low, high), low).reshape(lam.shape[0], -1)
     return np.sort(np.concatenate([np.broadcast_to(base, (lam.shape[0], base.size)), points], axis=1), axis=1)
 
