@@ -10,17 +10,13 @@
  * the server would (a design that fails a check, is not clearly stable, or would change a
  * legend or title) it hands to the server, which draws whole figures (update_plots).
  * tests/test_live_curves.py checks every step against numpy and the library.
+ *
+ * Every number this file decides by (the grid's peak offsets and damping floor, the round-off
+ * mask, the dB floor, the range margin, the stability and definiteness margins) comes with the
+ * model, `model.rules` and `model.grid` (components/live.py RULES): none is written here.
  */
 (function () {
     'use strict';
-
-    var TINY = 2.2250738585072014e-308; // numpy's finfo(float).tiny, the floor of a dB magnitude
-    var PEAK_DAMPING_FLOOR = 1e-4; // vehicle_model.frequency_grid: zeta is floored for the grid
-    var PEAK_OFFSETS_HALF_WIDTH = 3.0;
-    var PEAK_REACH_HALF_WIDTHS = 4.0;
-    var CLEARLY_STABLE = 1e-6;
-    // A design is drawn here only if every eigenvalue's real part is below -1e-6 of the largest
-    // eigenvalue's size: far from the library's marginal band (1e-9), so both agree it is stable.
 
     // --- small dense linear algebra ------------------------------------------------------
 
@@ -289,11 +285,12 @@
         return rows;
     }
 
-    /* vehicle_model.stability_of, with the page's stricter bound for "stable". */
-    function isClearlyStable(eig) {
-        var largest = 1;
+    /* vehicle_model.stability_of, with the page's stricter bound for "stable" (live.py
+       PAGE_STABILITY_MARGIN). */
+    function isClearlyStable(eig, rules) {
+        var largest = rules.eigenvalue_scale_floor_per_s;
         for (var i = 0; i < eig.re.length; i++) { largest = Math.max(largest, Math.hypot(eig.re[i], eig.im[i])); }
-        return eig.re.every(function (re) { return re < -CLEARLY_STABLE * largest; });
+        return eig.re.every(function (re) { return re < -rules.stability_margin * largest; });
     }
 
     function geomspace(low, high, count) {
@@ -304,20 +301,17 @@
         return out;
     }
 
-    /* vehicle_model.resonance_grid over the peaks of the eigenvalues (one per complex pair). */
-    function resonanceGrid(grid, eig) {
+    /* vehicle_model.resonance_grid over the peaks of the eigenvalues (one per complex pair),
+       each peak's points as vehicle_model.peak_points places them. */
+    function resonanceGrid(grid, rules, eig) {
         var points = geomspace(grid.f_min_hz, grid.f_max_hz, grid.n_base);
-        var offsets = [], count = grid.n_per_peak, k;
-        for (k = 0; k < count; k++) {
-            var u = -PEAK_OFFSETS_HALF_WIDTH + 2 * PEAK_OFFSETS_HALF_WIDTH * k / (count - 1);
-            offsets.push(Math.sinh(u) / Math.sinh(PEAK_OFFSETS_HALF_WIDTH) * PEAK_REACH_HALF_WIDTHS);
-        }
+        var offsets = grid.peak_offsets, count = offsets.length, k;
         for (var i = 0; i < eig.re.length; i++) {
             if (!(eig.im[i] > 0)) { continue; }
             var omega = Math.hypot(eig.re[i], eig.im[i]);
             var naturalHz = omega / (2 * Math.PI), ratio = -eig.re[i] / omega;
             if (!(isFinite(naturalHz) && naturalHz > 0) || !isFinite(ratio) || ratio >= 1) { continue; }
-            var zeta = Math.max(ratio, PEAK_DAMPING_FLOOR);
+            var zeta = Math.max(ratio, rules.peak_damping_floor);
             var peakHz = naturalHz * Math.sqrt(Math.max(1 - 2 * zeta * zeta, 0)) || naturalHz;
             for (k = 0; k < count; k++) { points.push(peakHz * (1 + offsets[k] * zeta)); }
         }
@@ -377,7 +371,7 @@
 
     /* figures._channel_values and Curves.negligible for one trace: y per frequency, NaN where
        the channel is round-off beside its output's largest response at that frequency. */
-    function traceValues(response, trace, scale, roundOff) {
+    function traceValues(response, trace, scale, rules) {
         var nF = response.freqHz.length, nIn = response.nIn, nOut = response.nOut;
         var values = new Array(nF), negligible = new Array(nF), angles = new Array(nF);
         for (var f = 0; f < nF; f++) {
@@ -387,10 +381,10 @@
             }
             var re = response.re[base + trace.input], im = response.im[base + trace.input];
             var magnitude = Math.hypot(re, im);
-            negligible[f] = magnitude <= roundOff * largest;
+            negligible[f] = magnitude <= rules.round_off * largest;
             angles[f] = Math.atan2(im, re);
             var shown = magnitude / Math.abs(trace.divisor);
-            values[f] = scale === 'db' ? 20 * Math.log10(Math.max(shown, TINY)) : shown;
+            values[f] = scale === 'db' ? 20 * Math.log10(Math.max(shown, rules.magnitude_floor)) : shown;
         }
         if (trace.quantity === 'phase') {
             values = unwrap(angles).map(function (radians) { return radians * 180 / Math.PI; });
@@ -401,13 +395,13 @@
         };
     }
 
-    function snappedRange(low, high, step) { // figures._snapped_range
-        var margin = 0.04 * Math.max(high - low, step);
+    function snappedRange(low, high, step, rules) { // figures._snapped_range
+        var margin = rules.range_margin * Math.max(high - low, step);
         return [step * Math.floor((low - margin) / step), step * Math.ceil((high + margin) / step)];
     }
 
     /* figures.y_ranges: the current design's finite values merged with the other designs'. */
-    function yRanges(recipe, ys) {
+    function yRanges(recipe, ys, rules) {
         var ranges = {};
         Object.keys(recipe.axes).forEach(function (axis) {
             var spec = recipe.axes[axis], low = Infinity, high = -Infinity;
@@ -419,7 +413,7 @@
                     if (isFinite(y)) { low = Math.min(low, y); high = Math.max(high, y); }
                 });
             });
-            if (low <= high) { ranges[axis] = snappedRange(low, high, spec.step); }
+            if (low <= high) { ranges[axis] = snappedRange(low, high, spec.step, rules); }
         });
         return ranges;
     }
@@ -430,7 +424,7 @@
        block of the stiffness not clearly positive definite or of the damping not clearly
        positive semi-definite (the server then says what is wrong). */
     function rateProblem(model, rates) {
-        var checks = model.rate_checks, names = Object.keys(checks);
+        var checks = model.rate_checks, names = Object.keys(checks), rules = model.rules;
         for (var k = 0; k < names.length; k++) {
             var name = names[k], value = rates[name], check = checks[name];
             if (typeof value !== 'number' || !isFinite(value)) { return name + ' is not a number'; }
@@ -442,7 +436,7 @@
             var blocks = model.coupled_blocks[kinds[b]], semi = kinds[b] === 'damping';
             // validation.check_definite measures the smallest eigenvalue against the largest
             // diagonal rate of the whole matrix: so does this, with a margin, and also against
-            // the block's own rates.
+            // the block's own rates (live.py PAGE_DEFINITE_MARGIN_OF_BLOCK, _OF_MATRIX).
             var scale = 0;
             blocks.forEach(function (block) {
                 scale = Math.max(scale, Math.abs(rates[block[0]]), Math.abs(rates[block[1]]));
@@ -451,7 +445,8 @@
                 var p = rates[blocks[i][0]], q = rates[blocks[i][1]], c = rates[blocks[i][2]];
                 if (semi && c === 0) { continue; } // the diagonal rates are >= 0 (checked above)
                 var smallest = (p + q) / 2 - Math.hypot((p - q) / 2, c);
-                if (!(smallest > 1e-9 * Math.max(Math.abs(p), Math.abs(q)) && smallest > 1e-10 * scale)) {
+                var ofBlock = rules.definite_margin_of_block * Math.max(Math.abs(p), Math.abs(q));
+                if (!(smallest > ofBlock && smallest > rules.definite_margin_of_matrix * scale)) {
                     return blocks[i][2] + ' is at or beyond the limit of its block';
                 }
             }
@@ -476,15 +471,15 @@
     function patchesOf(model, rates) {
         var matrices = systemMatrices(model.system, rates);
         var eig = eigenvalues(stateMatrix(matrices));
-        if (!isClearlyStable(eig)) { return {problem: 'not clearly stable'}; }
-        var freqHz = resonanceGrid(model.grid, eig);
+        if (!isClearlyStable(eig, model.rules)) { return {problem: 'not clearly stable'}; }
+        var freqHz = resonanceGrid(model.grid, model.rules, eig);
         var response = frequencyResponse(model.system, matrices, freqHz);
         var patches = {};
         var groups = Object.keys(model.figures);
         for (var g = 0; g < groups.length; g++) {
             var recipe = model.figures[groups[g]], ys = [], patch = new window.dash_clientside.Patch();
             for (var t = 0; t < recipe.traces.length; t++) {
-                var trace = recipe.traces[t], shown = traceValues(response, trace, model.scale, model.round_off);
+                var trace = recipe.traces[t], shown = traceValues(response, trace, model.scale, model.rules);
                 if (shown.exactZero !== trace.exact_zero) {
                     return {problem: 'a channel turns exactly zero or no longer is'};
                 }
@@ -492,7 +487,7 @@
                 patch.assign(['data', t, 'x'], freqHz.slice());
                 patch.assign(['data', t, 'y'], shown.y);
             }
-            var ranges = yRanges(recipe, ys);
+            var ranges = yRanges(recipe, ys, model.rules);
             Object.keys(ranges).forEach(function (axis) { patch.assign(['layout', axis, 'range'], ranges[axis]); });
             patches[groups[g]] = patch.build();
         }

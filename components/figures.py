@@ -476,8 +476,13 @@ RANGE_STEPS = {"log": 0.25, "db": 5.0, "phase": 30.0}
 range, so most moves leave the axes alone (and a user's zoom, which a changed range replaces)."""
 
 
+RANGE_MARGIN = 0.04
+"""Room left above and below a y range's values before it snaps, as a fraction of the range
+(or of one step, for a flat curve): a curve never runs along an axis's edge."""
+
+
 def _snapped_range(low: float, high: float, step: float) -> list[float]:
-    margin = 0.04 * max(high - low, step)
+    margin = RANGE_MARGIN * max(high - low, step)
     return [step * math.floor((low - margin) / step), step * math.ceil((high + margin) / step)]
 
 

@@ -22,10 +22,14 @@ import math
 import numpy as np
 
 import vehicle_model as vm
+from vehicle_model.frequency_grid import PEAK_DAMPING_FLOOR, peak_offsets
+from vehicle_model.response import MAGNITUDE_FLOOR
+from vehicle_model.stability import EIGENVALUE_SCALE_FLOOR_PER_S
 
 from .design import Design, View
 from .figures import (
     FIGURE_GROUPS,
+    RANGE_MARGIN,
     RANGE_STEPS,
     ROUND_OFF,
     Curves,
@@ -103,6 +107,32 @@ COUPLED_BLOCKS = {
 }
 """The 2x2 blocks of the modal matrices: (rate, rate, the coupling rate between them)."""
 
+PAGE_STABILITY_MARGIN = 1e-6
+"""The page draws a design itself only if every eigenvalue's real part is below this fraction
+of the largest |eigenvalue| (`vm.stability_of`'s scale). The library calls a design stable at
+`ZERO_TOLERANCE` (1e-9): the page's margin is far from that marginal band, so that the page's
+eigenvalues and LAPACK's, which differ by round-off, agree on every design the page draws."""
+
+PAGE_DEFINITE_MARGIN_OF_BLOCK = 1e-9
+PAGE_DEFINITE_MARGIN_OF_MATRIX = 1e-10
+"""The page draws rates itself only if each 2x2 block's smallest eigenvalue exceeds these
+fractions of the block's larger diagonal rate and of the largest diagonal rate of all blocks.
+`vm.ModalRates` (validation.check_definite) accepts down to 1e-12 of the largest diagonal
+rate: the page's margins are stricter, so that whatever it draws the server accepts."""
+
+RULES = {
+    "peak_damping_floor": PEAK_DAMPING_FLOOR,
+    "round_off": ROUND_OFF,
+    "magnitude_floor": MAGNITUDE_FLOOR,
+    "range_margin": RANGE_MARGIN,
+    "stability_margin": PAGE_STABILITY_MARGIN,
+    "eigenvalue_scale_floor_per_s": EIGENVALUE_SCALE_FLOOR_PER_S,
+    "definite_margin_of_block": PAGE_DEFINITE_MARGIN_OF_BLOCK,
+    "definite_margin_of_matrix": PAGE_DEFINITE_MARGIN_OF_MATRIX,
+}
+"""Every numeric rule the page's drawing follows, by name, defined once on this side: the
+script holds none of its own."""
+
 
 def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]) -> dict:
     spec = figure_spec(group, view)
@@ -127,6 +157,9 @@ def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]
         for axis, kind in kinds.items()
     }
     return {"traces": traces, "axes": axes}
+
+
+_PEAK_OFFSETS = peak_offsets(POINTS_PER_PEAK).tolist()
 
 
 def figures_key(view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()) -> str:
@@ -156,9 +189,9 @@ def live_model(design: Design, view: View, others: list[Curves], key: str) -> di
             "f_min_hz": view.f_min_hz,
             "f_max_hz": view.f_max_hz,
             "n_base": BASE_POINTS,
-            "n_per_peak": POINTS_PER_PEAK,
+            "peak_offsets": _PEAK_OFFSETS,  # f = f_peak (1 + offset zeta), vm.peak_points
         },
-        "round_off": ROUND_OFF,
+        "rules": RULES,
         "scale": view.scale,
         "figures": {group: _figure_recipe(group, view, current, others) for group in FIGURE_GROUPS},
         "stable_status": {"text": text, "class_name": class_name},

@@ -20,8 +20,9 @@ import vehicle_model as vm
 from components import ids
 from components.design import DEFAULT_DESIGN, Design, View, design_to_query
 from components.layout import comparison_curves, full_car_figures
-from components.live import LIVE_OUTPUTS, figures_key, live_model
+from components.live import LIVE_OUTPUTS, PAGE_STABILITY_MARGIN, figures_key, live_model
 from components.results import full_car_results
+from vehicle_model.stability import ZERO_TOLERANCE
 
 pytestmark = pytest.mark.browser
 
@@ -161,7 +162,7 @@ def test_grid_and_response_agree_with_the_library(page, name):
         """const [model, rates] = arguments;
         const matrices = lab.systemMatrices(model.system, rates);
         const eig = lab.eigenvalues(lab.stateMatrix(matrices));
-        const grid = lab.resonanceGrid(model.grid, eig);
+        const grid = lab.resonanceGrid(model.grid, model.rules, eig);
         const response = lab.frequencyResponse(model.system, matrices, grid);
         return {grid: grid, re: Array.from(response.re), im: Array.from(response.im)};""",
         model,
@@ -177,6 +178,41 @@ def test_grid_and_response_agree_with_the_library(page, name):
     # dynamic stiffness the worst conditioned, hence the bound.
     scale = np.abs(expected).max(axis=(0, 2), keepdims=True)
     assert np.all(np.abs(mine - expected) <= 1e-8 * scale)
+
+
+def test_the_page_takes_every_rule_from_the_model(page):
+    """Each rule of the page's drawing comes with the model: changed there, the page follows
+    (so the script holds no copy that could drift from Python's)."""
+    model, rates = model_of(SEDAN, View()), rates_of(SEDAN)
+    drawn = design_patches(page, model, rates)
+    assert "problem" not in drawn
+
+    def with_rule(name, value, grid=False):
+        changed = json.loads(json.dumps(model))
+        changed["grid" if grid else "rules"][name] = value
+        return design_patches(page, changed, rates)
+
+    # Every eigenvalue of the sedan lies within 10 % of the imaginary axis of its size.
+    assert with_rule("stability_margin", 0.9)["problem"] == "not clearly stable"
+    # A block-definiteness margin above the heave-pitch block's own eigenvalues refuses it.
+    assert "limit of its block" in with_rule("definite_margin_of_block", 2.0)["problem"]
+    # A round-off mask of 10 (every channel below ten times its output's largest) blanks all.
+    assert "exactly zero" in with_rule("round_off", 10.0)["problem"]
+    ranges = {
+        name: patch_values(patch)[("layout", "yaxis", "range")]
+        for name, patch in with_rule("range_margin", 3.0)["patches"].items()
+        if ("layout", "yaxis", "range") in patch_values(patch)
+    }
+    usual = {name: patch_values(patch).get(("layout", "yaxis", "range")) for name, patch in drawn["patches"].items()}
+    assert ranges and all(ranges[name][1] - ranges[name][0] > usual[name][1] - usual[name][0] for name in ranges)
+    one_peak_point = with_rule("peak_offsets", [0.0], grid=True)
+    freq = as_float(patch_values(one_peak_point["patches"]["body"])[("data", 0, "x")])
+    assert freq.size < as_float(patch_values(drawn["patches"]["body"])[("data", 0, "x")]).size
+
+
+def test_the_pages_margins_are_stricter_than_the_librarys():
+    """What the page calls clearly stable or definite the library accepts too."""
+    assert PAGE_STABILITY_MARGIN > ZERO_TOLERANCE
 
 
 def test_unwrap_agrees_with_numpy(page):

@@ -125,9 +125,14 @@ def channel_unit(output_unit: str, input_unit: str) -> str:
     return f"({output_unit})/{input_unit}" if "/" in output_unit else f"{output_unit}/{input_unit}"
 
 
+MAGNITUDE_FLOOR = float(np.finfo(float).tiny)
+"""The smallest magnitude `magnitude_db` takes the logarithm of: an exact zero is drawn at
+about -6153 dB rather than as -inf."""
+
+
 def magnitude_db(values: np.ndarray) -> np.ndarray:
-    """20 log10 |values| [dB]."""
-    return 20 * np.log10(np.maximum(np.abs(values), np.finfo(float).tiny))
+    """20 log10 |values| [dB], |values| floored at `MAGNITUDE_FLOOR`."""
+    return 20 * np.log10(np.maximum(np.abs(values), MAGNITUDE_FLOOR))
 
 
 def phase_deg(values: np.ndarray) -> np.ndarray:

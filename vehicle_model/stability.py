@@ -43,10 +43,20 @@ class Stability:
         return f"unstable: eigenvalues with positive real part {rates} [1/s]" + self.note
 
 
+ZERO_TOLERANCE = 1e-9
+"""A real part counts as zero within this fraction of the largest |eigenvalue|: round-off of
+the eigen-solve, not a decay."""
+
+EIGENVALUE_SCALE_FLOOR_PER_S = 1.0
+"""The smallest |eigenvalue| scale [1/s] `ZERO_TOLERANCE` is taken of: a system of tiny
+eigenvalues still has an absolute tolerance."""
+
+
 def zero_tolerance(eigenvalues: np.ndarray) -> np.ndarray:
-    """How close to zero [1/s] a real part counts as zero: 1e-9 of the largest |eigenvalue| (at
-    least 1e-9), for each design of eigenvalues (..., n_state); shape (...)."""
-    return 1e-9 * np.maximum(np.max(np.abs(eigenvalues), axis=-1), 1.0)
+    """How close to zero [1/s] a real part counts as zero: `ZERO_TOLERANCE` of the largest
+    |eigenvalue| (at least `EIGENVALUE_SCALE_FLOOR_PER_S`), for each design of eigenvalues
+    (..., n_state); shape (...)."""
+    return ZERO_TOLERANCE * np.maximum(np.max(np.abs(eigenvalues), axis=-1), EIGENVALUE_SCALE_FLOOR_PER_S)
 
 
 def decays(eigenvalues: np.ndarray) -> np.ndarray:
