@@ -456,19 +456,31 @@
 
     // --- the page's callback ---------------------------------------------------------------
 
-    /* The curves of the design with `rates`, as patches of the figures `model` was made for;
-       or {problem} when the server must draw it. */
-    function designPatches(model, rates) {
+    /* The curves of the design with `rates`, as patches of the figures `model` was made for,
+       whose traces are found by their meta in the figures `shown`; or {problem} when the server must
+       draw it. */
+    function designPatches(model, rates, shown) {
         var problem = rateProblem(model, rates);
         if (problem) { return {problem: problem}; }
         try {
-            return patchesOf(model, rates);
+            return patchesOf(model, rates, traceIndices(shown));
         } catch (error) { // a singular solve or an eigenvalue search that did not converge
             return {problem: String(error.message || error)};
         }
     }
 
-    function patchesOf(model, rates) {
+    /* Where each trace of the figures `shown` sits in its figure, by meta (figures.trace_meta). */
+    function traceIndices(shown) {
+        var at = {};
+        (shown || []).forEach(function (figure) {
+            ((figure && figure.data) || []).forEach(function (trace, index) {
+                if (trace.meta) { at[trace.meta] = index; }
+            });
+        });
+        return at;
+    }
+
+    function patchesOf(model, rates, at) {
         var matrices = systemMatrices(model.system, rates);
         var eig = eigenvalues(stateMatrix(matrices));
         if (!isClearlyStable(eig, model.rules)) { return {problem: 'not clearly stable'}; }
@@ -483,9 +495,10 @@
                 if (shown.exactZero !== trace.exact_zero) {
                     return {problem: 'a channel turns exactly zero or no longer is'};
                 }
+                if (!(trace.meta in at)) { return {problem: 'no trace ' + trace.meta + ' is shown'}; }
                 ys.push(shown.y);
-                patch.assign(['data', t, 'x'], freqHz.slice());
-                patch.assign(['data', t, 'y'], shown.y);
+                patch.assign(['data', at[trace.meta], 'x'], freqHz.slice());
+                patch.assign(['data', at[trace.meta], 'y'], shown.y);
             }
             var ranges = yRanges(recipe, ys, model.rules);
             Object.keys(ranges).forEach(function (axis) { patch.assign(['layout', axis, 'range'], ranges[axis]); });
@@ -504,17 +517,37 @@
         return Object.keys(b).every(function (name) { return a[name] === b[name]; });
     }
 
+    /* A component's id and property as one string, as `outputs_list` and the model give them
+       (the renderer marks an output of allow_duplicate as "property@hash"). */
+    function outputKey(id, property) {
+        if (typeof id !== 'string') {
+            id = JSON.stringify(Object.keys(id).sort().map(function (key) { return [key, id[key]]; }));
+        }
+        return id + '.' + property.split('@')[0];
+    }
+
+    /* The callback's answer: each output's value found by its id and property in `values`
+       (outputKey -> value), in whatever order the callback lists its outputs. */
+    function answerFor(outputsList, values) {
+        return outputsList.map(function (output) {
+            var key = outputKey(output.id, output.property);
+            if (!(key in values)) { throw new Error('live curves: no value for the output ' + key); }
+            return values[key];
+        });
+    }
+
     var DRAW_MEASURE = 'live-curves draw';
 
     /* The page's callback (components/callbacks.py). Inputs: the rate sliders' values and the
        live model; states: the sliders' ids, the vehicle's values and ids, the id of the store
-       that hands a move to the server, and the figures_key of the whole figures shown.
-       Outputs: each figure, then each figure's animate flag, the design store, and the status
-       line's text and class. */
-    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey) {
+       that hands a move to the server, the figures_key of the whole figures shown, and the
+       figures shown. Outputs, found by id (`model.figures[group].graph_id`, `model.outputs`):
+       each figure and its animate flag, the design store, and the status line's text and
+       class. */
+    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
         var started = performance.now();
         try {
-            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey);
+            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown);
         } finally {
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
@@ -523,13 +556,11 @@
         }
     }
 
-    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey) {
+    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
         var clientside = window.dash_clientside, none = clientside.no_update;
         var context = clientside.callback_context;
         var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
-        var figureCount = (context.outputs_list.length - 3) / 2;
-        var unchanged = new Array(figureCount).fill(none);
-        var nothing = unchanged.concat(unchanged, [none, none, none]);
+        var nothing = context.outputs_list.map(function () { return none; });
         var toServer = function (reason) {
             // In a task of its own: the store is no output of this callback, since update_plots
             // (its reader) writes the live model (its input), and the renderer would hold such
@@ -555,14 +586,21 @@
         }
         var rates = named(rateIds, rateValues);
         if (!mayHandOver && sameValues(rates, model.design.modal_rates)) { return nothing; }
-        var result = designPatches(model, rates);
+        var result = designPatches(model, rates, shown);
         if (result.problem) { return toServer(result.problem); } // rates the server has not drawn
         var modalRates = {};
         Object.keys(model.design.modal_rates).forEach(function (name) { modalRates[name] = rates[name]; });
         var design = Object.assign({}, model.design, {modal_rates: modalRates});
-        var figures = Object.keys(model.figures).map(function (group) { return result.patches[group]; });
-        var status = model.stable_status;
-        return figures.concat(new Array(figureCount).fill(true), [design, status.text, status.class_name]);
+        var values = {}, status = model.stable_status;
+        Object.keys(model.figures).forEach(function (group) {
+            var graph = model.figures[group].graph_id;
+            values[outputKey(graph, 'figure')] = result.patches[group];
+            values[outputKey(graph, 'animate')] = true;
+        });
+        values[outputKey(model.outputs.design, 'data')] = design;
+        values[outputKey(model.outputs.status, 'children')] = status.text;
+        values[outputKey(model.outputs.status, 'className')] = status.class_name;
+        return answerFor(context.outputs_list, values);
     }
 
     window.dash_clientside = window.dash_clientside || {};
@@ -579,5 +617,6 @@
         unwrap: unwrap,
         rateProblem: rateProblem,
         designPatches: designPatches,
+        draw: draw,
     });
 }());

@@ -289,6 +289,7 @@ clientside_callback(
     _control(ids.VEHICLE, "id", State),
     State(ids.SERVER_DRAW, "id"),  # where it hands a move over: set_props, not an output (a loop)
     State(ids.DRAWN_FIGURES, "data"),
+    State({"type": ids.FIGURE, "name": ALL}, "figure"),  # the figures shown: their traces' meta ids
     prevent_initial_call=True,
 )
 

@@ -163,6 +163,13 @@ def trace_specs(spec: FigureSpec, view: View) -> list[TraceSpec]:
     return traces
 
 
+def trace_meta(group: str, trace: TraceSpec, design: str = "") -> str:
+    """The stable id of `trace` of `design` ("": the current one) in the figure of `group`, put
+    on the trace as its Plotly `meta` (plotly.py strips a `uid`): the page finds the traces it
+    patches by it, not by their position."""
+    return f"{group}/{design or 'current'}/{trace.col}/{trace.channel.output}/{trace.channel.input}/{trace.quantity}"
+
+
 @dataclass(frozen=True, eq=False)
 class Curves:
     """What one design contributes to a figure: its response (None if unstable), the static
@@ -366,6 +373,7 @@ def bode_figure(
             data.append(
                 {
                     "type": "scatter",
+                    "meta": trace_meta(spec.group, trace, design),
                     "x": x,
                     "y": y,
                     "mode": "lines",

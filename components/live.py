@@ -26,6 +26,7 @@ from vehicle_model.frequency_grid import PEAK_DAMPING_FLOOR, peak_offsets
 from vehicle_model.response import MAGNITUDE_FLOOR
 from vehicle_model.stability import EIGENVALUE_SCALE_FLOOR_PER_S
 
+from . import ids
 from .design import Design, View
 from .figures import (
     FIGURE_GROUPS,
@@ -40,6 +41,7 @@ from .figures import (
     is_exact_zero,
     trace_axis,
     trace_divisor,
+    trace_meta,
     trace_specs,
 )
 from .results import BASE_POINTS, POINTS_PER_PEAK, full_car_results
@@ -142,6 +144,7 @@ def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]
         _, input_ = response.channel_index(trace.channel.output, trace.channel.input)
         traces.append(
             {
+                "meta": trace_meta(group, trace),
                 "output": LIVE_OUTPUTS.index(trace.channel.output),
                 "input": input_,
                 "quantity": trace.quantity,
@@ -156,7 +159,7 @@ def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]
         axis: {"step": RANGE_STEPS[kind], "log": kind == "log", "others": others_extremes.get(axis)}
         for axis, kind in kinds.items()
     }
-    return {"traces": traces, "axes": axes}
+    return {"graph_id": ids.figure(group), "traces": traces, "axes": axes}
 
 
 _PEAK_OFFSETS = peak_offsets(POINTS_PER_PEAK).tolist()
@@ -195,6 +198,7 @@ def live_model(design: Design, view: View, others: list[Curves], key: str) -> di
         "scale": view.scale,
         "figures": {group: _figure_recipe(group, view, current, others) for group in FIGURE_GROUPS},
         "stable_status": {"text": text, "class_name": class_name},
+        "outputs": {"design": ids.DESIGN, "status": ids.DESIGN_STATUS},  # the other outputs' ids
         "figures_key": key,
         "figures_drawn": True,
         # False: the server did not draw these figures for this design (a vehicle move that

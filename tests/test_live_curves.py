@@ -19,6 +19,7 @@ from selenium.webdriver.common.keys import Keys
 import vehicle_model as vm
 from components import ids
 from components.design import DEFAULT_DESIGN, Design, View, design_to_query
+from components.figures import FIGURE_GROUPS
 from components.layout import comparison_curves, full_car_figures
 from components.live import LIVE_OUTPUTS, PAGE_STABILITY_MARGIN, figures_key, live_model
 from components.results import full_car_results
@@ -98,9 +99,13 @@ def model_of(design: Design, view: View, baseline: Design | None = None) -> dict
     return json.loads(json.dumps(live_model(design, view, comparison_curves(view, baseline), key)))
 
 
-def design_patches(page, model: dict, rates: dict) -> dict:
-    """The page's patches of the figures of `model` for `rates`, or {problem}."""
-    return js(page, "return lab.designPatches(arguments[0], arguments[1]);", model, rates)
+def design_patches(page, model: dict, rates: dict, shown: list | None = None) -> dict:
+    """The page's patches of the figures of `model` for `rates`, or {problem}; the figures
+    `shown` (as JSON) are by default the model's traces alone, each by its meta."""
+    if shown is None:
+        figures = model["figures"].values()
+        shown = [{"data": [{"meta": trace["meta"]} for trace in recipe["traces"]]} for recipe in figures]
+    return js(page, "return lab.designPatches(arguments[0], arguments[1], arguments[2]);", model, rates, shown)
 
 
 # --- the numerical pieces -------------------------------------------------------------------
@@ -237,34 +242,95 @@ def patch_values(patch: dict) -> dict[tuple, object]:
     return {tuple(op["location"]): op["params"]["value"] for op in patch["operations"]}
 
 
+def figures_json(figures: dict) -> dict[str, dict]:
+    return {group: json.loads(figure.to_json()) for group, figure in figures.items()}
+
+
+@pytest.mark.parametrize("order", ["as drawn", "reversed"])
 @pytest.mark.parametrize("view_name", VIEWS)
-def test_patches_show_what_the_server_would_draw(page, view_name):
+def test_patches_show_what_the_server_would_draw(page, view_name, order):
     """The sedan drawn with the skyhook as baseline, then the sliders moved to a coupled
     design: the page's patch of every figure holds the current traces and y ranges the server
-    draws for the coupled design with that baseline."""
+    draws for the coupled design with that baseline, each on the trace of its meta wherever
+    the figure shown holds it (reversed: the baseline's traces first)."""
     view = VIEWS[view_name]
     moved = coupled(SKYHOOK, 0.5)
     model = model_of(SEDAN, view, baseline=SKYHOOK)
-    result = design_patches(page, model, rates_of(moved))
+    shown = figures_json(full_car_figures(SEDAN, view, baseline=SKYHOOK))
+    if order == "reversed":
+        shown = {group: {**figure, "data": figure["data"][::-1]} for group, figure in shown.items()}
+    result = design_patches(page, model, rates_of(moved), list(shown.values()))
     assert "problem" not in result, result.get("problem")
-    server = full_car_figures(moved, view, baseline=SKYHOOK)
+    server = figures_json(full_car_figures(moved, view, baseline=SKYHOOK))
     for group, patch in result["patches"].items():
-        figure, values = server[group].to_plotly_json(), patch_values(patch)
-        n_current = len(model["figures"][group]["traces"])
-        for index in range(n_current):
-            trace = figure["data"][index]
+        figure, values = server[group], patch_values(patch)
+        patched = sorted({location[1] for location in values if location[0] == "data"})
+        metas = [shown[group]["data"][index]["meta"] for index in patched]
+        assert sorted(metas) == sorted(trace["meta"] for trace in model["figures"][group]["traces"])
+        assert all(meta.startswith(f"{group}/current/") for meta in metas)  # never the baseline's
+        for index in patched:
+            trace = next(trace for trace in figure["data"] if trace["meta"] == shown[group]["data"][index]["meta"])
             x, y = as_float(values[("data", index, "x")]), as_float(values[("data", index, "y")])
             np.testing.assert_allclose(x, as_float(trace["x"]), rtol=1e-9, err_msg=f"{group} {index}")
             expected = as_float(trace["y"])
             assert np.array_equal(np.isnan(y), np.isnan(expected)), f"{group} {index}: gaps differ"
             finite = ~np.isnan(expected)
-            atol = 1e-7 if view.scale == "db" or (index % 2 and view.show_phase) else 0.0
+            atol = 1e-7 if view.scale == "db" or trace["meta"].endswith("/phase") else 0.0
             np.testing.assert_allclose(y[finite], expected[finite], rtol=1e-7, atol=atol, err_msg=f"{group} {index}")
         ranges = {location[1]: value for location, value in values.items() if location[0] == "layout"}
         expected_ranges = {k: v["range"] for k, v in figure["layout"].items() if k.startswith("yaxis") and "range" in v}
         assert ranges.keys() == expected_ranges.keys(), group
         for axis, axis_range in ranges.items():
             assert axis_range == pytest.approx(list(expected_ranges[axis]), abs=1e-9), (group, axis)
+
+
+DRAW_WITH_OUTPUTS = """const [model, rates, outputs, shown] = arguments;
+const clientside = window.dash_clientside, saved = clientside.callback_context;
+const vehicle = model.design.vehicle, trigger = JSON.stringify({name: Object.keys(rates)[0], type: 'rate'});
+clientside.callback_context = {triggered: [{prop_id: trigger + '.value'}], outputs_list: outputs};
+try {
+    const idsOf = (type, names) => names.map((name) => ({type: type, name: name}));
+    return window.dash_clientside.liveCurves.draw(
+        Object.values(rates), model, idsOf('rate', Object.keys(rates)), Object.values(vehicle),
+        idsOf('vehicle', Object.keys(vehicle)), 'unused', model.figures_key, shown);
+} finally {
+    clientside.callback_context = saved;
+}"""
+"""The page's callback called as the renderer calls it, with `outputs` as its outputs_list."""
+
+
+@pytest.mark.parametrize("order", ["as registered", "reversed"])
+def test_the_callback_answers_each_output_by_its_id(page, order):
+    """Listed in any order (as a reordered or added Output would list them), each output gets
+    its own value: each figure its own patch, its animate flag True, the design store the
+    design moved to, the status line its text and class ("@..." marks allow_duplicate)."""
+    model, view = model_of(SEDAN, View()), View()
+    rates = {**rates_of(SEDAN), "heave_stiffness": 1.1 * SEDAN.rates.heave_stiffness}
+    shown = list(figures_json(full_car_figures(SEDAN, view)).values())
+    outputs = [
+        *({"id": ids.figure(group), "property": "figure@1a2b"} for group in FIGURE_GROUPS),
+        *({"id": ids.figure(group), "property": "animate@1a2b"} for group in FIGURE_GROUPS),
+        {"id": ids.DESIGN, "property": "data@1a2b"},
+        {"id": ids.DESIGN_STATUS, "property": "children@1a2b"},
+        {"id": ids.DESIGN_STATUS, "property": "className@1a2b"},
+    ]
+    if order == "reversed":
+        outputs = outputs[::-1]
+    answer = js(page, DRAW_WITH_OUTPUTS, model, rates, outputs, shown)
+    expected = design_patches(page, model, rates, shown)["patches"]
+    assert len(answer) == len(outputs)
+    for output, value in zip(outputs, answer, strict=True):
+        prop = output["property"].split("@")[0]
+        if prop == "figure":
+            assert value == expected[output["id"]["name"]], output
+        elif prop == "animate":
+            assert value is True, output
+        elif prop == "data":
+            assert value["modal_rates"] == rates
+        elif prop == "children":
+            assert value == "Design is stable."
+        else:
+            assert value == model["stable_status"]["class_name"]
 
 
 def test_the_page_hands_over_what_it_cannot_draw_as_the_server_would(page):
