@@ -390,7 +390,7 @@
             values = unwrap(angles).map(function (radians) { return radians * 180 / Math.PI; });
         }
         return {
-            y: values.map(function (value, f) { return negligible[f] ? NaN : value; }),
+            y: values.map(function (value, k) { return negligible[k] ? NaN : value; }),
             exactZero: negligible.every(Boolean),
         };
     }
@@ -552,7 +552,7 @@
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
                 performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
-            } catch (error) { /* a browser without User Timing level 3: no figure, same draw */ }
+            } catch { /* a browser without User Timing level 3: no figure, same draw */ }
         }
     }
 

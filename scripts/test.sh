@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything the tests need on a fresh machine, then runs the whole suite:
-# lint, library tests and real-browser tests in Debian's headless Chromium.
+# lint (ruff, and ESLint for the page's scripts), library tests and real-browser tests in
+# Debian's headless Chromium.
 # This is the README's test command; .ci/run calls it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,9 +15,20 @@ if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null
     $sudo apt-get update -qq
     $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver >/dev/null
 fi
+if ! command -v npm >/dev/null 2>&1; then
+    # The page's scripts are linted with ESLint, which runs on Node.js.
+    sudo=""
+    if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+    $sudo apt-get update -qq
+    $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm >/dev/null
+fi
 # Keep Selenium Manager off the network: use the Debian driver.
 export SE_CHROMEDRIVER="${SE_CHROMEDRIVER:-$(command -v chromedriver)}"
 export SE_AVOID_STATS=true
+
+# The page's scripts: ESLint at the versions package-lock.json pins (eslint.config.mjs).
+npm ci --no-audit --no-fund --silent
+npx --no-install eslint assets
 
 "$VENV_PYTHON" -m ruff check .
 "$VENV_PYTHON" -m ruff format --check .
