@@ -4,11 +4,13 @@ A slider move is drawn in the page, with no request: `assets/live_curves.js` reb
 full car's matrices from the rates (the system is affine in them, `vm.rate_terms`), finds
 the eigenvalues, the frequency grid and every channel's response as the library does, and
 patches the figures the server drew last. This module writes down, for those figures, all
-the page needs for that: the system's terms, the checks a design must pass, and a recipe per
-figure (which channel each current-design trace shows, and how: magnitude or phase, per
-static load, on which axis). Whatever the page cannot decide as the server would (a design
-that fails a check, is not clearly stable, or changes a legend or title) it sends to the
-server instead, which redraws whole figures (`update_plots`).
+the page needs for that: the system's terms, the checks a design must pass, every numeric
+rule the drawing follows (`RULES`: the script keeps none of its own), the ids of the outputs
+it answers, and a recipe per figure (which channel each current-design trace shows, found by
+the trace's `meta` id, and how: magnitude or phase, per static load, on which axis).
+Whatever the page cannot decide as the server would (a design that fails a check, is not
+clearly stable, or changes a legend or title) it sends to the server instead, which redraws
+whole figures (`update_plots`).
 """
 
 from __future__ import annotations
@@ -112,15 +114,15 @@ COUPLED_BLOCKS = {
 PAGE_STABILITY_MARGIN = 1e-6
 """The page draws a design itself only if every eigenvalue's real part is below this fraction
 of the largest |eigenvalue| (`vm.stability_of`'s scale). The library calls a design stable at
-`ZERO_TOLERANCE` (1e-9): the page's margin is far from that marginal band, so that the page's
+`vehicle_model.stability.ZERO_TOLERANCE` (1e-9): the page's margin is far from that marginal band, so that the page's
 eigenvalues and LAPACK's, which differ by round-off, agree on every design the page draws."""
 
+# The page draws rates itself only if each 2x2 block's smallest eigenvalue exceeds these
+# fractions of the block's larger diagonal rate and of the largest diagonal rate of all blocks.
+# `vm.ModalRates` (validation.check_definite) accepts down to `DEFINITE_MARGIN` (1e-12) of the
+# largest diagonal rate: the page's margins are stricter, so whatever it draws the server accepts.
 PAGE_DEFINITE_MARGIN_OF_BLOCK = 1e-9
 PAGE_DEFINITE_MARGIN_OF_MATRIX = 1e-10
-"""The page draws rates itself only if each 2x2 block's smallest eigenvalue exceeds these
-fractions of the block's larger diagonal rate and of the largest diagonal rate of all blocks.
-`vm.ModalRates` (validation.check_definite) accepts down to 1e-12 of the largest diagonal
-rate: the page's margins are stricter, so that whatever it draws the server accepts."""
 
 RULES = {
     "peak_damping_floor": PEAK_DAMPING_FLOOR,

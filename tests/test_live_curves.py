@@ -21,9 +21,17 @@ from components import ids
 from components.design import DEFAULT_DESIGN, Design, View, design_to_query
 from components.figures import FIGURE_GROUPS
 from components.layout import comparison_curves, full_car_figures
-from components.live import LIVE_OUTPUTS, PAGE_STABILITY_MARGIN, figures_key, live_model
+from components.live import (
+    LIVE_OUTPUTS,
+    PAGE_DEFINITE_MARGIN_OF_BLOCK,
+    PAGE_DEFINITE_MARGIN_OF_MATRIX,
+    PAGE_STABILITY_MARGIN,
+    figures_key,
+    live_model,
+)
 from components.results import full_car_results
 from vehicle_model.stability import ZERO_TOLERANCE
+from vehicle_model.validation import DEFINITE_MARGIN
 
 pytestmark = pytest.mark.browser
 
@@ -218,6 +226,7 @@ def test_the_page_takes_every_rule_from_the_model(page):
 def test_the_pages_margins_are_stricter_than_the_librarys():
     """What the page calls clearly stable or definite the library accepts too."""
     assert PAGE_STABILITY_MARGIN > ZERO_TOLERANCE
+    assert min(PAGE_DEFINITE_MARGIN_OF_BLOCK, PAGE_DEFINITE_MARGIN_OF_MATRIX) > DEFINITE_MARGIN
 
 
 def test_unwrap_agrees_with_numpy(page):

@@ -53,6 +53,12 @@ def check_symmetric(name: str, matrix: np.ndarray, labels: tuple[str, ...]) -> N
                 )
 
 
+DEFINITE_MARGIN = 1e-12
+"""A symmetric matrix counts as positive definite if its smallest eigenvalue exceeds this
+fraction of its largest diagonal entry (semi-definite: is above minus that): round-off of the
+eigen-solve, no more."""
+
+
 def check_definite(name: str, matrix: np.ndarray, labels: tuple[str, ...], *, semi: bool) -> None:
     """Raise `ValueError` if the symmetric `matrix` is not positive (semi-)definite.
 
@@ -80,7 +86,7 @@ def check_definite(name: str, matrix: np.ndarray, labels: tuple[str, ...], *, se
                 )
     smallest = float(np.linalg.eigvalsh(matrix)[0])
     scale = max(float(np.max(np.abs(np.diag(matrix)))), 1e-300)
-    if smallest < -1e-12 * scale or (not semi and smallest <= 1e-12 * scale):
+    if smallest < -DEFINITE_MARGIN * scale or (not semi and smallest <= DEFINITE_MARGIN * scale):
         raise ValueError(
             f"{name} must be {kind}: its smallest eigenvalue is {smallest:g}; "
             "the coupling rates together are too large for the modal rates"
