@@ -10,17 +10,13 @@
  * the server would (a design that fails a check, is not clearly stable, or would change a
  * legend or title) it hands to the server, which draws whole figures (update_plots).
  * tests/test_live_curves.py checks every step against numpy and the library.
+ *
+ * Every number this file decides by (the grid's peak offsets and damping floor, the round-off
+ * mask, the dB floor, the range margin, the stability and definiteness margins) comes with the
+ * model, `model.rules` and `model.grid` (components/live.py RULES): none is written here.
  */
 (function () {
     'use strict';
-
-    var TINY = 2.2250738585072014e-308; // numpy's finfo(float).tiny, the floor of a dB magnitude
-    var PEAK_DAMPING_FLOOR = 1e-4; // vehicle_model.frequency_grid: zeta is floored for the grid
-    var PEAK_OFFSETS_HALF_WIDTH = 3.0;
-    var PEAK_REACH_HALF_WIDTHS = 4.0;
-    var CLEARLY_STABLE = 1e-6;
-    // A design is drawn here only if every eigenvalue's real part is below -1e-6 of the largest
-    // eigenvalue's size: far from the library's marginal band (1e-9), so both agree it is stable.
 
     // --- small dense linear algebra ------------------------------------------------------
 
@@ -289,11 +285,12 @@
         return rows;
     }
 
-    /* vehicle_model.stability_of, with the page's stricter bound for "stable". */
-    function isClearlyStable(eig) {
-        var largest = 1;
+    /* vehicle_model.stability_of, with the page's stricter bound for "stable" (live.py
+       PAGE_STABILITY_MARGIN). */
+    function isClearlyStable(eig, rules) {
+        var largest = rules.eigenvalue_scale_floor_per_s;
         for (var i = 0; i < eig.re.length; i++) { largest = Math.max(largest, Math.hypot(eig.re[i], eig.im[i])); }
-        return eig.re.every(function (re) { return re < -CLEARLY_STABLE * largest; });
+        return eig.re.every(function (re) { return re < -rules.stability_margin * largest; });
     }
 
     function geomspace(low, high, count) {
@@ -304,20 +301,17 @@
         return out;
     }
 
-    /* vehicle_model.resonance_grid over the peaks of the eigenvalues (one per complex pair). */
-    function resonanceGrid(grid, eig) {
+    /* vehicle_model.resonance_grid over the peaks of the eigenvalues (one per complex pair),
+       each peak's points as vehicle_model.peak_points places them. */
+    function resonanceGrid(grid, rules, eig) {
         var points = geomspace(grid.f_min_hz, grid.f_max_hz, grid.n_base);
-        var offsets = [], count = grid.n_per_peak, k;
-        for (k = 0; k < count; k++) {
-            var u = -PEAK_OFFSETS_HALF_WIDTH + 2 * PEAK_OFFSETS_HALF_WIDTH * k / (count - 1);
-            offsets.push(Math.sinh(u) / Math.sinh(PEAK_OFFSETS_HALF_WIDTH) * PEAK_REACH_HALF_WIDTHS);
-        }
+        var offsets = grid.peak_offsets, count = offsets.length, k;
         for (var i = 0; i < eig.re.length; i++) {
             if (!(eig.im[i] > 0)) { continue; }
             var omega = Math.hypot(eig.re[i], eig.im[i]);
             var naturalHz = omega / (2 * Math.PI), ratio = -eig.re[i] / omega;
             if (!(isFinite(naturalHz) && naturalHz > 0) || !isFinite(ratio) || ratio >= 1) { continue; }
-            var zeta = Math.max(ratio, PEAK_DAMPING_FLOOR);
+            var zeta = Math.max(ratio, rules.peak_damping_floor);
             var peakHz = naturalHz * Math.sqrt(Math.max(1 - 2 * zeta * zeta, 0)) || naturalHz;
             for (k = 0; k < count; k++) { points.push(peakHz * (1 + offsets[k] * zeta)); }
         }
@@ -377,7 +371,7 @@
 
     /* figures._channel_values and Curves.negligible for one trace: y per frequency, NaN where
        the channel is round-off beside its output's largest response at that frequency. */
-    function traceValues(response, trace, scale, roundOff) {
+    function traceValues(response, trace, scale, rules) {
         var nF = response.freqHz.length, nIn = response.nIn, nOut = response.nOut;
         var values = new Array(nF), negligible = new Array(nF), angles = new Array(nF);
         for (var f = 0; f < nF; f++) {
@@ -387,27 +381,27 @@
             }
             var re = response.re[base + trace.input], im = response.im[base + trace.input];
             var magnitude = Math.hypot(re, im);
-            negligible[f] = magnitude <= roundOff * largest;
+            negligible[f] = magnitude <= rules.round_off * largest;
             angles[f] = Math.atan2(im, re);
             var shown = magnitude / Math.abs(trace.divisor);
-            values[f] = scale === 'db' ? 20 * Math.log10(Math.max(shown, TINY)) : shown;
+            values[f] = scale === 'db' ? 20 * Math.log10(Math.max(shown, rules.magnitude_floor)) : shown;
         }
         if (trace.quantity === 'phase') {
             values = unwrap(angles).map(function (radians) { return radians * 180 / Math.PI; });
         }
         return {
-            y: values.map(function (value, f) { return negligible[f] ? NaN : value; }),
+            y: values.map(function (value, k) { return negligible[k] ? NaN : value; }),
             exactZero: negligible.every(Boolean),
         };
     }
 
-    function snappedRange(low, high, step) { // figures._snapped_range
-        var margin = 0.04 * Math.max(high - low, step);
+    function snappedRange(low, high, step, rules) { // figures._snapped_range
+        var margin = rules.range_margin * Math.max(high - low, step);
         return [step * Math.floor((low - margin) / step), step * Math.ceil((high + margin) / step)];
     }
 
     /* figures.y_ranges: the current design's finite values merged with the other designs'. */
-    function yRanges(recipe, ys) {
+    function yRanges(recipe, ys, rules) {
         var ranges = {};
         Object.keys(recipe.axes).forEach(function (axis) {
             var spec = recipe.axes[axis], low = Infinity, high = -Infinity;
@@ -419,7 +413,7 @@
                     if (isFinite(y)) { low = Math.min(low, y); high = Math.max(high, y); }
                 });
             });
-            if (low <= high) { ranges[axis] = snappedRange(low, high, spec.step); }
+            if (low <= high) { ranges[axis] = snappedRange(low, high, spec.step, rules); }
         });
         return ranges;
     }
@@ -430,7 +424,7 @@
        block of the stiffness not clearly positive definite or of the damping not clearly
        positive semi-definite (the server then says what is wrong). */
     function rateProblem(model, rates) {
-        var checks = model.rate_checks, names = Object.keys(checks);
+        var checks = model.rate_checks, names = Object.keys(checks), rules = model.rules;
         for (var k = 0; k < names.length; k++) {
             var name = names[k], value = rates[name], check = checks[name];
             if (typeof value !== 'number' || !isFinite(value)) { return name + ' is not a number'; }
@@ -442,7 +436,7 @@
             var blocks = model.coupled_blocks[kinds[b]], semi = kinds[b] === 'damping';
             // validation.check_definite measures the smallest eigenvalue against the largest
             // diagonal rate of the whole matrix: so does this, with a margin, and also against
-            // the block's own rates.
+            // the block's own rates (live.py PAGE_DEFINITE_MARGIN_OF_BLOCK, _OF_MATRIX).
             var scale = 0;
             blocks.forEach(function (block) {
                 scale = Math.max(scale, Math.abs(rates[block[0]]), Math.abs(rates[block[1]]));
@@ -451,7 +445,8 @@
                 var p = rates[blocks[i][0]], q = rates[blocks[i][1]], c = rates[blocks[i][2]];
                 if (semi && c === 0) { continue; } // the diagonal rates are >= 0 (checked above)
                 var smallest = (p + q) / 2 - Math.hypot((p - q) / 2, c);
-                if (!(smallest > 1e-9 * Math.max(Math.abs(p), Math.abs(q)) && smallest > 1e-10 * scale)) {
+                var ofBlock = rules.definite_margin_of_block * Math.max(Math.abs(p), Math.abs(q));
+                if (!(smallest > ofBlock && smallest > rules.definite_margin_of_matrix * scale)) {
                     return blocks[i][2] + ' is at or beyond the limit of its block';
                 }
             }
@@ -461,38 +456,51 @@
 
     // --- the page's callback ---------------------------------------------------------------
 
-    /* The curves of the design with `rates`, as patches of the figures `model` was made for;
-       or {problem} when the server must draw it. */
-    function designPatches(model, rates) {
+    /* The curves of the design with `rates`, as patches of the figures `model` was made for,
+       whose traces are found by their meta in the figures `shown`; or {problem} when the server must
+       draw it. */
+    function designPatches(model, rates, shown) {
         var problem = rateProblem(model, rates);
         if (problem) { return {problem: problem}; }
         try {
-            return patchesOf(model, rates);
+            return patchesOf(model, rates, traceIndices(shown));
         } catch (error) { // a singular solve or an eigenvalue search that did not converge
             return {problem: String(error.message || error)};
         }
     }
 
-    function patchesOf(model, rates) {
+    /* Where each trace of the figures `shown` sits in its figure, by meta (figures.trace_meta). */
+    function traceIndices(shown) {
+        var at = {};
+        (shown || []).forEach(function (figure) {
+            ((figure && figure.data) || []).forEach(function (trace, index) {
+                if (trace.meta) { at[trace.meta] = index; }
+            });
+        });
+        return at;
+    }
+
+    function patchesOf(model, rates, at) {
         var matrices = systemMatrices(model.system, rates);
         var eig = eigenvalues(stateMatrix(matrices));
-        if (!isClearlyStable(eig)) { return {problem: 'not clearly stable'}; }
-        var freqHz = resonanceGrid(model.grid, eig);
+        if (!isClearlyStable(eig, model.rules)) { return {problem: 'not clearly stable'}; }
+        var freqHz = resonanceGrid(model.grid, model.rules, eig);
         var response = frequencyResponse(model.system, matrices, freqHz);
         var patches = {};
         var groups = Object.keys(model.figures);
         for (var g = 0; g < groups.length; g++) {
             var recipe = model.figures[groups[g]], ys = [], patch = new window.dash_clientside.Patch();
             for (var t = 0; t < recipe.traces.length; t++) {
-                var trace = recipe.traces[t], shown = traceValues(response, trace, model.scale, model.round_off);
+                var trace = recipe.traces[t], shown = traceValues(response, trace, model.scale, model.rules);
                 if (shown.exactZero !== trace.exact_zero) {
                     return {problem: 'a channel turns exactly zero or no longer is'};
                 }
+                if (!(trace.meta in at)) { return {problem: 'no trace ' + trace.meta + ' is shown'}; }
                 ys.push(shown.y);
-                patch.assign(['data', t, 'x'], freqHz.slice());
-                patch.assign(['data', t, 'y'], shown.y);
+                patch.assign(['data', at[trace.meta], 'x'], freqHz.slice());
+                patch.assign(['data', at[trace.meta], 'y'], shown.y);
             }
-            var ranges = yRanges(recipe, ys);
+            var ranges = yRanges(recipe, ys, model.rules);
             Object.keys(ranges).forEach(function (axis) { patch.assign(['layout', axis, 'range'], ranges[axis]); });
             patches[groups[g]] = patch.build();
         }
@@ -509,32 +517,50 @@
         return Object.keys(b).every(function (name) { return a[name] === b[name]; });
     }
 
+    /* A component's id and property as one string, as `outputs_list` and the model give them
+       (the renderer marks an output of allow_duplicate as "property@hash"). */
+    function outputKey(id, property) {
+        if (typeof id !== 'string') {
+            id = JSON.stringify(Object.keys(id).sort().map(function (key) { return [key, id[key]]; }));
+        }
+        return id + '.' + property.split('@')[0];
+    }
+
+    /* The callback's answer: each output's value found by its id and property in `values`
+       (outputKey -> value), in whatever order the callback lists its outputs. */
+    function answerFor(outputsList, values) {
+        return outputsList.map(function (output) {
+            var key = outputKey(output.id, output.property);
+            if (!(key in values)) { throw new Error('live curves: no value for the output ' + key); }
+            return values[key];
+        });
+    }
+
     var DRAW_MEASURE = 'live-curves draw';
 
-    /* The page's callback (components/callbacks.py). Inputs: the rate sliders' values and the
+    /* The page's callback (components/full_car_view.py). Inputs: the rate sliders' values and the
        live model; states: the sliders' ids, the vehicle's values and ids, the id of the store
-       that hands a move to the server, and the figures_key of the whole figures shown.
-       Outputs: each figure, then each figure's animate flag, the design store, and the status
-       line's text and class. */
-    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey) {
+       that hands a move to the server, the figures_key of the whole figures shown, and the
+       figures shown. Outputs, found by id (`model.figures[group].graph_id`, `model.outputs`):
+       each figure and its animate flag, the design store, and the status line's text and
+       class. */
+    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
         var started = performance.now();
         try {
-            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey);
+            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown);
         } finally {
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
                 performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
-            } catch (error) { /* a browser without User Timing level 3: no figure, same draw */ }
+            } catch { /* a browser without User Timing level 3: no figure, same draw */ }
         }
     }
 
-    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey) {
+    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
         var clientside = window.dash_clientside, none = clientside.no_update;
         var context = clientside.callback_context;
         var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
-        var figureCount = (context.outputs_list.length - 3) / 2;
-        var unchanged = new Array(figureCount).fill(none);
-        var nothing = unchanged.concat(unchanged, [none, none, none]);
+        var nothing = context.outputs_list.map(function () { return none; });
         var toServer = function (reason) {
             // In a task of its own: the store is no output of this callback, since update_plots
             // (its reader) writes the live model (its input), and the renderer would hold such
@@ -560,14 +586,21 @@
         }
         var rates = named(rateIds, rateValues);
         if (!mayHandOver && sameValues(rates, model.design.modal_rates)) { return nothing; }
-        var result = designPatches(model, rates);
+        var result = designPatches(model, rates, shown);
         if (result.problem) { return toServer(result.problem); } // rates the server has not drawn
         var modalRates = {};
         Object.keys(model.design.modal_rates).forEach(function (name) { modalRates[name] = rates[name]; });
         var design = Object.assign({}, model.design, {modal_rates: modalRates});
-        var figures = Object.keys(model.figures).map(function (group) { return result.patches[group]; });
-        var status = model.stable_status;
-        return figures.concat(new Array(figureCount).fill(true), [design, status.text, status.class_name]);
+        var values = {}, status = model.stable_status;
+        Object.keys(model.figures).forEach(function (group) {
+            var graph = model.figures[group].graph_id;
+            values[outputKey(graph, 'figure')] = result.patches[group];
+            values[outputKey(graph, 'animate')] = true;
+        });
+        values[outputKey(model.outputs.design, 'data')] = design;
+        values[outputKey(model.outputs.status, 'children')] = status.text;
+        values[outputKey(model.outputs.status, 'className')] = status.class_name;
+        return answerFor(context.outputs_list, values);
     }
 
     window.dash_clientside = window.dash_clientside || {};
@@ -584,5 +617,6 @@
         unwrap: unwrap,
         rateProblem: rateProblem,
         designPatches: designPatches,
+        draw: draw,
     });
 }());

@@ -163,6 +163,13 @@ def trace_specs(spec: FigureSpec, view: View) -> list[TraceSpec]:
     return traces
 
 
+def trace_meta(group: str, trace: TraceSpec, design: str = "") -> str:
+    """The stable id of `trace` of `design` ("": the current one) in the figure of `group`, put
+    on the trace as its Plotly `meta` (plotly.py strips a `uid`): the page finds the traces it
+    patches by it, not by their position."""
+    return f"{group}/{design or 'current'}/{trace.col}/{trace.channel.output}/{trace.channel.input}/{trace.quantity}"
+
+
 @dataclass(frozen=True, eq=False)
 class Curves:
     """What one design contributes to a figure: its response (None if unstable), the static
@@ -366,6 +373,7 @@ def bode_figure(
             data.append(
                 {
                     "type": "scatter",
+                    "meta": trace_meta(spec.group, trace, design),
                     "x": x,
                     "y": y,
                     "mode": "lines",
@@ -476,8 +484,13 @@ RANGE_STEPS = {"log": 0.25, "db": 5.0, "phase": 30.0}
 range, so most moves leave the axes alone (and a user's zoom, which a changed range replaces)."""
 
 
+RANGE_MARGIN = 0.04
+"""Room left above and below a y range's values before it snaps, as a fraction of the range
+(or of one step, for a flat curve): a curve never runs along an axis's edge."""
+
+
 def _snapped_range(low: float, high: float, step: float) -> list[float]:
-    margin = 0.04 * max(high - low, step)
+    margin = RANGE_MARGIN * max(high - low, step)
     return [step * math.floor((low - margin) / step), step * math.ceil((high + margin) / step)]
 
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 
-from dash import ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 from . import ids, payload
@@ -204,6 +204,7 @@ clientside_callback(
     _control(ids.VEHICLE, "id", State),
     State(ids.SERVER_DRAW, "id"),  # where it hands a move over: set_props, not an output (a loop)
     State(ids.DRAWN_FIGURES, "data"),
+    State({"type": ids.FIGURE, "name": ALL}, "figure"),  # the figures shown: their traces' meta ids
     prevent_initial_call=True,
 )
 
