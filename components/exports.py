@@ -33,7 +33,7 @@ from .quarter_car_view import (
     stored_quarter_baseline,
 )
 from .results import full_car_results
-from .road_view import make_road
+from .road_callbacks import road_of_controls
 
 
 def _download_view(view_values: tuple) -> View:
@@ -110,13 +110,10 @@ ROAD_STATES = [State(ids.ROAD_CLASS, "value"), State(ids.ROAD_SPEED, "value"), S
 
 def _report_road(road_class, speed_kmh, coherence) -> tuple[vm.Road | None, str]:
     """The road of the road tab's settings, or None and why the report has no road results."""
-    road_class = payload.choice("road-class", road_class, vm.ROAD_CLASSES)
-    coherence = payload.choice("road-coherence", coherence, vm.COHERENCE_MODELS)
-    speed = payload.number_or_empty("road-speed-kmh", speed_kmh)
-    if speed is None:
-        return None, "the road tab's speed box is empty."
     try:
-        return make_road(road_class, speed, coherence), ""
+        return road_of_controls(road_class, speed_kmh, coherence), ""
+    except TypeError:
+        return None, "the road tab's speed box is empty."
     except ValueError as error:
         return None, f"the road tab's settings are not applied ({error})."
 

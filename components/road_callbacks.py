@@ -14,6 +14,15 @@ from .road_view import make_road, road_outputs
 
 ROAD_TAB = "road"
 
+
+def road_of_controls(road_class, speed_kmh, coherence) -> vm.Road:
+    """The road of the road tab's controls: `BadRequestPayload` for a value no control sends,
+    `ValueError` for a speed the road refuses, `TypeError` for no speed at all."""
+    road_class = payload.choice("road-class", road_class, vm.ROAD_CLASSES)
+    coherence = payload.choice("road-coherence", coherence, vm.COHERENCE_MODELS)
+    return make_road(road_class, payload.number_or_empty("road-speed-kmh", speed_kmh), coherence)
+
+
 # pass_on_road_design (docs/data-flow.md):
 # Pure plumbing, so it runs in the browser: pass a design change on to the road view only
 # while its tab is open (a preset chosen there), so that a slider move on the full-car tab
@@ -50,11 +59,9 @@ def update_road_view(tab, baseline_data, road_class, speed_kmh, coherence, param
         raise PreventUpdate
     design = payload.stored_design("design-store", design_data)
     baseline = payload.stored_design("baseline-store", baseline_data, required=False)
-    road_class = payload.choice("road-class", road_class, vm.ROAD_CLASSES)
-    coherence = payload.choice("road-coherence", coherence, vm.COHERENCE_MODELS)
     parameter = payload.choice("tradeoff-parameter", parameter, RATE_FIELDS)
-    try:  # the speed box can hold any number, or none
-        road = make_road(road_class, payload.number_or_empty("road-speed-kmh", speed_kmh), coherence)
+    try:
+        road = road_of_controls(road_class, speed_kmh, coherence)
     except (TypeError, ValueError) as error:
         return None, no_update, no_update, f"Not applied: {error}"
     return road_outputs(design, baseline, road, parameter)
