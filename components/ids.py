@@ -15,12 +15,13 @@ ROAD = "road"  # the road view's number controls (components/road_view.py ROAD_S
 FIGURE = "figure"  # full-car Bode figures, by group name
 
 
-def control(kind: str, name: str) -> dict[str, str]:
-    """The id of the control for field `name` of parameter kind `kind`."""
+def control(kind: str, name) -> dict:
+    """The id of the control for field `name` of parameter kind `kind` (or a wildcard, ALL or
+    MATCH, for a pattern over every field)."""
     return {"type": kind, "name": name}
 
 
-def box(kind: str, name: str) -> dict[str, str]:
+def box(kind: str, name) -> dict:
     """The number box beside the slider of field `name` of kind `kind`: what a person types."""
     return {"type": box_type(kind), "name": name}
 
@@ -29,7 +30,7 @@ def box_type(kind: str) -> str:
     return f"{kind}-box"
 
 
-def box_message(kind: str, name: str) -> dict[str, str]:
+def box_message(kind: str, name) -> dict:
     """Where a typed value that cannot be applied is explained, under its box."""
     return {"type": f"{kind}-box-message", "name": name}
 

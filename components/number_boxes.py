@@ -159,16 +159,16 @@ def page_reports_unit_slips(server: flask.Flask) -> None:
 
 def _register(kind: str) -> None:
     specs = {spec.name: spec for spec in BOX_KINDS[kind][0]}
-    every = {"type": kind, "name": ALL}
-    boxes = {"type": ids.box_type(kind), "name": ALL}
+    every = ids.control(kind, ALL)
+    boxes = ids.box(kind, ALL)
 
     @callback(
         Output(every, "value", allow_duplicate=True),
         Output(every, "min", allow_duplicate=True),
         Output(every, "max", allow_duplicate=True),
         Output(boxes, "className", allow_duplicate=True),
-        Output({"type": f"{kind}-box-message", "name": ALL}, "children"),
-        Output({"type": f"{kind}-box-message", "name": ALL}, "className"),
+        Output(ids.box_message(kind, ALL), "children"),
+        Output(ids.box_message(kind, ALL), "className"),
         Input(boxes, "n_submit"),
         Input(boxes, "n_blur"),
         State(boxes, "value"),
@@ -222,11 +222,11 @@ def _register(kind: str) -> None:
             }
             return [shown, 'param-box', ''];
         }""",
-        Output({"type": ids.box_type(kind), "name": MATCH}, "value"),
-        Output({"type": ids.box_type(kind), "name": MATCH}, "className", allow_duplicate=True),
-        Output({"type": f"{kind}-box-message", "name": MATCH}, "children", allow_duplicate=True),
-        Input({"type": kind, "name": MATCH}, "value"),
-        State({"type": ids.box_type(kind), "name": MATCH}, "value"),
+        Output(ids.box(kind, MATCH), "value"),
+        Output(ids.box(kind, MATCH), "className", allow_duplicate=True),
+        Output(ids.box_message(kind, MATCH), "children", allow_duplicate=True),
+        Input(ids.control(kind, MATCH), "value"),
+        State(ids.box(kind, MATCH), "value"),
         prevent_initial_call="initial_duplicate",
     )
 
