@@ -17,8 +17,8 @@ CHANNELS = ("body_heave", "body_pitch", "body_roll", "driver_accel", "driver_acc
             "tire_load_3", "susp_compression_2", "susp_compression_4")  # fmt: skip
 
 
-def assert_same(response, reference, rtol):
-    for name in CHANNELS:
+def assert_same(response, reference, rtol, channels=CHANNELS):
+    for name in channels:
         scale = np.abs(reference[name]).max()
         assert_allclose(response[name], reference[name], atol=rtol * scale + 1e-12, err_msg=name)  # + round-off
 
@@ -126,12 +126,20 @@ STOPPED = (vm.SemiActive(), vm.BumpStop(rattle_space_front_m=0.02, stiffness_Npm
 )
 def test_integration_at_the_page_sample_rate_converges(control, rtol):
     """The default substeps against twice as many (half the step): the same to a small fraction of the
-    peak, so the result at 500 Hz is accurate."""
+    peak, so the result at 500 Hz is accurate. Under the on/off law the force, and with it the
+    acceleration, jumps at each switch, and a switch a substep later changes the samples at it by
+    the jump: there the accelerations agree to three times the tolerance, the raw one in r.m.s."""
     default = vm.simulate(VEHICLE, SKYHOOK.suspension, HUMP, 8.0, control=control)
     n = default.substeps
     assert n >= 1
     finer = vm.simulate(VEHICLE, SKYHOOK.suspension, HUMP, 8.0, control=control, substeps=2 * n)
-    assert_same(default, finer, rtol=rtol)
+    switching = isinstance(control, vm.SemiActive) and control.law == "on_off_skyhook"
+    accelerations = ("driver_accel", "driver_accel_weighted") if switching else ()
+    assert_same(default, finer, rtol=rtol, channels=[name for name in CHANNELS if name not in accelerations])
+    if switching:
+        assert_same(default, finer, rtol=3 * rtol, channels=["driver_accel_weighted"])
+        difference = default["driver_accel"] - finer["driver_accel"]
+        assert np.sqrt(np.mean(difference**2)) <= 3 * rtol * np.sqrt(np.mean(finer["driver_accel"] ** 2))
 
 
 def test_control_validation():

@@ -115,8 +115,9 @@ def test_csv_compares_every_design_with_the_librarys_numbers_on_one_grid(input_m
         assert shown == SHOWN[input_mode], name
         response = vm.frequency_response(design.vehicle, design.suspension, freq)
         # Each design's own grid, dense near its own peaks, is part of the rows: none of its points is lost.
+        # (A mode damped past about 0.5 has its peak well below f_n, or none: there is no f_n to resolve.)
         modes = vm.modes(design.vehicle, design.suspension)
-        for f_n in modes.natural_freq_hz:
+        for f_n in modes.natural_freq_hz[modes.damping_ratio < 0.5]:
             assert np.min(np.abs(np.log(freq / f_n))) < 0.01, f"no row near {name}'s {f_n:.3f} Hz mode"
         for output, input in shown:
             h = response[output, input]
@@ -374,7 +375,8 @@ def test_report_labels_its_tables_as_the_page_does():
 def test_report_names_the_baseline_or_says_there_is_none():
     text = text_of(report_of())
     assert "Baseline: the design pinned on the page (preset sedan as loaded)" in text
-    assert "Absolute heave damping 0 → 9000 N s/m" in text
+    heave_absolute = SKYHOOK.rates.heave_absolute_damping
+    assert f"Absolute heave damping 0 → {heave_absolute:g} N s/m" in text
     report = report_of(baseline=None, quarter=(QUARTER_25, None), overlays=("sedan_warp_damped",))
     alone = text_of(report)
     assert alone.count("No baseline is pinned") == 2, "neither the full car nor the quarter car has one"

@@ -16,7 +16,16 @@ import vehicle_model as vm
 QUARTER = vm.Vehicle(**{**SYMMETRIC_NUMBERS, "driver_x": 0.0, "driver_y": 0.0})
 QUARTER_START = vm.Suspension.from_modal(np.diag(SYMMETRIC_K), np.diag(SYMMETRIC_C)).to_modal_rates()
 QUARTER_ROAD = vm.Road.iso8608("C", 22.0, coherence="full")
-SKYHOOK = vm.presets["sedan_skyhook"]
+SKYHOOK = vm.FullCarPreset(
+    "skyhook on full dampers",
+    "The start these tests' limits were chosen for: the sedan's full passive dampers with skyhook.",
+    vm.presets["sedan"].vehicle,
+    vm.Suspension.from_modal(
+        vm.presets["sedan"].suspension.stiffness,
+        vm.presets["sedan"].suspension.damping,
+        np.diag([9000.0, 16500.0, 5900.0, 0.0]),
+    ),
+)
 ROAD = vm.Road.iso8608("C", 22.0)
 
 

@@ -79,9 +79,9 @@ def test_skyhook_presets_damp_the_body_at_about_0_7(name):
 
 
 def test_decoupled_preset_zeroes_the_heave_pitch_coupling_only():
-    sedan = vm.presets["sedan"].suspension
+    skyhook = vm.presets["sedan_skyhook"].suspension
     decoupled = vm.presets["sedan_decoupled_skyhook"].suspension
-    for matrix, reference in ((decoupled.stiffness, sedan.stiffness), (decoupled.damping, sedan.damping)):
+    for matrix, reference in ((decoupled.stiffness, skyhook.stiffness), (decoupled.damping, skyhook.damping)):
         assert matrix[0, 1] == 0 and matrix[1, 0] == 0
         assert_allclose(np.diag(matrix), np.diag(reference), rtol=1e-12)
         assert_allclose(matrix[2:, 2:], reference[2:, 2:], rtol=1e-12)
@@ -94,6 +94,18 @@ def test_decoupled_preset_zeroes_the_heave_pitch_coupling_only():
     assert np.max(np.abs(fr["body_pitch", "heave"][body_band])) < 0.1 * np.max(
         np.abs(coupled["body_pitch", "heave"][body_band])
     )
+
+
+@pytest.mark.parametrize("name", ["sedan_skyhook", "sedan_decoupled_skyhook"])
+def test_skyhook_presets_lower_the_relative_damping_and_trade_grip_for_comfort(name):
+    """Skyhook pays off only with the relative damping lowered (physics notes): then the
+    weighted comfort gains a large share on a random road and the tire loads vary more."""
+    sedan, skyhook = vm.presets["sedan"], vm.presets[name]
+    assert_allclose(np.diag(skyhook.suspension.damping), 0.5 * np.diag(sedan.suspension.damping), rtol=1e-12)
+    road = vm.Road.iso8608("C", speed=25.0)
+    passive, active = (vm.ride_metrics(p.vehicle, p.suspension, road) for p in (sedan, skyhook))
+    assert active.weighted_accel_rms < 0.8 * passive.weighted_accel_rms
+    assert max(active.dynamic_load_coefficient) > max(passive.dynamic_load_coefficient)
 
 
 def test_warp_damped_preset_adds_relative_warp_damping_only():

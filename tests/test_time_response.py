@@ -181,7 +181,9 @@ def test_semi_active_damper_held_at_zero_on_a_random_road_is_the_passive_part():
     sim = vm.simulated_ride_metrics(VEHICLE, SKYHOOK.suspension, road, control=zero, record_s=30.0, seed=2)
     passive_part = vm.Suspension(SKYHOOK.suspension.stiffness, SKYHOOK.suspension.damping)
     freq = vm.ride_metrics(VEHICLE, passive_part, road, band_hz=sim.band_hz)
-    assert sim.weighted_accel_rms == pytest.approx(freq.weighted_accel_rms, rel=0.04)
+    # A 30 s record's r.m.s. scatters about the spectrum's by some 2 % (seeds 1 to 3: -2, -4, 0 %)
+    # with the lightly damped body modes of the passive part: 6 % is about three of that.
+    assert sim.weighted_accel_rms == pytest.approx(freq.weighted_accel_rms, rel=0.06)
     assert_allclose(sim.tire_load_rms, freq.tire_load_rms, rtol=0.04)
     assert sim.actuator_force_rms == (0.0,) * 4
     assert "SemiActive" in repr(sim) and len(repr(sim)) < 300

@@ -72,9 +72,18 @@ SEDAN_PASSIVE = Suspension.from_corners(
     damping_rear=1700.0,
 )
 
-SEDAN_ABSOLUTE_DAMPING = np.diag([9000.0, 16500.0, 5900.0, 0.0])
+SKYHOOK_RELATIVE_DAMPING_SHARE = 0.5
+"""The share of the passive relative damping that the sedan's skyhook designs keep: skyhook
+pays off only when relative damping is lowered with it (the thesis's quarter car pairs 25 %
+relative with 50 % absolute damping); on top of the full passive dampers it damps the body
+modes but leaves the high-frequency path through the dampers, and comfort barely changes."""
+
+SEDAN_ABSOLUTE_DAMPING = np.diag([12000.0, 22000.0, 7500.0, 0.0])
 """Absolute heave [N s/m], pitch and roll [N m s/rad] damping that bring the body modes of
-the sedan to a damping ratio of about 0.7, coupled or decoupled."""
+the sedan, on its relative damping lowered to `SKYHOOK_RELATIVE_DAMPING_SHARE`, to a damping
+ratio of about 0.65 to 0.7, coupled or decoupled."""
+
+SEDAN_SKYHOOK_RELATIVE_DAMPING = SKYHOOK_RELATIVE_DAMPING_SHARE * SEDAN_PASSIVE.damping
 
 
 def _decoupled_heave_pitch(matrix: np.ndarray) -> np.ndarray:
@@ -102,9 +111,10 @@ _PRESETS: tuple[FullCarPreset | QuarterCarPreset, ...] = (
     ),
     FullCarPreset(
         "sedan_skyhook",
-        "The sedan with absolute (skyhook) body damping in heave, pitch and roll: body modes at about 0.7 damping.",
+        "The sedan with absolute (skyhook) body damping in heave, pitch and roll and its relative damping "
+        "halved: body modes at about 0.7 damping, better comfort paid for in tire load variation.",
         SEDAN,
-        Suspension.from_modal(SEDAN_PASSIVE.stiffness, SEDAN_PASSIVE.damping, SEDAN_ABSOLUTE_DAMPING),
+        Suspension.from_modal(SEDAN_PASSIVE.stiffness, SEDAN_SKYHOOK_RELATIVE_DAMPING, SEDAN_ABSOLUTE_DAMPING),
     ),
     FullCarPreset(
         "sedan_decoupled_skyhook",
@@ -113,7 +123,7 @@ _PRESETS: tuple[FullCarPreset | QuarterCarPreset, ...] = (
         SEDAN,
         Suspension.from_modal(
             _decoupled_heave_pitch(SEDAN_PASSIVE.stiffness),
-            _decoupled_heave_pitch(SEDAN_PASSIVE.damping),
+            _decoupled_heave_pitch(SEDAN_SKYHOOK_RELATIVE_DAMPING),
             SEDAN_ABSOLUTE_DAMPING,
         ),
     ),

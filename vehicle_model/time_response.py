@@ -11,12 +11,13 @@ any sample rate). With `control` the corner forces are nonlinear in the state: t
 passive part (springs, relative dampers, tires) stays linear and the controlled force f
 enters as an input, x' = A_p x + B_p u + B_f f(x); this is integrated by the classical
 fourth-order Runge-Kutta method on substeps of the sample spacing short enough that
-|lambda| h_sub <= 0.25 for the fastest mode of the stiffest linear system the control can
+|lambda| h_sub <= 0.15 for the fastest mode of the stiffest linear system the control can
 make. Checked in the tests against the exact solution and against a halved substep: the
 clipped laws and saturation agree with a halved substep to 1e-4 of the peak at 500 Hz, a stiff
 bump stop (its stiffness changes abruptly) to 2e-3. The on/off law switches its force
 discontinuously, where the method is only first order; it takes substeps half as long and
-agrees with a halved substep to 1e-2 of the peak.
+agrees with a halved substep to 1e-2 of the peak in displacements and loads, and to 3e-2 in
+the accelerations, which jump with the force at every switch.
 
 The car starts at rest in static equilibrium on the road under its wheels at t = 0.
 The ISO 2631-1 W_k weighted driver acceleration is the analogue W_k filter (its rational form,
@@ -59,10 +60,10 @@ MAX_DURATION_S = 120.0
 SAMPLE_RATE_RANGE_HZ: tuple[float, float] = (50.0, 5000.0)
 SPEED_RANGE_MPS: tuple[float, float] = (0.5, 70.0)
 
-_RK4_STEP = 0.25
+_RK4_STEP = 0.15
 """|lambda| h_sub of the fastest mode on a Runge-Kutta substep."""
 
-_RK4_STEP_SWITCHING = 0.125
+_RK4_STEP_SWITCHING = 0.075
 """The same for the on/off law, whose force jumps: there the method is only first order."""
 
 _CORNERS = range(1, 5)
