@@ -31,11 +31,11 @@ import scipy.optimize
 
 from .design_metrics import DESIGN_METRICS, check_limits, metric, metric_values
 from .parameters import Vehicle
+from .rate_values import rate_spec
 from .ride import RIDE_BAND_HZ, _check_band
 from .ride_batch import batch_ride, rate_row, rate_stacks, row_design
 from .road import Road
 from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension
-from .tradeoff import _spec
 from .unit_slips import unit_slip_warnings
 
 MAX_ITERATIONS = 200
@@ -145,7 +145,7 @@ def check_bounds(
         )
     box = {}
     for name in free:
-        spec = _spec(name)
+        spec = rate_spec(name)
         value = getattr(start, name)
         default = (min(spec.slider_min, value), max(spec.slider_max, value))
         try:

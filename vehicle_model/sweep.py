@@ -24,11 +24,11 @@ import scipy.stats
 
 from .design_metrics import DESIGN_METRICS, metric_values
 from .parameters import Vehicle
+from .rate_values import check_rate_values, rate_spec
 from .ride import RIDE_BAND_HZ, _check_band
 from .ride_batch import batch_ride, rate_stacks, row_design
 from .road import Road
 from .suspension import MODAL_RATE_FIELDS, ModalRates, Suspension
-from .tradeoff import _check_values, _spec
 from .unit_slips import unit_slip_warnings
 from .validation import check_number
 
@@ -107,7 +107,7 @@ def _rate_rows(designs: pd.DataFrame, base: ModalRates | None) -> np.ndarray:
         try:
             rows[:, k] = designs[name].to_numpy(dtype=float) if name in designs else defaults[name]
         except (TypeError, ValueError):
-            raise ValueError(f"designs column {name} must hold numbers in {_spec(name).unit}") from None
+            raise ValueError(f"designs column {name} must hold numbers in {rate_spec(name).unit}") from None
     for label, row in zip(designs.index, rows, strict=True):
         try:
             row_design(row)
@@ -132,7 +132,7 @@ def _sweep_frame(
 
 
 def _units(rates: tuple[str, ...]) -> dict[str, str]:
-    specs = {name: _spec(name).unit for name in rates}
+    specs = {name: rate_spec(name).unit for name in rates}
     return {**specs, "stable": "-", **{name: m.unit for name, m in DESIGN_METRICS.items()}}
 
 
@@ -213,7 +213,7 @@ def grid_designs(values: Mapping[str, object]) -> pd.DataFrame:
     """
     if not isinstance(values, Mapping) or not values:
         raise ValueError("values must map at least one ModalRates field to an array of values")
-    arrays = {name: _check_values(_spec(name), v) for name, v in values.items()}
+    arrays = {name: check_rate_values(rate_spec(name), v) for name, v in values.items()}
     size = int(np.prod([a.size for a in arrays.values()], dtype=float))
     if size > MAX_CLUSTER_DESIGNS:
         raise ValueError(f"the grid has {size} designs: at most {MAX_CLUSTER_DESIGNS}")
@@ -228,12 +228,12 @@ def latin_hypercube_designs(ranges: Mapping[str, tuple[float, float]], n: int, *
     count = int(check_number("n (number of designs)", n, 0, MAX_CLUSTER_DESIGNS))
     lows, highs = [], []
     for name, bounds in ranges.items():
-        spec = _spec(name)
+        spec = rate_spec(name)
         try:
             low, high = (float(x) for x in bounds)
         except (TypeError, ValueError):
             raise ValueError(f"ranges[{name!r}] must be (low, high) in {spec.unit}, got {bounds!r}") from None
-        _check_values(spec, [low, high])
+        check_rate_values(spec, [low, high])
         if not high > low:
             raise ValueError(f"ranges[{name!r}] = ({low:g}, {high:g}): high must exceed low")
         lows.append(low)

@@ -22,12 +22,12 @@ import pandas as pd
 
 from .display import html_summary, quantity, summary
 from .full_car import full_car_system
-from .parameters import ParameterSpec, Vehicle, parameter_specs
+from .parameters import Vehicle
+from .rate_values import check_rate_values, rate_spec
 from .ride import RIDE_BAND_HZ
 from .ride_batch import batch_ride
 from .road import Road
 from .suspension import ModalRates, Suspension
-from .validation import check_number
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,28 +103,6 @@ class TradeoffSweep:
         return frame
 
 
-def _spec(parameter: str) -> ParameterSpec:
-    specs = {spec.name: spec for spec in parameter_specs(ModalRates)}
-    if parameter not in specs:
-        raise ValueError(f"parameter = {parameter!r} is not a ModalRates field: allowed {', '.join(specs)}")
-    return specs[parameter]
-
-
-def _check_values(spec: ParameterSpec, values: object) -> np.ndarray:
-    try:
-        array = np.atleast_1d(np.asarray(values, dtype=float))
-    except (TypeError, ValueError):
-        raise ValueError(f"values of {spec.name} must be an array of numbers in {spec.unit}, got {values!r}") from None
-    if array.ndim != 1 or array.size == 0:
-        raise ValueError(f"values of {spec.name} must be a non-empty 1-D array, got shape {array.shape}")
-    below = array < spec.low if spec.low_inclusive else array <= spec.low
-    bad = ~np.isfinite(array) | below | (array > spec.high)
-    if np.any(bad):
-        check_number(f"{spec.name} ({spec.label} [{spec.unit}])", float(array[bad][0]), spec.low, spec.high,
-                     low_inclusive=spec.low_inclusive)  # fmt: skip
-    return array
-
-
 def _perturbed(rates: ModalRates, parameter: str) -> tuple[ModalRates, float]:
     """A valid design differing from `rates` only in `parameter`, and the difference."""
     value = getattr(rates, parameter)
@@ -184,11 +162,11 @@ def tradeoff_sweep(
     Raises `ValueError` for an unknown parameter or a value out of range or one that makes a
     modal matrix indefinite. Unstable values give NaN metrics and `stable` False.
     """
-    spec = _spec(parameter)
+    spec = rate_spec(parameter)
     rates = design.to_modal_rates() if isinstance(design, Suspension) else design
     if not isinstance(rates, ModalRates):
         raise ValueError(f"design must be a ModalRates or a Suspension, got {type(design).__name__}")
-    vals = _check_values(spec, values)
+    vals = check_rate_values(spec, values)
     other, step = _perturbed(rates, parameter)
     _check_definite(rates, parameter, vals, other, step)
 
