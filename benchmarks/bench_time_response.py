@@ -111,10 +111,7 @@ def main() -> None:
     args = parser.parse_args()
     timings()
     if args.share:
-        share(SKYHOOK.suspension, "sedan_skyhook as preset (relative dampers at the passive value):")
-        lowered = vm.Suspension(SKYHOOK.suspension.stiffness, 0.5 * SKYHOOK.suspension.damping,
-                                SKYHOOK.suspension.absolute_damping)  # fmt: skip
-        share(lowered, "sedan_skyhook with the relative damping halved (physics notes):")
+        share(SKYHOOK.suspension, f"sedan_skyhook (relative damping halved, skyhook) against sedan; {SEMI_ACTIVE}:")
 
 
 if __name__ == "__main__":
