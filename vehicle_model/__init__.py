@@ -113,6 +113,16 @@ from .sweep import (
 from .time_response import MAX_SAMPLES, TIME_CHANNEL_UNITS, TIME_CHANNELS, TimeResponse, simulate
 from .tradeoff import TradeoffSweep, tradeoff_sweep
 from .unit_slips import UnitSlipWarning, restore_unit_slip_warnings, warn_of_unit_slips
+from .verdicts import (
+    Verdict,
+    VerdictNumber,
+    coupling_verdict,
+    decoupling_verdict,
+    roll_damping_verdict,
+    semi_active_verdict,
+    skyhook_verdict,
+    warp_verdict,
+)
 
 __all__ = [
     "COHERENCE_MODELS",
@@ -192,6 +202,8 @@ __all__ = [
     "UnitSlipWarning",
     "UnstableDesignError",
     "Vehicle",
+    "Verdict",
+    "VerdictNumber",
     "axle_wheel_rates",
     "body_corner_jacobian",
     "body_mode_nodes",
@@ -200,6 +212,8 @@ __all__ = [
     "contact_loss_share",
     "corner_quarter_car",
     "corner_to_modal_matrix",
+    "coupling_verdict",
+    "decoupling_verdict",
     "design_numbers",
     "design_sweep",
     "event_metrics",
@@ -237,14 +251,18 @@ __all__ = [
     "ride_frequency_grid",
     "ride_metrics",
     "road_response",
+    "roll_damping_verdict",
+    "semi_active_verdict",
     "simulate",
     "simulated_ride_metrics",
+    "skyhook_verdict",
     "stability",
     "state_space",
     "static_tire_loads",
     "tradeoff_sweep",
     "unit_road_inputs",
     "warn_of_unit_slips",
+    "warp_verdict",
     "wk_response",
     "wk_transfer_function",
     "wk_weighting",
