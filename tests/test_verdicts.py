@@ -15,6 +15,7 @@ import scipy.optimize
 
 import vehicle_model as vm
 from vehicle_model import verdicts
+from vehicle_model.verdicts import Car
 
 P = vm.presets
 SEDAN = P["sedan"].vehicle
@@ -111,7 +112,7 @@ def _two_dof_nodes(vehicle: vm.Vehicle, kh: float, kp: float, khp: float) -> tup
 def test_pitch_and_bounce_centres_approach_the_rigid_tire_closed_form(coupling):
     rates = dataclasses.replace(P["sedan"].suspension.to_modal_rates(), heave_pitch_stiffness=coupling)
     decoupled = dataclasses.replace(rates, heave_pitch_stiffness=0.0)
-    verdict = verdicts.coupling_verdict(STIFF_TIRES, _undamped(rates), _undamped(decoupled))
+    verdict = verdicts.coupling_verdict(Car(STIFF_TIRES, _undamped(rates)), Car(STIFF_TIRES, _undamped(decoupled)))
     bounce, pitch = _two_dof_nodes(STIFF_TIRES, rates.heave_stiffness, rates.pitch_stiffness, coupling)
     assert verdict["bounce centre, ahead of the CG, A"] == pytest.approx(bounce, rel=0.02)
     assert verdict["pitch centre, ahead of the CG, A"] == pytest.approx(pitch, rel=0.02)
@@ -125,11 +126,11 @@ def test_a_symmetric_decoupled_car_has_its_nodes_at_infinity_and_at_the_cg():
     coupled_k = np.diag(k)
     coupled_k[0, 1] = coupled_k[1, 0] = 20e3
     coupled = vm.Suspension.from_modal(coupled_k, np.diag(c))
-    verdict = verdicts.coupling_verdict(car, coupled, decoupled)
+    verdict = verdicts.coupling_verdict(Car(car, coupled), Car(car, decoupled))
     assert abs(verdict["bounce centre, ahead of the CG, B"]) > 1e9 * car.wheelbase  # infinite but for round-off
     assert verdict["pitch centre, ahead of the CG, B"] == pytest.approx(0.0, abs=1e-9)
     assert verdict.holds
-    assert not verdicts.coupling_verdict(car, decoupled, coupled).holds  # swapped, the claim is false
+    assert not verdicts.coupling_verdict(Car(car, decoupled), Car(car, coupled)).holds  # swapped, the claim is false
 
 
 # --- steps 3, 4 and 6: random roads, second route in the time domain ------------------------------
@@ -147,7 +148,7 @@ def _simulated_rms(suspension: vm.Suspension, channels: tuple[str, ...], *, reco
 
 def test_decoupling_verdict_numbers_agree_with_a_simulated_drive():
     a, b = P["sedan_decoupled_skyhook"].suspension, P["sedan_skyhook"].suspension
-    verdict = verdicts.decoupling_verdict(SEDAN, a, b)
+    verdict = verdicts.decoupling_verdict(Car(SEDAN, a), Car(SEDAN, b))
     for name, suspension in (("A", a), ("B", b)):
         simulated = _simulated_rms(suspension, ("fore_aft_transfer", "driver_accel_weighted", "body_pitch"))
         assert verdict[f"fore/aft load transfer r.m.s., {name}"] == pytest.approx(
@@ -161,7 +162,7 @@ def test_decoupling_verdict_numbers_agree_with_a_simulated_drive():
 
 def test_roll_damping_verdict_numbers_agree_with_a_simulated_drive():
     a, b = P["sedan_skyhook"].suspension, P["sedan"].suspension
-    verdict = verdicts.roll_damping_verdict(SEDAN, a, b)
+    verdict = verdicts.roll_damping_verdict(Car(SEDAN, a), Car(SEDAN, b))
     for name, suspension in (("A", a), ("B", b)):
         simulated = _simulated_rms(suspension, ("lltd", "body_roll"))
         assert verdict[f"LLTD r.m.s., {name}"] == pytest.approx(simulated["lltd"], rel=0.08)
@@ -170,9 +171,9 @@ def test_roll_damping_verdict_numbers_agree_with_a_simulated_drive():
 
 
 def test_random_road_verdicts_do_not_hold_between_a_design_and_itself():
-    same = P["sedan_skyhook"].suspension
-    assert not verdicts.decoupling_verdict(SEDAN, same, same).holds
-    assert not verdicts.roll_damping_verdict(SEDAN, same, same).holds
+    same = P["sedan_skyhook"]
+    assert not verdicts.decoupling_verdict(same, same).holds
+    assert not verdicts.roll_damping_verdict(same, same).holds
 
 
 def test_a_semi_active_damper_that_can_give_no_force_keeps_none_of_the_gain():
@@ -181,7 +182,7 @@ def test_a_semi_active_damper_that_can_give_no_force_keeps_none_of_the_gain():
     off = vm.SemiActive(
         min_damping_front_Nspm=0.0, max_damping_front_Nspm=0.0, min_damping_rear_Nspm=0.0, max_damping_rear_Nspm=0.0
     )
-    verdict = verdicts.semi_active_verdict(SEDAN, P["sedan_skyhook"].suspension, P["sedan"].suspension, semi_active=off)
+    verdict = verdicts.semi_active_verdict(P["sedan_skyhook"], P["sedan"], semi_active=off)
     assert verdict["driver a_w (W_k), A semi-active"] == pytest.approx(verdict["driver a_w (W_k), B passive"], rel=1e-3)
     assert verdict["share of the active gain kept"] == pytest.approx(0.0, abs=5e-3)
     assert not verdict.holds
@@ -189,7 +190,7 @@ def test_a_semi_active_damper_that_can_give_no_force_keeps_none_of_the_gain():
 
 def test_semi_active_verdict_linear_numbers_agree_with_the_spectral_route():
     active, passive = P["sedan_skyhook"].suspension, P["sedan"].suspension
-    verdict = verdicts.semi_active_verdict(SEDAN, active, passive, record_s=60.0)
+    verdict = verdicts.semi_active_verdict(Car(SEDAN, active), Car(SEDAN, passive), record_s=60.0)
     run = vm.simulated_ride_metrics(SEDAN, active, ROAD, record_s=60.0)
     for label, suspension in (("A active", active), ("B passive", passive)):
         spectral = vm.ride_metrics(SEDAN, suspension, ROAD, band_hz=run.band_hz).weighted_accel_rms
@@ -200,8 +201,8 @@ def test_semi_active_verdict_linear_numbers_agree_with_the_spectral_route():
 
 
 def test_no_active_gain_means_no_share():
-    same = P["sedan"].suspension
-    verdict = verdicts.semi_active_verdict(SEDAN, same, same, record_s=5.0)
+    same = P["sedan"]
+    verdict = verdicts.semi_active_verdict(same, same, record_s=5.0)
     assert math.isnan(verdict["share of the active gain kept"]) and not verdict.holds
 
 
@@ -226,7 +227,7 @@ def _by_hand_warp_peaks(suspension: vm.Suspension) -> dict[str, float]:
 
 def test_warp_verdict_peaks_match_a_hand_assembled_car():
     a, b = P["sedan_warp_damped"].suspension, P["sedan_skyhook"].suspension
-    verdict = verdicts.warp_verdict(SEDAN, a, b)
+    verdict = verdicts.warp_verdict(Car(SEDAN, a), Car(SEDAN, b))
     for name, suspension in (("A", a), ("B", b)):
         by_hand = _by_hand_warp_peaks(suspension)
         for label, value in by_hand.items():
@@ -239,12 +240,14 @@ def test_absolute_body_damping_leaves_the_warp_response_of_a_symmetric_car_alone
     # so the two designs' LLTD peaks agree and the claim (strictly better) does not hold.
     car = vm.Vehicle(**reference.SYMMETRIC_NUMBERS)
     k, c, b = (np.diag(x) for x in (reference.SYMMETRIC_K, reference.SYMMETRIC_C, reference.SYMMETRIC_B))
-    verdict = verdicts.warp_verdict(car, vm.Suspension.from_modal(k, c), vm.Suspension.from_modal(k, c, b))
+    verdict = verdicts.warp_verdict(
+        Car(car, vm.Suspension.from_modal(k, c)), Car(car, vm.Suspension.from_modal(k, c, b))
+    )
     assert verdict["peak |LLTD / road warp|, A"] == pytest.approx(verdict["peak |LLTD / road warp|, B"], rel=1e-9)
     assert not verdict.holds
 
 
 def test_a_verdict_names_its_numbers():
-    verdict = verdicts.warp_verdict(SEDAN, P["sedan"].suspension, P["sedan"].suspension)
+    verdict = verdicts.warp_verdict(P["sedan"], P["sedan"])
     with pytest.raises(KeyError, match="allowed"):
         verdict["no such number"]

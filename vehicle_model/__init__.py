@@ -114,6 +114,7 @@ from .time_response import MAX_SAMPLES, TIME_CHANNEL_UNITS, TIME_CHANNELS, TimeR
 from .tradeoff import TradeoffSweep, tradeoff_sweep
 from .unit_slips import UnitSlipWarning, restore_unit_slip_warnings, warn_of_unit_slips
 from .verdicts import (
+    Car,
     Verdict,
     VerdictNumber,
     coupling_verdict,
@@ -158,6 +159,7 @@ __all__ = [
     "WK_PARAMETERS",
     "ActuatorLimit",
     "BumpStop",
+    "Car",
     "ConventionalSuspension",
     "CornerMatrices",
     "CornerQuarterCar",

@@ -1,7 +1,8 @@
 r"""Verdicts: the thesis's findings as claims checked on two designs, A and B.
 
 Each function takes design A (the one the claim says is better, or the one that has the
-feature) and design B (the reference), computes the quantities that decide the claim and
+feature) and design B (the reference), quarter cars or full cars (`Car`: a vehicle and its
+suspension, each design on its own vehicle), computes the quantities that decide the claim and
 returns a `Verdict`: those numbers with their units, and whether the claim **holds for this
 car** by the rule its docstring states. The rules are fixed comparisons (A below B, nodes
 moving, a share of at least one half; "below" means by more than `COMPARISON_RTOL`, so that
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import scipy.optimize
@@ -54,6 +56,13 @@ peaks and integrals are resolved to about 1e-9, so this only keeps round-off fro
 
 SEMI_ACTIVE_SHARE = 0.5
 """The share of the active gain a semi-active damper must keep for "keeps most of it"."""
+
+
+class Car(NamedTuple):
+    """A full-car design: a vehicle and its suspension (a `FullCarPreset` serves as well)."""
+
+    vehicle: Vehicle
+    suspension: Suspension
 
 
 @dataclass(frozen=True)
@@ -196,7 +205,7 @@ def skyhook_verdict(a: QuarterCar, b: QuarterCar) -> Verdict:
 # --- the full car --------------------------------------------------------------------------------
 
 
-def coupling_verdict(vehicle: Vehicle, a: Suspension, b: Suspension) -> Verdict:
+def coupling_verdict(a: Car, b: Car) -> Verdict:
     """What heave-pitch coupling does to the body modes: A coupled, B less coupled (or not).
 
     The bounce and pitch centres are the nodes of the body heave and pitch modes
@@ -205,8 +214,8 @@ def coupling_verdict(vehicle: Vehicle, a: Suspension, b: Suspension) -> Verdict:
 
     Holds when A's bounce centre is nearer the CG than B's and A's pitch centre farther from it.
     """
-    centres = {name: pitch_and_bounce_centres(vehicle, s) for name, s in (("A", a), ("B", b))}
-    tables = {name: modes(vehicle, s).set_index("name") for name, s in (("A", a), ("B", b))}
+    centres = {name: pitch_and_bounce_centres(car.vehicle, car.suspension) for name, car in (("A", a), ("B", b))}
+    tables = {name: modes(car.vehicle, car.suspension).set_index("name") for name, car in (("A", a), ("B", b))}
     numbers = []
     for name in ("A", "B"):
         numbers.append(
@@ -229,7 +238,7 @@ def coupling_verdict(vehicle: Vehicle, a: Suspension, b: Suspension) -> Verdict:
     )
 
 
-def decoupling_verdict(vehicle: Vehicle, a: Suspension, b: Suspension, road: Road = VERDICT_ROAD) -> Verdict:
+def decoupling_verdict(a: Car, b: Car, road: Road = VERDICT_ROAD) -> Verdict:
     """Finding 1: with absolute damping, decoupled heave and pitch (A) against coupled (B).
 
     On `road` (r.m.s. over `RIDE_BAND_HZ`, `ride_metrics`): the W_k-weighted driver
@@ -237,7 +246,7 @@ def decoupling_verdict(vehicle: Vehicle, a: Suspension, b: Suspension, road: Roa
 
     Holds when A's a_w is below B's and A's fore/aft transfer r.m.s. is below B's.
     """
-    metrics = {name: ride_metrics(vehicle, s, road) for name, s in (("A", a), ("B", b))}
+    metrics = {name: ride_metrics(car.vehicle, car.suspension, road) for name, car in (("A", a), ("B", b))}
     numbers = (
         *(VerdictNumber(f"driver a_w (W_k), {n}", metrics[n].weighted_accel_rms, "m/s^2") for n in "AB"),
         *(VerdictNumber(f"fore/aft load transfer r.m.s., {n}", metrics[n].fore_aft_transfer_rms, "N") for n in "AB"),
@@ -254,7 +263,7 @@ def decoupling_verdict(vehicle: Vehicle, a: Suspension, b: Suspension, road: Roa
     )
 
 
-def roll_damping_verdict(vehicle: Vehicle, a: Suspension, b: Suspension, road: Road = VERDICT_ROAD) -> Verdict:
+def roll_damping_verdict(a: Car, b: Car, road: Road = VERDICT_ROAD) -> Verdict:
     """Finding 2: absolute roll damping (A) against none (B), on `road`.
 
     R.m.s. over `RIDE_BAND_HZ` (`ride_metrics`) of the body roll and of the lateral load
@@ -263,7 +272,7 @@ def roll_damping_verdict(vehicle: Vehicle, a: Suspension, b: Suspension, road: R
     Holds when A's roll r.m.s. is below B's and A's LLTD r.m.s. is above B's (the claim
     has two halves: the gain and its price).
     """
-    metrics = {name: ride_metrics(vehicle, s, road) for name, s in (("A", a), ("B", b))}
+    metrics = {name: ride_metrics(car.vehicle, car.suspension, road) for name, car in (("A", a), ("B", b))}
     numbers = (
         *(VerdictNumber(f"body roll r.m.s., {n}", math.degrees(metrics[n].body_roll_rms), "deg") for n in "AB"),
         *(VerdictNumber(f"LLTD r.m.s., {n}", metrics[n].lltd_rms, "N") for n in "AB"),
@@ -289,7 +298,7 @@ def _peak(vehicle: Vehicle, suspension: Suspension, output: str, road_input: str
     )
 
 
-def warp_verdict(vehicle: Vehicle, a: Suspension, b: Suspension) -> Verdict:
+def warp_verdict(a: Car, b: Car) -> Verdict:
     """Finding 3: under road warp, more relative damping (A) against absolute body damping (B).
 
     Peaks over `WARP_BAND_HZ` of the responses to a unit road warp of the LLTD and of the
@@ -299,8 +308,8 @@ def warp_verdict(vehicle: Vehicle, a: Suspension, b: Suspension) -> Verdict:
     """
     numbers, peaks = [], {}
     for output, label, unit in (("lltd", "LLTD", "N/rad"), ("driver_accel", "driver acceleration", "m/s^2/rad")):
-        for name, suspension in (("A", a), ("B", b)):
-            peaks[output, name] = _peak(vehicle, suspension, output, "warp")
+        for name, car in (("A", a), ("B", b)):
+            peaks[output, name] = _peak(car.vehicle, car.suspension, output, "warp")
             numbers.append(VerdictNumber(f"peak |{label} / road warp|, {name}", peaks[output, name], unit))
     return Verdict(
         claim="For a road warp input, more relative damping beats absolute body damping.",
@@ -311,9 +320,8 @@ def warp_verdict(vehicle: Vehicle, a: Suspension, b: Suspension) -> Verdict:
 
 
 def semi_active_verdict(
-    vehicle: Vehicle,
-    active: Suspension,
-    passive: Suspension,
+    active: Car,
+    passive: Car,
     road: Road = VERDICT_ROAD,
     semi_active: SemiActive | None = None,
     *,
@@ -331,9 +339,11 @@ def semi_active_verdict(
     """
     law = SemiActive() if semi_active is None else semi_active
     runs = {
-        "A": simulated_ride_metrics(vehicle, active, road, record_s=record_s, seed=seed),
-        "B": simulated_ride_metrics(vehicle, passive, road, record_s=record_s, seed=seed),
-        "semi": simulated_ride_metrics(vehicle, active, road, control=law, record_s=record_s, seed=seed),
+        "A": simulated_ride_metrics(active.vehicle, active.suspension, road, record_s=record_s, seed=seed),
+        "B": simulated_ride_metrics(passive.vehicle, passive.suspension, road, record_s=record_s, seed=seed),
+        "semi": simulated_ride_metrics(
+            active.vehicle, active.suspension, road, control=law, record_s=record_s, seed=seed
+        ),
     }
     aw = {name: run.weighted_accel_rms for name, run in runs.items()}
     gain = aw["B"] - aw["A"]
