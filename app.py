@@ -15,6 +15,7 @@ from components import (  # noqa: F401  (register the callbacks)
     design_loading,
     exports,
     full_car_view,
+    lessons_view,
     link_callbacks,
     number_boxes,
     quarter_car_view,

@@ -127,3 +127,11 @@ ROAD_STATUS = "road-status"
 ROAD_DESIGN = "road-design-store"  # the design, passed on only while the road tab is open
 TRADEOFF_PARAMETER = "tradeoff-parameter"
 TRADEOFF_FIGURE = "tradeoff-figure"
+
+# Lessons (components/lessons_view.py, the steps in components/lesson_steps.py)
+LESSON_MENU = "lesson-menu"  # the open step's number (from one), or None
+LESSON_PREV = "lesson-previous-button"
+LESSON_NEXT = "lesson-next-button"
+LESSON_FLIP = "lesson-flip-button"
+LESSON_TEXT = "lesson-text"
+LESSON_VERDICT = "lesson-verdict"

@@ -27,6 +27,7 @@ from .controls import (
 from .design import DEFAULT_DESIGN, DEFAULT_PRESET, Design, View
 from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_curves
 from .graphs import graph_config
+from .lessons_view import lessons_bar
 from .live import figures_key, live_model
 from .quarter_car_view import quarter_car_tab
 from .results import full_car_results
@@ -335,6 +336,7 @@ def serve_layout() -> html.Div:
                     dcc.Clipboard(target_id=ids.SHARE_LINK, title="copy"),
                 ],
             ),
+            lessons_bar(),
             dcc.Tabs(
                 id=ids.TABS,
                 value=VIEW_TABS[0][0],

@@ -50,6 +50,7 @@ PAGE_CONTROLS = {
     "quarter_scale": (ids.QUARTER_SCALE, "value"),
     "quarter_phase": (ids.QUARTER_SHOW_PHASE, "value"),
     "quarter_freq_range": (ids.QUARTER_FREQ_RANGE, "value"),
+    "lesson": (ids.LESSON_MENU, "value"),
 }
 """What the link restores beside the design and view, and where each lives on the page."""
 
@@ -122,6 +123,7 @@ def apply_link(search, already_applied, quarter_ids):
         "sweep": page.road.sweep,
         "quarter_baseline": dataclasses.asdict(page.quarter_baseline) if page.quarter_baseline else None,
         "quarter_overlays": list(page.quarter_overlays),
+        "lesson": page.lesson,
         **dict(zip(("quarter_scale", "quarter_phase", "quarter_freq_range"), quarter_view_controls, strict=True)),
         "speed_min": speed_min,
         "speed_max": speed_max,
@@ -177,6 +179,7 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
             ),
             quarter_baseline=stored_quarter_baseline(controls["quarter_baseline"]),
             quarter_overlays=chosen_quarter_overlays(controls["quarter_overlays"]),
+            lesson=controls.get("lesson"),  # absent from callers that predate the lessons
         )
     except (ValueError, TypeError):  # a view that shows nothing, a quarter car the model refuses
         raise PreventUpdate from None

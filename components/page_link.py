@@ -12,6 +12,8 @@ The design and the plots' view are read and written by `design.design_to_query` 
     qscale, qphase, qfmin, qfmax, qoverlays, qbaseline=1, qb.NAME
                         the quarter-car tab's own view, overlays and pinned baseline (its
                         parameters that differ from the quarter car's)
+    lesson              the open lesson step, from one (lesson_steps.py): a link with it opens
+                        that step, with the step's own designs A and B and its view
 
 Each is optional when read, so that a link made before it existed still opens; a link that
 leaves out a field of the design opens with that field at the default design's value and
@@ -40,6 +42,7 @@ from .design import (
     parse_link_number,
 )
 from .layout import PLOT_TABS, VIEW_TABS
+from .lesson_steps import STEP_NUMBERS
 from .quarter_car_view import DEFAULT_QUARTER_CAR, QUARTER_FIELDS
 from .road_view import DEFAULT_ROAD, make_road
 
@@ -86,10 +89,15 @@ class PageState:
     """The quarter-car tab's scale, phase and band (it has one input, and no tire-load unit)."""
     quarter_baseline: vm.QuarterCar | None = None
     quarter_overlays: tuple[str, ...] = ()
+    lesson: int | None = None
+    """The open lesson step's number, or None."""
 
     def __post_init__(self) -> None:
         _choice("tab", self.tab, TABS)
         _choice("plots", self.plot_tab, PLOT_TAB_NAMES)
+        if self.lesson is not None and (isinstance(self.lesson, bool) or self.lesson not in STEP_NUMBERS):
+            allowed = f"{STEP_NUMBERS[0]} to {STEP_NUMBERS[-1]}"
+            raise DesignFormatError(f"link parameter 'lesson' must be a step, {allowed}, got {brief(self.lesson)}")
 
 
 def page_to_query(page: PageState) -> str:
@@ -113,6 +121,8 @@ def page_to_query(page: PageState) -> str:
         pairs.append(("qbaseline", "1"))
         baseline, car = dataclasses.asdict(page.quarter_baseline), dataclasses.asdict(page.quarter_car)
         pairs += [(QUARTER_BASELINE_PREFIX + k, repr(v)) for k, v in baseline.items() if v != car[k]]
+    if page.lesson is not None:
+        pairs.append(("lesson", str(page.lesson)))
     return "?" + urllib.parse.urlencode(pairs)
 
 
@@ -137,7 +147,7 @@ def page_from_query(
     quarter_baseline_values = _prefixed(flat, QUARTER_BASELINE_PREFIX)
     quarter_values = _prefixed(flat, QUARTER_PREFIX)
     page_keys = ("tab", "plots", "overlays", "baseline", "road", "speed", "coherence", "sweep")
-    page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS)
+    page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS, "lesson")
     page = {key: flat.pop(key) for key in page_keys if key in flat}
     design, view = design_from_query("?" + urllib.parse.urlencode(flat))
     given = set(flat) - set(VIEW_KEYS) - {"v"}
@@ -176,8 +186,19 @@ def page_from_query(
         quarter_view,
         quarter_baseline,
         quarter_overlays,
+        _lesson(page),
     )
     return state, missing
+
+
+def _lesson(page: dict[str, str]) -> int | None:
+    """The link's lesson step number, or None; `PageState` checks it is a step."""
+    text = page.get("lesson")
+    if text is None:
+        return None
+    if not text.isdigit():
+        raise DesignFormatError(f"link parameter 'lesson' must be a step number, got {brief(text)}")
+    return int(text)
 
 
 def _names(page: dict[str, str], key: str, allowed: tuple[str, ...]) -> tuple[str, ...]:

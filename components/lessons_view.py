@@ -1,0 +1,262 @@
+"""The lessons bar: its layout and its callbacks (the steps themselves are data, lesson_steps.py).
+
+Choosing a step (the menu, Previous and Next, or the keys of `KEYS` through
+`assets/lessons.js`) loads its design A as the current design and pins its design B as the
+baseline (the full car's through the pending-design store and `BASELINE`, the quarter car's
+in its own controls and `QUARTER_BASELINE`) and opens the view it names. The verdict panel
+reads what the page shows (the drawn design, the baseline, the quarter car, the road tab's
+road) and asks the library for the step's verdict, so that any change while in a step
+recomputes it. Flip swaps the current design and the baseline in place.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+from dash import ALL, Input, Output, State, callback, ctx, dcc, html, no_update
+from dash.exceptions import PreventUpdate
+
+import vehicle_model as vm
+
+from . import ids, payload
+from .design import View
+from .formatting import format_number
+from .lesson_steps import STEP_NUMBERS, STEPS, LessonStep, step
+from .page_inputs import ANALYSIS_ERRORS, pending_design
+from .quarter_car_view import QUARTER_FIELDS, quarter_car_of_controls, stored_quarter_baseline
+from .road_view import make_road
+
+QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
+
+KEYS = {ids.LESSON_PREV: ("p", "PageUp"), ids.LESSON_NEXT: ("n", "PageDown"), ids.LESSON_FLIP: ("f",)}
+"""The keys that press each lessons button (a presenter's clicker sends PageUp and PageDown);
+`assets/lessons.js` reads them from the buttons' `data-lesson-keys`."""
+
+
+def _button(label: str, component_id: str, title: str) -> html.Button:
+    keys = KEYS[component_id]
+    return html.Button(
+        f"{label} ({keys[0]})",
+        id=component_id,
+        className="button",
+        title=f"{title} (keys: {', '.join(keys)})",
+        **{"data-lesson-keys": " ".join(keys)},
+    )
+
+
+def lessons_bar() -> html.Div:
+    """The bar above the tabs: the step menu, Previous, Next and Flip, then the open step's
+    text and verdict."""
+    return html.Div(
+        className="lessons",
+        children=[
+            html.Div(
+                className="lesson-bar",
+                children=[
+                    html.Span("Lessons", className="control-label"),
+                    _button("Previous", ids.LESSON_PREV, "The previous step"),
+                    dcc.Dropdown(
+                        id=ids.LESSON_MENU,
+                        options=[
+                            {"label": f"{n}. {s.title}", "value": n} for n, s in zip(STEP_NUMBERS, STEPS, strict=True)
+                        ],
+                        value=None,
+                        placeholder="Choose a step: the thesis's findings, live…",
+                        className="lesson-menu",
+                    ),
+                    _button("Next", ids.LESSON_NEXT, "The next step"),
+                    _button("Flip A and B", ids.LESSON_FLIP, "Swap the current design and the pinned baseline"),
+                ],
+            ),
+            html.Div(
+                className="lesson-body",
+                children=[
+                    html.Div(id=ids.LESSON_TEXT, className="lesson-text"),
+                    html.Div(id=ids.LESSON_VERDICT, className="lesson-verdict"),
+                ],
+            ),
+        ],
+    )
+
+
+# --- what a step shows ------------------------------------------------------------------------
+
+
+@functools.lru_cache(maxsize=64)
+def lesson_verdict(number: int, a, b, road: vm.Road | None) -> vm.Verdict:
+    """The verdict of step `number` for A and B (quarter cars, or `Design`s), on `road` if the
+    step takes one; cached, since a page redraw asks again for the same designs."""
+    lesson = step(number)
+    if not lesson.quarter:
+        a, b = (vm.Car(d.vehicle, d.suspension) for d in (a, b))
+    return lesson.verdict(a, b, road) if lesson.uses_road else lesson.verdict(a, b)
+
+
+def verdict_panel(verdict: vm.Verdict) -> list:
+    """The verdict's claim, its numbers as the library gives them, and the outcome."""
+    rows = [
+        html.Tr([html.Td(n.label), html.Td(_number(n.value), className="number"), html.Td(n.unit)])
+        for n in verdict.numbers
+    ]
+    return [
+        html.P(
+            [
+                html.Strong("A", className="lesson-a"),
+                " is the current design, ",
+                html.Strong("B"),
+                " the pinned baseline.",
+            ],
+            className="note",
+        ),
+        html.P(verdict.claim, className="lesson-claim"),
+        html.Table(
+            [html.Thead(html.Tr([html.Th("Quantity"), html.Th("Value"), html.Th("Unit")])), html.Tbody(rows)],
+            className="lesson-numbers",
+        ),
+        html.P(
+            [
+                html.Span(verdict.wording, className="lesson-holds" if verdict.holds else "lesson-fails"),
+                f" (rule: {verdict.rule})",
+            ],
+            className="lesson-outcome",
+        ),
+    ]
+
+
+def _number(value: float) -> str:
+    return "undefined" if math.isnan(value) else format_number(value, 4)
+
+
+# --- the bar's callbacks -------------------------------------------------------------------------
+
+
+@callback(
+    Output(ids.LESSON_MENU, "value"),
+    Input(ids.LESSON_PREV, "n_clicks"),
+    Input(ids.LESSON_NEXT, "n_clicks"),
+    State(ids.LESSON_MENU, "value"),
+    prevent_initial_call=True,
+)
+def step_by_button(_previous, _next, number):
+    """Previous and Next move through the steps (Next from none opens the first)."""
+    if number is not None and number not in STEP_NUMBERS:
+        raise payload.BadRequestPayload("lesson-menu does not hold a step")
+    if ctx.triggered_id == ids.LESSON_NEXT:
+        target = STEP_NUMBERS[0] if number is None else min(number + 1, STEP_NUMBERS[-1])
+    else:
+        target = STEP_NUMBERS[0] if number is None else max(number - 1, STEP_NUMBERS[0])
+    if target == number:
+        raise PreventUpdate
+    return target
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Output(ids.BASELINE, "data", allow_duplicate=True),
+    Output(ids.TABS, "value", allow_duplicate=True),
+    Output(ids.PLOT_TABS, "value", allow_duplicate=True),
+    Output(QUARTER_VALUES, "value", allow_duplicate=True),
+    Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
+    Input(ids.LESSON_MENU, "value"),
+    State(QUARTER_VALUES, "id"),
+    prevent_initial_call=True,
+)
+def open_step(number, quarter_ids):
+    """Load the step's A as the current design and B as the baseline, and open its view (a
+    full-car step leaves the quarter car alone, and the other way round)."""
+    if number is None:
+        raise PreventUpdate
+    lesson = _chosen(number)
+    names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
+    if lesson.quarter:
+        a, b = lesson.a.quarter_car(), lesson.b.quarter_car()
+        values = dataclasses.asdict(a)
+        return no_update, no_update, "quarter", no_update, [values[n] for n in names], dataclasses.asdict(b)
+    view = View(input_mode=lesson.view.input_mode, scale=lesson.view.scale)
+    pending = pending_design(lesson.a.full_car(), "lesson", view)
+    unchanged = [no_update] * len(names)
+    return pending, lesson.b.full_car().to_dict(), lesson.view.tab, lesson.view.plot_tab, unchanged, no_update
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Output(ids.BASELINE, "data", allow_duplicate=True),
+    Output(QUARTER_VALUES, "value", allow_duplicate=True),
+    Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
+    Input(ids.LESSON_FLIP, "n_clicks"),
+    State(ids.TABS, "value"),
+    State(ids.DESIGN, "data"),
+    State(ids.BASELINE, "data"),
+    State(QUARTER_VALUES, "value"),
+    State(QUARTER_VALUES, "id"),
+    State(ids.QUARTER_BASELINE, "data"),
+    prevent_initial_call=True,
+)
+def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quarter_ids, quarter_baseline_data):
+    """Swap the current design and the pinned baseline of the open tab (the quarter car's on
+    its tab, the full car's on the others); nothing to swap without a baseline."""
+    names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
+    unchanged = [no_update] * len(names)
+    if tab == "quarter":
+        baseline = stored_quarter_baseline(quarter_baseline_data)
+        try:
+            current = quarter_car_of_controls(quarter_values, quarter_ids)
+        except ValueError:  # a box out of range: nothing to swap
+            raise PreventUpdate from None
+        if baseline is None:
+            raise PreventUpdate
+        values = dataclasses.asdict(baseline)
+        return no_update, no_update, [values[n] for n in names], dataclasses.asdict(current)
+    baseline = payload.stored_design(ids.BASELINE, baseline_data, required=False)
+    if baseline is None:
+        raise PreventUpdate
+    current = payload.stored_design(ids.DESIGN, design_data)
+    return pending_design(baseline, "lesson"), current.to_dict(), unchanged, no_update
+
+
+@callback(
+    Output(ids.LESSON_TEXT, "children"),
+    Output(ids.LESSON_VERDICT, "children"),
+    Input(ids.LESSON_MENU, "value"),
+    Input(ids.DRAWN_DESIGN, "data"),
+    Input(ids.BASELINE, "data"),
+    Input(QUARTER_VALUES, "value"),
+    Input(ids.QUARTER_BASELINE, "data"),
+    Input(ids.ROAD_CLASS, "value"),
+    Input(ids.ROAD_SPEED, "value"),
+    Input(ids.ROAD_COHERENCE, "value"),
+    State(QUARTER_VALUES, "id"),
+)
+def show_step(number, design_data, baseline_data, quarter_values, quarter_baseline_data, *road_and_ids):
+    """The open step's text and its verdict for what the page shows."""
+    if number is None:
+        return [], []
+    lesson = _chosen(number)
+    *road_controls, quarter_ids = road_and_ids
+    text = [html.H3(f"Step {number}: {lesson.title}"), html.P(lesson.text)]
+    try:
+        if lesson.quarter:
+            a = quarter_car_of_controls(quarter_values, quarter_ids)
+            b = stored_quarter_baseline(quarter_baseline_data)
+        else:
+            a = payload.stored_design(ids.DRAWN_DESIGN, design_data)
+            b = payload.stored_design(ids.BASELINE, baseline_data, required=False)
+        road = make_road(road_controls[0], payload.number_or_empty("road speed", road_controls[1]), road_controls[2])
+    except (ValueError, TypeError):  # a control out of range: the verdict waits for a design
+        return text, html.P("The verdict waits for values the model accepts.", className="note")
+    if b is None:
+        return text, html.P("Pin a baseline (design B) to see the verdict.", className="note")
+    road = road if lesson.uses_road else None
+    try:
+        verdict = lesson_verdict(number, a, b, road)
+    except (vm.UnstableDesignError, *ANALYSIS_ERRORS) as error:
+        return text, html.P(f"No verdict for these designs: {error}", className="note error")
+    return text, verdict_panel(verdict)
+
+
+def _chosen(number) -> LessonStep:
+    if isinstance(number, bool) or not isinstance(number, int) or number not in STEP_NUMBERS:
+        raise payload.BadRequestPayload("lesson-menu does not hold a step")
+    return step(number)
