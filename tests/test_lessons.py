@@ -1,0 +1,133 @@
+"""The lesson steps as data, and the lessons bar's callbacks called as plain functions."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+
+import pytest
+from dash import no_update
+from dash.exceptions import PreventUpdate
+
+import vehicle_model as vm
+from components import ids, lesson_steps, lessons_view, payload
+from components.design import DesignFormatError
+from components.layout import PLOT_TABS, VIEW_TABS
+from components.page_link import PageState, page_from_query, page_to_query
+from components.quarter_car_view import QUARTER_FIELDS
+from components.road_view import DEFAULT_ROAD, make_road
+
+QUARTER_IDS = [{"type": ids.QUARTER, "name": name} for name in QUARTER_FIELDS]
+ROAD_CONTROLS = (DEFAULT_ROAD["road_class"], DEFAULT_ROAD["speed_kmh"], DEFAULT_ROAD["coherence"])
+
+
+@pytest.mark.parametrize("lesson", lesson_steps.STEPS, ids=lambda s: s.title)
+def test_a_step_says_what_to_look_at_in_two_to_four_sentences_without_a_number(lesson):
+    assert not re.search(r"\d", lesson.text + lesson.title), "every number on the page comes from the model"
+    sentences = [s for s in re.split(r"(?<=[.!?])\s+", lesson.text.strip()) if s]
+    assert 2 <= len(sentences) <= 4
+
+
+@pytest.mark.parametrize("lesson", lesson_steps.STEPS, ids=lambda s: s.title)
+def test_a_step_names_designs_and_a_view_the_page_has(lesson):
+    assert lesson.view.tab in {value for value, _ in VIEW_TABS}
+    assert lesson.view.plot_tab in {value for value, _, _ in PLOT_TABS}
+    assert lesson.view.input_mode in vm.MODAL_NAMES
+    if lesson.quarter:
+        assert isinstance(lesson.a.quarter_car(), vm.QuarterCar) and lesson.a != lesson.b
+    else:
+        assert vm.stability(lesson.a.full_car().vehicle, lesson.a.full_car().suspension).stable
+        assert lesson.a.full_car() != lesson.b.full_car()
+
+
+def test_rate_factors_multiply_the_presets_rates():
+    design = lesson_steps.STEPS[5].a.full_car()
+    skyhook = vm.presets["sedan_skyhook"].suspension.to_modal_rates()
+    assert design.rates.heave_damping == pytest.approx(skyhook.heave_damping * lesson_steps.SKYHOOK_RELATIVE_SHARE)
+    assert design.rates.heave_absolute_damping == skyhook.heave_absolute_damping
+    with pytest.raises(ValueError, match="lesson step = 7"):
+        lesson_steps.step(7)
+
+
+def test_opening_a_full_car_step_loads_a_as_the_design_and_b_as_the_baseline_in_its_view():
+    lesson = lesson_steps.step(4)
+    pending, baseline, tab, plot_tab, quarter, quarter_baseline = lessons_view.open_step(4, QUARTER_IDS)
+    assert pending["source"] == "lesson" and pending["design"] == lesson.a.full_car().to_dict()
+    assert pending["view"]["input_mode"] == "roll"
+    assert baseline == lesson.b.full_car().to_dict()
+    assert (tab, plot_tab) == ("full", "transfer")
+    assert quarter == [no_update] * len(QUARTER_IDS) and quarter_baseline is no_update
+
+
+def test_opening_the_quarter_car_step_sets_its_controls_and_its_own_baseline():
+    pending, baseline, tab, _, quarter, quarter_baseline = lessons_view.open_step(1, QUARTER_IDS)
+    assert pending is no_update and baseline is no_update and tab == "quarter"
+    a = vm.presets["quarter_car_skyhook"].quarter_car
+    assert quarter == [getattr(a, name) for name in QUARTER_FIELDS]
+    assert quarter_baseline == dataclasses.asdict(vm.presets["quarter_car_50"].quarter_car)
+
+
+def test_next_and_previous_stop_at_the_ends(monkeypatch):
+    def pressed(button, number):
+        monkeypatch.setattr(lessons_view, "ctx", type("Ctx", (), {"triggered_id": button})())
+        return lessons_view.step_by_button(1, 1, number)
+
+    assert pressed(ids.LESSON_NEXT, None) == 1
+    assert pressed(ids.LESSON_NEXT, 3) == 4
+    assert pressed(ids.LESSON_PREV, 3) == 2
+    for button, end in ((ids.LESSON_NEXT, len(lesson_steps.STEPS)), (ids.LESSON_PREV, 1)):
+        with pytest.raises(PreventUpdate):
+            pressed(button, end)
+    with pytest.raises(payload.BadRequestPayload):
+        pressed(ids.LESSON_NEXT, 99)
+
+
+def test_flip_swaps_the_current_design_and_the_baseline():
+    lesson = lesson_steps.step(3)
+    a, b = lesson.a.full_car(), lesson.b.full_car()
+    quarter = [getattr(vm.presets["quarter_car_25"].quarter_car, n) for n in QUARTER_FIELDS]
+    pending, baseline, _, _ = lessons_view.flip_designs(1, "full", a.to_dict(), b.to_dict(), quarter, QUARTER_IDS, None)
+    assert pending["design"] == b.to_dict() and pending["view"] is None and baseline == a.to_dict()
+    with pytest.raises(PreventUpdate):  # no baseline: nothing to flip
+        lessons_view.flip_designs(1, "full", a.to_dict(), None, quarter, QUARTER_IDS, None)
+    other = dataclasses.asdict(vm.presets["quarter_car_50"].quarter_car)
+    _, _, values, quarter_baseline = lessons_view.flip_designs(
+        1, "quarter", a.to_dict(), None, quarter, QUARTER_IDS, other
+    )
+    assert values == [other[n] for n in QUARTER_FIELDS]
+    assert quarter_baseline == dict(zip(QUARTER_FIELDS, quarter, strict=True))
+
+
+def _table(panel) -> dict[str, str]:
+    rows = panel[2].children[1].children
+    return {row.children[0].children: row.children[1].children for row in rows}
+
+
+@pytest.mark.parametrize("number", [2, 3, 5])
+def test_the_verdict_panel_shows_the_librarys_numbers_for_the_designs_shown(number):
+    lesson = lesson_steps.step(number)
+    a, b = lesson.a.full_car(), lesson.b.full_car()
+    _, panel = lessons_view.show_step(number, a.to_dict(), b.to_dict(), [], None, *ROAD_CONTROLS, [])
+    cars = (vm.Car(a.vehicle, a.suspension), vm.Car(b.vehicle, b.suspension))
+    road = make_road(*ROAD_CONTROLS)
+    expected = lesson.verdict(*cars, road) if lesson.uses_road else lesson.verdict(*cars)
+    shown = _table(panel)
+    assert shown == {n.label: lessons_view.format_number(n.value, 4) for n in expected.numbers}
+    assert expected.wording in str(panel[3])
+
+
+def test_without_a_baseline_the_verdict_asks_for_one():
+    a = lesson_steps.step(3).a.full_car()
+    text, panel = lessons_view.show_step(3, a.to_dict(), None, [], None, *ROAD_CONTROLS, [])
+    assert "Step 3" in str(text) and "Pin a baseline" in str(panel)
+
+
+def test_the_page_link_carries_the_step():
+    state = PageState(lesson=4)
+    restored, _ = page_from_query(page_to_query(state), (), ())
+    assert restored.lesson == 4
+    assert page_from_query("?lesson=2", (), ())[0].lesson == 2
+    assert page_from_query("?tab=road", (), ())[0].lesson is None
+    for bad in ("0", "7", "two", "-1"):
+        with pytest.raises(DesignFormatError, match="lesson"):
+            page_from_query(f"?lesson={bad}", (), ())
