@@ -135,3 +135,5 @@ LESSON_NEXT = "lesson-next-button"
 LESSON_FLIP = "lesson-flip-button"
 LESSON_TEXT = "lesson-text"
 LESSON_VERDICT = "lesson-verdict"
+LESSON_SEARCH = "lesson-search-button"  # look for a change of the car under which the claim holds
+LESSON_SEARCH_MESSAGE = "lesson-search-message"

@@ -72,6 +72,9 @@ class LessonStep:
     """Takes A and B (quarter cars, or `vm.Car`), and a road for the random-road verdicts."""
     uses_road: bool = False
     """Whether the verdict is taken on the road of the road tab's controls."""
+    offers_search: bool = False
+    """Whether the page offers to look for a change of the car under which the claim holds
+    (`vm.vehicle_where_it_holds`; not for a verdict too slow to ask some sixty times)."""
 
     @property
     def quarter(self) -> bool:
@@ -100,6 +103,7 @@ STEPS: tuple[LessonStep, ...] = (
         LessonDesign("sedan", {"heave_pitch_stiffness": 0.0, "heave_pitch_damping": 0.0}),
         LessonView("full", "heave", "body"),
         vm.coupling_verdict,
+        offers_search=True,
     ),
     LessonStep(
         "Finding one: decoupling heave and pitch",
@@ -112,6 +116,7 @@ STEPS: tuple[LessonStep, ...] = (
         LessonView("full", "heave", "transfer"),
         vm.decoupling_verdict,
         uses_road=True,
+        offers_search=True,
     ),
     LessonStep(
         "Finding two: absolute roll damping and the load transfer difference",
@@ -124,6 +129,7 @@ STEPS: tuple[LessonStep, ...] = (
         LessonView("full", "roll", "transfer"),
         vm.roll_damping_verdict,
         uses_road=True,
+        offers_search=True,
     ),
     LessonStep(
         "Finding three: road warp wants relative damping",
@@ -134,6 +140,7 @@ STEPS: tuple[LessonStep, ...] = (
         LessonDesign("sedan_skyhook"),
         LessonView("full", "warp", "transfer"),
         vm.warp_verdict,
+        offers_search=True,
     ),
     LessonStep(
         "Active against semi-active",

@@ -21,7 +21,7 @@ from dash.exceptions import PreventUpdate
 import vehicle_model as vm
 
 from . import ids, payload
-from .design import View
+from .design import Design, View
 from .formatting import format_number
 from .lesson_steps import STEP_NUMBERS, STEPS, LessonStep, step
 from .page_inputs import ANALYSIS_ERRORS, pending_design
@@ -29,6 +29,8 @@ from .quarter_car_view import QUARTER_FIELDS, quarter_car_of_controls, stored_qu
 from .road_view import make_road
 
 QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
+HIDDEN = {"display": "none"}
+VEHICLE_SPECS = {spec.name: spec for spec in vm.parameter_specs(vm.Vehicle)}
 
 KEYS = {ids.LESSON_PREV: ("p", "PageUp"), ids.LESSON_NEXT: ("n", "PageDown"), ids.LESSON_FLIP: ("f",)}
 """The keys that press each lessons button (a presenter's clicker sends PageUp and PageDown);
@@ -74,7 +76,19 @@ def lessons_bar() -> html.Div:
                 className="lesson-body",
                 children=[
                     html.Div(id=ids.LESSON_TEXT, className="lesson-text"),
-                    html.Div(id=ids.LESSON_VERDICT, className="lesson-verdict"),
+                    html.Div(
+                        [
+                            html.Div(id=ids.LESSON_VERDICT, className="lesson-verdict"),
+                            html.Button(
+                                "Find a car where it holds",
+                                id=ids.LESSON_SEARCH,
+                                className="button",
+                                title="Change one vehicle parameter of A and B alike until the claim holds",
+                                style=HIDDEN,
+                            ),
+                            html.Span(id=ids.LESSON_SEARCH_MESSAGE, className="note"),
+                        ]
+                    ),
                 ],
             ),
         ],
@@ -159,6 +173,7 @@ def step_by_button(_previous, _next, number):
     Output(ids.PLOT_TABS, "value", allow_duplicate=True),
     Output(QUARTER_VALUES, "value", allow_duplicate=True),
     Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
+    Output(ids.LESSON_SEARCH_MESSAGE, "children", allow_duplicate=True),
     Input(ids.LESSON_MENU, "value"),
     State(QUARTER_VALUES, "id"),
     prevent_initial_call=True,
@@ -173,11 +188,12 @@ def open_step(number, quarter_ids):
     if lesson.quarter:
         a, b = lesson.a.quarter_car(), lesson.b.quarter_car()
         values = dataclasses.asdict(a)
-        return no_update, no_update, "quarter", no_update, [values[n] for n in names], dataclasses.asdict(b)
+        return no_update, no_update, "quarter", no_update, [values[n] for n in names], dataclasses.asdict(b), ""
     view = View(input_mode=lesson.view.input_mode, scale=lesson.view.scale)
     pending = pending_design(lesson.a.full_car(), "lesson", view)
     unchanged = [no_update] * len(names)
-    return pending, lesson.b.full_car().to_dict(), lesson.view.tab, lesson.view.plot_tab, unchanged, no_update
+    b = lesson.b.full_car().to_dict()
+    return pending, b, lesson.view.tab, lesson.view.plot_tab, unchanged, no_update, ""
 
 
 @callback(
@@ -219,6 +235,7 @@ def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quart
 @callback(
     Output(ids.LESSON_TEXT, "children"),
     Output(ids.LESSON_VERDICT, "children"),
+    Output(ids.LESSON_SEARCH, "style"),
     Input(ids.LESSON_MENU, "value"),
     Input(ids.DRAWN_DESIGN, "data"),
     Input(ids.BASELINE, "data"),
@@ -232,7 +249,7 @@ def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quart
 def show_step(number, design_data, baseline_data, quarter_values, quarter_baseline_data, *road_and_ids):
     """The open step's text and its verdict for what the page shows."""
     if number is None:
-        return [], []
+        return [], [], HIDDEN
     lesson = _chosen(number)
     *road_controls, quarter_ids = road_and_ids
     text = [html.H3(f"Step {number}: {lesson.title}"), html.P(lesson.text)]
@@ -245,15 +262,63 @@ def show_step(number, design_data, baseline_data, quarter_values, quarter_baseli
             b = payload.stored_design(ids.BASELINE, baseline_data, required=False)
         road = make_road(road_controls[0], payload.number_or_empty("road speed", road_controls[1]), road_controls[2])
     except (ValueError, TypeError):  # a control out of range: the verdict waits for a design
-        return text, html.P("The verdict waits for values the model accepts.", className="note")
+        return text, html.P("The verdict waits for values the model accepts.", className="note"), HIDDEN
     if b is None:
-        return text, html.P("Pin a baseline (design B) to see the verdict.", className="note")
+        return text, html.P("Pin a baseline (design B) to see the verdict.", className="note"), HIDDEN
     road = road if lesson.uses_road else None
     try:
         verdict = lesson_verdict(number, a, b, road)
     except (vm.UnstableDesignError, *ANALYSIS_ERRORS) as error:
-        return text, html.P(f"No verdict for these designs: {error}", className="note error")
-    return text, verdict_panel(verdict)
+        return text, html.P(f"No verdict for these designs: {error}", className="note error"), HIDDEN
+    return text, verdict_panel(verdict), HIDDEN if verdict.holds or not lesson.offers_search else {}
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Output(ids.BASELINE, "data", allow_duplicate=True),
+    Output(ids.LESSON_SEARCH_MESSAGE, "children", allow_duplicate=True),
+    Input(ids.LESSON_SEARCH, "n_clicks"),
+    State(ids.LESSON_MENU, "value"),
+    State(ids.DRAWN_DESIGN, "data"),
+    State(ids.BASELINE, "data"),
+    State(ids.ROAD_CLASS, "value"),
+    State(ids.ROAD_SPEED, "value"),
+    State(ids.ROAD_COHERENCE, "value"),
+    prevent_initial_call=True,
+)
+def find_car(_clicks, number, design_data, baseline_data, *road_controls):
+    """Load A and B on the first car, one vehicle parameter changed, where the step's claim
+    holds (`vm.vehicle_where_it_holds`), and say which change that is."""
+    lesson = _chosen(number)
+    if lesson.quarter or not lesson.offers_search:
+        raise PreventUpdate
+    a = payload.stored_design(ids.DRAWN_DESIGN, design_data)
+    b = payload.stored_design(ids.BASELINE, baseline_data, required=False)
+    if b is None:
+        raise PreventUpdate
+    try:
+        road = make_road(road_controls[0], payload.number_or_empty("road speed", road_controls[1]), road_controls[2])
+    except (ValueError, TypeError):
+        raise PreventUpdate from None
+    found = _search(number, a, b, road if lesson.uses_road else None)
+    if found is None:
+        factors = ", ".join(f"{f:g}" for f in vm.verdicts.SEARCH_FACTORS)
+        return no_update, no_update, f"No change of one vehicle parameter (by {factors}) makes it hold."
+    spec = VEHICLE_SPECS[found.field]
+    value = getattr(found.vehicle_a, found.field)
+    message = (
+        f"It holds with the {spec.label.lower()} times {found.factor:g} ({format_number(value, 4)} {spec.unit}), "
+        "in A and B alike: loaded."
+    )
+    pending = pending_design(Design(found.vehicle_a, a.rates), "lesson")
+    return pending, Design(found.vehicle_b, b.rates).to_dict(), message
+
+
+@functools.lru_cache(maxsize=16)
+def _search(number: int, a: Design, b: Design, road: vm.Road | None) -> vm.VehicleChange | None:
+    lesson = step(number)
+    cars = (vm.Car(a.vehicle, a.suspension), vm.Car(b.vehicle, b.suspension))
+    return vm.vehicle_where_it_holds(lesson.verdict, *cars, *((road,) if road else ()))
 
 
 def _chosen(number) -> LessonStep:

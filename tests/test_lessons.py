@@ -51,16 +51,16 @@ def test_rate_factors_multiply_the_presets_rates():
 
 def test_opening_a_full_car_step_loads_a_as_the_design_and_b_as_the_baseline_in_its_view():
     lesson = lesson_steps.step(4)
-    pending, baseline, tab, plot_tab, quarter, quarter_baseline = lessons_view.open_step(4, QUARTER_IDS)
+    pending, baseline, tab, plot_tab, quarter, quarter_baseline, message = lessons_view.open_step(4, QUARTER_IDS)
     assert pending["source"] == "lesson" and pending["design"] == lesson.a.full_car().to_dict()
     assert pending["view"]["input_mode"] == "roll"
     assert baseline == lesson.b.full_car().to_dict()
     assert (tab, plot_tab) == ("full", "transfer")
-    assert quarter == [no_update] * len(QUARTER_IDS) and quarter_baseline is no_update
+    assert quarter == [no_update] * len(QUARTER_IDS) and quarter_baseline is no_update and message == ""
 
 
 def test_opening_the_quarter_car_step_sets_its_controls_and_its_own_baseline():
-    pending, baseline, tab, _, quarter, quarter_baseline = lessons_view.open_step(1, QUARTER_IDS)
+    pending, baseline, tab, _, quarter, quarter_baseline, _ = lessons_view.open_step(1, QUARTER_IDS)
     assert pending is no_update and baseline is no_update and tab == "quarter"
     a = vm.presets["quarter_car_skyhook"].quarter_car
     assert quarter == [getattr(a, name) for name in QUARTER_FIELDS]
@@ -107,18 +107,19 @@ def _table(panel) -> dict[str, str]:
 def test_the_verdict_panel_shows_the_librarys_numbers_for_the_designs_shown(number):
     lesson = lesson_steps.step(number)
     a, b = lesson.a.full_car(), lesson.b.full_car()
-    _, panel = lessons_view.show_step(number, a.to_dict(), b.to_dict(), [], None, *ROAD_CONTROLS, [])
+    _, panel, search_style = lessons_view.show_step(number, a.to_dict(), b.to_dict(), [], None, *ROAD_CONTROLS, [])
     cars = (vm.Car(a.vehicle, a.suspension), vm.Car(b.vehicle, b.suspension))
     road = make_road(*ROAD_CONTROLS)
     expected = lesson.verdict(*cars, road) if lesson.uses_road else lesson.verdict(*cars)
     shown = _table(panel)
     assert shown == {n.label: lessons_view.format_number(n.value, 4) for n in expected.numbers}
     assert expected.wording in str(panel[3])
+    assert (search_style == lessons_view.HIDDEN) == expected.holds  # the search is offered where it fails
 
 
 def test_without_a_baseline_the_verdict_asks_for_one():
     a = lesson_steps.step(3).a.full_car()
-    text, panel = lessons_view.show_step(3, a.to_dict(), None, [], None, *ROAD_CONTROLS, [])
+    text, panel, _ = lessons_view.show_step(3, a.to_dict(), None, [], None, *ROAD_CONTROLS, [])
     assert "Step 3" in str(text) and "Pin a baseline" in str(panel)
 
 
@@ -131,3 +132,20 @@ def test_the_page_link_carries_the_step():
     for bad in ("0", "7", "two", "-1"):
         with pytest.raises(DesignFormatError, match="lesson"):
             page_from_query(f"?lesson={bad}", (), ())
+
+
+def test_find_car_loads_a_and_b_on_a_car_where_the_claim_holds():
+    lesson = lesson_steps.step(4)
+    a, b = lesson.a.full_car(), lesson.b.full_car()
+    pending, baseline, message = lessons_view.find_car(1, 4, a.to_dict(), b.to_dict(), *ROAD_CONTROLS)
+    loaded_a = payload.stored_design("a", pending["design"])
+    loaded_b = payload.stored_design("b", baseline)
+    assert loaded_a.rates == a.rates and loaded_b.rates == b.rates and loaded_a.vehicle == loaded_b.vehicle
+    changed = [
+        f.name
+        for f in dataclasses.fields(vm.Vehicle)
+        if getattr(loaded_a.vehicle, f.name) != getattr(a.vehicle, f.name)
+    ]
+    assert len(changed) == 1 and "times" in message
+    cars = (vm.Car(d.vehicle, d.suspension) for d in (loaded_a, loaded_b))
+    assert lesson.verdict(*cars, make_road(*ROAD_CONTROLS)).holds

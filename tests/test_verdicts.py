@@ -251,3 +251,35 @@ def test_a_verdict_names_its_numbers():
     verdict = verdicts.warp_verdict(P["sedan"], P["sedan"])
     with pytest.raises(KeyError, match="allowed"):
         verdict["no such number"]
+
+
+# --- the search for a car where a claim holds -------------------------------------------------
+
+
+def test_the_search_returns_the_first_change_in_its_order_where_the_claim_holds():
+    a = Car(SEDAN, P["sedan_skyhook"].suspension)
+    b = Car(SEDAN, P["sedan"].suspension)
+    found = verdicts.vehicle_where_it_holds(verdicts.roll_damping_verdict, a, b)
+    # Every earlier candidate, walked here in the stated order, does not hold.
+    for factor in verdicts.SEARCH_FACTORS:
+        for spec in vm.parameter_specs(vm.Vehicle):
+            if (spec.name, factor) == (getattr(found, "field", None), getattr(found, "factor", None)):
+                changed = dataclasses.replace(SEDAN, **{spec.name: getattr(SEDAN, spec.name) * factor})
+                assert found.vehicle_a == changed == found.vehicle_b
+                again = verdicts.roll_damping_verdict(Car(changed, a.suspension), Car(changed, b.suspension))
+                assert again.holds and again.numbers == found.verdict.numbers
+                return
+            value = getattr(SEDAN, spec.name) * factor
+            if not spec.slider_min <= value <= spec.slider_max:
+                continue
+            try:
+                changed = dataclasses.replace(SEDAN, **{spec.name: value})
+            except ValueError:
+                continue
+            assert not verdicts.roll_damping_verdict(Car(changed, a.suspension), Car(changed, b.suspension)).holds
+    assert found is None
+
+
+def test_the_search_finds_nothing_for_a_claim_no_car_bears_out():
+    same = Car(SEDAN, P["sedan"].suspension)
+    assert verdicts.vehicle_where_it_holds(verdicts.warp_verdict, same, same, factors=(0.75, 1.25)) is None

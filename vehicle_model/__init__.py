@@ -115,6 +115,7 @@ from .tradeoff import TradeoffSweep, tradeoff_sweep
 from .unit_slips import UnitSlipWarning, restore_unit_slip_warnings, warn_of_unit_slips
 from .verdicts import (
     Car,
+    VehicleChange,
     Verdict,
     VerdictNumber,
     coupling_verdict,
@@ -122,6 +123,7 @@ from .verdicts import (
     roll_damping_verdict,
     semi_active_verdict,
     skyhook_verdict,
+    vehicle_where_it_holds,
     warp_verdict,
 )
 
@@ -204,6 +206,7 @@ __all__ = [
     "UnitSlipWarning",
     "UnstableDesignError",
     "Vehicle",
+    "VehicleChange",
     "Verdict",
     "VerdictNumber",
     "axle_wheel_rates",
@@ -263,6 +266,7 @@ __all__ = [
     "static_tire_loads",
     "tradeoff_sweep",
     "unit_road_inputs",
+    "vehicle_where_it_holds",
     "warn_of_unit_slips",
     "warp_verdict",
     "wk_response",

@@ -18,13 +18,18 @@ the model does not bear out for a car is reported as not holding, with its numbe
 - `warp_verdict`: finding 3, relative warp damping against absolute body damping under road warp.
 - `semi_active_verdict`: the share of the skyhook comfort gain a damper that can only
   dissipate keeps (time domain, `simulated_ride_metrics`).
+
+`vehicle_where_it_holds` looks for a one-parameter change of the car under which a claim
+that does not hold for it does.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.optimize
@@ -33,7 +38,7 @@ from .control import SemiActive
 from .frequency_grid import resonance_grid
 from .full_car import frequency_response
 from .modes import modes, pitch_and_bounce_centres
-from .parameters import Vehicle
+from .parameters import Vehicle, parameter_specs
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response
 from .ride import ride_metrics
 from .road import Road
@@ -362,3 +367,52 @@ def semi_active_verdict(
         numbers=numbers,
         holds=below(aw["A"], aw["B"]) and share >= SEMI_ACTIVE_SHARE,
     )
+
+
+# --- where a claim holds ---------------------------------------------------------------------
+
+SEARCH_FACTORS: tuple[float, ...] = (0.75, 1.25, 0.5, 1.5, 2.0)
+"""The factors `vehicle_where_it_holds` scales a vehicle parameter by, smallest change first."""
+
+
+@dataclass(frozen=True)
+class VehicleChange:
+    """A change of one vehicle parameter, made to A and B alike, under which a claim holds."""
+
+    field: str
+    factor: float
+    vehicle_a: Vehicle
+    vehicle_b: Vehicle
+    verdict: Verdict
+
+
+def vehicle_where_it_holds(
+    verdict_function: Callable[..., Verdict], a: Car, b: Car, *args: Any, factors: tuple[float, ...] = SEARCH_FACTORS
+) -> VehicleChange | None:
+    """The first one-parameter change of the vehicle under which `verdict_function(A, B, *args)`
+    holds, or None.
+
+    Each `Vehicle` field in turn (in its declared order) is multiplied by each of `factors`
+    (the outer loop, so the smallest change comes first), on A's and B's vehicles alike, keeping
+    the value within the field's slider range (real cars) and skipping cars the model refuses
+    (a seat off the car). The verdict's rule is the function's own: the search changes the car,
+    never the rule.
+    """
+    for factor in factors:
+        for spec in parameter_specs(Vehicle):
+            vehicles = []
+            for car in (a, b):
+                value = getattr(car.vehicle, spec.name) * factor
+                if not spec.slider_min <= value <= spec.slider_max:
+                    break
+                try:
+                    vehicles.append(dataclasses.replace(car.vehicle, **{spec.name: value}))
+                except ValueError:
+                    break
+            if len(vehicles) < 2:
+                continue
+            changed = (Car(vehicles[0], a.suspension), Car(vehicles[1], b.suspension))
+            verdict = verdict_function(*changed, *args)
+            if verdict.holds:
+                return VehicleChange(spec.name, factor, vehicles[0], vehicles[1], verdict)
+    return None
