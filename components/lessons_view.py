@@ -307,8 +307,8 @@ def find_car(_clicks, number, design_data, baseline_data, *road_controls):
     spec = VEHICLE_SPECS[found.field]
     value = getattr(found.vehicle_a, found.field)
     message = (
-        f"It holds with the {spec.label.lower()} times {found.factor:g} ({format_number(value, 4)} {spec.unit}), "
-        "in A and B alike: loaded."
+        f"It holds with {spec.label} × {found.factor:g} ({format_number(value, 4)} {spec.unit}), in A and B "
+        "alike: loaded."
     )
     pending = pending_design(Design(found.vehicle_a, a.rates), "lesson")
     return pending, Design(found.vehicle_b, b.rates).to_dict(), message

@@ -146,6 +146,6 @@ def test_find_car_loads_a_and_b_on_a_car_where_the_claim_holds():
         for f in dataclasses.fields(vm.Vehicle)
         if getattr(loaded_a.vehicle, f.name) != getattr(a.vehicle, f.name)
     ]
-    assert len(changed) == 1 and "times" in message
+    assert len(changed) == 1 and "×" in message
     cars = (vm.Car(d.vehicle, d.suspension) for d in (loaded_a, loaded_b))
     assert lesson.verdict(*cars, make_road(*ROAD_CONTROLS)).holds

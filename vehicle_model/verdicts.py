@@ -359,6 +359,10 @@ def semi_active_verdict(
         VerdictNumber("driver a_w (W_k), B passive", aw["B"], "m/s^2"),
         VerdictNumber("share of the active gain kept", share, "-"),
         VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_mean_total, "W"),
+        VerdictNumber("semi-active damping, least, front", law.min_damping_front_Nspm, "N s/m"),
+        VerdictNumber("semi-active damping, least, rear", law.min_damping_rear_Nspm, "N s/m"),
+        VerdictNumber("semi-active damping, most, front", law.max_damping_front_Nspm, "N s/m"),
+        VerdictNumber("semi-active damping, most, rear", law.max_damping_rear_Nspm, "N s/m"),
     )
     return Verdict(
         claim="A damper that can only dissipate keeps most of the comfort an active skyhook gains "
