@@ -95,7 +95,10 @@ class PageState:
     def __post_init__(self) -> None:
         _choice("tab", self.tab, TABS)
         _choice("plots", self.plot_tab, PLOT_TAB_NAMES)
-        if self.lesson is not None and (isinstance(self.lesson, bool) or self.lesson not in STEP_NUMBERS):
+        lesson = self.lesson
+        if lesson is not None and (
+            isinstance(lesson, bool) or not isinstance(lesson, int) or lesson not in STEP_NUMBERS
+        ):
             allowed = f"{STEP_NUMBERS[0]} to {STEP_NUMBERS[-1]}"
             raise DesignFormatError(f"link parameter 'lesson' must be a step, {allowed}, got {brief(self.lesson)}")
 
