@@ -58,9 +58,10 @@ def press(duo, key: str) -> None:
 
 
 def open_step_by_keys(duo, number: int) -> None:
-    for _ in range(number):
+    """Press Next until step `number` is open, one step at a time (each press reads the step shown)."""
+    for shown in range(1, number + 1):
         press(duo, "n")
-    wait_until(lambda: f"Step {number}:" in text_of(duo, ids.LESSON_TEXT), f"step {number} did not open")
+        wait_until(lambda shown=shown: f"Step {shown}:" in text_of(duo, ids.LESSON_TEXT), f"step {shown} did not open")
 
 
 def rates_of(duo) -> dict:
