@@ -98,14 +98,25 @@ def lessons_bar() -> html.Div:
 # --- what a step shows ------------------------------------------------------------------------
 
 
+def verdict_arguments(lesson: LessonStep, a, b, road: vm.Road | None) -> tuple:
+    """What the step's verdict function takes: A and B (quarter cars as they are, `Design`s as
+    `vm.Car`s), then the road if the step takes one."""
+    if not lesson.quarter:
+        a, b = (vm.Car(d.vehicle, d.suspension) for d in (a, b))
+    return (a, b, road) if lesson.uses_road else (a, b)
+
+
 @functools.lru_cache(maxsize=64)
 def lesson_verdict(number: int, a, b, road: vm.Road | None) -> vm.Verdict:
     """The verdict of step `number` for A and B (quarter cars, or `Design`s), on `road` if the
     step takes one; cached, since a page redraw asks again for the same designs."""
     lesson = step(number)
-    if not lesson.quarter:
-        a, b = (vm.Car(d.vehicle, d.suspension) for d in (a, b))
-    return lesson.verdict(a, b, road) if lesson.uses_road else lesson.verdict(a, b)
+    return lesson.verdict(*verdict_arguments(lesson, a, b, road))
+
+
+def road_of_controls(road_class, speed_kmh, coherence) -> vm.Road:
+    """The road tab's road, which the random-road verdicts take; `ValueError` for a bad value."""
+    return make_road(road_class, payload.number_or_empty("road speed", speed_kmh), coherence)
 
 
 def verdict_panel(verdict: vm.Verdict) -> list:
@@ -260,7 +271,7 @@ def show_step(number, design_data, baseline_data, quarter_values, quarter_baseli
         else:
             a = payload.stored_design(ids.DRAWN_DESIGN, design_data)
             b = payload.stored_design(ids.BASELINE, baseline_data, required=False)
-        road = make_road(road_controls[0], payload.number_or_empty("road speed", road_controls[1]), road_controls[2])
+        road = road_of_controls(*road_controls)
     except (ValueError, TypeError):  # a control out of range: the verdict waits for a design
         return text, html.P("The verdict waits for values the model accepts.", className="note"), HIDDEN
     if b is None:
@@ -297,10 +308,10 @@ def find_car(_clicks, number, design_data, baseline_data, *road_controls):
     if b is None:
         raise PreventUpdate
     try:
-        road = make_road(road_controls[0], payload.number_or_empty("road speed", road_controls[1]), road_controls[2])
+        road = road_of_controls(*road_controls)
     except (ValueError, TypeError):
         raise PreventUpdate from None
-    found = _search(number, a, b, road if lesson.uses_road else None)
+    found = _search(number, a, b, road)
     if found is None:
         factors = ", ".join(f"{f:g}" for f in vm.verdicts.SEARCH_FACTORS)
         return no_update, no_update, f"No change of one vehicle parameter (by {factors}) makes it hold."
@@ -315,10 +326,9 @@ def find_car(_clicks, number, design_data, baseline_data, *road_controls):
 
 
 @functools.lru_cache(maxsize=16)
-def _search(number: int, a: Design, b: Design, road: vm.Road | None) -> vm.VehicleChange | None:
+def _search(number: int, a: Design, b: Design, road: vm.Road) -> vm.VehicleChange | None:
     lesson = step(number)
-    cars = (vm.Car(a.vehicle, a.suspension), vm.Car(b.vehicle, b.suspension))
-    return vm.vehicle_where_it_holds(lesson.verdict, *cars, *((road,) if road else ()))
+    return vm.vehicle_where_it_holds(lesson.verdict, *verdict_arguments(lesson, a, b, road))
 
 
 def _chosen(number) -> LessonStep:
