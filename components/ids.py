@@ -137,3 +137,4 @@ LESSON_TEXT = "lesson-text"
 LESSON_VERDICT = "lesson-verdict"
 LESSON_SEARCH = "lesson-search-button"  # look for a change of the car under which the claim holds
 LESSON_SEARCH_MESSAGE = "lesson-search-message"
+LESSON_DESIGN = "lesson-design-store"  # the drawn design, passed on only while a step is open

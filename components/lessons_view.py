@@ -15,7 +15,7 @@ import dataclasses
 import functools
 import math
 
-from dash import ALL, Input, Output, State, callback, ctx, dcc, html, no_update
+from dash import ALL, Input, Output, State, callback, clientside_callback, ctx, dcc, html, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -72,6 +72,7 @@ def lessons_bar() -> html.Div:
                     _button("Flip A and B", ids.LESSON_FLIP, "Swap the current design and the pinned baseline"),
                 ],
             ),
+            dcc.Store(id=ids.LESSON_DESIGN, data=None),
             html.Div(
                 className="lesson-body",
                 children=[
@@ -243,12 +244,29 @@ def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quart
     return pending_design(baseline, "lesson"), current.to_dict(), unchanged, no_update
 
 
+# pass_on_lesson_design (docs/data-flow.md):
+# Pure plumbing, so it runs in the browser: pass a drawn design on to the verdict only while a
+# step is open, so that a slider move with no lesson open costs no request here. The verdict
+# reads the design store itself when a step opens.
+clientside_callback(
+    """
+    function(design, step) {
+        return step === null || step === undefined ? window.dash_clientside.no_update : design;
+    }
+    """,
+    Output(ids.LESSON_DESIGN, "data"),
+    Input(ids.DRAWN_DESIGN, "data"),
+    State(ids.LESSON_MENU, "value"),
+    prevent_initial_call=True,
+)
+
+
 @callback(
     Output(ids.LESSON_TEXT, "children"),
     Output(ids.LESSON_VERDICT, "children"),
     Output(ids.LESSON_SEARCH, "style"),
     Input(ids.LESSON_MENU, "value"),
-    Input(ids.DRAWN_DESIGN, "data"),
+    Input(ids.LESSON_DESIGN, "data"),
     Input(ids.BASELINE, "data"),
     Input(QUARTER_VALUES, "value"),
     Input(ids.QUARTER_BASELINE, "data"),
@@ -256,13 +274,15 @@ def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quart
     Input(ids.ROAD_SPEED, "value"),
     Input(ids.ROAD_COHERENCE, "value"),
     State(QUARTER_VALUES, "id"),
+    State(ids.DRAWN_DESIGN, "data"),
 )
-def show_step(number, design_data, baseline_data, quarter_values, quarter_baseline_data, *road_and_ids):
-    """The open step's text and its verdict for what the page shows."""
+def show_step(number, _passed_on, baseline_data, quarter_values, quarter_baseline_data, *road_ids_and_design):
+    """The open step's text and its verdict for what the page shows (the drawn design, which
+    `LESSON_DESIGN` only signals a change of)."""
     if number is None:
         return [], [], HIDDEN
     lesson = _chosen(number)
-    *road_controls, quarter_ids = road_and_ids
+    *road_controls, quarter_ids, design_data = road_ids_and_design
     text = [html.H3(f"Step {number}: {lesson.title}"), html.P(lesson.text)]
     try:
         if lesson.quarter:

@@ -107,7 +107,9 @@ def _table(panel) -> dict[str, str]:
 def test_the_verdict_panel_shows_the_librarys_numbers_for_the_designs_shown(number):
     lesson = lesson_steps.step(number)
     a, b = lesson.a.full_car(), lesson.b.full_car()
-    _, panel, search_style = lessons_view.show_step(number, a.to_dict(), b.to_dict(), [], None, *ROAD_CONTROLS, [])
+    _, panel, search_style = lessons_view.show_step(
+        number, None, b.to_dict(), [], None, *ROAD_CONTROLS, [], a.to_dict()
+    )
     cars = (vm.Car(a.vehicle, a.suspension), vm.Car(b.vehicle, b.suspension))
     road = make_road(*ROAD_CONTROLS)
     expected = lesson.verdict(*cars, road) if lesson.uses_road else lesson.verdict(*cars)
@@ -119,7 +121,7 @@ def test_the_verdict_panel_shows_the_librarys_numbers_for_the_designs_shown(numb
 
 def test_without_a_baseline_the_verdict_asks_for_one():
     a = lesson_steps.step(3).a.full_car()
-    text, panel, _ = lessons_view.show_step(3, a.to_dict(), None, [], None, *ROAD_CONTROLS, [])
+    text, panel, _ = lessons_view.show_step(3, None, None, [], None, *ROAD_CONTROLS, [], a.to_dict())
     assert "Step 3" in str(text) and "Pin a baseline" in str(panel)
 
 
