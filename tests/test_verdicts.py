@@ -177,12 +177,14 @@ def test_random_road_verdicts_do_not_hold_between_a_design_and_itself():
 
 
 def test_a_semi_active_damper_that_can_give_no_force_keeps_none_of_the_gain():
-    # The skyhook sedan's passive part is the sedan: with c_min = c_max = 0 the variable damper
-    # gives nothing, so the semi-active car is the passive one and the share is 0.
+    # With c_min = c_max = 0 the variable damper gives nothing: the semi-active car is the skyhook
+    # design's passive part (its springs and relative dampers), and against that the share is 0.
     off = vm.SemiActive(
         min_damping_front_Nspm=0.0, max_damping_front_Nspm=0.0, min_damping_rear_Nspm=0.0, max_damping_rear_Nspm=0.0
     )
-    verdict = verdicts.semi_active_verdict(P["sedan_skyhook"], P["sedan"], semi_active=off)
+    skyhook = P["sedan_skyhook"].suspension
+    passive_part = Car(SEDAN, vm.Suspension(skyhook.stiffness, skyhook.damping))
+    verdict = verdicts.semi_active_verdict(P["sedan_skyhook"], passive_part, semi_active=off)
     assert verdict["driver a_w (W_k), A semi-active"] == pytest.approx(verdict["driver a_w (W_k), B passive"], rel=1e-3)
     assert verdict["share of the active gain kept"] == pytest.approx(0.0, abs=5e-3)
     assert not verdict.holds
