@@ -17,31 +17,25 @@ import vehicle_model as vm
 
 from .design import Design
 
-RELATIVE_DAMPING = (
-    "heave_damping",
-    "pitch_damping",
-    "roll_damping",
-    "warp_damping",
-    "heave_pitch_damping",
-    "roll_warp_damping",
-)
 ABSOLUTE_DAMPING = ("heave_absolute_damping", "pitch_absolute_damping", "roll_absolute_damping")
-
-SKYHOOK_RELATIVE_SHARE = 0.4
-"""The share of the passive relative damping the active and semi-active step keeps beside its
-skyhook dampers (physics notes: skyhook pays off only with the relative damping lowered)."""
 
 
 @dataclass(frozen=True)
 class LessonDesign:
     """A preset, with each rate named in `rate_factors` multiplied by its factor (0 removes
-    it): `ModalRates` fields for a full car, `QuarterCar` fields for a quarter car."""
+    it): `ModalRates` fields for a full car, `QuarterCar` fields for a quarter car. A full car
+    may take its absolute damping rates from another preset first (`absolute_damping_of`):
+    the passive sedan with the skyhook sedan's body damping beside its full dampers."""
 
     preset: str
     rate_factors: Mapping[str, float] = field(default_factory=dict)
+    absolute_damping_of: str | None = None
 
     def full_car(self) -> Design:
         rates = vm.full_car_presets[self.preset].suspension.to_modal_rates()
+        if self.absolute_damping_of is not None:
+            donor = vm.full_car_presets[self.absolute_damping_of].suspension.to_modal_rates()
+            rates = dataclasses.replace(rates, **{name: getattr(donor, name) for name in ABSOLUTE_DAMPING})
         scaled = {name: getattr(rates, name) * factor for name, factor in self.rate_factors.items()}
         return Design(vm.full_car_presets[self.preset].vehicle, dataclasses.replace(rates, **scaled))
 
@@ -124,7 +118,9 @@ STEPS: tuple[LessonStep, ...] = (
         "roll, but the thesis warns that it raises the effect of road disturbances on the difference "
         "between the front and rear lateral load transfer, which steers the car towards under- or "
         "oversteer.",
-        LessonDesign("sedan_skyhook", {"heave_absolute_damping": 0.0, "pitch_absolute_damping": 0.0}),
+        LessonDesign(
+            "sedan", {"heave_absolute_damping": 0.0, "pitch_absolute_damping": 0.0}, absolute_damping_of="sedan_skyhook"
+        ),
         LessonDesign("sedan"),
         LessonView("full", "roll", "transfer"),
         vm.roll_damping_verdict,
@@ -137,7 +133,7 @@ STEPS: tuple[LessonStep, ...] = (
         "against the sky does little for it. Design A has more relative warp damping, design B absolute "
         "body damping. Compare the load transfer and the driver's acceleration under road warp.",
         LessonDesign("sedan_warp_damped"),
-        LessonDesign("sedan_skyhook"),
+        LessonDesign("sedan", absolute_damping_of="sedan_skyhook"),
         LessonView("full", "warp", "transfer"),
         vm.warp_verdict,
         offers_search=True,
@@ -148,7 +144,7 @@ STEPS: tuple[LessonStep, ...] = (
         "sedan. A semi-active damper follows the same skyhook law but can only dissipate: where the law "
         "asks it to push, it gives its least damping. The verdict drives all three over the same "
         "stretch of the road tab's road and says how much of the active car's comfort gain it keeps.",
-        LessonDesign("sedan_skyhook", dict.fromkeys(RELATIVE_DAMPING, SKYHOOK_RELATIVE_SHARE)),
+        LessonDesign("sedan_skyhook"),
         LessonDesign("sedan"),
         LessonView("road"),
         vm.semi_active_verdict,

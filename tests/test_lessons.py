@@ -40,11 +40,16 @@ def test_a_step_names_designs_and_a_view_the_page_has(lesson):
         assert lesson.a.full_car() != lesson.b.full_car()
 
 
-def test_rate_factors_multiply_the_presets_rates():
-    design = lesson_steps.STEPS[5].a.full_car()
+def test_rate_factors_multiply_the_presets_rates_after_the_absolute_damping_is_taken_from_its_donor():
+    design = lesson_steps.LessonDesign(
+        "sedan", {"heave_absolute_damping": 0.0, "roll_damping": 2.0}, absolute_damping_of="sedan_skyhook"
+    ).full_car()
+    sedan = vm.presets["sedan"].suspension.to_modal_rates()
     skyhook = vm.presets["sedan_skyhook"].suspension.to_modal_rates()
-    assert design.rates.heave_damping == pytest.approx(skyhook.heave_damping * lesson_steps.SKYHOOK_RELATIVE_SHARE)
-    assert design.rates.heave_absolute_damping == skyhook.heave_absolute_damping
+    assert design.rates.roll_damping == pytest.approx(2.0 * sedan.roll_damping)
+    assert design.rates.heave_damping == sedan.heave_damping
+    assert design.rates.heave_absolute_damping == 0.0
+    assert design.rates.pitch_absolute_damping == skyhook.pitch_absolute_damping
     with pytest.raises(ValueError, match="lesson step = 7"):
         lesson_steps.step(7)
 
