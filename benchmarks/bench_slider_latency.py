@@ -60,6 +60,11 @@ const bench = window.__bench;
 for (const event of ['keydown', 'click']) {
     document.addEventListener(event, () => { bench.keydown = performance.now(); bench.last = bench.keydown; }, true);
 }
+// A drag's moves: when each reached the page, and the slider value after it.
+bench.moves = [];
+document.addEventListener('pointermove', (event) => {
+    if (event.buttons) { bench.moves.push(performance.now()); }
+}, true);
 for (const group of groups) {
     const id = JSON.stringify({name: group, type: 'figure'});
     const gd = document.getElementById(id).querySelector('.js-plotly-plot');
@@ -86,7 +91,10 @@ window.fetch = function(resource, init) {
 };
 """
 
-RESET = "window.__bench.keydown = null; window.__bench.afterplots = []; window.__bench.requests = [];"
+RESET = (
+    "window.__bench.keydown = null; window.__bench.afterplots = []; window.__bench.requests = [];"
+    " window.__bench.moves = [];"
+)
 
 WAIT_FOR_PRESS = """
 const [groups, settleMs, timeoutMs, done] = [arguments[0], arguments[1], arguments[2], arguments[3]];
@@ -101,6 +109,7 @@ const t0 = performance.now();
         const draws = performance.getEntriesByName('live-curves draw');
         const draw = draws.length ? draws[draws.length - 1].toJSON() : null;
         done({keydown: bench.keydown, afterplots: bench.afterplots, requests: bench.requests, complete: all,
+              moves: bench.moves,
               draw: draw && draw.startTime >= bench.keydown ? draw : null});
     } else {
         setTimeout(check, 20);
@@ -144,8 +153,9 @@ def app_server(port: int):
 
 
 @contextlib.contextmanager
-def chromium():
-    """Debian's headless Chromium with no background network and a throwaway profile."""
+def chromium(trace: bool = False):
+    """Debian's headless Chromium with no background network and a throwaway profile; with
+    `trace`, chromedriver records a performance trace (devtools.timeline) into its log."""
     from selenium import webdriver
 
     os.environ.setdefault("SE_CHROMEDRIVER", shutil.which("chromedriver") or "/usr/bin/chromedriver")
@@ -156,6 +166,9 @@ def chromium():
     options = webdriver.ChromeOptions()
     for flag in HEADLESS_FLAGS + CHROMIUM_FLAGS:
         options.add_argument(flag)
+    if trace:
+        options.set_capability("goog:loggingPrefs", {"performance": "ALL"})
+        options.add_experimental_option("perfLoggingPrefs", {"traceCategories": "devtools.timeline"})
     driver = webdriver.Chrome(options=options)
     try:
         yield driver
@@ -186,20 +199,41 @@ def open_app(driver, url: str) -> None:
     time.sleep(0.5)
 
 
+@dataclasses.dataclass
+class BrowserFigures:
+    """What one browser run measured: records of rate-slider presses and drags, each whole
+    redraw's latencies by what set it off, and records of vehicle-slider presses."""
+
+    presses: list[dict]
+    drags: list[dict]
+    whole: dict[str, list[float]]
+    vehicle: list[dict]
+    trace: list[str]
+
+
 def measure_browser(
-    url: str, sliders: tuple[str, ...], presses: int, warmup: int, view_switches: int, vehicle: tuple[str, ...] = ()
-) -> tuple[list[dict], list[float], list[dict]]:
-    """Records of rate-slider presses (latency and its parts, in ms), the view switches'
-    latencies, and records of vehicle-slider presses (whose live model the server sends)."""
-    with chromium() as driver:
+    url: str,
+    sliders: tuple[str, ...],
+    presses: int,
+    warmup: int,
+    whole_redraws: int,
+    vehicle: tuple[str, ...] = (),
+    drags: int = 0,
+    moves: int = 60,
+    trace: bool = False,
+) -> BrowserFigures:
+    with chromium(trace) as driver:
         driver.set_script_timeout(30)
+        driver.set_window_size(1600, 1000)
         open_app(driver, url)
         driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")  # the vehicle's
         driver.execute_script(INSTRUMENT, list(FIGURE_GROUPS))
         records = measure_presses(driver, "rate", sliders, presses, warmup)
-        switches = measure_view_switches(driver, view_switches, warmup)
+        drag_records = measure_drags(driver, sliders, drags, moves) if drags else []
+        trace_lines = trace_drag(driver, sliders[0], moves) if trace else []
+        whole = measure_whole_redraws(driver, whole_redraws, warmup)
         vehicle_records = measure_presses(driver, "vehicle", vehicle, presses // 3, warmup) if vehicle else []
-    return records, switches, vehicle_records
+    return BrowserFigures(records, drag_records, whole, vehicle_records, trace_lines)
 
 
 def measure_presses(driver, kind: str, sliders: tuple[str, ...], presses: int, warmup: int) -> list[dict]:
@@ -240,21 +274,172 @@ def measure_presses(driver, kind: str, sliders: tuple[str, ...], presses: int, w
     return records[: max(presses, 1)]
 
 
-def measure_view_switches(driver, switches: int, warmup: int) -> list[float]:
-    """Click the road input mode back and forth (heave, pitch): whole figures redrawn by
-    Plotly.react, since titles and units change. Latency from the click to the last afterplot."""
-    latencies = []
-    for k in range(switches + warmup):
-        mode = "pitch" if k % 2 == 0 else "heave"
-        label = driver.find_element("xpath", f"//*[@id='input-mode']//label[.//input[@value='{mode}']]")
-        driver.execute_script(RESET)
-        label.click()
-        result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 10_000)
-        if not result["complete"] or result["keydown"] is None:
-            raise RuntimeError(f"view switch {k}: not every figure redrew: {result}")
-        full = [a for a in result["afterplots"] if a["event"] == "plotly_afterplot"]
-        if k >= warmup:
-            latencies.append(max(a["t"] for a in full) - result["keydown"])
+DISPLAY_HZ = 60
+"""The rate of a drag's pointer moves: one per display frame, as a mouse on a 60 Hz screen."""
+
+
+def _mouse(driver, kind: str, x: float, y: float) -> None:
+    """A real mouse event in the page (CDP Input.dispatchMouseEvent), left button."""
+    event = {"type": kind, "x": x, "y": y, "button": "left", "clickCount": 1}
+    event["buttons"] = 0 if kind == "mouseReleased" else 1
+    driver.execute_cdp_cmd("Input.dispatchMouseEvent", event)
+
+
+def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> list[dict]:
+    """Drag each slider's handle (pointer down, `moves` moves at `DISPLAY_HZ` over a third of
+    the track, back and forth on alternate drags, pointer up), `drags` times in all. Per drag:
+    redraws per second of the figure redrawn least often while the pointer moved, the delay
+    from the last move to the last redraw (ms), and how many values the slider took."""
+    records = []
+    per_slider = -(-drags // len(sliders))
+    for name in sliders:
+        for k in range(per_slider):
+            handle = slider_handle(driver, "rate", name)
+            box = driver.execute_script(
+                "const h = arguments[0].getBoundingClientRect();"
+                " const t = arguments[0].closest('.param-slider').getBoundingClientRect();"
+                " return [h.x + h.width / 2, h.y + h.height / 2, t.width];",
+                handle,
+            )
+            x0, y, width = box
+            direction = -1 if k % 2 else 1
+            driver.execute_script(RESET)
+            _mouse(driver, "mousePressed", x0, y)
+            start = time.perf_counter()
+            for step in range(1, moves + 1):
+                _mouse(driver, "mouseMoved", x0 + direction * width / 3 * step / moves, y)
+                pause = start + step / DISPLAY_HZ - time.perf_counter()
+                if pause > 0:
+                    time.sleep(pause)
+            _mouse(driver, "mouseReleased", x0 + direction * width / 3, y)
+            result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 20_000)
+            if not result["complete"] or not result["moves"]:
+                raise RuntimeError(f"drag {k} on {name}: not every figure redrew: {result}")
+            first, last = result["moves"][0], result["moves"][-1]
+            per_group = [
+                sum(first <= a["t"] <= last for a in result["afterplots"] if a["group"] == group)
+                for group in FIGURE_GROUPS
+            ]
+            updates = [r for r in result["requests"] if "_dash-update-component" in r["url"]]
+            records.append(
+                {
+                    "slider": name,
+                    "redraws_per_s": min(per_group) / ((last - first) / 1e3),
+                    "last_delay": max(a["t"] for a in result["afterplots"]) - last,
+                    "moves": len(result["moves"]),
+                    "handed_over": sum(r["whole"] for r in updates),
+                }
+            )
+    return records[: max(drags, 1)]
+
+
+def trace_drag(driver, slider: str, moves: int) -> list[str]:
+    """One drag of `slider` under a Chromium performance trace (Tracing, devtools.timeline,
+    collected by chromedriver) and the JS sampling profiler (CDP Profiler): where the page's
+    main thread spent the drag, as lines of a table."""
+    driver.get_log("performance")  # drop what the page's load traced
+    driver.execute_cdp_cmd("Profiler.enable", {})
+    driver.execute_cdp_cmd("Profiler.setSamplingInterval", {"interval": 200})
+    driver.execute_cdp_cmd("Profiler.start", {})
+    record = measure_drags(driver, (slider,), 1, moves)[0]
+    profile = driver.execute_cdp_cmd("Profiler.stop", {})["profile"]
+    events = []
+    for entry in driver.get_log("performance"):
+        message = json.loads(entry["message"])["message"]
+        if message.get("method") == "Tracing.dataCollected":
+            events.extend(message["params"]["value"])
+    main = {e["tid"] for e in events if e.get("name") == "thread_name" and e["args"]["name"] == "CrRendererMain"}
+    tasks = [e for e in events if e.get("tid") in main and e.get("ph") == "X" and e.get("name") == "RunTask"]
+    span_ms = (max(e["ts"] + e["dur"] for e in tasks) - min(e["ts"] for e in tasks)) / 1e3 if tasks else 0.0
+    by_name: dict[str, float] = {}
+    for e in events:
+        if e.get("tid") in main and e.get("ph") == "X" and e.get("name") != "RunTask":
+            by_name[e["name"]] = by_name.get(e["name"], 0.0) + e.get("dur", 0) / 1e3
+    busy = sum(e["dur"] for e in tasks) / 1e3
+    lines = [
+        f"Trace of one drag of {slider} ({record['moves']} moves, {record['redraws_per_s']:.1f} redraws/s): "
+        f"main thread busy {busy:.0f} ms of {span_ms:.0f} ms traced",
+        "  timeline events (inclusive ms; nested events overlap):",
+    ]
+    for name, ms in sorted(by_name.items(), key=lambda item: -item[1])[:12]:
+        lines.append(f"    {name:<32} {ms:8.1f}")
+    lines.append("  JS self time by script (sampled, ms):")
+    for script, ms in _profile_by_script(profile)[:8]:
+        lines.append(f"    {script:<60} {ms:8.1f}")
+    lines.append("  JS self time by script and function (sampled, ms):")
+    for label, ms in _profile_self_times(profile)[:14]:
+        lines.append(f"    {label:<60} {ms:8.1f}")
+    return lines
+
+
+def _profile_self_times(profile: dict) -> list[tuple[str, float]]:
+    """Self time per (script file, function) of a CDP Profiler profile, largest first."""
+    nodes = {node["id"]: node for node in profile["nodes"]}
+    deltas = profile.get("timeDeltas", [])
+    totals: dict[str, float] = {}
+    for sample, delta in zip(profile.get("samples", [])[1:], deltas[1:], strict=False):
+        frame = nodes[sample]["callFrame"]
+        script = frame["url"].rsplit("/", 1)[-1].split("?")[0] or "(native)"
+        label = f"{script}: {frame['functionName'] or '(anonymous)'}"
+        totals[label] = totals.get(label, 0.0) + delta / 1e3
+    for idle in ("(native): (idle)", "(native): (program)"):
+        totals.pop(idle, None)
+    return sorted(totals.items(), key=lambda item: -item[1])
+
+
+def _profile_by_script(profile: dict) -> list[tuple[str, float]]:
+    totals: dict[str, float] = {}
+    for label, ms in _profile_self_times(profile):
+        script = label.split(": ", 1)[0]
+        totals[script] = totals.get(script, 0.0) + ms
+    return sorted(totals.items(), key=lambda item: -item[1])
+
+
+WHOLE_REDRAWS = {
+    "input mode": "//*[@id='input-mode']//label[.//input[@value='{value}']]",
+    "scale": "//*[@id='magnitude-scale']//label[.//input[@value='{value}']]",
+}
+"""Whole-figure redraws set off by a click on a radio button: (xpath with the value)."""
+WHOLE_VALUES = {"input mode": ("pitch", "heave"), "scale": ("db", "log")}
+
+SET_VALUE = """
+// A dropdown's choice, as the menu makes it (its value set), timed from here.
+window.__bench.keydown = performance.now();
+window.dash_clientside.set_props(arguments[0], {value: arguments[1]});
+"""
+
+
+def measure_whole_redraws(driver, count: int, warmup: int) -> dict[str, list[float]]:
+    """Click (or choose) -> last full redraw (ms) for each whole-figure redraw: the input mode,
+    the scale, a preset, pinning and clearing the baseline, and overlays."""
+    from components import ids
+
+    def click(xpath: str):
+        return lambda: driver.find_element("xpath", xpath).click()
+
+    def button(element_id: str):
+        return lambda: driver.find_element("id", element_id).click()
+
+    def choose(element_id: str, value):
+        return lambda: driver.execute_script(SET_VALUE, element_id, value)
+
+    actions: dict[str, list] = {
+        name: [click(WHOLE_REDRAWS[name].format(value=v)) for v in WHOLE_VALUES[name]] for name in WHOLE_REDRAWS
+    }
+    actions["preset"] = [choose(ids.PRESET, "sedan_skyhook"), choose(ids.PRESET, "sedan")]
+    actions["pin/clear baseline"] = [button(ids.PIN_BASELINE), button(ids.CLEAR_BASELINE)]
+    actions["overlays"] = [choose(ids.OVERLAYS, ["sedan_skyhook", "sedan_warp_damped"]), choose(ids.OVERLAYS, [])]
+    latencies: dict[str, list[float]] = {}
+    for name, pair in actions.items():
+        latencies[name] = []
+        for k in range(count + warmup):
+            driver.execute_script(RESET)
+            pair[k % 2]()
+            result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 10_000)
+            if not result["complete"] or result["keydown"] is None:
+                raise RuntimeError(f"{name} {k}: not every figure redrew: {result}")
+            if k >= warmup:
+                latencies[name].append(max(a["t"] for a in result["afterplots"]) - result["keydown"])
     return latencies
 
 
@@ -277,7 +462,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     vehicle_ids = [{"type": ids.VEHICLE, "name": name} for name in vehicle_values]
     view = ["heave", "log", [], [-1.0, 2.0], "N"]
     specs = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
-    timings: dict[str, list[float]] = {"readouts": [], "update_plots": [], "json": []}
+    timings: dict[str, list[float]] = {"readouts": [], "update_plots": [], "json": [], "bytes": []}
     per_slider = -(-presses // len(sliders))
     for name in sliders:
         rates = dataclasses.asdict(DEFAULT_DESIGN.rates)
@@ -304,8 +489,9 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
 
             outputs = copy_context().run(call)
             whole = time.perf_counter()
-            json.dumps([outputs["figures"], outputs["live"]], cls=plotly.utils.PlotlyJSONEncoder)
+            text = json.dumps([outputs["figures"], outputs["live"]], cls=plotly.utils.PlotlyJSONEncoder)
             end = time.perf_counter()
+            timings["bytes"].append(len(text))
             timings["readouts"].append(1e3 * (readouts - start))
             timings["update_plots"].append(1e3 * (whole - readouts))
             timings["json"].append(1e3 * (end - whole))
@@ -320,62 +506,105 @@ def summary(values: list[float]) -> str:
     )
 
 
+TARGETS_MS = {"press": 33.0, "whole": 60.0, "vehicle": 40.0, "last_delay": 50.0}
+"""Issue 11's targets: medians of key press, whole redraw and vehicle move to the last plot,
+and of a drag's last move to its last redraw (ms)."""
+TARGET_REDRAWS_PER_S = 30.0
+
+
+def _row(label: str, values: list[float], target: float | None = None, above: bool = False) -> str:
+    if not values:
+        return f"  {label:<34} (none)"
+    line = f"  {label:<34} {summary(values)}"
+    if target is not None:
+        met = np.median(values) >= target if above else np.median(values) <= target
+        line += f"   target {'>=' if above else '<='} {target:g}: {'met' if met else 'NOT met'}"
+    return line
+
+
+def report(figures: BrowserFigures, server: dict[str, list[float]], sliders, vehicle_sliders) -> None:
+    presses, drags = figures.presses, figures.drags
+    print(f"Rate slider key press -> last plot, headless Chromium, default view; {len(presses)} presses on")
+    print(f"{', '.join(sliders)} (ms):")
+    print(_row("latency", [r["latency"] for r in presses], TARGETS_MS["press"]))
+    print(_row("  key -> page's draw", [r["to_draw"] for r in presses]))
+    print(_row("  the draw (live_curves)", [r["draw"] for r in presses]))
+    print(_row("  draw -> last redraw", [r["after_draw"] for r in presses]))
+    if presses:
+        print(
+            f"  requests per press (after the redraw): {statistics.mean(r['requests'] for r in presses):.1f}, "
+            f"handed to the server: {sum(r['handed_over'] for r in presses)} of {len(presses)}; redraw events per "
+            f"press: {statistics.mean(r['afterplots'] for r in presses):.1f} "
+            f"(plotly_animated: {statistics.mean(r['animated'] for r in presses):.1f})"
+        )
+    if drags:
+        print(f"Rate slider drag, {len(drags)} drags of {drags[0]['moves']} pointer moves at {DISPLAY_HZ} Hz:")
+        print(
+            _row("redraws per second (slowest figure)", [r["redraws_per_s"] for r in drags], TARGET_REDRAWS_PER_S, True)
+        )
+        print(_row("last move -> last redraw (ms)", [r["last_delay"] for r in drags], TARGETS_MS["last_delay"]))
+        print(f"  handed to the server: {sum(r['handed_over'] for r in drags)} requests in all")
+    print("Whole-figure redraws, click (or choice) -> last plot (ms):")
+    for name, values in figures.whole.items():
+        print(_row(name, values, TARGETS_MS["whole"]))
+    print(_row("all of them", [v for values in figures.whole.values() for v in values], TARGETS_MS["whole"]))
+    if figures.vehicle:
+        print(f"Vehicle slider key press -> last plot ({', '.join(vehicle_sliders)}), ms:")
+        print(_row("latency", [r["latency"] for r in figures.vehicle], TARGETS_MS["vehicle"]))
+        print(_row("  key -> page's draw", [r["to_draw"] for r in figures.vehicle]))
+        drawn_whole = sum(r["animated"] < len(FIGURE_GROUPS) for r in figures.vehicle)
+        print(f"  presses redrawn as whole figures (a label changed): {drawn_whole} of {len(figures.vehicle)}")
+    print("Server side, the callbacks called directly (new design each call), ms:")
+    print(_row("update_readouts (after a press)", server["readouts"]))
+    print(_row("update_plots (whole figures)", server["update_plots"]))
+    print(_row("JSON of its figures and model", server["json"]))
+    print(f"  bytes of that JSON: {server['bytes'][0]:.0f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--presses", type=int, default=60, help="key presses measured in all (default 60)")
+    parser.add_argument("--drags", type=int, default=12, help="drags measured in all (default 12)")
+    parser.add_argument("--moves", type=int, default=60, help="pointer moves per drag (default 60: 1 s)")
     parser.add_argument("--sliders", default=",".join(DEFAULT_SLIDERS), help="comma-separated modal rate names")
     parser.add_argument("--warmup", type=int, default=2, help="presses per slider not counted (default 2)")
-    parser.add_argument("--view-switches", type=int, default=20, help="input-mode switches timed (default 20)")
+    parser.add_argument("--whole-redraws", type=int, default=10, help="whole redraws timed per kind (default 10)")
     parser.add_argument(
         "--vehicle-sliders",
         default="sprung_mass,tire_rate_front",
         help="comma-separated vehicle parameter names, pressed a third as often (default sprung_mass,tire_rate_front)",
     )
+    parser.add_argument("--trace", action="store_true", help="trace one more drag and print where the time went")
+    parser.add_argument("--quick", action="store_true", help="a short run: 15 presses, 3 drags, 4 of each redraw")
     args = parser.parse_args()
+    if args.quick:
+        args.presses, args.drags, args.whole_redraws, args.warmup = 15, 3, 4, 1
     sliders = tuple(s.strip() for s in args.sliders.split(",") if s.strip())
     vehicle_sliders = tuple(s.strip() for s in args.vehicle_sliders.split(",") if s.strip())
 
-    load_before = os.getloadavg()[0]
+    uptime_before = _uptime()
     with app_server(free_port()) as url:
-        records, switches, vehicle_records = measure_browser(
-            url, sliders, args.presses, args.warmup, args.view_switches, vehicle_sliders
+        figures = measure_browser(
+            url,
+            sliders,
+            args.presses,
+            args.warmup,
+            args.whole_redraws,
+            vehicle_sliders,
+            args.drags,
+            args.moves,
+            args.trace,
         )
     server = measure_server(sliders, args.presses)
-    load_after = os.getloadavg()[0]
+    print(f"Checkout: {ROOT.name}; uptime before: {uptime_before}")
+    report(figures, server, sliders, vehicle_sliders)
+    print("\n".join(figures.trace))
+    print(f"uptime after: {_uptime()} ({os.cpu_count()} cores)")
 
-    print(f"Slider key press -> last plot redrawn, headless Chromium, default view; {len(records)} presses on")
-    print(f"{', '.join(sliders)} (ms):")
-    print(f"  latency                    {summary([r['latency'] for r in records])}")
-    print(f"    key -> page's draw       {summary([r['to_draw'] for r in records])}")
-    print(f"    the draw (live_curves)   {summary([r['draw'] for r in records])}")
-    print(f"    draw -> last redraw      {summary([r['after_draw'] for r in records])}")
-    print(
-        f"  requests per press (after the redraw): {statistics.mean(r['requests'] for r in records):.1f}, "
-        f"handed to the server: {sum(r['handed_over'] for r in records)} of {len(records)} presses; "
-        f"redraw events per press: {statistics.mean(r['afterplots'] for r in records):.1f} "
-        f"(of them plotly_animated: {statistics.mean(r['animated'] for r in records):.1f})"
-    )
-    if switches:
-        print(f"Input-mode switch (whole figures redrawn) click -> last plot, {len(switches)} switches (ms):")
-        print(f"  latency                    {summary(switches)}")
-    if vehicle_records:
-        print(
-            f"Vehicle slider key press -> last plot ({', '.join(vehicle_sliders)}, {len(vehicle_records)} presses; "
-            "the server sends the new car's live model, the page draws it), ms:"
-        )
-        print(f"  latency                    {summary([r['latency'] for r in vehicle_records])}")
-        print(f"    key -> page's draw       {summary([r['to_draw'] for r in vehicle_records])}")
-        drawn_whole = sum(r["animated"] < len(FIGURE_GROUPS) for r in vehicle_records)
-        print(f"  presses redrawn as whole figures (a label changed): {drawn_whole} of {len(vehicle_records)}")
-    print("Server side, the callbacks called directly (new design each call), ms:")
-    print(f"  update_readouts (after a press) {summary(server['readouts'])}")
-    print(f"  update_plots (whole figures)    {summary(server['update_plots'])}")
-    print(f"  JSON of its figures and model   {summary(server['json'])}")
-    print(f"Load average (1 min) {load_before:.1f} before, {load_after:.1f} after, on {os.cpu_count()} cores", end="")
-    print(": other work on the machine inflated these figures." if max(load_before, load_after) > 1.5 else ".")
-    latencies = np.array([r["latency"] for r in records])
-    verdict = np.median(latencies) < 60 and np.percentile(latencies, 95) < 120
-    print(f"Target median < 60 ms and p95 < 120 ms: {'met' if verdict else 'NOT met'}")
+
+def _uptime() -> str:
+    load = os.getloadavg()
+    return f"load average {load[0]:.2f}, {load[1]:.2f}, {load[2]:.2f}"
 
 
 if __name__ == "__main__":

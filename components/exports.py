@@ -6,6 +6,7 @@ functions of components/export.py; these callbacks only read the page for them.
 
 from __future__ import annotations
 
+import plotly.graph_objects as go
 from dash import ALL, Input, Output, State, callback, clientside_callback
 from dash.exceptions import PreventUpdate
 
@@ -143,7 +144,7 @@ def download_report(_clicks, design_data, baseline_data, overlays, *values):
     report = html_report(
         design,
         full_car_results(design, view.f_min_hz, view.f_max_hz),
-        [figures[group] for group in FIGURE_GROUPS],
+        [go.Figure(figures[group]) for group in FIGURE_GROUPS],  # figures.bode_figure: plain dicts
         baseline=baseline,
         overlays=overlays,
         presets={name: Design.from_preset(p) for name, p in FULL_CAR_PRESETS.items()},

@@ -8,13 +8,13 @@ overlays stay as drawn.
 
 from __future__ import annotations
 
+import base64
 import functools
 import math
 import textwrap
 from dataclasses import dataclass
 
 import numpy as np
-import plotly.graph_objects as go
 
 import vehicle_model as vm
 
@@ -353,10 +353,14 @@ def bode_figure(
     current: Curves,
     baseline: Curves | None = None,
     overlays: tuple[tuple[str, Curves], ...] = (),
-) -> go.Figure:
+) -> dict:
     """The figure of `spec`: the current design (solid), then the baseline (dashed), then the
     overlays (dotted and so on), every channel in its own colour whichever design draws it; and
-    last one legend entry per design beside the current one, for its line style."""
+    last one legend entry per design beside the current one, for its line style.
+
+    A plain figure dict (``{"data": [...], "layout": {...}}``, the traces' x and y numpy
+    arrays), not a `go.Figure`: validating one costs most of a whole redraw's server time, and
+    dcc.Graph takes the dict as it is. `go.Figure(figure)` reads it as a figure object."""
     traces = trace_specs(spec, view)
     rows, cols = (2 if view.show_phase else 1), len(spec.panels)
     sets = [("", "", current, {}, True)]
@@ -398,7 +402,7 @@ def bode_figure(
     notes = legend_notes(spec, [trace["name"] for trace in data if trace["showlegend"]])  # the names it shows
     layout |= {
         "title": {"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
-        "template": TEMPLATE,
+        "template": TEMPLATE_JSON,
         # The bottom x axes make room for their tick labels and title (automargin), and the
         # legend, at the foot of the figure, for itself below them: they never overlap.
         "margin": {"l": 64, "r": 16, "t": 64, "b": 8},
@@ -407,7 +411,28 @@ def bode_figure(
         "hovermode": "closest",
         "uirevision": f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
     }
-    return go.Figure({"data": data, "layout": layout})
+    return {"data": data, "layout": layout}
+
+
+TEMPLATE_JSON = TEMPLATE.to_plotly_json()
+"""The theme's template as plain JSON, built once (validated once, by go.layout.Template)."""
+
+
+def wire_figure(figure: dict) -> dict:
+    """`figure` as a callback sends it: every trace's x and y numpy arrays as base64 float64
+    typed arrays (``{"dtype": "f8", "bdata": ...}``, what go.Figure sends), exactly the model's
+    numbers in a third of the JSON of decimal lists. Float32 would halve that again, but the
+    page's patches and the load test's checks read the numbers back to 1e-6 and beyond."""
+    data = []
+    for trace in figure["data"]:
+        arrays = {key: _typed_array(trace[key]) for key in ("x", "y") if isinstance(trace.get(key), np.ndarray)}
+        data.append(trace | arrays)
+    return {"data": data, "layout": figure["layout"]}
+
+
+def _typed_array(values: np.ndarray) -> dict:
+    little_endian = np.ascontiguousarray(values, dtype="<f8")
+    return {"dtype": "f8", "bdata": base64.b64encode(little_endian.tobytes()).decode("ascii")}
 
 
 NOTE_LINE_CHARS = 80

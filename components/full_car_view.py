@@ -19,7 +19,7 @@ from dash.exceptions import PreventUpdate
 from . import ids, payload
 from .comparison import peak_changes
 from .design import DEFAULT_DESIGN, RATE_FIELDS, VEHICLE_FIELDS, Design, View
-from .figures import FIGURE_GROUPS, figure_labels, figure_spec
+from .figures import FIGURE_GROUPS, figure_labels, figure_spec, wire_figure
 from .layout import (
     FULL_CAR_PRESETS,
     comparison_curves,
@@ -157,7 +157,7 @@ def update_plots(
         return not_applied(f"the design cannot be analysed: {error}")
     status, status_class = design_status(results.stability)
     return {
-        "figures": [built[group] for group in FIGURE_GROUPS],
+        "figures": [wire_figure(built[group]) for group in FIGURE_GROUPS],
         "animate": [False] * len(FIGURE_GROUPS),
         "design": design.to_dict(),
         "status": status,

@@ -25,7 +25,7 @@ from .controls import (
     slider_step,
 )
 from .design import DEFAULT_DESIGN, DEFAULT_PRESET, Design, View
-from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_curves
+from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_curves, wire_figure
 from .graphs import graph_config
 from .live import figures_key, live_model
 from .quarter_car_view import quarter_car_tab
@@ -253,7 +253,7 @@ def plot_tabs(figures: dict) -> dcc.Tabs:
                     children=[
                         dcc.Graph(
                             id=ids.figure(group),
-                            figure=figures[group],
+                            figure=wire_figure(figures[group]),
                             config=graph_config(group),
                             animate=False,
                             animation_options=TRACE_ONLY_ANIMATION,

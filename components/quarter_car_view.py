@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import plotly.graph_objects as go
 from dash import Input, Output, State, callback, dcc, html
 from dash.exceptions import PreventUpdate
 
@@ -40,7 +41,8 @@ def quarter_car_figure(
         return Curves(response, status="unstable" if response is None else "stable")
 
     extra = tuple((name, curves(QUARTER_CAR_PRESETS[name].quarter_car)) for name in overlays)
-    return bode_figure(QUARTER_CAR_SPEC, view, curves(car), None if baseline is None else curves(baseline), extra)
+    figure = bode_figure(QUARTER_CAR_SPEC, view, curves(car), None if baseline is None else curves(baseline), extra)
+    return go.Figure(figure)  # one figure per move: the full car's plain dicts matter, this one not
 
 
 def quarter_baseline_note(car: vm.QuarterCar, baseline: vm.QuarterCar | None) -> str:

@@ -49,6 +49,13 @@ SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
 DECOUPLED = Design.from_preset(vm.presets["sedan_decoupled_skyhook"])
 
 
+def whole_figure(sent) -> go.Figure:
+    """A whole figure `update_plots` sent (a plain dict, its arrays typed as the page gets
+    them), read back as a figure object."""
+    assert isinstance(sent, dict) and set(sent) == {"data", "layout"}, type(sent)
+    return go.Figure(sent)
+
+
 def shuffled_ids(kind: str, cls) -> list[dict]:
     names = [spec.name for spec in vm.parameter_specs(cls)]
     random.Random(kind).shuffle(names)
@@ -393,8 +400,8 @@ def test_a_view_change_redraws_whole_figures_with_the_baseline():
     view = View(scale="db")
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
     result = with_trigger([f"{ids.SCALE}.value"], full_car_view.update_plots, *args)
-    for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
-        assert isinstance(figure, go.Figure), group
+    for sent in result["figures"]:
+        figure = whole_figure(sent)
         names = [trace.name for trace in figure.data]
         assert any(name.endswith("(baseline)") for name in names)
         assert any(name.endswith("(sedan_warp_damped)") for name in names)
@@ -415,7 +422,7 @@ def test_a_redraw_sends_the_live_model_of_the_figures_drawn():
     assert result["live"] == live_model(SKYHOOK, view, others, key)
     assert result["figures_key"] == key, "what the figures were drawn for comes with them"
     assert design_from_dict(result["live"]["design"]) == SKYHOOK
-    for group, figure in zip(FIGURE_GROUPS, result["figures"], strict=True):
+    for group, figure in zip(FIGURE_GROUPS, map(whole_figure, result["figures"]), strict=True):
         recipe = result["live"]["figures"][group]
         assert len(recipe["traces"]) == len(trace_specs(figure_spec(group, view), view)) < len(figure.data), group
 
@@ -429,8 +436,7 @@ def test_a_move_the_page_hands_over_is_drawn_whole():
     result = with_trigger(
         [f"{ids.SERVER_DRAW}.data"], full_car_view.update_plots, *full_car_args(unstable, View(), server_draw=request)
     )
-    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
-    assert all("unstable" in figure.layout.title.text for figure in result["figures"])
+    assert all("unstable" in whole_figure(figure).layout.title.text for figure in result["figures"])
     assert "unstable" in result["status"] and "error" in result["status_class"]
     assert design_from_dict(result["design"]) == unstable
     assert result["live"] is None
@@ -460,13 +466,12 @@ def test_a_vehicle_move_that_changes_a_label_redraws_whole_figures():
     before, after = Design(even, uncoupled), Design(dataclasses.replace(even, cg_to_rear=1.3), uncoupled)
     args = full_car_args(after, View(), shown=before)
     result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_view.update_plots, *args)
-    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
-    assert "≡ 0" in result["figures"][0].data[1].name
+    assert "≡ 0" in whole_figure(result["figures"][0]).data[1].name
     assert result["live"]["figures_drawn"] is True
     # without the design drawn (a hand-made request) a vehicle move is drawn whole too
     args = full_car_args(after, View())
     result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_view.update_plots, *args)
-    assert all(isinstance(figure, go.Figure) for figure in result["figures"])
+    assert all(whole_figure(figure) for figure in result["figures"])
 
 
 def test_update_plots_reports_a_design_it_cannot_build():

@@ -8,12 +8,15 @@ spelled out here, not read from `figure_spec`.
 
 from __future__ import annotations
 
+import base64
 import dataclasses
 import functools
+import json
 import math
 
 import numpy as np
 import plotly.graph_objects as go
+import plotly.io
 import pytest
 from plotly.subplots import make_subplots
 
@@ -33,6 +36,7 @@ from components.figures import (
     bode_figure,
     figure_spec,
     subplot_grid,
+    wire_figure,
     y_ranges,
 )
 from components.layout import design_curves
@@ -114,12 +118,12 @@ def figure_of(group: str, view: View, design: Design = SEDAN, **kwargs) -> go.Fi
     """The figure of one design (cached, since building one takes tens of ms: do not mutate)."""
     if not kwargs:
         return _plain_figure(group, view, design)
-    return bode_figure(figure_spec(group, view), view, curves_of(design, view), **kwargs)
+    return go.Figure(bode_figure(figure_spec(group, view), view, curves_of(design, view), **kwargs))
 
 
 @functools.cache
 def _plain_figure(group: str, view: View, design: Design) -> go.Figure:
-    return bode_figure(figure_spec(group, view), view, curves_of(design, view))
+    return go.Figure(bode_figure(figure_spec(group, view), view, curves_of(design, view)))
 
 
 def arrays(trace) -> tuple[np.ndarray, np.ndarray]:
@@ -340,9 +344,9 @@ def test_a_cross_term_that_becomes_zero_is_named_so():
     legend then says so (the page hands such a move to the server, assets/live_curves.js)."""
     view = View()
     spec = figure_spec("body", view)
-    zero = bode_figure(spec, view, curves_of(fore_aft_symmetric_car(0.0), view))
+    zero = go.Figure(bode_figure(spec, view, curves_of(fore_aft_symmetric_car(0.0), view)))
     assert zero.data[1].name == "pitch (cross) ≡ 0"
-    coupled = bode_figure(spec, view, curves_of(fore_aft_symmetric_car(0.3), view))
+    coupled = go.Figure(bode_figure(spec, view, curves_of(fore_aft_symmetric_car(0.3), view)))
     assert coupled.data[1].name == "pitch (cross)"
 
 
@@ -483,7 +487,7 @@ def test_quarter_car_figure_shows_the_librarys_response():
     view = View(scale="db", show_phase=True)
     freq = vm.resonance_grid(0.1, 100.0, resonances=[(1.2, 0.25), (11.0, 0.1)])
     response = vm.quarter_car_response(car, freq)
-    figure = bode_figure(QUARTER_CAR_SPEC, view, Curves(response))
+    figure = go.Figure(bode_figure(QUARTER_CAR_SPEC, view, Curves(response)))
     outputs = [channel.output for panel in QUARTER_CAR_SPEC.panels for channel in panel.channels]
     assert len(figure.data) == 2 * len(outputs)
     for k, output in enumerate(outputs):
@@ -503,3 +507,23 @@ def test_uirevision_keeps_zoom_across_slider_moves_but_not_view_changes():
     assert figure_of("body", View(), SKYHOOK).layout.uirevision == a
     assert figure_of("body", View(scale="db")).layout.uirevision != a
     assert figure_of("body", View(input_mode="roll")).layout.uirevision != a
+
+
+def test_a_sent_figure_carries_the_models_numbers_exactly():
+    """figures.wire_figure sends every trace's arrays as float64 typed arrays: decoded as
+    Plotly.js decodes them (little-endian float64 from base64), the numbers are the figure's
+    to the last bit, NaN gaps included, and the rest of each trace is as built."""
+    view = View(show_phase=True)
+    built = bode_figure(figure_spec("body", view), view, curves_of(SEDAN, view))
+    sent = json.loads(plotly.io.to_json(wire_figure(built)))
+    for trace, wire in zip(built["data"], sent["data"], strict=True):
+        for key in ("x", "y"):
+            if not isinstance(trace.get(key), np.ndarray):
+                continue
+            assert wire[key]["dtype"] == "f8"
+            decoded = np.frombuffer(base64.b64decode(wire[key]["bdata"]), dtype="<f8")
+            np.testing.assert_array_equal(decoded, trace[key])
+        assert {k: v for k, v in wire.items() if k not in ("x", "y")} == json.loads(
+            plotly.io.to_json({k: v for k, v in trace.items() if k not in ("x", "y")})
+        )
+    assert any(np.isnan(trace["y"]).any() for trace in built["data"] if "y" in trace)

@@ -241,7 +241,7 @@ def assert_colours_tell_channels_apart(figure: go.Figure) -> None:
 def test_full_car_baseline_is_dashed_in_its_channels_colour_and_no_colour_repeats(view):
     figures = full_car_figures(SKYHOOK, view, SEDAN, ("sedan", "sedan_decoupled_skyhook"))
     for group in FIGURE_GROUPS:
-        figure = figures[group]
+        figure = go.Figure(figures[group])
         assert_colours_tell_channels_apart(figure)
         current = {t.name: t for t in figure.data if t.line.dash is None and len(t.x)}
         baseline = [t for t in figure.data if t.name.endswith(" (baseline)")]
@@ -296,7 +296,7 @@ def test_lltd_is_explained_where_it_is_shown():
     """The thesis's LLTD is the front axle's lateral load transfer minus the rear's, in N per
     unit input, not the handling literature's front share in %: said by the transfer figure's
     panel title (hover) and its legend, the baseline summary and the road scorecard."""
-    figure = full_car_figures(SEDAN, View())["transfer"]
+    figure = go.Figure(full_car_figures(SEDAN, View())["transfer"])
     title = next(a for a in figure.layout.annotations if "LLTD" in a.text)
     hover = title.hovertext.replace("<br>", " ")
     assert all(word in hover for word in LLTD_WORDS), hover
@@ -316,7 +316,7 @@ def test_lltd_is_explained_where_it_is_shown():
 def test_cross_and_exact_zero_are_explained_in_the_legend():
     """The sedan is laterally symmetric: on road heave its pitch is a cross term and its roll
     exactly zero; the legend says what "(cross)" and "≡ 0" mean."""
-    figure = full_car_figures(SEDAN, View())["body"]
+    figure = go.Figure(full_car_figures(SEDAN, View())["body"])
     names = [t.name for t in figure.data]
     assert "pitch (cross)" in names and "roll (cross) ≡ 0" in names
     notes = figure.layout.legend.title.text
@@ -324,7 +324,7 @@ def test_cross_and_exact_zero_are_explained_in_the_legend():
     assert "≡ 0: exactly zero for this design" in notes
     pitch = next(t for t in figure.data if t.name == "pitch (cross)")
     assert "another mode" in pitch.hovertemplate
-    plain = full_car_figures(SEDAN, View())["driver"]  # no term to explain: no note
+    plain = go.Figure(full_car_figures(SEDAN, View())["driver"])  # no term to explain: no note
     assert plain.layout.legend.title.text is None
 
 

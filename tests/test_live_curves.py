@@ -12,6 +12,7 @@ import dataclasses
 import json
 
 import numpy as np
+import plotly.io
 import pytest
 from dash.testing.wait import until
 from selenium.webdriver.common.keys import Keys
@@ -19,7 +20,7 @@ from selenium.webdriver.common.keys import Keys
 import vehicle_model as vm
 from components import ids
 from components.design import DEFAULT_DESIGN, Design, View, design_to_query
-from components.figures import FIGURE_GROUPS
+from components.figures import FIGURE_GROUPS, wire_figure
 from components.layout import comparison_curves, full_car_figures
 from components.live import (
     LIVE_OUTPUTS,
@@ -252,7 +253,8 @@ def patch_values(patch: dict) -> dict[tuple, object]:
 
 
 def figures_json(figures: dict) -> dict[str, dict]:
-    return {group: json.loads(figure.to_json()) for group, figure in figures.items()}
+    """The figures as the page gets them (figures.wire_figure, in Plotly's JSON)."""
+    return {group: json.loads(plotly.io.to_json(wire_figure(figure))) for group, figure in figures.items()}
 
 
 @pytest.mark.parametrize("order", ["as drawn", "reversed"])
