@@ -538,16 +538,49 @@
 
     var DRAW_MEASURE = 'live-curves draw';
 
+    /* The slider move waiting for the next animation frame, if any: {args, context, resolve}.
+       A drag moves a slider more often than the display shows a frame, and each draw costs the
+       renderer and Plotly far more than the numerics: only the latest move is drawn, once per
+       frame, and the moves it overtook answer no update. */
+    var waiting = null;
+
+    function answerNothing(entry) {
+        var none = window.dash_clientside.no_update;
+        entry.resolve(entry.context.outputs_list.map(function () { return none; }));
+    }
+
+    function drawWaiting() {
+        var entry = waiting;
+        waiting = null;
+        if (entry) { entry.resolve(timedDraw(entry.args, entry.context)); }
+    }
+
     /* The page's callback (components/full_car_view.py). Inputs: the rate sliders' values and the
        live model; states: the sliders' ids, the vehicle's values and ids, the id of the store
        that hands a move to the server, the figures_key of the whole figures shown, and the
        figures shown. Outputs, found by id (`model.figures[group].graph_id`, `model.outputs`):
        each figure and its animate flag, the design store, and the status line's text and
-       class. */
-    function draw(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
+       class. A slider move is answered in the next animation frame (a Promise), drawn from the
+       latest values then; a new live model at once. */
+    function draw() {
+        var args = Array.prototype.slice.call(arguments);
+        var context = window.dash_clientside.callback_context; // the renderer deletes it on return
+        var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
+        if (waiting) { answerNothing(waiting); waiting = null; } // overtaken: this call draws the latest
+        if (!bySlider) { return timedDraw(args, context); }
+        return new Promise(function (resolve) {
+            waiting = {args: args, context: context, resolve: resolve};
+            requestAnimationFrame(drawWaiting);
+            setTimeout(drawWaiting, FRAME_FALLBACK_MS); // a hidden page runs no animation frames
+        });
+    }
+
+    var FRAME_FALLBACK_MS = 100;
+
+    function timedDraw(args, context) {
         var started = performance.now();
         try {
-            return drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown);
+            return drawDesign.apply(null, [context].concat(args));
         } finally {
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
@@ -556,9 +589,8 @@
         }
     }
 
-    function drawDesign(rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
+    function drawDesign(context, rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
         var clientside = window.dash_clientside, none = clientside.no_update;
-        var context = clientside.callback_context;
         var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
         var nothing = context.outputs_list.map(function () { return none; });
         var toServer = function (reason) {

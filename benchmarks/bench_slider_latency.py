@@ -125,11 +125,12 @@ def free_port() -> int:
 
 
 @contextlib.contextmanager
-def app_server(port: int):
-    """`python app.py` on a loopback port, as a person starts it; stopped on exit."""
+def app_server(port: int, checkout: Path = ROOT):
+    """`python app.py` of `checkout` on a loopback port, as a person starts it; stopped on exit."""
     process = subprocess.Popen(
-        [sys.executable, str(ROOT / "app.py"), "--host", "127.0.0.1", "--port", str(port)],
-        cwd=ROOT,
+        [sys.executable, str(checkout / "app.py"), "--host", "127.0.0.1", "--port", str(port)],
+        cwd=checkout,
+        env={**os.environ, "PYTHONPATH": str(checkout)},
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
@@ -522,7 +523,7 @@ def _row(label: str, values: list[float], target: float | None = None, above: bo
     return line
 
 
-def report(figures: BrowserFigures, server: dict[str, list[float]], sliders, vehicle_sliders) -> None:
+def report(figures: BrowserFigures, server: dict[str, list[float]] | None, sliders, vehicle_sliders) -> None:
     presses, drags = figures.presses, figures.drags
     print(f"Rate slider key press -> last plot, headless Chromium, default view; {len(presses)} presses on")
     print(f"{', '.join(sliders)} (ms):")
@@ -554,7 +555,9 @@ def report(figures: BrowserFigures, server: dict[str, list[float]], sliders, veh
         print(_row("  key -> page's draw", [r["to_draw"] for r in figures.vehicle]))
         drawn_whole = sum(r["animated"] < len(FIGURE_GROUPS) for r in figures.vehicle)
         print(f"  presses redrawn as whole figures (a label changed): {drawn_whole} of {len(figures.vehicle)}")
-    print("Server side, the callbacks called directly (new design each call), ms:")
+    if server is None:
+        return
+    print("Server side, this checkout's callbacks called directly (new design each call), ms:")
     print(_row("update_readouts (after a press)", server["readouts"]))
     print(_row("update_plots (whole figures)", server["update_plots"]))
     print(_row("JSON of its figures and model", server["json"]))
@@ -575,6 +578,13 @@ def main() -> None:
         help="comma-separated vehicle parameter names, pressed a third as often (default sprung_mass,tire_rate_front)",
     )
     parser.add_argument("--trace", action="store_true", help="trace one more drag and print where the time went")
+    parser.add_argument(
+        "--compare",
+        type=Path,
+        action="append",
+        default=[],
+        help="another checkout (e.g. the main branch's) whose app is measured in the same run, in turn with this one",
+    )
     parser.add_argument("--quick", action="store_true", help="a short run: 15 presses, 3 drags, 4 of each redraw")
     args = parser.parse_args()
     if args.quick:
@@ -583,22 +593,27 @@ def main() -> None:
     vehicle_sliders = tuple(s.strip() for s in args.vehicle_sliders.split(",") if s.strip())
 
     uptime_before = _uptime()
-    with app_server(free_port()) as url:
-        figures = measure_browser(
-            url,
-            sliders,
-            args.presses,
-            args.warmup,
-            args.whole_redraws,
-            vehicle_sliders,
-            args.drags,
-            args.moves,
-            args.trace,
-        )
+    checkouts = [ROOT, *args.compare]
+    measured = {}
+    for checkout in checkouts:
+        with app_server(free_port(), checkout) as url:
+            measured[checkout] = measure_browser(
+                url,
+                sliders,
+                args.presses,
+                args.warmup,
+                args.whole_redraws,
+                vehicle_sliders,
+                args.drags,
+                args.moves,
+                args.trace,
+            )
     server = measure_server(sliders, args.presses)
-    print(f"Checkout: {ROOT.name}; uptime before: {uptime_before}")
-    report(figures, server, sliders, vehicle_sliders)
-    print("\n".join(figures.trace))
+    print(f"uptime before: {uptime_before}")
+    for checkout, figures in measured.items():
+        print(f"=== the app of {checkout.name}{' (this checkout)' if checkout == ROOT else ''} ===")
+        report(figures, server if checkout == ROOT else None, sliders, vehicle_sliders)
+        print("\n".join(figures.trace))
     print(f"uptime after: {_uptime()} ({os.cpu_count()} cores)")
 
 

@@ -84,16 +84,36 @@ class Server:
     port: int
     workers: int
     log: Any  # the gunicorn log file, read by `log_text`
+    master_pid: int = 0
+
+    def worker_pids(self) -> set[int]:
+        """The master's live child processes (its workers), from /proc."""
+        pids = set()
+        for entry in Path("/proc").iterdir():
+            if not entry.name.isdigit():
+                continue
+            with contextlib.suppress(OSError):
+                # /proc/PID/stat: "pid (comm) state ppid ...": comm may hold spaces, so split after ")"
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+                if int(fields[1]) == self.master_pid and fields[0] != "Z":
+                    pids.add(int(entry.name))
+        return pids
 
     def log_text(self) -> str:
         self.log.flush()
         self.log.seek(0)
         return self.log.read().decode("utf-8", "replace")
 
-    def logged_errors(self) -> list[str]:
-        """Lines of the server log that report a failed request or a dead worker."""
+    def logged_errors(self, killed: tuple[int, ...] = ()) -> list[str]:
+        """Lines of the server log that report a failed request or a dead worker, but for the
+        master's report of the workers in `killed` (killed on purpose)."""
         markers = ("Traceback", "Exception on", "[ERROR]", "WORKER TIMEOUT", "[CRITICAL]")
-        return [line for line in self.log_text().splitlines() if any(m in line for m in markers)]
+        expected = tuple(f"(pid:{pid}) was sent SIGKILL" for pid in killed)
+        return [
+            line
+            for line in self.log_text().splitlines()
+            if any(m in line for m in markers) and not any(e in line for e in expected)
+        ]
 
 
 def _get(port: int, path: str, timeout: float) -> tuple[int, bytes]:
@@ -134,7 +154,7 @@ def gunicorn_server(workers: int = 4, start_timeout: float = 60.0) -> Iterator[S
         process = subprocess.Popen(
             command, cwd=ROOT, stdin=subprocess.DEVNULL, stdout=log, stderr=log, start_new_session=True
         )
-        server = Server(port, workers, log)
+        server = Server(port, workers, log, process.pid)
         try:
             deadline = time.monotonic() + start_timeout
             while True:
@@ -495,6 +515,11 @@ class Report:
     checked: int = 0
     clients_checked: int = 0
     samples: list[Sample] = dataclasses.field(default_factory=list, repr=False)
+    killed: tuple[int, ...] = ()
+    """Workers SIGKILLed during the run (`kill_after_s`): each may cost the one request it held."""
+    workers_before: frozenset[int] = frozenset()
+    workers_after: frozenset[int] = frozenset()
+    """The master's worker pids at the start and once the run is over (a killed one replaced)."""
 
     @property
     def completed(self) -> int:
@@ -519,12 +544,21 @@ class Report:
         return _percentile_ms([s.update_s for s in self.samples if s.update_s is not None], percentile)
 
     @property
+    def pool_restored(self) -> bool:
+        """Whether the pool is at full strength after the run, without the killed workers."""
+        return len(self.workers_after) == self.workers and not (set(self.killed) & self.workers_after)
+
+    @property
     def ok(self) -> bool:
-        expected = self.clients * self.requests_per_client
+        """Every step completed and checked, no error; with a worker killed, at most the one
+        request it held lost per kill (the error it gave its client), and the pool restored."""
+        lost = self.clients * self.requests_per_client - self.completed
         return (
-            self.completed == expected
-            and self.checked == expected
-            and not (self.errors or self.mismatches or self.server_errors)
+            lost <= len(self.killed)
+            and len(self.errors) == lost
+            and self.checked == self.completed
+            and not (self.mismatches or self.server_errors)
+            and self.pool_restored
         )
 
     def summary(self) -> str:
@@ -548,6 +582,13 @@ class Report:
             f"  errors: {len(self.errors)}; server log errors: {len(self.server_errors)}",
             f"  own design back: {self.checked - len(self.mismatches)} of {self.checked} steps checked, "
             f"{self.clients_checked} of {self.clients} clients; mismatches: {len(self.mismatches)}",
+            f"  workers: {len(self.workers_before)} at the start, {len(self.workers_after)} after"
+            + (
+                f"; SIGKILLed mid-run: {', '.join(map(str, self.killed))}, steps lost: "
+                f"{self.clients * self.requests_per_client - self.completed}, pool restored: {self.pool_restored}"
+                if self.killed
+                else ""
+            ),
         ]
         lines += [f"  ! {message}" for message in (self.errors + self.mismatches + self.server_errors)[:10]]
         return "\n".join(lines)
@@ -705,12 +746,19 @@ def _client(
 
 
 def run_load(
-    server: Server, clients: int = 30, requests_per_client: int = 20, time_limit_s: float = 60.0, redraw_every: int = 10
+    server: Server,
+    clients: int = 30,
+    requests_per_client: int = 20,
+    time_limit_s: float = 60.0,
+    redraw_every: int = 10,
+    kill_after_s: float | None = None,
 ) -> Report:
     """`clients` concurrent clients, each taking `requests_per_client` steps through a design of
     its own (rate moves; every `redraw_every`th a whole-figure redraw), all stopped by
-    `time_limit_s`; then every step is checked against its design."""
+    `time_limit_s`; then every step is checked against its design. With `kill_after_s`, one
+    worker is SIGKILLed that long into the run (the master forks a new one)."""
     report = Report(clients, requests_per_client, server.workers, redraw_every)
+    report.workers_before = frozenset(server.worker_pids())
     lock = threading.Lock()
     start = threading.Barrier(clients + 1)
     deadline = time.monotonic() + time_limit_s
@@ -725,17 +773,32 @@ def run_load(
     except threading.BrokenBarrierError:
         report.errors.append("not every client loaded the page in time")
     t0 = time.perf_counter()
+    if kill_after_s is not None:
+        threads[0].join(timeout=kill_after_s)
+        victim = min(report.workers_before)
+        os.kill(victim, signal.SIGKILL)
+        report.killed = (victim,)
     for thread in threads:
         thread.join(timeout=max(0.0, deadline - time.monotonic()) + 2.0)
     report.wall_s = time.perf_counter() - t0
+    report.workers_after = frozenset(_settled_workers(server, report.workers))
     if any(thread.is_alive() for thread in threads):
         report.errors.append("clients still running at the time limit")
     with lock:
         samples = sorted(report.samples, key=lambda s: (s.client, s.request))
     report.samples = samples
     _check_all(report)
-    report.server_errors = server.logged_errors()
+    report.server_errors = server.logged_errors(report.killed)
     return report
+
+
+def _settled_workers(server: Server, workers: int, wait_s: float = 15.0) -> set[int]:
+    """The master's workers once it has as many as it should (it forks a replacement for a
+    killed one), or as they are after `wait_s`."""
+    deadline = time.monotonic() + wait_s
+    while len(pids := server.worker_pids()) != workers and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return pids
 
 
 def _check_all(report: Report) -> None:

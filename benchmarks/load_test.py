@@ -2,6 +2,7 @@
 clients the way browsers drive it, each with a design of its own (issue 5's load test).
 
     .venv/bin/python benchmarks/load_test.py [--workers 4] [--clients 30] [--requests 20] [--time-limit 60]
+        [--kill-worker-after S] [--quick]
 
 Starts gunicorn on a free 127.0.0.1 port (killed at the end), waits until it answers, lets every
 client load the page and then take its steps with no pause between them (a student dragging a
@@ -19,6 +20,7 @@ client got its own design's numbers back. Bounded in count (clients x requests) 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -36,7 +38,18 @@ def main() -> int:
     parser.add_argument(
         "--redraw-every", type=int, default=10, help="every Nth step changes the scale: a server redraw (default 10)"
     )
+    parser.add_argument(
+        "--kill-worker-after",
+        type=float,
+        default=None,
+        metavar="S",
+        help="SIGKILL one worker this many seconds into the run: it may cost the request it held, "
+        "and the pool must be back at full strength after",
+    )
+    parser.add_argument("--quick", action="store_true", help="a short run: 20 clients x 10 steps")
     args = parser.parse_args()
+    if args.quick:
+        args.clients, args.requests = 20, 10
     with gunicorn_server(workers=args.workers) as server:
         report = run_load(
             server,
@@ -44,8 +57,11 @@ def main() -> int:
             requests_per_client=args.requests,
             time_limit_s=args.time_limit,
             redraw_every=args.redraw_every,
+            kill_after_s=args.kill_worker_after,
         )
+    load = os.getloadavg()
     print(report.summary())
+    print(f"  load average at the end: {load[0]:.2f}, {load[1]:.2f}, {load[2]:.2f} ({os.cpu_count()} cores)")
     print("OK" if report.ok else "FAILED")
     return 0 if report.ok else 1
 

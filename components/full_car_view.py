@@ -209,23 +209,35 @@ clientside_callback(
 )
 
 
+DRAWN_DESIGN_QUIET_MS = 100
+"""How long the design store must stay unchanged after its redraw before it is passed on: a
+drag redraws many designs a second, and the read-outs (a request, the modes table's render)
+would take the page's main thread from the next redraws; they follow once the drag pauses."""
+
 # pass_on_drawn_design (docs/data-flow.md):
-# Plumbing, so it runs in the browser: pass the design on once its plots are drawn. dcc.Graph's
+# Plumbing, so it runs in the browser: pass the design on once its plots are drawn and no newer
+# design has come since (`DRAWN_DESIGN_QUIET_MS`); an older one answers no update. dcc.Graph's
 # animate draws in an animation frame; whatever the design store set off at once (tables, link,
 # road view) would run first and hold the redraw back. The timeout covers a hidden page, which
 # runs no animation frames.
 clientside_callback(
     """
     function(design) {
+        var page = window.rideLab = window.rideLab || {};
+        var mine = page.designsStored = (page.designsStored || 0) + 1;
         return new Promise(function(resolve) {
-            var done = function() { resolve(design); };
+            var done = function() {
+                setTimeout(function() {
+                    resolve(mine === page.designsStored ? design : window.dash_clientside.no_update);
+                }, QUIET_MS);
+            };
             var timeout = setTimeout(done, 200);
             requestAnimationFrame(function() {
-                requestAnimationFrame(function() { clearTimeout(timeout); setTimeout(done, 0); });
+                requestAnimationFrame(function() { clearTimeout(timeout); done(); });
             });
         });
     }
-    """,
+    """.replace("QUIET_MS", str(DRAWN_DESIGN_QUIET_MS)),
     Output(ids.DRAWN_DESIGN, "data"),
     Input(ids.DESIGN, "data"),
     prevent_initial_call=True,

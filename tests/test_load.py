@@ -80,3 +80,26 @@ def test_the_check_tells_another_clients_design(report):
     relabelled = dataclasses.replace(mine, rates=theirs.rates, stored={**mine.stored, "modal_rates": theirs.rates})
     assert "body heave differs" in load_driver.check_sample(relabelled)
     assert "modes table" in load_driver.check_sample(dataclasses.replace(mine, modes_text=theirs.modes_text))
+
+
+def test_a_worker_killed_mid_run_costs_at_most_its_request():
+    """SIGKILL one worker while the clients run: at most the one request it held fails (its
+    client's error), every other step comes back with its own design, and the master has
+    replaced the worker (as many workers as before, the killed pid not among them)."""
+    with load_driver.gunicorn_server(workers=WORKERS, start_timeout=30.0) as server:
+        report = load_driver.run_load(
+            server,
+            clients=CLIENTS,
+            requests_per_client=2 * REQUESTS,
+            time_limit_s=2 * TIME_LIMIT_S,
+            redraw_every=REQUESTS,
+            kill_after_s=0.5,
+        )
+    print("\n" + report.summary())
+    assert len(report.killed) == 1 and report.killed[0] in report.workers_before
+    assert len(report.workers_before) == WORKERS
+    assert len(report.workers_after) == WORKERS and report.killed[0] not in report.workers_after
+    lost = CLIENTS * 2 * REQUESTS - report.completed
+    assert lost <= 1 and len(report.errors) == lost, report.errors
+    assert report.mismatches == [] and report.server_errors == []
+    assert report.ok
