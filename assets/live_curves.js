@@ -540,9 +540,15 @@
 
     /* The slider move waiting for the next animation frame, if any: {args, context, resolve}.
        A drag moves a slider more often than the display shows a frame, and each draw costs the
-       renderer and Plotly far more than the numerics: only the latest move is drawn, once per
-       frame, and the moves it overtook answer no update. */
-    var waiting = null;
+       renderer and Plotly far more than the numerics: a move in a frame that has drawn nothing
+       yet is drawn at once (a key press waits for no frame); later ones wait for the next
+       frame, where only the latest is drawn, and the moves it overtook answer no update. */
+    var waiting = null, drawnThisFrame = false;
+
+    function frameDrawn() {
+        drawnThisFrame = true;
+        requestAnimationFrame(function () { drawnThisFrame = false; });
+    }
 
     function answerNothing(entry) {
         var none = window.dash_clientside.no_update;
@@ -552,7 +558,7 @@
     function drawWaiting() {
         var entry = waiting;
         waiting = null;
-        if (entry) { entry.resolve(timedDraw(entry.args, entry.context)); }
+        if (entry) { frameDrawn(); entry.resolve(timedDraw(entry.args, entry.context)); }
     }
 
     /* The page's callback (components/full_car_view.py). Inputs: the rate sliders' values and the
@@ -560,14 +566,15 @@
        that hands a move to the server, the figures_key of the whole figures shown, and the
        figures shown. Outputs, found by id (`model.figures[group].graph_id`, `model.outputs`):
        each figure and its animate flag, the design store, and the status line's text and
-       class. A slider move is answered in the next animation frame (a Promise), drawn from the
-       latest values then; a new live model at once. */
+       class. A new live model is answered at once, and so is the first slider move of a frame;
+       another in the same frame in the next frame (a Promise), drawn from the latest values. */
     function draw() {
         var args = Array.prototype.slice.call(arguments);
         var context = window.dash_clientside.callback_context; // the renderer deletes it on return
         var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
         if (waiting) { answerNothing(waiting); waiting = null; } // overtaken: this call draws the latest
         if (!bySlider) { return timedDraw(args, context); }
+        if (!drawnThisFrame) { frameDrawn(); return timedDraw(args, context); }
         return new Promise(function (resolve) {
             waiting = {args: args, context: context, resolve: resolve};
             requestAnimationFrame(drawWaiting);

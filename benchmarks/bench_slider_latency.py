@@ -212,29 +212,49 @@ class BrowserFigures:
     trace: list[str]
 
 
-def measure_browser(
-    url: str,
-    sliders: tuple[str, ...],
-    presses: int,
-    warmup: int,
-    whole_redraws: int,
-    vehicle: tuple[str, ...] = (),
-    drags: int = 0,
-    moves: int = 60,
-    trace: bool = False,
-) -> BrowserFigures:
+ROUNDS = 3
+"""Each checkout's measurements are taken in this many rounds, the checkouts in turn within each
+round, so that a change in the machine's load falls on all of them alike."""
+
+
+@contextlib.contextmanager
+def open_page(url: str, trace: bool = False):
+    """A Chromium on the app at `url`, instrumented, its collapsed sections open."""
     with chromium(trace) as driver:
         driver.set_script_timeout(30)
         driver.set_window_size(1600, 1000)
         open_app(driver, url)
         driver.execute_script("document.querySelectorAll('details').forEach(d => d.open = true);")  # the vehicle's
         driver.execute_script(INSTRUMENT, list(FIGURE_GROUPS))
-        records = measure_presses(driver, "rate", sliders, presses, warmup)
-        drag_records = measure_drags(driver, sliders, drags, moves) if drags else []
-        trace_lines = trace_drag(driver, sliders[0], moves) if trace else []
-        whole = measure_whole_redraws(driver, whole_redraws, warmup)
-        vehicle_records = measure_presses(driver, "vehicle", vehicle, presses // 3, warmup) if vehicle else []
-    return BrowserFigures(records, drag_records, whole, vehicle_records, trace_lines)
+        yield driver
+
+
+def measure_round(driver, args, sliders, vehicle, rounds: int) -> BrowserFigures:
+    """One round's share (1 / `rounds`) of every measurement, on the page of `driver`."""
+
+    def share(count: int) -> int:
+        return max(1, -(-count // rounds)) if count else 0
+
+    presses = share(args.presses)
+    records = measure_presses(driver, "rate", sliders, presses, args.warmup)
+    drag_records = measure_drags(driver, sliders, share(args.drags), args.moves) if args.drags else []
+    whole = measure_whole_redraws(driver, share(args.whole_redraws), args.warmup)
+    vehicle_records = measure_presses(driver, "vehicle", vehicle, max(1, presses // 3), args.warmup) if vehicle else []
+    return BrowserFigures(records, drag_records, whole, vehicle_records, [])
+
+
+def merged(parts: list[BrowserFigures]) -> BrowserFigures:
+    whole: dict[str, list[float]] = {}
+    for part in parts:
+        for name, values in part.whole.items():
+            whole.setdefault(name, []).extend(values)
+    return BrowserFigures(
+        [r for p in parts for r in p.presses],
+        [r for p in parts for r in p.drags],
+        whole,
+        [r for p in parts for r in p.vehicle],
+        [line for p in parts for line in p.trace],
+    )
 
 
 def measure_presses(driver, kind: str, sliders: tuple[str, ...], presses: int, warmup: int) -> list[dict]:
@@ -433,7 +453,8 @@ def measure_whole_redraws(driver, count: int, warmup: int) -> dict[str, list[flo
     latencies: dict[str, list[float]] = {}
     for name, pair in actions.items():
         latencies[name] = []
-        for k in range(count + warmup):
+        actions_taken = count + warmup + (count + warmup) % 2  # even: the page ends as it began
+        for k in range(actions_taken):
             driver.execute_script(RESET)
             pair[k % 2]()
             result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 10_000)
@@ -594,24 +615,22 @@ def main() -> None:
 
     uptime_before = _uptime()
     checkouts = [ROOT, *args.compare]
-    measured = {}
-    for checkout in checkouts:
-        with app_server(free_port(), checkout) as url:
-            measured[checkout] = measure_browser(
-                url,
-                sliders,
-                args.presses,
-                args.warmup,
-                args.whole_redraws,
-                vehicle_sliders,
-                args.drags,
-                args.moves,
-                args.trace,
-            )
+    parts: dict[Path, list[BrowserFigures]] = {checkout: [] for checkout in checkouts}
+    with contextlib.ExitStack() as stack:
+        drivers = {}
+        for checkout in checkouts:
+            url = stack.enter_context(app_server(free_port(), checkout))
+            drivers[checkout] = stack.enter_context(open_page(url, args.trace and checkout == ROOT))
+        for _ in range(ROUNDS):
+            for checkout, driver in drivers.items():
+                parts[checkout].append(measure_round(driver, args, sliders, vehicle_sliders, ROUNDS))
+        if args.trace:
+            parts[ROOT][0].trace.extend(trace_drag(drivers[ROOT], sliders[0], args.moves))
     server = measure_server(sliders, args.presses)
     print(f"uptime before: {uptime_before}")
-    for checkout, figures in measured.items():
+    for checkout in checkouts:
         print(f"=== the app of {checkout.name}{' (this checkout)' if checkout == ROOT else ''} ===")
+        figures = merged(parts[checkout])
         report(figures, server if checkout == ROOT else None, sliders, vehicle_sliders)
         print("\n".join(figures.trace))
     print(f"uptime after: {_uptime()} ({os.cpu_count()} cores)")

@@ -665,3 +665,92 @@ def test_a_vehicle_move_overtaking_a_redraw_in_flight_ends_with_the_servers_figu
     until(shows_final, TIMEOUT, msg="the last vehicle move was not drawn")
     assert "road roll" in body_title(page)
     assert page.get_logs() == []
+
+
+def figure_trace(page, group: str, index: int) -> tuple[np.ndarray, np.ndarray, str]:
+    """(x, y, meta) of trace `index` of figure `group` as drawn; empty if it is not drawn."""
+    trace = page.driver.execute_script(
+        "const el = document.getElementById(arguments[0]); const gd = el && el.querySelector('.js-plotly-plot');"
+        "const t = gd && gd._fullData && gd._fullData[arguments[1]];"
+        "return t ? {x: Array.from(t.x || []), y: Array.from(t.y || []), meta: t.meta} : {x: [], y: [], meta: ''};",
+        json.dumps(ids.figure(group), sort_keys=True, separators=(",", ":")),
+        index,
+    )
+    return as_float(trace["x"]), as_float(trace["y"]), trace["meta"]
+
+
+def library_magnitude(design: Design, meta: str, freq_hz: np.ndarray) -> np.ndarray:
+    """|output / input| of the library for the channel a trace's meta names (figures.trace_meta:
+    group/design/row/output/input/quantity), at `freq_hz`."""
+    _group, _design, _row, output, input_, quantity = meta.split("/")
+    assert quantity == "magnitude", meta
+    return np.abs(vm.frequency_response(design.vehicle, design.suspension, freq_hz)[output, input_])
+
+
+def mouse(page, kind: str, x: float, y: float) -> None:
+    """A real mouse event (CDP Input.dispatchMouseEvent), left button held but on release."""
+    event = {"type": kind, "x": x, "y": y, "button": "left", "buttons": 0 if kind == "mouseReleased" else 1}
+    page.driver.execute_cdp_cmd("Input.dispatchMouseEvent", {**event, "clickCount": 1})
+
+
+COUNT_REDRAWS = """
+window.__redraws = 0;
+const gd = document.getElementById(arguments[0]).querySelector('.js-plotly-plot');
+gd.on('plotly_animated', () => { window.__redraws += 1; });
+"""
+
+
+def test_a_drag_redraws_as_it_goes_and_leaves_the_dragged_design_in_every_store(page):
+    """Drag the heave stiffness with the mouse: the body figure redraws during the drag, not
+    only at its end; once the pointer is up the curves are the library's for the slider's final
+    value; the read-outs follow once (not per redraw). Then what the page's stores hold is the
+    dragged design: the suspension tab, hidden during the drag, opens on its curves (its figure
+    store was patched too), and pinning the baseline (which reads the design store) draws the
+    dragged design as the baseline, on the server's whole figures."""
+    open_page(page)
+    page.driver.execute_script(RECORD_UPDATES)
+    page.driver.execute_script(COUNT_REDRAWS, json.dumps(ids.figure("body"), sort_keys=True, separators=(",", ":")))
+    handle = slider_handle(page, "heave_stiffness")
+    x0, y0, width = page.driver.execute_script(
+        "const h = arguments[0].getBoundingClientRect();"
+        "const t = arguments[0].closest('.param-slider').getBoundingClientRect();"
+        "return [h.x + h.width / 2, h.y + h.height / 2, t.width];",
+        handle,
+    )
+    mouse(page, "mousePressed", x0, y0)
+    for step in range(1, 31):
+        mouse(page, "mouseMoved", x0 + width / 4 * step / 30, y0)
+    mouse(page, "mouseReleased", x0 + width / 4, y0)
+    dragged = float(handle.get_attribute("aria-valuenow"))
+    assert dragged > SEDAN.rates.heave_stiffness
+    design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_stiffness=dragged))
+
+    def drawn_as_dragged() -> bool:
+        x, y, meta = figure_trace(page, "body", 0)
+        return x.size > 0 and np.allclose(y, library_magnitude(design, meta, x), rtol=1e-9)
+
+    until(drawn_as_dragged, TIMEOUT, msg="the final value of the drag was not drawn")
+    assert page.driver.execute_script("return window.__redraws;") >= 3, "the drag was not drawn as it went"
+    until(lambda: {"modes", "link"} <= set(updates_posted(page)), TIMEOUT, msg="the read-outs did not follow")
+    assert "update_plots" not in updates_posted(page)
+    assert updates_posted(page).count("modes") <= 2, "the read-outs followed every redraw of the drag"
+
+    page.driver.find_element("id", ids.plot_tab("suspension")).click()
+    until(lambda: figure_trace(page, "suspension", 0)[0].size > 0, TIMEOUT, msg="the suspension tab did not open")
+    x, y, meta = figure_trace(page, "suspension", 0)
+    np.testing.assert_allclose(y, library_magnitude(design, meta, x), rtol=1e-9)
+    page.driver.find_element("id", ids.plot_tab("body")).click()
+
+    page.driver.find_element("id", ids.PIN_BASELINE).click()
+
+    def baseline_trace():
+        for index in range(40):
+            x, y, meta = figure_trace(page, "body", index)
+            if meta.startswith("body/baseline/") and meta.endswith("/magnitude"):
+                return x, y, meta
+        return None
+
+    until(lambda: baseline_trace() is not None, TIMEOUT, msg="no baseline was drawn")
+    x, y, meta = baseline_trace()
+    np.testing.assert_allclose(y, library_magnitude(design, meta, x), rtol=1e-9)
+    assert page.get_logs() == []
