@@ -354,36 +354,60 @@ def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> l
     return records[: max(drags, 1)]
 
 
+TIMELINE_EVENTS = (
+    "RunTask",
+    "EventDispatch",
+    "FunctionCall",
+    "TimerFire",
+    "FireAnimationFrame",
+    "UpdateLayoutTree",
+    "Layout",
+    "PrePaint",
+    "Paint",
+    "Layerize",
+    "Commit",
+    "MinorGC",
+    "MajorGC",
+    "V8.GC_SCAVENGER",
+    "ParseHTML",
+)
+"""The main-thread events a drag's trace is summarised by (inclusive times: they nest)."""
+
+
 def trace_drag(driver, slider: str, moves: int) -> list[str]:
     """One drag of `slider` under a Chromium performance trace (Tracing, devtools.timeline,
-    collected by chromedriver) and the JS sampling profiler (CDP Profiler): where the page's
-    main thread spent the drag, as lines of a table."""
-    driver.get_log("performance")  # drop what the page's load traced
+    which chromedriver records from the start and hands over, once, in its performance log)
+    and the JS sampling profiler (CDP Profiler): where the page's main thread spent the drag,
+    as lines of a table. Marks in the trace (console.timeStamp) bound the drag."""
     driver.execute_cdp_cmd("Profiler.enable", {})
     driver.execute_cdp_cmd("Profiler.setSamplingInterval", {"interval": 200})
     driver.execute_cdp_cmd("Profiler.start", {})
+    driver.execute_script("console.timeStamp('bench-drag-start');")
     record = measure_drags(driver, (slider,), 1, moves)[0]
+    driver.execute_script("console.timeStamp('bench-drag-end');")
     profile = driver.execute_cdp_cmd("Profiler.stop", {})["profile"]
-    events = []
-    for entry in driver.get_log("performance"):
-        message = json.loads(entry["message"])["message"]
-        if message.get("method") == "Tracing.dataCollected":
-            events.extend(message["params"]["value"])
-    main = {e["tid"] for e in events if e.get("name") == "thread_name" and e["args"]["name"] == "CrRendererMain"}
-    tasks = [e for e in events if e.get("tid") in main and e.get("ph") == "X" and e.get("name") == "RunTask"]
-    span_ms = (max(e["ts"] + e["dur"] for e in tasks) - min(e["ts"] for e in tasks)) / 1e3 if tasks else 0.0
-    by_name: dict[str, float] = {}
-    for e in events:
-        if e.get("tid") in main and e.get("ph") == "X" and e.get("name") != "RunTask":
-            by_name[e["name"]] = by_name.get(e["name"], 0.0) + e.get("dur", 0) / 1e3
-    busy = sum(e["dur"] for e in tasks) / 1e3
-    lines = [
-        f"Trace of one drag of {slider} ({record['moves']} moves, {record['redraws_per_s']:.1f} redraws/s): "
-        f"main thread busy {busy:.0f} ms of {span_ms:.0f} ms traced",
-        "  timeline events (inclusive ms; nested events overlap):",
+    events = [
+        message["params"]
+        for message in (json.loads(entry["message"])["message"] for entry in driver.get_log("performance"))
+        if message.get("method") == "Tracing.dataCollected"
     ]
-    for name, ms in sorted(by_name.items(), key=lambda item: -item[1])[:12]:
-        lines.append(f"    {name:<32} {ms:8.1f}")
+    marks = {
+        e["args"]["data"]["message"]: e for e in events if e.get("name") == "TimeStamp" and "data" in e.get("args", {})
+    }
+    lines = [f"Trace of one drag of {slider} ({record['moves']} moves, {record['redraws_per_s']:.1f} redraws/s):"]
+    if {"bench-drag-start", "bench-drag-end"} <= marks.keys():
+        start, end = marks["bench-drag-start"], marks["bench-drag-end"]
+        main = (start["pid"], start["tid"])
+        span_ms = (end["ts"] - start["ts"]) / 1e3
+        totals = dict.fromkeys(TIMELINE_EVENTS, 0.0)
+        for e in events:
+            inside = (e.get("pid"), e.get("tid")) == main and start["ts"] <= e.get("ts", 0) <= end["ts"]
+            if inside and e.get("ph") == "X" and e.get("name") in totals:
+                totals[e["name"]] += e.get("dur", 0) / 1e3
+        lines.append(f"  main thread, {span_ms:.0f} ms traced (inclusive ms; events nest, RunTask holds the rest):")
+        lines += [f"    {name:<32} {ms:8.1f}  ({100 * ms / span_ms:4.1f} %)" for name, ms in totals.items() if ms]
+    else:
+        lines.append("  (no trace: chromedriver's performance log had been read before)")
     lines.append("  JS self time by script (sampled, ms):")
     for script, ms in _profile_by_script(profile)[:8]:
         lines.append(f"    {script:<60} {ms:8.1f}")

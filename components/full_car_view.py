@@ -271,8 +271,9 @@ def update_readouts(design_data, baseline_data, preset, *view_values):
     """What follows from the design drawn: the modes table, derived quantities, the baseline
     summary, the conventional equivalent, and the ranges of the coupling sliders (which follow
     the rates they couple) and of the seat sliders (which follow the car's size). A callback
-    of its own, set off once the plots are drawn, so that neither its request nor rendering
-    its outputs stands between a slider move and the redraw (`benchmarks/bench_slider_latency.py`)."""
+    of its own, set off once the plots are drawn and the design rests (`DRAWN_DESIGN_QUIET_MS`),
+    so that neither its request nor rendering its outputs stands between a slider move and the
+    redraw, nor between a drag's redraws (`benchmarks/bench_slider_latency.py`)."""
     design, baseline = design_in_store(design_data, ids.DRAWN_DESIGN), stored_baseline(baseline_data)
     try:
         view = view_from_controls(*view_values)

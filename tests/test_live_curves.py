@@ -735,6 +735,7 @@ def test_a_drag_redraws_as_it_goes_and_leaves_the_dragged_design_in_every_store(
     assert "update_plots" not in updates_posted(page)
     assert updates_posted(page).count("modes") <= 2, "the read-outs followed every redraw of the drag"
 
+    assert figure_trace(page, "suspension", 0)[0].size == 0, "a hidden tab's figure is drawn (Plotly redraws it)"
     page.driver.find_element("id", ids.plot_tab("suspension")).click()
     until(lambda: figure_trace(page, "suspension", 0)[0].size > 0, TIMEOUT, msg="the suspension tab did not open")
     x, y, meta = figure_trace(page, "suspension", 0)
