@@ -23,16 +23,33 @@ Enough to read a peak's height within a fraction of a percent; fewer points redr
 
 @dataclass(frozen=True, eq=False)
 class DesignResults:
-    """The library's answers for one design over one frequency band.
+    """The library's answers for one design over one frequency band (`f_min_hz`..`f_max_hz`).
 
     `response` is None when the design is unstable (there is no meaningful response).
     """
 
     design: Design
-    response: vm.FrequencyResponse | None
+    f_min_hz: float
+    f_max_hz: float
     modes: pd.DataFrame
     stability: vm.Stability
     static_loads_n: np.ndarray
+
+    # Computed when first asked for: the read-outs that follow a move the page drew (the modes
+    # table, derived quantities) need the modes only, and the response is most of the cost.
+    @functools.cached_property
+    def response(self) -> vm.FrequencyResponse | None:
+        """All channels from one batched solve, on a grid dense near this design's peaks."""
+        if not (self.stability.stable or self.stability.marginal):
+            return None
+        grid = vm.resonance_grid(
+            self.f_min_hz,
+            self.f_max_hz,
+            n_base=BASE_POINTS,
+            resonances=zip(self.modes.natural_freq_hz, self.modes.damping_ratio, strict=True),
+            n_per_peak=POINTS_PER_PEAK,
+        )
+        return vm.frequency_response(self.design.vehicle, self.design.suspension, grid)
 
     # Read-outs only the tables show: computed when first asked for, not on a slider's way to the plots.
     @functools.cached_property
@@ -46,26 +63,16 @@ class DesignResults:
 
 @functools.lru_cache(maxsize=CACHE_SIZE)
 def full_car_results(design: Design, f_min_hz: float, f_max_hz: float) -> DesignResults:
-    """All channels from one batched solve, on a grid dense near this design's peaks."""
-    vehicle, suspension = design.vehicle, design.suspension
-    modes = vm.modes(vehicle, suspension)
-    stability = modes.attrs["stability"]
-    response = None
-    if stability.stable or stability.marginal:
-        grid = vm.resonance_grid(
-            f_min_hz,
-            f_max_hz,
-            n_base=BASE_POINTS,
-            resonances=zip(modes.natural_freq_hz, modes.damping_ratio, strict=True),
-            n_per_peak=POINTS_PER_PEAK,
-        )
-        response = vm.frequency_response(vehicle, suspension, grid)
+    """The design's modes and stability now, its response when first asked for (cached with
+    them, so a design's response is solved once per process while it stays in the cache)."""
+    modes = vm.modes(design.vehicle, design.suspension)
     return DesignResults(
         design=design,
-        response=response,
+        f_min_hz=f_min_hz,
+        f_max_hz=f_max_hz,
         modes=modes,
-        stability=stability,
-        static_loads_n=np.array(vm.static_tire_loads(vehicle)),
+        stability=modes.attrs["stability"],
+        static_loads_n=np.array(vm.static_tire_loads(design.vehicle)),
     )
 
 

@@ -495,6 +495,19 @@ def readouts(design: Design, baseline: Design | None = None, preset: str | None 
     )
 
 
+def test_readouts_of_a_move_the_page_drew_solve_no_response():
+    """The read-outs that follow a move drawn in the page need the modes, not the response
+    (the page drew it): the server solves no frequency response for them, and solves it, the
+    library's numbers, once a figure or a baseline comparison asks."""
+    design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_stiffness=31_234.5))
+    readouts(design)
+    results = full_car_results(design, View().f_min_hz, View().f_max_hz)
+    assert "response" not in vars(results), "the read-outs solved the frequency response"
+    response = results.response
+    expected = vm.frequency_response(design.vehicle, design.suspension, response.freq_hz)
+    np.testing.assert_allclose(response.values, expected.values, rtol=1e-12)
+
+
 def test_readouts_move_coupling_ranges_with_the_rates():
     softer = Design(SKYHOOK.vehicle, dataclasses.replace(SKYHOOK.rates, heave_stiffness=30e3))
     result = readouts(softer)
