@@ -299,6 +299,16 @@ DISPLAY_HZ = 60
 """The rate of a drag's pointer moves: one per display frame, as a mouse on a 60 Hz screen."""
 
 
+WATCH_VALUE = """
+// When the dragged slider's value changed (its handle's aria-valuenow, as the slider commits it).
+const bench = window.__bench;
+bench.valueChanges = [];
+if (bench.valueObserver) { bench.valueObserver.disconnect(); }
+bench.valueObserver = new MutationObserver(() => { bench.valueChanges.push(performance.now()); });
+bench.valueObserver.observe(arguments[0], {attributes: true, attributeFilter: ['aria-valuenow']});
+"""
+
+
 def _mouse(driver, kind: str, x: float, y: float) -> None:
     """A real mouse event in the page (CDP Input.dispatchMouseEvent), left button."""
     event = {"type": kind, "x": x, "y": y, "button": "left", "clickCount": 1}
@@ -309,8 +319,8 @@ def _mouse(driver, kind: str, x: float, y: float) -> None:
 def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> list[dict]:
     """Drag each slider's handle (pointer down, `moves` moves at `DISPLAY_HZ` over a third of
     the track, back and forth on alternate drags, pointer up), `drags` times in all. Per drag:
-    redraws per second of the figure redrawn least often while the pointer moved, the delay
-    from the last move to the last redraw (ms), and how many values the slider took."""
+    redraws per second of the figure redrawn least often while the slider's value changed, the
+    delay from the last change of value to the last redraw (ms), and how many values it took."""
     records = []
     per_slider = -(-drags // len(sliders))
     for name in sliders:
@@ -325,6 +335,7 @@ def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> l
             x0, y, width = box
             direction = -1 if k % 2 else 1
             driver.execute_script(RESET)
+            driver.execute_script(WATCH_VALUE, handle)
             _mouse(driver, "mousePressed", x0, y)
             start = time.perf_counter()
             for step in range(1, moves + 1):
@@ -336,7 +347,11 @@ def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> l
             result = driver.execute_async_script(WAIT_FOR_PRESS, list(FIGURE_GROUPS), SETTLE_MS, 20_000)
             if not result["complete"] or not result["moves"]:
                 raise RuntimeError(f"drag {k} on {name}: not every figure redrew: {result}")
-            first, last = result["moves"][0], result["moves"][-1]
+            changes = driver.execute_script("return window.__bench.valueChanges;")
+            if not changes:
+                raise RuntimeError(f"drag {k} on {name}: the slider did not move")
+            # while the value changed: redraws per second of that span
+            first, last = changes[0], changes[-1]
             per_group = [
                 sum(first <= a["t"] <= last for a in result["afterplots"] if a["group"] == group)
                 for group in FIGURE_GROUPS
@@ -346,7 +361,10 @@ def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> l
                 {
                     "slider": name,
                     "redraws_per_s": min(per_group) / ((last - first) / 1e3),
-                    "last_delay": max(a["t"] for a in result["afterplots"]) - last,
+                    # from the last move that changed the value (the slider's commit of it): a
+                    # move past the slider's end changes nothing and is redrawn by nothing
+                    "last_delay": max(a["t"] for a in result["afterplots"]) - changes[-1],
+                    "values": len(changes),
                     "moves": len(result["moves"]),
                     "handed_over": sum(r["whole"] for r in updates),
                 }
@@ -588,7 +606,8 @@ def report(figures: BrowserFigures, server: dict[str, list[float]] | None, slide
         print(
             _row("redraws per second (slowest figure)", [r["redraws_per_s"] for r in drags], TARGET_REDRAWS_PER_S, True)
         )
-        print(_row("last move -> last redraw (ms)", [r["last_delay"] for r in drags], TARGETS_MS["last_delay"]))
+        print(_row("last value change -> last redraw, ms", [r["last_delay"] for r in drags], TARGETS_MS["last_delay"]))
+        print(f"  values the slider took per drag: {statistics.mean(r['values'] for r in drags):.0f}")
         print(f"  handed to the server: {sum(r['handed_over'] for r in drags)} requests in all")
     print("Whole-figure redraws, click (or choice) -> last plot (ms):")
     for name, values in figures.whole.items():
