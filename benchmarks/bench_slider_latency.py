@@ -318,7 +318,7 @@ def _mouse(driver, kind: str, x: float, y: float) -> None:
 
 def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> list[dict]:
     """Drag each slider's handle (pointer down, `moves` moves at `DISPLAY_HZ` over a third of
-    the track, back and forth on alternate drags, pointer up), `drags` times in all. Per drag:
+    the track, towards its farther end, pointer up), `drags` times in all. Per drag:
     redraws per second of the figure redrawn least often while the slider's value changed, the
     delay from the last change of value to the last redraw (ms), and how many values it took."""
     records = []
@@ -329,11 +329,11 @@ def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> l
             box = driver.execute_script(
                 "const h = arguments[0].getBoundingClientRect();"
                 " const t = arguments[0].closest('.param-slider').getBoundingClientRect();"
-                " return [h.x + h.width / 2, h.y + h.height / 2, t.width];",
+                " return [h.x + h.width / 2, h.y + h.height / 2, t.width, t.x + t.width / 2];",
                 handle,
             )
-            x0, y, width = box
-            direction = -1 if k % 2 else 1
+            x0, y, width, middle = box
+            direction = -1 if x0 > middle else 1  # towards the end with room for the drag
             driver.execute_script(RESET)
             driver.execute_script(WATCH_VALUE, handle)
             _mouse(driver, "mousePressed", x0, y)
