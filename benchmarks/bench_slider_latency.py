@@ -327,7 +327,8 @@ def measure_drags(driver, sliders: tuple[str, ...], drags: int, moves: int) -> l
         for k in range(per_slider):
             handle = slider_handle(driver, "rate", name)
             box = driver.execute_script(
-                "const h = arguments[0].getBoundingClientRect();"
+                "arguments[0].scrollIntoView({block: 'center'});"  # mouse events hit what is in view
+                " const h = arguments[0].getBoundingClientRect();"
                 " const t = arguments[0].closest('.param-slider').getBoundingClientRect();"
                 " return [h.x + h.width / 2, h.y + h.height / 2, t.width, t.x + t.width / 2];",
                 handle,
@@ -668,7 +669,10 @@ def main() -> None:
             for checkout, driver in drivers.items():
                 parts[checkout].append(measure_round(driver, args, sliders, vehicle_sliders, ROUNDS))
         if args.trace:
-            parts[ROOT][0].trace.extend(trace_drag(drivers[ROOT], sliders[0], args.moves))
+            try:
+                parts[ROOT][0].trace.extend(trace_drag(drivers[ROOT], sliders[0], args.moves))
+            except RuntimeError as error:  # the figures above stand without it
+                parts[ROOT][0].trace.append(f"No trace: {error}"[:300])
     server = measure_server(sliders, args.presses)
     print(f"uptime before: {uptime_before}")
     for checkout in checkouts:
