@@ -19,7 +19,7 @@ from dash.exceptions import PreventUpdate
 from . import ids, payload
 from .comparison import peak_changes
 from .design import DEFAULT_DESIGN, RATE_FIELDS, VEHICLE_FIELDS, Design, View
-from .figures import FIGURE_GROUPS, figure_labels, figure_spec
+from .figures import FIGURE_GROUPS, figure_labels, figure_spec, wire_figure
 from .layout import (
     FULL_CAR_PRESETS,
     comparison_curves,
@@ -157,7 +157,7 @@ def update_plots(
         return not_applied(f"the design cannot be analysed: {error}")
     status, status_class = design_status(results.stability)
     return {
-        "figures": [built[group] for group in FIGURE_GROUPS],
+        "figures": [wire_figure(built[group]) for group in FIGURE_GROUPS],
         "animate": [False] * len(FIGURE_GROUPS),
         "design": design.to_dict(),
         "status": status,
@@ -209,23 +209,35 @@ clientside_callback(
 )
 
 
+DRAWN_DESIGN_QUIET_MS = 100
+"""How long the design store must stay unchanged after its redraw before it is passed on: a
+drag redraws many designs a second, and the read-outs (a request, the modes table's render)
+would take the page's main thread from the next redraws; they follow once the drag pauses."""
+
 # pass_on_drawn_design (docs/data-flow.md):
-# Plumbing, so it runs in the browser: pass the design on once its plots are drawn. dcc.Graph's
+# Plumbing, so it runs in the browser: pass the design on once its plots are drawn and no newer
+# design has come since (`DRAWN_DESIGN_QUIET_MS`); an older one answers no update. dcc.Graph's
 # animate draws in an animation frame; whatever the design store set off at once (tables, link,
 # road view) would run first and hold the redraw back. The timeout covers a hidden page, which
 # runs no animation frames.
 clientside_callback(
     """
     function(design) {
+        var page = window.rideLab = window.rideLab || {};
+        var mine = page.designsStored = (page.designsStored || 0) + 1;
         return new Promise(function(resolve) {
-            var done = function() { resolve(design); };
+            var done = function() {
+                setTimeout(function() {
+                    resolve(mine === page.designsStored ? design : window.dash_clientside.no_update);
+                }, QUIET_MS);
+            };
             var timeout = setTimeout(done, 200);
             requestAnimationFrame(function() {
-                requestAnimationFrame(function() { clearTimeout(timeout); setTimeout(done, 0); });
+                requestAnimationFrame(function() { clearTimeout(timeout); done(); });
             });
         });
     }
-    """,
+    """.replace("QUIET_MS", str(DRAWN_DESIGN_QUIET_MS)),
     Output(ids.DRAWN_DESIGN, "data"),
     Input(ids.DESIGN, "data"),
     prevent_initial_call=True,
@@ -259,8 +271,9 @@ def update_readouts(design_data, baseline_data, preset, *view_values):
     """What follows from the design drawn: the modes table, derived quantities, the baseline
     summary, the conventional equivalent, and the ranges of the coupling sliders (which follow
     the rates they couple) and of the seat sliders (which follow the car's size). A callback
-    of its own, set off once the plots are drawn, so that neither its request nor rendering
-    its outputs stands between a slider move and the redraw (`benchmarks/bench_slider_latency.py`)."""
+    of its own, set off once the plots are drawn and the design rests (`DRAWN_DESIGN_QUIET_MS`),
+    so that neither its request nor rendering its outputs stands between a slider move and the
+    redraw, nor between a drag's redraws (`benchmarks/bench_slider_latency.py`)."""
     design, baseline = design_in_store(design_data, ids.DRAWN_DESIGN), stored_baseline(baseline_data)
     try:
         view = view_from_controls(*view_values)
