@@ -16,6 +16,7 @@ from components import (  # noqa: F401  (register the callbacks)
     exports,
     full_car_view,
     link_callbacks,
+    mode_callbacks,
     number_boxes,
     quarter_car_view,
     road_callbacks,

@@ -127,3 +127,14 @@ ROAD_STATUS = "road-status"
 ROAD_DESIGN = "road-design-store"  # the design, passed on only while the road tab is open
 TRADEOFF_PARAMETER = "tradeoff-parameter"
 TRADEOFF_FIGURE = "tradeoff-figure"
+
+# Animated mode shapes (components/mode_animation.py, mode_callbacks.py)
+MODE_CHOICE = "mode-choice-store"  # the full-car mode clicked in the modes table: {mode, at}, or None
+MODE_DESIGN = "mode-design-store"  # the drawn design, passed on only while a mode is animated
+MODE_FIGURE = "mode-figure"
+MODE_CAPTION = "mode-caption"
+MODE_PLAYER = "mode-player-store"  # the title of the animation the page last started playing
+QUARTER_MODE_CHOICE = "quarter-mode-choice-store"  # the quarter-car mode clicked: {mode, at}, or None
+QUARTER_MODE_FIGURE = "quarter-mode-figure"
+QUARTER_MODE_CAPTION = "quarter-mode-caption"
+QUARTER_MODE_PLAYER = "quarter-mode-player-store"

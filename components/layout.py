@@ -28,6 +28,7 @@ from .design import DEFAULT_DESIGN, DEFAULT_PRESET, Design, View
 from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_curves
 from .graphs import graph_config
 from .live import figures_key, live_model
+from .mode_animation import full_car_mode_panel
 from .quarter_car_view import quarter_car_tab
 from .results import full_car_results
 from .road_view import road_tab
@@ -293,6 +294,7 @@ def full_car_tab(design: Design, view: View) -> html.Div:
                     plot_tabs(figures),
                     html.H3("Natural modes"),
                     html.Div(id=ids.MODES_TABLE, children=full_car_modes_table(results)),
+                    full_car_mode_panel(),
                 ],
             ),
         ],

@@ -20,6 +20,7 @@ from .controls import frequency_range, magnitude_scale, parameter_rows, phase_sw
 from .design import View
 from .figures import QUARTER_CAR_SPEC, Curves, bode_figure
 from .graphs import graph_config
+from .mode_animation import quarter_car_mode_panel
 from .page_inputs import control, view_from_controls
 from .results import quarter_car_results
 from .tables import modes_table
@@ -51,7 +52,9 @@ def quarter_baseline_note(car: vm.QuarterCar, baseline: vm.QuarterCar | None) ->
 
 def quarter_modes_table(car: vm.QuarterCar) -> dcc.Markdown:
     _, modes = quarter_car_results(car, 0.1, 100.0)
-    return modes_table(modes, ("body", "wheel"), {"body": "body [m]", "wheel": "wheel [m]"})
+    return modes_table(
+        modes, ("body", "wheel"), {"body": "body [m]", "wheel": "wheel [m]"}, choice_store=ids.QUARTER_MODE_CHOICE
+    )
 
 
 QUARTER_VIEW = View()
@@ -130,6 +133,7 @@ def quarter_car_tab(view: View = QUARTER_VIEW) -> html.Div:
                     ),
                     html.H3("Natural modes"),
                     html.Div(id=ids.QUARTER_MODES, children=quarter_modes_table(car)),
+                    quarter_car_mode_panel(),
                 ],
             ),
         ],

@@ -10,7 +10,7 @@ from dash import dcc, html
 import vehicle_model as vm
 from vehicle_model.display import mode_cells
 
-from . import glossary
+from . import glossary, ids
 from .comparison import PeakChange
 from .formatting import format_number, with_unit
 from .results import DesignResults
@@ -42,20 +42,39 @@ def _table(headings: list[str], rows: list[list[str]], class_name: str) -> dcc.M
 
 
 def modes_table(
-    modes: pd.DataFrame, shape_columns: tuple[str, ...], headings: dict[str, str], *legend: str
+    modes: pd.DataFrame,
+    shape_columns: tuple[str, ...],
+    headings: dict[str, str],
+    *legend: str,
+    choice_store: str | None = None,
 ) -> html.Div:
     """Damped and natural frequencies, damping ratios, energy share and mode shapes (the
     library's `mode_cells`, which notebooks see too); under them a line that says what the
-    energy share is, and the `legend` lines (the shapes')."""
+    energy share is, and the `legend` lines (the shapes'). With a `choice_store`, a click on a
+    row writes its mode's name there (assets/mode_animation.js), which animates the mode."""
     table = _table(*mode_cells(modes, shape_columns, headings), "modes-table")
-    return html.Div([table, html.P(className="note modes-legend", children=" ".join([glossary.ENERGY_SHARE, *legend]))])
+    notes = [glossary.ENERGY_SHARE, *legend]
+    if choice_store is None:
+        return html.Div([table, html.P(className="note modes-legend", children=" ".join(notes))])
+    notes.append("Click a mode to animate it.")
+    return html.Div(
+        [table, html.P(className="note modes-legend", children=" ".join(notes))],
+        className="modes-clickable",
+        **{"data-mode-choice": choice_store},
+    )
 
 
 def full_car_modes_table(results: DesignResults) -> html.Div:
     centres = results.centres
     return html.Div(
         [
-            modes_table(results.modes, tuple(SHAPE_HEADINGS), SHAPE_HEADINGS, glossary.SHAPE_COORDINATES),
+            modes_table(
+                results.modes,
+                tuple(SHAPE_HEADINGS),
+                SHAPE_HEADINGS,
+                glossary.SHAPE_COORDINATES,
+                choice_store=ids.MODE_CHOICE,
+            ),
             html.P(
                 className="note",
                 children=(
