@@ -138,3 +138,13 @@ QUARTER_MODE_CHOICE = "quarter-mode-choice-store"  # the quarter-car mode clicke
 QUARTER_MODE_FIGURE = "quarter-mode-figure"
 QUARTER_MODE_CAPTION = "quarter-mode-caption"
 QUARTER_MODE_PLAYER = "quarter-mode-player-store"
+
+# Slides (components/slides.py, assets/slides.js)
+SLIDES_BUTTON = "slides-button"  # every plot of the open tab, as slides, in one zip
+EXPORT_REQUEST = "export-request-store"  # a camera click's request for the design's name: {graph, at}
+EXPORT_READY = "export-ready-store"  # what the page makes slides of (slides.prepare_slide_deck, name_slide)
+EXPORT_DONE = "export-done-store"  # the files the page last downloaded, or an error
+
+# Presentation mode (components/presentation.py)
+PAGE = "page"  # the page's outer element: its class says whether the page presents
+PRESENTATION = "presentation-switch"
