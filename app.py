@@ -18,6 +18,7 @@ from components import (  # noqa: F401  (register the callbacks)
     link_callbacks,
     mode_callbacks,
     number_boxes,
+    presentation,
     quarter_car_view,
     road_callbacks,
     slides,

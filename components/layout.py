@@ -29,6 +29,7 @@ from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_c
 from .graphs import graph_config
 from .live import figures_key, live_model
 from .mode_animation import full_car_mode_panel
+from .presentation import presentation_switch
 from .quarter_car_view import quarter_car_tab
 from .results import full_car_results
 from .road_view import road_tab
@@ -315,6 +316,7 @@ def serve_layout() -> html.Div:
     a callback once the page has read its URL."""
     design, view = DEFAULT_DESIGN, View()
     return html.Div(
+        id=ids.PAGE,
         className="page",
         children=[
             dcc.Location(id=ids.URL, refresh=False),
@@ -334,6 +336,7 @@ def serve_layout() -> html.Div:
                     html.Span(
                         "7-DOF full car on a fully interconnected suspension (Malek, MIT 1985)", className="subtitle"
                     ),
+                    presentation_switch(),
                 ],
             ),
             action_bar(),

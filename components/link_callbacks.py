@@ -21,6 +21,7 @@ from .design import DesignFormatError
 from .layout import FULL_CAR_PRESETS
 from .page_inputs import VIEW_INPUTS, pending_design, view_from_controls, view_to_controls
 from .page_link import PageState, RoadSettings, page_from_query, page_to_query
+from .presentation import presentation_value, presenting
 from .quarter_car_view import (
     QUARTER_CAR_PRESETS,
     QUARTER_FIELDS,
@@ -50,6 +51,7 @@ PAGE_CONTROLS = {
     "quarter_scale": (ids.QUARTER_SCALE, "value"),
     "quarter_phase": (ids.QUARTER_SHOW_PHASE, "value"),
     "quarter_freq_range": (ids.QUARTER_FREQ_RANGE, "value"),
+    "presenting": (ids.PRESENTATION, "value"),
 }
 """What the link restores beside the design and view, and where each lives on the page."""
 
@@ -123,6 +125,7 @@ def apply_link(search, already_applied, quarter_ids):
         "quarter_baseline": dataclasses.asdict(page.quarter_baseline) if page.quarter_baseline else None,
         "quarter_overlays": list(page.quarter_overlays),
         **dict(zip(("quarter_scale", "quarter_phase", "quarter_freq_range"), quarter_view_controls, strict=True)),
+        "presenting": presentation_value(page.presenting),
         "speed_min": speed_min,
         "speed_max": speed_max,
         "quarter": [quarter[name] for name in names],
@@ -177,6 +180,7 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
             ),
             quarter_baseline=stored_quarter_baseline(controls["quarter_baseline"]),
             quarter_overlays=chosen_quarter_overlays(controls["quarter_overlays"]),
+            presenting=presenting(controls["presenting"]),
         )
     except (ValueError, TypeError):  # a view that shows nothing, a quarter car the model refuses
         raise PreventUpdate from None

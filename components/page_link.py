@@ -12,6 +12,7 @@ The design and the plots' view are read and written by `design.design_to_query` 
     qscale, qphase, qfmin, qfmax, qoverlays, qbaseline=1, qb.NAME
                         the quarter-car tab's own view, overlays and pinned baseline (its
                         parameters that differ from the quarter car's)
+    present=1           presentation mode (components/presentation.py)
 
 Each is optional when read, so that a link made before it existed still opens; a link that
 leaves out a field of the design opens with that field at the default design's value and
@@ -86,6 +87,8 @@ class PageState:
     """The quarter-car tab's scale, phase and band (it has one input, and no tire-load unit)."""
     quarter_baseline: vm.QuarterCar | None = None
     quarter_overlays: tuple[str, ...] = ()
+    presenting: bool = False
+    """Presentation mode: the page as legible from the back of a room (components/presentation.py)."""
 
     def __post_init__(self) -> None:
         _choice("tab", self.tab, TABS)
@@ -113,6 +116,8 @@ def page_to_query(page: PageState) -> str:
         pairs.append(("qbaseline", "1"))
         baseline, car = dataclasses.asdict(page.quarter_baseline), dataclasses.asdict(page.quarter_car)
         pairs += [(QUARTER_BASELINE_PREFIX + k, repr(v)) for k, v in baseline.items() if v != car[k]]
+    if page.presenting:
+        pairs.append(("present", "1"))
     return "?" + urllib.parse.urlencode(pairs)
 
 
@@ -137,7 +142,7 @@ def page_from_query(
     quarter_baseline_values = _prefixed(flat, QUARTER_BASELINE_PREFIX)
     quarter_values = _prefixed(flat, QUARTER_PREFIX)
     page_keys = ("tab", "plots", "overlays", "baseline", "road", "speed", "coherence", "sweep")
-    page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS)
+    page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS, "present")
     page = {key: flat.pop(key) for key in page_keys if key in flat}
     design, view = design_from_query("?" + urllib.parse.urlencode(flat))
     given = set(flat) - set(VIEW_KEYS) - {"v"}
@@ -164,6 +169,8 @@ def page_from_query(
         quarter_baseline = _changed_quarter_car(
             "quarter-car baseline", quarter_car, QUARTER_BASELINE_PREFIX, quarter_baseline_values
         )
+    if page.get("present") not in (None, "1"):
+        raise DesignFormatError(f"link parameter 'present' must be 1 (presentation mode), got {brief(page['present'])}")
     state = PageState(
         design,
         view,
@@ -176,6 +183,7 @@ def page_from_query(
         quarter_view,
         quarter_baseline,
         quarter_overlays,
+        presenting=page.get("present") == "1",
     )
     return state, missing
 
