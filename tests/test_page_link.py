@@ -17,6 +17,7 @@ from components.design import Design, DesignFormatError, View, design_from_dict,
 from components.layout import FULL_CAR_PRESETS
 from components.page_inputs import view_to_controls
 from components.page_link import PageState, RoadSettings, page_from_query, page_to_query
+from components.presentation import presentation_value
 from components.quarter_car_view import DEFAULT_QUARTER_CAR, QUARTER_CAR_PRESETS
 
 QUARTER_IDS = shuffled_ids(ids.QUARTER, vm.QuarterCar)
@@ -34,6 +35,7 @@ EVERYTHING = PageState(
     quarter_view=View("heave", "db", True, 10**-0.5, 10**1.5),
     quarter_baseline=dataclasses.replace(DEFAULT_QUARTER_CAR, damping=1234.5),
     quarter_overlays=tuple(QUARTER_CAR_PRESETS)[:2],
+    presenting=True,
 )
 """A page with every part of the link away from its default."""
 
@@ -75,6 +77,7 @@ def test_a_link_that_leaves_design_fields_out_names_them():
         ("?baseline=1&b.heave_damping=-1", ["baseline", "heave_damping"]),
         ("?baseline=1&b.colour=red", ["b.colour"]),
         ("?road=Z", ["'road'", "'Z'"]),
+        ("?present=yes", ["'present'", "'yes'"]),
         ("?speed=fast", ["'speed'", "'fast'"]),
         ("?speed=900", ["'speed'"]),
         ("?coherence=some", ["'coherence'"]),
@@ -121,6 +124,7 @@ def controls_of(page: PageState) -> dict:
         "speed_kmh": road.speed_kmh,
         "coherence": road.coherence,
         "sweep": road.sweep,
+        "presenting": presentation_value(page.presenting),
     }
 
 
