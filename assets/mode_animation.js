@@ -35,11 +35,11 @@
         return null;
     }
 
-    function start(gd) {
+    function cycle(gd) {
         var args = buttonArgs(gd, 'play');
         if (args) {
-            gd.modePlaying = true;
-            window.Plotly.animate(gd, args[0], args[1]);
+            // A cycle cut short by Stop (or by the next cycle) rejects: that is no error.
+            window.Plotly.animate(gd, args[0], args[1]).catch(function () { return null; });
         }
     }
 
@@ -53,10 +53,13 @@
         gd.on('plotly_buttonclicked', function (event) {
             gd.modePlaying = event.button.name === 'play';
         });
+        // A stop ends an animation too, before its button's click is told: look again after it.
         gd.on('plotly_animated', function () {
-            if (gd.modePlaying) {
-                setTimeout(function () { start(gd); }, 0);
-            }
+            setTimeout(function () {
+                if (gd.modePlaying) {
+                    cycle(gd);
+                }
+            }, 0);
         });
     }
 
@@ -76,7 +79,8 @@
                 var gd = graphOf(graphId);
                 if (drawn(gd, figure)) {
                     loop(gd);
-                    start(gd);
+                    gd.modePlaying = true;
+                    cycle(gd);
                 } else if (tries < 200) {
                     tries += 1;
                     setTimeout(wait, 25);

@@ -30,6 +30,7 @@ from test_app_browser import (
 
 import vehicle_model as vm
 from components import ids
+from components.graphs import slide_options
 
 pytestmark = pytest.mark.browser
 
@@ -155,8 +156,9 @@ def test_svg_switch_reaches_the_figure_on_screen(dash_duo):
     assert graph_script(dash_duo, body, "return gd._context.toImageButtonOptions;") == {
         "format": "svg",
         "filename": "ride-lab_body",
-        "width": 1200,
-        "height": 520,
+        "width": 1280,
+        "height": 720,
+        "slide": slide_options(),
     }
     assert "plotly_relayout" in bound and graph_script(dash_duo, body, events) == bound, "events lost in the switch"
     assert_no_console_errors(dash_duo)
