@@ -40,6 +40,14 @@
         fontPaths(gd.layout, '', []).forEach(function (path) {
             rule[path] = [undefined, function (v) { return v * rules.font_scale; }];
         });
+        var drawnToScale = Object.keys(gd.layout).some(function (key) {
+            return /^[xy]axis\d*$/.test(key) && gd.layout[key].scaleanchor;
+        });
+        if (drawnToScale) {
+            // A picture drawn to scale (a car) keeps its plot area: Plotly would fit its axes
+            // to a new one by cutting their ranges.
+            return rule;
+        }
         ['l', 'r', 't', 'b'].forEach(function (side) {
             rule['margin.' + side] = [full.margin[side], function (v) { return v * rules.margin_scale; }];
         });
