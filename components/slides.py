@@ -21,7 +21,7 @@ from dash.exceptions import PreventUpdate
 import vehicle_model as vm
 
 from . import ids, payload
-from .design import Design, design_to_json
+from .design import RATE_FIELDS, Design, design_to_json
 from .exports import QUARTER_STATES, ROAD_STATES, quarter_state
 from .full_car_view import chosen_overlays, preset_of, stored_baseline
 from .graphs import IMAGE_FORMATS, slide_options
@@ -97,6 +97,7 @@ def prepare_slide_deck(_clicks, tab, image_format, design, baseline, overlays, v
                 chosen_road = road_of_controls(*road)
             except (TypeError, ValueError) as error:
                 return {"error": f"No slides: the road tab's settings are not applied ({error})."}
+            parameter = payload.choice("tradeoff-parameter", parameter, RATE_FIELDS)
             _card, spectra, tradeoff, _status = road_outputs(design, baseline, chosen_road, parameter)
             figures = {"tradeoff": tradeoff, "road-spectra": spectra}
         name = design_name(design)

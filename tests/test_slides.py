@@ -50,7 +50,7 @@ def test_the_presentation_switch_holds_on_or_nothing():
             presenting(bad)
 
 
-def _deck(tab: str, design: Design = DEFAULT_DESIGN, image_format: str = "svg") -> dict:
+def _deck(tab: str, design: Design = DEFAULT_DESIGN, image_format: str = "svg", sweep="heave_absolute_damping") -> dict:
     quarter_ids = [{"type": ids.QUARTER, "name": f.name} for f in dataclasses.fields(vm.QuarterCar)]
     quarter_values = [getattr(QUARTER_25, i["name"]) for i in quarter_ids]
     scale, phase, band = view_to_controls(View())[1:4]
@@ -63,7 +63,7 @@ def _deck(tab: str, design: Design = DEFAULT_DESIGN, image_format: str = "svg") 
         [],
         view_to_controls(View()),
         ["C", 90.0, "isotropic"],
-        "heave_absolute_damping",
+        sweep,
         [quarter_values, quarter_ids, None, [], scale, phase, band],
     )
 
@@ -82,3 +82,11 @@ def test_the_quarter_car_deck_holds_its_figure_and_its_car():
     assert json.loads(deck["files"]["ride-lab_quarter-car.json"]) == dataclasses.asdict(QUARTER_25)
     with pytest.raises(payload.BadRequestPayload):
         _deck("full", image_format="gif")
+
+
+def test_the_road_deck_holds_its_two_figures_and_refuses_an_unknown_sweep():
+    deck = _deck("road")
+    assert sorted(deck["figures"]) == ["ride-lab_road-spectra", "ride-lab_tradeoff"]
+    assert design_from_json(deck["files"]["ride-lab_design.json"]) == DEFAULT_DESIGN
+    with pytest.raises(payload.BadRequestPayload, match="tradeoff-parameter"):
+        _deck("road", sweep="colour")
