@@ -23,6 +23,7 @@ from test_app_browser import (
     dom_id,
     downloaded,
     open_page,
+    press_right,
     share_link,
     show_plot_tab,
     wait_until,
@@ -117,6 +118,22 @@ def test_a_clicked_full_car_mode_moves_the_wheels_as_its_shape_says_and_stops(da
     assert not moving(), "Stop did not stop the animation"
     buttons["Play"].click()
     wait_until(moving, "Play did not start the animation again")
+    assert_no_console_errors(dash_duo)
+
+
+def test_the_animated_mode_follows_the_design_as_a_rate_moves(dash_duo):
+    open_page(dash_duo)
+    click_mode(dash_duo, ids.MODES_TABLE, "body pitch")
+    animation_frames(dash_duo, ids.MODE_FIGURE, "body pitch")
+    before = graph_script(dash_duo, ids.MODE_FIGURE, "return gd.layout.title.text;")
+    rates = press_right(dash_duo, "pitch_stiffness", times=5)
+    modes = vm.modes(SEDAN.vehicle, vm.ModalRates(**rates).to_suspension()).set_index("name")
+    expected = f"body pitch mode, {modes.at['body pitch', 'damped_freq_hz']:.3f} Hz"
+    assert not before.startswith(expected), "the rate moved too little to change the frequency shown"
+    wait_until(
+        lambda: graph_script(dash_duo, ids.MODE_FIGURE, "return gd.layout.title.text;").startswith(expected),
+        f"the animation did not follow the design to {expected}",
+    )
     assert_no_console_errors(dash_duo)
 
 
