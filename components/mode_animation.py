@@ -246,15 +246,30 @@ def play_buttons(n_frames: int) -> list[dict]:
     ]
 
 
+SENT_DECIMALS = 6
+"""Coordinates sent to the page, in metres drawn: to a micrometre, a third of the JSON."""
+
+
+def _sent(trace: dict) -> dict:
+    return {
+        **trace,
+        "x": [round(v, SENT_DECIMALS) for v in trace["x"]],
+        "y": [round(v, SENT_DECIMALS) for v in trace["y"]],
+    }
+
+
 def animation_figure(animation: ModeAnimation, layout: dict, extra: list[dict] = ()) -> dict:
     """The figure: frame 0's traces, then `extra` (still, not in the frames), the frames and
     the Play/Stop buttons."""
     n = len(animation.frames)
     traces = list(range(len(animation.frames[0])))
+    frames = [[_sent(trace) for trace in frame] for frame in animation.frames]
+    # A frame's traces need only what moves (Plotly merges them into the traces drawn).
+    moves = [[{key: trace[key] for key in ("name", "x", "y")} for trace in frame] for frame in frames]
     return {
-        "data": [*animation.frames[0], *extra],
+        "data": [*frames[0], *extra],
         "layout": {**layout, "updatemenus": play_buttons(n)},
-        "frames": [{"name": str(k), "data": frame, "traces": traces} for k, frame in enumerate(animation.frames)],
+        "frames": [{"name": str(k), "data": frame, "traces": traces} for k, frame in enumerate(moves)],
     }
 
 

@@ -197,9 +197,9 @@ def test_presentation_mode_enlarges_the_page_is_carried_by_the_link_and_undoes_i
     wait_until(lambda: "present=1" in (share_link(dash_duo) or ""), "the link does not carry presentation mode")
 
     dash_duo.driver.get(share_link(dash_duo))  # a fresh page from the link
+    page_class = "const page = document.getElementById(arguments[0]); return page && page.className;"
     wait_until(
-        lambda: by_id(dash_duo, ids.PAGE) and by_id(dash_duo, ids.PAGE).get_attribute("class") == "page presenting",
-        "the link did not present",
+        lambda: dash_duo.driver.execute_script(page_class, ids.PAGE) == "page presenting", "the link did not present"
     )
     wait_until(
         lambda: graph_script(dash_duo, ids.figure("body"), "return gd._fullLayout.font.size;") == now["font"],
