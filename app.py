@@ -17,9 +17,12 @@ from components import (  # noqa: F401  (register the callbacks)
     full_car_view,
     lessons_view,
     link_callbacks,
+    mode_callbacks,
     number_boxes,
+    presentation,
     quarter_car_view,
     road_callbacks,
+    slides,
 )
 from components.layout import serve_layout
 from components.number_boxes import page_reports_unit_slips

@@ -138,3 +138,23 @@ LESSON_VERDICT = "lesson-verdict"
 LESSON_SEARCH = "lesson-search-button"  # look for a change of the car under which the claim holds
 LESSON_SEARCH_MESSAGE = "lesson-search-message"
 LESSON_DESIGN = "lesson-design-store"  # the drawn design, passed on only while a step is open
+# Animated mode shapes (components/mode_animation.py, mode_callbacks.py)
+MODE_CHOICE = "mode-choice-store"  # the full-car mode clicked in the modes table: {mode, at}, or None
+MODE_DESIGN = "mode-design-store"  # the drawn design, passed on only while a mode is animated
+MODE_FIGURE = "mode-figure"
+MODE_CAPTION = "mode-caption"
+MODE_PLAYER = "mode-player-store"  # the title of the animation the page last started playing
+QUARTER_MODE_CHOICE = "quarter-mode-choice-store"  # the quarter-car mode clicked: {mode, at}, or None
+QUARTER_MODE_FIGURE = "quarter-mode-figure"
+QUARTER_MODE_CAPTION = "quarter-mode-caption"
+QUARTER_MODE_PLAYER = "quarter-mode-player-store"
+
+# Slides (components/slides.py, assets/slides.js)
+SLIDES_BUTTON = "slides-button"  # every plot of the open tab, as slides, in one zip
+EXPORT_REQUEST = "export-request-store"  # a camera click's request for the design's name: {graph, at}
+EXPORT_READY = "export-ready-store"  # what the page makes slides of (slides.prepare_slide_deck, name_slide)
+EXPORT_DONE = "export-done-store"  # the files the page last downloaded, or an error
+
+# Presentation mode (components/presentation.py)
+PAGE = "page"  # the page's outer element: its class says whether the page presents
+PRESENTATION = "presentation-switch"

@@ -29,6 +29,8 @@ from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_c
 from .graphs import graph_config
 from .lessons_view import lessons_bar
 from .live import figures_key, live_model
+from .mode_animation import full_car_mode_panel
+from .presentation import presentation_switch
 from .quarter_car_view import quarter_car_tab
 from .results import full_car_results
 from .road_view import road_tab
@@ -190,6 +192,15 @@ def action_bar() -> html.Div:
             ),
             html.Span("Image export", className="control-label"),
             radio(ids.EXPORT_FORMAT, [("png", "PNG"), ("svg", "SVG")], "png"),
+            html.Button(
+                "Slides (zip)",
+                id=ids.SLIDES_BUTTON,
+                className="button",
+                title="Every plot of the open tab as a 16:9 picture, with the design's file, in one zip",
+            ),
+            dcc.Store(id=ids.EXPORT_REQUEST, data=None),
+            dcc.Store(id=ids.EXPORT_READY, data=None),
+            dcc.Store(id=ids.EXPORT_DONE, data=None),
             dcc.Download(id=ids.DOWNLOAD_CSV),
             dcc.Download(id=ids.DOWNLOAD_JSON),
             dcc.Download(id=ids.DOWNLOAD_REPORT),
@@ -294,6 +305,7 @@ def full_car_tab(design: Design, view: View) -> html.Div:
                     plot_tabs(figures),
                     html.H3("Natural modes"),
                     html.Div(id=ids.MODES_TABLE, children=full_car_modes_table(results)),
+                    full_car_mode_panel(),
                 ],
             ),
         ],
@@ -305,6 +317,7 @@ def serve_layout() -> html.Div:
     a callback once the page has read its URL."""
     design, view = DEFAULT_DESIGN, View()
     return html.Div(
+        id=ids.PAGE,
         className="page",
         children=[
             dcc.Location(id=ids.URL, refresh=False),
@@ -324,6 +337,7 @@ def serve_layout() -> html.Div:
                     html.Span(
                         "7-DOF full car on a fully interconnected suspension (Malek, MIT 1985)", className="subtitle"
                     ),
+                    presentation_switch(),
                 ],
             ),
             action_bar(),

@@ -14,6 +14,7 @@ The design and the plots' view are read and written by `design.design_to_query` 
                         parameters that differ from the quarter car's)
     lesson              the open lesson step, from one (lesson_steps.py): a link with it opens
                         that step, with the step's own designs A and B and its view
+    present=1           presentation mode (components/presentation.py)
 
 Each is optional when read, so that a link made before it existed still opens; a link that
 leaves out a field of the design opens with that field at the default design's value and
@@ -91,6 +92,8 @@ class PageState:
     quarter_overlays: tuple[str, ...] = ()
     lesson: int | None = None
     """The open lesson step's number, or None."""
+    presenting: bool = False
+    """Presentation mode: the page as legible from the back of a room (components/presentation.py)."""
 
     def __post_init__(self) -> None:
         _choice("tab", self.tab, TABS)
@@ -126,6 +129,8 @@ def page_to_query(page: PageState) -> str:
         pairs += [(QUARTER_BASELINE_PREFIX + k, repr(v)) for k, v in baseline.items() if v != car[k]]
     if page.lesson is not None:
         pairs.append(("lesson", str(page.lesson)))
+    if page.presenting:
+        pairs.append(("present", "1"))
     return "?" + urllib.parse.urlencode(pairs)
 
 
@@ -150,7 +155,7 @@ def page_from_query(
     quarter_baseline_values = _prefixed(flat, QUARTER_BASELINE_PREFIX)
     quarter_values = _prefixed(flat, QUARTER_PREFIX)
     page_keys = ("tab", "plots", "overlays", "baseline", "road", "speed", "coherence", "sweep")
-    page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS, "lesson")
+    page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS, "lesson", "present")
     page = {key: flat.pop(key) for key in page_keys if key in flat}
     design, view = design_from_query("?" + urllib.parse.urlencode(flat))
     given = set(flat) - set(VIEW_KEYS) - {"v"}
@@ -177,6 +182,8 @@ def page_from_query(
         quarter_baseline = _changed_quarter_car(
             "quarter-car baseline", quarter_car, QUARTER_BASELINE_PREFIX, quarter_baseline_values
         )
+    if page.get("present") not in (None, "1"):
+        raise DesignFormatError(f"link parameter 'present' must be 1 (presentation mode), got {brief(page['present'])}")
     state = PageState(
         design,
         view,
@@ -190,6 +197,7 @@ def page_from_query(
         quarter_baseline,
         quarter_overlays,
         _lesson(page),
+        presenting=page.get("present") == "1",
     )
     return state, missing
 
