@@ -81,6 +81,10 @@ def _field(key: str) -> Callable[[Numbers], np.ndarray]:
     return lambda numbers: np.asarray(numbers[key], dtype=float)[..., None]
 
 
+def _total(key: str) -> Callable[[Numbers], np.ndarray]:
+    return lambda numbers: np.sum(np.asarray(numbers[key], dtype=float), axis=-1, keepdims=True)
+
+
 def _body_damping_ratios(numbers: Numbers) -> np.ndarray:
     lam = np.asarray(numbers["eigenvalues"])
     order = np.argsort(np.abs(lam), axis=-1, kind="stable")[..., :6]
@@ -107,6 +111,10 @@ DESIGN_METRICS: dict[str, DesignMetric] = {
         DesignMetric("body_heave_rms", "Body heave r.m.s.", "m", "lower", (0.0, 1.0), _field("body_heave_rms")),
         DesignMetric("body_pitch_rms", "Body pitch r.m.s.", "rad", "lower", (0.0, 1.0), _field("body_pitch_rms")),
         DesignMetric("body_roll_rms", "Body roll r.m.s.", "rad", "lower", (0.0, 1.0), _field("body_roll_rms")),
+        DesignMetric("worst_actuator_force_rms", "Worst r.m.s. actuator (absolute damping) force", "N", "lower",
+                     (0.0, 1e5), _pieces("actuator_force_rms")),
+        DesignMetric("actuator_power_mean", "Mean actuator power, all four (> 0 supplied)", "W", "lower",
+                     (-1e5, 1e5), _total("actuator_power_mean")),
         DesignMetric("min_body_damping_ratio", "Smallest damping ratio of the body modes", "-", "higher", (0.0, 1.0),
                      _body_damping_ratios),
         DesignMetric("stability_margin_per_s", "Stability margin: decay rate of the slowest mode", "1/s", "higher",

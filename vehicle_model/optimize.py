@@ -11,7 +11,7 @@ kept inside its coupling limit, |c| <= (1 - 1e-3) sqrt(a b), as a further constr
 SLSQP tries outside it is evaluated at the nearest design inside (see `_Problem.rates`).
 
 Gradients are forward differences, and the n + 1 designs of one gradient are computed as one
-batch (`batch_ride`). A design that is not stable has no ride metrics; it is given a value
+batch (`rates_ride`). A design that is not stable has no ride metrics; it is given a value
 far worse than the start's, so that a line search steps back from it. The result is the best
 design evaluated that meets every limit, so it is feasible and stable by construction.
 
@@ -32,7 +32,7 @@ import scipy.optimize
 from .design_metrics import DESIGN_METRICS, check_limits, metric, metric_values
 from .parameters import Vehicle
 from .ride import RIDE_BAND_HZ, _check_band
-from .ride_batch import batch_ride, rate_row, rate_stacks, row_design
+from .ride_batch import rate_row, rates_ride, row_design
 from .road import Road
 from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension
 from .tradeoff import _spec
@@ -244,8 +244,7 @@ class _Problem:
         if todo:
             rows = self.rates(points[todo])
             valid = np.array([_valid(row) for row in rows])
-            system, damping, stiffness = rate_stacks(self.vehicle, rows[valid])
-            batch = batch_ride(self.vehicle, system, damping, stiffness, self.road, band_hz=self.band)
+            batch = rates_ride(self.vehicle, rows[valid], self.road, band_hz=self.band)
             numbers = {**batch.numbers, "eigenvalues": batch.eigenvalues}
             pieces = {name: m.components(numbers) for name, m in DESIGN_METRICS.items()}
             self.evaluations += int(valid.sum())
@@ -519,6 +518,5 @@ def _meets(problem: _Problem, u: np.ndarray) -> bool:
 
 def _start_metrics(vehicle: Vehicle, rates: ModalRates, road: Road, band: tuple[float, float]) -> dict[str, float]:
     row = rate_row(rates)[None]
-    system, damping, stiffness = rate_stacks(vehicle, row)
-    batch = batch_ride(vehicle, system, damping, stiffness, road, band_hz=band)
+    batch = rates_ride(vehicle, row, road, band_hz=band)
     return {n: float(v[0]) for n, v in metric_values({**batch.numbers, "eigenvalues": batch.eigenvalues}).items()}

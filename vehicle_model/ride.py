@@ -160,11 +160,13 @@ def output_psd(h: np.ndarray, input_csd: np.ndarray) -> np.ndarray:
 def actuator_power_mean(h: np.ndarray, input_csd: np.ndarray, freq_hz: np.ndarray) -> np.ndarray:
     """Mean power E[-fa_i zs_i'] [W] each corner's actuator delivers, shape (..., 4), for channel
     responses `h` (..., n_freq, len(ROAD_RESPONSE_CHANNELS), 4) and input cross-spectra
-    `input_csd` (..., n_freq, 4, 4): minus the integral of Re S_{fa, zs'} over frequency."""
+    `input_csd` (..., n_freq, n_in, n_in), at `freq_hz` (n_freq,) or one grid per design
+    (..., n_freq): minus the integral of Re S_{fa, zs'} over frequency."""
+    freq = np.asarray(freq_hz)[..., None]  # (..., n_freq, 1)
     force = h[..., _ACTUATORS, :]
-    rate = 2j * np.pi * freq_hz[:, None, None] * h[..., _CORNERS, :]
+    rate = 2j * np.pi * freq[..., None] * h[..., _CORNERS, :]
     cross = np.einsum("...fik,...fik->...fi", force @ input_csd, rate.conj()).real
-    return 0.0 - np.trapezoid(cross, freq_hz, axis=-2)  # 0.0 - x: no -0.0 for a passive car
+    return 0.0 - np.trapezoid(cross, freq, axis=-2)  # 0.0 - x: no -0.0 for a passive car
 
 
 def integrate_rms(psd: np.ndarray, freq_hz: np.ndarray) -> np.ndarray:

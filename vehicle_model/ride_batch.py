@@ -23,8 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .full_car import OUTPUT_NAMES, RATE_DEPENDENT_OUTPUTS, RateTerms, full_car_system, rate_terms
+from .full_car import OUTPUT_NAMES, RATE_DEPENDENT_OUTPUTS, RateTerms, actuator_force_map, full_car_system, rate_terms
 from .linear_system import SecondOrderSystem
+from .modal import modal_to_corner_matrix
 from .parameters import Vehicle
 from .ride import (
     RIDE_BAND_HZ,
@@ -32,12 +33,22 @@ from .ride import (
     _channel_transfer,
     _check_band,
     _metrics_from_rms,
+    actuator_power_mean,
     design_grids,
     integrate_rms,
 )
 from .road import Road
 from .stability import decays
-from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension, modal_rate_matrices
+from .suspension import (
+    COUPLED_RATES,
+    MODAL_RATE_FIELDS,
+    CornerMatrices,
+    ModalRates,
+    Suspension,
+    modal_rate_matrices,
+)
+
+_ACTUATOR_OUTPUTS = [OUTPUT_NAMES.index(name) for name in RATE_DEPENDENT_OUTPUTS]
 
 CHUNK_PAIRS = 4096
 """(design, frequency) pairs solved in one batched call."""
@@ -110,6 +121,31 @@ def rate_stacks(vehicle: Vehicle, rates: np.ndarray) -> tuple[SecondOrderSystem,
     return terms.base, damping, stiffness
 
 
+@functools.lru_cache(maxsize=32)
+def _actuator_terms(vehicle: Vehicle) -> np.ndarray:
+    """Each rate's share of the actuator force map Bc Sb (`actuator_force_map`), (15, 4, 7):
+    the map is linear in the rates, and only the absolute damping rates have a share."""
+    maps = []
+    for name in MODAL_RATE_FIELDS:
+        corner = CornerMatrices(
+            *(modal_to_corner_matrix(vehicle, matrix) for matrix in modal_rate_matrices({name: 1.0}))
+        )
+        maps.append(actuator_force_map(vehicle, corner))
+    return np.stack(maps)
+
+
+def actuator_force_maps(vehicle: Vehicle, rates: np.ndarray) -> np.ndarray:
+    """The actuator force maps Bc Sb (n, 4, 7) of the designs whose rate rows are `rates` (n, 15)."""
+    return np.einsum("nk,kij->nij", rates, _actuator_terms(vehicle))
+
+
+def rates_ride(vehicle: Vehicle, rates: np.ndarray, road: Road, *, band_hz: object = RIDE_BAND_HZ) -> BatchRide:
+    """`batch_ride` of the designs whose rate rows are `rates` (n, 15), actuator channels included."""
+    system, damping, stiffness = rate_stacks(vehicle, rates)
+    maps = actuator_force_maps(vehicle, rates)
+    return batch_ride(vehicle, system, damping, stiffness, road, band_hz=band_hz, actuator_force_maps=maps)
+
+
 def batch_ride(
     vehicle: Vehicle,
     system: SecondOrderSystem,
@@ -118,13 +154,17 @@ def batch_ride(
     road: Road,
     *,
     band_hz: object = RIDE_BAND_HZ,
+    actuator_force_maps: np.ndarray | None = None,
 ) -> BatchRide:
     """`ride_metrics` numbers of the designs `system` with damping and stiffness taken from the
-    stacks `damping`, `stiffness` (n, 7, 7); every other matrix of `system` is shared."""
+    stacks `damping`, `stiffness` (n, 7, 7); every other matrix of `system` is shared, except
+    the actuator force maps (n, 4, 7), which depend on the design: without them the actuator
+    numbers (`actuator_force_rms`, `actuator_power_mean`) are NaN."""
     band = _check_band(band_hz)
     eigenvalues = state_eigenvalues(system.mass, damping, stiffness)
     stable = decays(eigenvalues)
     template = _metrics_from_rms(np.zeros(len(ROAD_RESPONSE_CHANNELS)), vehicle)  # the keys and their shapes
+    template["actuator_power_mean"] = np.zeros(4)  # from a cross-spectrum, not an r.m.s.: see _chunk_numbers
     numbers = {key: np.full((eigenvalues.shape[0], *np.shape(value)), np.nan) for key, value in template.items()}
     stable_rows = np.flatnonzero(stable)
     if stable_rows.size:
@@ -132,7 +172,8 @@ def batch_ride(
         size = max(1, CHUNK_PAIRS // n_freq)
         for start in range(0, stable_rows.size, size):
             rows = stable_rows[start : start + size]
-            chunk = _chunk_numbers(vehicle, system, damping[rows], stiffness[rows], eigenvalues[rows], road, band)
+            maps = None if actuator_force_maps is None else actuator_force_maps[rows]
+            chunk = _chunk_numbers(vehicle, system, damping[rows], stiffness[rows], eigenvalues[rows], road, band, maps)
             for key, value in chunk.items():
                 numbers[key][rows] = value
     return BatchRide(eigenvalues, stable, numbers)
@@ -146,6 +187,7 @@ def _chunk_numbers(
     eigenvalues: np.ndarray,
     road: Road,
     band: tuple[float, float],
+    actuator_maps: np.ndarray | None,
 ) -> dict[str, np.ndarray]:
     freq = design_grids(vehicle, road, eigenvalues, band)  # (m, n_freq)
     omega = (2 * np.pi * freq)[:, :, None, None]
@@ -157,10 +199,17 @@ def _chunk_numbers(
     displacement = np.linalg.solve(dynamic_stiffness, _real_times(system.input_matrix, factor))  # (m, n_freq, 7, 2)
     h = _outputs(system, displacement, 1j * omega)
     h += _real_times(system.output_feedthrough, factor)
+    # The shared output maps leave the actuator forces at zero: fa = Bc Sb q', per design.
+    h[..., _ACTUATOR_OUTPUTS, :] = (
+        np.nan if actuator_maps is None else np.einsum("mij,mfjk->mfik", actuator_maps, displacement) * (1j * omega)
+    )
     y = _channel_transfer(h, vehicle, freq)  # (m, n_freq, n_channel, 2)
     parts = y.view(np.float64)  # real and imaginary parts side by side
     psd = np.einsum("...j,...j->...", parts, parts)  # sum over both paths of |H U|^2: diag(H S_QR H^H)
-    return _metrics_from_rms(integrate_rms(psd, freq[..., None]), vehicle)
+    numbers = _metrics_from_rms(integrate_rms(psd, freq[..., None]), vehicle)
+    # With the factor U in H, the paths' cross-spectrum is the identity: S_{fa, zs'} = (H U)(H U)^H.
+    numbers["actuator_power_mean"] = actuator_power_mean(y, np.eye(2), freq)
+    return numbers
 
 
 def _real_times(matrix: np.ndarray, z: np.ndarray) -> np.ndarray:

@@ -25,7 +25,7 @@ import scipy.stats
 from .design_metrics import DESIGN_METRICS, metric_values
 from .parameters import Vehicle
 from .ride import RIDE_BAND_HZ, _check_band
-from .ride_batch import batch_ride, rate_stacks, row_design
+from .ride_batch import rates_ride, row_design
 from .road import Road
 from .suspension import MODAL_RATE_FIELDS, ModalRates, Suspension
 from .tradeoff import _check_values, _spec
@@ -121,8 +121,7 @@ def _sweep_frame(
 ) -> pd.DataFrame:
     """The result frame of one partition of designs: the swept columns, `stable`, every metric."""
     rows = _rate_rows(designs, base)
-    system, damping, stiffness = rate_stacks(vehicle, rows)
-    batch = batch_ride(vehicle, system, damping, stiffness, road, band_hz=band_hz)
+    batch = rates_ride(vehicle, rows, road, band_hz=band_hz)
     values = metric_values({**batch.numbers, "eigenvalues": batch.eigenvalues})
     frame = designs.astype(float).copy()
     frame["stable"] = batch.stable
