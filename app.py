@@ -17,6 +17,7 @@ from components import (  # noqa: F401  (register the callbacks)
     full_car_view,
     link_callbacks,
     number_boxes,
+    optimise_callbacks,
     quarter_car_view,
     road_callbacks,
 )

@@ -127,3 +127,15 @@ ROAD_STATUS = "road-status"
 ROAD_DESIGN = "road-design-store"  # the design, passed on only while the road tab is open
 TRADEOFF_PARAMETER = "tradeoff-parameter"
 TRADEOFF_FIGURE = "tradeoff-figure"
+ROAD_CONTROL_COMPARISON = "road-control-comparison"  # active / semi-active / passive drives (control_comparison.py)
+
+# Optimise panel of the road tab (components/optimise_view.py, optimise_callbacks.py)
+OPTIMISE_OBJECTIVE = "optimise-objective"
+OPTIMISE_LIMIT = "optimise-limit"  # pattern type: one limit box per metric of vm.DESIGN_METRICS
+OPTIMISE_FREE_RATES = "optimise-free-rates"
+OPTIMISE_ITERATIONS = "optimise-iterations"
+OPTIMISE_RUN = "optimise-run-button"
+OPTIMISE_CANCEL = "optimise-cancel-button"
+OPTIMISE_PROGRESS = "optimise-progress"
+OPTIMISE_PROGRESS_TEXT = "optimise-progress-text"
+OPTIMISE_REPORT = "optimise-report"

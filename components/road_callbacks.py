@@ -3,12 +3,13 @@ sweep never slows the Bode plots down)."""
 
 from __future__ import annotations
 
-from dash import Input, Output, State, callback, clientside_callback, no_update
+from dash import Input, Output, State, callback, clientside_callback, html, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
 
 from . import ids, payload
+from .control_comparison import comparison_table, control_comparison
 from .design import RATE_FIELDS
 from .road_view import make_road, road_outputs
 
@@ -65,3 +66,27 @@ def update_road_view(tab, baseline_data, road_class, speed_kmh, coherence, param
     except (TypeError, ValueError) as error:
         return None, no_update, no_update, f"Not applied: {error}"
     return road_outputs(design, baseline, road, parameter)
+
+
+@callback(
+    Output(ids.ROAD_CONTROL_COMPARISON, "children"),
+    Input(ids.TABS, "value"),
+    Input(ids.ROAD_CLASS, "value"),
+    Input(ids.ROAD_SPEED, "value"),
+    Input(ids.ROAD_COHERENCE, "value"),
+    Input(ids.ROAD_DESIGN, "data"),
+    State(ids.DESIGN, "data"),
+)
+def update_control_comparison(tab, road_class, speed_kmh, coherence, _road_design, design_data):
+    """The active / semi-active / passive drives: a callback of its own, so that its second or
+    so of simulation never holds the scorecard and the plots back."""
+    if payload.text("view-tabs", tab) != ROAD_TAB:
+        raise PreventUpdate
+    design = payload.stored_design("design-store", design_data)
+    try:
+        road = road_of_controls(road_class, speed_kmh, coherence)
+        return comparison_table(control_comparison(design, road))
+    except vm.UnstableDesignError as error:
+        return html.P(f"No drive: {error}", className="status warn")
+    except (TypeError, ValueError) as error:
+        return html.P(f"Not applied: {error}", className="status warn")

@@ -19,6 +19,7 @@ from .design import Design
 from .figures import BASELINE_DASH, bottom_legend, legend_key
 from .formatting import format_number
 from .graphs import graph_config
+from .optimise_view import optimise_panel
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 CACHE_SIZE = 32
@@ -372,7 +373,13 @@ def road_tab() -> html.Div:
             html.Div(
                 className="road-grid",
                 children=[
-                    html.Div(id=ids.ROAD_SCORECARD),
+                    html.Div(
+                        [
+                            html.Div(id=ids.ROAD_SCORECARD),
+                            html.H4("Active, semi-active, passive", className="road-subheading"),
+                            dcc.Loading(html.Div(id=ids.ROAD_CONTROL_COMPARISON), delay_show=300),
+                        ]
+                    ),
                     html.Div(
                         [
                             html.Div(
@@ -396,6 +403,7 @@ def road_tab() -> html.Div:
                     ),
                 ],
             ),
+            optimise_panel(),
             dcc.Graph(
                 id=ids.ROAD_SPECTRA,
                 config=graph_config("road-spectra", size=None),

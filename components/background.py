@@ -1,0 +1,31 @@
+"""The page's background-callback manager: long runs (an optimisation, a Pareto front, a
+sweep) go to a process of their own, and their progress and results pass through a cache on
+disk, so that any worker of a server with several (gunicorn -w 4) can answer the page's polls.
+
+The cache directory is `$RIDE_LAB_BACKGROUND_DIR`, or `ride-lab-background` in the system's
+temporary directory; every worker of one server must see the same one. It holds no state that
+outlives a run: a result is deleted when the page has read it, one never read (the page was
+closed) after a day (Dash's `UNCACHED_RESULT_EXPIRE`), and diskcache culls the oldest entries
+past `CACHE_SIZE_BYTES`.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import diskcache
+from dash import DiskcacheManager
+
+CACHE_DIR_ENV = "RIDE_LAB_BACKGROUND_DIR"
+CACHE_SIZE_BYTES = 256 * 2**20
+
+
+def cache_directory() -> Path:
+    """Where the background runs' cache lives (see the module docstring)."""
+    return Path(os.environ.get(CACHE_DIR_ENV) or Path(tempfile.gettempdir()) / "ride-lab-background")
+
+
+MANAGER = DiskcacheManager(diskcache.Cache(str(cache_directory()), size_limit=CACHE_SIZE_BYTES))
+"""The manager every background callback of the page names (`manager=MANAGER`)."""
