@@ -1,0 +1,166 @@
+"""The road tab's exploration in a real headless Chromium: the Optimise panel (a background
+run with progress, cancel, and its optimum loaded with the start pinned), its bad requests, and
+the active / semi-active / passive comparison, each checked against the library run here."""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import pytest
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from test_app_browser import (
+    SEDAN_RATES,
+    assert_no_console_errors,
+    by_id,
+    open_page,
+    rate_value,
+    scorecard_value,
+    wait_until,
+)
+
+import vehicle_model as vm
+from components import ids
+from components.control_comparison import control_comparison
+from components.design import DEFAULT_DESIGN, Design
+from components.formatting import format_number
+from components.optimise_view import DEFAULT_FREE_RATES, DEFAULT_ITERATIONS, DEFAULT_LIMITS, DEFAULT_OBJECTIVE
+
+pytestmark = pytest.mark.browser
+
+ROAD = vm.Road.iso8608("C", speed=90.0 / 3.6)  # the road tab's default road
+RUN_TIMEOUT = 60.0
+
+
+def show_tab(duo, label: str) -> None:
+    duo.driver.find_element(By.XPATH, f"//*[contains(@class, 'tab') and normalize-space()='{label}']").click()
+
+
+def open_road_tab(duo) -> None:
+    open_page(duo)
+    show_tab(duo, "Road & comfort")
+    wait_until(lambda: scorecard_value(duo, "Driver acceleration, W_k weighted (a_w)"), "no scorecard")
+
+
+def retype(box, text: str, confirm: str) -> None:
+    """Replace a box's text, confirmed by Enter or Tab (a chord's modifier holds for the rest of
+    one `send_keys`, so the select-all goes alone)."""
+    box.send_keys(Keys.CONTROL, "a")
+    box.send_keys(text, confirm)
+
+
+def text_of(duo, component_id) -> str:
+    return by_id(duo, component_id).text
+
+
+def run_and_watch(duo, until_done, timeout: float = RUN_TIMEOUT) -> list[str]:
+    """Click Run and collect every progress text shown until `until_done()` holds."""
+    by_id(duo, ids.OPTIMISE_RUN).click()
+    seen, end = [], time.monotonic() + timeout
+    while time.monotonic() < end:
+        shown = text_of(duo, ids.OPTIMISE_PROGRESS_TEXT)
+        if shown and (not seen or seen[-1] != shown):
+            seen.append(shown)
+        if until_done():
+            return seen
+        time.sleep(0.03)
+    raise AssertionError(f"the run did not finish in {timeout} s; progress shown: {seen}")
+
+
+def test_an_optimisation_shows_progress_and_loads_its_optimum_with_the_start_as_baseline(dash_duo):
+    open_road_tab(dash_duo)
+    expected = vm.optimize(
+        DEFAULT_DESIGN.vehicle, DEFAULT_DESIGN.rates, DEFAULT_FREE_RATES, ROAD, DEFAULT_OBJECTIVE, DEFAULT_LIMITS,
+        max_iterations=DEFAULT_ITERATIONS,
+    )  # fmt: skip
+    seen = run_and_watch(dash_duo, lambda: "Loaded as the current design" in text_of(dash_duo, ids.OPTIMISE_REPORT))
+    assert any("iteration" in s for s in seen), f"no progress shown: {seen}"
+    report = text_of(dash_duo, ids.OPTIMISE_REPORT)
+    objective = expected.optimum_metrics[DEFAULT_OBJECTIVE]
+    assert f"→ {format_number(objective, 4)} m/s^2" in report
+    for name in expected.active_constraints:
+        assert vm.DESIGN_METRICS[name].describe(expected.constraints[name]) in report
+    # The scorecard shows the optimum beside the start, pinned as the baseline.
+    label = "Driver acceleration, W_k weighted (a_w)"
+    optimum_aw = format_number(
+        vm.ride_metrics(DEFAULT_DESIGN.vehicle, expected.optimum.to_suspension(), ROAD).weighted_accel_rms
+    )
+    start_aw = format_number(
+        vm.ride_metrics(DEFAULT_DESIGN.vehicle, DEFAULT_DESIGN.suspension, ROAD).weighted_accel_rms
+    )
+    wait_until(lambda: scorecard_value(dash_duo, label) == optimum_aw, "the scorecard does not show the optimum")
+    baseline = dash_duo.driver.execute_script(
+        "for (const row of document.querySelectorAll('#road-scorecard tr')) {"
+        "  const c = row.querySelectorAll('td');"
+        "  if (c.length > 2 && c[0].textContent === arguments[0]) return c[2].textContent; }",
+        label,
+    )
+    assert baseline == start_aw
+    # The comparison follows the loaded design (and its drives are done before the test ends).
+    semi = control_comparison(Design(DEFAULT_DESIGN.vehicle, expected.optimum), ROAD).semi_active
+    wait_until(
+        lambda: (
+            format_number(semi.weighted_accel_rms, 3, resolution=1e-4) in text_of(dash_duo, ids.ROAD_CONTROL_COMPARISON)
+        ),
+        "the comparison does not show the optimum's drives",
+        timeout=30,
+    )
+    # The optimum is in the rate sliders, the rates not free as they were.
+    show_tab(dash_duo, "Full car")  # the rate sliders are on the full-car tab
+    for name, value in dataclasses.asdict(expected.optimum).items():
+        assert rate_value(dash_duo, name) == pytest.approx(value, rel=1e-6, abs=1e-6), name
+        if name not in DEFAULT_FREE_RATES:
+            assert value == getattr(DEFAULT_DESIGN.rates, name)
+    assert_no_console_errors(dash_duo)
+
+
+def test_a_cancelled_run_changes_nothing_and_the_panel_can_run_again(dash_duo):
+    open_road_tab(dash_duo)
+    every_rate = by_id(dash_duo, ids.OPTIMISE_FREE_RATES).find_elements(By.CSS_SELECTOR, "input:not(:checked)")
+    for box in every_rate:
+        box.click()  # all 15 rates free: a long run
+    iterations = by_id(dash_duo, ids.OPTIMISE_ITERATIONS)
+    retype(iterations, str(vm.MAX_ITERATIONS), Keys.TAB)
+    by_id(dash_duo, ids.OPTIMISE_RUN).click()
+    wait_until(lambda: "iteration" in text_of(dash_duo, ids.OPTIMISE_PROGRESS_TEXT), "no progress", timeout=30)
+    assert by_id(dash_duo, ids.OPTIMISE_RUN).get_attribute("disabled")
+    by_id(dash_duo, ids.OPTIMISE_CANCEL).click()
+    wait_until(lambda: not by_id(dash_duo, ids.OPTIMISE_RUN).get_attribute("disabled"), "Run not enabled again")
+    time.sleep(1.0)  # a run not cancelled would have loaded a design by now or soon
+    assert text_of(dash_duo, ids.OPTIMISE_REPORT) == ""
+    show_tab(dash_duo, "Full car")
+    assert rate_value(dash_duo, "heave_stiffness") == SEDAN_RATES["heave_stiffness"]
+    assert_no_console_errors(dash_duo)
+
+
+def test_bad_requests_are_named_in_the_page(dash_duo):
+    open_road_tab(dash_duo)
+    limit = by_id(dash_duo, ids.control(ids.OPTIMISE_LIMIT, "worst_dynamic_load_coefficient"))
+    retype(limit, "lots", Keys.ENTER)
+    seen = run_and_watch(dash_duo, lambda: "Not run" in text_of(dash_duo, ids.OPTIMISE_REPORT))
+    assert "worst_dynamic_load_coefficient" in text_of(dash_duo, ids.OPTIMISE_REPORT)
+    assert "must be a number" in text_of(dash_duo, ids.OPTIMISE_REPORT), seen
+    retype(limit, "-1", Keys.TAB)
+    run_and_watch(dash_duo, lambda: "allowed" in text_of(dash_duo, ids.OPTIMISE_REPORT))
+    report = text_of(dash_duo, ids.OPTIMISE_REPORT)
+    assert "limit on worst_dynamic_load_coefficient" in report and "-1" in report
+    show_tab(dash_duo, "Full car")
+    assert rate_value(dash_duo, "heave_damping") == SEDAN_RATES["heave_damping"]  # nothing loaded
+    assert_no_console_errors(dash_duo)
+
+
+def test_the_semi_active_column_shows_the_library_drives(dash_duo):
+    open_road_tab(dash_duo)
+    comparison = control_comparison(DEFAULT_DESIGN, ROAD)
+    wait_until(lambda: "semi-active" in text_of(dash_duo, ids.ROAD_CONTROL_COMPARISON), "no comparison", timeout=30)
+    cells = dash_duo.driver.execute_script(
+        "return [...document.querySelectorAll('#road-control-comparison tr')].map("
+        "  r => [...r.querySelectorAll('td,th')].map(c => c.textContent));"
+    )
+    assert cells[0][1:4] == ["active", "semi-active", "passive"]
+    row = next(r for r in cells if r[0] == "W_k weighted driver acceleration a_w")
+    drives = (comparison.active, comparison.semi_active, comparison.passive)
+    assert row[1:4] == [format_number(m.weighted_accel_rms, 3, resolution=1e-4) for m in drives]
+    assert "clipped skyhook" in text_of(dash_duo, ids.ROAD_CONTROL_COMPARISON)
+    assert_no_console_errors(dash_duo)
