@@ -13,6 +13,7 @@ import dash
 
 from components import (  # noqa: F401  (register the callbacks)
     design_loading,
+    explore_callbacks,
     exports,
     full_car_view,
     link_callbacks,

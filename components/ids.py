@@ -139,3 +139,14 @@ OPTIMISE_CANCEL = "optimise-cancel-button"
 OPTIMISE_PROGRESS = "optimise-progress"
 OPTIMISE_PROGRESS_TEXT = "optimise-progress-text"
 OPTIMISE_REPORT = "optimise-report"
+
+# Pareto panel of the road tab (components/pareto_view.py, explore_callbacks.py)
+PARETO_X = "pareto-x-metric"
+PARETO_Y = "pareto-y-metric"
+PARETO_POINTS = "pareto-points"
+PARETO_RUN = "pareto-run-button"
+PARETO_CANCEL = "pareto-cancel-button"
+PARETO_PROGRESS = "pareto-progress-text"
+PARETO_REPORT = "pareto-report"
+PARETO_STORE = "pareto-store"  # the last front computed (pareto_view.front_to_store)
+PARETO_FIGURE = "pareto-figure"

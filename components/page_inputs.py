@@ -75,7 +75,7 @@ def design_in_store(data, name: str = "design-store") -> Design:
     return payload.stored_design(name, data)
 
 
-PENDING_SOURCES = ("preset", "reset", "upload", "link", "conventional", "optimum")
+PENDING_SOURCES = ("preset", "reset", "upload", "link", "conventional", "optimum", "explore")
 """Who may write the pending-design store (`ids.PENDING_DESIGN`)."""
 
 

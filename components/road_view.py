@@ -19,7 +19,9 @@ from .design import Design
 from .figures import BASELINE_DASH, bottom_legend, legend_key
 from .formatting import format_number
 from .graphs import graph_config
+from .lqr_reference import LQR_NOTE, focus_ranges, lqr_frontiers, lqr_traces
 from .optimise_view import optimise_panel
+from .pareto_view import pareto_panel
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 CACHE_SIZE = 32
@@ -266,14 +268,22 @@ TRADEOFF_NOTES = (
 )
 
 
-def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> go.Figure:
+def tradeoff_figure(
+    sweep: vm.TradeoffSweep,
+    current: vm.RideMetrics,
+    baseline: vm.RideMetrics | None,
+    frontiers: tuple[vm.LQRFrontier, ...] = (),
+) -> go.Figure:
     """Weighted comfort r.m.s. against the worst tire's dynamic load coefficient, as the
-    swept rate runs across its range; the current design and the baseline marked, and the
-    swept designs a tire of which would leave the road (`CONTACT_LOSS_LIMIT`) drawn open."""
+    swept rate runs across its range; the current design and the baseline marked, the
+    swept designs a tire of which would leave the road (`CONTACT_LOSS_LIMIT`) drawn open, and
+    the LQR reference frontier of each axle's quarter car (`frontiers`) for scale."""
     stable = sweep.stable
     worst = sweep.worst_dynamic_load_coefficient[stable]
     unloaded = vm.contact_loss_share(worst) > CONTACT_LOSS_LIMIT
     figure = go.Figure()
+    for trace in lqr_traces(frontiers, "dynamic_load_coefficient"):
+        figure.add_trace(trace)
     figure.add_trace(
         go.Scatter(
             x=worst,
@@ -319,6 +329,15 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
             annotation_position="top left",
             annotation_font={"size": 10, "color": "#7a8190"},
         )
+    designs = [(max(m.dynamic_load_coefficient), m.weighted_accel_rms) for m, *_ in points]
+    x_range, y_range = focus_ranges(
+        np.append(worst, [d[0] for d in designs]),
+        np.append(sweep.weighted_accel_rms[stable], [d[1] for d in designs]),
+        frontiers,
+        "dynamic_load_coefficient",
+    )
+    figure.update_xaxes(range=x_range)
+    figure.update_yaxes(range=y_range)
     figure.update_layout(
         title={"text": f"Comfort vs road holding as {sweep.label.lower()} varies", "x": 0.01},
         # Short axis titles: the y title runs along the plot's height and must not reach the title.
@@ -327,7 +346,7 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
         template=TEMPLATE,
         height=440,
         margin={"l": 64, "r": 16, "t": 64, "b": 8},
-        legend=bottom_legend(TRADEOFF_NOTES),
+        legend=bottom_legend(TRADEOFF_NOTES + ((LQR_NOTE,) if frontiers else ())),
         uirevision=f"tradeoff-{sweep.parameter}",
     )
     return figure
@@ -404,6 +423,7 @@ def road_tab() -> html.Div:
                 ],
             ),
             optimise_panel(),
+            pareto_panel(),
             dcc.Graph(
                 id=ids.ROAD_SPECTRA,
                 config=graph_config("road-spectra", size=None),
@@ -440,4 +460,5 @@ def road_outputs(design: Design, baseline: Design | None, road: vm.Road, paramet
         f"Swept {sweep.label.lower()} over {format_number(sweep.values[0], 4)} to "
         f"{format_number(sweep.values[-1], 4)} {sweep.unit} (current {format_number(current_value, 4)})."
     )
-    return scorecard(current, base), spectra_figure(current, base), tradeoff_figure(sweep, current, base), status
+    tradeoff = tradeoff_figure(sweep, current, base, lqr_frontiers(design.vehicle, road))
+    return scorecard(current, base), spectra_figure(current, base), tradeoff, status

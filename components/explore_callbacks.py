@@ -1,0 +1,157 @@
+"""Callbacks of the road tab's Pareto panel (layout and figure in pareto_view.py): the front
+computed in the background, drawn with the current design and the baseline, and a click on a
+point of it loading that design (pending-design source "explore")."""
+
+from __future__ import annotations
+
+from dash import ALL, Input, Output, State, callback, no_update
+from dash.exceptions import PreventUpdate
+
+import vehicle_model as vm
+
+from . import ids, payload
+from .background import MANAGER
+from .design import RATE_FIELDS, Design
+from .lqr_reference import lqr_frontiers
+from .optimise_callbacks import PROGRESS_INTERVAL_MS
+from .optimise_view import check_iterations, parse_limits
+from .page_inputs import pending_design
+from .pareto_view import PARETO_ITERATIONS, front_to_store, pareto_figure, road_from_store
+from .road_callbacks import ROAD_TAB, road_of_controls
+from .road_view import road_metrics
+from .theme import BASELINE_COLOR, COLORS
+
+
+def check_points(value: object) -> int:
+    """The points box: a whole number in [3, `vm.MAX_PARETO_POINTS`], else `ValueError`."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value):
+        raise ValueError(f"points must be a whole number in [3, {vm.MAX_PARETO_POINTS}], got {value!r}")
+    if not 3 <= int(value) <= vm.MAX_PARETO_POINTS:
+        raise ValueError(f"points = {int(value)}: allowed 3 to {vm.MAX_PARETO_POINTS} per front")
+    return int(value)
+
+
+def design_metrics(design: Design, road: vm.Road) -> dict[str, float]:
+    """Every metric of `vm.DESIGN_METRICS` for one design, from `ride_metrics` and its eigenvalues."""
+    eigenvalues = vm.full_car_system(design.vehicle, design.suspension).eigen()[0]
+    values = vm.metric_values(vm.design_numbers(road_metrics(design, road), eigenvalues))
+    return {name: float(value) for name, value in values.items()}
+
+
+def current_points(design: Design, baseline: Design | None, road: vm.Road):
+    """The markers of the current design and the baseline (a design that is not stable is left out)."""
+    points = []
+    for which, symbol, color in ((design, "star", COLORS[1]), (baseline, "diamond", BASELINE_COLOR)):
+        if which is None:
+            continue
+        try:
+            points.append(
+                ("current design" if which is design else "baseline", design_metrics(which, road), symbol, color)
+            )
+        except vm.UnstableDesignError:
+            continue
+    return points
+
+
+# run_pareto (docs/data-flow.md): a background callback, in a process of its own.
+@callback(
+    Output(ids.PARETO_STORE, "data"),
+    Output(ids.PARETO_REPORT, "children"),
+    Input(ids.PARETO_RUN, "n_clicks"),
+    State(ids.PARETO_X, "value"),
+    State(ids.PARETO_Y, "value"),
+    State(ids.PARETO_POINTS, "value"),
+    State(ids.control(ids.OPTIMISE_LIMIT, ALL), "id"),
+    State(ids.control(ids.OPTIMISE_LIMIT, ALL), "value"),
+    State(ids.OPTIMISE_FREE_RATES, "value"),
+    State(ids.DESIGN, "data"),
+    State(ids.ROAD_CLASS, "value"),
+    State(ids.ROAD_SPEED, "value"),
+    State(ids.ROAD_COHERENCE, "value"),
+    background=True,
+    manager=MANAGER,
+    interval=PROGRESS_INTERVAL_MS,
+    progress=[Output(ids.PARETO_PROGRESS, "children")],
+    progress_default=[""],
+    running=[
+        (Output(ids.PARETO_RUN, "disabled"), True, False),
+        (Output(ids.PARETO_CANCEL, "disabled"), False, True),
+    ],
+    cancel=[Input(ids.PARETO_CANCEL, "n_clicks")],
+    prevent_initial_call=True,
+)
+def run_pareto(
+    set_progress, _clicks, x_metric, y_metric, points, limit_ids, limit_values, free, design_data, road_class, speed,
+    coherence,
+):  # fmt: skip
+    design = payload.stored_design("design-store", design_data)
+    free = payload.choices("optimise-free-rates", free, RATE_FIELDS)
+    x_metric, y_metric = payload.text("pareto-x", x_metric), payload.text("pareto-y", y_metric)
+    try:
+        limits = parse_limits(limit_ids, limit_values)
+        n_points = check_points(points)
+        check_iterations(PARETO_ITERATIONS)
+        road = road_of_controls(road_class, speed, coherence)
+        left_out = [name for name in (x_metric, y_metric) if name in limits]
+        limits = {name: value for name, value in limits.items() if name not in left_out}
+        set_progress((f"optimisation 0 of about {n_points}",))
+
+        def progress(done: int, total: int) -> None:
+            set_progress((f"optimisation {done} of about {total}",))
+
+        front = vm.pareto_front(
+            design.vehicle, design.rates, free, road, (x_metric, y_metric), limits, n_points=n_points,
+            max_iterations=PARETO_ITERATIONS, progress=progress,
+        )  # fmt: skip
+    except vm.InfeasibleRequestError as error:
+        return no_update, f"Infeasible: {error}"
+    except (TypeError, ValueError) as error:
+        return no_update, f"Not run: {error}"
+    set_progress(("",))
+    note = f" The limit on {', '.join(left_out)} is left out: it is an axis." if left_out else ""
+    return front_to_store(front, design, road, free), f"{len(front.x)} non-dominated designs found.{note}"
+
+
+@callback(
+    Output(ids.PARETO_FIGURE, "figure"),
+    Input(ids.PARETO_STORE, "data"),
+    Input(ids.ROAD_DESIGN, "data"),
+    Input(ids.BASELINE, "data"),
+    State(ids.TABS, "value"),
+    State(ids.DESIGN, "data"),
+    prevent_initial_call=True,
+)
+def draw_pareto(stored, _road_design, baseline_data, tab, design_data):
+    """The front with the current design and the baseline as they are now, on the front's road."""
+    if not stored or payload.text("view-tabs", tab) != ROAD_TAB:
+        raise PreventUpdate
+    if not isinstance(stored, dict) or not {"x_metric", "y_metric", "x", "y", "road"} <= stored.keys():
+        raise payload.BadRequestPayload("pareto-store does not hold a front")
+    road = road_from_store(stored["road"])
+    design = payload.stored_design("design-store", design_data)
+    baseline = payload.stored_design("baseline-store", baseline_data, required=False)
+    for name in (stored["x_metric"], stored["y_metric"]):
+        payload.choice("pareto metric", name, vm.DESIGN_METRICS)
+    return pareto_figure(stored, current_points(design, baseline, road), lqr_frontiers(design.vehicle, road))
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Input(ids.PARETO_FIGURE, "clickData"),
+    State(ids.PARETO_STORE, "data"),
+    prevent_initial_call=True,
+)
+def load_pareto_point(click, stored):
+    """A click on a point of the front loads its design (a click elsewhere does nothing)."""
+    if not isinstance(click, dict) or not isinstance(stored, dict):
+        raise PreventUpdate
+    clicked = click.get("points")
+    index = (
+        clicked[0].get("customdata") if isinstance(clicked, list) and clicked and isinstance(clicked[0], dict) else None
+    )
+    designs = stored.get("designs")
+    if isinstance(index, bool) or not isinstance(index, int) or not isinstance(designs, list):
+        raise PreventUpdate  # a marker of the current design or the baseline, or a frontier
+    if not 0 <= index < len(designs):
+        raise payload.BadRequestPayload(f"no design {index} on the front")
+    return pending_design(payload.stored_design("pareto-store", designs[index]), "explore")
