@@ -1,6 +1,6 @@
-"""Callbacks of the road tab's Pareto panel (layout and figure in pareto_view.py): the front
-computed in the background, drawn with the current design and the baseline, and a click on a
-point of it loading that design (pending-design source "explore")."""
+"""Callbacks of the road tab's Pareto panel and sweep view (layouts and figures in
+pareto_view.py, sweep_view.py): each computed in the background, drawn with the current design
+and the baseline, and a click on a design loading it (pending-design source "explore")."""
 
 from __future__ import annotations
 
@@ -16,9 +16,18 @@ from .lqr_reference import lqr_frontiers
 from .optimise_callbacks import PROGRESS_INTERVAL_MS
 from .optimise_view import check_iterations, parse_limits
 from .page_inputs import pending_design
-from .pareto_view import PARETO_ITERATIONS, front_to_store, pareto_figure, road_from_store
+from .pareto_view import PARETO_ITERATIONS, front_to_store, pareto_figure, road_from_store, road_to_store
 from .road_callbacks import ROAD_TAB, road_of_controls
 from .road_view import road_metrics
+from .sweep_view import (
+    check_designs,
+    selection_summary,
+    stored_design,
+    sweep_box,
+    sweep_figure,
+    sweep_to_store,
+    valid_designs,
+)
 from .theme import BASELINE_COLOR, COLORS
 
 
@@ -143,15 +152,124 @@ def draw_pareto(stored, _road_design, baseline_data, tab, design_data):
 )
 def load_pareto_point(click, stored):
     """A click on a point of the front loads its design (a click elsewhere does nothing)."""
-    if not isinstance(click, dict) or not isinstance(stored, dict):
-        raise PreventUpdate
-    clicked = click.get("points")
-    index = (
-        clicked[0].get("customdata") if isinstance(clicked, list) and clicked and isinstance(clicked[0], dict) else None
-    )
-    designs = stored.get("designs")
-    if isinstance(index, bool) or not isinstance(index, int) or not isinstance(designs, list):
+    index = _clicked_index(click)
+    designs = stored.get("designs") if isinstance(stored, dict) else None
+    if index is None or not isinstance(designs, list):
         raise PreventUpdate  # a marker of the current design or the baseline, or a frontier
     if not 0 <= index < len(designs):
         raise payload.BadRequestPayload(f"no design {index} on the front")
     return pending_design(payload.stored_design("pareto-store", designs[index]), "explore")
+
+
+def _clicked_index(click: object) -> int | None:
+    """The customdata (a design's index) of a clicked point, or None for a point without one."""
+    if not isinstance(click, dict) or not isinstance(click.get("points"), list) or not click["points"]:
+        return None
+    point = click["points"][0]
+    index = point.get("customdata") if isinstance(point, dict) else None
+    return None if isinstance(index, bool) or not isinstance(index, int) else index
+
+
+# run_sweep (docs/data-flow.md): a background callback, in a process of its own.
+@callback(
+    Output(ids.SWEEP_STORE, "data"),
+    Output(ids.SWEEP_REPORT, "children"),
+    Input(ids.SWEEP_RUN, "n_clicks"),
+    State(ids.SWEEP_DESIGNS, "value"),
+    State(ids.OPTIMISE_FREE_RATES, "value"),
+    State(ids.DESIGN, "data"),
+    State(ids.ROAD_CLASS, "value"),
+    State(ids.ROAD_SPEED, "value"),
+    State(ids.ROAD_COHERENCE, "value"),
+    background=True,
+    manager=MANAGER,
+    interval=PROGRESS_INTERVAL_MS,
+    progress=[Output(ids.SWEEP_PROGRESS, "children")],
+    progress_default=[""],
+    running=[
+        (Output(ids.SWEEP_RUN, "disabled"), True, False),
+        (Output(ids.SWEEP_CANCEL, "disabled"), False, True),
+    ],
+    cancel=[Input(ids.SWEEP_CANCEL, "n_clicks")],
+    prevent_initial_call=True,
+)
+def run_sweep(set_progress, _clicks, count, free, design_data, road_class, speed, coherence):
+    design = payload.stored_design("design-store", design_data)
+    free = payload.choices("optimise-free-rates", free, RATE_FIELDS)
+    try:
+        asked = check_designs(count)
+        if not free:
+            raise ValueError("no free rates: tick at least one in the Optimise panel to sweep it")
+        road = road_of_controls(road_class, speed, coherence)
+        set_progress((f"computing {asked} designs",))
+        designs = valid_designs(vm.latin_hypercube_designs(sweep_box(design.rates, free), asked), design.rates)
+        if designs.empty:
+            raise ValueError("no design of the hypercube is valid (every one breaks a coupling limit)")
+        sweep = vm.design_sweep(design.vehicle, designs, road, base=design.rates, max_designs=asked)
+    except (TypeError, ValueError) as error:
+        return no_update, f"Not run: {error}"
+    set_progress(("",))
+    left_out = asked - len(designs)
+    note = f", {left_out} left out (not valid designs)" if left_out else ""
+    stable = int(sweep.frame["stable"].sum())
+    return sweep_to_store(
+        sweep, design, road_to_store(road), asked
+    ), f"{len(designs)} designs swept{note}, {stable} stable."
+
+
+@callback(
+    Output(ids.SWEEP_FIGURE, "figure"),
+    Input(ids.SWEEP_STORE, "data"),
+    Input(ids.SWEEP_X, "value"),
+    Input(ids.SWEEP_Y, "value"),
+    Input(ids.SWEEP_COLOR, "value"),
+    Input(ids.ROAD_DESIGN, "data"),
+    Input(ids.BASELINE, "data"),
+    State(ids.TABS, "value"),
+    State(ids.DESIGN, "data"),
+    prevent_initial_call=True,
+)
+def draw_sweep(stored, x_name, y_name, color_name, _road_design, baseline_data, tab, design_data):
+    if not stored or payload.text("view-tabs", tab) != ROAD_TAB:
+        raise PreventUpdate
+    names = [payload.choice("sweep metric", n, vm.DESIGN_METRICS) for n in (x_name, y_name, color_name)]
+    if not isinstance(stored, dict) or not {"road", "stable", "metrics"} <= stored.keys():
+        raise payload.BadRequestPayload("sweep-store does not hold a sweep")
+    road = road_from_store(stored["road"])
+    design = payload.stored_design("design-store", design_data)
+    baseline = payload.stored_design("baseline-store", baseline_data, required=False)
+    return sweep_figure(stored, *names, current_points(design, baseline, road))
+
+
+@callback(
+    Output(ids.SWEEP_SELECTION, "children"),
+    Input(ids.SWEEP_FIGURE, "selectedData"),
+    State(ids.SWEEP_STORE, "data"),
+    prevent_initial_call=True,
+)
+def summarise_selection(selected, stored):
+    """The brushed designs: how many, and the range of each swept rate over them."""
+    if not isinstance(stored, dict) or not isinstance(stored.get("values"), list):
+        raise PreventUpdate
+    points = selected.get("points") if isinstance(selected, dict) else None
+    picked = {p.get("customdata") for p in points or [] if isinstance(p, dict)}
+    count = len(stored["values"])
+    return selection_summary(stored, sorted(i for i in picked if isinstance(i, int) and 0 <= i < count))
+
+
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    Input(ids.SWEEP_FIGURE, "clickData"),
+    State(ids.SWEEP_STORE, "data"),
+    prevent_initial_call=True,
+)
+def load_sweep_point(click, stored):
+    """A click on a swept design loads it (a click on the current design or baseline does nothing)."""
+    index = _clicked_index(click)
+    if index is None or not isinstance(stored, dict):
+        raise PreventUpdate
+    try:
+        design = stored_design(stored, index)
+    except (KeyError, IndexError, TypeError, ValueError) as error:
+        raise payload.BadRequestPayload(f"sweep-store holds no design {index}: {error}") from None
+    return pending_design(design, "explore")

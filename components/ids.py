@@ -150,3 +150,16 @@ PARETO_PROGRESS = "pareto-progress-text"
 PARETO_REPORT = "pareto-report"
 PARETO_STORE = "pareto-store"  # the last front computed (pareto_view.front_to_store)
 PARETO_FIGURE = "pareto-figure"
+
+# Sweep view of the road tab (components/sweep_view.py, explore_callbacks.py)
+SWEEP_X = "sweep-x-metric"
+SWEEP_Y = "sweep-y-metric"
+SWEEP_COLOR = "sweep-color-metric"
+SWEEP_DESIGNS = "sweep-designs"
+SWEEP_RUN = "sweep-run-button"
+SWEEP_CANCEL = "sweep-cancel-button"
+SWEEP_PROGRESS = "sweep-progress-text"
+SWEEP_REPORT = "sweep-report"
+SWEEP_STORE = "sweep-store"  # the last sweep computed (sweep_view.sweep_to_store)
+SWEEP_FIGURE = "sweep-figure"
+SWEEP_SELECTION = "sweep-selection"

@@ -22,6 +22,7 @@ from .graphs import graph_config
 from .lqr_reference import LQR_NOTE, focus_ranges, lqr_frontiers, lqr_traces
 from .optimise_view import optimise_panel
 from .pareto_view import pareto_panel
+from .sweep_view import sweep_panel
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 CACHE_SIZE = 32
@@ -424,6 +425,7 @@ def road_tab() -> html.Div:
             ),
             optimise_panel(),
             pareto_panel(),
+            sweep_panel(),
             dcc.Graph(
                 id=ids.ROAD_SPECTRA,
                 config=graph_config("road-spectra", size=None),
