@@ -8,6 +8,7 @@ import dataclasses
 import time
 
 import pytest
+from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from test_app_browser import (
@@ -26,6 +27,8 @@ from components.control_comparison import control_comparison
 from components.design import DEFAULT_DESIGN, Design
 from components.formatting import format_number
 from components.optimise_view import DEFAULT_FREE_RATES, DEFAULT_ITERATIONS, DEFAULT_LIMITS, DEFAULT_OBJECTIVE
+from components.pareto_view import DEFAULT_AXES as PARETO_AXES
+from components.pareto_view import PARETO_ITERATIONS
 
 pytestmark = pytest.mark.browser
 
@@ -68,6 +71,16 @@ def run_and_watch(duo, until_done, timeout: float = RUN_TIMEOUT) -> list[str]:
     raise AssertionError(f"the run did not finish in {timeout} s; progress shown: {seen}")
 
 
+def wait_for_comparison(duo, rates: vm.ModalRates) -> None:
+    """Wait until the active / semi-active / passive table shows the drives of `rates` (so that
+    its second or so of simulation is not cut short when the test's server stops)."""
+    semi = control_comparison(Design(DEFAULT_DESIGN.vehicle, rates), ROAD).semi_active
+    shown = format_number(semi.weighted_accel_rms, 3, resolution=1e-4)
+    wait_until(
+        lambda: shown in text_of(duo, ids.ROAD_CONTROL_COMPARISON), "the comparison is not the design's", timeout=30
+    )
+
+
 def test_an_optimisation_shows_progress_and_loads_its_optimum_with_the_start_as_baseline(dash_duo):
     open_road_tab(dash_duo)
     expected = vm.optimize(
@@ -97,15 +110,7 @@ def test_an_optimisation_shows_progress_and_loads_its_optimum_with_the_start_as_
         label,
     )
     assert baseline == start_aw
-    # The comparison follows the loaded design (and its drives are done before the test ends).
-    semi = control_comparison(Design(DEFAULT_DESIGN.vehicle, expected.optimum), ROAD).semi_active
-    wait_until(
-        lambda: (
-            format_number(semi.weighted_accel_rms, 3, resolution=1e-4) in text_of(dash_duo, ids.ROAD_CONTROL_COMPARISON)
-        ),
-        "the comparison does not show the optimum's drives",
-        timeout=30,
-    )
+    wait_for_comparison(dash_duo, expected.optimum)
     # The optimum is in the rate sliders, the rates not free as they were.
     show_tab(dash_duo, "Full car")  # the rate sliders are on the full-car tab
     for name, value in dataclasses.asdict(expected.optimum).items():
@@ -163,4 +168,42 @@ def test_the_semi_active_column_shows_the_library_drives(dash_duo):
     drives = (comparison.active, comparison.semi_active, comparison.passive)
     assert row[1:4] == [format_number(m.weighted_accel_rms, 3, resolution=1e-4) for m in drives]
     assert "clipped skyhook" in text_of(dash_duo, ids.ROAD_CONTROL_COMPARISON)
+    assert_no_console_errors(dash_duo)
+
+
+def test_a_clicked_pareto_point_loads_its_design(dash_duo):
+    open_road_tab(dash_duo)
+    points = by_id(dash_duo, ids.PARETO_POINTS)
+    retype(points, "3", Keys.TAB)
+    limits = {k: v for k, v in DEFAULT_LIMITS.items() if k not in PARETO_AXES}
+    expected = vm.pareto_front(
+        DEFAULT_DESIGN.vehicle, DEFAULT_DESIGN.rates, DEFAULT_FREE_RATES, ROAD, PARETO_AXES, limits, n_points=3,
+        max_iterations=PARETO_ITERATIONS,
+    )  # fmt: skip
+    by_id(dash_duo, ids.PARETO_RUN).click()
+    wait_until(lambda: "non-dominated" in text_of(dash_duo, ids.PARETO_REPORT), "no front", timeout=RUN_TIMEOUT)
+    assert f"{len(expected.x)} non-dominated designs" in text_of(dash_duo, ids.PARETO_REPORT)
+    front = "#pareto-figure .scatterlayer .trace:nth-of-type(3) .point"  # after the two LQR lines
+    wait_until(lambda: len(dash_duo.driver.find_elements(By.CSS_SELECTOR, front)) == len(expected.x), "front not drawn")
+    drawn = dash_duo.driver.execute_script(
+        "const gd = document.querySelector('#pareto-figure .js-plotly-plot');"
+        "return gd._fullData.map(t => [t.name, Array.from(t.x || [])]);"
+    )
+    assert [name for name, _ in drawn][:2] == [
+        f"LQR optimum, {a} quarter car (best linear active)" for a in ("front", "rear")
+    ]
+    assert drawn[2][1] == pytest.approx(expected.x.tolist())
+    ActionChains(dash_duo.driver).move_to_element(
+        dash_duo.driver.find_elements(By.CSS_SELECTOR, front)[0]
+    ).click().perform()
+    chosen = dataclasses.asdict(expected.designs[0])
+    label = "Driver acceleration, W_k weighted (a_w)"
+    shown = format_number(
+        vm.ride_metrics(DEFAULT_DESIGN.vehicle, expected.designs[0].to_suspension(), ROAD).weighted_accel_rms
+    )
+    wait_until(lambda: scorecard_value(dash_duo, label) == shown, "the clicked design is not the current one")
+    wait_for_comparison(dash_duo, expected.designs[0])
+    show_tab(dash_duo, "Full car")
+    for name, value in chosen.items():
+        assert rate_value(dash_duo, name) == pytest.approx(value, rel=1e-6, abs=1e-6), name
     assert_no_console_errors(dash_duo)
