@@ -16,7 +16,7 @@ from .lqr_reference import lqr_frontiers
 from .optimise_callbacks import PROGRESS_INTERVAL_MS
 from .optimise_view import check_iterations, parse_limits
 from .page_inputs import pending_design
-from .pareto_view import PARETO_ITERATIONS, front_to_store, pareto_figure, road_from_store, road_to_store
+from .pareto_view import PARETO_ITERATIONS, SHOWN, front_to_store, pareto_figure, road_from_store, road_to_store
 from .road_callbacks import ROAD_TAB, road_of_controls
 from .road_view import road_metrics
 from .sweep_view import (
@@ -123,6 +123,7 @@ def run_pareto(
 
 @callback(
     Output(ids.PARETO_FIGURE, "figure"),
+    Output(ids.PARETO_FIGURE, "style"),
     Input(ids.PARETO_STORE, "data"),
     Input(ids.ROAD_DESIGN, "data"),
     Input(ids.BASELINE, "data"),
@@ -141,7 +142,7 @@ def draw_pareto(stored, _road_design, baseline_data, tab, design_data):
     baseline = payload.stored_design("baseline-store", baseline_data, required=False)
     for name in (stored["x_metric"], stored["y_metric"]):
         payload.choice("pareto metric", name, vm.DESIGN_METRICS)
-    return pareto_figure(stored, current_points(design, baseline, road), lqr_frontiers(design.vehicle, road))
+    return pareto_figure(stored, current_points(design, baseline, road), lqr_frontiers(design.vehicle, road)), SHOWN
 
 
 @callback(
@@ -219,6 +220,7 @@ def run_sweep(set_progress, _clicks, count, free, design_data, road_class, speed
 
 @callback(
     Output(ids.SWEEP_FIGURE, "figure"),
+    Output(ids.SWEEP_FIGURE, "style"),
     Input(ids.SWEEP_STORE, "data"),
     Input(ids.SWEEP_X, "value"),
     Input(ids.SWEEP_Y, "value"),
@@ -238,7 +240,7 @@ def draw_sweep(stored, x_name, y_name, color_name, _road_design, baseline_data, 
     road = road_from_store(stored["road"])
     design = payload.stored_design("design-store", design_data)
     baseline = payload.stored_design("baseline-store", baseline_data, required=False)
-    return sweep_figure(stored, *names, current_points(design, baseline, road))
+    return sweep_figure(stored, *names, current_points(design, baseline, road)), SHOWN
 
 
 @callback(

@@ -22,6 +22,9 @@ from .graphs import graph_config
 from .lqr_reference import LQR_NOTE, focus_ranges, lqr_traces
 from .theme import COLORS, TEMPLATE
 
+HIDDEN = {"display": "none"}
+"""An empty plot's style: it is shown with its first figure (`explore_callbacks`)."""
+SHOWN: dict = {}
 DEFAULT_AXES = ("worst_dynamic_load_coefficient", "weighted_accel_rms")
 DEFAULT_POINTS = 5
 PARETO_ITERATIONS = 30
@@ -83,7 +86,7 @@ def pareto_panel() -> html.Details:
             ),
             html.Div(id=ids.PARETO_REPORT, className="optimise-report"),
             dcc.Store(id=ids.PARETO_STORE),
-            dcc.Graph(id=ids.PARETO_FIGURE, config=graph_config("pareto", size=None), figure=go.Figure()),
+            dcc.Graph(id=ids.PARETO_FIGURE, style=HIDDEN, config=graph_config("pareto", size=None), figure=go.Figure()),
         ],
     )
 

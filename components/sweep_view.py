@@ -27,6 +27,7 @@ from .design import Design
 from .figures import bottom_legend
 from .formatting import format_number
 from .graphs import graph_config
+from .pareto_view import HIDDEN
 from .theme import TEMPLATE
 
 DEFAULT_DESIGNS = 2000
@@ -88,7 +89,7 @@ def sweep_panel() -> html.Details:
             ),
             html.Div(id=ids.SWEEP_REPORT, className="optimise-report"),
             dcc.Store(id=ids.SWEEP_STORE),
-            dcc.Graph(id=ids.SWEEP_FIGURE, config=graph_config("sweep", size=None), figure=go.Figure()),
+            dcc.Graph(id=ids.SWEEP_FIGURE, style=HIDDEN, config=graph_config("sweep", size=None), figure=go.Figure()),
             html.Div(id=ids.SWEEP_SELECTION, className="optimise-report"),
         ],
     )
