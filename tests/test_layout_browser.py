@@ -199,7 +199,7 @@ def test_legends_never_cover_an_axis_title(window):
     until(lambda: len(shown_figures(duo)) == 2, TIMEOUT, msg="the road figures were not drawn")
     until(
         lambda: duo.driver.execute_script(
-            "return [...document.querySelectorAll('.road-view .js-plotly-plot')]"
+            "return [...document.querySelectorAll('.road-view .js-plotly-plot')].filter(gd => gd.offsetParent)"
             ".every(gd => gd.data && gd.data.some(t => (t.name || '').includes('baseline')));"
         ),
         TIMEOUT,
