@@ -4,9 +4,9 @@ disk, so that any worker of a server with several (gunicorn -w 4) can answer the
 
 The cache directory is `$RIDE_LAB_BACKGROUND_DIR`, or `ride-lab-background` in the system's
 temporary directory; every worker of one server must see the same one. It holds no state that
-outlives a run: a result is deleted when the page has read it, one never read (the page was
-closed) after a day (Dash's `UNCACHED_RESULT_EXPIRE`), and diskcache culls the oldest entries
-past `CACHE_SIZE_BYTES`.
+outlives a run: a run's result is deleted when the page has read it, one never read (the page
+was closed) after a day (Dash's `UNCACHED_RESULT_EXPIRE`), a memoised result (`MEMO_MANAGER`)
+an hour after it was last read, and diskcache culls the oldest entries past `CACHE_SIZE_BYTES`.
 """
 
 from __future__ import annotations
@@ -27,5 +27,11 @@ def cache_directory() -> Path:
     return Path(os.environ.get(CACHE_DIR_ENV) or Path(tempfile.gettempdir()) / "ride-lab-background")
 
 
-MANAGER = DiskcacheManager(diskcache.Cache(str(cache_directory()), size_limit=CACHE_SIZE_BYTES))
-"""The manager every background callback of the page names (`manager=MANAGER`)."""
+CACHE = diskcache.Cache(str(cache_directory()), size_limit=CACHE_SIZE_BYTES)
+MANAGER = DiskcacheManager(CACHE)
+"""The manager of the page's runs (`manager=MANAGER`): each run's result is read once."""
+MEMO_EXPIRE_S = 3600
+MEMO_MANAGER = DiskcacheManager(CACHE, cache_by=[lambda: "memo-1"], expire=MEMO_EXPIRE_S)
+"""The manager of a background callback whose result depends on its inputs alone (the road
+tab's simulated drives): a result is kept for `MEMO_EXPIRE_S` after it was last read, for
+every worker, so that a design seen again is not simulated again."""

@@ -9,9 +9,10 @@ All three columns come from one simulated drive each over the same realization o
 - passive: the same design with its absolute damping removed (springs and relative dampers
   only).
 
-The semi-active damper is nonlinear, so the frequency domain cannot give it; the drive takes
-about a second and a half (`DRIVE_RECORD_S`), which is why the comparison has a callback of its
-own and is cached per design and road.
+The semi-active damper is nonlinear, so the frequency domain cannot give it; the three drives
+take about a second and a half (`DRIVE_RECORD_S`), which is why the page runs the comparison as
+a background callback whose results are kept on disk per design and road
+(`road_callbacks.update_control_comparison`, `background.MEMO_MANAGER`).
 """
 
 from __future__ import annotations

@@ -128,6 +128,7 @@ ROAD_DESIGN = "road-design-store"  # the design, passed on only while the road t
 TRADEOFF_PARAMETER = "tradeoff-parameter"
 TRADEOFF_FIGURE = "tradeoff-figure"
 ROAD_CONTROL_COMPARISON = "road-control-comparison"  # active / semi-active / passive drives (control_comparison.py)
+ROAD_CONTROL_COMPARISON_STATUS = "road-control-comparison-status"
 
 # Optimise panel of the road tab (components/optimise_view.py, optimise_callbacks.py)
 OPTIMISE_OBJECTIVE = "optimise-objective"

@@ -9,11 +9,13 @@ from dash.exceptions import PreventUpdate
 import vehicle_model as vm
 
 from . import ids, payload
+from .background import MEMO_MANAGER
 from .control_comparison import comparison_table, control_comparison
 from .design import RATE_FIELDS
 from .road_view import make_road, road_outputs
 
 ROAD_TAB = "road"
+COMPARISON_POLL_MS = 300
 
 
 def road_of_controls(road_class, speed_kmh, coherence) -> vm.Road:
@@ -76,10 +78,15 @@ def update_road_view(tab, baseline_data, road_class, speed_kmh, coherence, param
     Input(ids.ROAD_COHERENCE, "value"),
     Input(ids.ROAD_DESIGN, "data"),
     State(ids.DESIGN, "data"),
+    background=True,
+    manager=MEMO_MANAGER,
+    interval=COMPARISON_POLL_MS,
+    running=[(Output(ids.ROAD_CONTROL_COMPARISON_STATUS, "children"), "Simulating the three drives…", "")],
 )
 def update_control_comparison(tab, road_class, speed_kmh, coherence, _road_design, design_data):
-    """The active / semi-active / passive drives: a callback of its own, so that its second or
-    so of simulation never holds the scorecard and the plots back."""
+    """The active / semi-active / passive drives: a background callback, so that its second or
+    so of simulation never holds the scorecard and the plots back, nor a server's worker; its
+    results are memoised on disk by design and road (`background.MEMO_MANAGER`)."""
     if payload.text("view-tabs", tab) != ROAD_TAB:
         raise PreventUpdate
     design = payload.stored_design("design-store", design_data)

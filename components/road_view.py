@@ -397,7 +397,8 @@ def road_tab() -> html.Div:
                         [
                             html.Div(id=ids.ROAD_SCORECARD),
                             html.H4("Active, semi-active, passive", className="road-subheading"),
-                            dcc.Loading(html.Div(id=ids.ROAD_CONTROL_COMPARISON), delay_show=300),
+                            html.Span(id=ids.ROAD_CONTROL_COMPARISON_STATUS, className="status"),
+                            html.Div(id=ids.ROAD_CONTROL_COMPARISON),
                         ]
                     ),
                     html.Div(
