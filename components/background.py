@@ -11,6 +11,8 @@ an hour after it was last read, and diskcache culls the oldest entries past `CAC
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import os
 import tempfile
 from pathlib import Path
@@ -31,7 +33,21 @@ CACHE = diskcache.Cache(str(cache_directory()), size_limit=CACHE_SIZE_BYTES)
 MANAGER = DiskcacheManager(CACHE)
 """The manager of the page's runs (`manager=MANAGER`): each run's result is read once."""
 MEMO_EXPIRE_S = 3600
-MEMO_MANAGER = DiskcacheManager(CACHE, cache_by=[lambda: "memo-1"], expire=MEMO_EXPIRE_S)
+
+
+@functools.cache
+def code_version() -> str:
+    """A digest of the library's and the page's source: a memoised result is keyed by it, so
+    that a server running other code (an update, another checkout on the same cache) never
+    serves a result the code it runs would not give. The same for every worker of one checkout."""
+    digest = hashlib.sha256()
+    root = Path(__file__).resolve().parents[1]
+    for path in sorted([*root.glob("vehicle_model/*.py"), *root.glob("components/*.py")]):
+        digest.update(path.name.encode() + path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+MEMO_MANAGER = DiskcacheManager(CACHE, cache_by=[code_version], expire=MEMO_EXPIRE_S)
 """The manager of a background callback whose result depends on its inputs alone (the road
 tab's simulated drives): a result is kept for `MEMO_EXPIRE_S` after it was last read, for
 every worker, so that a design seen again is not simulated again."""
