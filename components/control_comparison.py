@@ -1,7 +1,7 @@
 """The road tab's active / semi-active / passive comparison of the current design.
 
 All three columns come from one simulated drive each over the same realization of the road
-(`vm.simulated_ride_metrics`, same seed), so they differ only by the suspension:
+(`vm.simulated_ride_metrics`, its default realization), so they differ only by the suspension:
 
 - active: the current design as it is (its absolute, skyhook damping is an actuator force);
 - semi-active: the same design with the actuator replaced by a continuously variable damper
@@ -32,7 +32,6 @@ SEMI_ACTIVE = vm.SemiActive(law="clipped_skyhook")
 """The semi-active damper of the comparison: the library's default limits, stated on screen."""
 DRIVE_RECORD_S = 20.0
 DRIVE_SETTLE_S = 5.0
-DRIVE_SEED = 0
 DRIVE_SAMPLE_RATE_HZ = 500.0
 CACHE_SIZE = 16
 
@@ -72,7 +71,7 @@ def control_comparison(design: Design, road: vm.Road) -> ControlComparison:
     def drive(suspension: vm.Suspension, control: object = None) -> vm.SimulatedRideMetrics:
         return vm.simulated_ride_metrics(
             design.vehicle, suspension, road, control=control, record_s=DRIVE_RECORD_S, settle_s=DRIVE_SETTLE_S,
-            sample_rate_hz=DRIVE_SAMPLE_RATE_HZ, seed=DRIVE_SEED,
+            sample_rate_hz=DRIVE_SAMPLE_RATE_HZ,
         )  # fmt: skip
 
     active = drive(design.suspension)
@@ -137,7 +136,8 @@ def comparison_table(comparison: ControlComparison) -> html.Div:
                 className="note",
                 children=(
                     f"{semi_active_note()}All three driven over the same {format_number(drive.record_s)} s "
-                    f"realization of this road (seed {drive.seed}, {format_number(DRIVE_SAMPLE_RATE_HZ)} samples/s, "
+                    "realization of this road (the library's default one, "
+                    f"{format_number(DRIVE_SAMPLE_RATE_HZ)} samples/s, "
                     f"after {format_number(drive.settle_s)} s settling; band {format_number(drive.band_hz[0], 2)}-"
                     f"{format_number(drive.band_hz[1], 3)} Hz), so the r.m.s. values differ a few per cent from "
                     f"the scorecard's exact spectra. Computed in {format_number(comparison.elapsed_s, 2)} s."

@@ -16,7 +16,8 @@ CACHE_SIZE = 32
 LQR_WEIGHTS = np.geomspace(0.1, 1e4, 11)
 """Road-holding weights of the LQR reference frontier drawn on the plots (half the library's
 default points: the curve is smooth, and it is computed again for every road and car)."""
-LQR_STYLE = {"front": {"dash": "dash", "color": "#555b66"}, "rear": {"dash": "dot", "color": "#555b66"}}
+LQR_STYLE = {"front": {"dash": "dash", "color": "#555b66"}, "rear": {"dash": "dash", "color": "#a0703a"}}
+"""A colour per corner (one colour per channel, as on every plot), dashed: a reference, not a design."""
 
 
 @functools.lru_cache(maxsize=CACHE_SIZE)

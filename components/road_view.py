@@ -283,8 +283,6 @@ def tradeoff_figure(
     worst = sweep.worst_dynamic_load_coefficient[stable]
     unloaded = vm.contact_loss_share(worst) > CONTACT_LOSS_LIMIT
     figure = go.Figure()
-    for trace in lqr_traces(frontiers, "dynamic_load_coefficient"):
-        figure.add_trace(trace)
     figure.add_trace(
         go.Scatter(
             x=worst,
@@ -308,6 +306,8 @@ def tradeoff_figure(
             "a_w %{y:.3f} m/s²%{customdata[1]}<extra></extra>",
         )
     )
+    for trace in lqr_traces(frontiers, "dynamic_load_coefficient"):  # after the sweep, which stays trace 0
+        figure.add_trace(trace)
     points = [(current, "current design", "star", COLORS[1])]
     if baseline is not None:
         points.append((baseline, "baseline", "diamond", BASELINE_COLOR))
