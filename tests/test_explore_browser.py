@@ -193,15 +193,22 @@ def test_a_clicked_pareto_point_loads_its_design(dash_duo):
         f"LQR optimum, {a} quarter car (best linear active)" for a in ("front", "rear")
     ]
     assert drawn[2][1] == pytest.approx(expected.x.tolist())
-    ActionChains(dash_duo.driver).move_to_element(
-        dash_duo.driver.find_elements(By.CSS_SELECTOR, front)[0]
-    ).click().perform()
     chosen = dataclasses.asdict(expected.designs[0])
     label = "Driver acceleration, W_k weighted (a_w)"
     shown = format_number(
         vm.ride_metrics(DEFAULT_DESIGN.vehicle, expected.designs[0].to_suspension(), ROAD).weighted_accel_rms
     )
-    wait_until(lambda: scorecard_value(dash_duo, label) == shown, "the clicked design is not the current one")
+    # Wait for the road view to settle (a redraw of the figure under the pointer swallows a
+    # click), then click the front's first point.
+    start = scorecard_value(dash_duo, label)
+    wait_until(lambda: text_of(dash_duo, ids.ROAD_CONTROL_COMPARISON), "the road view did not settle", timeout=30)
+    time.sleep(1.0)
+    ActionChains(dash_duo.driver).move_to_element(
+        dash_duo.driver.find_elements(By.CSS_SELECTOR, front)[0]
+    ).click().perform()
+    wait_until(
+        lambda: scorecard_value(dash_duo, label) == shown, f"the clicked design is not the current one ({start})"
+    )
     wait_for_comparison(dash_duo, expected.designs[0])
     show_tab(dash_duo, "Full car")
     for name, value in chosen.items():
