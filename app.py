@@ -13,12 +13,14 @@ import dash
 
 from components import (  # noqa: F401  (register the callbacks)
     design_loading,
+    explore_callbacks,
     exports,
     full_car_view,
     lessons_view,
     link_callbacks,
     mode_callbacks,
     number_boxes,
+    optimise_callbacks,
     presentation,
     quarter_car_view,
     road_callbacks,

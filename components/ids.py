@@ -158,3 +158,40 @@ EXPORT_DONE = "export-done-store"  # the files the page last downloaded, or an e
 # Presentation mode (components/presentation.py)
 PAGE = "page"  # the page's outer element: its class says whether the page presents
 PRESENTATION = "presentation-switch"
+ROAD_CONTROL_COMPARISON = "road-control-comparison"  # active / semi-active / passive drives (control_comparison.py)
+ROAD_CONTROL_COMPARISON_STATUS = "road-control-comparison-status"
+
+# Optimise panel of the road tab (components/optimise_view.py, optimise_callbacks.py)
+OPTIMISE_OBJECTIVE = "optimise-objective"
+OPTIMISE_LIMIT = "optimise-limit"  # pattern type: one limit box per metric of vm.DESIGN_METRICS
+OPTIMISE_FREE_RATES = "optimise-free-rates"
+OPTIMISE_ITERATIONS = "optimise-iterations"
+OPTIMISE_RUN = "optimise-run-button"
+OPTIMISE_CANCEL = "optimise-cancel-button"
+OPTIMISE_PROGRESS = "optimise-progress"
+OPTIMISE_PROGRESS_TEXT = "optimise-progress-text"
+OPTIMISE_REPORT = "optimise-report"
+
+# Pareto panel of the road tab (components/pareto_view.py, explore_callbacks.py)
+PARETO_X = "pareto-x-metric"
+PARETO_Y = "pareto-y-metric"
+PARETO_POINTS = "pareto-points"
+PARETO_RUN = "pareto-run-button"
+PARETO_CANCEL = "pareto-cancel-button"
+PARETO_PROGRESS = "pareto-progress-text"
+PARETO_REPORT = "pareto-report"
+PARETO_STORE = "pareto-store"  # the last front computed (pareto_view.front_to_store)
+PARETO_FIGURE = "pareto-figure"
+
+# Sweep view of the road tab (components/sweep_view.py, explore_callbacks.py)
+SWEEP_X = "sweep-x-metric"
+SWEEP_Y = "sweep-y-metric"
+SWEEP_COLOR = "sweep-color-metric"
+SWEEP_DESIGNS = "sweep-designs"
+SWEEP_RUN = "sweep-run-button"
+SWEEP_CANCEL = "sweep-cancel-button"
+SWEEP_PROGRESS = "sweep-progress-text"
+SWEEP_REPORT = "sweep-report"
+SWEEP_STORE = "sweep-store"  # the last sweep computed (sweep_view.sweep_to_store)
+SWEEP_FIGURE = "sweep-figure"
+SWEEP_SELECTION = "sweep-selection"

@@ -19,6 +19,10 @@ from .design import Design
 from .figures import BASELINE_DASH, bottom_legend, legend_key
 from .formatting import format_number
 from .graphs import graph_config
+from .lqr_reference import LQR_NOTE, focus_ranges, lqr_frontiers, lqr_traces
+from .optimise_view import optimise_panel
+from .pareto_view import pareto_panel
+from .sweep_view import sweep_panel
 from .theme import BASELINE_COLOR, COLORS, TEMPLATE
 
 CACHE_SIZE = 32
@@ -265,10 +269,16 @@ TRADEOFF_NOTES = (
 )
 
 
-def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> go.Figure:
+def tradeoff_figure(
+    sweep: vm.TradeoffSweep,
+    current: vm.RideMetrics,
+    baseline: vm.RideMetrics | None,
+    frontiers: tuple[vm.LQRFrontier, ...] = (),
+) -> go.Figure:
     """Weighted comfort r.m.s. against the worst tire's dynamic load coefficient, as the
-    swept rate runs across its range; the current design and the baseline marked, and the
-    swept designs a tire of which would leave the road (`CONTACT_LOSS_LIMIT`) drawn open."""
+    swept rate runs across its range; the current design and the baseline marked, the
+    swept designs a tire of which would leave the road (`CONTACT_LOSS_LIMIT`) drawn open, and
+    the LQR reference frontier of each axle's quarter car (`frontiers`) for scale."""
     stable = sweep.stable
     worst = sweep.worst_dynamic_load_coefficient[stable]
     unloaded = vm.contact_loss_share(worst) > CONTACT_LOSS_LIMIT
@@ -296,6 +306,8 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
             "a_w %{y:.3f} m/s²%{customdata[1]}<extra></extra>",
         )
     )
+    for trace in lqr_traces(frontiers, "dynamic_load_coefficient"):  # after the sweep, which stays trace 0
+        figure.add_trace(trace)
     points = [(current, "current design", "star", COLORS[1])]
     if baseline is not None:
         points.append((baseline, "baseline", "diamond", BASELINE_COLOR))
@@ -318,6 +330,15 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
             annotation_position="top left",
             annotation_font={"size": 10, "color": "#7a8190"},
         )
+    designs = [(max(m.dynamic_load_coefficient), m.weighted_accel_rms) for m, *_ in points]
+    x_range, y_range = focus_ranges(
+        np.append(worst, [d[0] for d in designs]),
+        np.append(sweep.weighted_accel_rms[stable], [d[1] for d in designs]),
+        frontiers,
+        "dynamic_load_coefficient",
+    )
+    figure.update_xaxes(range=x_range)
+    figure.update_yaxes(range=y_range)
     figure.update_layout(
         title={"text": f"Comfort vs road holding as {sweep.label.lower()} varies", "x": 0.01},
         # Short axis titles: the y title runs along the plot's height and must not reach the title.
@@ -326,7 +347,7 @@ def tradeoff_figure(sweep: vm.TradeoffSweep, current: vm.RideMetrics, baseline: 
         template=TEMPLATE,
         height=440,
         margin={"l": 64, "r": 16, "t": 64, "b": 8},
-        legend=bottom_legend(TRADEOFF_NOTES),
+        legend=bottom_legend(TRADEOFF_NOTES + ((LQR_NOTE,) if frontiers else ())),
         uirevision=f"tradeoff-{sweep.parameter}",
     )
     return figure
@@ -372,7 +393,14 @@ def road_tab() -> html.Div:
             html.Div(
                 className="road-grid",
                 children=[
-                    html.Div(id=ids.ROAD_SCORECARD),
+                    html.Div(
+                        [
+                            html.Div(id=ids.ROAD_SCORECARD),
+                            html.H4("Active, semi-active, passive", className="road-subheading"),
+                            html.Span(id=ids.ROAD_CONTROL_COMPARISON_STATUS, className="status"),
+                            html.Div(id=ids.ROAD_CONTROL_COMPARISON),
+                        ]
+                    ),
                     html.Div(
                         [
                             html.Div(
@@ -396,6 +424,9 @@ def road_tab() -> html.Div:
                     ),
                 ],
             ),
+            optimise_panel(),
+            pareto_panel(),
+            sweep_panel(),
             dcc.Graph(
                 id=ids.ROAD_SPECTRA,
                 config=graph_config("road-spectra", size=None),
@@ -432,4 +463,5 @@ def road_outputs(design: Design, baseline: Design | None, road: vm.Road, paramet
         f"Swept {sweep.label.lower()} over {format_number(sweep.values[0], 4)} to "
         f"{format_number(sweep.values[-1], 4)} {sweep.unit} (current {format_number(current_value, 4)})."
     )
-    return scorecard(current, base), spectra_figure(current, base), tradeoff_figure(sweep, current, base), status
+    tradeoff = tradeoff_figure(sweep, current, base, lqr_frontiers(design.vehicle, road))
+    return scorecard(current, base), spectra_figure(current, base), tradeoff, status
