@@ -127,3 +127,33 @@ ROAD_STATUS = "road-status"
 ROAD_DESIGN = "road-design-store"  # the design, passed on only while the road tab is open
 TRADEOFF_PARAMETER = "tradeoff-parameter"
 TRADEOFF_FIGURE = "tradeoff-figure"
+
+# Time response view (components/time_response_view.py)
+TIME = "time"  # the tab's settings, by TimeSettings field (components/time_settings.py)
+TIME_DESIGN = "time-design-store"  # the drawn design, passed on only while the time tab is open
+TIME_FRAMES = "time-frames-store"  # the car picture's frames for the player (assets/time_player.js)
+TIME_SEMI_REQUEST = "time-semi-request-store"  # a semi-active run to compute and draw, or None
+TIME_PLAYER = "time-player-store"  # the player's state as last commanded: {playing, speed}
+TIME_STATUS = "time-status"
+TIME_PROGRESS = "time-progress"
+TIME_METRICS = "time-metrics"
+TIME_CAR = "time-car-figure"
+TIME_PLAY = "time-play-button"
+TIME_PAUSE = "time-pause-button"
+TIME_SCRUB = "time-scrub"
+TIME_CLOCK = "time-clock"
+TIME_PLAYBACK = "time-playback-speed"
+TIME_ANIMATED = "time-animated-run"
+TIME_EXAGGERATION = "time-exaggeration"
+TIME_DOWNLOAD_CSV_BUTTON = "time-download-csv-button"
+TIME_DOWNLOAD_CSV = "time-download-csv"
+TIME_FIGURE = "time-figure"  # the tab's plots, by name (components/time_figures.py)
+
+
+def time_figure(name: str) -> dict[str, str]:
+    return {"type": TIME_FIGURE, "name": name}
+
+
+def time_group(title: str) -> str:
+    """A box of the time tab's settings, by its title."""
+    return "time-group-" + "".join(c if c.isalnum() else "-" for c in title.lower())

@@ -32,6 +32,7 @@ from .quarter_car_view import quarter_car_tab
 from .results import full_car_results
 from .road_view import road_tab
 from .tables import derived_quantities, design_status, full_car_modes_table
+from .time_response_view import time_tab
 
 RATE_SPECS = vm.parameter_specs(vm.ModalRates)
 VEHICLE_SPECS = vm.parameter_specs(vm.Vehicle)
@@ -223,7 +224,7 @@ for its patches, assets/live_curves.js; `update_plots` off for whole figures): P
 redraws the traces only, no full Plotly.react; the patch carries the y ranges, since that
 path does not autorange."""
 
-VIEW_TABS = (("full", "Full car"), ("quarter", "Quarter car"), ("road", "Road & comfort"))
+VIEW_TABS = (("full", "Full car"), ("quarter", "Quarter car"), ("road", "Road & comfort"), ("time", "Time response"))
 """The page's tabs: (value, label)."""
 
 PLOT_TABS = (
@@ -341,7 +342,7 @@ def serve_layout() -> html.Div:
                 children=[
                     dcc.Tab(label=label, value=value, children=content)
                     for (value, label), content in zip(
-                        VIEW_TABS, (full_car_tab(design, view), quarter_car_tab(), road_tab()), strict=True
+                        VIEW_TABS, (full_car_tab(design, view), quarter_car_tab(), road_tab(), time_tab()), strict=True
                     )
                 ],
             ),

@@ -1,0 +1,126 @@
+/*
+ * The time-response tab's player (components/time_response_view.py): the car picture's
+ * frames, computed by the server once per redraw (components/time_figures.py car_frames), run
+ * in the page with requestAnimationFrame, in step with a time cursor on every time plot (their
+ * shapes named "time cursor"). Play, pause, the scrub bar and the speed need no request.
+ */
+(function () {
+    'use strict';
+
+    var CURSOR = 'time cursor';  // time_figures.CURSOR_NAME
+    var state = {frames: null, clock: 0, playing: false, speed: 0.25, last: null, shown: -1};
+
+    function plotted(root) {
+        var gd = root && root.querySelector('.js-plotly-plot');
+        return gd && gd._context && gd.data ? gd : null;
+    }
+
+    function duration() {
+        var times = state.frames.time_s;
+        return times[times.length - 1];
+    }
+
+    function frameAt(clock) {
+        var times = state.frames.time_s;
+        var low = 0;
+        var high = times.length - 1;
+        while (low < high) {  // the last frame at or before the clock
+            var middle = Math.ceil((low + high) / 2);
+            if (times[middle] <= clock) { low = middle; } else { high = middle - 1; }
+        }
+        return low;
+    }
+
+    function moveCursors(time) {
+        var roots = document.querySelectorAll('.time-figure');
+        Array.prototype.forEach.call(roots, function (root) {
+            var gd = plotted(root);
+            if (!gd || !gd.layout.shapes) { return; }
+            var update = {};
+            gd.layout.shapes.forEach(function (shape, k) {
+                if (shape.name === CURSOR) {
+                    update['shapes[' + k + '].x0'] = time;
+                    update['shapes[' + k + '].x1'] = time;
+                }
+            });
+            if (Object.keys(update).length) { window.Plotly.relayout(gd, update); }
+        });
+    }
+
+    function show(force) {
+        if (!state.frames) { return; }
+        var index = frameAt(state.clock);
+        var time = state.frames.time_s[index];
+        var car = plotted(document.getElementById('time-car-figure'));
+        if (car && (force || index !== state.shown) && car.data.length === state.frames.y[index].length) {
+            window.Plotly.restyle(car, {y: state.frames.y[index]});
+            state.shown = index;
+        }
+        moveCursors(time);
+        var scrub = document.getElementById('time-scrub');
+        if (scrub) { scrub.value = String(Math.round(1000 * state.clock / duration())); }
+        var clock = document.getElementById('time-clock');
+        if (clock) { clock.textContent = time.toFixed(3) + ' s'; }
+        document.body.dataset.timeFrame = String(index);  // for a test or a person: the frame shown
+    }
+
+    function tick(now) {
+        if (!state.playing || !state.frames) { return; }
+        if (state.last !== null) { state.clock += (now - state.last) / 1000 * state.speed; }
+        state.last = now;
+        if (state.clock >= duration()) {
+            state.clock = duration();
+            state.playing = false;
+        }
+        show(false);
+        if (state.playing) { window.requestAnimationFrame(tick); }
+    }
+
+    function play() {
+        if (!state.frames) { return; }
+        if (state.clock >= duration()) { state.clock = 0; }
+        if (!state.playing) {
+            state.playing = true;
+            state.last = null;
+            window.requestAnimationFrame(tick);
+        }
+    }
+
+    function whenDrawn(attempts) {
+        // The picture's new figure is drawn by dcc.Graph after this callback returns.
+        var car = plotted(document.getElementById('time-car-figure'));
+        if (car && state.frames && car.data.length === state.frames.y[0].length) {
+            show(true);
+        } else if (attempts > 0) {
+            window.setTimeout(function () { whenDrawn(attempts - 1); }, 50);
+        }
+    }
+
+    function load(frames) {
+        state.frames = frames && frames.time_s && frames.time_s.length ? frames : null;
+        if (!state.frames) { return window.dash_clientside.no_update; }
+        state.clock = Math.min(state.clock, duration());  // a redraw keeps the instant shown
+        state.shown = -1;
+        whenDrawn(40);
+        return frames.figure;
+    }
+
+    function command(playClicks, pauseClicks, speed) {
+        var triggered = (window.dash_clientside.callback_context.triggered || []).map(function (t) {
+            return t.prop_id;
+        });
+        state.speed = Number(speed) > 0 ? Number(speed) : state.speed;
+        if (triggered.indexOf('time-play-button.n_clicks') >= 0) { play(); }
+        if (triggered.indexOf('time-pause-button.n_clicks') >= 0) { state.playing = false; }
+        return {playing: state.playing, speed: state.speed};
+    }
+
+    document.addEventListener('input', function (event) {
+        if (event.target.id !== 'time-scrub' || !state.frames) { return; }
+        state.playing = false;
+        state.clock = Number(event.target.value) / 1000 * duration();
+        show(false);
+    });
+
+    window.rideLabTime = {load: load, command: command};
+}());
