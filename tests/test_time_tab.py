@@ -1,0 +1,294 @@
+"""The time-response tab without a browser: its settings and their messages, the figures and
+the car picture's frames, the metrics and the CSV, each against the library computed here or
+against a result derived independently (a limit, a physical law)."""
+
+from __future__ import annotations
+
+import dataclasses
+import io
+
+import numpy as np
+import pandas as pd
+import pytest
+from dash import no_update
+
+import vehicle_model as vm
+from components import ids
+from components.car_picture import car_traces
+from components.design import Design
+from components.time_figures import (
+    CURSOR_NAME,
+    MAX_FRAMES,
+    TIME_FIGURES,
+    car_frames,
+    car_motion,
+    force_velocity_figure,
+    time_figure,
+    typed_values,
+)
+from components.time_response_view import (
+    FIGURE_NAMES,
+    messages_for,
+    settings_of_controls,
+    time_outputs,
+    update_time_view,
+)
+from components.time_results import linear_runs, metric_values, runs_csv, semi_active_run
+from components.time_settings import NUMBER_CONTROLS, SettingError, TimeSettings
+
+SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
+SEDAN = Design.from_preset(vm.presets["sedan"])
+
+
+def simulate(design: Design, event, speed_kmh: float, **kwargs) -> vm.TimeResponse:
+    return vm.simulate(design.vehicle, design.suspension, event, speed_kmh / 3.6, **kwargs)
+
+
+# --- settings ---------------------------------------------------------------------------------
+
+
+def test_default_settings_are_the_issue_bump_and_the_library_objects_they_name():
+    spec = TimeSettings().run_spec(SEDAN.vehicle)
+    assert spec.event == vm.CosineBump(height_m=0.05, length_m=0.5, side="both")
+    assert spec.speed_mps == pytest.approx(30 / 3.6)
+    assert spec.control == ()
+    semi = spec.semi_active[0]
+    assert (semi.law, semi.min_damping_front_Nspm, semi.max_damping_rear_Nspm) == ("clipped_skyhook", 200.0, 8000.0)
+
+
+@pytest.mark.parametrize(
+    ("changes", "control", "words"),
+    [
+        (
+            {"height_mm": -10.0},
+            "height_mm",
+            "Height (pothole: depth) -10 mm is out of range: allowed 5e-06 to 1.5e+08 mm",
+        ),
+        ({"event": "hump", "height_mm": 2000.0, "length_m": 3.7}, "height_mm", "too high for a circular arc"),
+        ({"event": "step", "height_mm": 0.0}, "height_mm", "no step"),
+        ({"sample_rate_hz": 2000.0, "duration_s": 110.0}, "duration_s", "allowed at most 200000 per simulation"),
+        ({"duration_s": 500.0}, "duration_s", "duration [s] = 500 is out of range"),
+        ({"speed_kmh": 0.0}, "speed_kmh", "Speed 0 km/h is out of range: allowed 1.8 to 252 km/h"),
+        ({"semi_min_front": 9000.0}, "semi_min_front", "exceeds max_damping_front_Nspm"),
+        ({"event": "random", "road_length_m": 20.0, "duration_s": 3.0}, "road_length_m", "too short"),
+        ({"event": "sweep", "sweep_end_hz": 0.5}, "sweep_end_hz", "must differ from start_hz"),
+        ({"actuator": "limited", "limit_rear_N": 0.0}, "limit_rear_N", "Force limit, rear 0 N is out of range"),
+        ({"bump_stop": True, "rattle_front_mm": 0.0}, "rattle_front_mm", "Rattle space, front 0 mm is out of range"),
+    ],
+)
+def test_a_refused_value_is_explained_under_its_control_in_the_page_units(changes, control, words):
+    settings = dataclasses.replace(TimeSettings(), **changes)
+    with pytest.raises(SettingError) as caught:
+        settings.run_spec(SEDAN.vehicle)
+    assert caught.value.control == control
+    assert words in str(caught.value)
+
+
+def test_the_page_range_of_a_millimetre_box_is_the_library_range_in_millimetres():
+    spec = NUMBER_CONTROLS["height_mm"].spec(vm.CosineBump)
+    low_mm = spec.low * 1e3
+    inside = dataclasses.replace(TimeSettings(), height_mm=low_mm * 1.01)
+    assert inside.run_spec(SEDAN.vehicle).event.height_m == pytest.approx(spec.low * 1.01)
+    with pytest.raises(SettingError):
+        dataclasses.replace(TimeSettings(), height_mm=low_mm * 0.99).run_spec(SEDAN.vehicle)
+
+
+def test_settings_round_trip_through_their_dict_and_refuse_unknown_fields():
+    settings = TimeSettings(event="pothole", side="left", height_mm=30, semi=False, bump_stop=True)
+    assert TimeSettings.from_dict(settings.to_dict()) == settings
+    with pytest.raises(SettingError, match="unknown time-response setting"):
+        TimeSettings.from_dict({"height": 3})
+    with pytest.raises(SettingError, match="event must be one of"):
+        TimeSettings.from_dict({"event": "crater"})
+
+
+def controls_of(settings: TimeSettings) -> tuple[list, list]:
+    """The values and ids the tab's controls send for `settings`, as the page sends them."""
+    values, control_ids = [], []
+    for name, value in settings.to_dict().items():
+        control_ids.append(ids.control(ids.TIME, name))
+        if name in NUMBER_CONTROLS:
+            values.append(f"{value:g}")
+        elif isinstance(value, bool):
+            values.append(["on"] if value else [])
+        else:
+            values.append(value)
+    return values, control_ids
+
+
+def test_the_controls_read_back_as_the_settings_and_text_that_is_no_number_is_explained():
+    settings = TimeSettings(event="ramp", height_mm=-40, length_m=2, speed_kmh=50, semi_law="groundhook")
+    values, control_ids = controls_of(settings)
+    assert settings_of_controls(values, control_ids) == settings
+    values[control_ids.index(ids.control(ids.TIME, "length_m"))] = "two"
+    with pytest.raises(SettingError) as caught:
+        settings_of_controls(values, control_ids)
+    assert caught.value.control == "length_m"
+    messages = messages_for(control_ids, caught.value)
+    assert [m for m in messages if m] == ["Length: 'two' is not a number"]
+    assert messages[control_ids.index(ids.control(ids.TIME, "length_m"))]
+
+
+def test_a_bad_value_changes_nothing_on_the_page_and_says_why_under_its_box():
+    settings = dataclasses.replace(TimeSettings(), height_mm=-5.0)
+    values, control_ids = controls_of(settings)
+    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict())
+    n = len(FIGURE_NAMES)
+    assert all(o is no_update for o in out[: n + 2])  # figures, table, frames
+    messages = out[-1]
+    assert messages[control_ids.index(ids.control(ids.TIME, "height_mm"))].startswith("Height")
+    assert sum(bool(m) for m in messages) == 1
+
+
+# --- figures ---------------------------------------------------------------------------------
+
+
+def traces_named(figure: dict, label: str) -> list[dict]:
+    return [t for t in figure["data"] if t["name"] == label and t.get("y") is not None and t["y"] != [None]]
+
+
+def test_each_plot_draws_the_library_samples_of_each_run_and_a_time_cursor_per_axis():
+    event = vm.CosineBump(height_m=0.05, length_m=0.5)
+    current, baseline = simulate(SKYHOOK, event, 30), simulate(SEDAN, event, 30)
+    runs = {"current": current, "baseline": baseline}
+    figure = time_figure("motion", runs)
+    heave = traces_named(figure, "heave")
+    assert [t["line"].get("dash") for t in heave] == [None, "dash"]
+    np.testing.assert_allclose(typed_values(heave[0]["y"]), current["body_heave"] * 1e3, rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(typed_values(heave[1]["y"]), baseline["body_heave"] * 1e3, rtol=1e-6, atol=1e-6)
+    assert heave[0]["dx"] == pytest.approx(1 / 500)
+    for name in TIME_FIGURES:
+        layout = time_figure(name, runs)["layout"]
+        axes = {key for key in layout if key.startswith("xaxis")}
+        cursors = [s for s in layout["shapes"] if s.get("name") == CURSOR_NAME]
+        assert len(cursors) == len(axes), name
+
+
+def test_tire_plots_mark_the_static_load_zero_and_where_the_result_stops_being_physical():
+    event = vm.CosineBump(height_m=0.05, length_m=0.5)
+    response = simulate(SEDAN, event, 30)
+    figure = time_figure("tires", {"current": response})
+    lines = {round(s["y0"], 6) for s in figure["layout"]["shapes"] if s["type"] == "line" and s["y0"] == s["y1"]}
+    # The static load of each tire, from the car's weight split by its centre of gravity.
+    v, g = SEDAN.vehicle, 9.81
+    front = v.sprung_mass * g * v.cg_to_rear / (v.cg_to_front + v.cg_to_rear) / 2 + v.unsprung_mass_front * g
+    rear = v.sprung_mass * g * v.cg_to_front / (v.cg_to_front + v.cg_to_rear) / 2 + v.unsprung_mass_rear * g
+    assert any(abs(level - front) < 0.02 * front for level in lines) and 0.0 in lines
+    assert any(abs(level - rear) < 0.02 * rear for level in lines)
+    # A tire's total load first drops below zero: shaded from that sample on.
+    loads = np.column_stack([response.total_tire_load(i) for i in range(1, 5)])
+    first = response.time_s[np.argmax((loads < 0).any(axis=1))]
+    shaded = [s for s in figure["layout"]["shapes"] if s["type"] == "rect"]
+    assert len(shaded) == 4 and all(s["x0"] == pytest.approx(first) for s in shaded)
+    assert "not physical past here" in figure["layout"]["title"]["text"]
+    calm = simulate(SEDAN, vm.CosineBump(height_m=0.01, length_m=2.0), 30)
+    assert calm.physical_until_s is None
+    assert not [s for s in time_figure("tires", {"current": calm})["layout"]["shapes"] if s["type"] == "rect"]
+
+
+def test_travel_plots_draw_the_rattle_space_of_the_bump_stop():
+    stop = vm.BumpStop(rattle_space_front_m=0.03, rattle_space_rear_m=0.05)
+    response = simulate(SEDAN, vm.CosineBump(), 30, control=stop)
+    figure = time_figure("travel", {"current": response}, response.rattle_space_m)
+    levels = sorted({s["y0"] for s in figure["layout"]["shapes"] if s["type"] == "line" and s["y0"] == s["y1"]})
+    assert levels == pytest.approx([-50.0, -30.0, 30.0, 50.0])
+
+
+def test_the_force_velocity_plot_shows_a_damper_that_only_dissipates_beside_the_force_asked_for():
+    response = simulate(SKYHOOK, vm.CosineBump(), 30, control=vm.SemiActive())
+    figure = force_velocity_figure(response)
+    given = [t for t in figure["data"] if "given by the damper" in t["name"]]
+    asked = [t for t in figure["data"] if "asked for" in t["name"]]
+    assert len(given) == len(asked) == 4
+    for trace in given:
+        power = typed_values(trace["x"]).astype(float) * typed_values(trace["y"])
+        assert power.min() >= -1e-9 * np.abs(power).max()  # f zs' >= 0: it never puts energy in
+    # Where the skyhook law asks for a force the damper cannot give (f zs' < 0), the two part.
+    rate, demand = typed_values(asked[0]["x"]), typed_values(asked[0]["y"])
+    assert np.any(rate * demand < 0)
+    assert "No semi-active variant" in str(force_velocity_figure(None)["layout"]["annotations"])
+
+
+# --- the car picture ---------------------------------------------------------------------------
+
+
+def test_the_picture_wheels_end_on_a_kerb_where_the_road_is():
+    """A kerb step under both sides: once the motion has died out the wheels, the body and the
+    road have all risen by the step (z down: -h), so the wheel displacement zu = zb - zs is -h."""
+    h = 0.04
+    response = simulate(SEDAN, vm.Step(height_m=h), 20, duration_s=6.0)
+    motion = car_motion(SEDAN.vehicle, response)
+    np.testing.assert_allclose(motion.wheel_m[-1], -h, atol=2e-5)
+    np.testing.assert_allclose(motion.road_m[-1], -h, atol=1e-12)
+    assert motion.body_heave_m[-1] == pytest.approx(-h, abs=2e-5)
+    # Before the kerb reaches the front wheels nothing has moved.
+    np.testing.assert_allclose(motion.wheel_m[0], 0.0, atol=1e-12)
+
+
+def test_the_picture_wheels_follow_the_tire_deflection_at_every_sample():
+    """By the tires instead of the body: a tire's dynamic load is kt (zu - zr), so the wheel is
+    at zu = zr + load / kt (conventions: tire compression zt = zu - zr), over a pothole."""
+    response = simulate(SEDAN, vm.CosinePothole(depth_m=0.05, length_m=0.6, side="left"), 30)
+    motion = car_motion(SEDAN.vehicle, response)
+    v = SEDAN.vehicle
+    rates = np.array([v.tire_rate_front, v.tire_rate_front, v.tire_rate_rear, v.tire_rate_rear])
+    loads = np.column_stack([response[f"tire_load_{i}"] for i in range(1, 5)])
+    np.testing.assert_allclose(motion.wheel_m, motion.road_m + loads / rates, atol=1e-9)
+    assert np.abs(motion.wheel_m).max() > 0.01
+
+
+def test_the_frames_are_the_car_picture_of_each_frame_with_fixed_x():
+    response = simulate(SEDAN, vm.CosinePothole(depth_m=0.05, length_m=0.6), 30)
+    frames = car_frames(SEDAN.vehicle, response, "current", exaggeration=5.0)
+    assert frames["exaggeration"] == 5.0 and "5× their size" in frames["figure"]["layout"]["title"]["text"]
+    times = np.array(frames["time_s"])
+    assert times[0] == 0 and times[-1] == pytest.approx(3.0) and np.all(np.diff(times) > 0)
+    assert len(times) == 76  # 25 a second over 3 s, both ends
+    samples = np.rint(times * 500).astype(int)
+    motion = car_motion(SEDAN.vehicle, response, samples)
+    for frame in (0, 20, 75):
+        traces = car_traces(SEDAN.vehicle, motion, frame, 5.0)
+        assert frames["y"][frame] == [pytest.approx(t["y"], abs=1e-5) for t in traces]
+        assert [t["x"] for t in traces] == [t["x"] for t in frames["figure"]["data"]]
+    long = simulate(SEDAN, vm.RandomRoad.iso8608("C", length_m=2000), 90, duration_s=60, sample_rate_hz=250)
+    assert len(car_frames(SEDAN.vehicle, long, "current")["time_s"]) == MAX_FRAMES
+
+
+# --- metrics and CSV ---------------------------------------------------------------------------
+
+
+def test_the_metrics_table_holds_the_library_metrics_of_each_run():
+    settings = TimeSettings()
+    spec = settings.run_spec(SKYHOOK.vehicle)
+    runs = linear_runs(SKYHOOK, SEDAN, spec)
+    runs["semi"] = semi_active_run(SKYHOOK, spec)
+    _figures, table, _frames = time_outputs(
+        {"current": SKYHOOK, "baseline": SEDAN, "semi": SKYHOOK}, runs, settings, "semi", None
+    )
+    text = str(table)
+    for role, design, control in (
+        ("current", SKYHOOK, None),
+        ("baseline", SEDAN, None),
+        ("semi", SKYHOOK, spec.semi_active),
+    ):
+        metrics = vm.event_metrics(simulate(design, spec.event, 30, control=control))
+        values = metric_values(metrics)
+        assert values["weighted_accel_rms"] == pytest.approx(metrics.weighted_accel_rms)
+        assert f"{values['vdv']:.4g}" in text, role
+    # The passive baseline has no actuator: its force and power are zero.
+    assert metric_values(vm.event_metrics(runs["baseline"]))["worst_actuator_force"] == 0.0
+
+
+def test_the_csv_holds_every_channel_of_every_run_as_the_library_computes_it():
+    settings = TimeSettings(event="hump", height_mm=75, length_m=3.7, speed_kmh=25, duration_s=2.0)
+    spec = settings.run_spec(SKYHOOK.vehicle)
+    runs = linear_runs(SKYHOOK, None, spec)
+    runs["semi"] = semi_active_run(SKYHOOK, spec)
+    table = pd.read_csv(io.StringIO(runs_csv(runs, "hump")), comment="#")
+    assert list(table.columns) == ["run", "time_s", *vm.TIME_CHANNELS]
+    hump = vm.SpeedHump(height_m=0.075, length_m=3.7)
+    for role, control in (("current", None), ("semi", spec.semi_active)):
+        expected = simulate(SKYHOOK, hump, 25, duration_s=2.0, control=control).to_frame()
+        rows = table[table.run == role].drop(columns="run").reset_index(drop=True)
+        assert len(rows) == 1001
+        np.testing.assert_allclose(rows.to_numpy(float), expected.to_numpy(float), rtol=1e-8, atol=1e-12)
