@@ -8,7 +8,25 @@
     'use strict';
 
     var CURSOR = 'time cursor';  // time_figures.CURSOR_NAME
-    var state = {frames: null, clock: 0, playing: false, speed: 0.25, last: null, shown: -1};
+    var state = {frames: null, ys: null, clock: 0, playing: false, speed: 0.25, last: null, shown: -1};
+
+    function unpack(frames) {
+        // The y of every trace at every frame, one float32 array (time_figures.car_frames):
+        // per frame, one view of it per trace.
+        var bytes = window.atob(frames.y.bdata);
+        var buffer = new Uint8Array(bytes.length);
+        for (var i = 0; i < bytes.length; i++) { buffer[i] = bytes.charCodeAt(i); }
+        var all = new Float32Array(buffer.buffer);
+        var perFrame = frames.points.reduce(function (a, b) { return a + b; }, 0);
+        return frames.time_s.map(function (_t, k) {
+            var start = k * perFrame;
+            return frames.points.map(function (n) {
+                var part = all.subarray(start, start + n);
+                start += n;
+                return part;
+            });
+        });
+    }
 
     function plotted(root) {
         var gd = root && root.querySelector('.js-plotly-plot');
@@ -52,8 +70,8 @@
         var index = frameAt(state.clock);
         var time = state.frames.time_s[index];
         var car = plotted(document.getElementById('time-car-figure'));
-        if (car && (force || index !== state.shown) && car.data.length === state.frames.y[index].length) {
-            window.Plotly.restyle(car, {y: state.frames.y[index]});
+        if (car && (force || index !== state.shown) && car.data.length === state.ys[index].length) {
+            window.Plotly.restyle(car, {y: state.ys[index]});
             state.shown = index;
         }
         moveCursors(time);
@@ -89,7 +107,7 @@
     function whenDrawn(attempts) {
         // The picture's new figure is drawn by dcc.Graph after this callback returns.
         var car = plotted(document.getElementById('time-car-figure'));
-        if (car && state.frames && car.data.length === state.frames.y[0].length) {
+        if (car && state.frames && car.data.length === state.ys[0].length) {
             show(true);
         } else if (attempts > 0) {
             window.setTimeout(function () { whenDrawn(attempts - 1); }, 50);
@@ -99,6 +117,7 @@
     function load(frames) {
         state.frames = frames && frames.time_s && frames.time_s.length ? frames : null;
         if (!state.frames) { return window.dash_clientside.no_update; }
+        state.ys = unpack(frames);
         state.clock = Math.min(state.clock, duration());  // a redraw keeps the instant shown
         state.shown = -1;
         whenDrawn(40);

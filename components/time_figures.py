@@ -389,23 +389,30 @@ def frame_samples(response: vm.TimeResponse) -> np.ndarray:
 
 
 def car_frames(vehicle: vm.Vehicle, response: vm.TimeResponse, role: str, exaggeration: float | None = None) -> dict:
-    """What the player needs for the picture: its figure at t = 0, and per frame the time and
-    every trace's y (the traces' x never change: car_picture draws the same shapes at the same
-    places, moved up and down). `exaggeration` None: `exaggeration_for` the motion."""
+    """What the player needs for the picture: its figure at t = 0, the frames' times, and every
+    trace's y at every frame as one typed array (`y`: frame after frame, trace after trace,
+    `points` numbers per trace; the traces' x never change: car_picture draws the same shapes at
+    the same places, moved up and down). `exaggeration` None: `exaggeration_for` the motion."""
     samples = frame_samples(response)
     motion = car_motion(vehicle, response, samples)
     factor = exaggeration if exaggeration is not None else exaggeration_for(largest_displacement_m(vehicle, motion))
     first = car_traces(vehicle, motion, 0, factor)
-    ys = []
-    for frame in range(motion.n_frames):
-        traces = car_traces(vehicle, motion, frame, factor)
-        ys.append([[round(v, 5) for v in trace["y"]] for trace in traces])
+    ys = np.array(
+        [np.concatenate([t["y"] for t in car_traces(vehicle, motion, k, factor)]) for k in range(motion.n_frames)]
+    )
     layout = car_layout(vehicle, factor, f"The {RUN_LABELS[role]} on the road")
     layout.update(template=TEMPLATE_JSON, height=330, uirevision="time-car")
     return {
         "figure": {"data": first, "layout": layout},
         "time_s": [float(t) for t in response.time_s[samples]],
-        "y": ys,
+        "y": _values(ys.ravel(), 1.0, 1),
+        "points": [len(trace["y"]) for trace in first],
         "exaggeration": factor,
         "role": role,
     }
+
+
+def frame_ys(frames: dict, frame: int) -> list[np.ndarray]:
+    """The y of each trace of the picture at `frame`, as `car_frames` packs them."""
+    flat = typed_values(frames["y"]).reshape(len(frames["time_s"]), -1)[frame]
+    return np.split(flat, np.cumsum(frames["points"])[:-1])

@@ -23,6 +23,7 @@ from components.time_figures import (
     car_frames,
     car_motion,
     force_velocity_figure,
+    frame_ys,
     time_figure,
     typed_values,
 )
@@ -248,7 +249,8 @@ def test_the_frames_are_the_car_picture_of_each_frame_with_fixed_x():
     motion = car_motion(SEDAN.vehicle, response, samples)
     for frame in (0, 20, 75):
         traces = car_traces(SEDAN.vehicle, motion, frame, 5.0)
-        assert frames["y"][frame] == [pytest.approx(t["y"], abs=1e-5) for t in traces]
+        for shown, drawn in zip(frame_ys(frames, frame), traces, strict=True):
+            np.testing.assert_allclose(shown, drawn["y"], atol=1e-6)
         assert [t["x"] for t in traces] == [t["x"] for t in frames["figure"]["data"]]
     long = simulate(SEDAN, vm.RandomRoad.iso8608("C", length_m=2000), 90, duration_s=60, sample_rate_hz=250)
     assert len(car_frames(SEDAN.vehicle, long, "current")["time_s"]) == MAX_FRAMES

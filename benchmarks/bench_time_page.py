@@ -1,0 +1,174 @@
+"""The time-response tab's speed in a real headless Chromium: from a design change (a preset
+clicked in the action bar's menu while the time tab is open; the click starts the clock) and
+from a key press (a speed typed into the tab and confirmed with Enter) to the last of the tab's
+plots redrawn ('plotly_afterplot'), for the 3 s bump (a linear event) with the semi-active
+variant off; then with it on, to the linear plots and to the semi-active run's; and the
+server's `update_time_view` alone, called in-process with a design it has not seen.
+
+    python3 benchmarks/bench_time_page.py [--presses 12]
+
+Prints the figures with the machine's load (`uptime`). Not a pytest test.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from bench_slider_latency import app_server, chromium, free_port  # noqa: E402
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
+
+import vehicle_model as vm  # noqa: E402
+from components import ids  # noqa: E402
+from components.design import Design  # noqa: E402
+from components.time_response_view import FIGURE_NAMES, update_time_view  # noqa: E402
+from components.time_settings import NUMBER_CONTROLS, TimeSettings  # noqa: E402
+
+PRESETS = ("sedan_skyhook", "sedan")
+LINEAR_FIGURES = tuple(name for name in FIGURE_NAMES if name != "force_velocity")
+
+INSTRUMENT = """
+window.__bench = {keydown: null, draws: []};
+const bench = window.__bench;
+for (const event of ['keydown', 'click']) {
+    document.addEventListener(event, () => { bench.keydown = performance.now(); bench.draws = []; }, true);
+}
+document.querySelectorAll('.time-figure').forEach(root => {
+    const gd = root.querySelector('.js-plotly-plot');
+    const name = JSON.parse(root.id).name;
+    gd.on('plotly_afterplot', () => bench.draws.push({name: name, t: performance.now(),
+        semi: gd.data.some(t => t.legendgroup === 'semi' && t.y && t.y !== null && t.name !== 'semi-active variant')}));
+});
+"""
+
+WAIT = """
+const [names, semi, done] = [arguments[0], arguments[1], arguments[2]];
+const t0 = performance.now();
+(function check() {
+    const bench = window.__bench;
+    const drawn = new Set(bench.draws.filter(d => !semi || d.semi).map(d => d.name));
+    if (names.every(n => drawn.has(n)) || performance.now() - t0 > 20000) {
+        const ts = bench.draws.filter(d => names.includes(d.name) && (!semi || d.semi)).map(d => d.t);
+        done(ts.length && bench.keydown !== null ? Math.max.apply(null, ts) - bench.keydown : null);
+    } else { setTimeout(check, 10); }
+})();
+"""
+
+
+def choose_preset(driver, name: str) -> None:
+    """Open the action bar's preset menu and click the preset (the click starts the clock)."""
+    for _attempt in range(4):  # a click on a menu left open closes it
+        driver.find_element(By.ID, ids.PRESET).click()
+        time.sleep(0.3)
+        options = driver.find_elements(By.CSS_SELECTOR, ".dash-dropdown-options .dash-dropdown-option")
+        if options:
+            break
+    driver.execute_script("window.__bench.keydown = null; window.__bench.draws = [];")
+    next(option for option in options if option.text == name).click()
+
+
+def type_speed(driver, speed_kmh: float) -> None:
+    """Type a speed into the tab's box and confirm with Enter (the key press starts the clock)."""
+    box = driver.execute_script(
+        "return document.getElementById(arguments[0]);",
+        json.dumps(ids.control(ids.TIME, "speed_kmh"), sort_keys=True, separators=(",", ":")),
+    )
+    box.clear()
+    box.send_keys(f"{speed_kmh:g}")
+    driver.execute_script("window.__bench.keydown = null; window.__bench.draws = [];")
+    box.send_keys(Keys.ENTER)
+
+
+def measure(driver, presses: int, semi: bool, act=None) -> list[float] | tuple[list[float], list[float]]:
+    """Latencies [ms] of `presses` actions (a preset chosen, by default), after one warm-up."""
+    linear, semis = [], []
+    for k in range(presses + 1):
+        (act or (lambda j: choose_preset(driver, PRESETS[j % 2])))(k)
+        first = driver.execute_async_script(WAIT, list(LINEAR_FIGURES), False)
+        later = driver.execute_async_script(WAIT, list(FIGURE_NAMES), True) if semi else None
+        if k:  # the first is a warm-up
+            linear.append(first)
+            semis.append(later)
+        time.sleep(0.4)
+    return (linear, semis) if semi else linear
+
+
+def set_semi(driver, on: bool) -> None:
+    box = driver.execute_script(
+        "return document.getElementById(arguments[0]).querySelector('input');",
+        json.dumps(ids.control(ids.TIME, "semi"), sort_keys=True, separators=(",", ":")),
+    )
+    if box.is_selected() != on:
+        box.click()
+        time.sleep(2.0)
+
+
+def measure_server(calls: int) -> list[float]:
+    """`update_time_view` alone for designs it has not seen (a new pitch stiffness each time)."""
+    settings = dataclasses.replace(TimeSettings(), semi=False)
+    names, values = [], []
+    for name, value in settings.to_dict().items():
+        names.append(ids.control(ids.TIME, name))
+        values.append(f"{value:g}" if name in NUMBER_CONTROLS else (["on"] if value is True else [] if value is False
+                                                                    else value))  # fmt: skip
+    base = Design.from_preset(vm.presets["sedan_skyhook"])
+    times = []
+    for k in range(calls + 1):
+        rates = dataclasses.replace(base.rates, pitch_stiffness=base.rates.pitch_stiffness * (1 + 0.001 * (k + 1)))
+        design = Design(base.vehicle, rates).to_dict()
+        start = time.perf_counter()
+        update_time_view("time", None, None, values, "auto", "current", names, design)
+        if k:
+            times.append(1e3 * (time.perf_counter() - start))
+    return times
+
+
+def summary(values: list[float]) -> str:
+    values = sorted(v for v in values if v is not None)
+    if not values:
+        return "no measurement"
+    p95 = values[min(len(values) - 1, round(0.95 * (len(values) - 1)))]
+    median = statistics.median(values)
+    return f"median {median:.0f} ms, 95th percentile {p95:.0f} ms, max {values[-1]:.0f} ms (n={len(values)})"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--presses", type=int, default=12)
+    args = parser.parse_args()
+    print(f"load before: {subprocess.run(['uptime'], capture_output=True, text=True).stdout.strip()}")
+    server = measure_server(args.presses)
+    with app_server(free_port()) as url, chromium() as driver:
+        driver.set_window_size(1600, 1000)
+        driver.set_script_timeout(30)
+        driver.get(url + "?tab=time")
+        time.sleep(8)
+        set_semi(driver, False)
+        driver.execute_script(INSTRUMENT)
+        linear = measure(driver, args.presses, semi=False)
+        typed = measure(driver, args.presses, semi=False, act=lambda k: type_speed(driver, 30 + k % 2))
+        set_semi(driver, True)
+        driver.execute_script(INSTRUMENT)
+        with_semi, semi = measure(driver, max(4, args.presses // 2), semi=True)
+    print("time tab, 3 s cosine bump at 30 km/h, 500 Hz (1501 samples):")
+    print(f"  update_time_view in-process, a new design, semi-active off: {summary(server)}")
+    print(f"  preset chosen (click) -> last linear plot, semi-active off: {summary(linear)}")
+    print(f"  speed typed, Enter -> last linear plot, semi-active off:    {summary(typed)}")
+    print(f"  preset chosen (click) -> last linear plot, semi-active on:  {summary(with_semi)}")
+    print(f"  preset chosen (click) -> semi-active variant drawn:         {summary(semi)}")
+    print(f"load after: {subprocess.run(['uptime'], capture_output=True, text=True).stdout.strip()}")
+
+
+if __name__ == "__main__":
+    main()
