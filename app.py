@@ -19,6 +19,7 @@ from components import (  # noqa: F401  (register the callbacks)
     number_boxes,
     quarter_car_view,
     road_callbacks,
+    time_loading,
     time_response_view,
 )
 from components.layout import serve_layout

@@ -20,6 +20,9 @@ import vehicle_model as vm
 FORMAT_NAME = "ride-lab-design"
 FORMAT_VERSION = 1
 MAX_FILE_BYTES = 100_000
+TAB_SECTIONS = ("time_response",)
+"""Top-level sections of a design file that a tab reads for itself (the time tab's event and
+control, components/time_response_view.py); the design ignores them."""
 """A design file is well under 2 kB; anything far larger is not one."""
 
 VEHICLE_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.Vehicle))
@@ -124,7 +127,7 @@ def design_from_dict(data: Any) -> Design:
         )
     if version < 1:
         raise DesignFormatError(f"'version' {brief(version)} does not exist: versions start at 1")
-    unknown = sorted(set(data) - {"format", "version", "vehicle", "modal_rates"})
+    unknown = sorted(set(data) - {"format", "version", "vehicle", "modal_rates", *TAB_SECTIONS})
     if unknown:
         raise DesignFormatError(f"unknown top-level field(s): {_names(unknown)}")
     for section in ("vehicle", "modal_rates"):

@@ -6,6 +6,8 @@ functions of components/export.py; these callbacks only read the page for them.
 
 from __future__ import annotations
 
+import json
+
 from dash import ALL, Input, Output, State, callback, clientside_callback
 from dash.exceptions import PreventUpdate
 
@@ -34,6 +36,8 @@ from .quarter_car_view import (
 )
 from .results import full_car_results
 from .road_callbacks import road_of_controls
+from .time_response_view import settings_of_controls
+from .time_settings import SettingError
 
 
 def _download_view(view_values: tuple) -> View:
@@ -77,11 +81,22 @@ def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
     Output(ids.DOWNLOAD_JSON, "data"),
     Input(ids.DOWNLOAD_JSON_BUTTON, "n_clicks"),
     State(ids.DESIGN, "data"),
+    State(ids.control(ids.TIME, ALL), "value"),
+    State(ids.control(ids.TIME, ALL), "id"),
     prevent_initial_call=True,
 )
-def download_json(_clicks, design_data):
+def download_json(_clicks, design_data, time_values=None, time_ids=None):
+    """The design file; with the time tab's event and control (`time_response`) when they read."""
+    content = design_to_json(design_in_store(design_data))
+    if time_ids:
+        try:
+            settings = settings_of_controls(time_values, time_ids)
+        except SettingError:  # a box holding text that is no number: the file leaves the tab out
+            settings = None
+        if settings is not None:
+            content = json.dumps({**json.loads(content), "time_response": settings.to_dict()}, indent=2)
     return {
-        "content": design_to_json(design_in_store(design_data)),
+        "content": content,
         "filename": "ride-lab_design.json",
         "type": "application/json",
     }

@@ -30,6 +30,8 @@ from .quarter_car_view import (
     stored_quarter_baseline,
 )
 from .road_view import ROAD_SPEED_SPEC
+from .time_response_view import settings_of_controls
+from .time_settings import DEFAULT_SETTINGS
 
 KEPT = "kept"
 """The link-read store's value after a link that could not be read: the address bar keeps it,
@@ -142,10 +144,14 @@ def apply_link(search, already_applied, quarter_ids):
         "quarter_values": Input(QUARTER_VALUES, "value"),
         "quarter_ids": State(QUARTER_VALUES, "id"),
         "href": State(ids.URL, "href"),
+        "time_values": Input(ids.control(ids.TIME, ALL), "value"),
+        "time_ids": State(ids.control(ids.TIME, ALL), "id"),
     },
     prevent_initial_call=True,
 )
-def write_link(design_data, view_values, applied, controls, quarter_values, quarter_ids, href):
+def write_link(
+    design_data, view_values, applied, controls, quarter_values, quarter_ids, href, time_values=None, time_ids=None
+):
     """Keep the copyable link, and the query the address bar shows, in step with the page."""
     design = payload.stored_design(ids.DRAWN_DESIGN, design_data)
     href = payload.text("url.href", href)
@@ -177,8 +183,12 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
             ),
             quarter_baseline=stored_quarter_baseline(controls["quarter_baseline"]),
             quarter_overlays=chosen_quarter_overlays(controls["quarter_overlays"]),
+            time=settings_of_controls(time_values, time_ids) if time_ids else DEFAULT_SETTINGS,
         )
-    except (ValueError, TypeError):  # a view that shows nothing, a quarter car the model refuses
+    except (
+        ValueError,
+        TypeError,
+    ):  # also a time-tab setting refused (SettingError)  # a view that shows nothing, a quarter car the model refuses
         raise PreventUpdate from None
     search = page_to_query(page)
     base = (href or "").split("?", 1)[0]

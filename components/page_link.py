@@ -8,6 +8,7 @@ The design and the plots' view are read and written by `design.design_to_query` 
     baseline=1, b.NAME  a pinned baseline: its fields that differ from the design's
     road, speed, coherence, sweep
                         the road tab's class, speed [km/h], left/right coherence and swept rate
+    t.NAME              the time tab's settings that differ from its defaults (TimeSettings)
     q.NAME              the quarter car's parameters
     qscale, qphase, qfmin, qfmax, qoverlays, qbaseline=1, qb.NAME
                         the quarter-car tab's own view, overlays and pinned baseline (its
@@ -42,10 +43,12 @@ from .design import (
 from .layout import PLOT_TABS, VIEW_TABS
 from .quarter_car_view import DEFAULT_QUARTER_CAR, QUARTER_FIELDS
 from .road_view import DEFAULT_ROAD, make_road
+from .time_settings import DEFAULT_SETTINGS, NUMBER_CONTROLS, SettingError, TimeSettings
 
 TABS = tuple(value for value, _label in VIEW_TABS)
 PLOT_TAB_NAMES = tuple(value for value, _label, _groups in PLOT_TABS)
 BASELINE_PREFIX, QUARTER_PREFIX, QUARTER_BASELINE_PREFIX = "b.", "q.", "qb."
+TIME_PREFIX = "t."
 QUARTER_VIEW_KEYS = {"qscale": "scale", "qphase": "phase", "qfmin": "fmin", "qfmax": "fmax"}
 """The quarter-car tab's view, by the full car's view keys (`design.VIEW_KEYS`) it reads as."""
 
@@ -86,6 +89,8 @@ class PageState:
     """The quarter-car tab's scale, phase and band (it has one input, and no tire-load unit)."""
     quarter_baseline: vm.QuarterCar | None = None
     quarter_overlays: tuple[str, ...] = ()
+    time: TimeSettings = DEFAULT_SETTINGS
+    """The time tab's settings."""
 
     def __post_init__(self) -> None:
         _choice("tab", self.tab, TABS)
@@ -113,7 +118,46 @@ def page_to_query(page: PageState) -> str:
         pairs.append(("qbaseline", "1"))
         baseline, car = dataclasses.asdict(page.quarter_baseline), dataclasses.asdict(page.quarter_car)
         pairs += [(QUARTER_BASELINE_PREFIX + k, repr(v)) for k, v in baseline.items() if v != car[k]]
+    pairs += time_to_pairs(page.time)
     return "?" + urllib.parse.urlencode(pairs)
+
+
+def time_to_pairs(settings: TimeSettings) -> list[tuple[str, str]]:
+    """The link's t.NAME parameters: the time tab's settings that differ from its defaults."""
+    default = DEFAULT_SETTINGS.to_dict()
+    return [(TIME_PREFIX + name, _time_text(value)) for name, value in settings.to_dict().items()
+            if value != default[name]]  # fmt: skip
+
+
+def _time_text(value) -> str:
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    return repr(value) if isinstance(value, (int, float)) else str(value)
+
+
+def time_from_query(search: str) -> TimeSettings:
+    """The time tab's settings a link gives (its t.NAME parameters; the rest at their defaults);
+    `DesignFormatError` names a bad one."""
+    query = urllib.parse.parse_qs(search.lstrip("?"), keep_blank_values=True)
+    raw = {key[len(TIME_PREFIX) :]: values[0] for key, values in query.items() if key.startswith(TIME_PREFIX)}
+    default = DEFAULT_SETTINGS.to_dict()
+    given = {}
+    for name, text in raw.items():
+        if name not in default:
+            raise DesignFormatError(f"unknown time-response link parameter {TIME_PREFIX}{brief(name)}")
+        if isinstance(default[name], bool):
+            if text not in ("0", "1"):
+                raise DesignFormatError(f"link parameter {TIME_PREFIX}{name} must be 0 or 1, got {brief(text)}")
+            given[name] = text == "1"
+        elif name in NUMBER_CONTROLS or name == "sample_rate_hz":
+            number = parse_link_number(TIME_PREFIX + name, text)
+            given[name] = int(number) if NUMBER_CONTROLS.get(name) and NUMBER_CONTROLS[name].integer else number
+        else:
+            given[name] = text
+    try:
+        return TimeSettings(**given)
+    except SettingError as error:
+        raise DesignFormatError(f"the link's time-response settings: {error}") from None
 
 
 def _differences(design: Design, reference: Design) -> list[tuple[str, float]]:
@@ -136,6 +180,7 @@ def page_from_query(
     baseline_values = _prefixed(flat, BASELINE_PREFIX)
     quarter_baseline_values = _prefixed(flat, QUARTER_BASELINE_PREFIX)
     quarter_values = _prefixed(flat, QUARTER_PREFIX)
+    _prefixed(flat, TIME_PREFIX)  # read by time_from_query, for the time tab
     page_keys = ("tab", "plots", "overlays", "baseline", "road", "speed", "coherence", "sweep")
     page_keys += ("qoverlays", "qbaseline", *QUARTER_VIEW_KEYS)
     page = {key: flat.pop(key) for key in page_keys if key in flat}
@@ -176,6 +221,7 @@ def page_from_query(
         quarter_view,
         quarter_baseline,
         quarter_overlays,
+        time=time_from_query(search),
     )
     return state, missing
 

@@ -269,6 +269,21 @@ def _number(name: str, text) -> float:
     return value
 
 
+def control_values(settings: TimeSettings, control_ids: list) -> list:
+    """What each control (`control_ids`) shows for `settings`: the inverse of `settings_of_controls`."""
+    values = settings.to_dict()
+    shown = []
+    for name in payload.control_names(ids.TIME, control_ids, values):
+        value = values[name]
+        if name in NUMBER_CONTROLS:
+            shown.append(box_text(value))
+        elif name in SWITCHES:
+            shown.append(["on"] if value else [])
+        else:
+            shown.append(value)
+    return shown
+
+
 def payload_text(text) -> str:
     shown = str(text)
     return repr(shown if len(shown) <= 20 else shown[:17] + "...")

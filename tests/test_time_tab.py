@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 from dash import no_update
+from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
 from components import ids
@@ -294,3 +295,47 @@ def test_the_csv_holds_every_channel_of_every_run_as_the_library_computes_it():
         rows = table[table.run == role].drop(columns="run").reset_index(drop=True)
         assert len(rows) == 1001
         np.testing.assert_allclose(rows.to_numpy(float), expected.to_numpy(float), rtol=1e-8, atol=1e-12)
+
+
+# --- the page link and the design file -----------------------------------------------------------
+
+
+def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults():
+    from components.page_link import PageState, page_from_query, page_to_query, time_from_query
+    from components.time_loading import apply_time_link
+
+    settings = TimeSettings(event="sweep", sweep_mode="warp", sweep_end_hz=12.5, road_seed=7, semi=False)
+    query = page_to_query(PageState(time=settings, tab="time"))
+    assert "t.event=sweep" in query and "t.semi=0" in query and "t.height_mm" not in query
+    page, missing = page_from_query(query, tuple(vm.full_car_presets), tuple(vm.quarter_car_presets))
+    assert page.time == settings and page.tab == "time" and missing == []
+    assert time_from_query(page_to_query(PageState())) == TimeSettings()
+    from components.design import DesignFormatError
+
+    for bad in ("?t.event=crater", "?t.speed_kmh=fast", "?t.semi=yes", "?t.nothing=1"):
+        with pytest.raises(DesignFormatError):
+            time_from_query(bad)
+    _values, control_ids = controls_of(TimeSettings())
+    shown, _status = apply_time_link(query, control_ids)
+    assert settings_of_controls(shown, control_ids) == settings
+    assert apply_time_link("?t.event=crater", control_ids)[0] is no_update
+
+
+def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_tab():
+    import base64
+
+    from components.design import design_from_json
+    from components.exports import download_json
+    from components.time_loading import load_time_settings
+
+    settings = TimeSettings(event="pothole", side="right", height_mm=80, actuator="limited", limit_front_N=600)
+    values, control_ids = controls_of(settings)
+    content = download_json(1, SKYHOOK.to_dict(), values, control_ids)["content"]
+    assert design_from_json(content) == SKYHOOK
+    upload = "data:application/json;base64," + base64.b64encode(content.encode()).decode()
+    _defaults, control_ids = controls_of(TimeSettings())
+    shown, _status = load_time_settings(upload, control_ids)
+    assert settings_of_controls(shown, control_ids) == settings
+    plain = "data:application/json;base64," + base64.b64encode(SEDAN.to_dict().__repr__().encode()).decode()
+    with pytest.raises(PreventUpdate):
+        load_time_settings(plain, control_ids)
