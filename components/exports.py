@@ -171,7 +171,14 @@ def download_report(_clicks, design_data, baseline_data, overlays, *values):
     return {"content": report, "filename": "ride-lab_report.html", "type": "text/html"}
 
 
-EXPORTED_GRAPHS = [{"type": ids.FIGURE, "name": ALL}, ids.QUARTER_FIGURE, ids.TRADEOFF_FIGURE, ids.ROAD_SPECTRA]
+EXPORTED_GRAPHS = [
+    {"type": ids.FIGURE, "name": ALL},
+    ids.QUARTER_FIGURE,
+    ids.TRADEOFF_FIGURE,
+    ids.ROAD_SPECTRA,
+    ids.time_figure(ALL),
+    ids.TIME_CAR,
+]
 """Every graph of the page (`graph_config` configures them all)."""
 
 # set_export_format:
@@ -204,7 +211,12 @@ clientside_callback(
             return config;
         };
         var figures = figureConfigs.map(function(config, k) { return apply(outputs[0][k], configFor(config)); });
-        return [figures].concat(rest.map(function(config, k) { return apply(outputs[k + 1], configFor(config)); }));
+        return [figures].concat(rest.map(function(config, k) {
+            if (Array.isArray(config)) {  // a pattern of graphs (the time tab's)
+                return config.map(function(one, j) { return apply(outputs[k + 1][j], configFor(one)); });
+            }
+            return apply(outputs[k + 1], configFor(config));
+        }));
     }
     """,
     [Output(graph, "config") for graph in EXPORTED_GRAPHS],

@@ -173,3 +173,13 @@ def test_the_csv_export_holds_the_runs_as_the_library_computes_them(time_page):
         expected = simulate(design, bump, control=control).to_frame()
         rows = table[table.run == role].drop(columns="run").reset_index(drop=True)
         np.testing.assert_allclose(rows.to_numpy(float), expected.to_numpy(float), rtol=1e-8, atol=1e-12)
+
+
+def test_each_time_plot_exports_the_image_format_chosen(time_page):
+    from test_exports_browser import assert_png, assert_svg, export_image
+
+    duo = time_page
+    assert_png(export_image(duo, ids.time_figure("tires"), "ride-lab_time-tires.png"), "the tire plot")
+    duo.driver.find_element("xpath", f"//*[@id='{ids.EXPORT_FORMAT}']//label[.//input[@value='svg']]").click()
+    assert_svg(export_image(duo, ids.time_figure("motion"), "ride-lab_time-motion.svg"), "the body plot")
+    assert_svg(export_image(duo, ids.TIME_CAR, "ride-lab_time-car.svg"), "the car picture")
