@@ -72,7 +72,7 @@ SWITCH_LABELS = {"semi": "draw the semi-active variant", "bump_stop": "bump stop
 GROUPS = (
     ("Event", ("event", "side", "height_mm", "length_m")),
     ("Rig sweep", ("sweep_mode", "sweep_amplitude_mm", "sweep_start_hz", "sweep_end_hz")),
-    ("Random road", ("road_class", "road_length_m", "road_seed")),
+    ("Random road", ("road_class", "road_length_m", "road_number")),
     ("Drive", ("speed_kmh", "duration_s", "sample_rate_hz")),
     ("Actuator (current and baseline)", ("actuator", "limit_front_N", "limit_rear_N")),
     ("Semi-active variant", ("semi", "semi_law", "semi_min_front", "semi_max_front", "semi_min_rear", "semi_max_rear")),

@@ -57,6 +57,9 @@ def _event_fields(field: str, factor: float, kinds: tuple[str, ...]) -> dict[typ
     return {EVENT_KINDS[k][1]: (field, factor) for k in kinds}
 
 
+_REALIZATION = dataclasses.fields(vm.RandomRoad)[2].name
+"""The random road's field that picks one realization of its random phases (the library's
+third field; the page calls it the realization number)."""
 _HEIGHT = {
     **_event_fields("height_m", 1e-3, ("bump", "step", "ramp", "hump")),
     vm.CosinePothole: ("depth_m", 1e-3),
@@ -70,7 +73,7 @@ NUMBER_CONTROLS: dict[str, NumberControl] = {
         NumberControl("sweep_start_hz", "Sweep from", "Hz", {vm.RigSweep: ("start_hz", 1.0)}),
         NumberControl("sweep_end_hz", "Sweep to", "Hz", {vm.RigSweep: ("end_hz", 1.0)}),
         NumberControl("road_length_m", "Road length", "m", {vm.RandomRoad: ("length_m", 1.0)}),
-        NumberControl("road_seed", "Seed", "", {vm.RandomRoad: ("seed", 1.0)}, integer=True),
+        NumberControl("road_number", "Realization no.", "", {vm.RandomRoad: (_REALIZATION, 1.0)}, integer=True),
         NumberControl("speed_kmh", "Speed", "km/h", {}),
         NumberControl("duration_s", "Duration", "s", {}),
         NumberControl("limit_front_N", "Force limit, front", "N", {vm.ActuatorLimit: ("max_force_front_N", 1.0)}),
@@ -134,7 +137,7 @@ class TimeSettings:
     sweep_end_hz: float = 20.0
     road_class: str = "C"
     road_length_m: float = 200.0
-    road_seed: int = 0
+    road_number: int = 0
     speed_kmh: float = 30.0
     duration_s: float = 3.0
     sample_rate_hz: float = 500.0
@@ -210,7 +213,7 @@ class TimeSettings:
             names = ("sweep_amplitude_mm", "sweep_start_hz", "sweep_end_hz")
             return self._library(vm.RigSweep, names, mode=self.sweep_mode, sweep_s=max(self.duration_s, 1.0))
         roughness = vm.Road.iso8608(self.road_class, speed=10.0).roughness
-        return self._library(vm.RandomRoad, ("road_length_m", "road_seed"), roughness_m3=roughness)
+        return self._library(vm.RandomRoad, ("road_length_m", "road_number"), roughness_m3=roughness)
 
     def semi_active(self) -> vm.SemiActive:
         return self._library(

@@ -304,7 +304,7 @@ def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults()
     from components.page_link import PageState, page_from_query, page_to_query, time_from_query
     from components.time_loading import apply_time_link
 
-    settings = TimeSettings(event="sweep", sweep_mode="warp", sweep_end_hz=12.5, road_seed=7, semi=False)
+    settings = TimeSettings(event="sweep", sweep_mode="warp", sweep_end_hz=12.5, road_number=7, semi=False)
     query = page_to_query(PageState(time=settings, tab="time"))
     assert "t.event=sweep" in query and "t.semi=0" in query and "t.height_mm" not in query
     page, missing = page_from_query(query, tuple(vm.full_car_presets), tuple(vm.quarter_car_presets))
