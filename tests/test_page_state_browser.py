@@ -23,7 +23,7 @@ from test_app_browser import (
 import vehicle_model as vm
 from components import ids
 from components.design import Design, View
-from components.page_link import PageState, RoadSettings, page_to_query
+from components.page_link import TABS, PageState, RoadSettings, page_to_query
 from components.quarter_car_view import DEFAULT_QUARTER_CAR
 
 pytestmark = pytest.mark.browser
@@ -122,8 +122,7 @@ def test_a_bad_link_keeps_its_address_and_names_the_wrong_field(dash_duo):
     dash_duo.driver.get(url)
     wait_until(lambda: "could not be read" in text_of(dash_duo, ids.LOAD_MESSAGE), "the bad link was not reported")
     assert (
-        "link parameter 'tab' must be one of full, quarter, road, got 'garage'"
-        in by_id(dash_duo, ids.LOAD_MESSAGE).text
+        f"link parameter 'tab' must be one of {', '.join(TABS)}, got 'garage'" in by_id(dash_duo, ids.LOAD_MESSAGE).text
     )
     wait_until(lambda: plot(dash_duo, "body"), "the page did not draw the default design")
     assert dash_duo.driver.current_url == url, "the address the user opened was replaced"
