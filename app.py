@@ -25,6 +25,8 @@ from components import (  # noqa: F401  (register the callbacks)
     quarter_car_view,
     road_callbacks,
     slides,
+    time_loading,
+    time_response_view,
 )
 from components.layout import serve_layout
 from components.number_boxes import page_reports_unit_slips

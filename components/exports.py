@@ -6,6 +6,8 @@ functions of components/export.py; these callbacks only read the page for them.
 
 from __future__ import annotations
 
+import json
+
 import plotly.graph_objects as go
 from dash import ALL, Input, Output, State, callback, clientside_callback
 from dash.exceptions import PreventUpdate
@@ -35,6 +37,8 @@ from .quarter_car_view import (
 )
 from .results import full_car_results
 from .road_callbacks import road_of_controls
+from .time_response_view import settings_of_controls
+from .time_settings import SettingError
 
 
 def _download_view(view_values: tuple) -> View:
@@ -78,11 +82,22 @@ def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
     Output(ids.DOWNLOAD_JSON, "data"),
     Input(ids.DOWNLOAD_JSON_BUTTON, "n_clicks"),
     State(ids.DESIGN, "data"),
+    State(ids.control(ids.TIME, ALL), "value"),
+    State(ids.control(ids.TIME, ALL), "id"),
     prevent_initial_call=True,
 )
-def download_json(_clicks, design_data):
+def download_json(_clicks, design_data, time_values=None, time_ids=None):
+    """The design file; with the time tab's event and control (`time_response`) when they read."""
+    content = design_to_json(design_in_store(design_data))
+    if time_ids:
+        try:
+            settings = settings_of_controls(time_values, time_ids)
+        except SettingError:  # a box holding text that is no number: the file leaves the tab out
+            settings = None
+        if settings is not None:
+            content = json.dumps({**json.loads(content), "time_response": settings.to_dict()}, indent=2)
     return {
-        "content": design_to_json(design_in_store(design_data)),
+        "content": content,
         "filename": "ride-lab_design.json",
         "type": "application/json",
     }
@@ -157,7 +172,14 @@ def download_report(_clicks, design_data, baseline_data, overlays, *values):
     return {"content": report, "filename": "ride-lab_report.html", "type": "text/html"}
 
 
-EXPORTED_GRAPHS = [{"type": ids.FIGURE, "name": ALL}, ids.QUARTER_FIGURE, ids.TRADEOFF_FIGURE, ids.ROAD_SPECTRA]
+EXPORTED_GRAPHS = [
+    {"type": ids.FIGURE, "name": ALL},
+    ids.QUARTER_FIGURE,
+    ids.TRADEOFF_FIGURE,
+    ids.ROAD_SPECTRA,
+    ids.time_figure(ALL),
+    ids.TIME_CAR,
+]
 """Every graph of the page (`graph_config` configures them all)."""
 
 # set_export_format:
@@ -190,7 +212,12 @@ clientside_callback(
             return config;
         };
         var figures = figureConfigs.map(function(config, k) { return apply(outputs[0][k], configFor(config)); });
-        return [figures].concat(rest.map(function(config, k) { return apply(outputs[k + 1], configFor(config)); }));
+        return [figures].concat(rest.map(function(config, k) {
+            if (Array.isArray(config)) {  // a pattern of graphs (the time tab's)
+                return config.map(function(one, j) { return apply(outputs[k + 1][j], configFor(one)); });
+            }
+            return apply(outputs[k + 1], configFor(config));
+        }));
     }
     """,
     [Output(graph, "config") for graph in EXPORTED_GRAPHS],
