@@ -155,7 +155,8 @@ def _wheel(centre_m: float, up_m: float, color: str, axes: dict, name: str) -> d
 
 def car_traces(vehicle: vm.Vehicle, motion: CarMotion, frame: int, exaggeration: float) -> list[dict]:
     """The side and rear pictures of one frame, as Plotly trace dicts: always the same traces
-    in the same order (names say what each is), so frames of an animation replace them."""
+    in the same order, the far side's first (names say what each is), so frames of an
+    animation replace them."""
     up = exaggeration
     x_front, x_rear = vehicle.cg_to_front, -vehicle.cg_to_rear
     wheels_up = -up * motion.wheel_m[frame]
@@ -186,7 +187,8 @@ def car_traces(vehicle: vm.Vehicle, motion: CarMotion, frame: int, exaggeration:
         road_up = -up * motion.road_m[frame]
         traces.append(_road(vehicle.corner_x, road_up, NEAR_SIDE_CORNERS, SIDE_AXES, "side road"))
         traces.append(_road(vehicle.corner_y, road_up, NEAR_AXLE_CORNERS, REAR_AXES, "rear road"))
-    return traces
+    # The far side first, so that a near wheel is drawn over the far wheel behind it.
+    return sorted(traces, key=lambda trace: trace["line"]["color"] != FAR_COLOR)
 
 
 def _rear_wheel(y_m: float, up_m: float) -> tuple[list, list]:

@@ -24,7 +24,6 @@ from . import ids
 from .car_picture import (
     BODY_FLOOR_ABOVE_WHEEL_M,
     BODY_HEIGHT_M,
-    FAR_COLOR,
     NEAR_COLOR,
     ROAD_COLOR,
     SIDE_AXES,
@@ -117,12 +116,6 @@ def full_car_motion(vehicle: vm.Vehicle, body: np.ndarray, wheels: np.ndarray, p
     )
 
 
-def _far_side_first(traces: list[dict]) -> list[dict]:
-    """The car's traces with the far side's first, so that a near wheel is drawn over the far
-    wheel behind it (the same order in every frame: frames replace traces by position)."""
-    return sorted(traces, key=lambda trace: trace["line"]["color"] != FAR_COLOR)
-
-
 def _scale(largest: float) -> float:
     if not largest > 0:
         raise ValueError("the mode shape moves nothing: there is nothing to draw")
@@ -138,7 +131,7 @@ def full_car_animation(vehicle: vm.Vehicle, modes: pd.DataFrame, name: str) -> M
     scale = _scale(largest_displacement_m(vehicle, full_car_motion(vehicle, body, wheels, phases)))
     motion = full_car_motion(vehicle, scale * body, scale * wheels, phases)
     exaggeration = exaggeration_for(LARGEST_M)
-    frames = [_far_side_first(car_traces(vehicle, motion, k, exaggeration)) for k in range(motion.n_frames)]
+    frames = [car_traces(vehicle, motion, k, exaggeration) for k in range(motion.n_frames)]
     return ModeAnimation(
         name, float(row["damped_freq_hz"]), float(row["natural_freq_hz"]), float(row["damping_ratio"]), scale,
         exaggeration, frames,

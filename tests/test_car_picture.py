@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import vehicle_model as vm
-from components.car_picture import CarMotion, car_traces, exaggeration_for, largest_displacement_m
+from components.car_picture import FAR_COLOR, CarMotion, car_traces, exaggeration_for, largest_displacement_m
 
 VEHICLE = vm.full_car_presets["sedan"].vehicle
 
@@ -93,3 +93,10 @@ def test_largest_displacement_includes_the_body_corners_the_wheels_and_the_road(
 def test_a_motion_of_mismatched_shapes_is_refused_by_name():
     with pytest.raises(ValueError, match=r"wheel_m has shape \(2, 3\); expected \(2, 4\)"):
         CarMotion(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros((2, 3)))
+
+
+def test_the_far_side_is_drawn_first_so_the_near_wheels_cover_it():
+    traces = car_traces(VEHICLE, motion(road=(0, 0, 0, 0)), 0, 1.0)
+    far = [i for i, t in enumerate(traces) if t["line"]["color"] == FAR_COLOR]
+    near = [i for i, t in enumerate(traces) if t["line"]["color"] != FAR_COLOR]
+    assert far and near and max(far) < min(near)
