@@ -26,7 +26,7 @@ from .formatting import format_number
 from .lesson_steps import STEP_NUMBERS, STEPS, LessonStep, step
 from .page_inputs import ANALYSIS_ERRORS, pending_design
 from .quarter_car_view import QUARTER_FIELDS, quarter_car_of_controls, stored_quarter_baseline
-from .road_view import make_road
+from .road_callbacks import road_of_controls
 
 QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
 HIDDEN = {"display": "none"}
@@ -113,11 +113,6 @@ def lesson_verdict(number: int, a, b, road: vm.Road | None) -> vm.Verdict:
     step takes one; cached, since a page redraw asks again for the same designs."""
     lesson = step(number)
     return lesson.verdict(*verdict_arguments(lesson, a, b, road))
-
-
-def road_of_controls(road_class, speed_kmh, coherence) -> vm.Road:
-    """The road tab's road, which the random-road verdicts take; `ValueError` for a bad value."""
-    return make_road(road_class, payload.number_or_empty("road speed", speed_kmh), coherence)
 
 
 def verdict_panel(verdict: vm.Verdict) -> list:
