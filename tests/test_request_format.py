@@ -70,9 +70,12 @@ def test_the_renderer_posts_exactly_the_keys_payload_reads(dash_duo, monkeypatch
     monkeypatch.setattr(payload, "check_update_request", recording)
     open_page(dash_duo)
     press_right(dash_duo, "heave_damping")
-    before = len(posted)
     click_radio(dash_duo, ids.SCALE, "db")
-    wait_until(lambda: len(posted) > before, "the scale change posted nothing")
+    # Wait for the scale change itself: the rate move's followers may still be posting.
+    wait_until(
+        lambda: any(f"{ids.SCALE}.value" in body["changedPropIds"] for body in list(posted)),
+        "the scale change posted nothing",
+    )
 
     assert posted, "the page posted no update requests"
     for body in posted:
