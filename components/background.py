@@ -18,7 +18,7 @@ import tempfile
 from pathlib import Path
 
 import diskcache
-from dash import DiskcacheManager
+from dash import DiskcacheManager, Input, Output
 
 CACHE_DIR_ENV = "RIDE_LAB_BACKGROUND_DIR"
 CACHE_SIZE_BYTES = 256 * 2**20
@@ -51,3 +51,23 @@ MEMO_MANAGER = DiskcacheManager(CACHE, cache_by=[code_version], expire=MEMO_EXPI
 """The manager of a background callback whose result depends on its inputs alone (the road
 tab's simulated drives): a result is kept for `MEMO_EXPIRE_S` after it was last read, for
 every worker, so that a design seen again is not simulated again."""
+
+
+PROGRESS_INTERVAL_MS = 250
+"""How often the page asks a run for its progress."""
+
+
+def cancellable_run(run_button: str, cancel_button: str, progress: list, progress_default: list) -> dict:
+    """The keyword arguments of a background callback that `run_button` starts and
+    `cancel_button` stops (with `MANAGER`): each button is disabled while the other is the one
+    to press, and `progress` shows how far the run has come."""
+    return {
+        "background": True,
+        "manager": MANAGER,
+        "interval": PROGRESS_INTERVAL_MS,
+        "progress": progress,
+        "progress_default": progress_default,
+        "running": [(Output(run_button, "disabled"), True, False), (Output(cancel_button, "disabled"), False, True)],
+        "cancel": [Input(cancel_button, "n_clicks")],
+        "prevent_initial_call": True,
+    }

@@ -10,10 +10,9 @@ from dash.exceptions import PreventUpdate
 import vehicle_model as vm
 
 from . import ids, payload
-from .background import MANAGER
+from .background import cancellable_run
 from .design import RATE_FIELDS, Design
 from .lqr_reference import lqr_frontiers
-from .optimise_callbacks import PROGRESS_INTERVAL_MS
 from .optimise_view import check_iterations, parse_limits
 from .page_inputs import pending_design
 from .pareto_view import PARETO_ITERATIONS, SHOWN, front_to_store, pareto_figure, road_from_store, road_to_store
@@ -77,17 +76,12 @@ def current_points(design: Design, baseline: Design | None, road: vm.Road):
     State(ids.ROAD_CLASS, "value"),
     State(ids.ROAD_SPEED, "value"),
     State(ids.ROAD_COHERENCE, "value"),
-    background=True,
-    manager=MANAGER,
-    interval=PROGRESS_INTERVAL_MS,
-    progress=[Output(ids.PARETO_PROGRESS, "children")],
-    progress_default=[""],
-    running=[
-        (Output(ids.PARETO_RUN, "disabled"), True, False),
-        (Output(ids.PARETO_CANCEL, "disabled"), False, True),
-    ],
-    cancel=[Input(ids.PARETO_CANCEL, "n_clicks")],
-    prevent_initial_call=True,
+    **cancellable_run(
+        ids.PARETO_RUN,
+        ids.PARETO_CANCEL,
+        progress=[Output(ids.PARETO_PROGRESS, "children")],
+        progress_default=[""],
+    ),
 )
 def run_pareto(
     set_progress, _clicks, x_metric, y_metric, points, limit_ids, limit_values, free, design_data, road_class, speed,
@@ -182,17 +176,12 @@ def _clicked_index(click: object) -> int | None:
     State(ids.ROAD_CLASS, "value"),
     State(ids.ROAD_SPEED, "value"),
     State(ids.ROAD_COHERENCE, "value"),
-    background=True,
-    manager=MANAGER,
-    interval=PROGRESS_INTERVAL_MS,
-    progress=[Output(ids.SWEEP_PROGRESS, "children")],
-    progress_default=[""],
-    running=[
-        (Output(ids.SWEEP_RUN, "disabled"), True, False),
-        (Output(ids.SWEEP_CANCEL, "disabled"), False, True),
-    ],
-    cancel=[Input(ids.SWEEP_CANCEL, "n_clicks")],
-    prevent_initial_call=True,
+    **cancellable_run(
+        ids.SWEEP_RUN,
+        ids.SWEEP_CANCEL,
+        progress=[Output(ids.SWEEP_PROGRESS, "children")],
+        progress_default=[""],
+    ),
 )
 def run_sweep(set_progress, _clicks, count, free, design_data, road_class, speed, coherence):
     design = payload.stored_design("design-store", design_data)

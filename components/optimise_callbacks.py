@@ -9,14 +9,11 @@ from dash import ALL, Input, Output, State, callback, html, no_update
 import vehicle_model as vm
 
 from . import ids, payload
-from .background import MANAGER
+from .background import cancellable_run
 from .design import RATE_FIELDS, Design
 from .optimise_view import DEFAULT_ITERATIONS, check_iterations, optimisation_report, parse_limits, progress_text
 from .page_inputs import pending_design
 from .road_callbacks import road_of_controls
-
-PROGRESS_INTERVAL_MS = 250
-"""How often the page polls a run for its progress [ms]."""
 
 
 # run_optimisation (docs/data-flow.md): a background callback, in a process of its own.
@@ -34,21 +31,16 @@ PROGRESS_INTERVAL_MS = 250
     State(ids.ROAD_CLASS, "value"),
     State(ids.ROAD_SPEED, "value"),
     State(ids.ROAD_COHERENCE, "value"),
-    background=True,
-    manager=MANAGER,
-    interval=PROGRESS_INTERVAL_MS,
-    progress=[
-        Output(ids.OPTIMISE_PROGRESS, "value"),
-        Output(ids.OPTIMISE_PROGRESS, "max"),
-        Output(ids.OPTIMISE_PROGRESS_TEXT, "children"),
-    ],
-    progress_default=["0", str(DEFAULT_ITERATIONS), ""],
-    running=[
-        (Output(ids.OPTIMISE_RUN, "disabled"), True, False),
-        (Output(ids.OPTIMISE_CANCEL, "disabled"), False, True),
-    ],
-    cancel=[Input(ids.OPTIMISE_CANCEL, "n_clicks")],
-    prevent_initial_call=True,
+    **cancellable_run(
+        ids.OPTIMISE_RUN,
+        ids.OPTIMISE_CANCEL,
+        progress=[
+            Output(ids.OPTIMISE_PROGRESS, "value"),
+            Output(ids.OPTIMISE_PROGRESS, "max"),
+            Output(ids.OPTIMISE_PROGRESS_TEXT, "children"),
+        ],
+        progress_default=["0", str(DEFAULT_ITERATIONS), ""],
+    ),
 )
 def run_optimisation(
     set_progress,
