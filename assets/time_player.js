@@ -50,18 +50,24 @@
     }
 
     function moveCursors(time) {
+        // Plotly.relayout of a shape redraws the whole figure (shapes are 'calc' edits):
+        // ~60 ms a figure, every frame. So the cursor's path is slid across in the SVG, and
+        // the figure's layout told where it is (what a later redraw of Plotly's own draws).
         var roots = document.querySelectorAll('.time-figure');
         Array.prototype.forEach.call(roots, function (root) {
             var gd = plotted(root);
-            if (!gd || !gd.layout.shapes) { return; }
-            var update = {};
+            if (!gd || !gd.layout.shapes || !gd._fullLayout || !gd._fullLayout.shapes) { return; }
             gd.layout.shapes.forEach(function (shape, k) {
-                if (shape.name === CURSOR) {
-                    update['shapes[' + k + '].x0'] = time;
-                    update['shapes[' + k + '].x1'] = time;
-                }
+                if (shape.name !== CURSOR) { return; }
+                shape.x0 = time;
+                shape.x1 = time;
+                var drawn = gd._fullLayout.shapes[k];
+                var axis = drawn && gd._fullLayout[drawn.xref.replace('x', 'xaxis')];
+                var path = gd.querySelector('.shapelayer path[data-index="' + k + '"]');
+                if (!axis || !path) { return; }
+                var shift = axis.r2p(time) - axis.r2p(drawn.x0);
+                path.setAttribute('transform', 'translate(' + shift + ',0)');
             });
-            if (Object.keys(update).length) { window.Plotly.relayout(gd, update); }
         });
     }
 

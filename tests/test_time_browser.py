@@ -33,6 +33,13 @@ const values = (a) => a && a.bdata ? {bdata: a.bdata, dtype: a.dtype} : (a ? Arr
 return {
     data: gd.data.map(t => ({name: t.name, group: t.legendgroup, y: values(t.y), dash: (t.line || {}).dash})),
     cursors: (gd.layout.shapes || []).filter(s => s.name === 'time cursor').map(s => s.x0),
+    // How far [px] each cursor is drawn from where its x0 says (the player slides the paths).
+    misdrawn: (gd.layout.shapes || []).map((s, k) => [s, k]).filter(([s]) => s.name === 'time cursor').map(([s, k]) => {
+        const axis = gd._fullLayout[s.xref.replace('x', 'xaxis')];
+        const box = gd.querySelector('.shapelayer path[data-index="' + k + '"]').getBoundingClientRect();
+        const left = gd.getBoundingClientRect().left;
+        return Math.abs(box.left + box.width / 2 - left - axis._offset - axis.l2p(s.x0));
+    }),
 };
 """
 
@@ -118,6 +125,7 @@ def test_the_picture_plays_in_step_with_the_time_cursor(time_page):
     motion, car = graph(duo, ids.time_figure("motion")), graph(duo, ids.TIME_CAR)
     t = float(by_id(duo, ids.TIME_CLOCK).text.split()[0])
     assert motion["cursors"] and all(c == pytest.approx(t, abs=1e-9) for c in motion["cursors"])
+    assert t > 0.01 and max(motion["misdrawn"]) < 1.0, motion["misdrawn"]  # drawn where it says
     # The picture shows the sample at the cursor: the near front wheel drawn at its height.
     response = simulate(SEDAN)
     k = round(t * 500)
@@ -137,6 +145,7 @@ def test_the_picture_plays_in_step_with_the_time_cursor(time_page):
         "arguments[0].value = '500'; arguments[0].dispatchEvent(new Event('input', {bubbles: true}));", scrub
     )
     wait_until(lambda: abs(graph(duo, ids.time_figure("travel"))["cursors"][0] - 1.5) < 0.05, "scrub did not move")
+    assert max(graph(duo, ids.time_figure("travel"))["misdrawn"]) < 1.0
 
 
 def test_a_design_change_redraws_the_tab(time_page):
