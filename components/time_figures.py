@@ -35,6 +35,9 @@ ROUND_OFF = 1e-9
 """A panel whose largest value is below this share of its figure's largest is round-off."""
 ROUND_OFF_RANGE = 1e-3
 NOT_PHYSICAL_FILL = "rgba(209, 73, 91, 0.10)"
+CHEAP_AXIS = {"automargin": True, "ticklabeloverflow": "allow"}
+"""Every axis: room for its labels, and no hiding of labels past the figure's edge (none
+are, with automargin), which measures every label of every axis at each redraw."""
 
 Runs = dict[str, vm.TimeResponse]
 TEMPLATE_JSON = TEMPLATE.to_plotly_json()
@@ -231,7 +234,7 @@ def time_figure(name: str, runs: Runs, rattle_space_m: tuple[float, ...] | None 
             "annotations": annotations,
             "hovermode": "x",
             "uirevision": f"time-{name}",
-            **{key: {**axis_layout, "automargin": True} for key, axis_layout in layout.items()},
+            **{key: {**axis_layout, **CHEAP_AXIS} for key, axis_layout in layout.items()},
         },
     }
 
@@ -329,9 +332,14 @@ def force_velocity_figure(semi: vm.TimeResponse | None) -> dict:
             "domain": list(x_domain),
             "anchor": f"y{axis}",
             "title": {"text": "compression rate [m/s]"},
-            "automargin": True,
+            **CHEAP_AXIS,
         }
-        layout[f"yaxis{axis}"] = {"domain": list(y_domain), "anchor": f"x{axis}", "title": {"text": "force [N]"}}
+        layout[f"yaxis{axis}"] = {
+            "domain": list(y_domain),
+            "anchor": f"x{axis}",
+            "title": {"text": "force [N]"},
+            **CHEAP_AXIS,
+        }
         layout.setdefault("annotations", []).append(_panel_title(title, x_domain, y_domain))
         if semi is None:
             continue
