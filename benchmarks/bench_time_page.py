@@ -2,10 +2,12 @@
 clicked in the action bar's menu while the time tab is open; the click starts the clock) and
 from a key press (a speed typed into the tab and confirmed with Enter) to the last of the tab's
 plots redrawn ('plotly_afterplot'), for the 3 s bump (a linear event) with the semi-active
-variant off; then with it on, to the linear plots and to the semi-active run's; and the
-server's `update_time_view` alone, called in-process with a design it has not seen.
+variant off (and to the car picture drawn after them: the tab's last plot); then with it on,
+to the linear plots and to the semi-active run's; and the server's `update_time_view` alone,
+called in-process with a design it has not seen. `--before CHECKOUT` measures the page of
+another checkout first (the same script, so a change is measured before and after in one run).
 
-    python3 benchmarks/bench_time_page.py [--presses 12]
+    python3 benchmarks/bench_time_page.py [--presses 12] [--before ../main]
 
 Prints the figures with the machine's load (`uptime`). Not a pytest test.
 """
@@ -44,9 +46,9 @@ const bench = window.__bench;
 for (const event of ['keydown', 'click']) {
     document.addEventListener(event, () => { bench.keydown = performance.now(); bench.draws = []; }, true);
 }
-document.querySelectorAll('.time-figure').forEach(root => {
+document.querySelectorAll('.time-figure, #time-car-figure').forEach(root => {
     const gd = root.querySelector('.js-plotly-plot');
-    const name = JSON.parse(root.id).name;
+    const name = root.classList.contains('time-figure') ? JSON.parse(root.id).name : 'car';
     gd.on('plotly_afterplot', () => bench.draws.push({name: name, t: performance.now(),
         semi: gd.data.some(t => t.legendgroup === 'semi' && t.y && t.y !== null && t.name !== 'semi-active variant')}));
 });
@@ -90,18 +92,20 @@ def type_speed(driver, speed_kmh: float) -> None:
     box.send_keys(Keys.ENTER)
 
 
-def measure(driver, presses: int, semi: bool, act=None) -> list[float] | tuple[list[float], list[float]]:
-    """Latencies [ms] of `presses` actions (a preset chosen, by default), after one warm-up."""
-    linear, semis = [], []
+def measure(driver, presses: int, semi: bool, act=None) -> dict[str, list[float]]:
+    """Latencies [ms] of `presses` actions (a preset chosen, by default), after one warm-up:
+    to the last linear plot, to the car picture too, and to the semi-active run's plots."""
+    found = {"linear": [], "car": [], "semi": []}
     for k in range(presses + 1):
         (act or (lambda j: choose_preset(driver, PRESETS[j % 2])))(k)
-        first = driver.execute_async_script(WAIT, list(LINEAR_FIGURES), False)
-        later = driver.execute_async_script(WAIT, list(FIGURE_NAMES), True) if semi else None
+        times = {"linear": driver.execute_async_script(WAIT, list(LINEAR_FIGURES), False)}
+        times["car"] = driver.execute_async_script(WAIT, [*LINEAR_FIGURES, "car"], False)
+        times["semi"] = driver.execute_async_script(WAIT, list(FIGURE_NAMES), True) if semi else None
         if k:  # the first is a warm-up
-            linear.append(first)
-            semis.append(later)
+            for key, value in times.items():
+                found[key].append(value)
         time.sleep(0.4)
-    return (linear, semis) if semi else linear
+    return found
 
 
 def set_semi(driver, on: bool) -> None:
@@ -143,31 +147,53 @@ def summary(values: list[float]) -> str:
     return f"median {median:.0f} ms, 95th percentile {p95:.0f} ms, max {values[-1]:.0f} ms (n={len(values)})"
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--presses", type=int, default=12)
-    args = parser.parse_args()
-    print(f"load before: {subprocess.run(['uptime'], capture_output=True, text=True).stdout.strip()}")
-    server = measure_server(args.presses)
-    with app_server(free_port()) as url, chromium() as driver:
+def measure_page(checkout: Path, presses: int) -> dict[str, dict[str, list[float]]]:
+    """The page's latencies of the app of `checkout` (`measure`, by action)."""
+    with app_server(free_port(), checkout) as url, chromium() as driver:
         driver.set_window_size(1600, 1000)
         driver.set_script_timeout(30)
         driver.get(url + "?tab=time")
         time.sleep(8)
         set_semi(driver, False)
         driver.execute_script(INSTRUMENT)
-        linear = measure(driver, args.presses, semi=False)
-        typed = measure(driver, args.presses, semi=False, act=lambda k: type_speed(driver, 30 + k % 2))
+        found = {"preset": measure(driver, presses, semi=False)}
+        found["typed"] = measure(driver, presses, semi=False, act=lambda k: type_speed(driver, 30 + k % 2))
         set_semi(driver, True)
         driver.execute_script(INSTRUMENT)
-        with_semi, semi = measure(driver, max(4, args.presses // 2), semi=True)
+        found["semi"] = measure(driver, max(4, presses // 2), semi=True)
+    return found
+
+
+def report(found: dict[str, dict[str, list[float]]]) -> None:
+    print(f"  preset chosen (click) -> last linear plot, semi-active off: {summary(found['preset']['linear'])}")
+    print(f"  preset chosen (click) -> car picture too, semi-active off:  {summary(found['preset']['car'])}")
+    print(f"  speed typed, Enter -> last linear plot, semi-active off:    {summary(found['typed']['linear'])}")
+    print(f"  speed typed, Enter -> car picture too, semi-active off:     {summary(found['typed']['car'])}")
+    print(f"  preset chosen (click) -> last linear plot, semi-active on:  {summary(found['semi']['linear'])}")
+    print(f"  preset chosen (click) -> semi-active variant drawn:         {summary(found['semi']['semi'])}")
+
+
+def uptime() -> str:
+    return subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip()
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--presses", type=int, default=12)
+    parser.add_argument("--before", type=Path, help="another checkout whose page to measure first")
+    args = parser.parse_args()
+    print(f"load before: {uptime()}")
+    before = measure_page(args.before.resolve(), args.presses) if args.before else None
+    server = measure_server(args.presses)
+    after = measure_page(ROOT, args.presses)
     print("time tab, 3 s cosine bump at 30 km/h, 500 Hz (1501 samples):")
     print(f"  update_time_view in-process, a new design, semi-active off: {summary(server)}")
-    print(f"  preset chosen (click) -> last linear plot, semi-active off: {summary(linear)}")
-    print(f"  speed typed, Enter -> last linear plot, semi-active off:    {summary(typed)}")
-    print(f"  preset chosen (click) -> last linear plot, semi-active on:  {summary(with_semi)}")
-    print(f"  preset chosen (click) -> semi-active variant drawn:         {summary(semi)}")
-    print(f"load after: {subprocess.run(['uptime'], capture_output=True, text=True).stdout.strip()}")
+    if before is not None:
+        print(f"the page of {args.before.resolve().name}:")
+        report(before)
+        print(f"the page of {ROOT.name}:")
+    report(after)
+    print(f"load after: {uptime()}")
 
 
 if __name__ == "__main__":
