@@ -187,7 +187,11 @@ def test_presentation_mode_enlarges_the_page_is_carried_by_the_link_and_undoes_i
     before = sizes(dash_duo)
     assert before["page"] == "page" and before["actions"] != "none"
     switch_presentation(dash_duo)
-    wait_until(lambda: sizes(dash_duo)["font"] > before["font"], "the figure's fonts did not grow")
+    # The fonts and the plot's height are relaid out in turn: wait for both.
+    wait_until(
+        lambda: (lambda s: s["font"] > before["font"] and s["height"] > before["height"])(sizes(dash_duo)),
+        "the figure's fonts and height did not grow",
+    )
     now = sizes(dash_duo)
     assert now["page"] == "page presenting" and now["actions"] == "none"
     assert now["label"] > 1.2 * before["label"] and now["title"] > 1.2 * before["title"]
