@@ -177,9 +177,17 @@ def test_event_on_road_adds_the_elevations():
     [
         (lambda: vm.CosineBump(height_m=-0.01), r"CosineBump.height_m \(Bump height \[m\]\) = -0.01 is out of range"),
         (lambda: vm.CosineBump(length_m=1e9), r"CosineBump.length_m .* out of range: allowed"),
+        # no event higher than half a metre or shorter than a contact patch (EVENT_*_RANGE_M)
+        (
+            lambda: vm.CosineBump(height_m=0.6),
+            r"CosineBump.height_m \(Bump height \[m\]\) = 0.6 .* allowed \[0.0001, 0.5\]",
+        ),
+        (lambda: vm.CosinePothole(length_m=0.01), r"CosinePothole.length_m .* = 0.01 .* allowed \[0.05, 100\]"),
+        (lambda: vm.Step(height_m=-0.6), r"Step.height_m .* = -0.6 .* allowed \[-0.5, 0.5\]"),
+        (lambda: vm.SpeedHump(start_m=2000.0), r"SpeedHump.start_m .* = 2000 .* allowed \[0, 1000\]"),
         (lambda: vm.CosinePothole(side="middle"), "CosinePothole.side = 'middle' is not a side: allowed both, left"),
         (lambda: vm.Step(height_m=0.0), "no step"),
-        (lambda: vm.SpeedHump(height_m=2.0, length_m=3.0), "too high for a circular arc"),
+        (lambda: vm.SpeedHump(height_m=0.4, length_m=0.6), "too high for a circular arc"),
         (lambda: vm.RigSweep(mode="yaw"), "RigSweep.mode = 'yaw' is not a road mode"),
         (lambda: vm.RigSweep(start_hz=2.0, end_hz=2.0), "must differ"),
         (lambda: vm.RandomRoad(seed=-1), "seed = -1 must be an integer >= 0"),

@@ -64,9 +64,9 @@ def test_default_settings_are_the_issue_bump_and_the_library_objects_they_name()
         (
             {"height_mm": -10.0},
             "height_mm",
-            "Height (pothole: depth) -10 mm is out of range: allowed 5e-06 to 1.5e+08 mm",
+            "Height (pothole: depth) -10 mm is out of range: allowed 0.1 to 500 mm",
         ),
-        ({"event": "hump", "height_mm": 2000.0, "length_m": 3.7}, "height_mm", "too high for a circular arc"),
+        ({"event": "hump", "height_mm": 400.0, "length_m": 0.6}, "height_mm", "too high for a circular arc"),
         ({"event": "step", "height_mm": 0.0}, "height_mm", "no step"),
         ({"sample_rate_hz": 2000.0, "duration_s": 110.0}, "duration_s", "allowed at most 200000 per simulation"),
         ({"duration_s": 500.0}, "duration_s", "duration [s] = 500 is out of range"),

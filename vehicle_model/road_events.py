@@ -51,6 +51,19 @@ MAX_RANDOM_ROAD_LENGTH_M = 10_000.0
 MAX_PROFILE_POINTS = 1_000_000
 """The most rows a measured profile may have."""
 
+EVENT_HEIGHT_RANGE_M: tuple[float, float] = (1e-4, 0.5)
+"""Allowed height (or depth) of a bump, pothole, kerb, ramp or hump [m]: from a tenth of a
+millimetre (below it a profile is the road's texture, not an event) to half a metre (beyond
+it the car would ground its body; the linear model would still answer, about no road)."""
+
+EVENT_LENGTH_RANGE_M: tuple[float, float] = (0.05, 100.0)
+"""Allowed length of a bump, pothole, ramp or hump [m]: from 5 cm (shorter than a tire's
+contact patch, where the point-contact tire stops describing it) to 100 m (a hill, not an
+event)."""
+
+MAX_EVENT_START_M = 1000.0
+"""The farthest an event may start ahead of the front axle [m]."""
+
 _FINE_GRID_FACTOR = 8
 """A random road is synthesized on a grid of 2 x this many points per wavelength of its shortest
 line, then interpolated linearly at the simulation's positions."""
@@ -114,15 +127,34 @@ def _cosine(s_m: np.ndarray, length_m: float) -> np.ndarray:
 
 
 def _start() -> float:
-    return parameter("Distance ahead of the front axle at t = 0", "m", (0.0, 20.0), low_inclusive=True, default=1.0)
+    return parameter(
+        "Distance ahead of the front axle at t = 0",
+        "m",
+        (0.0, 20.0),
+        low_inclusive=True,
+        high=MAX_EVENT_START_M,
+        default=1.0,
+    )
+
+
+def _size(label: str, slider: tuple[float, float], default: float) -> float:
+    """A positive height or depth [m], allowed in `EVENT_HEIGHT_RANGE_M`."""
+    low, high = EVENT_HEIGHT_RANGE_M
+    return parameter(label, "m", slider, low=low, high=high, low_inclusive=True, default=default)
+
+
+def _length(label: str, slider: tuple[float, float], default: float) -> float:
+    """An event's length [m], allowed in `EVENT_LENGTH_RANGE_M`."""
+    low, high = EVENT_LENGTH_RANGE_M
+    return parameter(label, "m", slider, low=low, high=high, low_inclusive=True, default=default)
 
 
 @dataclass(frozen=True)
 class CosineBump(_SingleEvent):
     """A raised-cosine bump: elevation (h/2)(1 - cos(2 pi s / L)) on 0 <= s <= L."""
 
-    height_m: float = parameter("Bump height", "m", (0.005, 0.15), default=0.05)
-    length_m: float = parameter("Bump length", "m", (0.1, 10.0), default=0.5)
+    height_m: float = _size("Bump height", (0.005, 0.15), default=0.05)
+    length_m: float = _length("Bump length", (0.1, 10.0), default=0.5)
     side: str = "both"
     start_m: float = _start()
 
@@ -138,8 +170,8 @@ class CosineBump(_SingleEvent):
 class CosinePothole(_SingleEvent):
     """A raised-cosine pothole: elevation -(d/2)(1 - cos(2 pi s / L)) on 0 <= s <= L."""
 
-    depth_m: float = parameter("Pothole depth", "m", (0.005, 0.15), default=0.05)
-    length_m: float = parameter("Pothole length", "m", (0.1, 10.0), default=0.5)
+    depth_m: float = _size("Pothole depth", (0.005, 0.15), default=0.05)
+    length_m: float = _length("Pothole length", (0.1, 10.0), default=0.5)
     side: str = "both"
     start_m: float = _start()
 
@@ -156,14 +188,23 @@ class Step(_SingleEvent):
     """A kerb: the road rises by `height_m` at s = 0 (falls, for a negative height). Sampled,
     it is a ramp one sample spacing long, the shortest the simulation can take."""
 
-    height_m: float = parameter("Step height (up +, down -)", "m", (-0.15, 0.15), low=-0.5, high=0.5, default=0.05)
+    height_m: float = parameter(
+        "Step height (up +, down -)",
+        "m",
+        (-0.15, 0.15),
+        low=-EVENT_HEIGHT_RANGE_M[1],
+        high=EVENT_HEIGHT_RANGE_M[1],
+        low_inclusive=True,
+        default=0.05,
+    )
     side: str = "both"
     start_m: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
         if self.height_m == 0:
-            raise ValueError("Step.height_m = 0 m is no step: allowed [-0.5, 0.5] m except 0")
+            limit = EVENT_HEIGHT_RANGE_M[1]
+            raise ValueError(f"Step.height_m = 0 m is no step: allowed [{-limit:g}, {limit:g}] m except 0")
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
@@ -174,15 +215,24 @@ class Step(_SingleEvent):
 class Ramp(_SingleEvent):
     """A ramp: the road rises linearly by `height_m` over `length_m`, then stays there."""
 
-    height_m: float = parameter("Ramp rise (up +, down -)", "m", (-0.15, 0.15), low=-0.5, high=0.5, default=0.05)
-    length_m: float = parameter("Ramp length", "m", (0.1, 10.0), default=1.0)
+    height_m: float = parameter(
+        "Ramp rise (up +, down -)",
+        "m",
+        (-0.15, 0.15),
+        low=-EVENT_HEIGHT_RANGE_M[1],
+        high=EVENT_HEIGHT_RANGE_M[1],
+        low_inclusive=True,
+        default=0.05,
+    )
+    length_m: float = _length("Ramp length", (0.1, 10.0), default=1.0)
     side: str = "both"
     start_m: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
         if self.height_m == 0:
-            raise ValueError("Ramp.height_m = 0 m is no ramp: allowed [-0.5, 0.5] m except 0")
+            limit = EVENT_HEIGHT_RANGE_M[1]
+            raise ValueError(f"Ramp.height_m = 0 m is no ramp: allowed [{-limit:g}, {limit:g}] m except 0")
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
@@ -195,8 +245,8 @@ class SpeedHump(_SingleEvent):
     common round-top road hump is 3.7 m long and 50-100 mm high). The arc's radius is
     R = (L^2 / 4 + h^2) / (2 h)."""
 
-    height_m: float = parameter("Hump height", "m", (0.025, 0.15), default=0.075)
-    length_m: float = parameter("Hump length", "m", (1.0, 10.0), default=3.7)
+    height_m: float = _size("Hump height", (0.025, 0.15), default=0.075)
+    length_m: float = _length("Hump length", (1.0, 10.0), default=3.7)
     side: str = "both"
     start_m: float = _start()
 
