@@ -20,13 +20,15 @@ fails, naming this module, if an upgrade changes any of it):
   `inputs` and `state` (each dependency's `DashDependency.to_dict()`, whose id is the JSON text
   of a pattern-matching id, with each wildcard written as `Wildcard.to_json()`) and `no_output`;
 - an output declared with `allow_duplicate=True` is posted with its property followed by "@"
-  and a tag.
+  and a tag, the same for every such output of one callback and written the same way into the
+  callback's key (`output`).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import re
 import zlib
 from collections.abc import Iterable
 from typing import Any
@@ -227,25 +229,35 @@ def _matches(pattern: str | dict, component_id: Any) -> bool:
     )
 
 
-def _same_property(dependency: DashDependency, item: dict) -> bool:
-    """The renderer names an output declared with `allow_duplicate=True` by its property, an "@"
-    and a tag of Dash's own that tells the callbacks writing it apart."""
-    prop = item.get("property")
-    if not isinstance(prop, str):
-        return False
-    if dependency.allow_duplicate:
-        prop = prop.split("@", 1)[0]
-    return prop == dependency.component_property
+_DUPLICATE_TAG = re.compile(r"@[^.]+")
+"""The tag Dash appends to the property of an `allow_duplicate` output, in a callback's key."""
 
 
-def _check_entry(dependency: DashDependency, entry: Any, where: str, expanded: dict) -> None:
+def _duplicate_tag(callback_key: str) -> str:
+    """The "@" tag of the callback's duplicate outputs, read from its key ("" if it has none)."""
+    found = _DUPLICATE_TAG.search(callback_key)
+    return found.group() if found else ""
+
+
+def _same_property(dependency: DashDependency, item: dict, tag: str) -> bool:
+    """The renderer names an output declared with `allow_duplicate=True` by its property followed
+    by the callback's tag, which tells the callbacks writing it apart."""
+    expected = dependency.component_property + (tag if dependency.allow_duplicate else "")
+    return item.get("property") == expected
+
+
+def _check_entry(dependency: DashDependency, entry: Any, where: str, expanded: dict, tag: str = "") -> None:
     pattern = dependency.component_id
     kind = _kind(pattern)
     if kind == "list" and not isinstance(entry, list):
         raise BadRequestPayload(f"{where} {dependency} must be a list")
     items = entry if kind == "list" else [entry]
     for item in items:
-        if not isinstance(item, dict) or not _matches(pattern, item.get("id")) or not _same_property(dependency, item):
+        if (
+            not isinstance(item, dict)
+            or not _matches(pattern, item.get("id"))
+            or not _same_property(dependency, item, tag)
+        ):
             raise BadRequestPayload(f"{where} do not match the callback at {dependency}")
     if kind == "list" and ALL in pattern.values():
         found = [item["id"] for item in items]
@@ -284,8 +296,9 @@ def check_update_request(body: Any, callback_map: dict) -> None:
         declared, outputs = [declared], [outputs]
     elif not isinstance(outputs, list) or len(outputs) != len(declared):
         raise BadRequestPayload(f"'outputs' must list the callback's {len(declared)} outputs")
+    tag = _duplicate_tag(output)
     for dependency, entry in zip(declared, outputs, strict=True):
-        _check_entry(dependency, entry, "outputs", expanded)
+        _check_entry(dependency, entry, "outputs", expanded, tag)
 
 
 def protect(app: dash.Dash) -> None:

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import vehicle_model as vm
-from components import ids
+from components import ids, payload
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
@@ -329,3 +329,24 @@ def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
     assert response.status_code == 200
     status = response.get_json()["response"][ids.DESIGN_STATUS]["children"]
     assert status == "Not applied: the design cannot be analysed: Singular matrix"
+
+
+def _clear_baseline_body(output_property: str) -> tuple[dict, dict]:
+    """A body of the clear-baseline callback, whose one output is declared allow_duplicate."""
+    app.server.test_client().get("/_dash-dependencies")
+    (key,) = [k for k in app.callback_map if k.startswith(f"{ids.BASELINE}.data@")]
+    tag = key[key.index("@") :]
+    body = {
+        "output": key,
+        "outputs": {"id": ids.BASELINE, "property": output_property.replace("TAG", tag)},
+        "inputs": [{"id": ids.CLEAR_BASELINE, "property": "n_clicks", "value": 1}],
+        "changedPropIds": [f"{ids.CLEAR_BASELINE}.n_clicks"],
+    }
+    return body, app.callback_map
+
+
+def test_a_duplicate_output_must_carry_its_callbacks_own_tag():
+    payload.check_update_request(*_clear_baseline_body("dataTAG"))
+    for wrong in ("data", "data@", "data@someone-elses-tag", "dataTAG@more"):
+        with pytest.raises(payload.BadRequestPayload, match="do not match the callback"):
+            payload.check_update_request(*_clear_baseline_body(wrong))
