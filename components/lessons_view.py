@@ -15,7 +15,7 @@ import dataclasses
 import functools
 import math
 
-from dash import ALL, Input, Output, State, callback, clientside_callback, ctx, dcc, html, no_update
+from dash import ALL, Input, Output, State, callback, ctx, dcc, html, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -25,6 +25,7 @@ from .design import Design, View
 from .formatting import format_number
 from .lesson_steps import STEP_NUMBERS, STEPS, LessonStep, step
 from .page_inputs import ANALYSIS_ERRORS, pending_design
+from .pass_on import pass_on_while_chosen
 from .quarter_car_view import QUARTER_FIELDS, quarter_car_of_controls, stored_quarter_baseline
 from .road_callbacks import road_of_controls
 
@@ -239,21 +240,9 @@ def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quart
     return pending_design(baseline, "lesson"), current.to_dict(), unchanged, no_update
 
 
-# pass_on_lesson_design (docs/data-flow.md):
-# Pure plumbing, so it runs in the browser: pass a drawn design on to the verdict only while a
-# step is open, so that a slider move with no lesson open costs no request here. The verdict
-# reads the design store itself when a step opens.
-clientside_callback(
-    """
-    function(design, step) {
-        return step === null || step === undefined ? window.dash_clientside.no_update : design;
-    }
-    """,
-    Output(ids.LESSON_DESIGN, "data"),
-    Input(ids.DRAWN_DESIGN, "data"),
-    State(ids.LESSON_MENU, "value"),
-    prevent_initial_call=True,
-)
+# pass_on_lesson_design (docs/data-flow.md): the verdict reads the design store itself when a
+# step opens.
+pass_on_while_chosen(ids.LESSON_DESIGN, ids.LESSON_MENU, "value")
 
 
 @callback(

@@ -13,6 +13,7 @@ import vehicle_model as vm
 from . import ids, payload
 from .mode_animation import full_car_mode_figure, quarter_car_mode_figure
 from .page_inputs import control, design_in_store
+from .pass_on import pass_on_while_chosen
 from .quarter_car_view import quarter_car_of_controls
 
 SHOWN = {"display": "block"}
@@ -35,17 +36,8 @@ def _not_drawn(error: ValueError) -> dict:
     return {"figure": {"data": [], "layout": {}}, "style": {"display": "none"}, "caption": f"Not animated: {error}"}
 
 
-# pass_on_mode_design: plumbing in the browser, so that a design drawn while no mode is shown
-# costs no request.
-clientside_callback(
-    """
-    function(design, choice) { return choice ? design : window.dash_clientside.no_update; }
-    """,
-    Output(ids.MODE_DESIGN, "data"),
-    Input(ids.DRAWN_DESIGN, "data"),
-    State(ids.MODE_CHOICE, "data"),
-    prevent_initial_call=True,
-)
+# pass_on_mode_design (docs/data-flow.md): a design drawn while no mode is shown costs no request.
+pass_on_while_chosen(ids.MODE_DESIGN, ids.MODE_CHOICE, "data")
 
 
 @callback(

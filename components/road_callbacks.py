@@ -3,7 +3,7 @@ sweep never slows the Bode plots down)."""
 
 from __future__ import annotations
 
-from dash import Input, Output, State, callback, clientside_callback, html, no_update
+from dash import Input, Output, State, callback, html, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -12,6 +12,7 @@ from . import ids, payload
 from .background import MEMO_MANAGER
 from .control_comparison import comparison_table, control_comparison
 from .design import RATE_FIELDS
+from .pass_on import pass_on_while_tab_open
 from .road_view import make_road, road_outputs
 
 ROAD_TAB = "road"
@@ -26,21 +27,9 @@ def road_of_controls(road_class, speed_kmh, coherence) -> vm.Road:
     return make_road(road_class, payload.number_or_empty("road-speed-kmh", speed_kmh), coherence)
 
 
-# pass_on_road_design (docs/data-flow.md):
-# Pure plumbing, so it runs in the browser: pass a design change on to the road view only
-# while its tab is open (a preset chosen there), so that a slider move on the full-car tab
-# costs no request here. The view reads the design itself when its tab opens.
-clientside_callback(
-    """
-    function(design, tab) {
-        return tab === "road" ? design : window.dash_clientside.no_update;  // "road": ROAD_TAB
-    }
-    """,
-    Output(ids.ROAD_DESIGN, "data"),
-    Input(ids.DRAWN_DESIGN, "data"),
-    State(ids.TABS, "value"),
-    prevent_initial_call=True,
-)
+# pass_on_road_design (docs/data-flow.md): the road view is handed the drawn design only while
+# its tab is open (a preset chosen there).
+pass_on_while_tab_open(ids.ROAD_DESIGN, ROAD_TAB)
 
 
 @callback(

@@ -20,6 +20,7 @@ import vehicle_model as vm
 from . import ids, payload
 from .design import Design
 from .graphs import graph_config
+from .pass_on import pass_on_while_tab_open
 from .time_figures import RUN_LABELS, TIME_FIGURES, car_frames, force_velocity_figure, plot_stride, time_figure
 from .time_results import (
     PROGRESS_AFTER_S,
@@ -297,21 +298,8 @@ def messages_for(control_ids: list, error: SettingError | None) -> list[str]:
 
 # --- the callbacks --------------------------------------------------------------------------
 
-# pass_on_time_design (docs/data-flow.md):
-# Pure plumbing, so it runs in the browser: pass a design change on to this tab only while it
-# is open, so that a slider move elsewhere costs no simulation. The tab reads the design itself
-# when it opens.
-clientside_callback(
-    """
-    function(design, tab) {
-        return tab === "time" ? design : window.dash_clientside.no_update;  // "time": TIME_TAB
-    }
-    """,
-    Output(ids.TIME_DESIGN, "data"),
-    Input(ids.DRAWN_DESIGN, "data"),
-    State(ids.TABS, "value"),
-    prevent_initial_call=True,
-)
+# pass_on_time_design (docs/data-flow.md): a slider move elsewhere costs no simulation.
+pass_on_while_tab_open(ids.TIME_DESIGN, TIME_TAB)
 
 FIGURE_OUTPUTS = [Output(ids.time_figure(name), "figure", allow_duplicate=True) for name in FIGURE_NAMES]
 
