@@ -40,9 +40,41 @@ def _comparator(name: str) -> str:
     return "≤" if vm.DESIGN_METRICS[name].better == "lower" else "≥"
 
 
+def metric_menu(component_id: str, value: str) -> dcc.Dropdown:
+    """A choice of one of the library's design metrics (`vm.DESIGN_METRICS`), by its label."""
+    options = [{"label": m.label, "value": name} for name, m in vm.DESIGN_METRICS.items()]
+    return dcc.Dropdown(id=component_id, options=options, value=value, clearable=False, className="optimise-objective")
+
+
+def count_box(component_id: str, value: int, low: int, high: int) -> dcc.Input:
+    """A whole-number box (iterations, points, designs) from `low` to `high`."""
+    return dcc.Input(
+        id=component_id, type="number", value=value, min=low, max=high, step=1, className="optimise-iterations"
+    )
+
+
+def labelled(*pairs: tuple[str, object]) -> html.Div:
+    """A row of controls, each after its label."""
+    children = []
+    for label, control in pairs:
+        children += [html.Span(label, className="control-label"), control]
+    return html.Div(className="view-controls", children=children)
+
+
+def run_actions(label: str, run_id: str, cancel_id: str, *progress: object) -> html.Div:
+    """A run's button, its cancel button (enabled while it runs) and its progress."""
+    return html.Div(
+        className="optimise-actions",
+        children=[
+            html.Button(label, id=run_id, n_clicks=0, className="button"),
+            html.Button("Cancel", id=cancel_id, n_clicks=0, className="button", disabled=True),
+            *progress,
+        ],
+    )
+
+
 def optimise_panel() -> html.Details:
     """The panel's controls, progress and report (road_view.road_tab includes it)."""
-    metric_options = [{"label": m.label, "value": name} for name, m in vm.DESIGN_METRICS.items()]
     limit_rows = [
         html.Tr(
             [
@@ -68,28 +100,9 @@ def optimise_panel() -> html.Details:
         open=True,
         children=[
             html.Summary("Optimise the design on this road"),
-            html.Div(
-                className="view-controls",
-                children=[
-                    html.Span("objective (best value)", className="control-label"),
-                    dcc.Dropdown(
-                        id=ids.OPTIMISE_OBJECTIVE,
-                        options=metric_options,
-                        value=DEFAULT_OBJECTIVE,
-                        clearable=False,
-                        className="optimise-objective",
-                    ),
-                    html.Span("iterations", className="control-label"),
-                    dcc.Input(
-                        id=ids.OPTIMISE_ITERATIONS,
-                        type="number",
-                        value=DEFAULT_ITERATIONS,
-                        min=1,
-                        max=vm.MAX_ITERATIONS,
-                        step=1,
-                        className="optimise-iterations",
-                    ),
-                ],
+            labelled(
+                ("objective (best value)", metric_menu(ids.OPTIMISE_OBJECTIVE, DEFAULT_OBJECTIVE)),
+                ("iterations", count_box(ids.OPTIMISE_ITERATIONS, DEFAULT_ITERATIONS, 1, vm.MAX_ITERATIONS)),
             ),
             html.Table(
                 className="scorecard optimise-limits",
@@ -108,14 +121,12 @@ def optimise_panel() -> html.Details:
                 inline=True,
                 className="optimise-free-rates",
             ),
-            html.Div(
-                className="optimise-actions",
-                children=[
-                    html.Button("Run", id=ids.OPTIMISE_RUN, n_clicks=0, className="button"),
-                    html.Button("Cancel", id=ids.OPTIMISE_CANCEL, n_clicks=0, className="button", disabled=True),
-                    html.Progress(id=ids.OPTIMISE_PROGRESS, value="0", max=str(DEFAULT_ITERATIONS)),
-                    html.Span(id=ids.OPTIMISE_PROGRESS_TEXT, className="status"),
-                ],
+            run_actions(
+                "Run",
+                ids.OPTIMISE_RUN,
+                ids.OPTIMISE_CANCEL,
+                html.Progress(id=ids.OPTIMISE_PROGRESS, value="0", max=str(DEFAULT_ITERATIONS)),
+                html.Span(id=ids.OPTIMISE_PROGRESS_TEXT, className="status"),
             ),
             html.Div(id=ids.OPTIMISE_REPORT, className="optimise-report"),
         ],

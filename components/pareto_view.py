@@ -20,6 +20,7 @@ from .design import Design
 from .figures import bottom_legend
 from .graphs import graph_config
 from .lqr_reference import LQR_NOTE, focus_ranges, lqr_traces
+from .optimise_view import count_box, labelled, metric_menu, run_actions
 from .theme import COLORS, TEMPLATE
 
 HIDDEN = {"display": "none"}
@@ -34,55 +35,26 @@ LQR_FIELDS = {"worst_dynamic_load_coefficient": "dynamic_load_coefficient", "wor
 
 
 def pareto_panel() -> html.Details:
-    options = [{"label": m.label, "value": name} for name, m in vm.DESIGN_METRICS.items()]
     return html.Details(
         className="optimise-panel pareto-panel",
         open=True,
         children=[
             html.Summary("Pareto front of two metrics"),
-            html.Div(
-                className="view-controls",
-                children=[
-                    html.Span("x", className="control-label"),
-                    dcc.Dropdown(
-                        id=ids.PARETO_X,
-                        options=options,
-                        value=DEFAULT_AXES[0],
-                        clearable=False,
-                        className="optimise-objective",
-                    ),
-                    html.Span("y", className="control-label"),
-                    dcc.Dropdown(
-                        id=ids.PARETO_Y,
-                        options=options,
-                        value=DEFAULT_AXES[1],
-                        clearable=False,
-                        className="optimise-objective",
-                    ),
-                    html.Span("points", className="control-label"),
-                    dcc.Input(
-                        id=ids.PARETO_POINTS,
-                        type="number",
-                        value=DEFAULT_POINTS,
-                        min=3,
-                        max=vm.MAX_PARETO_POINTS,
-                        step=1,
-                        className="optimise-iterations",
-                    ),
-                ],
+            labelled(
+                ("x", metric_menu(ids.PARETO_X, DEFAULT_AXES[0])),
+                ("y", metric_menu(ids.PARETO_Y, DEFAULT_AXES[1])),
+                ("points", count_box(ids.PARETO_POINTS, DEFAULT_POINTS, 3, vm.MAX_PARETO_POINTS)),
             ),
             html.P(
                 className="note",
                 children=f"Over the free rates and within the limits of the Optimise panel (a limit on an axis is "
                 f"left out); {PARETO_ITERATIONS} iterations per point. Click a point of the front to load its design.",
             ),
-            html.Div(
-                className="optimise-actions",
-                children=[
-                    html.Button("Compute front", id=ids.PARETO_RUN, n_clicks=0, className="button"),
-                    html.Button("Cancel", id=ids.PARETO_CANCEL, n_clicks=0, className="button", disabled=True),
-                    html.Span(id=ids.PARETO_PROGRESS, className="status"),
-                ],
+            run_actions(
+                "Compute front",
+                ids.PARETO_RUN,
+                ids.PARETO_CANCEL,
+                html.Span(id=ids.PARETO_PROGRESS, className="status"),
             ),
             html.Div(id=ids.PARETO_REPORT, className="optimise-report"),
             dcc.Store(id=ids.PARETO_STORE),

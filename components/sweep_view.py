@@ -27,6 +27,7 @@ from .design import Design
 from .figures import bottom_legend
 from .formatting import format_number
 from .graphs import graph_config
+from .optimise_view import count_box, labelled, metric_menu, run_actions
 from .pareto_view import HIDDEN
 from .theme import TEMPLATE
 
@@ -40,38 +41,16 @@ COUPLINGS = {"heave_pitch": ("heave", "pitch"), "roll_warp": ("roll", "warp")}
 
 
 def sweep_panel() -> html.Details:
-    options = [{"label": m.label, "value": name} for name, m in vm.DESIGN_METRICS.items()]
-
-    def menu(component_id: str, value: str) -> dcc.Dropdown:
-        return dcc.Dropdown(
-            id=component_id, options=options, value=value, clearable=False, className="optimise-objective"
-        )
-
     return html.Details(
         className="optimise-panel sweep-panel",
         open=True,
         children=[
             html.Summary("Design sweep"),
-            html.Div(
-                className="view-controls",
-                children=[
-                    html.Span("x", className="control-label"),
-                    menu(ids.SWEEP_X, DEFAULT_AXES[0]),
-                    html.Span("y", className="control-label"),
-                    menu(ids.SWEEP_Y, DEFAULT_AXES[1]),
-                    html.Span("colour", className="control-label"),
-                    menu(ids.SWEEP_COLOR, DEFAULT_AXES[2]),
-                    html.Span("designs", className="control-label"),
-                    dcc.Input(
-                        id=ids.SWEEP_DESIGNS,
-                        type="number",
-                        value=DEFAULT_DESIGNS,
-                        min=1,
-                        max=MAX_DESIGNS,
-                        step=1,
-                        className="optimise-iterations",
-                    ),
-                ],
+            labelled(
+                ("x", metric_menu(ids.SWEEP_X, DEFAULT_AXES[0])),
+                ("y", metric_menu(ids.SWEEP_Y, DEFAULT_AXES[1])),
+                ("colour", metric_menu(ids.SWEEP_COLOR, DEFAULT_AXES[2])),
+                ("designs", count_box(ids.SWEEP_DESIGNS, DEFAULT_DESIGNS, 1, MAX_DESIGNS)),
             ),
             html.P(
                 className="note",
@@ -79,14 +58,7 @@ def sweep_panel() -> html.Details:
                 "value (a rate at zero from zero to its slider's top). Box or lasso select to narrow the designs; "
                 "click a design to load it.",
             ),
-            html.Div(
-                className="optimise-actions",
-                children=[
-                    html.Button("Sweep", id=ids.SWEEP_RUN, n_clicks=0, className="button"),
-                    html.Button("Cancel", id=ids.SWEEP_CANCEL, n_clicks=0, className="button", disabled=True),
-                    html.Span(id=ids.SWEEP_PROGRESS, className="status"),
-                ],
-            ),
+            run_actions("Sweep", ids.SWEEP_RUN, ids.SWEEP_CANCEL, html.Span(id=ids.SWEEP_PROGRESS, className="status")),
             html.Div(id=ids.SWEEP_REPORT, className="optimise-report"),
             dcc.Store(id=ids.SWEEP_STORE),
             dcc.Graph(id=ids.SWEEP_FIGURE, style=HIDDEN, config=graph_config("sweep", size=None), figure=go.Figure()),
