@@ -138,6 +138,8 @@ LESSON_VERDICT = "lesson-verdict"
 LESSON_SEARCH = "lesson-search-button"  # look for a change of the car under which the claim holds
 LESSON_SEARCH_MESSAGE = "lesson-search-message"
 LESSON_DESIGN = "lesson-design-store"  # the drawn design, passed on only while a step is open
+LESSON_FLIPPED = "lesson-flipped-store"  # True while Flip shows the step's B as the current design
+LESSON_VERDICT_STATUS = "lesson-verdict-status"  # "computing" while a verdict is worked out
 # Animated mode shapes (components/mode_animation.py, mode_callbacks.py)
 MODE_CHOICE = "mode-choice-store"  # the full-car mode clicked in the modes table: {mode, at}, or None
 MODE_DESIGN = "mode-design-store"  # the drawn design, passed on only while a mode is animated

@@ -6,7 +6,8 @@ baseline (the full car's through the pending-design store and `BASELINE`, the qu
 in its own controls and `QUARTER_BASELINE`) and opens the view it names. The verdict panel
 reads what the page shows (the drawn design, the baseline, the quarter car, the road tab's
 road) and asks the library for the step's verdict, so that any change while in a step
-recomputes it. Flip swaps the current design and the baseline in place.
+recomputes it. Flip swaps the current design and the baseline in place, to show the step's B
+as the design; the verdict goes on judging the step's A against its B (`LESSON_FLIPPED`).
 """
 
 from __future__ import annotations
@@ -74,12 +75,14 @@ def lessons_bar() -> html.Div:
                 ],
             ),
             dcc.Store(id=ids.LESSON_DESIGN, data=None),
+            dcc.Store(id=ids.LESSON_FLIPPED, data=False),
             html.Div(
                 className="lesson-body",
                 children=[
                     html.Div(id=ids.LESSON_TEXT, className="lesson-text"),
                     html.Div(
                         [
+                            html.Span(id=ids.LESSON_VERDICT_STATUS, className="note"),
                             html.Div(id=ids.LESSON_VERDICT, className="lesson-verdict"),
                             html.Button(
                                 "Find a car where it holds",
@@ -116,8 +119,16 @@ def lesson_verdict(number: int, a, b, road: vm.Road | None) -> vm.Verdict:
     return lesson.verdict(*verdict_arguments(lesson, a, b, road))
 
 
-def verdict_panel(verdict: vm.Verdict) -> list:
-    """The verdict's claim, its numbers as the library gives them, and the outcome."""
+FLIPPED_NOTE = (
+    "Flipped: the plots show the step's B as the current design and its A as the pinned baseline; "
+    "the verdict still judges A against B."
+)
+
+
+def verdict_panel(verdict: vm.Verdict, flipped: bool = False) -> list:
+    """The verdict's claim, its numbers as the library gives them, and the outcome; `flipped`:
+    A is the pinned baseline and B the current design."""
+    where = ("the pinned baseline", "the current design") if flipped else ("the current design", "the pinned baseline")
     rows = [
         html.Tr([html.Td(n.label), html.Td(_number(n.value), className="number"), html.Td(n.unit)])
         for n in verdict.numbers
@@ -126,9 +137,9 @@ def verdict_panel(verdict: vm.Verdict) -> list:
         html.P(
             [
                 html.Strong("A", className="lesson-a"),
-                " is the current design, ",
+                f" is {where[0]}, ",
                 html.Strong("B"),
-                " the pinned baseline.",
+                f" {where[1]}" + (" (flipped)." if flipped else "."),
             ],
             className="note",
         ),
@@ -182,13 +193,14 @@ def step_by_button(_previous, _next, number):
     Output(QUARTER_VALUES, "value", allow_duplicate=True),
     Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
     Output(ids.LESSON_SEARCH_MESSAGE, "children", allow_duplicate=True),
+    Output(ids.LESSON_FLIPPED, "data", allow_duplicate=True),
     Input(ids.LESSON_MENU, "value"),
     State(QUARTER_VALUES, "id"),
     prevent_initial_call=True,
 )
 def open_step(number, quarter_ids):
-    """Load the step's A as the current design and B as the baseline, and open its view (a
-    full-car step leaves the quarter car alone, and the other way round)."""
+    """Load the step's A as the current design and B as the baseline (not flipped), and open
+    its view (a full-car step leaves the quarter car alone, and the other way round)."""
     if number is None:
         raise PreventUpdate
     lesson = _chosen(number)
@@ -196,12 +208,12 @@ def open_step(number, quarter_ids):
     if lesson.quarter:
         a, b = lesson.a.quarter_car(), lesson.b.quarter_car()
         values = dataclasses.asdict(a)
-        return no_update, no_update, "quarter", no_update, [values[n] for n in names], dataclasses.asdict(b), ""
+        return no_update, no_update, "quarter", no_update, [values[n] for n in names], dataclasses.asdict(b), "", False
     view = View(input_mode=lesson.view.input_mode, scale=lesson.view.scale)
     pending = pending_design(lesson.a.full_car(), "lesson", view)
     unchanged = [no_update] * len(names)
     b = lesson.b.full_car().to_dict()
-    return pending, b, lesson.view.tab, lesson.view.plot_tab, unchanged, no_update, ""
+    return pending, b, lesson.view.tab, lesson.view.plot_tab, unchanged, no_update, "", False
 
 
 @callback(
@@ -209,6 +221,7 @@ def open_step(number, quarter_ids):
     Output(ids.BASELINE, "data", allow_duplicate=True),
     Output(QUARTER_VALUES, "value", allow_duplicate=True),
     Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
+    Output(ids.LESSON_FLIPPED, "data"),
     Input(ids.LESSON_FLIP, "n_clicks"),
     State(ids.TABS, "value"),
     State(ids.DESIGN, "data"),
@@ -216,11 +229,18 @@ def open_step(number, quarter_ids):
     State(QUARTER_VALUES, "value"),
     State(QUARTER_VALUES, "id"),
     State(ids.QUARTER_BASELINE, "data"),
+    State(ids.LESSON_FLIPPED, "data"),
+    State(ids.LESSON_MENU, "value"),
     prevent_initial_call=True,
 )
-def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quarter_ids, quarter_baseline_data):
+def flip_designs(
+    _clicks, tab, design_data, baseline_data, quarter_values, quarter_ids, quarter_baseline_data, flipped, number
+):
     """Swap the current design and the pinned baseline of the open tab (the quarter car's on
-    its tab, the full car's on the others); nothing to swap without a baseline."""
+    its tab, the full car's on the others), and, if those are the open step's designs, the flag
+    that says they are swapped; nothing to swap without a baseline."""
+    flips_step = number is not None and (tab == "quarter") == _chosen(number).quarter
+    flipped = (not payload.flag(ids.LESSON_FLIPPED, flipped)) if flips_step else no_update
     names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
     unchanged = [no_update] * len(names)
     if tab == "quarter":
@@ -232,12 +252,12 @@ def flip_designs(_clicks, tab, design_data, baseline_data, quarter_values, quart
         if baseline is None:
             raise PreventUpdate
         values = dataclasses.asdict(baseline)
-        return no_update, no_update, [values[n] for n in names], dataclasses.asdict(current)
+        return no_update, no_update, [values[n] for n in names], dataclasses.asdict(current), flipped
     baseline = payload.stored_design(ids.BASELINE, baseline_data, required=False)
     if baseline is None:
         raise PreventUpdate
     current = payload.stored_design(ids.DESIGN, design_data)
-    return pending_design(baseline, "lesson"), current.to_dict(), unchanged, no_update
+    return pending_design(baseline, "lesson"), current.to_dict(), unchanged, no_update, flipped
 
 
 # pass_on_lesson_design (docs/data-flow.md): the verdict reads the design store itself when a
@@ -247,6 +267,22 @@ pass_on_while_chosen(ids.LESSON_DESIGN, ids.LESSON_MENU, "value")
 
 @callback(
     Output(ids.LESSON_TEXT, "children"),
+    Input(ids.LESSON_MENU, "value"),
+    Input(ids.LESSON_FLIPPED, "data"),
+)
+def show_step_text(number, flipped):
+    """The open step's title and text, at once (its verdict may take seconds), and a note while
+    Flip shows its B as the current design."""
+    if number is None:
+        return []
+    lesson = _chosen(number)
+    text = [html.H3(f"Step {number}: {lesson.title}"), html.P(lesson.text)]
+    if payload.flag(ids.LESSON_FLIPPED, flipped):
+        text.append(html.P(FLIPPED_NOTE, className="note lesson-flipped"))
+    return text
+
+
+@callback(
     Output(ids.LESSON_VERDICT, "children"),
     Output(ids.LESSON_SEARCH, "style"),
     Input(ids.LESSON_MENU, "value"),
@@ -254,63 +290,73 @@ pass_on_while_chosen(ids.LESSON_DESIGN, ids.LESSON_MENU, "value")
     Input(ids.BASELINE, "data"),
     Input(QUARTER_VALUES, "value"),
     Input(ids.QUARTER_BASELINE, "data"),
+    Input(ids.LESSON_FLIPPED, "data"),
     Input(ids.ROAD_CLASS, "value"),
     Input(ids.ROAD_SPEED, "value"),
     Input(ids.ROAD_COHERENCE, "value"),
     State(QUARTER_VALUES, "id"),
     State(ids.DRAWN_DESIGN, "data"),
+    running=[(Output(ids.LESSON_VERDICT_STATUS, "children"), "Working out the verdict…", "")],
 )
-def show_step(number, _passed_on, baseline_data, quarter_values, quarter_baseline_data, *road_ids_and_design):
-    """The open step's text and its verdict for what the page shows (the drawn design, which
-    `LESSON_DESIGN` only signals a change of)."""
+def show_verdict(
+    number, _passed_on, baseline_data, quarter_values, quarter_baseline_data, flipped, *road_ids_and_design
+):
+    """The open step's verdict for what the page shows (the drawn design, which `LESSON_DESIGN`
+    only signals a change of, and the baseline): A against B, which is the baseline against
+    the current design while flipped."""
     if number is None:
-        return [], [], HIDDEN
+        return [], HIDDEN
     lesson = _chosen(number)
+    flipped = payload.flag(ids.LESSON_FLIPPED, flipped)
     *road_controls, quarter_ids, design_data = road_ids_and_design
-    text = [html.H3(f"Step {number}: {lesson.title}"), html.P(lesson.text)]
     try:
         if lesson.quarter:
-            a = quarter_car_of_controls(quarter_values, quarter_ids)
-            b = stored_quarter_baseline(quarter_baseline_data)
+            current = quarter_car_of_controls(quarter_values, quarter_ids)
+            baseline = stored_quarter_baseline(quarter_baseline_data)
         else:
-            a = payload.stored_design(ids.DRAWN_DESIGN, design_data)
-            b = payload.stored_design(ids.BASELINE, baseline_data, required=False)
+            current = payload.stored_design(ids.DRAWN_DESIGN, design_data)
+            baseline = payload.stored_design(ids.BASELINE, baseline_data, required=False)
         road = road_of_controls(*road_controls)
     except (ValueError, TypeError):  # a control out of range: the verdict waits for a design
-        return text, html.P("The verdict waits for values the model accepts.", className="note"), HIDDEN
-    if b is None:
-        return text, html.P("Pin a baseline (design B) to see the verdict.", className="note"), HIDDEN
+        return html.P("The verdict waits for values the model accepts.", className="note"), HIDDEN
+    if baseline is None:
+        return html.P("Pin a baseline (design B) to see the verdict.", className="note"), HIDDEN
+    a, b = (baseline, current) if flipped else (current, baseline)
     road = road if lesson.uses_road else None
     try:
         verdict = lesson_verdict(number, a, b, road)
     except (vm.UnstableDesignError, *ANALYSIS_ERRORS) as error:
-        return text, html.P(f"No verdict for these designs: {error}", className="note error"), HIDDEN
-    return text, verdict_panel(verdict), HIDDEN if verdict.holds or not lesson.offers_search else {}
+        return html.P(f"No verdict for these designs: {error}", className="note error"), HIDDEN
+    return verdict_panel(verdict, flipped), HIDDEN if verdict.holds or not lesson.offers_search else {}
 
 
 @callback(
     Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
     Output(ids.BASELINE, "data", allow_duplicate=True),
     Output(ids.LESSON_SEARCH_MESSAGE, "children", allow_duplicate=True),
+    Output(ids.LESSON_FLIPPED, "data", allow_duplicate=True),
     Input(ids.LESSON_SEARCH, "n_clicks"),
     State(ids.LESSON_MENU, "value"),
     State(ids.DRAWN_DESIGN, "data"),
     State(ids.BASELINE, "data"),
+    State(ids.LESSON_FLIPPED, "data"),
     State(ids.ROAD_CLASS, "value"),
     State(ids.ROAD_SPEED, "value"),
     State(ids.ROAD_COHERENCE, "value"),
     prevent_initial_call=True,
 )
-def find_car(_clicks, number, design_data, baseline_data, *road_controls):
-    """Load A and B on the first car, one vehicle parameter changed, where the step's claim
-    holds (`vm.vehicle_where_it_holds`), and say which change that is."""
+def find_car(_clicks, number, design_data, baseline_data, flipped, *road_controls):
+    """Load A (as the current design, no longer flipped) and B on the first car, one vehicle
+    parameter changed, where the step's claim holds (`vm.vehicle_where_it_holds`), and say
+    which change that is."""
     lesson = _chosen(number)
     if lesson.quarter or not lesson.offers_search:
         raise PreventUpdate
-    a = payload.stored_design(ids.DRAWN_DESIGN, design_data)
-    b = payload.stored_design(ids.BASELINE, baseline_data, required=False)
-    if b is None:
+    current = payload.stored_design(ids.DRAWN_DESIGN, design_data)
+    baseline = payload.stored_design(ids.BASELINE, baseline_data, required=False)
+    if baseline is None:
         raise PreventUpdate
+    a, b = (baseline, current) if payload.flag(ids.LESSON_FLIPPED, flipped) else (current, baseline)
     try:
         road = road_of_controls(*road_controls)
     except (ValueError, TypeError):
@@ -318,7 +364,7 @@ def find_car(_clicks, number, design_data, baseline_data, *road_controls):
     found = _search(number, a, b, road)
     if found is None:
         factors = ", ".join(f"{f:g}" for f in vm.verdicts.SEARCH_FACTORS)
-        return no_update, no_update, f"No change of one vehicle parameter (by {factors}) makes it hold."
+        return no_update, no_update, f"No change of one vehicle parameter (by {factors}) makes it hold.", no_update
     spec = VEHICLE_SPECS[found.field]
     value = getattr(found.vehicle_a, found.field)
     message = (
@@ -326,7 +372,7 @@ def find_car(_clicks, number, design_data, baseline_data, *road_controls):
         "alike: loaded."
     )
     pending = pending_design(Design(found.vehicle_a, a.rates), "lesson")
-    return pending, Design(found.vehicle_b, b.rates).to_dict(), message
+    return pending, Design(found.vehicle_b, b.rates).to_dict(), message, False
 
 
 @functools.lru_cache(maxsize=16)

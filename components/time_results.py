@@ -104,7 +104,7 @@ METRIC_ROWS = (
     ("worst_time_without_load", "Time without load, worst tire", "s", 1.0),
     ("worst_travel", "Suspension travel, worst corner, peak", "mm", 1e3),
     ("worst_actuator_force", "Actuator force, worst corner, peak", "N", 1.0),
-    ("peak_actuator_power_total", "Actuator power, all four, peak", "W", 1.0),
+    ("peak_actuator_power_total", "Actuator power, all four, largest |P| (supplied or absorbed)", "W", 1.0),
     ("mean_actuator_power_total", "Actuator power, all four, mean", "W", 1.0),
 )
 """The metrics table's rows: (key, label, unit shown, factor to it)."""

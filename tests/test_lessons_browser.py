@@ -99,12 +99,20 @@ def test_a_step_loads_a_and_b_and_its_view_and_shows_the_librarys_verdict(dash_d
     assert changed != expected
     wait_until(lambda: shown_numbers(dash_duo) == changed, "the verdict did not follow the rate")
 
-    # The flip key: B becomes the current design and the moved A the baseline.
+    # The flip key: B becomes the current design and the moved A the baseline; the step says so,
+    # and its verdict still judges the moved A against B.
     press(dash_duo, "f")
     wait_until(lambda: holds_rates(dash_duo, b), "flip did not make B the current design")
     wait_for_curves(dash_duo, dataclasses.asdict(moved.rates), "flip did not pin A", checks=TRANSFER, baseline=True)
-    flipped = library_numbers(3, b, moved)
-    wait_until(lambda: shown_numbers(dash_duo) == flipped, "the verdict was not recomputed after the flip")
+    wait_until(lambda: "Flipped:" in text_of(dash_duo, ids.LESSON_TEXT), "the step does not say A and B are flipped")
+    wait_until(lambda: "(flipped)" in text_of(dash_duo, ids.LESSON_VERDICT), "the verdict does not say it is flipped")
+    assert shown_numbers(dash_duo) == changed, "the flip changed the verdict of the step's A against its B"
+    # B, now the current design, moved: the verdict follows it, still as B
+    press_right(dash_duo, "heave_absolute_damping", times=2)
+    moved_b = dataclasses.replace(b, rates=vm.ModalRates(**{**dataclasses.asdict(b.rates), **rates_of(dash_duo)}))
+    wait_until(
+        lambda: shown_numbers(dash_duo) == library_numbers(3, moved, moved_b), "the flipped verdict did not follow B"
+    )
     assert_no_console_errors(dash_duo)
 
 
@@ -137,9 +145,15 @@ def test_the_quarter_car_step_uses_its_own_tab_and_baseline(dash_duo):
     expected = library_numbers(1, a, b)
     wait_until(lambda: shown_numbers(dash_duo) == expected, "the quarter car's verdict is not the library's")
     press(dash_duo, "f")
-    flipped = library_numbers(1, b, a)
-    wait_until(lambda: shown_numbers(dash_duo) == flipped, "flip did not swap the quarter cars")
-    assert "does not hold for this car" in text_of(dash_duo, ids.LESSON_VERDICT)
+    wait_until(
+        lambda: all(
+            slider_value(dash_duo, {"type": ids.QUARTER, "name": n}) == pytest.approx(getattr(b, n))
+            for n in QUARTER_FIELDS
+        ),
+        "flip did not make the quarter car B the current design",
+    )
+    wait_until(lambda: "(flipped)" in text_of(dash_duo, ids.LESSON_VERDICT), "the verdict does not say it is flipped")
+    assert shown_numbers(dash_duo) == expected, "the flip changed the verdict of the step's A against its B"
 
 
 def test_a_link_to_a_step_opens_that_step(dash_duo):
