@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 
 import plotly.graph_objects as go
-from dash import Input, Output, State, callback, dcc, html
+from dash import Input, Output, State, callback, dcc, html, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -185,22 +185,30 @@ def chosen_quarter_overlays(names) -> tuple[str, ...]:
     Output(ids.QUARTER_FIGURE, "figure"),
     Output(ids.QUARTER_MODES, "children"),
     Output(ids.QUARTER_BASELINE_NOTE, "children"),
+    Output(ids.QUARTER_PRESET, "value"),
+    Output(ids.QUARTER_PRESET, "placeholder"),
     control(ids.QUARTER, "value"),
     Input(ids.QUARTER_OVERLAYS, "value"),
     Input(ids.QUARTER_BASELINE, "data"),
     *QUARTER_VIEW_INPUTS,
     control(ids.QUARTER, "id", State),
+    State(ids.QUARTER_PRESET, "value"),
     prevent_initial_call=True,
 )
-def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range, control_ids):
-    """The quarter car's figure in the tab's own view, with its own baseline, and its modes."""
+def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range, control_ids, preset):
+    """The quarter car's figure in the tab's own view, with its own baseline, and its modes.
+    Once the car differs from the preset it was loaded from, the menu says so and holds no
+    choice, so that choosing that preset again reloads it (as the full car's menu does)."""
     overlays, baseline = chosen_quarter_overlays(overlays), stored_quarter_baseline(baseline_data)
     try:
         car, view = quarter_car_of_controls(values, control_ids), quarter_view(scale, phase, freq_range)
     except ValueError:
         raise PreventUpdate from None
     figure = quarter_car_figure(car, view, overlays, baseline)
-    return figure, quarter_modes_table(car), quarter_baseline_note(car, baseline)
+    preset = None if preset is None else payload.choice("quarter-preset-menu", preset, QUARTER_CAR_PRESETS)
+    edited = preset is not None and car != QUARTER_CAR_PRESETS[preset].quarter_car
+    menu = (None, f"{preset} (edited)") if edited else (no_update, no_update)
+    return figure, quarter_modes_table(car), quarter_baseline_note(car, baseline), *menu
 
 
 @callback(
@@ -233,6 +241,8 @@ def clear_quarter_baseline(_clicks):
     prevent_initial_call=True,
 )
 def apply_quarter_preset(name, control_ids):
+    if name is None:  # the menu cleared because the car was edited (update_quarter_car)
+        raise PreventUpdate
     name = payload.choice("quarter-preset-menu", name, QUARTER_CAR_PRESETS)
     payload.control_names(ids.QUARTER, control_ids, QUARTER_FIELDS)
     values = dataclasses.asdict(QUARTER_CAR_PRESETS[name].quarter_car)
