@@ -111,7 +111,8 @@ def run_pareto(
     except (TypeError, ValueError) as error:
         return no_update, f"Not run: {error}"
     set_progress(("",))
-    note = f" The limit on {', '.join(left_out)} is left out: it is an axis." if left_out else ""
+    labels = ", ".join(vm.DESIGN_METRICS[name].short_label for name in left_out)
+    note = f" The limit on {labels} is left out: it is an axis." if left_out else ""
     return front_to_store(front, design, road, free), f"{len(front.x)} non-dominated designs found.{note}"
 
 

@@ -94,9 +94,10 @@ def road_from_store(data: object) -> vm.Road:
         raise payload.BadRequestPayload(f"the store's road: {error}") from None
 
 
-def _axis_title(name: str) -> str:
+def metric_axis_title(name: str) -> str:
     """The metric's name and unit: short, so that the y title stays clear of the plot's title."""
-    return f"{name} [{vm.DESIGN_METRICS[name].unit}]"
+    metric = vm.DESIGN_METRICS[name]
+    return f"{metric.short_label} [{metric.unit}]"
 
 
 def pareto_figure(
@@ -145,8 +146,8 @@ def pareto_figure(
     figure.update_layout(
         title={"text": f"Pareto front: {vm.DESIGN_METRICS[y_name].label} vs {vm.DESIGN_METRICS[x_name].label}",
                "x": 0.01},
-        xaxis={"title": {"text": _axis_title(x_name)}, "automargin": True},
-        yaxis={"title": {"text": _axis_title(y_name)}, "automargin": True},
+        xaxis={"title": {"text": metric_axis_title(x_name)}, "automargin": True},
+        yaxis={"title": {"text": metric_axis_title(y_name)}, "automargin": True},
         template=TEMPLATE,
         height=440,
         margin={"l": 64, "r": 16, "t": 64, "b": 8},

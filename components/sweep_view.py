@@ -28,7 +28,7 @@ from .figures import bottom_legend
 from .formatting import format_number
 from .graphs import graph_config
 from .optimise_view import count_box, labelled, metric_menu, run_actions
-from .pareto_view import HIDDEN
+from .pareto_view import HIDDEN, metric_axis_title
 from .theme import TEMPLATE
 
 DEFAULT_DESIGNS = 2000
@@ -152,7 +152,7 @@ def sweep_figure(stored: dict, x_name: str, y_name: str, color_name: str, points
                 "color": metrics[color_name],
                 "colorscale": "Viridis",
                 "showscale": True,
-                "colorbar": {"title": {"text": f"{color_name} [{color.unit}]", "side": "right"}},
+                "colorbar": {"title": {"text": f"{color.short_label} [{color.unit}]", "side": "right"}},
             },
             hovertemplate="design %{customdata}<br>%{x:.4g}, %{y:.4g}<br>"
             f"{color_name} %{{marker.color:.4g}}<extra></extra>",
@@ -169,10 +169,11 @@ def sweep_figure(stored: dict, x_name: str, y_name: str, color_name: str, points
                 hovertemplate=f"{name}<br>%{{x:.4g}}, %{{y:.4g}}<extra></extra>",
             )
         )
+    x_label, y_label = (vm.DESIGN_METRICS[name].short_label for name in (x_name, y_name))
     figure.update_layout(
-        title={"text": f"{index.size} designs: {y_name} vs {x_name}", "x": 0.01},
-        xaxis={"title": {"text": f"{x_name} [{vm.DESIGN_METRICS[x_name].unit}]"}, "automargin": True},
-        yaxis={"title": {"text": f"{y_name} [{vm.DESIGN_METRICS[y_name].unit}]"}, "automargin": True},
+        title={"text": f"{index.size} designs: {y_label} vs {x_label}", "x": 0.01},
+        xaxis={"title": {"text": metric_axis_title(x_name)}, "automargin": True},
+        yaxis={"title": {"text": metric_axis_title(y_name)}, "automargin": True},
         template=TEMPLATE,
         height=480,
         margin={"l": 64, "r": 16, "t": 64, "b": 8},

@@ -100,6 +100,14 @@ def test_the_lqr_frontiers_are_the_library_s_and_drawn_as_such_on_the_plots():
     assert not any(t.name.startswith("LQR") for t in pareto_figure(stored, [], (front, rear)).data)
 
 
+def test_the_pareto_axes_are_titled_in_words_not_code_names():
+    stored = {"x_metric": "worst_dynamic_load_coefficient", "y_metric": "weighted_accel_rms", "x": [0.26], "y": [0.9]}
+    layout = pareto_figure(stored, [], ()).layout
+    assert layout.xaxis.title.text == "worst DLC [-]" and layout.yaxis.title.text == "a_w (W_k) [m/s^2]"
+    titles = " ".join(t for t in (layout.title.text, layout.xaxis.title.text, layout.yaxis.title.text))
+    assert "_" not in titles.replace("a_w", "").replace("W_k", "")
+
+
 def test_focus_ranges_frame_every_design_and_the_frontier_over_their_span():
     front, _ = lqr_frontiers(DEFAULT_DESIGN.vehicle, ROAD)
     x, y = np.array([0.25, 0.27]), np.array([0.85, 0.9])

@@ -50,6 +50,8 @@ class DesignMetric:
     better: str
     limit_range: tuple[float, float]
     components: Callable[[Numbers], np.ndarray]
+    short_label: str
+    """A few words for an axis title or a message, where `label` would crowd it."""
 
     def __repr__(self) -> str:
         return f"DesignMetric({self.name}: {self.label} [{self.unit}], {self.better} is better)"
@@ -101,24 +103,27 @@ DESIGN_METRICS: dict[str, DesignMetric] = {
     metric.name: metric
     for metric in (
         DesignMetric("weighted_accel_rms", "Driver acceleration, W_k weighted (a_w)", "m/s^2", "lower", (0.0, 100.0),
-                     _field("weighted_accel_rms")),
+                     _field("weighted_accel_rms"), "a_w (W_k)"),
         DesignMetric("driver_accel_rms", "Driver acceleration, unweighted", "m/s^2", "lower", (0.0, 100.0),
-                     _field("driver_accel_rms")),
+                     _field("driver_accel_rms"), "driver accel. r.m.s."),
         DesignMetric("worst_dynamic_load_coefficient", "Worst dynamic load coefficient", "-", "lower", (0.0, 10.0),
-                     _pieces("dynamic_load_coefficient")),
+                     _pieces("dynamic_load_coefficient"), "worst DLC"),
         DesignMetric("worst_suspension_travel_rms", "Worst r.m.s. suspension travel", "m", "lower", (0.0, 1.0),
-                     _pieces("suspension_travel_rms")),
-        DesignMetric("body_heave_rms", "Body heave r.m.s.", "m", "lower", (0.0, 1.0), _field("body_heave_rms")),
-        DesignMetric("body_pitch_rms", "Body pitch r.m.s.", "rad", "lower", (0.0, 1.0), _field("body_pitch_rms")),
-        DesignMetric("body_roll_rms", "Body roll r.m.s.", "rad", "lower", (0.0, 1.0), _field("body_roll_rms")),
+                     _pieces("suspension_travel_rms"), "worst travel r.m.s."),
+        DesignMetric("body_heave_rms", "Body heave r.m.s.", "m", "lower", (0.0, 1.0), _field("body_heave_rms"),
+                     "heave r.m.s."),
+        DesignMetric("body_pitch_rms", "Body pitch r.m.s.", "rad", "lower", (0.0, 1.0), _field("body_pitch_rms"),
+                     "pitch r.m.s."),
+        DesignMetric("body_roll_rms", "Body roll r.m.s.", "rad", "lower", (0.0, 1.0), _field("body_roll_rms"),
+                     "roll r.m.s."),
         DesignMetric("worst_actuator_force_rms", "Worst r.m.s. actuator (absolute damping) force", "N", "lower",
-                     (0.0, 1e5), _pieces("actuator_force_rms")),
+                     (0.0, 1e5), _pieces("actuator_force_rms"), "worst actuator force r.m.s."),
         DesignMetric("actuator_power_mean", "Mean actuator power, all four (> 0 supplied)", "W", "lower",
-                     (-1e5, 1e5), _total("actuator_power_mean")),
+                     (-1e5, 1e5), _total("actuator_power_mean"), "mean actuator power"),
         DesignMetric("min_body_damping_ratio", "Smallest damping ratio of the body modes", "-", "higher", (0.0, 1.0),
-                     _body_damping_ratios),
+                     _body_damping_ratios, "least body damping ratio"),
         DesignMetric("stability_margin_per_s", "Stability margin: decay rate of the slowest mode", "1/s", "higher",
-                     (0.0, 1000.0), _decay_rates),
+                     (0.0, 1000.0), _decay_rates, "stability margin"),
     )
 }  # fmt: skip
 """Every metric an objective or a constraint may name."""
