@@ -53,15 +53,11 @@ def modes_table(
     energy share is, and the `legend` lines (the shapes'). With a `choice_store`, a click on a
     row writes its mode's name there (assets/mode_animation.js), which animates the mode."""
     table = _table(*mode_cells(modes, shape_columns, headings), "modes-table")
-    notes = [glossary.ENERGY_SHARE, *legend]
+    # The animation panel under the table says to click a mode (mode_animation.py), not this note.
+    notes = html.P(className="note modes-legend", children=" ".join([glossary.ENERGY_SHARE, *legend]))
     if choice_store is None:
-        return html.Div([table, html.P(className="note modes-legend", children=" ".join(notes))])
-    notes.append("Click a mode to animate it.")
-    return html.Div(
-        [table, html.P(className="note modes-legend", children=" ".join(notes))],
-        className="modes-clickable",
-        **{"data-mode-choice": choice_store},
-    )
+        return html.Div([table, notes])
+    return html.Div([table, notes], className="modes-clickable", **{"data-mode-choice": choice_store})
 
 
 def full_car_modes_table(results: DesignResults) -> html.Div:
