@@ -186,7 +186,8 @@ def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.
                 ]
             )
         )
-    heading = html.Tr([html.Th("r.m.s. on this road"), html.Th("current"), html.Th("baseline"), html.Th("unit")])
+    baseline_heading = "baseline" if baseline is not None else html.Span("no baseline pinned", className="note")
+    heading = html.Tr([html.Th("r.m.s. on this road"), html.Th("current"), html.Th(baseline_heading), html.Th("unit")])
     warnings = [validity_warning(current)]
     if baseline is not None:
         warnings.append(validity_warning(baseline, "the baseline"))
