@@ -51,8 +51,11 @@
         ['l', 'r', 't', 'b'].forEach(function (side) {
             rule['margin.' + side] = [full.margin[side], function (v) { return v * rules.margin_scale; }];
         });
+        // What sits in the margins (titles, tick labels, a legend below) grows with the fonts:
+        // the figure grows by as much, so that its plot area is not squashed.
+        var marginsGrow = (full._size.t + full._size.b) * (rules.font_scale - 1);
         rule.height = [full.height, function (v) {
-            return Math.max(v, Math.round(window.innerHeight * rules.height_fraction));
+            return Math.round(Math.max(v + marginsGrow, window.innerHeight * rules.height_fraction));
         }];
         return rule;
     }

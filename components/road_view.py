@@ -186,7 +186,8 @@ def scorecard(current: vm.RideMetrics, baseline: vm.RideMetrics | None) -> html.
                 ]
             )
         )
-    baseline_heading = "baseline" if baseline is not None else html.Span("no baseline pinned", className="note")
+    none_pinned = html.Span("no baseline", className="note", title="Pin a baseline on the full-car tab to compare")
+    baseline_heading = "baseline" if baseline is not None else none_pinned
     heading = html.Tr([html.Th("r.m.s. on this road"), html.Th("current"), html.Th(baseline_heading), html.Th("unit")])
     warnings = [validity_warning(current)]
     if baseline is not None:
