@@ -1,13 +1,15 @@
 """The time-response tab's speed in a real headless Chromium: from a design change (a preset
-clicked in the action bar's menu while the time tab is open; the click starts the clock) and
+clicked in the action bar's menu while the time tab is open, the click starting the clock) and
 from a key press (a speed typed into the tab and confirmed with Enter) to the last of the tab's
-plots redrawn ('plotly_afterplot'), for the 3 s bump (a linear event) with the semi-active
-variant off (and to the car picture drawn after them: the tab's last plot); then with it on,
-to the linear plots and to the semi-active run's; and the server's `update_time_view` alone,
-called in-process with a design it has not seen. `--before CHECKOUT` measures the page of
-another checkout first (the same script, so a change is measured before and after in one run).
+plots redrawn ('plotly_afterplot', or 'plotly_animated' for a patch drawn by animate), for the
+3 s bump (a linear event) with the semi-active variant off (and to the car picture drawn after
+them: the tab's last plot); then with it on, to the linear plots and to the semi-active run's;
+and the server's `update_time_view` alone, called in-process with a design it has not seen.
+`--before CHECKOUT` measures the page of another checkout first (the same script, so a change
+is measured before and after in one run); `--trace ACTION` traces one action instead (requests,
+draws, where the main thread's time went).
 
-    python3 benchmarks/bench_time_page.py [--presses 12] [--before ../main]
+    python3 benchmarks/bench_time_page.py [--presses 12] [--before ../main] [--trace typed]
 
 Prints the figures with the machine's load (`uptime`). Not a pytest test.
 """
@@ -15,6 +17,7 @@ Prints the figures with the machine's load (`uptime`). Not a pytest test.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 import statistics
@@ -27,7 +30,14 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from bench_slider_latency import app_server, chromium, free_port  # noqa: E402
+from bench_slider_latency import (  # noqa: E402
+    TIMELINE_EVENTS,
+    _profile_by_script,
+    _profile_self_times,
+    app_server,
+    chromium,
+    free_port,
+)
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 
@@ -49,9 +59,33 @@ for (const event of ['keydown', 'click']) {
 document.querySelectorAll('.time-figure, #time-car-figure').forEach(root => {
     const gd = root.querySelector('.js-plotly-plot');
     const name = root.classList.contains('time-figure') ? JSON.parse(root.id).name : 'car';
-    gd.on('plotly_afterplot', () => bench.draws.push({name: name, t: performance.now(),
-        semi: gd.data.some(t => t.legendgroup === 'semi' && t.y && t.y !== null && t.name !== 'semi-active variant')}));
+    // A whole figure drawn (Plotly.react) ends in 'plotly_afterplot'; a patch drawn by dcc.Graph's
+    // animate (Plotly.animate, traces only) in 'plotly_animated'.
+    const drawn = (t) => t.y && (t.y.bdata !== undefined ? t.y.bdata.length > 0 : t.y.length > 0 && t.y[0] !== null);
+    for (const event of ['plotly_afterplot', 'plotly_animated']) {
+        gd.on(event, () => bench.draws.push({name: name, t: performance.now(), event: event,
+            semi: gd.data.some(t => t.legendgroup === 'semi' && drawn(t))}));
+    }
 });
+// The player's picture showing a new load's frame (assets/time_player.js sets data-time-shown
+// once drawn, or at once when the frame is the one shown); absent from an older page.
+new MutationObserver(() => bench.draws.push({name: 'car', t: performance.now(), event: 'frame shown', semi: false}))
+    .observe(document.body, {attributes: true, attributeFilter: ['data-time-shown']});
+// Each request to the server: when it left and when its answer was in, and its size.
+bench.requests = [];
+if (!window.__benchFetch) {
+    window.__benchFetch = window.fetch;
+    window.fetch = function(resource, init) {
+        const entry = {start: performance.now(), end: null, bytes: null,
+                       outputs: init && typeof init.body === 'string' ? JSON.parse(init.body).output : ''};
+        window.__bench.requests.push(entry);
+        return window.__benchFetch.apply(this, arguments).then(r => {
+            r.clone().text().then(t => { entry.bytes = t.length; });
+            entry.end = performance.now();
+            return r;
+        });
+    };
+}
 """
 
 WAIT = """
@@ -132,7 +166,7 @@ def measure_server(calls: int) -> list[float]:
         rates = dataclasses.replace(base.rates, pitch_stiffness=base.rates.pitch_stiffness * (1 + 0.001 * (k + 1)))
         design = Design(base.vehicle, rates).to_dict()
         start = time.perf_counter()
-        update_time_view("time", None, None, values, "auto", "current", names, design)
+        update_time_view("time", None, None, values, "auto", "current", names, design, None)
         if k:
             times.append(1e3 * (time.perf_counter() - start))
     return times
@@ -147,15 +181,22 @@ def summary(values: list[float]) -> str:
     return f"median {median:.0f} ms, 95th percentile {p95:.0f} ms, max {values[-1]:.0f} ms (n={len(values)})"
 
 
-def measure_page(checkout: Path, presses: int) -> dict[str, dict[str, list[float]]]:
-    """The page's latencies of the app of `checkout` (`measure`, by action)."""
-    with app_server(free_port(), checkout) as url, chromium() as driver:
+@contextlib.contextmanager
+def time_page(checkout: Path, trace: bool = False):
+    """A Chromium on the time tab of the app of `checkout`, semi-active off, instrumented."""
+    with app_server(free_port(), checkout) as url, chromium(trace) as driver:
         driver.set_window_size(1600, 1000)
         driver.set_script_timeout(30)
         driver.get(url + "?tab=time")
         time.sleep(8)
         set_semi(driver, False)
         driver.execute_script(INSTRUMENT)
+        yield driver
+
+
+def measure_page(checkout: Path, presses: int) -> dict[str, dict[str, list[float]]]:
+    """The page's latencies of the app of `checkout` (`measure`, by action)."""
+    with time_page(checkout) as driver:
         found = {"preset": measure(driver, presses, semi=False)}
         found["typed"] = measure(driver, presses, semi=False, act=lambda k: type_speed(driver, 30 + k % 2))
         set_semi(driver, True)
@@ -173,6 +214,90 @@ def report(found: dict[str, dict[str, list[float]]]) -> None:
     print(f"  preset chosen (click) -> semi-active variant drawn:         {summary(found['semi']['semi'])}")
 
 
+CALLS = """
+// Each Plotly call the page makes (dcc.Graph's react and animate, the player's restyle): when it
+// began and when it returned (its drawing may go on in later frames).
+window.__bench.calls = [];
+for (const call of ['react', 'animate', 'restyle']) {
+    const original = window.Plotly['__bench_' + call] = window.Plotly['__bench_' + call] || window.Plotly[call];
+    window.Plotly[call] = function (gd) {
+        const root = gd.closest && gd.closest('.time-figure, #time-car-figure');
+        const entry = {call: call, start: performance.now(), name: root ? root.id : '?'};
+        const out = original.apply(this, arguments);
+        entry.end = performance.now();
+        window.__bench.calls.push(entry);
+        return out;
+    };
+}
+"""
+
+
+def trace_press(driver, act, names: list[str]) -> list[str]:
+    """One action under the JS sampling profiler (CDP Profiler) and Chromium's performance trace
+    (devtools.timeline, handed over once by chromedriver's log): when each request left and
+    came back, when each figure was drawn (and how: 'plotly_animated' is a patch drawn by
+    animate), and where the main thread spent the time, as lines of a table."""
+    driver.execute_cdp_cmd("Profiler.enable", {})
+    driver.execute_cdp_cmd("Profiler.setSamplingInterval", {"interval": 200})
+    driver.execute_cdp_cmd("Profiler.start", {})
+    driver.execute_script(CALLS)
+    driver.execute_script("console.timeStamp('bench-press-start');")
+    act()
+    total = driver.execute_async_script(WAIT, names, False)
+    time.sleep(0.5)
+    driver.execute_script("console.timeStamp('bench-press-end');")
+    profile = driver.execute_cdp_cmd("Profiler.stop", {})["profile"]
+    bench = driver.execute_script("return window.__bench;")
+    t0 = bench["keydown"]
+    lines = [f"  to the last plot: {total:.0f} ms; from the key press or click (ms):"]
+    for r in bench["requests"]:
+        outputs = r["outputs"] if len(r["outputs"]) < 70 else r["outputs"][:67] + "..."
+        end = (r["end"] or t0) - t0
+        lines.append(f"    request {r['start'] - t0:6.0f} -> {end:6.0f}  {r['bytes'] or 0:8d} B  {outputs}")
+    for d in sorted(bench["draws"], key=lambda d: d["t"]):
+        lines.append(f"    drawn   {d['t'] - t0:6.0f}  {d['name']} ({d['event']})")
+    for c in bench["calls"]:
+        lines.append(f"    Plotly.{c['call']:<8} {c['start'] - t0:6.0f} -> {c['end'] - t0:6.0f} (returned) {c['name']}")
+    events = [
+        message["params"]
+        for message in (json.loads(entry["message"])["message"] for entry in driver.get_log("performance"))
+        if message.get("method") == "Tracing.dataCollected"
+    ]
+    marks = {
+        e["args"]["data"]["message"]: e for e in events if e.get("name") == "TimeStamp" and "data" in e.get("args", {})
+    }
+    if {"bench-press-start", "bench-press-end"} <= marks.keys():
+        start, end = marks["bench-press-start"], marks["bench-press-end"]
+        main = (start["pid"], start["tid"])
+        totals = dict.fromkeys(TIMELINE_EVENTS, 0.0)
+        for e in events:
+            inside = (e.get("pid"), e.get("tid")) == main and start["ts"] <= e.get("ts", 0) <= end["ts"]
+            if inside and e.get("ph") == "X" and e.get("name") in totals:
+                totals[e["name"]] += e.get("dur", 0) / 1e3
+        lines.append("  main thread (inclusive ms; events nest):")
+        lines += [f"    {name:<32} {ms:8.1f}" for name, ms in totals.items() if ms]
+    lines.append("  JS self time by script (sampled, ms):")
+    lines += [f"    {script:<60} {ms:8.1f}" for script, ms in _profile_by_script(profile)[:6]]
+    lines.append("  JS self time by script and function (sampled, ms):")
+    lines += [f"    {label:<60} {ms:8.1f}" for label, ms in _profile_self_times(profile)[:22]]
+    return lines
+
+
+def trace_page(checkout: Path, what: str) -> list[str]:
+    """`trace_press` of one typed speed (`what` "typed") or one preset ("preset"), semi-active off."""
+    with time_page(checkout, trace=True) as driver:
+        for k in range(3):  # warm-up
+            if what == "typed":
+                type_speed(driver, 30 + k % 2)
+            else:
+                choose_preset(driver, PRESETS[k % 2])
+            driver.execute_async_script(WAIT, [*LINEAR_FIGURES, "car"], False)
+            time.sleep(0.5)
+        if what == "typed":
+            return trace_press(driver, lambda: type_speed(driver, 45), [*LINEAR_FIGURES, "car"])
+        return trace_press(driver, lambda: choose_preset(driver, PRESETS[1]), [*LINEAR_FIGURES, "car"])
+
+
 def uptime() -> str:
     return subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip()
 
@@ -181,8 +306,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--presses", type=int, default=12)
     parser.add_argument("--before", type=Path, help="another checkout whose page to measure first")
+    parser.add_argument("--trace", choices=("typed", "preset"), help="trace one action instead")
     args = parser.parse_args()
     print(f"load before: {uptime()}")
+    if args.trace:
+        print(f"trace of one action ({args.trace}), semi-active off:")
+        print("\n".join(trace_page(ROOT, args.trace)))
+        print(f"load after: {uptime()}")
+        return
     before = measure_page(args.before.resolve(), args.presses) if args.before else None
     server = measure_server(args.presses)
     after = measure_page(ROOT, args.presses)

@@ -201,6 +201,7 @@ TIME_DESIGN = "time-design-store"  # the drawn design, passed on only while the 
 TIME_FRAMES = "time-frames-store"  # the car picture's frames for the player (assets/time_player.js)
 TIME_SEMI_REQUEST = "time-semi-request-store"  # a semi-active run to compute and draw, or None
 TIME_PLAYER = "time-player-store"  # the player's state as last commanded: {playing, speed}
+TIME_DRAWN = "time-drawn-store"  # a record of each time figure as last sent (components/time_drawn.py)
 TIME_STATUS = "time-status"
 TIME_PROGRESS = "time-progress"
 TIME_METRICS = "time-metrics"

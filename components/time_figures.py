@@ -34,10 +34,23 @@ MAX_FRAMES = 750
 ROUND_OFF = 1e-9
 """A panel whose largest value is below this share of its figure's largest is round-off."""
 ROUND_OFF_RANGE = 1e-3
+RANGE_MARGIN = 0.04
+"""Room beyond the curves' largest excursion in an axis range, as a share of it."""
+HOLD_SHARE = 0.35
+"""A range drawn is kept for new curves that reach at least this share of it (steady_range)."""
 NOT_PHYSICAL_FILL = "rgba(209, 73, 91, 0.10)"
-CHEAP_AXIS = {"automargin": True, "ticklabeloverflow": "allow"}
+NOT_PHYSICAL_NAME = "not physical past here"
+CHEAP_AXIS = {"automargin": True, "ticklabeloverflow": "allow", "type": "linear"}
 """Every axis: room for its labels, and no hiding of labels past the figure's edge (none
 are, with automargin), which measures every label of every axis at each redraw."""
+
+
+def _finished(axis: dict) -> dict:
+    """An axis as sent: `CHEAP_AXIS`, and with a range, autorange off as Plotly writes it when it
+    sets that range itself (a patched range is set by Plotly.relayout, and dcc.Graph copies an
+    axis Plotly changed back into the figure, redrawing it once more)."""
+    return {**axis, **CHEAP_AXIS, **({"autorange": False} if "range" in axis else {})}
+
 
 Runs = dict[str, vm.TimeResponse]
 TEMPLATE_JSON = TEMPLATE.to_plotly_json()
@@ -150,11 +163,44 @@ def _grid(n_panels: int, columns: int, gap: float = 0.09) -> list[tuple[tuple[fl
     return cells
 
 
-def time_figure(name: str, runs: Runs, rattle_space_m: tuple[float, ...] | None = None) -> dict:
+def drawn_roles(runs: Runs, pending: tuple[str, ...] = ()) -> list[str]:
+    """The runs a figure draws, in `RUN_LABELS` order: those of `runs` and those on their way."""
+    return [role for role in RUN_LABELS if role in runs or role in pending]
+
+
+def steady_range(arrays, centre: float = 0.0, least: float = 0.0, held: list | None = None) -> list[float]:
+    """[centre - R, centre + R], R the first of 1, 2, 3 or 5 times a power of ten that holds the
+    largest |value - centre| of `arrays` (and `least`) with a little room; or the range `held`
+    (the one drawn) while it is about the same centre, still holds them and they reach at least
+    `HOLD_SHARE` of it. So a design change mostly leaves the axes as drawn: a person sees the
+    curves move, and only the traces are redrawn (time_drawn.py)."""
+    reach = max([float(np.max(np.abs(np.asarray(a) - centre))) for a in arrays if np.size(a)] + [least])
+    reach *= 1 + RANGE_MARGIN
+    if not reach > 0 or not math.isfinite(reach):
+        reach = 1.0  # nothing moves: a unit range around the line
+    if held is not None:
+        half = (held[1] - held[0]) / 2
+        if math.isclose((held[0] + held[1]) / 2, centre, abs_tol=1e-9 * half) and HOLD_SHARE * half <= reach <= half:
+            return [float(held[0]), float(held[1])]
+    decade = 10 ** math.floor(math.log10(reach))
+    step = min(s * decade for s in (1, 2, 3, 5, 10) if s * decade >= reach * (1 - 1e-12))
+    return [centre - step, centre + step]
+
+
+def time_figure(
+    name: str,
+    runs: Runs,
+    rattle_space_m: tuple[float, ...] | None = None,
+    pending: tuple[str, ...] = (),
+    held: dict[str, list[float]] | None = None,
+) -> dict:
     """Figure `name` of `TIME_FIGURES` with every run of `runs` (current solid, baseline
     dashed, semi-active dotted, each channel in its colour), a time cursor per x axis, and for
     the tire loads the static load and zero marked and, shaded, where each run stops being
-    physical (a tire would need a negative load)."""
+    physical (a tire would need a negative load). A run of `pending` (on its way) has its
+    traces in place with no numbers yet, so that its arrival patches them in. `held`: the axis
+    ranges drawn, kept where they still suit (`steady_range`)."""
+    held = held or {}
     title, columns, panels = TIME_FIGURES[name]
     cells = _grid(len(panels), columns)
     data, shapes, annotations, layout = [], [], [], {}
@@ -164,6 +210,7 @@ def time_figure(name: str, runs: Runs, rattle_space_m: tuple[float, ...] | None 
     peaks = [
         max(float(np.max(np.abs(channel(r, c)))) * f for r in runs.values() for c, _l, f in p.lines) for p in panels
     ]
+    roles = drawn_roles(runs, pending)
     lifted = {role: r.physical_until_s for role, r in runs.items() if r.physical_until_s is not None}
     for k, (panel, (x_domain, y_domain)) in enumerate(zip(panels, cells, strict=True)):
         axis = _axis(k)
@@ -176,15 +223,25 @@ def time_figure(name: str, runs: Runs, rattle_space_m: tuple[float, ...] | None 
             "showticklabels": bottom,
         }
         layout[f"yaxis{axis}"] = {"domain": list(y_domain), "anchor": f"x{axis}", "title": {"text": panel.y_title}}
-        if name != "tires" and peaks[k] < ROUND_OFF * max(peaks):
+        drawn = [channel(r, c) * f for r in runs.values() for c, _l, f in panel.lines]
+        kept = held.get(f"yaxis{axis}")
+        if name == "tires":  # about the static load, zero (lift-off) always in view
+            static = first.static_tire_load[k]
+            layout[f"yaxis{axis}"]["range"] = steady_range(drawn, static, least=static, held=kept)
+        elif peaks[k] < ROUND_OFF * max(peaks):
             # Round-off of a motion the event does not excite (roll on a bump under both sides):
             # drawn on the scale of the figure's largest, where it is the flat line it is.
-            reach = ROUND_OFF_RANGE * max(peaks)
-            layout[f"yaxis{axis}"]["range"] = [-reach, reach]
+            layout[f"yaxis{axis}"]["range"] = steady_range([], least=ROUND_OFF_RANGE * max(peaks), held=kept)
+        else:
+            layout[f"yaxis{axis}"]["range"] = steady_range(drawn, held=kept)
         annotations.append(_panel_title(panel.title, x_domain, y_domain))
-        for role, response in runs.items():
-            # Uniform samples: x0 and dx say the times (half the JSON of an x array per trace).
-            time = {"x0": float(response.time_s[0]), "dx": float(response.time_s[stride] - response.time_s[0])}
+        # Uniform samples: x0 and dx say the times (half the JSON of an x array per trace).
+        time = {"x0": float(first.time_s[0]), "dx": float(first.time_s[stride] - first.time_s[0])}
+        if name == "tires":  # under the curves
+            low, high = layout[f"yaxis{axis}"]["range"]
+            data += [_not_physical(lifted.get(role), float(first.time_s[-1]), low, high, axis) for role in roles]
+        for role in roles:
+            response = runs.get(role)
             for j, (name_, label, factor) in enumerate(panel.lines):
                 several = len(panel.lines) > 1
                 data.append(
@@ -192,7 +249,7 @@ def time_figure(name: str, runs: Runs, rattle_space_m: tuple[float, ...] | None 
                         "type": "scatter",
                         "mode": "lines",
                         **time,
-                        "y": _values(channel(response, name_), factor, stride),
+                        "y": _values(channel(response, name_) if response is not None else (), factor, stride),
                         "name": label,
                         "legendgroup": role,
                         # The legend says the runs' line styles, and the corners' colours where
@@ -214,14 +271,12 @@ def time_figure(name: str, runs: Runs, rattle_space_m: tuple[float, ...] | None 
             for level, text in ((static, "static load"), (0.0, "zero: the tire would lift off below")):
                 shapes.append(_hline(level, axis))
                 annotations.append(_line_note(text, level, axis))
-            shapes += [_not_physical(until, float(first.time_s[-1]), axis) for until in lifted.values()]
         if name == "travel" and rattle_space_m is not None:
             shapes += [_hline(sign * rattle_space_m[k] * 1e3, axis) for sign in (1, -1)]
             annotations.append(_line_note("rattle space", rattle_space_m[k] * 1e3, axis))
-    data += [legend_key(RUN_LABELS[role], RUN_STYLES[role], group=role) for role in runs]
+    data += [legend_key(RUN_LABELS[role], RUN_STYLES[role], group=role) for role in roles]
     if name == "tires" and lifted:
-        where = ", ".join(f"{RUN_LABELS[role]} from {until:.3f} s" for role, until in lifted.items())
-        title += f"<br><sub>Shaded: not physical past here (a tire would need a negative load): {where}</sub>"
+        title += "<br><sub>Shaded: not physical past here (a tire would need a negative load; see the table)</sub>"
     return {
         "data": data,
         "layout": {
@@ -234,7 +289,8 @@ def time_figure(name: str, runs: Runs, rattle_space_m: tuple[float, ...] | None 
             "annotations": annotations,
             "hovermode": "x",
             "uirevision": f"time-{name}",
-            **{key: {**axis_layout, **CHEAP_AXIS} for key, axis_layout in layout.items()},
+            **{key: _finished(axis_layout) for key, axis_layout in layout.items()},
+            "xaxis": _finished({**layout["xaxis"], "range": [float(first.time_s[0]), float(first.time_s[-1])]}),
         },
     }
 
@@ -294,28 +350,39 @@ def _line_note(text: str, level: float, axis: str) -> dict:
     }
 
 
-def _not_physical(start_s: float, end_s: float, axis: str) -> dict:
+def _not_physical(start_s: float | None, end_s: float, low: float, high: float, axis: str) -> dict:
+    """The shade past `start_s` (None: a run that stays physical, no shade) over the axis's y
+    range: a trace, not a shape, so that a new design's lift-off moves it in a patch."""
+    x = [] if start_s is None else [start_s, end_s, end_s, start_s, start_s]
+    y = [] if start_s is None else [low, low, high, high, low]
     return {
-        "type": "rect",
-        "xref": f"x{axis}",
-        "yref": f"y{axis} domain",
-        "x0": start_s,
-        "x1": end_s,
-        "y0": 0,
-        "y1": 1,
+        "type": "scatter",
+        "mode": "lines",
+        "x": x,
+        "y": y,
+        "fill": "toself",
         "fillcolor": NOT_PHYSICAL_FILL,
         "line": {"width": 0},
-        "layer": "below",
+        "name": NOT_PHYSICAL_NAME,
+        "showlegend": False,
+        "hoverinfo": "skip",
+        "xaxis": f"x{axis}",
+        "yaxis": f"y{axis}",
     }
 
 
 AXLES = (("Front axle", (1, 2)), ("Rear axle", (3, 4)))
 
 
-def force_velocity_figure(semi: vm.TimeResponse | None) -> dict:
+def force_velocity_figure(
+    semi: vm.TimeResponse | None, pending: bool = False, held: dict[str, list[float]] | None = None
+) -> dict:
     """Per axle, the semi-active damper's force against its compression rate, beside the
     skyhook force asked for (`actuator_demand_i`): where the two part, a damper that can only
-    dissipate cannot follow the law. An empty figure that says why without a semi-active run."""
+    dissipate cannot follow the law. An empty figure that says why without a semi-active run;
+    with one `pending` (on its way), its traces in place with no numbers yet. `held` as for
+    `time_figure`."""
+    held = held or {}
     layout: dict = {
         "template": TEMPLATE_JSON,
         "title": {"text": "Semi-active dampers: force against compression rate", "x": 0.01},
@@ -332,20 +399,25 @@ def force_velocity_figure(semi: vm.TimeResponse | None) -> dict:
             "domain": list(x_domain),
             "anchor": f"y{axis}",
             "title": {"text": "compression rate [m/s]"},
-            **CHEAP_AXIS,
         }
         layout[f"yaxis{axis}"] = {
             "domain": list(y_domain),
             "anchor": f"x{axis}",
             "title": {"text": "force [N]"},
-            **CHEAP_AXIS,
         }
         layout.setdefault("annotations", []).append(_panel_title(title, x_domain, y_domain))
-        if semi is None:
+        if semi is None and not pending:
             continue
-        stride = plot_stride(semi.time_s.size)
+        stride = 1 if semi is None else plot_stride(semi.time_s.size)
+        if semi is not None:
+            rates = [semi[f"susp_rate_{c}"] for c in corners]
+            forces = [semi[f"{stem}_{c}"] for stem in ("actuator_demand", "actuator_force") for c in corners]
+            layout[f"xaxis{axis}"]["range"] = steady_range(rates, held=held.get(f"xaxis{axis}"))
+            layout[f"yaxis{axis}"]["range"] = steady_range(forces, held=held.get(f"yaxis{axis}"))
+        else:  # ranges to come with the numbers: a patch sets them (time_drawn.py)
+            layout[f"xaxis{axis}"]["range"] = layout[f"yaxis{axis}"]["range"] = [-1.0, 1.0]
         for j, corner in enumerate(corners):
-            rate = _values(semi[f"susp_rate_{corner}"], 1.0, stride)
+            rate = _values(semi[f"susp_rate_{corner}"] if semi is not None else (), 1.0, stride)
             for stem, what, style in (
                 ("actuator_demand", "asked for (skyhook law)", {"dash": "dot"}),
                 ("actuator_force", "given by the damper", {}),
@@ -355,7 +427,7 @@ def force_velocity_figure(semi: vm.TimeResponse | None) -> dict:
                         "type": "scatter",
                         "mode": "lines",
                         "x": rate,
-                        "y": _values(semi[f"{stem}_{corner}"], 1.0, stride),
+                        "y": _values(semi[f"{stem}_{corner}"] if semi is not None else (), 1.0, stride),
                         "name": f"{_corner(corner)}: {what}",
                         "line": {"color": COLORS[2 * (stem == "actuator_force") + j], "width": 1.3, **style},
                         "xaxis": f"x{axis}",
@@ -363,7 +435,7 @@ def force_velocity_figure(semi: vm.TimeResponse | None) -> dict:
                         "hovertemplate": f"{_corner(corner)} {what}<br>%{{x:.3f}} m/s<br>%{{y:.4g}} N<extra></extra>",
                     }
                 )
-    if semi is None:
+    if semi is None and not pending:
         layout["annotations"].append(
             {
                 "text": "No semi-active variant: switch it on to see its dampers.",
@@ -374,7 +446,8 @@ def force_velocity_figure(semi: vm.TimeResponse | None) -> dict:
                 "showarrow": False,
             }
         )
-    return {"data": data, "layout": layout}
+    axes = {key: _finished(value) for key, value in layout.items() if key.startswith(("xaxis", "yaxis"))}
+    return {"data": data, "layout": {**layout, **axes}}
 
 
 def car_motion(vehicle: vm.Vehicle, response: vm.TimeResponse, frames: np.ndarray | None = None) -> CarMotion:
@@ -405,9 +478,7 @@ def car_frames(vehicle: vm.Vehicle, response: vm.TimeResponse, role: str, exagge
     motion = car_motion(vehicle, response, samples)
     factor = exaggeration if exaggeration is not None else exaggeration_for(largest_displacement_m(vehicle, motion))
     first = car_traces(vehicle, motion, 0, factor)
-    ys = np.array(
-        [np.concatenate([t["y"] for t in car_traces(vehicle, motion, k, factor)]) for k in range(motion.n_frames)]
-    )
+    ys = _frame_ys(vehicle, motion, factor)
     layout = car_layout(vehicle, factor, f"The {RUN_LABELS[role]} on the road")
     layout.update(template=TEMPLATE_JSON, height=330, uirevision="time-car")
     return {
@@ -418,6 +489,22 @@ def car_frames(vehicle: vm.Vehicle, response: vm.TimeResponse, role: str, exagge
         "exaggeration": factor,
         "role": role,
     }
+
+
+def _frame_ys(vehicle: vm.Vehicle, motion: CarMotion, factor: float) -> np.ndarray:
+    """Every trace's y at every frame of `motion`, one row per frame. car_picture draws each
+    point at its height at rest plus an exaggerated displacement, so a frame is the picture at
+    rest plus its 11 displacements (body heave, pitch, roll, four wheels, four road heights) times
+    the picture of each alone: 12 pictures drawn in Python, not one per frame."""
+    moves = np.column_stack(
+        [motion.body_heave_m, motion.body_pitch_rad, motion.body_roll_rad, motion.wheel_m, motion.road_m]
+    )
+    units = np.vstack([np.zeros(moves.shape[1]), np.eye(moves.shape[1])])
+    alone = CarMotion(units[:, 0], units[:, 1], units[:, 2], units[:, 3:7], units[:, 7:11])
+    pictures = np.array(
+        [np.concatenate([t["y"] for t in car_traces(vehicle, alone, k, factor)]) for k in range(alone.n_frames)]
+    )
+    return pictures[0] + moves @ (pictures[1:] - pictures[0])
 
 
 def frame_ys(frames: dict, frame: int) -> list[np.ndarray]:

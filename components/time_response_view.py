@@ -17,7 +17,7 @@ from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
 
-from . import ids, payload
+from . import ids, payload, time_drawn
 from .design import Design
 from .graphs import graph_config
 from .time_figures import RUN_LABELS, TIME_FIGURES, car_frames, force_velocity_figure, plot_stride, time_figure
@@ -131,6 +131,8 @@ def _setting_control(name: str, settings: TimeSettings) -> html.Div:
 def time_tab(settings: TimeSettings = DEFAULT_SETTINGS) -> html.Div:
     """The tab: its settings, the status, the metrics table, the car picture and its player,
     then the plots. Filled in by `update_time_view` when the tab is opened."""
+    from .layout import TRACE_ONLY_ANIMATION  # the page's layout imports this module's tab
+
     groups = [
         html.Fieldset(
             id=ids.time_group(title),
@@ -179,6 +181,7 @@ def time_tab(settings: TimeSettings = DEFAULT_SETTINGS) -> html.Div:
             dcc.Store(id=ids.TIME_FRAMES),
             dcc.Store(id=ids.TIME_SEMI_REQUEST),
             dcc.Store(id=ids.TIME_PLAYER),
+            dcc.Store(id=ids.TIME_DRAWN),
             html.Div(className="time-settings", children=groups),
             html.Div(
                 className="time-actions",
@@ -205,6 +208,8 @@ def time_tab(settings: TimeSettings = DEFAULT_SETTINGS) -> html.Div:
                     dcc.Graph(
                         id=ids.time_figure(name),
                         config=graph_config(f"time-{name}", size=None),
+                        animate=False,
+                        animation_options=TRACE_ONLY_ANIMATION,  # for a patch (time_drawn.py)
                         className=f"time-figure time-figure-{name}",
                     )
                     for name in FIGURE_NAMES
@@ -297,23 +302,37 @@ def messages_for(control_ids: list, error: SettingError | None) -> list[str]:
 
 # --- the callbacks --------------------------------------------------------------------------
 
+PASS_ON_QUIET_MS = 150
+"""In a drag, the time tab is passed a new design at most this often (and the last one)."""
+
 # pass_on_time_design (docs/data-flow.md):
-# Pure plumbing, so it runs in the browser: pass a design change on to this tab only while it
-# is open, so that a slider move elsewhere costs no simulation. The tab reads the design itself
-# when it opens.
+# Plumbing, so it runs in the browser (rideLabTime.passOn, assets/time_player.js): pass a design
+# change on to this tab only while it is open, so that a slider move elsewhere costs no
+# simulation. From the design store itself, not the drawn design (which waits for the full-car
+# plots, not shown here, and for the drag to pause): a key press redraws the tab at once. The
+# tab reads the design itself when it opens.
 clientside_callback(
     """
     function(design, tab) {
-        return tab === "time" ? design : window.dash_clientside.no_update;  // "time": TIME_TAB
+        if (tab !== TAB) { return window.dash_clientside.no_update; }
+        return window.rideLabTime.passOn(design, QUIET_MS, STORE);
     }
-    """,
+    """.replace("QUIET_MS", str(PASS_ON_QUIET_MS))
+    .replace("STORE", json.dumps(ids.TIME_DESIGN))
+    .replace("TAB", json.dumps(TIME_TAB)),
     Output(ids.TIME_DESIGN, "data"),
-    Input(ids.DRAWN_DESIGN, "data"),
+    Input(ids.DESIGN, "data"),
     State(ids.TABS, "value"),
     prevent_initial_call=True,
 )
 
-FIGURE_OUTPUTS = [Output(ids.time_figure(name), "figure", allow_duplicate=True) for name in FIGURE_NAMES]
+FIGURE_OUTPUTS = [
+    *[Output(ids.time_figure(name), "figure", allow_duplicate=True) for name in FIGURE_NAMES],
+    *[Output(ids.time_figure(name), "animate", allow_duplicate=True) for name in FIGURE_NAMES],
+    Output(ids.TIME_DRAWN, "data", allow_duplicate=True),
+]
+"""Each figure (whole, or a patch of what changed: time_drawn.py), whether dcc.Graph draws it by
+animate (a patch) or anew, and the record of what was sent."""
 
 
 def _exaggeration(value) -> float | None:
@@ -321,16 +340,29 @@ def _exaggeration(value) -> float | None:
     return None if value == "auto" else float(value)
 
 
-def time_outputs(designs: dict, runs: dict, settings: TimeSettings, animated: str, exaggeration: float | None):
-    """(figures by FIGURE_NAMES, metrics table, frames) of `runs`, the designs by run in
-    `designs`; the picture shows the run `animated` if there is one, else the current design."""
+def time_outputs(
+    designs: dict, runs: dict, settings: TimeSettings, animated: str, exaggeration: float | None, drawn=None
+):
+    """(figures by name, metrics table, frames) of `runs`, the designs by run in `designs`; the
+    picture shows the run `animated` if there is one, else the current design. A semi-active
+    run the settings ask for and `runs` lack is on its way: its traces are left empty. `drawn`,
+    the page's `TIME_DRAWN` store: its axis ranges are kept where they still suit."""
     rattle = runs["current"].rattle_space_m
-    figures = [time_figure(name, runs, rattle) for name in TIME_FIGURES]
-    figures.append(force_velocity_figure(runs.get("semi")))
+    semi_pending = settings.semi and "semi" not in runs
+    pending = ("semi",) if semi_pending else ()
+    held = time_drawn.held_ranges(drawn)
+    figures = {name: time_figure(name, runs, rattle, pending, held.get(name)) for name in TIME_FIGURES}
+    figures["force_velocity"] = force_velocity_figure(runs.get("semi"), semi_pending, held.get("force_velocity"))
     role = animated if animated in runs else "current"
     frames = car_frames(designs[role].vehicle, runs[role], role, exaggeration)
-    semi_pending = settings.semi and "semi" not in runs
     return figures, metrics_table(runs, semi_pending), frames
+
+
+def figure_outputs(figures: dict, drawn) -> list:
+    """The values of `FIGURE_OUTPUTS` that take the page from the figures of record `drawn` (its
+    `TIME_DRAWN` store) to `figures`."""
+    sent, animate, records = time_drawn.update_all(figures, drawn)
+    return [*sent, *animate, records]
 
 
 def _designs(design: Design, baseline: Design | None) -> dict:
@@ -365,9 +397,10 @@ def _drawn_note(runs: dict, event: str) -> str:
     Input(ids.TIME_ANIMATED, "value"),
     State(ids.control(ids.TIME, ALL), "id"),
     State(ids.DESIGN, "data"),
+    State(ids.TIME_DRAWN, "data"),
     prevent_initial_call="initial_duplicate",
 )
-def update_time_view(tab, baseline_data, _time_design, values, exaggeration, animated, control_ids, design_data):
+def update_time_view(tab, baseline_data, _time_design, values, exaggeration, animated, control_ids, design_data, drawn):
     """Draw the linear runs at once; ask `draw_semi_active` for the semi-active one unless it is
     at hand. A value the tab cannot apply is explained under its control and changes nothing."""
     if payload.text("view-tabs", tab) != TIME_TAB:
@@ -376,7 +409,7 @@ def update_time_view(tab, baseline_data, _time_design, values, exaggeration, ani
     baseline = payload.stored_design("baseline-store", baseline_data, required=False)
     exaggeration = _exaggeration(exaggeration)
     animated = payload.choice("time-animated", animated, RUN_LABELS)
-    nothing = [no_update] * (len(FIGURE_NAMES) + 3)
+    nothing = [no_update] * (len(FIGURE_OUTPUTS) + 3)
     try:
         settings = settings_of_controls(values, control_ids)
         spec = settings.run_spec(design.vehicle)
@@ -400,11 +433,11 @@ def update_time_view(tab, baseline_data, _time_design, values, exaggeration, ani
                 "animated": animated,
             }
             progress = _progress(expected)
-    figures, table, frames = time_outputs(_designs(design, baseline), runs, settings, animated, exaggeration)
+    figures, table, frames = time_outputs(_designs(design, baseline), runs, settings, animated, exaggeration, drawn)
     status = _drawn_note(runs, settings.event)
     if request is not None:
         status += " Computing the semi-active variant…"
-    return *figures, table, frames, status, progress, request, messages_for(control_ids, None)
+    return *figure_outputs(figures, drawn), table, frames, status, progress, request, messages_for(control_ids, None)
 
 
 def _progress(expected_s: float) -> list:
@@ -422,11 +455,13 @@ def _progress(expected_s: float) -> list:
     Output(ids.TIME_FRAMES, "data", allow_duplicate=True),
     Output(ids.TIME_STATUS, "children", allow_duplicate=True),
     Input(ids.TIME_SEMI_REQUEST, "data"),
+    State(ids.TIME_DRAWN, "data"),
     running=[(Output(ids.TIME_PROGRESS, "style"), {"display": "block"}, {"display": "none"})],
     prevent_initial_call=True,
 )
-def draw_semi_active(request):
-    """The three runs drawn together once the semi-active one is computed."""
+def draw_semi_active(request, drawn):
+    """The semi-active run drawn beside the linear ones once it is computed (a patch of its
+    traces, the linear ones left as drawn)."""
     if request is None:
         raise PreventUpdate
     if not isinstance(request, dict) or set(request) != {"design", "baseline", "settings", "exaggeration", "animated"}:
@@ -446,9 +481,11 @@ def draw_semi_active(request):
     runs = linear_runs(design, baseline, spec)
     runs["semi"] = semi_active_run(design, spec)
     took = time.perf_counter() - started
-    figures, table, frames = time_outputs(_designs(design, baseline), runs, settings, animated, exaggeration)
+    figures, table, frames = time_outputs(_designs(design, baseline), runs, settings, animated, exaggeration, drawn)
     status = _drawn_note(runs, settings.event) + f" Semi-active variant computed in {took:.2f} s."
-    return *figures, table, frames, status
+    # The picture shows another run than the semi-active one: its frames are as sent.
+    frames = frames if frames["role"] == "semi" else no_update
+    return *figure_outputs(figures, drawn), table, frames, status
 
 
 # show_event_groups:

@@ -20,6 +20,7 @@ from components.design import Design
 from components.time_figures import (
     CURSOR_NAME,
     MAX_FRAMES,
+    NOT_PHYSICAL_NAME,
     TIME_FIGURES,
     car_frames,
     car_motion,
@@ -134,9 +135,9 @@ def test_the_controls_read_back_as_the_settings_and_text_that_is_no_number_is_ex
 def test_a_bad_value_changes_nothing_on_the_page_and_says_why_under_its_box():
     settings = dataclasses.replace(TimeSettings(), height_mm=-5.0)
     values, control_ids = controls_of(settings)
-    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict())
+    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict(), None)
     n = len(FIGURE_NAMES)
-    assert all(o is no_update for o in out[: n + 2])  # figures, table, frames
+    assert all(o is no_update for o in out[: 2 * n + 3])  # figures, animate, record, table, frames
     messages = out[-1]
     assert messages[control_ids.index(ids.control(ids.TIME, "height_mm"))].startswith("Height")
     assert sum(bool(m) for m in messages) == 1
@@ -180,12 +181,13 @@ def test_tire_plots_mark_the_static_load_zero_and_where_the_result_stops_being_p
     # A tire's total load first drops below zero: shaded from that sample on.
     loads = np.column_stack([response.total_tire_load(i) for i in range(1, 5)])
     first = response.time_s[np.argmax((loads < 0).any(axis=1))]
-    shaded = [s for s in figure["layout"]["shapes"] if s["type"] == "rect"]
-    assert len(shaded) == 4 and all(s["x0"] == pytest.approx(first) for s in shaded)
+    shaded = [t for t in figure["data"] if t["name"] == NOT_PHYSICAL_NAME and t["x"]]
+    assert len(shaded) == 4 and all(min(t["x"]) == pytest.approx(first) for t in shaded)
+    assert all(max(t["x"]) == pytest.approx(3.0) for t in shaded)
     assert "not physical past here" in figure["layout"]["title"]["text"]
     calm = simulate(SEDAN, vm.CosineBump(height_m=0.01, length_m=2.0), 30)
     assert calm.physical_until_s is None
-    assert not [s for s in time_figure("tires", {"current": calm})["layout"]["shapes"] if s["type"] == "rect"]
+    assert not [t for t in time_figure("tires", {"current": calm})["data"] if t["name"] == NOT_PHYSICAL_NAME and t["x"]]
 
 
 def test_travel_plots_draw_the_rattle_space_of_the_bump_stop():
