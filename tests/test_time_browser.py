@@ -112,6 +112,24 @@ def test_the_semi_active_variant_is_drawn_and_tabled(time_page):
     assert any("given by the damper" in t["name"] for t in forces["data"])
 
 
+def wheel_at(response: vm.TimeResponse, design: Design, t: float) -> float:
+    """The right front wheel's height [m, up +] at the sample of time `t`: zu = zb - zs."""
+    k = round(t * 500)
+    body = np.array([response["body_heave"][k], response["body_pitch"][k], response["body_roll"][k]])
+    return -((vm.body_corner_jacobian(design.vehicle) @ body)[1] - response["susp_compression_2"][k])
+
+
+def wheel_shown(duo, car: dict) -> float:
+    """The right front wheel's height [m, up +] the car picture draws, its exaggeration taken out."""
+    title = duo.driver.execute_script(
+        "return document.getElementById(arguments[0]).querySelector('.gtitle').textContent;", dom_id(ids.TIME_CAR)
+    )
+    exaggeration = float(title.split("drawn ")[1].split("×")[0])
+    wheel = next(d for d in car["data"] if d["name"] == "side wheel RF")
+    at_rest = 0.31  # car_picture.WHEEL_RADIUS_M: a wheel at rest is centred a radius up
+    return ((max(wheel["y"]) + min(wheel["y"])) / 2 - at_rest) / exaggeration
+
+
 def test_the_picture_plays_in_step_with_the_time_cursor(time_page):
     duo = time_page
     frame = lambda: int(duo.driver.execute_script("return Number(document.body.dataset.timeFrame || -1);"))  # noqa: E731
@@ -127,18 +145,7 @@ def test_the_picture_plays_in_step_with_the_time_cursor(time_page):
     assert motion["cursors"] and all(c == pytest.approx(t, abs=1e-9) for c in motion["cursors"])
     assert t > 0.01 and max(motion["misdrawn"]) < 1.0, motion["misdrawn"]  # drawn where it says
     # The picture shows the sample at the cursor: the near front wheel drawn at its height.
-    response = simulate(SEDAN)
-    k = round(t * 500)
-    body = np.array([response["body_heave"][k], response["body_pitch"][k], response["body_roll"][k]])
-    wheel_rf = (vm.body_corner_jacobian(SEDAN.vehicle) @ body)[1] - response["susp_compression_2"][k]
-    title = duo.driver.execute_script(
-        "return document.getElementById(arguments[0]).querySelector('.gtitle').textContent;", dom_id(ids.TIME_CAR)
-    )
-    exaggeration = float(title.split("drawn ")[1].split("×")[0])
-    wheel = next(d for d in car["data"] if d["name"] == "side wheel RF")
-    centre = (max(wheel["y"]) + min(wheel["y"])) / 2
-    at_rest = 0.31  # car_picture.WHEEL_RADIUS_M: a wheel at rest is centred a radius up
-    assert centre - at_rest == pytest.approx(-exaggeration * wheel_rf, abs=1e-4)
+    assert wheel_shown(duo, car) == pytest.approx(wheel_at(simulate(SEDAN), SEDAN, t), abs=1e-4)
     # Scrubbing moves the cursor and the picture with no request.
     scrub = by_id(duo, ids.TIME_SCRUB)
     duo.driver.execute_script(
@@ -148,12 +155,22 @@ def test_the_picture_plays_in_step_with_the_time_cursor(time_page):
     assert max(graph(duo, ids.time_figure("travel"))["misdrawn"]) < 1.0
 
 
+ANIMATED = """
+const gd = document.getElementById(arguments[0]).querySelector('.js-plotly-plot');
+window.__timeAnimated = 0;
+gd.on('plotly_animated', () => { window.__timeAnimated += 1; });
+"""
+
+
 def test_a_design_change_redraws_the_tab(time_page):
     duo = time_page
+    duo.driver.execute_script(ANIMATED, dom_id(ids.time_figure("actuator")))
     duo.select_dcc_dropdown(f"#{ids.PRESET}", value="sedan_skyhook")
     skyhook = simulate(SKYHOOK)
     wait_drawn(duo, "actuator", "1 LF", skyhook["actuator_force_1"], "the preset did not redraw the tab")
     assert np.abs(skyhook["actuator_force_1"]).max() > 100  # the skyhook actuator pushes
+    # Drawn as a patch of its traces (Plotly.animate), not as a whole figure.
+    assert duo.driver.execute_script("return window.__timeAnimated;") >= 1
 
 
 def test_a_refused_value_is_explained_and_changes_nothing(time_page):
@@ -192,3 +209,24 @@ def test_each_time_plot_exports_the_image_format_chosen(time_page):
     duo.driver.find_element("xpath", f"//*[@id='{ids.EXPORT_FORMAT}']//label[.//input[@value='svg']]").click()
     assert_svg(export_image(duo, ids.time_figure("motion"), "ride-lab_time-motion.svg"), "the body plot")
     assert_svg(export_image(duo, ids.TIME_CAR, "ride-lab_time-car.svg"), "the car picture")
+
+
+def test_after_a_change_the_picture_shows_the_new_run_at_the_cursor(time_page):
+    duo = time_page
+    scrub = by_id(duo, ids.TIME_SCRUB)
+    duo.driver.execute_script(
+        "arguments[0].value = '67'; arguments[0].dispatchEvent(new Event('input', {bubbles: true}));", scrub
+    )
+    type_into(duo, "height_mm", "35")
+    bump = vm.CosineBump(height_m=0.035, length_m=0.5)
+    response = simulate(SKYHOOK, bump)  # the design an earlier test loaded
+    wait_drawn(duo, "motion", "heave", response["body_heave"] * 1e3, "the 35 mm bump was not drawn")
+    t = float(by_id(duo, ids.TIME_CLOCK).text.split()[0])
+    assert t == pytest.approx(0.2, abs=1e-9)  # the frame at or before 0.201 s (25 a second)
+    expected = wheel_at(response, SKYHOOK, t)
+    assert abs(expected) > 1e-3  # the wheel is off its rest position then
+    wait_until(
+        lambda: abs(wheel_shown(duo, graph(duo, ids.TIME_CAR)) - expected) < 1e-4,
+        "the picture does not show the new run at the cursor",
+    )
+    assert max(graph(duo, ids.time_figure("tires"))["misdrawn"]) < 1.0
