@@ -38,7 +38,8 @@ RANGE_MARGIN = 0.04
 """Room beyond the curves' largest excursion in an axis range, as a share of it."""
 HOLD_SHARE = 0.35
 """A range drawn is kept for new curves that reach at least this share of it (steady_range)."""
-NOT_PHYSICAL_FILL = "rgba(209, 73, 91, 0.10)"
+NOT_PHYSICAL_FILL = "rgba(209, 73, 91, 0.07)"
+"""Of each run that lifts off, over the grid: two such runs shade twice."""
 NOT_PHYSICAL_NAME = "not physical past here"
 CHEAP_AXIS = {"automargin": True, "ticklabeloverflow": "allow", "type": "linear"}
 """Every axis: room for its labels, and no hiding of labels past the figure's edge (none
