@@ -2,8 +2,9 @@
 
 Pure plumbing, so it runs in the browser: a view that is not open is handed no design, so that
 a slider move elsewhere costs no request for it; each view reads the design itself when it
-opens. docs/data-flow.md names each use (`pass_on_road_design`, `pass_on_time_design`,
-`pass_on_lesson_design`, `pass_on_mode_design`).
+opens. docs/data-flow.md names each use (`pass_on_road_design`, `pass_on_lesson_design`,
+`pass_on_mode_design`; the time tab's `pass_on_time_design` is its own, since it passes on the
+design store at once, throttled during a drag).
 """
 
 from __future__ import annotations
