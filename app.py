@@ -23,6 +23,7 @@ from components import (  # noqa: F401  (register the callbacks)
     optimise_callbacks,
     presentation,
     quarter_car_view,
+    readouts,
     road_callbacks,
     slides,
     time_loading,

@@ -30,7 +30,7 @@ from .layout import (
     vehicle_bounds,
 )
 from .live import figures_key, live_model
-from .page_inputs import ANALYSIS_ERRORS, VIEW_INPUTS, VIEW_STATES, design_in_store, same_rates, view_from_controls
+from .page_inputs import ANALYSIS_ERRORS, VIEW_INPUTS, design_in_store, same_rates, view_from_controls
 from .page_inputs import control as _control  # the name the live-curves registration below uses
 from .results import full_car_results
 from .tables import baseline_summary, conventional_equivalent, derived_quantities, design_status, full_car_modes_table
@@ -250,30 +250,30 @@ SEAT_FIELDS = tuple(DEFAULT_DESIGN.vehicle.seat_limits())
 """The driver's position, whose slider ranges follow the car's wheelbase and track."""
 
 
-@callback(
-    output={
-        "modes": Output(ids.MODES_TABLE, "children"),
-        "derived": Output(ids.DERIVED, "children"),
-        "baseline": Output(ids.BASELINE_SUMMARY, "children"),
-        "equivalent": Output(ids.CONVENTIONAL_EQUIVALENT, "children"),
-        "coupling_min": [Output(ids.control(ids.RATE, n), "min", allow_duplicate=True) for n in COUPLING_FIELDS],
-        "coupling_max": [Output(ids.control(ids.RATE, n), "max", allow_duplicate=True) for n in COUPLING_FIELDS],
-        "seat_min": [Output(ids.control(ids.VEHICLE, n), "min", allow_duplicate=True) for n in SEAT_FIELDS],
-        "seat_max": [Output(ids.control(ids.VEHICLE, n), "max", allow_duplicate=True) for n in SEAT_FIELDS],
-        "preset": Output(ids.PRESET, "value", allow_duplicate=True),
-        "preset_placeholder": Output(ids.PRESET, "placeholder"),
-    },
-    inputs=[Input(ids.DRAWN_DESIGN, "data")],
-    state=[State(ids.BASELINE, "data"), State(ids.PRESET, "value"), *VIEW_STATES],
-    prevent_initial_call=True,
-)
+READOUT_OUTPUTS = {
+    "modes": Output(ids.MODES_TABLE, "children"),
+    "derived": Output(ids.DERIVED, "children"),
+    "baseline": Output(ids.BASELINE_SUMMARY, "children"),
+    "equivalent": Output(ids.CONVENTIONAL_EQUIVALENT, "children"),
+    "coupling_min": [Output(ids.control(ids.RATE, n), "min", allow_duplicate=True) for n in COUPLING_FIELDS],
+    "coupling_max": [Output(ids.control(ids.RATE, n), "max", allow_duplicate=True) for n in COUPLING_FIELDS],
+    "seat_min": [Output(ids.control(ids.VEHICLE, n), "min", allow_duplicate=True) for n in SEAT_FIELDS],
+    "seat_max": [Output(ids.control(ids.VEHICLE, n), "max", allow_duplicate=True) for n in SEAT_FIELDS],
+    "preset": Output(ids.PRESET, "value", allow_duplicate=True),
+    "preset_placeholder": Output(ids.PRESET, "placeholder"),
+}
+"""What `update_readouts` writes, by its keys: sent with the page link in one request
+(`readouts.follow_drawn_design`), which reads the baseline, the preset menu and the view."""
+
+
 def update_readouts(design_data, baseline_data, preset, *view_values):
     """What follows from the design drawn: the modes table, derived quantities, the baseline
     summary, the conventional equivalent, and the ranges of the coupling sliders (which follow
     the rates they couple) and of the seat sliders (which follow the car's size). A callback
     of its own, set off once the plots are drawn and the design rests (`DRAWN_DESIGN_QUIET_MS`),
     so that neither its request nor rendering its outputs stands between a slider move and the
-    redraw, nor between a drag's redraws (`benchmarks/bench_slider_latency.py`)."""
+    redraw, nor between a drag's redraws (`benchmarks/bench_slider_latency.py`). Sent in one
+    request with the page link (`readouts.follow_drawn_design`)."""
     design, baseline = design_in_store(design_data, ids.DRAWN_DESIGN), stored_baseline(baseline_data)
     try:
         view = view_from_controls(*view_values)

@@ -19,7 +19,7 @@ from . import ids, payload
 from .controls import slider_bounds
 from .design import DesignFormatError
 from .layout import FULL_CAR_PRESETS
-from .page_inputs import VIEW_INPUTS, pending_design, view_from_controls, view_to_controls
+from .page_inputs import VIEW_STATES, pending_design, view_from_controls, view_to_controls
 from .page_link import PageState, RoadSettings, page_from_query, page_to_query
 from .presentation import presentation_value, presenting
 from .quarter_car_view import (
@@ -138,26 +138,44 @@ def apply_link(search, already_applied, quarter_ids):
     }
 
 
-@callback(
-    Output(ids.ADDRESS_QUERY, "data"),
-    Output(ids.SHARE_LINK, "value"),
-    inputs={
-        "design_data": Input(ids.DRAWN_DESIGN, "data"),
-        "view_values": [Input(i.component_id, i.component_property) for i in VIEW_INPUTS],
-        "applied": Input(ids.URL_APPLIED, "data"),
-        "controls": {key: Input(*where) for key, where in PAGE_CONTROLS.items()},
-        "quarter_values": Input(QUARTER_VALUES, "value"),
+DRAWN_CONTROLS = ("baseline", "overlays")
+"""The controls of `PAGE_CONTROLS` that the full car's plots draw (`update_plots`): like the
+view, a change of them reaches the link with the design it draws, through the drawn-design
+store (`readouts.follow_drawn_design`), so `write_link` holds them as State."""
+
+
+def link_dependencies(triggers: type[Input] | type[State] = Input) -> dict:
+    """What the link is written from, by `write_link`'s argument names. The drawn design, the
+    view and the drawn controls are State: they reach the link with the design they draw. The
+    other controls are `triggers`: Inputs of `write_link`, State of the read-outs' request."""
+    return {
+        "design_data": State(ids.DRAWN_DESIGN, "data"),
+        "view_values": VIEW_STATES,
+        "applied": triggers(ids.URL_APPLIED, "data"),
+        "controls": {
+            key: (State if key in DRAWN_CONTROLS else triggers)(*where) for key, where in PAGE_CONTROLS.items()
+        },
+        "quarter_values": triggers(QUARTER_VALUES, "value"),
         "quarter_ids": State(QUARTER_VALUES, "id"),
         "href": State(ids.URL, "href"),
-        "time_values": Input(ids.control(ids.TIME, ALL), "value"),
+        "time_values": triggers(ids.control(ids.TIME, ALL), "value"),
         "time_ids": State(ids.control(ids.TIME, ALL), "id"),
-    },
-    prevent_initial_call=True,
-)
+    }
+
+
+def link_outputs(**kwargs) -> tuple[Output, Output]:
+    """Where the link goes: the address bar's query (`show_address_query`) and the copyable link."""
+    return Output(ids.ADDRESS_QUERY, "data", **kwargs), Output(ids.SHARE_LINK, "value", **kwargs)
+
+
+@callback(*link_outputs(), inputs=link_dependencies(), prevent_initial_call=True)
 def write_link(
     design_data, view_values, applied, controls, quarter_values, quarter_ids, href, time_values=None, time_ids=None
 ):
-    """Keep the copyable link, and the query the address bar shows, in step with the page."""
+    """Keep the copyable link, and the query the address bar shows, in step with the page: for
+    a control the plots do not draw (tabs, road, quarter car, time tab, lesson, presentation).
+    A new design, view, baseline or overlays reach the link once drawn, in the read-outs'
+    request (`readouts.follow_drawn_design`, which calls this)."""
     design = payload.stored_design(ids.DRAWN_DESIGN, design_data)
     href = payload.text("url.href", href)
     if applied not in (True, KEPT):

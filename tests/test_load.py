@@ -39,7 +39,7 @@ def test_concurrent_clients_get_no_errors(report):
     assert report.errors == []
     assert report.server_errors == []
     assert report.completed == CLIENTS * REQUESTS
-    assert report.followers == 2, "the read-outs and the share link follow each drawn design"
+    assert report.followers == 1, "the read-outs and the share link follow each drawn design in one request"
     # each client made rate moves and one whole-figure redraw (a change of view)
     assert {s.redraw for s in report.samples} == {False, True}
     redraws = [s for s in report.samples if s.redraw]
