@@ -99,6 +99,16 @@ class Server:
                     pids.add(int(entry.name))
         return pids
 
+    def worker_cpu_s(self, pids: set[int] | frozenset[int]) -> dict[int, float]:
+        """CPU time (user + system, s) each live process of `pids` has used, from /proc."""
+        ticks = os.sysconf("SC_CLK_TCK")
+        used = {}
+        for pid in pids:
+            with contextlib.suppress(OSError):
+                fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+                used[pid] = (int(fields[11]) + int(fields[12])) / ticks  # utime, stime: fields 14 and 15
+        return used
+
     def log_text(self) -> str:
         self.log.flush()
         self.log.seek(0)
@@ -517,6 +527,11 @@ class Report:
     samples: list[Sample] = dataclasses.field(default_factory=list, repr=False)
     killed: tuple[int, ...] = ()
     """Workers SIGKILLed during the run (`kill_after_s`): each may cost the one request it held."""
+    server_cpu_s: float = 0.0
+    client_cpu_s: float = 0.0
+    """CPU time the run cost the workers (a killed worker's up to its last reading) and this
+    process's clients (building, posting and reading requests), s: on a machine of few cores
+    they share, the clients' part is time the server did not get."""
     workers_before: frozenset[int] = frozenset()
     workers_after: frozenset[int] = frozenset()
     """The master's worker pids at the start and once the run is over (a killed one replaced)."""
@@ -530,6 +545,9 @@ class Report:
     def requests_posted(self) -> int:
         """Update requests of the completed steps: the followers of each, and a redraw's `update_plots`."""
         return sum(self.followers + (1 if s.redraw else 0) for s in self.samples)
+
+    def per_step_ms(self, cpu_s: float) -> float:
+        return 1e3 * cpu_s / self.completed if self.completed else float("nan")
 
     def per_s(self, count: int) -> float:
         return count / self.wall_s if self.wall_s > 0 else 0.0
@@ -576,6 +594,8 @@ class Report:
             f"  redraws (update_plots, then the read-outs and link): median {self.latency_ms(50, True):.0f} ms, "
             f"p95 {self.latency_ms(95, True):.0f} ms, max {self.latency_ms(100, True):.0f} ms; "
             f"update_plots alone: median {self.update_ms(50):.0f} ms, p95 {self.update_ms(95):.0f} ms",
+            f"  CPU per step: server {self.per_step_ms(self.server_cpu_s):.1f} ms, "
+            f"clients {self.per_step_ms(self.client_cpu_s):.1f} ms ({os.cpu_count()} cores)",
             f"  page loads (layout + dependencies): median {np.median(self.page_load_s) * 1e3:.0f} ms"
             if self.page_load_s
             else "  page loads: none completed",
@@ -614,6 +634,21 @@ class Tab:
     controls: dict
     followers: list[dict]
     deadline: float
+    _mirrored: list[list[tuple[dict, tuple[str, str]]]] | None = None
+
+    def follower_items(self) -> list[tuple[dict, list[tuple[dict, tuple[str, str]]]]]:
+        """Each follower's body with its items that mirror the controls (their (id, property)
+        key), and the link-read store set: the page has read its address."""
+        if self._mirrored is None:
+            keys = {(stringify_id(i["id"]), i["property"]) for i in _entries(self.controls)}
+            self._mirrored = []
+            for body in self.followers:
+                for item in _entries(body):
+                    if item["id"] == ids.URL_APPLIED:
+                        item["value"] = True
+                pairs = [(item, (stringify_id(item["id"]), item["property"])) for item in _entries(body)]
+                self._mirrored.append([(item, key) for item, key in pairs if key in keys])
+        return list(zip(self.followers, self._mirrored, strict=True))
 
     def post(self, body: dict) -> tuple[float, dict]:
         """Post one callback's request: (its round trip, s, from sending it to reading the whole
@@ -653,17 +688,14 @@ def open_page(connection: http.client.HTTPConnection, deadline: float) -> tuple[
 def follow(tab: Tab, design: dict) -> tuple[float, str]:
     """Post the callbacks that follow the drawn design, as the page does once it has drawn
     `design`: with it in the drawn-design store and the view of the controls, one after the
-    other. Their round trips, s, summed, and the modes table's JSON."""
+    other. Their round trips, s, summed, and the modes table's JSON. Each follower's body is
+    the tab's own and is updated in place (a browser sends what its page holds; copying the
+    body per request would spend the machine's cores on the clients, not the server)."""
     values = {(stringify_id(i["id"]), i["property"]): i.get("value") for i in _entries(tab.controls)}
     round_trips_s, modes_text = 0.0, None
-    for follower in tab.followers:
-        body = copy.deepcopy(follower)
-        for item in _entries(body):
-            key = (stringify_id(item["id"]), item["property"])
-            if key in values:
-                item["value"] = values[key]
-            if item["id"] == ids.URL_APPLIED:
-                item["value"] = True  # the page has read its address
+    for body, mirrored in tab.follower_items():
+        for item, key in mirrored:
+            item["value"] = values[key]
         changed = set_input(body, ids.DRAWN_DESIGN, "data", design)
         round_trip_s, response = tab.post(with_changed(body, [changed]))
         round_trips_s += round_trip_s
@@ -772,16 +804,22 @@ def run_load(
         start.wait(timeout=max(0.0, deadline - time.monotonic()))
     except threading.BrokenBarrierError:
         report.errors.append("not every client loaded the page in time")
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), time.process_time()
+    cpu_start = server.worker_cpu_s(report.workers_before)
+    last_cpu = dict(cpu_start)
     if kill_after_s is not None:
         threads[0].join(timeout=kill_after_s)
         victim = min(report.workers_before)
+        last_cpu |= server.worker_cpu_s({victim})
         os.kill(victim, signal.SIGKILL)
         report.killed = (victim,)
     for thread in threads:
         thread.join(timeout=max(0.0, deadline - time.monotonic()) + 2.0)
     report.wall_s = time.perf_counter() - t0
+    report.client_cpu_s = time.process_time() - cpu0
     report.workers_after = frozenset(_settled_workers(server, report.workers))
+    last_cpu |= server.worker_cpu_s(report.workers_after)  # a replacement starts from nothing
+    report.server_cpu_s = sum(last_cpu.values()) - sum(cpu_start.values())
     if any(thread.is_alive() for thread in threads):
         report.errors.append("clients still running at the time limit")
     with lock:
