@@ -105,14 +105,14 @@ def design_status(stability: vm.Stability) -> tuple[str, str]:
 def derived_quantities(results: DesignResults) -> html.Div:
     """Ride frequencies, their ratio and the body-mode damping ratios."""
     ride = results.ride
-    by_name = results.modes.set_index("name")
+    by_name = dict(zip(results.modes["name"], results.modes["damping_ratio"], strict=True))
     items = [
         ("front ride", with_unit(ride["front_hz"], "Hz")),
         ("rear ride", with_unit(ride["rear_hz"], "Hz")),
         ("front/rear", format_number(ride["front_to_rear_ratio"])),
     ]
     for mode in ("body heave", "body pitch", "body roll"):
-        items.append((f"ζ {mode.split()[1]}", format_number(by_name.at[mode, "damping_ratio"], 2)))
+        items.append((f"ζ {mode.split()[1]}", format_number(by_name[mode], 2)))
     return html.Div(
         className="derived",
         # One component per chip (its key drawn from data-key by the style sheet).

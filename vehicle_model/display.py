@@ -105,11 +105,15 @@ def mode_cells(
     """The modes table as text: its headings (`MODE_HEADINGS`, then each of `shape_columns`
     by its `shape_headings` entry or its name) and one row of cells per mode."""
     rows = []
-    for mode in modes.itertuples(index=False):
-        damped = "overdamped" if mode.overdamped else f"{mode.damped_freq_hz:.3f}"
+    # Column by column, not itertuples (which builds a namedtuple class at each call: most of
+    # the modes table's time after every slider move).
+    columns = ["name", "overdamped", "damped_freq_hz", "natural_freq_hz", "damping_ratio", "energy_share"]
+    for name, overdamped, damped_hz, natural_hz, zeta, share, *shape in zip(
+        *(modes[column].tolist() for column in [*columns, *shape_columns]), strict=True
+    ):
+        damped = "overdamped" if overdamped else f"{damped_hz:.3f}"
         rows.append(
-            [mode.name, damped, f"{mode.natural_freq_hz:.3f}", f"{mode.damping_ratio:.3f}", f"{mode.energy_share:.0%}"]
-            + [format_shape(getattr(mode, column)) for column in shape_columns]
+            [name, damped, f"{natural_hz:.3f}", f"{zeta:.3f}", f"{share:.0%}"] + [format_shape(v) for v in shape]
         )
     names = shape_headings or {}
     return [*MODE_HEADINGS.values(), *(names.get(c, c) for c in shape_columns)], rows
