@@ -297,6 +297,12 @@ LEGEND_NOTE_HEIGHT_PX = 15
 """Of one line of `legend_notes`, added to a figure's height so that the plot keeps its size."""
 
 
+CHEAP_AXIS = {"ticklabeloverflow": "allow"}
+"""On every axis: tick labels are drawn where they fall. Plotly's default ("hide past div")
+measures every tick label of every axis at each whole redraw to hide those past the figure's
+edge; the margins and the bottom axes' automargin leave none there."""
+
+
 def _axis_suffix(row: int, col: int, n_cols: int) -> str:
     """Subplot axes numbered row-major, as `plotly.subplots.make_subplots` numbers them."""
     index = (row - 1) * n_cols + col
@@ -498,8 +504,9 @@ def _style_axes(layout: dict, spec: FigureSpec, view: View, rows: int) -> None:
         if rows == 2:
             layout["yaxis" + _axis_suffix(2, col, cols)]["title"] = {"text": "phase [deg]"}
         for row in range(1, rows + 1):
+            layout["yaxis" + _axis_suffix(row, col, cols)] |= CHEAP_AXIS
             xaxis = layout["xaxis" + _axis_suffix(row, col, cols)]
-            xaxis |= {"type": "log", "range": [np.log10(view.f_min_hz), np.log10(view.f_max_hz)]}
+            xaxis |= {"type": "log", "range": [np.log10(view.f_min_hz), np.log10(view.f_max_hz)], **CHEAP_AXIS}
             if row == rows:
                 xaxis |= {"title": {"text": "frequency [Hz]"}, "automargin": True}
 
