@@ -137,10 +137,11 @@ def _get(port: int, path: str, timeout: float) -> tuple[int, bytes]:
 
 
 @contextlib.contextmanager
-def gunicorn_server(workers: int = 4, start_timeout: float = 60.0) -> Iterator[Server]:
+def gunicorn_server(workers: int = 4, start_timeout: float = 60.0, checkout: Path = ROOT) -> Iterator[Server]:
     """`gunicorn --workers N --bind 127.0.0.1:PORT app:server` on a free port, as a department
     would host the app (with `--preload`: the app is imported once, then the workers fork, so all
-    of them are ready together). Yields once the app answers; stops the server on exit."""
+    of them are ready together), the app of `checkout` (by default this one). Yields once the
+    app answers; stops the server on exit."""
     port = free_port()
     command = [
         sys.executable,
@@ -151,7 +152,7 @@ def gunicorn_server(workers: int = 4, start_timeout: float = 60.0) -> Iterator[S
         "--bind",
         f"{HOST}:{port}",
         "--chdir",
-        str(ROOT),
+        str(checkout),
         "--preload",
         "--timeout",
         "60",
@@ -162,7 +163,13 @@ def gunicorn_server(workers: int = 4, start_timeout: float = 60.0) -> Iterator[S
     ]
     with tempfile.TemporaryFile() as log:
         process = subprocess.Popen(
-            command, cwd=ROOT, stdin=subprocess.DEVNULL, stdout=log, stderr=log, start_new_session=True
+            command,
+            cwd=checkout,
+            env={**os.environ, "PYTHONPATH": str(checkout)},  # its library and page, installed or not
+            stdin=subprocess.DEVNULL,
+            stdout=log,
+            stderr=log,
+            start_new_session=True,
         )
         server = Server(port, workers, log, process.pid)
         try:

@@ -2,7 +2,7 @@
 clients the way browsers drive it, each with a design of its own (issue 5's load test).
 
     .venv/bin/python benchmarks/load_test.py [--workers 4] [--clients 30] [--requests 20] [--time-limit 60]
-        [--kill-worker-after S] [--quick]
+        [--kill-worker-after S] [--checkout PATH] [--quick]
 
 Starts gunicorn on a free 127.0.0.1 port (killed at the end), waits until it answers, lets every
 client load the page and then take its steps with no pause between them (a student dragging a
@@ -46,11 +46,19 @@ def main() -> int:
         help="SIGKILL one worker this many seconds into the run: it may cost the request it held, "
         "and the pool must be back at full strength after",
     )
+    parser.add_argument(
+        "--checkout",
+        type=Path,
+        default=None,
+        help="serve another checkout's app (e.g. the main branch's), driven by these clients",
+    )
     parser.add_argument("--quick", action="store_true", help="a short run: 20 clients x 10 steps")
     args = parser.parse_args()
     if args.quick:
         args.clients, args.requests = 20, 10
-    with gunicorn_server(workers=args.workers) as server:
+    checkout = (args.checkout or Path(__file__).resolve().parents[1]).resolve()
+    print(f"the app of {checkout}; load average at the start: {_load()}")
+    with gunicorn_server(workers=args.workers, checkout=checkout) as server:
         report = run_load(
             server,
             clients=args.clients,
@@ -59,11 +67,14 @@ def main() -> int:
             redraw_every=args.redraw_every,
             kill_after_s=args.kill_worker_after,
         )
-    load = os.getloadavg()
     print(report.summary())
-    print(f"  load average at the end: {load[0]:.2f}, {load[1]:.2f}, {load[2]:.2f} ({os.cpu_count()} cores)")
+    print(f"  load average at the end: {_load()} ({os.cpu_count()} cores)")
     print("OK" if report.ok else "FAILED")
     return 0 if report.ok else 1
+
+
+def _load() -> str:
+    return ", ".join(f"{value:.2f}" for value in os.getloadavg())
 
 
 if __name__ == "__main__":

@@ -46,6 +46,8 @@ def test_concurrent_clients_get_no_errors(report):
     assert len(redraws) == CLIENTS
     assert all(0 < s.update_s < s.latency_s for s in redraws), "a redraw's time holds update_plots and its followers"
     assert all(s.update_s is None and s.stored is None for s in report.samples if not s.redraw)
+    # the CPU the workers and the clients spent, read from /proc and this process
+    assert report.server_cpu_s > 0 and report.client_cpu_s > 0
 
 
 def test_every_client_gets_its_own_design_back(report):
