@@ -458,11 +458,12 @@ def choose_input_mode(page, mode: str) -> None:
 
 def updates_posted(page) -> list[str]:
     """Which server callbacks the page has asked for since RECORD_UPDATES: "update_plots", "modes"
-    (the read-outs), "link", or the output itself."""
+    (the read-outs), "link", or the output itself (one request may serve several: the read-outs
+    and the link go together)."""
     names = {ids.LIVE_MODEL: "update_plots", ids.MODES_TABLE: "modes", ids.SHARE_LINK: "link"}
     posted = []
     for output in page.driver.execute_script("return window.__updates;"):
-        posted.append(next((name for key, name in names.items() if f"{key}." in output), output))
+        posted += [name for key, name in names.items() if f"{key}." in output] or [output]
     return posted
 
 
