@@ -249,6 +249,16 @@ def test_frequency_axes_are_logarithmic_over_the_view(group):
         np.testing.assert_allclose(axis.range, [math.log10(0.2), math.log10(50.0)])
 
 
+@pytest.mark.parametrize("group", FIGURE_GROUPS)
+def test_every_axis_draws_its_tick_labels_unmeasured(group):
+    """Plotly measures each tick label at every whole redraw unless told to draw it where it
+    falls: every axis of every figure, with the phase row too, says so (as plotly reads it)."""
+    figure = figure_of(group, View(show_phase=True))
+    axes = [name for name in figure.layout if name.startswith(("xaxis", "yaxis"))]
+    assert len(axes) == 4 * len(figure_spec(group, View(show_phase=True)).panels)
+    assert all(figure.layout[name].ticklabeloverflow == "allow" for name in axes)
+
+
 def test_channel_units_in_every_magnitude_title():
     """Whatever the group and mode, a magnitude axis names the library's unit of its channels."""
     for group in FIGURE_GROUPS:
