@@ -39,13 +39,15 @@ def test_concurrent_clients_get_no_errors(report):
     assert report.errors == []
     assert report.server_errors == []
     assert report.completed == CLIENTS * REQUESTS
-    assert report.followers == 2, "the read-outs and the share link follow each drawn design"
+    assert report.followers == 1, "the read-outs and the share link follow each drawn design in one request"
     # each client made rate moves and one whole-figure redraw (a change of view)
     assert {s.redraw for s in report.samples} == {False, True}
     redraws = [s for s in report.samples if s.redraw]
     assert len(redraws) == CLIENTS
     assert all(0 < s.update_s < s.latency_s for s in redraws), "a redraw's time holds update_plots and its followers"
     assert all(s.update_s is None and s.stored is None for s in report.samples if not s.redraw)
+    # the CPU the workers and the clients spent, read from /proc and this process
+    assert report.server_cpu_s > 0 and report.client_cpu_s > 0
 
 
 def test_every_client_gets_its_own_design_back(report):
@@ -90,16 +92,16 @@ def test_a_worker_killed_mid_run_costs_at_most_its_request():
         report = load_driver.run_load(
             server,
             clients=CLIENTS,
-            requests_per_client=2 * REQUESTS,
+            requests_per_client=4 * REQUESTS,  # a run of about a second here: the kill falls inside it
             time_limit_s=2 * TIME_LIMIT_S,
             redraw_every=REQUESTS,
-            kill_after_s=0.5,
+            kill_after_s=0.2,
         )
     print("\n" + report.summary())
     assert len(report.killed) == 1 and report.killed[0] in report.workers_before
     assert len(report.workers_before) == WORKERS
     assert len(report.workers_after) == WORKERS and report.killed[0] not in report.workers_after
-    lost = CLIENTS * 2 * REQUESTS - report.completed
+    lost = CLIENTS * 4 * REQUESTS - report.completed
     assert lost <= 1 and len(report.errors) == lost, report.errors
     assert report.mismatches == [] and report.server_errors == []
     assert report.ok
