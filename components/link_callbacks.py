@@ -210,6 +210,9 @@ def write_link(
             presenting=presenting(controls["presenting"]),
             time=settings_of_controls(time_values, time_ids) if time_ids else DEFAULT_SETTINGS,
         )
+        # Only settings the time tab can run reach the link (the tab refuses the others under
+        # their boxes and keeps its last run): a duration of 1000 s is a valid number, no run.
+        page.time.run_spec(design.vehicle)
     # a view that shows nothing, a quarter car the model refuses, a time-tab setting refused (SettingError)
     except (ValueError, TypeError):
         raise PreventUpdate from None

@@ -3,6 +3,7 @@ that prints what a person reads first, the tidy frame, the optional plotting mod
 
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 import sys
 from pathlib import Path
@@ -13,6 +14,7 @@ import pytest
 
 import vehicle_model as vm
 from vehicle_model import plotting
+from vehicle_model.display import mode_cells
 from vehicle_model.modes import MODE_SUMMARY_COLUMNS
 
 SEDAN = vm.presets["sedan"]
@@ -201,3 +203,11 @@ def test_summary_helpers_format_what_a_result_reports():
     assert quantity(0.812345, "m/s^2") == "0.8123 m/s^2" and quantity(0.25, "-") == "0.25"
     text = summary("Thing", "3 values", [("a", "1"), ("longer", "2")])
     assert text == "Thing: 3 values\n  a:      1\n  longer: 2"
+
+
+def test_an_undamped_mode_reads_zeta_zero_without_a_sign():
+    """Without dampers the quarter car's modes are undamped: ζ = 0 exactly, which the eigen
+    solver gives as about ±1e-16; the table shows 0.000 for both."""
+    car = dataclasses.replace(vm.presets["quarter_car_25"].quarter_car, damping=0.0, absolute_damping=0.0)
+    _, rows = mode_cells(vm.quarter_car_modes(car), ())
+    assert [row[3] for row in rows] == ["0.000", "0.000"]

@@ -113,10 +113,16 @@ def mode_cells(
     ):
         damped = "overdamped" if overdamped else f"{damped_hz:.3f}"
         rows.append(
-            [name, damped, f"{natural_hz:.3f}", f"{zeta:.3f}", f"{share:.0%}"] + [format_shape(v) for v in shape]
+            [name, damped, f"{natural_hz:.3f}", _unsigned_zero(f"{zeta:.3f}"), f"{share:.0%}"] + [format_shape(v) for v in shape]
         )
     names = shape_headings or {}
     return [*MODE_HEADINGS.values(), *(names.get(c, c) for c in shape_columns)], rows
+
+
+def _unsigned_zero(text: str) -> str:
+    """A number's text without the sign of a zero it rounded to (an undamped mode's ζ of
+    -1e-17 reads 0.000, not -0.000)."""
+    return text[1:] if text.startswith("-") and not text.strip("-0.") else text
 
 
 def format_shape(value: complex) -> str:
