@@ -373,7 +373,7 @@ def _designs(design: Design, baseline: Design | None) -> dict:
 def _drawn_note(runs: dict, event: str) -> str:
     n = runs["current"].time_s.size
     stride = plot_stride(n)
-    note = f" Plots show every {stride}th sample of {n}." if stride > 1 else ""
+    note = f" Plots show one sample in {stride} of {n}." if stride > 1 else ""
     unphysical = [RUN_LABELS[r] for r, resp in runs.items() if resp.physical_until_s is not None]
     lifted = (
         f" A tire lifts off in: {', '.join(unphysical)} (not physical past the shaded instant)." if unphysical else ""
