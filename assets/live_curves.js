@@ -1,14 +1,15 @@
 /*
- * Live curves: a rate slider's move drawn in the page, with no request to the server.
+ * Live curves: what the page draws for a rate slider's position, with no request to the server.
  *
  * The server sends, with every whole figure it draws, a live model (components/live.py): the
  * full car's matrices as affine functions of the modal rates, the checks a design must pass,
  * and a recipe per figure. From the rates in the sliders this file does what the library
  * does for a design (vehicle_model: rate_terms, stability_of, resonance_grid,
- * SecondOrderSystem.frequency_response; components/figures.py: _channel_values, y_ranges)
- * and patches the figures' current-design traces and y ranges. Whatever it cannot decide as
- * the server would (a design that fails a check, is not clearly stable, or would change a
- * legend or title) it hands to the server, which draws whole figures (update_plots).
+ * SecondOrderSystem.frequency_response; components/figures.py: _channel_values, y_ranges):
+ * the current design's curves and y ranges, and the Dash patches that put them on the figures.
+ * Whatever it cannot decide as the server would (a design that fails a check, is not clearly
+ * stable, or would change a legend or title) is a problem, which the server draws instead
+ * (update_plots). When and where the page draws is assets/live_drawing.js.
  * tests/test_live_curves.py checks every step against numpy and the library.
  *
  * Every number this file decides by (the grid's peak offsets and damping floor, the round-off
@@ -454,198 +455,136 @@
         return null;
     }
 
-    // --- the page's callback ---------------------------------------------------------------
+    // --- the curves of a design, and the patches that put them on Dash's figures ------------
 
-    /* The curves of the design with `rates`, as patches of the figures `model` was made for,
-       whose traces are found by their meta in the figures `shown`; or {problem} when the server must
-       draw it. */
-    function designPatches(model, rates, shown) {
+    /* The current design's curves for `rates` in each figure of `model`: the frequencies, each
+       current trace's y (by its meta) and the y ranges; or {problem} when the server must draw it. */
+    function designCurves(model, rates) {
         var problem = rateProblem(model, rates);
         if (problem) { return {problem: problem}; }
         try {
-            return patchesOf(model, rates, traceIndices(shown));
+            return curvesOf(model, rates);
         } catch (error) { // a singular solve or an eigenvalue search that did not converge
             return {problem: String(error.message || error)};
         }
     }
 
-    /* Where each trace of the figures `shown` sits in its figure, by meta (figures.trace_meta). */
-    function traceIndices(shown) {
-        var at = {};
-        (shown || []).forEach(function (figure) {
-            ((figure && figure.data) || []).forEach(function (trace, index) {
-                if (trace.meta) { at[trace.meta] = index; }
-            });
-        });
-        return at;
-    }
-
-    function patchesOf(model, rates, at) {
+    function curvesOf(model, rates) {
         var matrices = systemMatrices(model.system, rates);
         var eig = eigenvalues(stateMatrix(matrices));
         if (!isClearlyStable(eig, model.rules)) { return {problem: 'not clearly stable'}; }
         var freqHz = resonanceGrid(model.grid, model.rules, eig);
         var response = frequencyResponse(model.system, matrices, freqHz);
-        var patches = {};
-        var groups = Object.keys(model.figures);
+        var figures = {}, groups = Object.keys(model.figures);
         for (var g = 0; g < groups.length; g++) {
-            var recipe = model.figures[groups[g]], ys = [], patch = new window.dash_clientside.Patch();
+            var recipe = model.figures[groups[g]], traces = [];
             for (var t = 0; t < recipe.traces.length; t++) {
                 var trace = recipe.traces[t], shown = traceValues(response, trace, model.scale, model.rules);
                 if (shown.exactZero !== trace.exact_zero) {
                     return {problem: 'a channel turns exactly zero or no longer is'};
                 }
-                if (!(trace.meta in at)) { return {problem: 'no trace ' + trace.meta + ' is shown'}; }
-                ys.push(shown.y);
-                patch.assign(['data', at[trace.meta], 'x'], freqHz.slice());
-                patch.assign(['data', at[trace.meta], 'y'], shown.y);
+                traces.push({meta: trace.meta, y: shown.y});
             }
-            var ranges = yRanges(recipe, ys, model.rules);
-            Object.keys(ranges).forEach(function (axis) { patch.assign(['layout', axis, 'range'], ranges[axis]); });
-            patches[groups[g]] = patch.build();
+            var ys = traces.map(function (curve) { return curve.y; });
+            figures[groups[g]] = {traces: traces, ranges: yRanges(recipe, ys, model.rules)};
         }
-        return {patches: patches, freqHz: freqHz};
+        return {freqHz: freqHz, figures: figures};
     }
 
-    function named(ids, values) {
-        var out = {};
-        ids.forEach(function (id, k) { out[id.name] = values[k]; });
-        return out;
+    /* Which curves a figure shows, as its layout.datarevision: the live model's figures (their
+       key, the vehicle) and the rates. The server's whole figures have none. While it stays the
+       same, Plotly.react compares no data array: handing Dash curves already on screen redraws
+       nothing. */
+    function curvesKey(model, rates) {
+        var names = Object.keys(model.design.modal_rates);
+        var values = names.map(function (name) { return rates[name]; });
+        return JSON.stringify([model.figures_key, model.design.vehicle, values]);
     }
 
-    function sameValues(a, b) {
-        return Object.keys(b).every(function (name) { return a[name] === b[name]; });
-    }
+    var ARRAY_KEYS = ['x', 'y'];
 
-    /* A component's id and property as one string, as `outputs_list` and the model give them
-       (the renderer marks an output of allow_duplicate as "property@hash"). */
-    function outputKey(id, property) {
-        if (typeof id !== 'string') {
-            id = JSON.stringify(Object.keys(id).sort().map(function (key) { return [key, id[key]]; }));
+    /* A trace's array as a plain Array of the same numbers: Plotly.react takes a typed array
+       (as the server's base64 float64 arrays decode, figures.wire_figure) as changed at every
+       call, and redraws its figure whole. */
+    function plainArray(values) {
+        if (Array.isArray(values)) { return values; }
+        if (ArrayBuffer.isView(values)) { return Array.from(values); }
+        if (values && typeof values.bdata === 'string') {
+            if (values.dtype !== 'f8') { throw new Error('live curves: a typed array of dtype ' + values.dtype); }
+            var text = atob(values.bdata), bytes = new DataView(new ArrayBuffer(text.length)), out = [];
+            for (var i = 0; i < text.length; i++) { bytes.setUint8(i, text.charCodeAt(i)); }
+            for (var k = 0; k < text.length / 8; k++) { out.push(bytes.getFloat64(8 * k, true)); }
+            return out;
         }
-        return id + '.' + property.split('@')[0];
+        return values;
     }
 
-    /* The callback's answer: each output's value found by its id and property in `values`
-       (outputKey -> value), in whatever order the callback lists its outputs. */
-    function answerFor(outputsList, values) {
-        return outputsList.map(function (output) {
-            var key = outputKey(output.id, output.property);
-            if (!(key in values)) { throw new Error('live curves: no value for the output ' + key); }
-            return values[key];
+    /* `trace` with its arrays plain (plainArray). */
+    function plainTrace(trace) {
+        var copy = Object.assign({}, trace);
+        ARRAY_KEYS.forEach(function (name) {
+            if (copy[name] !== undefined && copy[name] !== null) { copy[name] = plainArray(copy[name]); }
         });
+        return copy;
     }
 
-    var DRAW_MEASURE = 'live-curves draw';
-
-    /* The slider move waiting for the next animation frame, if any: {args, context, resolve}.
-       A drag moves a slider more often than the display shows a frame, and each draw costs the
-       renderer and Plotly far more than the numerics: a move in a frame that has drawn nothing
-       yet is drawn at once (a key press waits for no frame); later ones wait for the next
-       frame, where only the latest is drawn, and the moves it overtook answer no update. */
-    var waiting = null, drawnThisFrame = false;
-
-    function frameDrawn() {
-        drawnThisFrame = true;
-        requestAnimationFrame(function () { drawnThisFrame = false; });
-    }
-
-    function answerNothing(entry) {
-        var none = window.dash_clientside.no_update;
-        entry.resolve(entry.context.outputs_list.map(function () { return none; }));
-    }
-
-    function drawWaiting() {
-        var entry = waiting;
-        waiting = null;
-        if (entry) { frameDrawn(); entry.resolve(timedDraw(entry.args, entry.context)); }
-    }
-
-    /* The page's callback (components/full_car_view.py). Inputs: the rate sliders' values and the
-       live model; states: the sliders' ids, the vehicle's values and ids, the id of the store
-       that hands a move to the server, the figures_key of the whole figures shown, and the
-       figures shown. Outputs, found by id (`model.figures[group].graph_id`, `model.outputs`):
-       each figure and its animate flag, the design store, and the status line's text and
-       class. A new live model is answered at once, and so is the first slider move of a frame;
-       another in the same frame in the next frame (a Promise), drawn from the latest values. */
-    function draw() {
-        var args = Array.prototype.slice.call(arguments);
-        var context = window.dash_clientside.callback_context; // the renderer deletes it on return
-        var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
-        if (waiting) { answerNothing(waiting); waiting = null; } // overtaken: this call draws the latest
-        if (!bySlider) { return timedDraw(args, context); }
-        if (!drawnThisFrame) { frameDrawn(); return timedDraw(args, context); }
-        return new Promise(function (resolve) {
-            waiting = {args: args, context: context, resolve: resolve};
-            requestAnimationFrame(drawWaiting);
-            setTimeout(drawWaiting, FRAME_FALLBACK_MS); // a hidden page runs no animation frames
+    /* Where each trace of `figure` sits in it, by meta (figures.trace_meta). */
+    function traceIndices(figure) {
+        var at = {};
+        ((figure && figure.data) || []).forEach(function (trace, index) {
+            if (trace.meta) { at[trace.meta] = index; }
         });
+        return at;
     }
 
-    var FRAME_FALLBACK_MS = 100;
+    /* Dash patches of the figures Dash holds (`held`: group -> figure) that put `curves` on them
+       under `key`: each current trace's x and y (found by its meta), the y ranges, the key, and
+       every other trace's arrays that Dash holds encoded, as plain arrays of the same numbers
+       (so that dcc.Graph's Plotly.react of the patched figure finds nothing to redraw).
+       {patches: group -> patch} or {problem}. */
+    function patchesFor(model, curves, key, held) {
+        var patches = {}, groups = Object.keys(model.figures);
+        for (var g = 0; g < groups.length; g++) {
+            var group = groups[g], figure = held[group], drawn = curves.figures[group];
+            var at = traceIndices(figure), current = {}, patch = new window.dash_clientside.Patch();
+            for (var t = 0; t < drawn.traces.length; t++) {
+                var meta = drawn.traces[t].meta;
+                if (!(meta in at)) { return {problem: 'no trace ' + meta + ' is shown'}; }
+                current[at[meta]] = true;
+                patch.assign(['data', at[meta], 'x'], curves.freqHz.slice());
+                patch.assign(['data', at[meta], 'y'], drawn.traces[t].y.slice());
+            }
+            figure.data.forEach(function (trace, index) {
+                ARRAY_KEYS.forEach(function (name) {
+                    var values = trace[name];
+                    if (!current[index] && values && !Array.isArray(values)) {
+                        patch.assign(['data', index, name], plainArray(values));
+                    }
+                });
+            });
+            Object.keys(drawn.ranges).forEach(function (axis) {
+                patch.assign(['layout', axis, 'range'], drawn.ranges[axis]);
+            });
+            patch.assign(['layout', 'datarevision'], key);
+            patches[group] = patch.build();
+        }
+        return {patches: patches};
+    }
 
-    function timedDraw(args, context) {
-        var started = performance.now();
+    /* The curves of the design with `rates` as patches of the figures `held` (group -> figure, as
+       Dash holds them), or {problem} when the server must draw it. */
+    function designPatches(model, rates, held) {
+        var curves = designCurves(model, rates);
+        if (curves.problem) { return curves; }
         try {
-            return drawDesign.apply(null, [context].concat(args));
-        } finally {
-            try { // the latest draw's time, for benchmarks/bench_slider_latency.py
-                performance.clearMeasures(DRAW_MEASURE);
-                performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
-            } catch { /* a browser without User Timing level 3: no figure, same draw */ }
+            return patchesFor(model, curves, curvesKey(model, rates), held);
+        } catch (error) { // an array the page cannot read
+            return {problem: String(error.message || error)};
         }
     }
 
-    function drawDesign(context, rateValues, model, rateIds, vehicleValues, vehicleIds, serverDrawId, drawnKey, shown) {
-        var clientside = window.dash_clientside, none = clientside.no_update;
-        var bySlider = context.triggered.some(function (t) { return t.prop_id.charAt(0) === '{'; });
-        var nothing = context.outputs_list.map(function () { return none; });
-        var toServer = function (reason) {
-            // In a task of its own: the store is no output of this callback, since update_plots
-            // (its reader) writes the live model (its input), and the renderer would hold such
-            // a request back as a loop, or drop it from the chain of the server's own answer.
-            var asked = {reason: reason, at: Date.now()};
-            setTimeout(function () { clientside.set_props(serverDrawId, {data: asked}); }, 0);
-            return nothing;
-        };
-        // Set off by a new live model: the server drew whole figures (or could not draw), and
-        // there is nothing to do unless the rates moved on meanwhile (a vehicle that moved on
-        // has the server called anyway). Or the server sent the model of a vehicle move
-        // alone, which the page draws, or hands back to be drawn whole.
-        var mayHandOver = bySlider || (model && !model.figures_drawn);
-        if (!model) { return bySlider ? toServer('no live model of the figures shown') : nothing; }
-        // The server keeps the figures when it cannot draw, and the renderer drops an answer
-        // that a newer request overtakes: a model of a vehicle move alone may describe other
-        // figures than those shown (whose key comes with them).
-        if (!model.figures_drawn && model.figures_key !== drawnKey) {
-            return toServer('the figures shown were drawn for another view, baseline or overlays');
-        }
-        if (!sameValues(named(vehicleIds, vehicleValues), model.design.vehicle)) {
-            return mayHandOver ? toServer('the vehicle changed') : nothing;
-        }
-        var rates = named(rateIds, rateValues);
-        if (!mayHandOver && sameValues(rates, model.design.modal_rates)) { return nothing; }
-        var result = designPatches(model, rates, shown);
-        if (result.problem) { return toServer(result.problem); } // rates the server has not drawn
-        var modalRates = {};
-        Object.keys(model.design.modal_rates).forEach(function (name) { modalRates[name] = rates[name]; });
-        var design = Object.assign({}, model.design, {modal_rates: modalRates});
-        var values = {}, status = model.stable_status;
-        Object.keys(model.figures).forEach(function (group) {
-            var graph = model.figures[group].graph_id;
-            values[outputKey(graph, 'figure')] = result.patches[group];
-            values[outputKey(graph, 'animate')] = true;
-        });
-        values[outputKey(model.outputs.design, 'data')] = design;
-        values[outputKey(model.outputs.status, 'children')] = status.text;
-        values[outputKey(model.outputs.status, 'className')] = status.class_name;
-        return answerFor(context.outputs_list, values);
-    }
-
-    window.dash_clientside = window.dash_clientside || {};
-    window.dash_clientside.liveCurves = {draw: draw};
-
-    // The pieces tests/test_live_curves.py checks against numpy and the library.
+    // The pieces assets/live_drawing.js draws with, and tests/test_live_curves.py checks against
+    // numpy and the library.
     window.rideLab = Object.assign(window.rideLab || {}, {
         solveComplex: solveComplex,
         eigenvalues: eigenvalues,
@@ -655,7 +594,12 @@
         frequencyResponse: frequencyResponse,
         unwrap: unwrap,
         rateProblem: rateProblem,
+        designCurves: designCurves,
+        curvesKey: curvesKey,
+        plainArray: plainArray,
+        plainTrace: plainTrace,
+        traceIndices: traceIndices,
+        patchesFor: patchesFor,
         designPatches: designPatches,
-        draw: draw,
     });
 }());

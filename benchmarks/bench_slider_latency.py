@@ -7,9 +7,11 @@ slider (whose new live model the server sends) to the last plot.
 
 Starts `app.py` on a free loopback port, drives Debian's Chromium headless through chromedriver,
 and for each press records in the page (performance.now()) the keydown, the page's own draw
-of the move (assets/live_curves.js, its 'live-curves draw' measure), every request and every
-figure's 'plotly_afterplot' (a full redraw) or 'plotly_animated' (a patch drawn by
-Plotly.animate, traces only). A press is done when every full-car figure has redrawn, no
+of the move (assets/live_drawing.js, its 'live-curves draw' measure), every request and every
+figure's 'plotly_afterplot' (a full redraw) or 'plotly_animated' (traces drawn by
+Plotly.animate), counted as a redraw only if something in the figure changed since its last
+redraw (a MutationObserver on it: Plotly.react of the figure it already shows ends in
+'plotly_afterplot' too, having drawn nothing). A press is done when every full-car figure has redrawn, no
 request is in flight and nothing has happened for a while; its latency is keydown to the last
 redraw. A move the page handed to the server (an `update_plots` request) is counted. Then it
 times the server's callbacks directly (without HTTP): `update_readouts`, which follows every
@@ -65,14 +67,26 @@ bench.moves = [];
 document.addEventListener('pointermove', (event) => {
     if (event.buttons) { bench.moves.push(performance.now()); }
 }, true);
+bench.ignored = 0;
 for (const group of groups) {
     const id = JSON.stringify({name: group, type: 'figure'});
     const gd = document.getElementById(id).querySelector('.js-plotly-plot');
-    // A full redraw (Plotly.react) ends in 'plotly_afterplot'; a patch drawn by dcc.Graph's
-    // animate (Plotly.animate, traces only) in 'plotly_animated'.
+    // What the figure shows changed: any mutation inside it (not of its own element, whose
+    // class dcc.Graph toggles around every Plotly call).
+    let changed = false;
+    const inside = (records) => records.some((record) => record.target !== gd);
+    const observer = new MutationObserver((records) => { changed = changed || inside(records); });
+    observer.observe(gd, {subtree: true, childList: true, attributes: true, characterData: true});
+    // A full redraw (Plotly.react) ends in 'plotly_afterplot'; a traces-only one (Plotly.animate)
+    // in 'plotly_animated'. Either counts as a redraw only if the figure changed since its last
+    // one: Plotly.react of a figure identical to what it shows redraws nothing, and still ends
+    // in 'plotly_afterplot'.
     for (const event of ['plotly_afterplot', 'plotly_animated']) {
         gd.on(event, () => {
             const t = performance.now();
+            changed = changed || inside(observer.takeRecords());
+            if (!changed) { bench.ignored += 1; return; }
+            changed = false;
             bench.afterplots.push({group: group, t: t, event: event});
             bench.last = t;
         });
@@ -93,7 +107,7 @@ window.fetch = function(resource, init) {
 
 RESET = (
     "window.__bench.keydown = null; window.__bench.afterplots = []; window.__bench.requests = [];"
-    " window.__bench.moves = [];"
+    " window.__bench.moves = []; window.__bench.ignored = 0;"
 )
 
 WAIT_FOR_PRESS = """
@@ -109,7 +123,7 @@ const t0 = performance.now();
         const draws = performance.getEntriesByName('live-curves draw');
         const draw = draws.length ? draws[draws.length - 1].toJSON() : null;
         done({keydown: bench.keydown, afterplots: bench.afterplots, requests: bench.requests, complete: all,
-              moves: bench.moves,
+              moves: bench.moves, ignored: bench.ignored,
               draw: draw && draw.startTime >= bench.keydown ? draw : null});
     } else {
         setTimeout(check, 20);
@@ -290,6 +304,7 @@ def measure_presses(driver, kind: str, sliders: tuple[str, ...], presses: int, w
                     "handed_over": sum(r["whole"] for r in updates),
                     "afterplots": len(result["afterplots"]),
                     "animated": sum(a["event"] == "plotly_animated" for a in result["afterplots"]),
+                    "unchanged": result["ignored"],
                 }
             )
     return records[: max(presses, 1)]
@@ -600,7 +615,8 @@ def report(figures: BrowserFigures, server: dict[str, list[float]] | None, slide
             f"  requests per press (after the redraw): {statistics.mean(r['requests'] for r in presses):.1f}, "
             f"handed to the server: {sum(r['handed_over'] for r in presses)} of {len(presses)}; redraw events per "
             f"press: {statistics.mean(r['afterplots'] for r in presses):.1f} "
-            f"(plotly_animated: {statistics.mean(r['animated'] for r in presses):.1f})"
+            f"(plotly_animated: {statistics.mean(r['animated'] for r in presses):.1f}); redraw events that changed "
+            f"nothing, not counted: {statistics.mean(r['unchanged'] for r in presses):.1f}"
         )
     if drags:
         print(f"Rate slider drag, {len(drags)} drags of {drags[0]['moves']} pointer moves at {DISPLAY_HZ} Hz:")

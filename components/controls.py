@@ -13,6 +13,10 @@ from vehicle_model.validation import check_number
 from . import ids
 from .design import View
 
+PAGE_DRAWN_KINDS = (ids.RATE,)
+"""Slider kinds whose moves the page draws by itself (assets/live_curves.js): Dash gets their
+value once a move ends (the pointer up, each key press), not at every step of a drag."""
+
 SLIDER_STEPS = 200
 """About this many steps across a slider, so an arrow key moves a rate by ~0.5 %."""
 
@@ -99,7 +103,7 @@ def parameter_row(
                         step=slider_step(spec),
                         value=value,
                         marks=None,
-                        updatemode="drag",
+                        updatemode="mouseup" if kind in PAGE_DRAWN_KINDS else "drag",
                         # The slider's own box applies only values on its steps, inside its range.
                         allow_direct_input=False,
                         className="param-slider",

@@ -21,7 +21,7 @@ import vehicle_model as vm
 from . import glossary
 from .design import View
 from .results import CACHE_SIZE, DesignResults
-from .theme import COLORS, LEGEND_KEY_COLOR, TEMPLATE
+from .theme import COLORS, LEGEND_KEY_COLOR, with_theme
 
 BASELINE_DASH = "dash"
 OVERLAY_DASHES = ("dot", "dashdot", "longdashdot", "6px,3px,2px,3px,2px,3px")
@@ -402,7 +402,6 @@ def bode_figure(
     notes = legend_notes(spec, [trace["name"] for trace in data if trace["showlegend"]])  # the names it shows
     layout |= {
         "title": {"text": _title(spec, current), "x": 0.01, "font": {"size": 15}},
-        "template": TEMPLATE_JSON,
         # The bottom x axes make room for their tick labels and title (automargin), and the
         # legend, at the foot of the figure, for itself below them: they never overlap.
         "margin": {"l": 64, "r": 16, "t": 64, "b": 8},
@@ -411,11 +410,7 @@ def bode_figure(
         "hovermode": "closest",
         "uirevision": f"{spec.group}-{view.input_mode}-{view.scale}-{view.show_phase}-{view.tire_load_unit}",
     }
-    return {"data": data, "layout": layout}
-
-
-TEMPLATE_JSON = TEMPLATE.to_plotly_json()
-"""The theme's template as plain JSON, built once (validated once, by go.layout.Template)."""
+    return {"data": data, "layout": with_theme(layout)}  # no template: see with_theme
 
 
 def wire_figure(figure: dict) -> dict:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 
-from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
+from dash import Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 from . import ids, payload
@@ -29,7 +29,7 @@ from .layout import (
     rate_bounds,
     vehicle_bounds,
 )
-from .live import figures_key, live_model
+from .live import DRAWN_DESIGN_QUIET_MS, PAGE_DRAWING, figures_key, live_model
 from .page_inputs import ANALYSIS_ERRORS, VIEW_INPUTS, VIEW_STATES, design_in_store, same_rates, view_from_controls
 from .page_inputs import control as _control  # the name the live-curves registration below uses
 from .results import full_car_results
@@ -68,7 +68,6 @@ def chosen_overlays(names) -> tuple[str, ...]:
 @callback(
     output={
         "figures": [Output(ids.figure(group), "figure") for group in FIGURE_GROUPS],
-        "animate": [Output(ids.figure(group), "animate") for group in FIGURE_GROUPS],
         "design": Output(ids.DESIGN, "data"),
         "status": Output(ids.DESIGN_STATUS, "children"),
         "status_class": Output(ids.DESIGN_STATUS, "className"),
@@ -124,7 +123,6 @@ def update_plots(
         unchanged = [no_update] * len(FIGURE_GROUPS)
         return {
             "figures": unchanged,
-            "animate": unchanged,
             "design": no_update,
             "status": f"Not applied: {message}",
             "status_class": "status error",
@@ -145,7 +143,6 @@ def update_plots(
             unchanged = [no_update] * len(FIGURE_GROUPS)
             return {
                 "figures": unchanged,
-                "animate": unchanged,
                 "design": no_update,  # the page writes it once it has drawn the design
                 "status": no_update,
                 "status_class": no_update,
@@ -158,7 +155,6 @@ def update_plots(
     status, status_class = design_status(results.stability)
     return {
         "figures": [wire_figure(built[group]) for group in FIGURE_GROUPS],
-        "animate": [False] * len(FIGURE_GROUPS),
         "design": design.to_dict(),
         "status": status,
         "status_class": status_class,
@@ -187,32 +183,36 @@ def _same_labels(view: View, design: Design, previous: Design | None) -> bool:
     return all(figure_labels(spec, view, current) == figure_labels(spec, view, drawn) for spec in specs)
 
 
-# A rate move, drawn in the page: assets/live_curves.js computes the new curves from the live
-# model and patches the figures (drawn by dcc.Graph's animate, traces only), or hands the move
-# to the server (`update_plots`) when it cannot draw it as the server would.
+# The page's drawing (assets/live_drawing.js): a rate slider's moves are drawn by the page as they
+# come, outside Dash (Plotly.animate, traces only); this callback arms that drawing with the ids
+# it reads (its first call), passes it each new live model (which it may hand to the server
+# instead) and each rate value Dash gets (a move's end, or a value a callback set: the page
+# draws it even with the sliders' tab closed), and, once the sliders rest (`ids.PAGE_DRAWN`),
+# writes what the page drew into the figures, the design store and the status line, or hands
+# the move to the server (`update_plots`) when the page cannot draw it as the server would.
 clientside_callback(
-    ClientsideFunction(namespace="liveCurves", function_name="draw"),
+    # the page's drawing rules first, then the callback's arguments
+    "function() { return window.dash_clientside.liveCurves.draw(DRAWING, Array.from(arguments)); }".replace(
+        "DRAWING", json.dumps(PAGE_DRAWING)
+    ),
     [Output(ids.figure(group), "figure", allow_duplicate=True) for group in FIGURE_GROUPS],
-    [Output(ids.figure(group), "animate", allow_duplicate=True) for group in FIGURE_GROUPS],
     Output(ids.DESIGN, "data", allow_duplicate=True),
     Output(ids.DESIGN_STATUS, "children", allow_duplicate=True),
     Output(ids.DESIGN_STATUS, "className", allow_duplicate=True),
-    _control(ids.RATE, "value"),
     Input(ids.LIVE_MODEL, "data"),
+    Input(ids.PAGE_DRAWN, "data"),
+    _control(ids.RATE, "value"),  # a move's end, or a value set by a callback (a preset, a typed value)
     _control(ids.RATE, "id", State),
     _control(ids.VEHICLE, "value", State),
     _control(ids.VEHICLE, "id", State),
-    State(ids.SERVER_DRAW, "id"),  # where it hands a move over: set_props, not an output (a loop)
     State(ids.DRAWN_FIGURES, "data"),
-    State({"type": ids.FIGURE, "name": ALL}, "figure"),  # the figures shown: their traces' meta ids
-    prevent_initial_call=True,
+    State(ids.LIVE_MODEL, "id"),  # the ids the page's drawing reads by itself between calls
+    State(ids.PAGE_DRAWN, "id"),
+    State(ids.DRAWN_FIGURES, "id"),
+    State(ids.SERVER_DRAW, "id"),  # where it hands a move over: set_props, not an output (a loop)
+    prevent_initial_call="initial_duplicate",  # the first call arms the page's drawing
 )
 
-
-DRAWN_DESIGN_QUIET_MS = 100
-"""How long the design store must stay unchanged after its redraw before it is passed on: a
-drag redraws many designs a second, and the read-outs (a request, the modes table's render)
-would take the page's main thread from the next redraws; they follow once the drag pauses."""
 
 # pass_on_drawn_design (docs/data-flow.md):
 # Plumbing, so it runs in the browser: pass the design on once its plots are drawn and no newer

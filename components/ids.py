@@ -51,6 +51,7 @@ DESIGN = "design-store"  # the current full-car design, as design_to_dict gives 
 DRAWN_DESIGN = "drawn-design-store"  # the design store, passed on once its plots are drawn
 LIVE_MODEL = "live-model-store"  # what the page needs to draw a rate move itself (components/live.py)
 SERVER_DRAW = "server-draw-store"  # written by the page to hand a rate move it cannot draw to the server
+PAGE_DRAWN = "page-drawn-store"  # written by the page once the rate sliders rest, to hand what it drew to Dash
 DRAWN_FIGURES = "drawn-figures-store"  # the figures_key of the whole figures shown (components/live.py)
 BASELINE = "baseline-store"  # the pinned baseline design, or None
 PENDING_DESIGN = "pending-design-store"  # a design to load into the controls, with its source

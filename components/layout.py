@@ -230,12 +230,6 @@ def full_car_figures(
     return {group: bode_figure(figure_spec(group, view), view, current, base, extra) for group in FIGURE_GROUPS}
 
 
-TRACE_ONLY_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
-"""How dcc.Graph applies a rate move's patch while its `animate` is on (the page turns it on
-for its patches, assets/live_curves.js; `update_plots` off for whole figures): Plotly.animate
-redraws the traces only, no full Plotly.react; the patch carries the y ranges, since that
-path does not autorange."""
-
 VIEW_TABS = (("full", "Full car"), ("quarter", "Quarter car"), ("road", "Road & comfort"), ("time", "Time response"))
 """The page's tabs: (value, label)."""
 
@@ -268,8 +262,7 @@ def plot_tabs(figures: dict) -> dcc.Tabs:
                             id=ids.figure(group),
                             figure=wire_figure(figures[group]),
                             config=graph_config(group),
-                            animate=False,
-                            animation_options=TRACE_ONLY_ANIMATION,
+                            animate=False,  # the page draws a slider's move itself (live.PAGE_ANIMATION)
                             className=f"figure figure-{group}",
                         )
                         for group in groups
@@ -326,6 +319,7 @@ def serve_layout() -> html.Div:
             dcc.Store(id=ids.DRAWN_DESIGN, data=design.to_dict()),
             dcc.Store(id=ids.LIVE_MODEL, data=live_model(design, view, [], figures_key(view))),
             dcc.Store(id=ids.SERVER_DRAW, data=None),
+            dcc.Store(id=ids.PAGE_DRAWN, data=None),
             dcc.Store(id=ids.DRAWN_FIGURES, data=figures_key(view)),
             dcc.Store(id=ids.BASELINE, data=None),
             dcc.Store(id=ids.PENDING_DESIGN, data=None),

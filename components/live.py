@@ -124,6 +124,17 @@ eigenvalues and LAPACK's, which differ by round-off, agree on every design the p
 PAGE_DEFINITE_MARGIN_OF_BLOCK = 1e-9
 PAGE_DEFINITE_MARGIN_OF_MATRIX = 1e-10
 
+DRAWN_DESIGN_QUIET_MS = 100
+"""How long the rate sliders must rest before the page hands what it drew to Dash (the figures,
+the design store), and how long the design store must then stay unchanged before it is passed on
+(`full_car_view.pass_on_drawn_design`): a drag draws many designs a second, and Dash's updates
+(its store, React, the read-outs' request, the modes table's render) would take the page's main
+thread from the next redraws; they follow once the drag pauses."""
+
+PAGE_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
+"""How the page draws a slider's move (Plotly.animate, assets/live_curves.js): the traces and any
+y range that moved, at once, with no full redraw (axes, ticks and legend stay as drawn)."""
+
 RULES = {
     "peak_damping_floor": PEAK_DAMPING_FLOOR,
     "round_off": ROUND_OFF,
@@ -136,6 +147,10 @@ RULES = {
 }
 """Every numeric rule the page's drawing follows, by name, defined once on this side: the
 script holds none of its own."""
+
+PAGE_DRAWING = {"hand_over_quiet_ms": DRAWN_DESIGN_QUIET_MS, "animation": PAGE_ANIMATION}
+"""When and how the page draws a rate slider's moves (assets/live_drawing.js), given to its
+callback with its registration (full_car_view.py): it needs them before any live model."""
 
 
 def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]) -> dict:

@@ -18,15 +18,28 @@ BASELINE_COLOR = "#3d4452"
 GRID_COLOR = "#e8ebef"
 AXIS_COLOR = "#b8bec8"
 
-_AXIS = {"gridcolor": GRID_COLOR, "linecolor": AXIS_COLOR, "zerolinecolor": GRID_COLOR, "ticks": "outside"}
+AXIS_STYLE = {"gridcolor": GRID_COLOR, "linecolor": AXIS_COLOR, "zerolinecolor": GRID_COLOR, "ticks": "outside"}
+"""Every axis's look."""
 
-TEMPLATE = go.layout.Template(
-    layout={
-        "paper_bgcolor": "white",
-        "plot_bgcolor": "white",
-        "font": {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", "size": 12, "color": "#1d2330"},
-        "xaxis": _AXIS,
-        "yaxis": _AXIS,
-        "colorway": list(COLORS),
-    }
-)
+THEME_LAYOUT = {
+    "paper_bgcolor": "white",
+    "plot_bgcolor": "white",
+    "font": {"family": "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", "size": 12, "color": "#1d2330"},
+    "colorway": list(COLORS),
+}
+"""The figures' look besides their axes."""
+
+TEMPLATE = go.layout.Template(layout={**THEME_LAYOUT, "xaxis": AXIS_STYLE, "yaxis": AXIS_STYLE})
+
+
+def with_theme(layout: dict) -> dict:
+    """`layout` with the theme written into it where it sets nothing of its own, as `TEMPLATE`
+    applies it (its axis style to every axis), for a figure with no template. Plotly.react
+    compares a layout's template by identity, and dcc.Graph hands it a fresh copy of the layout
+    at each call: a figure with a template is redrawn whole even when nothing in it changed
+    (the full car's figures, which the page hands back to Dash as drawn, assets/live_drawing.js)."""
+    themed = {**THEME_LAYOUT, **layout, "font": {**THEME_LAYOUT["font"], **layout.get("font", {})}}
+    for name, axis in layout.items():
+        if name.startswith(("xaxis", "yaxis")):
+            themed[name] = {**AXIS_STYLE, **axis}
+    return themed

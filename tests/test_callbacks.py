@@ -406,7 +406,6 @@ def test_a_view_change_redraws_whole_figures_with_the_baseline():
         assert any(name.endswith("(baseline)") for name in names)
         assert any(name.endswith("(sedan_warp_damped)") for name in names)
         assert figure.layout.yaxis.title.text.startswith("dB re 1 ")
-    assert result["animate"] == [False] * len(FIGURE_GROUPS), "a whole figure is drawn by Plotly.react"
     assert design_from_dict(result["design"]) == SKYHOOK
     assert result["status"] == "Design is stable." and result["status_class"] == "status ok"
 

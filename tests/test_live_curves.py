@@ -26,6 +26,7 @@ from components.live import (
     LIVE_OUTPUTS,
     PAGE_DEFINITE_MARGIN_OF_BLOCK,
     PAGE_DEFINITE_MARGIN_OF_MATRIX,
+    PAGE_DRAWING,
     PAGE_STABILITY_MARGIN,
     figures_key,
     live_model,
@@ -108,13 +109,16 @@ def model_of(design: Design, view: View, baseline: Design | None = None) -> dict
     return json.loads(json.dumps(live_model(design, view, comparison_curves(view, baseline), key)))
 
 
-def design_patches(page, model: dict, rates: dict, shown: list | None = None) -> dict:
-    """The page's patches of the figures of `model` for `rates`, or {problem}; the figures
-    `shown` (as JSON) are by default the model's traces alone, each by its meta."""
-    if shown is None:
-        figures = model["figures"].values()
-        shown = [{"data": [{"meta": trace["meta"]} for trace in recipe["traces"]]} for recipe in figures]
-    return js(page, "return lab.designPatches(arguments[0], arguments[1], arguments[2]);", model, rates, shown)
+def design_patches(page, model: dict, rates: dict, held: dict | None = None) -> dict:
+    """The page's patches of the figures of `model` for `rates`, or {problem}; the figures Dash
+    holds (`held`: group -> figure, as JSON) are by default the model's traces alone, each by
+    its meta."""
+    if held is None:
+        held = {
+            group: {"data": [{"meta": trace["meta"]} for trace in recipe["traces"]]}
+            for group, recipe in model["figures"].items()
+        }
+    return js(page, "return lab.designPatches(arguments[0], arguments[1], arguments[2]);", model, rates, held)
 
 
 # --- the numerical pieces -------------------------------------------------------------------
@@ -263,25 +267,35 @@ def test_patches_show_what_the_server_would_draw(page, view_name, order):
     """The sedan drawn with the skyhook as baseline, then the sliders moved to a coupled
     design: the page's patch of every figure holds the current traces and y ranges the server
     draws for the coupled design with that baseline, each on the trace of its meta wherever
-    the figure shown holds it (reversed: the baseline's traces first)."""
+    the figure shown holds it (reversed: the baseline's traces first); every other trace keeps
+    exactly the numbers the server sent, as plain arrays; and the figure's key says which
+    curves it shows."""
     view = VIEWS[view_name]
     moved = coupled(SKYHOOK, 0.5)
     model = model_of(SEDAN, view, baseline=SKYHOOK)
     shown = figures_json(full_car_figures(SEDAN, view, baseline=SKYHOOK))
     if order == "reversed":
         shown = {group: {**figure, "data": figure["data"][::-1]} for group, figure in shown.items()}
-    result = design_patches(page, model, rates_of(moved), list(shown.values()))
+    result = design_patches(page, model, rates_of(moved), shown)
     assert "problem" not in result, result.get("problem")
     server = figures_json(full_car_figures(moved, view, baseline=SKYHOOK))
+    key = js(page, "return lab.curvesKey(arguments[0], arguments[1]);", model, rates_of(moved))
     for group, patch in result["patches"].items():
         figure, values = server[group], patch_values(patch)
+        current = {trace["meta"] for trace in model["figures"][group]["traces"]}
         patched = sorted({location[1] for location in values if location[0] == "data"})
-        metas = [shown[group]["data"][index]["meta"] for index in patched]
-        assert sorted(metas) == sorted(trace["meta"] for trace in model["figures"][group]["traces"])
-        assert all(meta.startswith(f"{group}/current/") for meta in metas)  # never the baseline's
-        for index in patched:
-            trace = next(trace for trace in figure["data"] if trace["meta"] == shown[group]["data"][index]["meta"])
+        metas = {shown[group]["data"][index]["meta"]: index for index in patched}
+        assert current <= metas.keys()
+        assert all(meta.startswith(f"{group}/current/") for meta in current)  # never the baseline's
+        for meta, index in metas.items():
+            trace = next(trace for trace in figure["data"] if trace["meta"] == meta)
             x, y = as_float(values[("data", index, "x")]), as_float(values[("data", index, "y")])
+            if meta not in current:  # the baseline's: the numbers shown, no longer base64
+                held = shown[group]["data"][index]
+                assert isinstance(values[("data", index, "x")], list), meta
+                assert np.array_equal(x, as_float(held["x"]), equal_nan=True), meta
+                assert np.array_equal(y, as_float(held["y"]), equal_nan=True), meta
+                continue
             np.testing.assert_allclose(x, as_float(trace["x"]), rtol=1e-9, err_msg=f"{group} {index}")
             expected = as_float(trace["y"])
             assert np.array_equal(np.isnan(y), np.isnan(expected)), f"{group} {index}: gaps differ"
@@ -289,59 +303,110 @@ def test_patches_show_what_the_server_would_draw(page, view_name, order):
             atol = 1e-7 if view.scale == "db" or trace["meta"].endswith("/phase") else 0.0
             np.testing.assert_allclose(y[finite], expected[finite], rtol=1e-7, atol=atol, err_msg=f"{group} {index}")
         ranges = {location[1]: value for location, value in values.items() if location[0] == "layout"}
+        assert ranges.pop("datarevision") == key
         expected_ranges = {k: v["range"] for k, v in figure["layout"].items() if k.startswith("yaxis") and "range" in v}
         assert ranges.keys() == expected_ranges.keys(), group
         for axis, axis_range in ranges.items():
             assert axis_range == pytest.approx(list(expected_ranges[axis]), abs=1e-9), (group, axis)
 
 
-DRAW_WITH_OUTPUTS = """const [model, rates, outputs, shown] = arguments;
+def test_keys_tell_apart_every_design_and_figure_a_model_draws(page):
+    """Plotly.react compares no data array while a figure's key stays: the key must change with
+    every rate, with the vehicle (the model's system) and with what else the figures show."""
+    model = model_of(SEDAN, View())
+    keys = {js(page, "return lab.curvesKey(arguments[0], arguments[1]);", model, rates_of(SEDAN))}
+    for name in rates_of(SEDAN):
+        moved = {**rates_of(SEDAN), name: rates_of(SEDAN)[name] + 1.0}
+        keys.add(js(page, "return lab.curvesKey(arguments[0], arguments[1]);", model, moved))
+    heavier = Design(dataclasses.replace(SEDAN.vehicle, sprung_mass=1500.0), SEDAN.rates)
+    for other in (model_of(heavier, View()), model_of(SEDAN, View(), baseline=SKYHOOK), model_of(SEDAN, View("roll"))):
+        keys.add(js(page, "return lab.curvesKey(arguments[0], arguments[1]);", other, rates_of(SEDAN)))
+    assert len(keys) == len(rates_of(SEDAN)) + 4
+
+
+def test_a_base64_array_reads_back_exactly(page):
+    """The server's float64 arrays (figures.wire_figure), read back as plain arrays: every bit."""
+    values = np.concatenate([np.random.default_rng(3).normal(0, 1e5, 300), [np.nan, 0.0, -0.0, 5e-324, 1.7e308]])
+    wired = wire_figure({"data": [{"x": values, "y": values[::-1].copy()}], "layout": {}})["data"][0]
+    read = js(page, "return [lab.plainArray(arguments[0]), lab.plainTrace(arguments[1]).y];", wired["x"], wired)
+    assert np.array_equal(as_float(read[0]), values, equal_nan=True)
+    assert np.array_equal(as_float(read[1]), values[::-1], equal_nan=True)
+    negative_zero = "return Object.is(lab.plainArray(arguments[0])[arguments[1]], -0);"  # not through JSON
+    assert js(page, negative_zero, wired["x"], values.size - 3)
+
+
+CALL_AS_RENDERER = """const [args, triggered, outputs, drawing, compare] = arguments;
 const clientside = window.dash_clientside, saved = clientside.callback_context;
-const vehicle = model.design.vehicle, trigger = JSON.stringify({name: Object.keys(rates)[0], type: 'rate'});
-clientside.callback_context = {triggered: [{prop_id: trigger + '.value'}], outputs_list: outputs};
+clientside.callback_context = {triggered: triggered.map((id) => ({prop_id: id + '.data'})), outputs_list: outputs};
 try {
-    const idsOf = (type, names) => names.map((name) => ({type: type, name: name}));
-    return window.dash_clientside.liveCurves.draw(
-        Object.values(rates), model, idsOf('rate', Object.keys(rates)), Object.values(vehicle),
-        idsOf('vehicle', Object.keys(vehicle)), 'unused', model.figures_key, shown);
+    const answer = clientside.liveCurves.draw(drawing, args);
+    return compare ? answer.map((value) => value === clientside.no_update) : answer;
 } finally {
     clientside.callback_context = saved;
 }"""
-"""The page's callback called as the renderer calls it, with `outputs` as its outputs_list."""
+"""The page's callback called as the renderer calls it: `args` in the registration's order,
+`triggered` the ids of the stores that set it off, `outputs` its outputs_list; with `compare`,
+whether each answer is no update."""
+
+
+def callback_args(model: dict, rates: dict, page_drawn=None) -> list:
+    vehicle = model["design"]["vehicle"]
+    return [
+        model,
+        page_drawn,
+        list(rates.values()),
+        [ids.control(ids.RATE, name) for name in rates],
+        list(vehicle.values()),
+        [ids.control(ids.VEHICLE, name) for name in vehicle],
+        model["figures_key"],
+        ids.LIVE_MODEL,
+        ids.PAGE_DRAWN,
+        ids.DRAWN_FIGURES,
+        ids.SERVER_DRAW,
+    ]
 
 
 @pytest.mark.parametrize("order", ["as registered", "reversed"])
 def test_the_callback_answers_each_output_by_its_id(page, order):
-    """Listed in any order (as a reordered or added Output would list them), each output gets
-    its own value: each figure its own patch, its animate flag True, the design store the
-    design moved to, the status line its text and class ("@..." marks allow_duplicate)."""
-    model, view = model_of(SEDAN, View()), View()
+    """Set off by the page's hand-over, and its outputs listed in any order (as a reordered or
+    added Output would list them), each output gets its own value: each figure its own patch,
+    of the figures Dash holds, the design store the design moved to, the status line its text
+    and class ("@..." marks allow_duplicate). Set off by a live model of the figures drawn, it
+    answers nothing."""
+    open_page(page)
+    model = model_of(SEDAN, View())
     rates = {**rates_of(SEDAN), "heave_stiffness": 1.1 * SEDAN.rates.heave_stiffness}
-    shown = list(figures_json(full_car_figures(SEDAN, view)).values())
+    held = page.driver.execute_script(
+        "const api = window.dash_component_api;"
+        "return Object.fromEntries(arguments[0].map((g) => [g, api.getLayout(arguments[1][g]).props.figure]));",
+        list(FIGURE_GROUPS),
+        {group: ids.figure(group) for group in FIGURE_GROUPS},
+    )
     outputs = [
         *({"id": ids.figure(group), "property": "figure@1a2b"} for group in FIGURE_GROUPS),
-        *({"id": ids.figure(group), "property": "animate@1a2b"} for group in FIGURE_GROUPS),
         {"id": ids.DESIGN, "property": "data@1a2b"},
         {"id": ids.DESIGN_STATUS, "property": "children@1a2b"},
         {"id": ids.DESIGN_STATUS, "property": "className@1a2b"},
     ]
     if order == "reversed":
         outputs = outputs[::-1]
-    answer = js(page, DRAW_WITH_OUTPUTS, model, rates, outputs, shown)
-    expected = design_patches(page, model, rates, shown)["patches"]
+    answer = js(page, CALL_AS_RENDERER, callback_args(model, rates, {"at": 1}), [ids.PAGE_DRAWN], outputs, PAGE_DRAWING)
+    expected = design_patches(page, model, rates, held)["patches"]
     assert len(answer) == len(outputs)
     for output, value in zip(outputs, answer, strict=True):
         prop = output["property"].split("@")[0]
         if prop == "figure":
             assert value == expected[output["id"]["name"]], output
-        elif prop == "animate":
-            assert value is True, output
         elif prop == "data":
             assert value["modal_rates"] == rates
         elif prop == "children":
             assert value == "Design is stable."
         else:
             assert value == model["stable_status"]["class_name"]
+    unchanged = js(
+        page, CALL_AS_RENDERER, callback_args(model, rates_of(SEDAN)), [ids.LIVE_MODEL], outputs, PAGE_DRAWING, True
+    )
+    assert unchanged == [True] * len(outputs)
 
 
 def test_the_page_hands_over_what_it_cannot_draw_as_the_server_would(page):
@@ -754,4 +819,168 @@ def test_a_drag_redraws_as_it_goes_and_leaves_the_dragged_design_in_every_store(
     until(lambda: baseline_trace() is not None, TIMEOUT, msg="no baseline was drawn")
     x, y, meta = baseline_trace()
     np.testing.assert_allclose(y, library_magnitude(design, meta, x), rtol=1e-9)
+    assert page.get_logs() == []
+
+
+WATCH_REDRAWS = """
+// Every redraw event of each figure on screen, and whether anything in the figure changed
+// since its previous one (a MutationObserver; not the figure's own element, whose class
+// dcc.Graph toggles around each Plotly call).
+window.__events = [];
+for (const group of arguments[0]) {
+    const root = document.getElementById(JSON.stringify({name: group, type: 'figure'}));
+    const gd = root && root.querySelector('.js-plotly-plot');
+    if (!gd) { continue; } // a hidden tab's
+    let changed = false;
+    const inside = (records) => records.some((record) => record.target !== gd);
+    const observer = new MutationObserver((records) => { changed = changed || inside(records); });
+    observer.observe(gd, {subtree: true, childList: true, attributes: true, characterData: true});
+    for (const event of ['plotly_afterplot', 'plotly_animated']) {
+        gd.on(event, () => {
+            changed = changed || inside(observer.takeRecords());
+            window.__events.push({group: group, event: event, changed: changed});
+            changed = false;
+        });
+    }
+}
+"""
+
+HELD = """
+const api = window.dash_component_api;
+const figure = api.getLayout(arguments[0]).props.figure;
+return {data: figure.data.map((t) => ({meta: t.meta, x: t.x, y: t.y})), key: figure.layout.datarevision};
+"""
+
+
+def held_figure(page, group: str) -> dict:
+    """The figure Dash holds for `group` (what the exports, the report and the next patch start
+    from): each trace's meta, x and y, and its key."""
+    return page.driver.execute_script(HELD, ids.figure(group))
+
+
+def held_value(page, kind: str, name: str):
+    script = "return window.dash_component_api.getLayout(arguments[0]).props.value;"
+    return page.driver.execute_script(script, ids.control(kind, name))
+
+
+def held_design(page) -> dict:
+    return page.driver.execute_script(
+        "return window.dash_component_api.getLayout(arguments[0]).props.data;", ids.DESIGN
+    )
+
+
+def screen_key(page, group: str):
+    script = (
+        "const gd = document.getElementById(arguments[0]).querySelector('.js-plotly-plot');"
+        "return gd._fullLayout.datarevision === undefined ? null : gd._fullLayout.datarevision;"
+    )
+    return page.driver.execute_script(script, json.dumps(ids.figure(group), sort_keys=True, separators=(",", ":")))
+
+
+def holds_library_curves(page, design: Design) -> bool:
+    """Whether every figure Dash holds (the open tab's and the hidden ones) has, on each current
+    magnitude trace, the library's curve of `design`."""
+    for group in FIGURE_GROUPS:
+        for trace in held_figure(page, group)["data"]:
+            meta = trace["meta"] or ""
+            if "/current/" not in meta or not meta.endswith("/magnitude"):
+                continue
+            x, y = as_float(trace["x"]), as_float(trace["y"])
+            finite = ~np.isnan(y)
+            if x.size == 0 or not np.allclose(y[finite], library_magnitude(design, meta, x)[finite], rtol=1e-9):
+                return False
+    return True
+
+
+def test_a_drag_ends_with_dash_holding_the_curves_the_page_drew(page):
+    """Drag the pitch damping with the mouse. While the pointer is down, Dash still holds the
+    value from before the drag (it gets the value when the drag ends), but the figures on screen
+    follow the handle, and so does its box. Let go, and the figures Dash holds (what an export,
+    the report and the next patch start from; the hidden tabs' too), the design store and the
+    link are the library's for the final value; the figures on screen carry the key of the
+    curves Dash holds, and dcc.Graph's redraw of them changed nothing on screen. No request
+    asks the server to draw."""
+    open_page(page)
+    slider_handle(page, "heave_stiffness").send_keys(Keys.ARROW_RIGHT)  # a first hand-over, after loading
+    until(lambda: held_design(page)["modal_rates"]["heave_stiffness"] != SEDAN.rates.heave_stiffness, TIMEOUT)
+    page.driver.execute_script(RECORD_UPDATES)
+    start = float(held_value(page, ids.RATE, "pitch_damping"))
+    handle = slider_handle(page, "pitch_damping")
+    x0, y0, width = page.driver.execute_script(
+        "arguments[0].scrollIntoView({block: 'center'});"
+        "const h = arguments[0].getBoundingClientRect();"
+        "const t = arguments[0].closest('.param-slider').getBoundingClientRect();"
+        "return [h.x + h.width / 2, h.y + h.height / 2, t.width];",
+        handle,
+    )
+    page.driver.execute_script(WATCH_REDRAWS, list(FIGURE_GROUPS))
+    before = body_heave(page)[1]
+    mouse(page, "mousePressed", x0, y0)
+    for step in range(1, 21):
+        mouse(page, "mouseMoved", x0 + width / 5 * step / 20, y0)
+    dragging = float(handle.get_attribute("aria-valuenow"))
+    assert dragging > start
+    assert held_value(page, ids.RATE, "pitch_damping") == start, "Dash got the value before the drag ended"
+    until(
+        lambda: not np.array_equal(body_heave(page)[1], before, equal_nan=True), TIMEOUT, msg="the drag was not drawn"
+    )
+    box = number_box(page, "pitch_damping").get_attribute("value")
+    assert box == js(page, "return lab.boxText(arguments[0], '');", dragging), "the box did not follow the handle"
+    mouse(page, "mouseReleased", x0 + width / 5, y0)
+    final = float(handle.get_attribute("aria-valuenow"))
+    design = Design(SEDAN.vehicle, dataclasses.replace(held_rates(page), pitch_damping=final))
+
+    until(
+        lambda: held_design(page)["modal_rates"]["pitch_damping"] == final, TIMEOUT, msg="Dash was not handed the drag"
+    )
+    assert held_value(page, ids.RATE, "pitch_damping") == final
+    until(lambda: holds_library_curves(page, design), TIMEOUT, msg="the figures Dash holds are not the final value's")
+    for group in ("body", "driver"):  # the open tab's
+        assert screen_key(page, group) == held_figure(page, group)["key"] is not None, group
+    until(lambda: f"pitch_damping={final!r}" in page.driver.execute_script(SHARE_LINK), TIMEOUT, msg="no link")
+    # The page draws the curves as the drag goes, on the y axes drawn before it; dcc.Graph then
+    # draws the figures Dash holds: nothing on screen changes, but a y range the drag moved.
+    start_design = Design(SEDAN.vehicle, dataclasses.replace(design.rates, pitch_damping=start))
+    events = page.driver.execute_script("return window.__events;")
+    for group in ("body", "driver"):
+        mine = [e for e in events if e["group"] == group]
+        assert [e for e in mine if e["event"] == "plotly_animated" and e["changed"]], f"{group}: not drawn as it went"
+        last = max(i for i, e in enumerate(mine) if e["event"] == "plotly_animated")
+        after = mine[last + 1 :]
+        assert after and all(e["event"] == "plotly_afterplot" for e in after), (group, after)
+        moved = y_ranges_of(start_design, group) != y_ranges_of(design, group)
+        assert any(e["changed"] for e in after) == moved, (group, moved, after)
+    assert "update_plots" not in updates_posted(page)
+    assert page.get_logs() == []
+
+
+def y_ranges_of(design: Design, group: str) -> dict:
+    """The y ranges the server draws figure `group` of `design` with, in the default view."""
+    layout = full_car_figures(design, View())[group]["layout"]
+    return {
+        axis: list(value["range"]) for axis, value in layout.items() if axis.startswith("yaxis") and "range" in value
+    }
+
+
+def held_rates(page) -> vm.ModalRates:
+    return vm.ModalRates(**held_design(page)["modal_rates"])
+
+
+def test_key_presses_are_handed_to_dash_as_drawn(page):
+    """Arrow keys on a rate slider: each press drawn by the page; the figures and the design
+    Dash holds end at the last press's value, the library's curves."""
+    open_page(page)
+    handle = slider_handle(page, "roll_damping")
+    for _ in range(3):
+        handle.send_keys(Keys.ARROW_LEFT)
+    final = float(handle.get_attribute("aria-valuenow"))
+    assert final < SEDAN.rates.roll_damping
+    design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, roll_damping=final))
+    until(
+        lambda: held_design(page)["modal_rates"]["roll_damping"] == final, TIMEOUT, msg="Dash was not handed the keys"
+    )
+    until(lambda: holds_library_curves(page, design), TIMEOUT, msg="the figures Dash holds are not the last press's")
+    assert screen_key(page, "body") == held_figure(page, "body")["key"] is not None
+    x, y = body_heave(page)
+    np.testing.assert_allclose(y, library_magnitude(design, "body/current/0/body_heave/heave/magnitude", x), rtol=1e-9)
     assert page.get_logs() == []
