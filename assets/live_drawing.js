@@ -207,17 +207,15 @@
     function timedDraw() {
         frameBusy = true;
         requestAnimationFrame(function () { frameBusy = false; });
-        var started = performance.now();
-        try {
-            var state = shownState(), decision = decide(state, true);
-            if (decision.curves) { show(state.model, decision.curves, decision.key); }
-            if (handOverDue || !decision.shown) { scheduleHandOver(); } // Dash does not hold what is shown
-        } finally {
+        var started = performance.now(), state = shownState(), decision = decide(state, true);
+        if (decision.curves) {
+            show(state.model, decision.curves, decision.key);
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
                 performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
             } catch { /* a browser without User Timing level 3: no figure, same draw */ }
         }
+        if (handOverDue || !decision.shown) { scheduleHandOver(); } // Dash does not hold what is shown
     }
 
     // --- the hand-over to Dash ---------------------------------------------------------------

@@ -107,7 +107,7 @@ def update_plots(
     """Draw whole figures of the design in the controls, after a change of view, baseline or
     overlays, and for a rate move the page handed over (`ids.SERVER_DRAW`: it failed a check,
     was not clearly stable or changed a legend). With them goes the live model from which the
-    page draws the next rate moves itself (assets/live_curves.js). A vehicle slider's move
+    page draws the next rate moves itself (assets/live_curves.js, assets/live_drawing.js). A vehicle slider's move
     that leaves every title and legend as drawn gets the new vehicle's live model alone, and
     the page draws it too. The design store it writes sets off the tables and slider ranges
     (`update_readouts`)."""
@@ -216,10 +216,10 @@ clientside_callback(
 
 # pass_on_drawn_design (docs/data-flow.md):
 # Plumbing, so it runs in the browser: pass the design on once its plots are drawn and no newer
-# design has come since (`DRAWN_DESIGN_QUIET_MS`); an older one answers no update. dcc.Graph's
-# animate draws in an animation frame; whatever the design store set off at once (tables, link,
-# road view) would run first and hold the redraw back. The timeout covers a hidden page, which
-# runs no animation frames.
+# design has come since (`DRAWN_DESIGN_QUIET_MS`); an older one answers no update. dcc.Graph
+# draws a new figure in an animation frame; whatever the design store set off at once (tables,
+# link, road view) would run first and hold the redraw back. The timeout covers a hidden page,
+# which runs no animation frames.
 clientside_callback(
     """
     function(design) {

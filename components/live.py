@@ -132,8 +132,8 @@ the design store), and how long the design store must then stay unchanged before
 thread from the next redraws; they follow once the drag pauses."""
 
 PAGE_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
-"""How the page draws a slider's move (Plotly.animate, assets/live_curves.js): the traces and any
-y range that moved, at once, with no full redraw (axes, ticks and legend stay as drawn)."""
+"""How the page draws a slider's move (Plotly.animate, assets/live_drawing.js): the traces, at
+once, with no full redraw (axes, ticks and legend stay as drawn until the hand-over)."""
 
 RULES = {
     "peak_damping_floor": PEAK_DAMPING_FLOOR,

@@ -41,5 +41,7 @@ def with_theme(layout: dict) -> dict:
     themed = {**THEME_LAYOUT, **layout, "font": {**THEME_LAYOUT["font"], **layout.get("font", {})}}
     for name, axis in layout.items():
         if name.startswith(("xaxis", "yaxis")):
-            themed[name] = {**AXIS_STYLE, **axis}
+            # Plotly draws an axis's line if the axis itself names its colour (a template's does not)
+            style = AXIS_STYLE if axis.get("showline") else {k: v for k, v in AXIS_STYLE.items() if k != "linecolor"}
+            themed[name] = {**style, **axis}
     return themed

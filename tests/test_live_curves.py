@@ -984,3 +984,64 @@ def test_key_presses_are_handed_to_dash_as_drawn(page):
     x, y = body_heave(page)
     np.testing.assert_allclose(y, library_magnitude(design, "body/current/0/body_heave/heave/magnitude", x), rtol=1e-9)
     assert page.get_logs() == []
+
+
+RESOLVED_LAYOUT = """
+// The layout as Plotly resolves it for `figure` (drawn off screen): every attribute but
+// Plotly's own (_...), functions and the template itself.
+const [figure] = arguments;
+const div = document.createElement('div');
+div.style.width = '700px';
+document.body.appendChild(div);
+const clean = (value) => {
+    if (Array.isArray(value)) { return value.map(clean); }
+    if (!value || typeof value !== 'object') { return value; }
+    const out = {};
+    for (const key of Object.keys(value).sort()) {
+        if (key.startsWith('_') || key === 'template' || typeof value[key] === 'function') { continue; }
+        out[key] = clean(value[key]);
+    }
+    return out;
+};
+return Plotly.newPlot(div, figure.data, figure.layout).then(() => {
+    const resolved = clean(div._fullLayout);
+    Plotly.purge(div);
+    div.remove();
+    return resolved;
+});
+"""
+
+
+def test_the_theme_written_in_draws_as_the_template_does(page):
+    """The full car's figures carry their theme written in (theme.with_theme; a template would
+    make every Plotly.react of them a whole redraw): Plotly resolves such a figure's layout
+    exactly as it resolves the same layout with the theme's template."""
+    from components.theme import AXIS_STYLE, TEMPLATE, THEME_LAYOUT, with_theme
+
+    open_page(page)  # Plotly, which the page loads with its first graph
+    # as Dash sends it (plotly.io.to_json would add plotly.py's default template)
+    sent = wire_figure(full_car_figures(SKYHOOK, View(show_phase=True))["body"])
+    figure = json.loads(json.dumps(sent, cls=plotly.utils.PlotlyJSONEncoder))
+    assert "template" not in figure["layout"]
+    bare = {key: value for key, value in figure["layout"].items() if key not in THEME_LAYOUT}
+    for name in [key for key in bare if key.startswith(("xaxis", "yaxis"))]:
+        bare[name] = {key: value for key, value in bare[name].items() if key not in AXIS_STYLE}
+    themed = {**figure, "layout": with_theme(bare)}
+    templated = {**figure, "layout": {**bare, "template": TEMPLATE.to_plotly_json()}}
+    assert themed["layout"] == figure["layout"]  # what the server sends
+    drawn = page.driver.execute_async_script(
+        "const done = arguments[arguments.length - 1];"
+        f"const draw = (figure) => (function () {{ {RESOLVED_LAYOUT} }}).call(null, figure);"
+        "Promise.all([draw(arguments[0]), draw(arguments[1])]).then(done);",
+        themed,
+        templated,
+    )
+    differ = {
+        (key, sub): (drawn[0][key].get(sub), drawn[1][key].get(sub))
+        for key in drawn[0]
+        if isinstance(drawn[0][key], dict) and drawn[0][key] != drawn[1].get(key)
+        for sub in set(drawn[0][key]) | set(drawn[1][key])
+        if drawn[0][key].get(sub) != drawn[1][key].get(sub)
+    }
+    assert drawn[0] == drawn[1], differ
+    assert drawn[0]["xaxis"]["gridcolor"] == AXIS_STYLE["gridcolor"] == drawn[1]["yaxis2"]["gridcolor"]
