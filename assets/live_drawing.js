@@ -5,13 +5,14 @@
  * A rate slider gives Dash its value only when a move ends (controls.PAGE_DRAWN_KINDS: the
  * pointer up, each key press). While it moves, this file watches its handle (aria-valuenow),
  * draws the curves of the rates the handles show straight into the Plotly figures on screen,
- * at most once per animation frame (Plotly.animate: the traces and any y range that moved,
- * no full redraw), and, once the sliders rest (`hand_over_quiet_ms`) and Dash holds their
- * values, hands what it drew to Dash (the page-drawn store). The page's callback then writes
- * the same curves into the figures Dash holds, under the key (layout.datarevision) the
- * figures on screen already have, so dcc.Graph's Plotly.react of them redraws nothing; and the
- * design store and the status line. What the page cannot draw as the server would it leaves
- * as drawn, and the callback hands it to the server once the sliders rest.
+ * at most once per animation frame (Plotly.animate: the traces, no full redraw; the y ranges
+ * as drawn), and, once the sliders rest (`hand_over_quiet_ms`) and Dash holds their values,
+ * hands what it drew to Dash (the page-drawn store). The page's callback then writes the same
+ * curves and their y ranges into the figures Dash holds, under the key (layout.datarevision)
+ * the figures on screen already have, so dcc.Graph's Plotly.react of them redraws nothing but
+ * a y range that moved; and the design store and the status line. What the page cannot draw as
+ * the server would it leaves as drawn, and the callback hands it to the server once the
+ * sliders rest.
  *
  * Whatever reaches Dash is what the screen shows: exports, the link, the read-outs and later
  * redraws start from it. docs/data-flow.md has the stores and the hand-over rules.
