@@ -111,7 +111,8 @@
 
     /* What the page makes of `state`'s rates (the hand-over rules): {handOver: reason} when only
        the server can draw them; {shown: true} when Dash holds the server's figures of these
-       rates (rule 5), or, `drawn`, the page's, on screen too; otherwise {curves, key} (rule 6). */
+       rates (rule 5), or, `drawn`, the page's, on screen too; `drawn`, {onScreen: true} when
+       the screen shows them but Dash does not hold them yet; otherwise {curves, key} (rule 6). */
     function decide(state, drawn) {
         var problem = modelProblem(state), model = state.model;
         if (problem) { return {handOver: problem}; }
@@ -120,9 +121,18 @@
         }
         var key = lab().curvesKey(model, state.rates);
         if (drawn && holdsKey(model, key)) { return {shown: true}; }
+        if (drawn && showsKey(model, key)) { return {onScreen: true}; }
         var curves = lab().designCurves(model, state.rates);
         if (curves.problem) { return {handOver: curves.problem}; }
         return {curves: curves, key: key};
+    }
+
+    /* Whether every figure on screen (if any) shows the curves of `key`. */
+    function showsKey(model, key) {
+        return Object.keys(model.figures).every(function (group) {
+            var gd = plotted(model.figures[group].graph_id);
+            return !gd || gd._fullLayout.datarevision === key;
+        });
     }
 
     /* Whether Dash holds the curves of `key` in every figure, and the screen shows them. */
@@ -140,8 +150,10 @@
        dcc.Graph is about to replace. */
     var copiedFrom = new WeakMap(), retryOnRedraw = new WeakSet(), listening = new WeakSet();
 
-    /* Draw `curves` under `key` on every figure of `model` on screen that does not show them yet. */
+    /* Draw `curves` under `key` on every figure of `model` on screen that does not show them yet;
+       how many it drew. */
     function show(model, curves, key) {
+        var drawn = 0;
         Object.keys(model.figures).forEach(function (group) {
             var id = model.figures[group].graph_id, gd = plotted(id), figure = held(id).figure;
             if (!gd || !figure || gd._fullLayout.datarevision === key) { return; }
@@ -156,8 +168,10 @@
             var frame = animationFrame(gd, curves.freqHz, curves.figures[group], key);
             if (frame) {
                 window.Plotly.animate(gd, frame, rules.animation).catch(function () { /* overtaken */ });
+                drawn += 1;
             }
         });
+        return drawn;
     }
 
     /* Plotly.animate's frame for figure `gd`: the current traces (by meta), with `key`; null if a
@@ -209,8 +223,7 @@
         frameBusy = true;
         requestAnimationFrame(function () { frameBusy = false; });
         var started = performance.now(), state = shownState(), decision = decide(state, true);
-        if (decision.curves) {
-            show(state.model, decision.curves, decision.key);
+        if (decision.curves && show(state.model, decision.curves, decision.key)) {
             try { // the latest draw's time, for benchmarks/bench_slider_latency.py
                 performance.clearMeasures(DRAW_MEASURE);
                 performance.measure(DRAW_MEASURE, {start: started, end: performance.now()});
