@@ -26,6 +26,12 @@ SLIDE_LINE_SCALE = 1.5
 1280 px wide slide: legible from the back of a room)."""
 
 
+TRACE_ONLY_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
+"""How dcc.Graph applies a patch while its `animate` is on (the time tab's, time_drawn.py):
+Plotly.animate redraws the traces only, with no transition; the patch carries the ranges,
+since that path does not autorange."""
+
+
 def slide_options(size: tuple[int, int] = SLIDE_SIZE) -> dict:
     """What the page's camera and the slide zip need to draw a slide (assets/slides.js)."""
     width, height = size

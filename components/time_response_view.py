@@ -19,7 +19,7 @@ import vehicle_model as vm
 
 from . import ids, payload, time_drawn
 from .design import Design
-from .graphs import graph_config
+from .graphs import TRACE_ONLY_ANIMATION, graph_config
 from .time_figures import RUN_LABELS, TIME_FIGURES, car_frames, force_velocity_figure, plot_stride, time_figure
 from .time_results import (
     PROGRESS_AFTER_S,
@@ -131,8 +131,6 @@ def _setting_control(name: str, settings: TimeSettings) -> html.Div:
 def time_tab(settings: TimeSettings = DEFAULT_SETTINGS) -> html.Div:
     """The tab: its settings, the status, the metrics table, the car picture and its player,
     then the plots. Filled in by `update_time_view` when the tab is opened."""
-    from .layout import TRACE_ONLY_ANIMATION  # the page's layout imports this module's tab
-
     groups = [
         html.Fieldset(
             id=ids.time_group(title),

@@ -113,7 +113,8 @@ def mode_cells(
     ):
         damped = "overdamped" if overdamped else f"{damped_hz:.3f}"
         rows.append(
-            [name, damped, f"{natural_hz:.3f}", _unsigned_zero(f"{zeta:.3f}"), f"{share:.0%}"] + [format_shape(v) for v in shape]
+            [name, damped, f"{natural_hz:.3f}", _unsigned_zero(f"{zeta:.3f}"), f"{share:.0%}"]
+            + [format_shape(v) for v in shape]
         )
     names = shape_headings or {}
     return [*MODE_HEADINGS.values(), *(names.get(c, c) for c in shape_columns)], rows
