@@ -292,10 +292,31 @@ def payload_text(text) -> str:
     return repr(shown if len(shown) <= 20 else shown[:17] + "...")
 
 
-def messages_for(control_ids: list, error: SettingError | None) -> list[str]:
-    """The message line under each control: the error's under its control, empty elsewhere."""
-    names = [cid["name"] for cid in control_ids]
-    return [str(error) if error is not None and name == error.control else "" for name in names]
+def setting_errors(values: list, control_ids: list, vehicle: vm.Vehicle) -> list[SettingError]:
+    """Every control's refusal, not only the first: the settings are checked as the tab runs
+    them (`run_spec`), and each control at fault is set to its default and the rest checked
+    again, so that two wrong boxes each say what is wrong. Empty when the tab can run them."""
+    names = payload.control_names(ids.TIME, control_ids, (*NUMBER_CONTROLS, *CHOICES, *SWITCHES))
+    values = list(values) if isinstance(values, list) else values  # the page's own list stays as sent
+    errors: list[SettingError] = []
+    while True:
+        try:
+            settings_of_controls(values, control_ids).run_spec(vehicle)
+            return errors
+        except SettingError as error:
+            if error.control in {e.control for e in errors}:
+                return errors  # refused at its default too: a rule between controls, said once
+            errors.append(error)
+            if error.control not in names:
+                return errors
+            at = names.index(error.control)
+            values[at] = control_values(DEFAULT_SETTINGS, control_ids)[at]
+
+
+def messages_for(control_ids: list, errors: list[SettingError]) -> list[str]:
+    """The message line under each control: its error's, empty elsewhere."""
+    by_control = {error.control: str(error) for error in errors}
+    return [by_control.get(cid["name"], "") for cid in control_ids]
 
 
 # --- the callbacks --------------------------------------------------------------------------
@@ -408,15 +429,15 @@ def update_time_view(tab, baseline_data, _time_design, values, exaggeration, ani
     exaggeration = _exaggeration(exaggeration)
     animated = payload.choice("time-animated", animated, RUN_LABELS)
     nothing = [no_update] * (len(FIGURE_OUTPUTS) + 3)
-    try:
-        settings = settings_of_controls(values, control_ids)
-        spec = settings.run_spec(design.vehicle)
-    except SettingError as error:
-        return *nothing, "", no_update, messages_for(control_ids, error)
+    errors = setting_errors(values, control_ids, design.vehicle)
+    if errors:
+        return *nothing, "", no_update, messages_for(control_ids, errors)
+    settings = settings_of_controls(values, control_ids)
+    spec = settings.run_spec(design.vehicle)
     try:
         runs = linear_runs(design, baseline, spec)
     except vm.UnstableDesignError as error:
-        return *nothing[:-1], f"No time response: {error}", "", None, messages_for(control_ids, None)
+        return *nothing[:-1], f"No time response: {error}", "", None, messages_for(control_ids, [])
     request, progress = None, ""
     if spec.semi_active is not None:
         if semi_active_held(design, spec):
@@ -435,7 +456,7 @@ def update_time_view(tab, baseline_data, _time_design, values, exaggeration, ani
     status = _drawn_note(runs, settings.event)
     if request is not None:
         status += " Computing the semi-active variant…"
-    return *figure_outputs(figures, drawn), table, frames, status, progress, request, messages_for(control_ids, None)
+    return *figure_outputs(figures, drawn), table, frames, status, progress, request, messages_for(control_ids, [])
 
 
 def _progress(expected_s: float) -> list:

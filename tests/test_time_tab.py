@@ -127,7 +127,7 @@ def test_the_controls_read_back_as_the_settings_and_text_that_is_no_number_is_ex
     with pytest.raises(SettingError) as caught:
         settings_of_controls(values, control_ids)
     assert caught.value.control == "length_m"
-    messages = messages_for(control_ids, caught.value)
+    messages = messages_for(control_ids, [caught.value])
     assert [m for m in messages if m] == ["Length: 'two' is not a number"]
     assert messages[control_ids.index(ids.control(ids.TIME, "length_m"))]
 
@@ -141,6 +141,28 @@ def test_a_bad_value_changes_nothing_on_the_page_and_says_why_under_its_box():
     messages = out[-1]
     assert messages[control_ids.index(ids.control(ids.TIME, "height_mm"))].startswith("Height")
     assert sum(bool(m) for m in messages) == 1
+
+
+def test_every_wrong_box_says_what_is_wrong_at_once():
+    """An empty speed box, a duration the tab cannot run and a bump too high: each refused under
+    its own box in one answer, the others silent, and nothing drawn."""
+    values, control_ids = controls_of(TimeSettings())
+    position = {cid["name"]: k for k, cid in enumerate(control_ids)}
+    values[position["speed_kmh"]] = ""
+    values[position["duration_s"]] = "1000"
+    values[position["height_mm"]] = "800"
+    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict(), None)
+    assert all(o is no_update for o in out[: 2 * len(FIGURE_NAMES) + 3])
+    messages = dict(zip(position, out[-1], strict=True))
+    assert messages["speed_kmh"] == "Speed: type a number"
+    assert "duration" in messages["duration_s"] and "1000" in messages["duration_s"]
+    assert "800 mm is out of range: allowed 0.1 to 500 mm" in messages["height_mm"]
+    assert {name for name, text in messages.items() if text} == {"height_mm", "speed_kmh", "duration_s"}
+    # a rule between two boxes (least above most) is said under one of them, once
+    values, _ = controls_of(TimeSettings())
+    values[position["semi_min_front"]] = "9000"
+    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict(), None)
+    assert [name for name, text in zip(position, out[-1], strict=True) if text] == ["semi_min_front"]
 
 
 # --- figures ---------------------------------------------------------------------------------
