@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 
 import plotly.graph_objects as go
-from dash import Input, Output, State, callback, dcc, html, no_update
+from dash import Input, Output, State, callback, ctx, dcc, html, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -206,7 +206,11 @@ def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range
         raise PreventUpdate from None
     figure = quarter_car_figure(car, view, overlays, baseline)
     preset = None if preset is None else payload.choice("quarter-preset-menu", preset, QUARTER_CAR_PRESETS)
-    edited = preset is not None and car != QUARTER_CAR_PRESETS[preset].quarter_car
+    # Only a change of the car's own values can edit it. A redraw for a baseline, an overlay or
+    # the view may carry values older than a preset chosen meanwhile (the menu, read as State,
+    # is newer): clearing the menu then would drop that preset's values on their way.
+    by_values = any(t["prop_id"].startswith("{") for t in ctx.triggered)
+    edited = by_values and preset is not None and car != QUARTER_CAR_PRESETS[preset].quarter_car
     menu = (None, f"{preset} (edited)") if edited else (no_update, no_update)
     return figure, quarter_modes_table(car), quarter_baseline_note(car, baseline), *menu
 

@@ -54,7 +54,11 @@ def test_one_answer_holds_the_readouts_and_a_link_that_restores_the_page():
     restored, missing = page_from_query(answer["address_query"], OVERLAY_NAMES, QUARTER_OVERLAY_NAMES)
     assert dataclasses.replace(restored, view=EVERYTHING.view) == EVERYTHING and missing == []
     # the band went through the slider's log10 values
-    assert dataclasses.astuple(restored.view) == pytest.approx(dataclasses.astuple(EVERYTHING.view), rel=1e-12)
+    band = (restored.view.f_min_hz, restored.view.f_max_hz)
+    assert band == pytest.approx((EVERYTHING.view.f_min_hz, EVERYTHING.view.f_max_hz), rel=1e-12)
+    assert dataclasses.replace(restored.view, f_min_hz=EVERYTHING.view.f_min_hz, f_max_hz=EVERYTHING.view.f_max_hz) == (
+        EVERYTHING.view
+    )
 
 
 def test_the_link_carries_the_drawn_design_not_another():
