@@ -149,6 +149,19 @@ def _length(label: str, slider: tuple[float, float], default: float) -> float:
     return parameter(label, "m", slider, low=low, high=high, low_inclusive=True, default=default)
 
 
+def _rise(label: str) -> float:
+    """A signed height [m] (up +, down -), within the largest of `EVENT_HEIGHT_RANGE_M` either way."""
+    limit = EVENT_HEIGHT_RANGE_M[1]
+    return parameter(label, "m", (-0.15, 0.15), low=-limit, high=limit, low_inclusive=True, default=0.05)
+
+
+def _check_rise(event: object, noun: str) -> None:
+    if event.height_m == 0:
+        limit = EVENT_HEIGHT_RANGE_M[1]
+        name = type(event).__name__
+        raise ValueError(f"{name}.height_m = 0 m is no {noun}: allowed [{-limit:g}, {limit:g}] m except 0")
+
+
 @dataclass(frozen=True)
 class CosineBump(_SingleEvent):
     """A raised-cosine bump: elevation (h/2)(1 - cos(2 pi s / L)) on 0 <= s <= L."""
@@ -188,23 +201,13 @@ class Step(_SingleEvent):
     """A kerb: the road rises by `height_m` at s = 0 (falls, for a negative height). Sampled,
     it is a ramp one sample spacing long, the shortest the simulation can take."""
 
-    height_m: float = parameter(
-        "Step height (up +, down -)",
-        "m",
-        (-0.15, 0.15),
-        low=-EVENT_HEIGHT_RANGE_M[1],
-        high=EVENT_HEIGHT_RANGE_M[1],
-        low_inclusive=True,
-        default=0.05,
-    )
+    height_m: float = _rise("Step height (up +, down -)")
     side: str = "both"
     start_m: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
-        if self.height_m == 0:
-            limit = EVENT_HEIGHT_RANGE_M[1]
-            raise ValueError(f"Step.height_m = 0 m is no step: allowed [{-limit:g}, {limit:g}] m except 0")
+        _check_rise(self, "step")
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
@@ -215,24 +218,14 @@ class Step(_SingleEvent):
 class Ramp(_SingleEvent):
     """A ramp: the road rises linearly by `height_m` over `length_m`, then stays there."""
 
-    height_m: float = parameter(
-        "Ramp rise (up +, down -)",
-        "m",
-        (-0.15, 0.15),
-        low=-EVENT_HEIGHT_RANGE_M[1],
-        high=EVENT_HEIGHT_RANGE_M[1],
-        low_inclusive=True,
-        default=0.05,
-    )
+    height_m: float = _rise("Ramp rise (up +, down -)")
     length_m: float = _length("Ramp length", (0.1, 10.0), default=1.0)
     side: str = "both"
     start_m: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
-        if self.height_m == 0:
-            limit = EVENT_HEIGHT_RANGE_M[1]
-            raise ValueError(f"Ramp.height_m = 0 m is no ramp: allowed [{-limit:g}, {limit:g}] m except 0")
+        _check_rise(self, "ramp")
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
