@@ -93,6 +93,7 @@ BASELINE_SUMMARY = "baseline-summary"
 # Quarter car view
 TABS = "view-tabs"
 QUARTER_PRESET = "quarter-preset-menu"
+QUARTER_PRESET_NOTE = "quarter-preset-note"  # says when the car drawn is none of the presets
 QUARTER_FIGURE = "quarter-figure"
 QUARTER_MODES = "quarter-modes-table"
 QUARTER_OVERLAYS = "quarter-overlays"

@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 
 import plotly.graph_objects as go
-from dash import Input, Output, State, callback, ctx, dcc, html, no_update
+from dash import Input, Output, State, callback, dcc, html
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -117,6 +117,7 @@ def quarter_car_tab(view: View = QUARTER_VIEW) -> html.Div:
                         value="quarter_car_25",
                         clearable=False,
                     ),
+                    html.P(id=ids.QUARTER_PRESET_NOTE, className="note"),
                     html.P(
                         "The thesis's Chapter 1 quarter car (Malek 1985, Fig. 1.6): damping as a fraction of 2√(kM), "
                         "relative across the suspension or absolute (skyhook, Fig. 1.11).",
@@ -185,34 +186,33 @@ def chosen_quarter_overlays(names) -> tuple[str, ...]:
     Output(ids.QUARTER_FIGURE, "figure"),
     Output(ids.QUARTER_MODES, "children"),
     Output(ids.QUARTER_BASELINE_NOTE, "children"),
-    Output(ids.QUARTER_PRESET, "value"),
-    Output(ids.QUARTER_PRESET, "placeholder"),
+    Output(ids.QUARTER_PRESET_NOTE, "children"),
     control(ids.QUARTER, "value"),
     Input(ids.QUARTER_OVERLAYS, "value"),
     Input(ids.QUARTER_BASELINE, "data"),
     *QUARTER_VIEW_INPUTS,
     control(ids.QUARTER, "id", State),
-    State(ids.QUARTER_PRESET, "value"),
     prevent_initial_call=True,
 )
-def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range, control_ids, preset):
-    """The quarter car's figure in the tab's own view, with its own baseline, and its modes.
-    Once the car differs from the preset it was loaded from, the menu says so and holds no
-    choice, so that choosing that preset again reloads it (as the full car's menu does)."""
+def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range, control_ids):
+    """The quarter car's figure in the tab's own view, with its own baseline, and its modes;
+    under the preset menu, whether the car drawn is one of the presets."""
     overlays, baseline = chosen_quarter_overlays(overlays), stored_quarter_baseline(baseline_data)
     try:
         car, view = quarter_car_of_controls(values, control_ids), quarter_view(scale, phase, freq_range)
     except ValueError:
         raise PreventUpdate from None
     figure = quarter_car_figure(car, view, overlays, baseline)
-    preset = None if preset is None else payload.choice("quarter-preset-menu", preset, QUARTER_CAR_PRESETS)
-    # Only a change of the car's own values can edit it. A redraw for a baseline, an overlay or
-    # the view may carry values older than a preset chosen meanwhile (the menu, read as State,
-    # is newer): clearing the menu then would drop that preset's values on their way.
-    by_values = any(t["prop_id"].startswith("{") for t in ctx.triggered)
-    edited = by_values and preset is not None and car != QUARTER_CAR_PRESETS[preset].quarter_car
-    menu = (None, f"{preset} (edited)") if edited else (no_update, no_update)
-    return figure, quarter_modes_table(car), quarter_baseline_note(car, baseline), *menu
+    return figure, quarter_modes_table(car), quarter_baseline_note(car, baseline), quarter_preset_note(car)
+
+
+def quarter_preset_note(car: vm.QuarterCar) -> str:
+    """Said under the preset menu when the car drawn is none of the presets. It reads the car
+    alone, never the menu: a note written from the menu's value (or writing it) would race with
+    a preset chosen while an older car is being drawn."""
+    if any(p.quarter_car == car for p in QUARTER_CAR_PRESETS.values()):
+        return ""
+    return "Edited: the car drawn is none of the presets (choose one to load it)."
 
 
 @callback(
@@ -245,8 +245,6 @@ def clear_quarter_baseline(_clicks):
     prevent_initial_call=True,
 )
 def apply_quarter_preset(name, control_ids):
-    if name is None:  # the menu cleared because the car was edited (update_quarter_car)
-        raise PreventUpdate
     name = payload.choice("quarter-preset-menu", name, QUARTER_CAR_PRESETS)
     payload.control_names(ids.QUARTER, control_ids, QUARTER_FIELDS)
     values = dataclasses.asdict(QUARTER_CAR_PRESETS[name].quarter_car)

@@ -206,18 +206,16 @@ def test_the_quarter_car_and_road_speed_boxes_apply_what_is_typed(dash_duo):
     car = dataclasses.replace(vm.presets["quarter_car_25"].quarter_car, absolute_damping=2345.6)
     zeta = vm.quarter_car_modes(car).set_index("name").at["body", "damping_ratio"]
     wait_until(lambda: f"{zeta:.3f}" in by_id(dash_duo, ids.QUARTER_MODES).text, "the modes table ignored the box")
-    # The preset menu no longer names a car that is not the one drawn; choosing it again reloads it.
-    wait_until(lambda: by_id(dash_duo, ids.QUARTER_PRESET).text == "quarter_car_25 (edited)", "menu kept its preset")
-    dash_duo.select_dcc_dropdown(f"#{ids.QUARTER_PRESET}", value="quarter_car_25")
-    preset = vm.presets["quarter_car_25"].quarter_car
+    # Under the preset menu, the page says the car drawn is none of the presets; a preset loads.
+    note = by_id(dash_duo, ids.QUARTER_PRESET_NOTE)
+    wait_until(lambda: note.text.startswith("Edited: the car drawn is none of the presets"), "no edited note")
+    dash_duo.select_dcc_dropdown(f"#{ids.QUARTER_PRESET}", value="quarter_car_50")
+    preset = vm.presets["quarter_car_50"].quarter_car
     wait_until(
-        lambda: (
-            box(dash_duo, ids.QUARTER, "absolute_damping").get_attribute("value")
-            == format_number(preset.absolute_damping, 6)
-        ),
-        "choosing the preset again did not reload it",
+        lambda: box(dash_duo, ids.QUARTER, "damping").get_attribute("value") == format_number(preset.damping, 6),
+        "choosing a preset did not load it",
     )
-    wait_until(lambda: by_id(dash_duo, ids.QUARTER_PRESET).text == "quarter_car_25", "the menu did not name the preset")
+    wait_until(lambda: note.text == "", "the note stayed for a preset")
     dash_duo.driver.find_element("xpath", "//*[contains(@class, 'tab') and normalize-space()='Road & comfort']").click()
     type_into(dash_duo, ids.ROAD, "speed_kmh", "700")
     wait_until(lambda: "700 is outside" in message(dash_duo, ids.ROAD, "speed_kmh"), "the speed did not say it refuses")
