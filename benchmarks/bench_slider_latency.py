@@ -408,6 +408,19 @@ TIMELINE_EVENTS = (
 """The main-thread events a drag's trace is summarised by (inclusive times: they nest)."""
 
 
+def trace_events(driver) -> tuple[list[dict], dict[str, dict]]:
+    """The Chromium trace events collected so far, and its console.timeStamp marks by message."""
+    events = [
+        message["params"]
+        for message in (json.loads(entry["message"])["message"] for entry in driver.get_log("performance"))
+        if message.get("method") == "Tracing.dataCollected"
+    ]
+    marks = {
+        e["args"]["data"]["message"]: e for e in events if e.get("name") == "TimeStamp" and "data" in e.get("args", {})
+    }
+    return events, marks
+
+
 def trace_drag(driver, slider: str, moves: int) -> list[str]:
     """One drag of `slider` under a Chromium performance trace (Tracing, devtools.timeline,
     which chromedriver records from the start and hands over, once, in its performance log)
@@ -420,14 +433,7 @@ def trace_drag(driver, slider: str, moves: int) -> list[str]:
     record = measure_drags(driver, (slider,), 1, moves)[0]
     driver.execute_script("console.timeStamp('bench-drag-end');")
     profile = driver.execute_cdp_cmd("Profiler.stop", {})["profile"]
-    events = [
-        message["params"]
-        for message in (json.loads(entry["message"])["message"] for entry in driver.get_log("performance"))
-        if message.get("method") == "Tracing.dataCollected"
-    ]
-    marks = {
-        e["args"]["data"]["message"]: e for e in events if e.get("name") == "TimeStamp" and "data" in e.get("args", {})
-    }
+    events, marks = trace_events(driver)
     lines = [f"Trace of one drag of {slider} ({record['moves']} moves, {record['redraws_per_s']:.1f} redraws/s):"]
     if {"bench-drag-start", "bench-drag-end"} <= marks.keys():
         start, end = marks["bench-drag-start"], marks["bench-drag-end"]

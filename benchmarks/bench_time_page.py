@@ -37,6 +37,7 @@ from bench_slider_latency import (  # noqa: E402
     app_server,
     chromium,
     free_port,
+    trace_events,
 )
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
@@ -258,14 +259,7 @@ def trace_press(driver, act, names: list[str]) -> list[str]:
         lines.append(f"    drawn   {d['t'] - t0:6.0f}  {d['name']} ({d['event']})")
     for c in bench["calls"]:
         lines.append(f"    Plotly.{c['call']:<8} {c['start'] - t0:6.0f} -> {c['end'] - t0:6.0f} (returned) {c['name']}")
-    events = [
-        message["params"]
-        for message in (json.loads(entry["message"])["message"] for entry in driver.get_log("performance"))
-        if message.get("method") == "Tracing.dataCollected"
-    ]
-    marks = {
-        e["args"]["data"]["message"]: e for e in events if e.get("name") == "TimeStamp" and "data" in e.get("args", {})
-    }
+    events, marks = trace_events(driver)
     if {"bench-press-start", "bench-press-end"} <= marks.keys():
         start, end = marks["bench-press-start"], marks["bench-press-end"]
         main = (start["pid"], start["tid"])
