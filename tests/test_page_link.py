@@ -133,7 +133,8 @@ def quarter_values(car: vm.QuarterCar) -> list[float]:
     return [values[i["name"]] for i in QUARTER_IDS]
 
 
-def write(page: PageState, applied=True, href: str | None = "") -> tuple[str, str]:
+def write(page: PageState, applied=True, href: str | None = "", time_controls: tuple = ()) -> tuple[str, str]:
+    """`write_link` for the page's controls; `time_controls`: the time tab's (values, ids), if any."""
     return lc.write_link(
         page.design.to_dict(),
         view_controls(page.view),
@@ -142,6 +143,7 @@ def write(page: PageState, applied=True, href: str | None = "") -> tuple[str, st
         quarter_values(page.quarter_car),
         QUARTER_IDS,
         href,
+        *time_controls,
     )
 
 

@@ -368,24 +368,11 @@ def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_t
 def test_the_link_carries_only_time_settings_the_tab_can_run():
     """A duration of 1000 s is a number but no run (the tab refuses it under its box): the link
     keeps what it had, so that it never reopens to a refused setting; 5 s reaches it."""
-    from test_page_link import EVERYTHING, QUARTER_IDS, quarter_values, view_controls
-    from test_page_link import controls_of as page_controls
-
-    from components import link_callbacks
+    from test_page_link import EVERYTHING
+    from test_page_link import write as write_page
 
     def write(settings: TimeSettings) -> str:
-        values, control_ids = controls_of(settings)
-        return link_callbacks.write_link(
-            EVERYTHING.design.to_dict(),
-            view_controls(EVERYTHING.view),
-            True,
-            page_controls(EVERYTHING),
-            quarter_values(EVERYTHING.quarter_car),
-            QUARTER_IDS,
-            "",
-            values,
-            control_ids,
-        )[0]
+        return write_page(EVERYTHING, time_controls=controls_of(settings))[0]
 
     assert "t.duration_s=5" in write(TimeSettings(duration_s=5.0))
     for refused in (TimeSettings(duration_s=1000.0), TimeSettings(semi_min_front=9000.0)):
