@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import scipy.integrate
 from numpy.testing import assert_allclose
+from reference import assemble, geometry, jacobian_by_hand, tf_by_hand
 
 import vehicle_model as vm
 
@@ -122,7 +124,13 @@ STOPPED = (vm.SemiActive(), vm.BumpStop(rattle_space_front_m=0.02, stiffness_Npm
 
 
 @pytest.mark.parametrize(
-    ("control", "rtol"), [(vm.SemiActive(), 1e-4), (STOPPED, 2e-3), (vm.SemiActive(law="on_off_skyhook"), 1e-2)]
+    ("control", "rtol"),
+    [
+        (vm.SemiActive(), 1e-4),
+        (STOPPED, 1e-4),
+        (vm.ActuatorLimit(), 1e-4),
+        (vm.SemiActive(law="on_off_skyhook"), 1e-2),
+    ],
 )
 def test_integration_at_the_page_sample_rate_converges(control, rtol):
     """The default substeps against twice as many (half the step): the same to a small fraction of the
@@ -140,6 +148,54 @@ def test_integration_at_the_page_sample_rate_converges(control, rtol):
         assert_same(default, finer, rtol=3 * rtol, channels=["driver_accel_weighted"])
         difference = default["driver_accel"] - finer["driver_accel"]
         assert np.sqrt(np.mean(difference**2)) <= 3 * rtol * np.sqrt(np.mean(finer["driver_accel"] ** 2))
+
+
+def clipped_skyhook_by_hand(vehicle, suspension, event, speed_mps, low, high, duration_s, rate_hz):
+    """The semi-active car integrated independently of the library's integrator: the 7-DOF
+    equations assembled by hand (`reference.assemble`, passive part only), the clipped skyhook
+    damper force written from the control's definition, by scipy's DOP853 at a tolerance far
+    below the one tested. Returns the samples' body heave, compression 1 and damper force 1."""
+    mass, damping, stiffness, _ = assemble(vehicle, suspension.stiffness, suspension.damping, np.zeros((4, 4)))
+    tf, jac = tf_by_hand(*geometry(vehicle)), jacobian_by_hand(*geometry(vehicle))
+    mass_inverse = np.linalg.inv(mass)
+    skyhook = tf.T @ suspension.absolute_damping @ tf  # corner absolute damping Bc
+    tires = np.diag([vehicle.tire_rate_front] * 2 + [vehicle.tire_rate_rear] * 2)
+    time_s = np.arange(round(duration_s * rate_hz) + 1) / rate_hz
+    road = event.corner_profiles(vehicle, speed_mps, time_s)  # zr at the samples, linear between
+
+    def damper(q, v):
+        rate = jac @ v[:3] - v[3:]  # zs'
+        demand = skyhook @ (jac @ v[:3])  # Bc zb'
+        asked = np.divide(demand, rate, out=np.full(4, np.inf), where=rate != 0)
+        c = np.where(demand * rate > 0, np.clip(asked, low, high), low)
+        return c * rate
+
+    def slope(t, x):
+        q, v = x[:7], x[7:]
+        k = min(int(t * rate_hz), time_s.size - 2)
+        zr = road[k] + (t * rate_hz - k) * (road[k + 1] - road[k])
+        f = damper(q, v)
+        generalized = np.concatenate([-jac.T @ f, f + tires @ zr])
+        return np.concatenate([v, mass_inverse @ (generalized - damping @ v - stiffness @ q)])
+
+    solution = scipy.integrate.solve_ivp(slope, (0.0, time_s[-1]), np.zeros(14), method="DOP853", t_eval=time_s,
+                                         rtol=1e-11, atol=1e-13, max_step=0.5 / rate_hz)  # fmt: skip
+    states = solution.y.T
+    forces = np.array([damper(x[:7], x[7:]) for x in states])
+    return states[:, 0], states[:, :3] @ jac[0] - states[:, 3], forces[:, 0]
+
+
+@pytest.mark.parametrize(("low", "high"), [(0.0, 4000.0), (200.0, 8000.0)])
+def test_clipped_skyhook_at_the_page_sample_rate_matches_an_independent_fine_integration(low, high):
+    """The accuracy the time module states: the clipped law at 500 Hz with its default substeps
+    within 1e-4 of the peak of an independent, much finer integration (the switches of the clip,
+    where a fixed step loses the method's order, are located)."""
+    control = vm.SemiActive(min_damping_front_Nspm=low, max_damping_front_Nspm=high,
+                            min_damping_rear_Nspm=low, max_damping_rear_Nspm=high)  # fmt: skip
+    response = vm.simulate(VEHICLE, SKYHOOK.suspension, BUMP, 8.0, duration_s=1.0, control=control)
+    heave, compression, force = clipped_skyhook_by_hand(VEHICLE, SKYHOOK.suspension, BUMP, 8.0, low, high, 1.0, 500)
+    for name, reference in (("body_heave", heave), ("susp_compression_1", compression), ("actuator_force_1", force)):
+        assert_allclose(response[name], reference, atol=1e-4 * np.abs(reference).max(), err_msg=name)
 
 
 def test_control_validation():

@@ -100,6 +100,14 @@ class SemiActive:
         asked = demand * rate / np.maximum(rate * rate, 1e-300)
         return np.minimum(np.maximum(asked, low), high) * rate
 
+    def switching(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
+        """Values whose signs select the piece of `force` that is linear in (demand, rate), shape
+        (..., 12) or (..., 8) for demands and rates (..., 4): the force has a kink (clipped) or a jump
+        (on/off) where one changes sign. Clipped: zs', d - c_min zs', d - c_max zs'; on/off: zs', d."""
+        if self.law == "on_off_skyhook":
+            return np.concatenate([rate, demand], axis=-1)
+        return np.concatenate([rate, demand - self.min_damping * rate, demand - self.max_damping * rate], axis=-1)
+
 
 @dataclass(frozen=True)
 class ActuatorLimit:
@@ -117,6 +125,10 @@ class ActuatorLimit:
 
     def force(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
         return np.clip(demand, -self.limit, self.limit)
+
+    def switching(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
+        """Values whose signs select the linear piece of `force` (saturated or not), shape (..., 8)."""
+        return np.concatenate([demand - self.limit, demand + self.limit], axis=-1)
 
 
 @dataclass(frozen=True)
@@ -140,6 +152,10 @@ class BumpStop:
         """The stop's force [N] (compression +) at suspension compressions zs [m], shape (..., 4)."""
         excess = np.maximum(np.abs(compression) - self.rattle_space, 0.0)
         return self.stiffness_Npm * excess * np.sign(compression)
+
+    def switching(self, compression: np.ndarray) -> np.ndarray:
+        """Values whose signs say whether the stop is engaged (its force has a kink there), (..., 8)."""
+        return np.concatenate([compression - self.rattle_space, compression + self.rattle_space], axis=-1)
 
 
 DamperLaw = SemiActive | ActuatorLimit

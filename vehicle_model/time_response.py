@@ -12,12 +12,16 @@ passive part (springs, relative dampers, tires) stays linear and the controlled 
 enters as an input, x' = A_p x + B_p u + B_f f(x); this is integrated by the classical
 fourth-order Runge-Kutta method on substeps of the sample spacing short enough that
 |lambda| h_sub <= 0.15 for the fastest mode of the stiffest linear system the control can
-make. Checked in the tests against the exact solution and against a halved substep: the
-clipped laws and saturation agree with a halved substep to 1e-4 of the peak at 500 Hz, a stiff
-bump stop (its stiffness changes abruptly) to 2e-3. The on/off law switches its force
-discontinuously, where the method is only first order; it takes substeps half as long and
-agrees with a halved substep to 1e-2 of the peak in displacements and loads, and to 3e-2 in
-the accelerations, which jump with the force at every switch.
+make. A clip, a saturation or a bump stop's contact puts a kink in the force, and on a step
+that straddles one the method loses its order (the error is then set by the kink, not by the
+step), so every step is cut at the switches it crosses, located (`switched_rk4`). Checked in
+the tests: the clipped skyhook at 500 Hz agrees to 1e-4 of the peak with an independent
+integration (the equations assembled by hand, scipy's DOP853 at a tolerance of 1e-11), and the
+clipped laws, saturation and a stiff bump stop agree with a halved substep to 1e-4 of the peak
+(1e-6 to 3e-5 measured on a bump, a hump and a random road). The on/off law switches its force
+discontinuously; it takes substeps half as long and agrees with a halved substep to 1e-2 of the
+peak in displacements and loads, and to 3e-2 in the accelerations, which jump with the force at
+every switch (a sample next to a switch differs by the jump).
 
 The car starts at rest in static equilibrium on the road under its wheels at t = 0.
 The ISO 2631-1 W_k weighted driver acceleration is the analogue W_k filter (its rational form,
@@ -50,6 +54,7 @@ from .parameters import Vehicle, static_tire_loads
 from .road_events import EVENT_TYPES, RoadInput
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
+from .switched_rk4 import integrate_switched
 from .validation import check_number
 
 MAX_SAMPLES = 200_000
@@ -282,34 +287,33 @@ class _ControlledCar:
         )
         return float(np.max(np.abs(full_car_system(vehicle, stiff).eigen()[0])))
 
+    def force(self, read: np.ndarray) -> np.ndarray:
+        """The controlled corner force [N], (4,), from what the control reads (`reads` @ state)."""
+        force = read[:4] if self.law is None else self.law.force(read[:4], read[4:8])
+        return force if self.stop is None else force + self.stop.force(read[8:])
+
+    def switching(self) -> tuple[np.ndarray, np.ndarray]:
+        """(G, g0): the values G x + g0 whose signs select the smooth piece of `force` (the laws'
+        `switching`, affine in what they read, taken as a matrix on the state)."""
+
+        def values(read: np.ndarray) -> np.ndarray:
+            parts = [] if self.law is None else [self.law.switching(read[:4], read[4:8])]
+            return np.concatenate(parts + ([] if self.stop is None else [self.stop.switching(read[8:])]))
+
+        offset = values(np.zeros(self.reads.shape[0]))
+        on_reads = np.column_stack([values(unit) - offset for unit in np.eye(self.reads.shape[0])])
+        return on_reads @ self.reads, offset
+
     def simulate(self, u: np.ndarray, step_s: float, x0: np.ndarray, substeps: int) -> np.ndarray:
-        """States at every sample by RK4 on `substeps` per sample, inputs linear between samples."""
-        a, bf = self.space.A, self.force_input
+        """States at every sample by RK4 on `substeps` per sample, inputs linear between samples,
+        with the switching instants of the control located (`switched_rk4`)."""
         drive = u @ self.space.B.T  # B u, linear between samples like u
-        h = step_s / substeps
-        law, stop, reads = self.law, self.stop, self.reads
+        force = self.force if self.stop is not None or self.law is None else self._law_force
+        return integrate_switched(self.space.A, drive, self.force_input, self.reads, force, self.switching(),
+                                  step_s, x0, substeps)  # fmt: skip
 
-        def derivative(x: np.ndarray, bu: np.ndarray) -> np.ndarray:
-            read = reads @ x
-            force = read[:4] if law is None else law.force(read[:4], read[4:8])
-            if stop is not None:
-                force = force + stop.force(read[8:])
-            return a @ x + bu + bf @ force
-
-        states = np.empty((u.shape[0], a.shape[0]))
-        states[0] = x = x0
-        for k in range(u.shape[0] - 1):
-            slope = (drive[k + 1] - drive[k]) / substeps
-            for j in range(substeps):
-                start = drive[k] + j * slope
-                middle, end = start + 0.5 * slope, start + slope
-                k1 = derivative(x, start)
-                k2 = derivative(x + 0.5 * h * k1, middle)
-                k3 = derivative(x + 0.5 * h * k2, middle)
-                k4 = derivative(x + h * k3, end)
-                x = x + (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4)
-            states[k + 1] = x
-        return states
+    def _law_force(self, read: np.ndarray) -> np.ndarray:
+        return self.law.force(read[:4], read[4:8])
 
 
 def simulate(
