@@ -78,7 +78,38 @@ def test_rig_sweep_moves_the_corners_in_one_mode_at_the_instantaneous_frequency(
     crossings = t[1:][(u[1:] > 0) & (u[:-1] <= 0) & (t[1:] < 3.0)]
     mid = 0.5 * (crossings[1:] + crossings[:-1])
     assert_allclose(1 / np.diff(crossings), 1.0 * 8.0 ** (mid / 3.0), rtol=0.02)
-    assert np.all(u[t > 3.0] == 0)
+    # then the posts stop where they are: the phase 2 pi f0 T (f1/f0 - 1) / ln(f1/f0) is held
+    held = 0.01 * np.sin(2 * np.pi * 1.0 * 3.0 * (8.0 - 1.0) / np.log(8.0))
+    assert abs(held) > 1e-3  # the sweep does not happen to end at a zero
+    assert_allclose(u[t >= 3.0], held, rtol=1e-9)
+
+
+def test_rig_sweep_ends_without_a_step():
+    """The default sweep's posts stop where they are: the tire loads just after the sweep's end
+    change no more than between the samples before it (not a 7.6 mm step and an 827 N jolt)."""
+    sweep = vm.RigSweep()
+    car = vm.presets["sedan"]
+    response = vm.simulate(car.vehicle, car.suspension, sweep, 10.0, duration_s=sweep.sweep_s + 1.0)
+    end = np.searchsorted(response.time_s, sweep.sweep_s)
+    road_steps = np.abs(np.diff(response["road_1"]))
+    assert road_steps[end:].max() <= road_steps[end - 5 : end].max()
+    load_steps = np.abs(np.diff(response["tire_load_1"]))
+    assert load_steps[end:].max() <= load_steps[end - 5 : end].max()
+
+
+def test_rig_at_one_frequency_gives_the_frequency_response_in_the_steady_state():
+    """Equal start and end frequencies: a sine a sin(2 pi f t); after the transient dies out the
+    body's heave is the frequency response's |H| a, with its phase."""
+    frequency, amplitude = 1.7, 0.01
+    rig = vm.RigSweep(mode="heave", amplitude=amplitude, start_hz=frequency, end_hz=frequency, sweep_s=12.0)
+    t = np.arange(0, 12.0, 1e-3)
+    assert_allclose(rig.modal_input(t), amplitude * np.sin(2 * np.pi * frequency * t), atol=1e-15)
+    car = vm.presets["sedan"]
+    response = vm.simulate(car.vehicle, car.suspension, rig, 5.0, duration_s=12.0, sample_rate_hz=1000.0)
+    h = vm.frequency_response(car.vehicle, car.suspension, [frequency])["body_heave", "heave"][0]
+    late = response.time_s >= 8.0
+    steady = amplitude * np.abs(h) * np.sin(2 * np.pi * frequency * response.time_s + np.angle(h))
+    assert_allclose(response["body_heave"][late], steady[late], atol=1e-4 * amplitude * np.abs(h))
 
 
 def _tracks(road: vm.RandomRoad, spacing: float) -> np.ndarray:
@@ -117,6 +148,19 @@ def test_random_road_is_reproducible_and_seeds_differ():
     full = vm.RandomRoad.iso8608("B", 300.0, seed=1, coherence="full")
     tracks = _tracks(full, 0.05)
     assert_allclose(tracks[:, 0], tracks[:, 1])
+
+
+def test_random_road_of_no_given_length_follows_the_run():
+    """30 s at 25 m/s drives 750 m, past the 500 m a road of its own length is at least: the
+    default road is as long as the run needs; a run within 500 m drives the 500 m road."""
+    car = vm.presets["sedan"]
+    long = vm.simulate(car.vehicle, car.suspension, vm.RandomRoad.iso8608("C"), 25.0, duration_s=30.0,
+                       sample_rate_hz=100.0)  # fmt: skip
+    needed = np.ceil(25.0 * 30.0 + SEDAN.wheelbase)
+    fixed = vm.RandomRoad.iso8608("C", length_m=needed)
+    assert_allclose(long["road_1"], fixed.corner_profiles(car.vehicle, 25.0, long.time_s)[:, 0], rtol=1e-12)
+    short = vm.RandomRoad.iso8608("C").corner_profiles(SEDAN, 25.0, TIME)
+    assert_allclose(short, vm.RandomRoad.iso8608("C", length_m=500.0).corner_profiles(SEDAN, 25.0, TIME))
 
 
 def test_random_road_must_be_long_enough():
@@ -189,7 +233,6 @@ def test_event_on_road_adds_the_elevations():
         (lambda: vm.Step(height_m=0.0), "no step"),
         (lambda: vm.SpeedHump(height_m=0.4, length_m=0.6), "too high for a circular arc"),
         (lambda: vm.RigSweep(mode="yaw"), "RigSweep.mode = 'yaw' is not a road mode"),
-        (lambda: vm.RigSweep(start_hz=2.0, end_hz=2.0), "must differ"),
         (lambda: vm.RandomRoad(seed=-1), "seed = -1 must be an integer >= 0"),
         (lambda: vm.RandomRoad(length_m=1e6), r"RandomRoad.length_m \(Road length \[m\]\) = 1e\+06 is out of range"),
         (lambda: vm.RandomRoad(coherence="some"), "not a coherence model"),

@@ -158,6 +158,12 @@ def test_to_frame_and_repr():
     [
         ({"speed": 0.0}, r"speed \[m/s\] = 0 is out of range: allowed \[0.5, 70\]"),
         ({"speed": "fast"}, "speed .* must be a real number"),
+        (
+            {"speed": 100.0},
+            r"speed \[m/s\] = 100 is out of range.*given in km/h\? \(100 km/h = 27.8 m/s; give speed_kmh",
+        ),
+        ({"speed": None, "speed_kmh": 300.0}, r"speed_kmh \[km/h\] = 300 is out of range: allowed \[1.8, 252\]"),
+        ({"speed_kmh": 36.0}, "give exactly one of speed"),
         ({"duration_s": -1.0}, r"duration_s \[s\] = -1 is out of range"),
         ({"sample_rate_hz": 1e5}, r"sample_rate_hz \[Hz\] = 100000 is out of range: allowed \[50, 5000\]"),
         ({"duration_s": 100.0, "sample_rate_hz": 5000.0}, "asks for 500001 samples: allowed at most 200000"),
@@ -170,6 +176,35 @@ def test_bad_input(kwargs, match):
     args = {"event": vm.CosineBump(), "speed": 10.0, **kwargs}
     with pytest.raises(ValueError, match=match):
         vm.simulate(VEHICLE, SKYHOOK.suspension, args.pop("event"), args.pop("speed"), **args)
+
+
+def test_speed_in_km_h_is_the_same_drive():
+    event = vm.CosineBump()
+    by_kmh = vm.simulate(VEHICLE, SKYHOOK.suspension, event, speed_kmh=36.0)
+    by_mps = vm.simulate(VEHICLE, SKYHOOK.suspension, event, 10.0)
+    assert by_kmh.speed_mps == 10.0
+    assert_allclose(by_kmh.values, by_mps.values, rtol=0, atol=0)
+
+
+class BumpOfMyOwn:
+    """A road of the user's: not one of the library's events, only the RoadInput protocol."""
+
+    def __init__(self, shape=(4,)):
+        self.shape = shape
+
+    def corner_profiles(self, vehicle, speed_mps, time_s):
+        zr = vm.CosineBump(side="left").corner_profiles(vehicle, speed_mps, time_s)
+        return zr if self.shape == (4,) else zr[:, :2]
+
+
+def test_any_road_input_is_driven_and_a_wrong_one_is_named():
+    own = vm.simulate(VEHICLE, SKYHOOK.suspension, BumpOfMyOwn(), 8.0, control=vm.SemiActive())
+    library = vm.simulate(VEHICLE, SKYHOOK.suspension, vm.CosineBump(side="left"), 8.0, control=vm.SemiActive())
+    assert_allclose(own.values, library.values, rtol=0, atol=0)
+    with pytest.raises(
+        ValueError, match=r"BumpOfMyOwn.corner_profiles returned shape \(1501, 2\): allowed \(1501, 4\)"
+    ):
+        vm.simulate(VEHICLE, SKYHOOK.suspension, BumpOfMyOwn(shape=(2,)), 8.0)
 
 
 def test_semi_active_damper_held_at_zero_on_a_random_road_is_the_passive_part():

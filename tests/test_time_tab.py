@@ -74,7 +74,6 @@ def test_default_settings_are_the_issue_bump_and_the_library_objects_they_name()
         ({"speed_kmh": 0.0}, "speed_kmh", "Speed 0 km/h is out of range: allowed 1.8 to 252 km/h"),
         ({"semi_min_front": 9000.0}, "semi_min_front", "exceeds max_damping_front_Nspm"),
         ({"event": "random", "road_length_m": 20.0, "duration_s": 3.0}, "road_length_m", "too short"),
-        ({"event": "sweep", "sweep_end_hz": 0.5}, "sweep_end_hz", "must differ from start_hz"),
         ({"actuator": "limited", "limit_rear_N": 0.0}, "limit_rear_N", "Force limit, rear 0 N is out of range"),
         ({"bump_stop": True, "rattle_front_mm": 0.0}, "rattle_front_mm", "Rattle space, front 0 mm is out of range"),
     ],

@@ -34,6 +34,15 @@ def sedan_on_corners(vehicle: vm.Vehicle) -> vm.Suspension:
         ),
         (lambda: SEDAN.vehicle.replace(sprung_mass=1.4), ["sprung_mass = 1.4 kg", "in t?", "1.4 t = 1400 kg"]),
         (lambda: vm.QuarterCar(1400.0, 140.0, 80e3, 3200.0, 5000.0), ["tire_rate = 3200 N/m", "kN/m"]),
+        (
+            lambda: vm.ConventionalSuspension(22e3, 25e3, 12e3, 4e3, 2.2, 1700.0),
+            ["damping_front = 2.2 N s/m", "0 (none) or at least 50 N s/m", "2.2 kN s/m = 2200 N s/m"],
+        ),
+        (
+            lambda: SEDAN.suspension.to_modal_rates().replace(heave_damping=3.0, heave_pitch_damping=0.0),
+            ["heave_damping = 3 N s/m", "3 kN s/m = 3000 N s/m"],
+        ),
+        (lambda: vm.QuarterCar(350.0, 40.0, 20e3, 200e3, 1.5), ["damping = 1.5 N s/m", "1.5 kN s/m = 1500 N s/m"]),
     ],
 )
 def test_a_unit_slip_warns_naming_parameter_value_usual_range_and_slip(build, named):
@@ -60,6 +69,16 @@ def test_a_stability_verdict_that_follows_from_a_slip_says_so():
     with pytest.raises(vm.UnstableDesignError, match=r"half_track_front = 720 m.*given in mm"):
         vm.ride_metrics(vehicle, suspension, vm.Road.iso8608("C", speed=25.0))
     assert "half_track_front" in vm.modes(vehicle, suspension).attrs["stability"].message
+
+
+def test_a_stable_design_from_a_slip_says_so_too():
+    """A body in tonnes is a stable car of 46 Hz body modes: its verdict still names the value."""
+    with pytest.warns(vm.UnitSlipWarning):
+        vehicle = SEDAN.vehicle.replace(sprung_mass=1.4)
+    verdict = vm.modes(vehicle, SEDAN.suspension).attrs["stability"]
+    assert verdict.stable
+    assert "sprung_mass = 1.4 kg" in verdict.note and "1.4 t = 1400 kg" in verdict.message
+    assert vm.stability(SEDAN.vehicle, SEDAN.suspension).message == "stable"
 
 
 def test_an_unstable_quarter_car_from_a_slip_says_so():

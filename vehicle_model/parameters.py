@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .unit_slips import unusual_value_message, warn_if_unusual
+from .unit_slips import DAMPER_LEAST_NONZERO, unusual_value_message, warn_if_unusual
 from .validation import check_number
 
 INF = math.inf
@@ -42,6 +42,9 @@ class ParameterSpec:
     description: str = ""
     usual_min: float = -INF
     usual_max: float = INF
+    usual_least_nonzero: float = 0.0
+    """The least magnitude a nonzero value has on real cars: a damper is off (0) or gives at
+    least tens of N s/m, so 2.2 N s/m (kN s/m typed as N s/m) is a likely slip though in range."""
 
 
 def parameter(
@@ -56,6 +59,7 @@ def parameter(
     description: str = "",
     bounded: bool = True,
     usual: tuple[float, float] = (-INF, INF),
+    usual_least_nonzero: float = 0.0,
 ) -> Any:
     """A dataclass field with its label, unit, allowed range and slider range as metadata.
 
@@ -63,7 +67,8 @@ def parameter(
     stops at `PHYSICAL_REACH` (a million) times the slider's reach, and a positive quantity
     at the slider's low end divided by it: beyond that a value describes no vehicle and only
     overflows the model (a sprung mass of 1e308 or 1e-300 kg). `usual` is the range of real
-    cars (see `ParameterSpec`); it must hold the slider range.
+    cars (see `ParameterSpec`); it must hold the slider range. `usual_least_nonzero`: see
+    `ParameterSpec`.
     """
     if not usual[0] <= slider[0] <= slider[1] <= usual[1]:
         raise ValueError(f"{label}: the usual range {usual} must hold the slider range {slider}")
@@ -83,8 +88,15 @@ def parameter(
         "slider": slider,
         "description": description,
         "usual": usual,
+        "usual_least_nonzero": usual_least_nonzero,
     }
     return dataclasses.field(default=default, metadata=metadata)
+
+
+def damper_parameter(label: str, slider: tuple[float, float], usual_max: float, **kwargs: Any) -> Any:
+    """A damper [N s/m]: 0 (none) or, on real cars, at least `DAMPER_LEAST_NONZERO`, up to `usual_max`."""
+    return parameter(label, "N s/m", slider, low_inclusive=True, usual=(0.0, usual_max),
+                     usual_least_nonzero=DAMPER_LEAST_NONZERO, **kwargs)  # fmt: skip
 
 
 def parameter_specs(cls_or_instance: Any) -> tuple[ParameterSpec, ...]:
@@ -112,14 +124,18 @@ def _specs_of(cls: type) -> tuple[ParameterSpec, ...]:
                 description=meta["description"],
                 usual_min=meta["usual"][0],
                 usual_max=meta["usual"][1],
+                usual_least_nonzero=meta["usual_least_nonzero"],
             )
         )
     return tuple(specs)
 
 
-def validate_fields(instance: Any) -> None:
-    """Check every `parameter` field against its allowed range; store it as a float."""
+def validate_fields(instance: Any, optional: tuple[str, ...] = ()) -> None:
+    """Check every `parameter` field against its allowed range; store it as a float. The fields
+    named in `optional` may also be None (a value the object works out itself)."""
     for spec in parameter_specs(instance):
+        if spec.name in optional and getattr(instance, spec.name) is None:
+            continue
         value = check_number(
             f"{type(instance).__name__}.{spec.name} ({spec.label} [{spec.unit}])",
             getattr(instance, spec.name),

@@ -28,7 +28,7 @@ import pandas as pd
 
 from .linear_system import SecondOrderSystem
 from .modes import system_modes
-from .parameters import ParameterSet, parameter, validate_fields, warn_of_unusual_values
+from .parameters import ParameterSet, damper_parameter, parameter, validate_fields, warn_of_unusual_values
 from .response import FrequencyResponse, system_response
 
 QUARTER_CAR_OUTPUT_UNITS: dict[str, str] = {
@@ -52,7 +52,7 @@ class QuarterCar(ParameterSet):
     unsprung_mass: float = parameter("Wheel mass m", "kg", (10.0, 400.0), usual=(2.0, 2000.0))
     spring_rate: float = parameter("Suspension spring k", "N/m", (5e3, 300e3), usual=(500.0, 3e6))
     tire_rate: float = parameter("Tire spring kT", "N/m", (100e3, 6000e3), usual=(10e3, 6e7))
-    damping: float = parameter("Relative damper c", "N s/m", (0.0, 30e3), low_inclusive=True, usual=(0.0, 3e5))
+    damping: float = damper_parameter("Relative damper c", (0.0, 30e3), 3e5)
     absolute_damping: float = parameter(
         "Absolute (skyhook) damper b", "N s/m", (0.0, 30e3), low=-math.inf, default=0.0, usual=(-3e5, 3e5)
     )

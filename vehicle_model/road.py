@@ -35,7 +35,7 @@ import numpy as np
 import scipy.special
 
 from .modal import modal_transform
-from .parameters import ParameterSet, Vehicle, parameter, validate_fields, warn_of_unusual_values
+from .parameters import ParameterSet, Vehicle, parameter, parameter_specs, validate_fields, warn_of_unusual_values
 from .validation import check_number
 
 REFERENCE_SPATIAL_FREQ = 0.1
@@ -51,6 +51,36 @@ side of its mean (B: 32e-6 to 128e-6)."""
 
 KMH_PER_MS = 3.6
 """km/h in one m/s."""
+
+
+def speed_in_mps(
+    speed: object, speed_kmh: object, allowed_mps: tuple[float, float], *, low_inclusive: bool = False
+) -> float:
+    """The speed [m/s] of exactly one of `speed` [m/s] and `speed_kmh` [km/h], within
+    `allowed_mps`: every function that takes a speed takes it this way. `ValueError` names the
+    value and the range in the unit it was given in; a speed in m/s out of range that would be
+    in range as km/h asks whether it was meant as km/h."""
+    if (speed is None) == (speed_kmh is None):
+        raise ValueError(
+            f"give exactly one of speed [m/s] or speed_kmh [km/h], got speed={speed!r}, speed_kmh={speed_kmh!r}"
+        )
+    low, high = allowed_mps
+    if speed is None:
+        kmh = check_number("speed_kmh [km/h]", speed_kmh, low * KMH_PER_MS, high * KMH_PER_MS,
+                           low_inclusive=low_inclusive)  # fmt: skip
+        return kmh / KMH_PER_MS
+    try:
+        return check_number("speed [m/s]", speed, low, high, low_inclusive=low_inclusive)
+    except ValueError as error:
+        number = isinstance(speed, int | float) and not isinstance(speed, bool) and math.isfinite(speed)
+        as_kmh = float(speed) / KMH_PER_MS if number else None
+        if as_kmh is not None and (low <= as_kmh if low_inclusive else low < as_kmh) and as_kmh <= high:
+            raise ValueError(
+                f"{error}: was it given in km/h? ({float(speed):g} km/h = {as_kmh:.3g} m/s; "
+                f"give speed_kmh={float(speed):g} for that)"
+            ) from None
+        raise
+
 
 COHERENCE_MODELS: tuple[str, ...] = ("isotropic", "full", "independent")
 """How the left and right wheel paths are related; see `track_coherence`."""
@@ -197,12 +227,8 @@ class Road(ParameterSet):
     ) -> Road:
         """The road of ISO 8608 class `road_class` ('A'..'H', its geometric mean) at `speed`
         [m/s] or `speed_kmh` [km/h] (give one of the two)."""
-        if (speed is None) == (speed_kmh is None):
-            raise ValueError(
-                f"give exactly one of speed [m/s] or speed_kmh [km/h], got speed={speed!r}, speed_kmh={speed_kmh!r}"
-            )
-        if speed is None:
-            speed = check_number("speed_kmh [km/h]", speed_kmh, 0.0, math.inf) / KMH_PER_MS
+        spec = next(spec for spec in parameter_specs(cls) if spec.name == "speed")
+        speed = speed_in_mps(speed, speed_kmh, (spec.low, spec.high), low_inclusive=spec.low_inclusive)
         return cls(_roughness_of(road_class, None), speed, waviness, coherence)
 
     def __str__(self) -> str:

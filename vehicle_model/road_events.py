@@ -21,6 +21,7 @@ realization of an ISO 8608 road (`vm.Road`) and `MeasuredProfile` a road of the 
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import math
 import os
@@ -47,6 +48,9 @@ MAX_ROAD_LENGTH_M = 20_000.0
 
 MAX_RANDOM_ROAD_LENGTH_M = 10_000.0
 """The longest random road [m]: at most 3.2 million points synthesized."""
+
+DEFAULT_RANDOM_ROAD_LENGTH_M = 500.0
+"""The shortest `RandomRoad` whose length follows the run (`length_m` None) [m]."""
 
 MAX_PROFILE_POINTS = 1_000_000
 """The most rows a measured profile may have."""
@@ -92,13 +96,19 @@ class _TrackEvent:
     def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
         """Raise `ValueError` if the road ends before the car has driven `travel_m` [m]."""
 
+    def for_travel(self, vehicle: Vehicle, travel_m: float) -> _TrackEvent:
+        """The event as driven for `travel_m` [m]: itself, unless its length follows the run."""
+        return self
+
     def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
         """zr of corners 1..4 [m, down +], shape (n_time, 4), at `time_s` [s]."""
         time_s = np.asarray(time_s, dtype=float)
         spacing = speed_mps * (time_s[1] - time_s[0]) if time_s.size > 1 else speed_mps
-        self.check_reach(vehicle, speed_mps * float(time_s[-1]))
-        front = self.track_profiles(speed_mps * time_s, vehicle, spacing)
-        rear = self.track_profiles(speed_mps * time_s - vehicle.wheelbase, vehicle, spacing)
+        travel = speed_mps * float(time_s[-1])
+        event = self.for_travel(vehicle, travel)
+        event.check_reach(vehicle, travel)
+        front = event.track_profiles(speed_mps * time_s, vehicle, spacing)
+        rear = event.track_profiles(speed_mps * time_s - vehicle.wheelbase, vehicle, spacing)
         return np.column_stack([front[:, 0], front[:, 1], rear[:, 1], rear[:, 0]])
 
 
@@ -263,8 +273,10 @@ class SpeedHump(_SingleEvent):
 class RigSweep:
     """A four-post rig's exponential swept sine in one road mode: the input of mode `mode` is
     a sin(phi(t)), phi = 2 pi f0 T / ln(f1/f0) (exp(t ln(f1/f0) / T) - 1), sweeping from
-    `start_hz` to `end_hz` over `sweep_s`; then the posts stop (the phase is held). The speed
-    plays no part. `amplitude` is in m for heave, rad for pitch, roll and warp."""
+    `start_hz` to `end_hz` over `sweep_s`; then the posts stop where they are (the phase is
+    held, so the input keeps its last value: no step). Equal `start_hz` and `end_hz` give a
+    single frequency, phi = 2 pi f0 t (the sweep's limit). The speed plays no part.
+    `amplitude` is in m for heave, rad for pitch, roll and warp."""
 
     mode: str = "heave"
     amplitude: float = parameter("Sweep amplitude", "m or rad", (1e-4, 0.05), high=0.2, default=0.01)
@@ -276,8 +288,6 @@ class RigSweep:
         validate_fields(self)
         if self.mode not in MODAL_NAMES:
             raise ValueError(f"RigSweep.mode = {self.mode!r} is not a road mode: allowed {', '.join(MODAL_NAMES)}")
-        if self.end_hz == self.start_hz:
-            raise ValueError(f"RigSweep.end_hz = {self.end_hz:g} Hz must differ from start_hz: allowed != start_hz")
 
     @property
     def unit(self) -> str:
@@ -286,9 +296,9 @@ class RigSweep:
     def modal_input(self, time_s: np.ndarray) -> np.ndarray:
         """The input of `mode` [m or rad] at `time_s` [s], shape (n_time,)."""
         rate = math.log(self.end_hz / self.start_hz) / self.sweep_s
-        t = np.clip(np.asarray(time_s, dtype=float), 0.0, self.sweep_s)
-        phase = 2 * np.pi * self.start_hz * np.expm1(rate * t) / rate
-        return np.where(np.asarray(time_s) <= self.sweep_s, self.amplitude * np.sin(phase), 0.0)
+        t = np.clip(np.asarray(time_s, dtype=float), 0.0, self.sweep_s)  # held past the sweep
+        phase = 2 * np.pi * self.start_hz * (np.expm1(rate * t) / rate if rate != 0 else t)
+        return self.amplitude * np.sin(phase)
 
     def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
         column = inverse_modal_transform(vehicle)[:, MODAL_NAMES.index(self.mode)]
@@ -308,18 +318,23 @@ class RandomRoad(_TrackEvent):
     rho, and the same seed gives the same road. The realization is periodic over L; the car
     starts with its rear axle at the road's start and must not drive past its end. A simulation
     sees the lines below the Nyquist frequency of its sample spacing.
+
+    `length_m` None (the default) follows the run: `DEFAULT_RANDOM_ROAD_LENGTH_M`, or as long
+    as the run needs (the distance driven plus the wheelbase, to the metre above) if it needs
+    more. The realization depends on L, so give `length_m` to drive the same road in runs of
+    different lengths beyond that default.
     """
 
     roughness_m3: float = parameter(
         "Road roughness Gd(n0)", "m^3", (16e-6, 16384e-6), default=ROAD_CLASSES["C"], description="ISO 8608"
     )
-    length_m: float = parameter("Road length", "m", (10.0, 5000.0), high=MAX_RANDOM_ROAD_LENGTH_M, default=500.0)
+    length_m: float | None = parameter("Road length", "m", (10.0, 5000.0), high=MAX_RANDOM_ROAD_LENGTH_M, default=None)
     seed: int = 0
     waviness: float = parameter("Road waviness w", "-", (1.5, 3.0), low=1.0, high=4.0, default=ISO8608_WAVINESS)
     coherence: str = "isotropic"
 
     def __post_init__(self) -> None:
-        validate_fields(self)
+        validate_fields(self, optional=("length_m",))
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or self.seed < 0:
             raise ValueError(f"RandomRoad.seed = {self.seed!r} must be an integer >= 0")
         if self.coherence not in COHERENCE_MODELS:
@@ -329,7 +344,7 @@ class RandomRoad(_TrackEvent):
             )
 
     @classmethod
-    def iso8608(cls, road_class: str, length_m: float = 500.0, seed: int = 0, **kwargs: object) -> RandomRoad:
+    def iso8608(cls, road_class: str, length_m: float | None = None, seed: int = 0, **kwargs: object) -> RandomRoad:
         """A realization of the road of ISO 8608 class `road_class` ('A'..'H', its geometric mean)."""
         roughness = Road.iso8608(road_class, speed=10.0).roughness  # validates the class
         return cls(roughness_m3=roughness, length_m=length_m, seed=seed, **kwargs)  # type: ignore[arg-type]
@@ -339,21 +354,33 @@ class RandomRoad(_TrackEvent):
         return Road(self.roughness_m3, speed_mps, self.waviness, self.coherence)
 
     def lines(self, max_spatial_freq: float = RANDOM_ROAD_SPATIAL_BAND[1]) -> np.ndarray:
-        """The line numbers k (n_k = k / length_m) of the realization up to `max_spatial_freq`."""
+        """The line numbers k (n_k = k / length_m) of the realization up to `max_spatial_freq`
+        (of a road `DEFAULT_RANDOM_ROAD_LENGTH_M` long if `length_m` is None)."""
+        length = DEFAULT_RANDOM_ROAD_LENGTH_M if self.length_m is None else self.length_m
         low, high = RANDOM_ROAD_SPATIAL_BAND
-        first = max(math.ceil(low * self.length_m), 1)
-        last = math.floor(min(high, max_spatial_freq) * self.length_m * (1 - 1e-12))
+        first = max(math.ceil(low * length), 1)
+        last = math.floor(min(high, max_spatial_freq) * length * (1 - 1e-12))
         return np.arange(first, last + 1)
+
+    def for_travel(self, vehicle: Vehicle, travel_m: float) -> RandomRoad:
+        """This road with its length fixed for a run of `travel_m` [m] (itself if it has one).
+        A run within `DEFAULT_RANDOM_ROAD_LENGTH_M` drives the same road whatever its length."""
+        if self.length_m is not None:
+            return self
+        length = max(DEFAULT_RANDOM_ROAD_LENGTH_M, math.ceil(travel_m + vehicle.wheelbase))
+        return dataclasses.replace(self, length_m=float(length))
 
     def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
         needed = travel_m + vehicle.wheelbase
-        if needed > self.length_m:
+        if self.length_m is not None and needed > self.length_m:
             raise ValueError(
                 f"RandomRoad.length_m = {self.length_m:g} m is too short: the car covers {needed:g} m "
                 "(distance driven plus the wheelbase); allowed length_m >= that"
             )
 
     def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
+        if self.length_m is None:
+            raise ValueError("RandomRoad.length_m is None: fix the length first, for_travel(vehicle, travel_m)")
         all_lines = self.lines()
         rng = np.random.default_rng(self.seed)
         phases = 2 * np.pi * rng.random((2, all_lines.size))  # drawn for every line: one road per seed
@@ -501,6 +528,10 @@ class EventOnRoad(_TrackEvent):
             raise ValueError(
                 f"EventOnRoad.event must be a bump, pothole, step, ramp or hump, got {type(self.event).__name__}"
             )
+
+    def for_travel(self, vehicle: Vehicle, travel_m: float) -> EventOnRoad:
+        road = self.road.for_travel(vehicle, travel_m)
+        return self if road is self.road else dataclasses.replace(self, road=road)
 
     def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
         self.road.check_reach(vehicle, travel_m)

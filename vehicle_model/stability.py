@@ -23,8 +23,9 @@ class Stability:
     `marginal`: none grows, but some do not decay (an undamped mode); responses are finite
     except exactly at that mode's frequency.
     `max_real_part_per_s`: the largest eigenvalue real part [1/s].
-    `note`: for a design that is not stable, which of its values are far outside the usual
-    range of real cars (a likely unit slip, and a likely cause); '' if none is.
+    `note`: which of the design's values are far outside the usual range of real cars (a likely
+    unit slip: for a design that is not stable a likely cause, for a stable one a reason its
+    numbers describe no real car); '' if none is.
     """
 
     stable: bool
@@ -36,12 +37,15 @@ class Stability:
     @property
     def message(self) -> str:
         if self.stable:
-            return "stable"
+            return "stable" + self.note
         if self.marginal:
             return "marginally stable: at least one mode has no damping" + self.note
         rates = ", ".join(f"{value:.4g}" for value in self.growing_eigenvalues)
         return f"unstable: eigenvalues with positive real part {rates} [1/s]" + self.note
 
+
+STABLE_NOTE_LEAD = "but its numbers may describe no real car: it holds"
+"""How the note of a stable design with an unusual value begins."""
 
 ZERO_TOLERANCE = 1e-9
 """A real part counts as zero within this fraction of the largest |eigenvalue|: round-off of
@@ -76,5 +80,5 @@ def stability_of(eigenvalues: np.ndarray, design: Iterable[Any] = ()) -> Stabili
         marginal=not growing and not stable,
         max_real_part_per_s=float(np.max(real)),
         growing_eigenvalues=growing,
-        note="" if stable else unit_slip_note(design),
+        note=unit_slip_note(design) if not stable else unit_slip_note(design, STABLE_NOTE_LEAD),
     )

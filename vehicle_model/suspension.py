@@ -25,8 +25,17 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .modal import MODAL_NAMES, corner_to_modal_matrix, modal_to_corner_matrix
-from .parameters import INF, ParameterSet, Vehicle, parameter, parameter_specs, validate_fields, warn_of_unusual_values
-from .unit_slips import unusual_value_message
+from .parameters import (
+    INF,
+    ParameterSet,
+    Vehicle,
+    damper_parameter,
+    parameter,
+    parameter_specs,
+    validate_fields,
+    warn_of_unusual_values,
+)
+from .unit_slips import DAMPER_LEAST_NONZERO, unusual_value_message
 from .validation import check_definite, check_matrix, check_symmetric
 
 
@@ -233,8 +242,8 @@ class ConventionalSuspension(ParameterSet):
     anti_roll_rear: float = parameter(
         "Rear anti-roll bar, at the wheel", "N/m", (0.0, 50e3), low_inclusive=True, usual=(0.0, 1e6)
     )
-    damping_front: float = parameter("Front damper", "N s/m", (0.0, 8000.0), low_inclusive=True, usual=(0.0, 1e5))
-    damping_rear: float = parameter("Rear damper", "N s/m", (0.0, 8000.0), low_inclusive=True, usual=(0.0, 1e5))
+    damping_front: float = damper_parameter("Front damper", (0.0, 8000.0), 1e5)
+    damping_rear: float = damper_parameter("Rear damper", (0.0, 8000.0), 1e5)
 
     def __post_init__(self) -> None:
         validate_fields(self)
@@ -270,9 +279,20 @@ def _coupling(label: str, unit: str, slider: tuple[float, float]) -> Any:
 
 
 def _rate(
-    label: str, unit: str, slider: tuple[float, float], usual: tuple[float, float], *, zero_allowed: bool = False
+    label: str,
+    unit: str,
+    slider: tuple[float, float],
+    usual: tuple[float, float],
+    *,
+    zero_allowed: bool = False,
+    least_nonzero: float = 0.0,
 ) -> Any:
-    return parameter(label, unit, slider, low_inclusive=zero_allowed, usual=usual)
+    return parameter(label, unit, slider, low_inclusive=zero_allowed, usual=usual, usual_least_nonzero=least_nonzero)
+
+
+def _damping_rate(label: str, unit: str, slider: tuple[float, float], usual: tuple[float, float]) -> Any:
+    """A modal damping rate: 0 (none) or, on real cars, at least `DAMPER_LEAST_NONZERO`."""
+    return _rate(label, unit, slider, usual, zero_allowed=True, least_nonzero=DAMPER_LEAST_NONZERO)
 
 
 def _absolute(label: str, unit: str, slider: tuple[float, float], usual_magnitude: float) -> Any:
@@ -303,10 +323,10 @@ class ModalRates(ParameterSet):
     warp_stiffness: float = _rate("Warp stiffness", "N m/rad", (15e3, 300e3), (500.0, 2e7))
     heave_pitch_stiffness: float = _coupling("Heave-pitch coupling stiffness", "N/rad", (-150e3, 150e3))
     roll_warp_stiffness: float = _coupling("Roll-warp coupling stiffness", "N m/rad", (-150e3, 150e3))
-    heave_damping: float = _rate("Heave damping", "N s/m", (0.0, 30e3), (0.0, 5e5), zero_allowed=True)
-    pitch_damping: float = _rate("Pitch damping", "N m s/rad", (0.0, 50e3), (0.0, 2e6), zero_allowed=True)
-    roll_damping: float = _rate("Roll damping", "N m s/rad", (0.0, 20e3), (0.0, 1e6), zero_allowed=True)
-    warp_damping: float = _rate("Warp damping", "N m s/rad", (0.0, 20e3), (0.0, 1e6), zero_allowed=True)
+    heave_damping: float = _damping_rate("Heave damping", "N s/m", (0.0, 30e3), (0.0, 5e5))
+    pitch_damping: float = _damping_rate("Pitch damping", "N m s/rad", (0.0, 50e3), (0.0, 2e6))
+    roll_damping: float = _damping_rate("Roll damping", "N m s/rad", (0.0, 20e3), (0.0, 1e6))
+    warp_damping: float = _damping_rate("Warp damping", "N m s/rad", (0.0, 20e3), (0.0, 1e6))
     heave_pitch_damping: float = _coupling("Heave-pitch coupling damping", "N s/rad", (-20e3, 20e3))
     roll_warp_damping: float = _coupling("Roll-warp coupling damping", "N m s/rad", (-10e3, 10e3))
     heave_absolute_damping: float = _absolute("Absolute heave damping", "N s/m", (0.0, 30e3), 5e5)

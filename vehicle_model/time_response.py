@@ -51,6 +51,7 @@ from .modal import (
     modal_transform,
 )
 from .parameters import Vehicle, static_tire_loads
+from .road import speed_in_mps
 from .road_events import EVENT_TYPES, RoadInput
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -221,9 +222,23 @@ def _wk_discrete(sample_rate_hz: float) -> tuple[tuple[np.ndarray, ...], np.ndar
 
 
 def _check_event(event: object) -> None:
-    if not isinstance(event, EVENT_TYPES):
+    if not callable(getattr(event, "corner_profiles", None)):
         allowed = ", ".join(t.__name__ for t in EVENT_TYPES)
-        raise ValueError(f"event must be one of {allowed}; got {type(event).__name__}")
+        raise ValueError(
+            f"event must be one of {allowed}, or follow the RoadInput protocol (a method "
+            f"corner_profiles(vehicle, speed_mps, time_s)); got {type(event).__name__}"
+        )
+
+
+def _road_under_wheels(event: RoadInput, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
+    """`event.corner_profiles`, checked: shape (n_time, 4), finite [m]."""
+    zr = np.asarray(event.corner_profiles(vehicle, speed_mps, time_s), dtype=float)
+    name = f"{type(event).__name__}.corner_profiles"
+    if zr.shape != (time_s.size, 4):
+        raise ValueError(f"{name} returned shape {zr.shape}: allowed ({time_s.size}, 4), zr of corners 1..4 [m]")
+    if not np.all(np.isfinite(zr)):
+        raise ValueError(f"{name} returned a value that is not finite: every zr must be a finite number [m]")
+    return zr
 
 
 def sample_times(duration_s: float, sample_rate_hz: float) -> np.ndarray:
@@ -320,20 +335,23 @@ def simulate(
     vehicle: Vehicle,
     suspension: Suspension,
     event: RoadInput,
-    speed: float,
+    speed: float | None = None,
     *,
+    speed_kmh: float | None = None,
     duration_s: float = 3.0,
     sample_rate_hz: float = 500.0,
     control: object = None,
     substeps: int | None = None,
 ) -> TimeResponse:
-    """The car driven over `event` at `speed` [m/s] for `duration_s` [s], sampled at
-    `sample_rate_hz` [Hz].
+    """The car driven over `event` at `speed` [m/s] or `speed_kmh` [km/h] (give one of the two,
+    as to `vm.Road.iso8608`) for `duration_s` [s], sampled at `sample_rate_hz` [Hz].
 
     Parameters
     ----------
-    event : one of `vm.road_events.EVENT_TYPES`
-        A bump, pothole, step, ramp, speed hump, rig sweep, random or measured road.
+    event : one of `vm.road_events.EVENT_TYPES`, or any `RoadInput`
+        A bump, pothole, step, ramp, speed hump, rig sweep, random or measured road, or an
+        object of the user's with `corner_profiles(vehicle, speed_mps, time_s)` -> zr of
+        corners 1..4 [m, down +], shape (n_time, 4).
     control : SemiActive, ActuatorLimit, BumpStop or a tuple of them, optional
         None simulates the linear design exactly; see `vm.control`.
     substeps : int, optional
@@ -344,7 +362,7 @@ def simulate(
     `UnstableDesignError` for a design with a growing mode.
     """
     _check_event(event)
-    speed = check_number("speed [m/s]", speed, *SPEED_RANGE_MPS, low_inclusive=True)
+    speed = speed_in_mps(speed, speed_kmh, SPEED_RANGE_MPS, low_inclusive=True)
     time_s = sample_times(duration_s, sample_rate_hz)
     if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or
                                  not 1 <= substeps <= 1000):  # fmt: skip
@@ -354,7 +372,7 @@ def simulate(
     verdict = stability_of(full.eigen()[0])
     if not (verdict.stable or verdict.marginal):
         raise UnstableDesignError(f"the design is {verdict.message}; its time response grows without bound")
-    zr = event.corner_profiles(vehicle, speed, time_s)
+    zr = _road_under_wheels(event, vehicle, speed, time_s)
     u = zr @ modal_transform(vehicle).T  # modal road inputs QR = TF zr
     car = _ControlledCar(vehicle, suspension, law, stop)
     n = car.n

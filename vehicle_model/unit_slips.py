@@ -6,7 +6,8 @@ overflowing, so a half track of 720 (mm typed as m) passes it. Its usual range
 spare: every slider range lies inside it, and so does every design the app's sliders can
 make. A value outside it is still accepted, with a `UnitSlipWarning` (a `UserWarning`) that names the parameter,
 the value, the usual range and the slip that would put it back in range (mm for m, km/h for
-m/s); an unstable or marginal verdict on such a design says the same (`unit_slip_note`).
+m/s); a stability verdict on such a design says the same (`unit_slip_note`), stable or not:
+a body in tonnes is a stable car of 46 Hz body modes, whose numbers describe no real car.
 """
 
 from __future__ import annotations
@@ -34,6 +35,11 @@ UNIT_SLIPS: dict[str, tuple[tuple[str, float], ...]] = {
 }
 """For each SI unit, units a value is often typed in by mistake, with their size in the SI unit."""
 
+DAMPER_LEAST_NONZERO = 50.0
+"""The least a real damper gives [N s/m; N m s/rad for a modal damping rate] unless it is off:
+a car's dampers give 1-5 kN s/m, a semi-active one at its softest about 0.2 kN s/m. A damper of
+a few N s/m is a value in kN s/m typed as N s/m (2.2 for 2200), though its range starts at 0."""
+
 MAX_NOTED = 3
 """How many unusual values an error's note names."""
 
@@ -47,19 +53,31 @@ class HasUsualRange(Protocol):
     unit: str
     usual_min: float
     usual_max: float
+    usual_least_nonzero: float
+
+
+def _usual(spec: HasUsualRange, value: float) -> bool:
+    return spec.usual_min <= value <= spec.usual_max and not 0 < abs(value) < spec.usual_least_nonzero
 
 
 def unusual_value_message(owner: str, spec: HasUsualRange, value: float) -> str | None:
-    """What is unusual about `value` of `owner.<spec.name>`, or None if it is in the usual range."""
-    if spec.usual_min <= value <= spec.usual_max:
+    """What is unusual about `value` of `owner.<spec.name>`, or None if it is in the usual range
+    (and, if nonzero, at least the spec's `usual_least_nonzero`, where it has one)."""
+    if _usual(spec, value):
         return None
     unit = spec.unit
-    message = (
-        f"{owner}.{spec.name} = {value:g} {unit} is far outside the usual range of real cars "
-        f"[{spec.usual_min:g}, {spec.usual_max:g}] {unit}"
-    )
+    if spec.usual_min <= value <= spec.usual_max:
+        message = (
+            f"{owner}.{spec.name} = {value:g} {unit} is far below what real cars have: "
+            f"0 (none) or at least {spec.usual_least_nonzero:g} {unit}"
+        )
+    else:
+        message = (
+            f"{owner}.{spec.name} = {value:g} {unit} is far outside the usual range of real cars "
+            f"[{spec.usual_min:g}, {spec.usual_max:g}] {unit}"
+        )
     for slip, size in UNIT_SLIPS.get(unit, ()):
-        if spec.usual_min <= value * size <= spec.usual_max:
+        if _usual(spec, value * size):
             times = " x " if slip[0].isdigit() else " "
             return f"{message}: was it given in {slip}? ({value:g}{times}{slip} = {value * size:g} {unit})"
     return f"{message}: check its unit"
@@ -99,15 +117,16 @@ def warn_if_unusual(owner: str, spec: HasUsualRange, value: float) -> None:
         warnings.warn(message, UnitSlipWarning, stacklevel=_stacklevel_outside_package())
 
 
-def unit_slip_note(objects: Iterable[Any]) -> str:
+def unit_slip_note(objects: Iterable[Any], lead: str = "this may follow from") -> str:
     """'' or, if any of `objects` (each with an `unusual_values()` method, as every parameter
     object has) holds an unusual value, a sentence naming them, to append to an error whose
-    cause may be that value."""
+    cause may be that value (or, with another `lead`, to a verdict whose numbers it makes
+    meaningless)."""
     messages = [m for obj in objects for m in obj.unusual_values()]
     if not messages:
         return ""
     more = f"; and {len(messages) - MAX_NOTED} more" if len(messages) > MAX_NOTED else ""
-    return "; this may follow from a value far outside the usual range: " + "; ".join(messages[:MAX_NOTED]) + more
+    return f"; {lead} a value far outside the usual range: " + "; ".join(messages[:MAX_NOTED]) + more
 
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
