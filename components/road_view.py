@@ -95,13 +95,9 @@ def road_sweep(design: Design, road: vm.Road, parameter: str) -> vm.TradeoffSwee
     return vm.tradeoff_sweep(design.vehicle, design.rates, parameter, sweep_values(design.rates, parameter), road)
 
 
-CONTACT_LOSS_LIMIT = 1e-3
-"""The share of time a tire may be without load (0.1 %) before the road view calls its
-results not physical. The linear model keeps every tire on the road, pulling it down when it
-would lift; at 0.1 % the dynamic load's r.m.s. is a third of the static load (a lift-off is
-3.1 standard deviations away) and, at the few hertz a tire load swings at, a wheel would
-leave the road a few times a minute: beyond that the tire loads, travel and comfort computed
-are not what the car would do."""
+CONTACT_LOSS_LIMIT = vm.CONTACT_LOSS_LIMIT
+"""The share of time a tire may be without load before the road view calls its results not
+physical: the library's rule (`vm.ride.CONTACT_LOSS_LIMIT`, where its reason is written)."""
 
 SCORECARD_DISPLAY = {
     "m": ("mm", 1e3, 1e-3),

@@ -54,6 +54,21 @@ def test_half_sine_shock_asks_for_vdv_and_mtvv():
     assert any("MTVV" in r for r in m.extra_measures_reasons) and any("VDV" in r for r in m.extra_measures_reasons)
 
 
+def test_a_shock_says_the_standard_asks_for_vdv_and_mtvv_whose_values_do_not_depend_on_the_record():
+    """The same bump over 3 s and 12 s: the car is still by 3 s, so VDV and MTVV are the same,
+    while aw, an average over the record, falls as 1/sqrt(T); the summary says which to use."""
+    car = vm.presets["sedan"]
+    short, long = (vm.event_metrics(vm.simulate(car.vehicle, car.suspension, vm.CosineBump(), 10.0, duration_s=d))
+                   for d in (3.0, 12.0))  # fmt: skip
+    assert long.vdv == pytest.approx(short.vdv, rel=1e-4) and long.mtvv == pytest.approx(short.mtvv, rel=1e-4)
+    assert long.weighted_accel_rms == pytest.approx(short.weighted_accel_rms * np.sqrt(3.0 / 12.0), rel=1e-3)
+    for metrics in (short, long):
+        assert "ISO 2631-1 asks for VDV and MTVV" in repr(metrics), repr(metrics)
+    assert f"aw depends on the {long.duration_s:g} s record" in long.standard_measures
+    road = vm.simulate(car.vehicle, car.suspension, vm.RandomRoad.iso8608("C"), 20.0, duration_s=10.0)
+    assert "the r.m.s. aw suffices" in repr(vm.event_metrics(road))
+
+
 def test_tire_unloaded_time_and_peak_load_change():
     """Tire 3 carries -1.5 times its static load from 1.0 s to 1.25 s: 0.25 s without load."""
     load = lambda t: np.where((t >= 1.0) & (t < 1.25), -1.5 * STATIC[2], 0.1 * STATIC[2])  # noqa: E731
@@ -88,4 +103,4 @@ def test_a_simulated_hump_and_the_table():
     assert m.mean_power_supplied[0] > 0 and m.mean_power_absorbed[0] > 0
     frame = m.to_frame()
     assert {"weighted_accel_rms", "vdv", "mtvv", "mean_actuator_power"} <= set(frame["metric"])
-    assert len(repr(m)) < 300 and "VDV" in repr(m)
+    assert len(repr(m)) < 330 and "VDV" in repr(m)

@@ -214,6 +214,18 @@ def test_rougher_and_faster_is_less_comfortable():
     assert values[1] / values[0] == pytest.approx(4.0, rel=1e-9)  # two classes = 16 x the PSD
 
 
+def test_ride_metrics_flag_contact_loss_beyond_a_tenth_of_a_percent():
+    """Class D at 130 km/h: some tires are without load far more than 0.1 % of the time (the
+    Gaussian share Phi(-1/DLC) of a load swing past the static load); the result says so."""
+    rough = vm.ride_metrics(SEDAN.vehicle, SEDAN.suspension, vm.Road.iso8608("D", speed_kmh=130))
+    share = scipy.special.ndtr(-1.0 / np.array(rough.dynamic_load_coefficient))
+    expected = tuple(int(i) + 1 for i in np.flatnonzero(share > 1e-3))
+    assert expected and rough.contact_loss_corners == expected
+    assert "not physical" in repr(rough)
+    smooth = vm.ride_metrics(SEDAN.vehicle, SEDAN.suspension, vm.Road.iso8608("A", speed_kmh=50))
+    assert smooth.contact_loss_corners == () and "not physical" not in repr(smooth)
+
+
 def test_contact_loss_share_edge_cases():
     np.testing.assert_array_equal(vm.contact_loss_share(np.array([0.0])), [0.0])
     assert float(vm.contact_loss_share(1.0)) == pytest.approx(0.158655, rel=1e-5)

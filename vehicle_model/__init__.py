@@ -58,6 +58,7 @@ from .presets import FullCarPreset, PresetCatalogue, QuarterCarPreset, full_car_
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
 from .ride import (
+    CONTACT_LOSS_LIMIT,
     CORNER_COMPRESSION_NAMES,
     RIDE_BAND_HZ,
     ROAD_RESPONSE_CHANNELS,
@@ -130,6 +131,7 @@ from .verdicts import (
 __all__ = [
     "COHERENCE_MODELS",
     "COMFORT_REACTIONS",
+    "CONTACT_LOSS_LIMIT",
     "CORNER_COMPRESSION_NAMES",
     "CORNER_NAMES",
     "COUPLED_RATES",

@@ -83,6 +83,15 @@ class EventMetrics:
         return bool(self.extra_measures_reasons)
 
     @property
+    def standard_measures(self) -> str:
+        """Which comfort measure ISO 2631-1 asks for on this record: on a shock (any of
+        `extra_measures_reasons`) VDV and MTVV, since aw averages the shock over the record and
+        falls as the record grows (as 1/sqrt(T) once the car is still)."""
+        if not self.extra_measures_reasons:
+            return "ISO 2631-1: the r.m.s. aw suffices"
+        return f"a shock: ISO 2631-1 asks for VDV and MTVV (aw depends on the {self.duration_s:g} s record)"
+
+    @property
     def rattle_space_used(self) -> Four | None:
         """Peak travel over rattle space at each corner (above 1: the bump stop was reached), or None."""
         if self.rattle_space is None:
@@ -123,7 +132,7 @@ class EventMetrics:
             f"MTVV {self.mtvv:.3g} m/s^2, VDV {self.vdv:.3g} m/s^1.75, crest {self.crest_factor:.3g}; "
             f"peak travel {max(self.peak_travel) * 1e3:.1f} mm; peak tire load change "
             f"{max(self.peak_tire_load_change):.0f} N; actuator mean power {self.mean_actuator_power_total:.3g} W; "
-            f"{contact}>"
+            f"{contact}; {self.standard_measures}>"
         )
 
 

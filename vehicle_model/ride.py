@@ -292,6 +292,10 @@ class RideMetrics:
     dynamic_load_coefficient: tuple[float, float, float, float]
     contact_loss_share: tuple[float, float, float, float]
     """Gaussian share of time with no load on the tire, Phi(-1/DLC) (0..1)."""
+    contact_loss_corners: tuple[int, ...]
+    """The corners (1..4) whose tire is without load more than `CONTACT_LOSS_LIMIT` of the
+    time: there the results are not physical (the linear model keeps the tire on the road).
+    Empty when every tire keeps contact."""
     suspension_travel_rms: tuple[float, float, float, float]
     """R.m.s. suspension compression at each corner [m]."""
     fore_aft_transfer_rms: float
@@ -308,7 +312,6 @@ class RideMetrics:
         return float(sum(self.actuator_power_mean))
 
     def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
-        worst = int(np.argmax(self.dynamic_load_coefficient))
         pitch, roll = (quantity(np.degrees(angle), "deg", 3) for angle in (self.body_pitch_rms, self.body_roll_rms))
         return (
             "RideMetrics",
@@ -317,7 +320,7 @@ class RideMetrics:
                 ("road", str(self.road)),
                 ("band", f"{self.band_hz[0]:g}-{self.band_hz[1]:g} Hz"),
                 ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
-                ("contact loss", f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"),
+                ("contact loss", self._contact_summary()),
                 ("travel r.m.s.", quantities(np.array(self.suspension_travel_rms) * 1e3, "mm")),
                 ("body r.m.s.", f"heave {quantity(self.body_heave_rms * 1e3, 'mm', 3)}, pitch {pitch}, roll {roll}"),
                 ("actuators", f"force r.m.s. {quantities(self.actuator_force_rms, 'N')}, "
@@ -325,6 +328,17 @@ class RideMetrics:
                 ("more", ".scorecard() is every number as a table; .response the PSDs"),
             ],
         )  # fmt: skip
+
+    def _contact_summary(self) -> str:
+        worst = int(np.argmax(self.contact_loss_share))
+        text = f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"
+        if not self.contact_loss_corners:
+            return text
+        corners = ", ".join(CORNER_NAMES[i - 1] for i in self.contact_loss_corners)
+        return (
+            f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners} (the linear model "
+            "keeps every tire on the road; a real one would leave it)"
+        )
 
     def __repr__(self) -> str:
         return summary(*self._summary())
@@ -357,6 +371,14 @@ class RideMetrics:
         frame = pd.DataFrame(rows, columns=["metric", "label", "value", "unit"])
         frame.attrs["comfort"] = self.comfort
         return frame
+
+
+CONTACT_LOSS_LIMIT = 1e-3
+"""The share of time a tire may be without load (0.1 %) before the results are not physical.
+The linear model keeps every tire on the road, pulling it down when it would lift; at 0.1 % the
+dynamic load's r.m.s. is a third of the static load (a lift-off is 3.1 standard deviations
+away) and, at the few hertz a tire load swings at, a wheel would leave the road a few times a
+minute: beyond that the tire loads, travel and comfort computed are not what the car would do."""
 
 
 def contact_loss_share(dynamic_load_coefficient: np.ndarray) -> np.ndarray:
@@ -414,6 +436,9 @@ def ride_metrics(
         static_tire_load=static_tire_loads(vehicle),
         dynamic_load_coefficient=four("dynamic_load_coefficient"),
         contact_loss_share=four("contact_loss_share"),
+        contact_loss_corners=tuple(
+            int(i) + 1 for i in np.flatnonzero(numbers["contact_loss_share"] > CONTACT_LOSS_LIMIT)
+        ),
         suspension_travel_rms=four("suspension_travel_rms"),
         fore_aft_transfer_rms=float(numbers["fore_aft_transfer_rms"]),
         lltd_rms=float(numbers["lltd_rms"]),
