@@ -21,7 +21,7 @@ from .comfort import (
     wk_weighting,
 )
 from .control import SEMI_ACTIVE_LAWS, ActuatorLimit, BumpStop, SemiActive
-from .design_metrics import DESIGN_METRICS, DesignMetric, design_numbers, metric_values
+from .design_metrics import BUILDABLE_LIMITS, DESIGN_METRICS, DesignMetric, design_numbers, metric_values
 from .event_metrics import EventMetrics, event_metrics
 from .frequency_grid import resonance_grid
 from .full_car import (
@@ -71,7 +71,7 @@ from .ride import (
     ride_metrics,
     road_response,
 )
-from .ride_summary import axle_wheel_rates, ride_frequencies
+from .ride_summary import axle_wheel_rates, ride_frequencies, static_deflection
 from .road import (
     COHERENCE_MODELS,
     ISO8608_WAVINESS,
@@ -129,6 +129,7 @@ from .verdicts import (
 )
 
 __all__ = [
+    "BUILDABLE_LIMITS",
     "COHERENCE_MODELS",
     "COMFORT_REACTIONS",
     "CONTACT_LOSS_LIMIT",
@@ -265,6 +266,7 @@ __all__ = [
     "skyhook_verdict",
     "stability",
     "state_space",
+    "static_deflection",
     "static_tire_loads",
     "tradeoff_sweep",
     "unit_road_inputs",

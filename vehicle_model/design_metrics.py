@@ -14,6 +14,23 @@ Mode-based metrics:
   (an overdamped mode is damped enough).
 - `stability_margin_per_s`: -max Re(lambda) [1/s], the decay rate of the slowest mode;
   negative for an unstable design.
+- `min_body_frequency_hz`, `max_body_frequency_hz`: the lowest and highest natural frequency
+  |lambda| / 2 pi of the body modes (the same six eigenvalues; a real root counts by its own
+  |lambda|).
+
+Buildability: `worst_static_deflection` is the largest corner's sag under the car's weight
+(`static_deflection`, a field of `RideMetrics`). An optimiser free to soften the springs finds
+comfort in a car that cannot be built (112 -> 40 kN/m of heave stiffness: 0.32 m of sag), so
+`BUILDABLE_LIMITS` are the limits that keep a design a car:
+
+- `worst_static_deflection <= 0.25 m`: g / (2 pi f)^2 = 0.25 m is the sag of a 1 Hz ride
+  frequency, the softest passenger cars have (comfort saloons 1.0-1.2 Hz, the sedan preset
+  0.17 m). The sag is also how much the car sinks per unit of load share: at 0.25 m, a 30 %
+  payload (four people and luggage in a 1400 kg car) lowers it 7.5 cm, most of the 8-10 cm of
+  bump travel a car has; at the optimiser's 0.32 m, 10 cm: the car sits on its bump stops.
+- `min_body_frequency_hz >= 0.8`: below it the body floats toward the 0.1-0.5 Hz band where
+  ISO 2631-1 (Annex D) places motion sickness, and roll and pitch under the driver's inputs
+  (braking, cornering: not modelled here) grow as 1 / f^2.
 
 Adding a metric is adding a row: a `DesignMetric` whose `components` reader takes the numbers
 mapping.
@@ -87,12 +104,21 @@ def _total(key: str) -> Callable[[Numbers], np.ndarray]:
     return lambda numbers: np.sum(np.asarray(numbers[key], dtype=float), axis=-1, keepdims=True)
 
 
-def _body_damping_ratios(numbers: Numbers) -> np.ndarray:
+def _body_eigenvalues(numbers: Numbers) -> np.ndarray:
+    """The six eigenvalues of smallest magnitude (the body modes), shape (..., 6)."""
     lam = np.asarray(numbers["eigenvalues"])
     order = np.argsort(np.abs(lam), axis=-1, kind="stable")[..., :6]
-    body = np.take_along_axis(lam, order, axis=-1)
+    return np.take_along_axis(lam, order, axis=-1)
+
+
+def _body_damping_ratios(numbers: Numbers) -> np.ndarray:
+    body = _body_eigenvalues(numbers)
     real_root = np.abs(body.imag) <= 1e-9 * np.maximum(np.abs(body), 1.0)
     return np.where(real_root, 1.0, -body.real / np.maximum(np.abs(body), 1e-300))
+
+
+def _body_frequencies(numbers: Numbers) -> np.ndarray:
+    return np.abs(_body_eigenvalues(numbers)) / (2 * np.pi)
 
 
 def _decay_rates(numbers: Numbers) -> np.ndarray:
@@ -124,9 +150,18 @@ DESIGN_METRICS: dict[str, DesignMetric] = {
                      _body_damping_ratios, "least body damping ratio"),
         DesignMetric("stability_margin_per_s", "Stability margin: decay rate of the slowest mode", "1/s", "higher",
                      (0.0, 1000.0), _decay_rates, "stability margin"),
+        DesignMetric("worst_static_deflection", "Largest static suspension deflection (sag under the car's weight)",
+                     "m", "lower", (0.0, 10.0), _pieces("static_deflection"), "worst static sag"),
+        DesignMetric("min_body_frequency_hz", "Lowest natural frequency of the body modes", "Hz", "higher",
+                     (0.0, 100.0), _body_frequencies, "lowest body frequency"),
+        DesignMetric("max_body_frequency_hz", "Highest natural frequency of the body modes", "Hz", "lower",
+                     (0.0, 100.0), _body_frequencies, "highest body frequency"),
     )
 }  # fmt: skip
 """Every metric an objective or a constraint may name."""
+
+BUILDABLE_LIMITS: dict[str, float] = {"worst_static_deflection": 0.25, "min_body_frequency_hz": 0.8}
+"""Limits that keep a design a car that can be built (the module docstring says why)."""
 
 
 def metric(name: object) -> DesignMetric:

@@ -48,6 +48,7 @@ from .frequency_grid import peak_points
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import CORNER_NAMES, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
+from .ride_summary import static_deflection
 from .road import Road
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -298,6 +299,9 @@ class RideMetrics:
     Empty when every tire keeps contact."""
     suspension_travel_rms: tuple[float, float, float, float]
     """R.m.s. suspension compression at each corner [m]."""
+    static_deflection: tuple[float, float, float, float]
+    """Suspension compression at each corner under the car's own weight [m] (`static_deflection`):
+    the sag the springs are built with, beside the travel the road asks of them."""
     fore_aft_transfer_rms: float
     lltd_rms: float
     actuator_force_rms: tuple[float, float, float, float]
@@ -440,6 +444,7 @@ def ride_metrics(
             int(i) + 1 for i in np.flatnonzero(numbers["contact_loss_share"] > CONTACT_LOSS_LIMIT)
         ),
         suspension_travel_rms=four("suspension_travel_rms"),
+        static_deflection=tuple(float(x) for x in static_deflection(vehicle, suspension)),  # type: ignore[arg-type]
         fore_aft_transfer_rms=float(numbers["fore_aft_transfer_rms"]),
         lltd_rms=float(numbers["lltd_rms"]),
         actuator_force_rms=four("actuator_force_rms"),

@@ -37,6 +37,7 @@ from .ride import (
     design_grids,
     integrate_rms,
 )
+from .ride_summary import static_compression
 from .road import Road
 from .stability import decays
 from .suspension import (
@@ -176,6 +177,8 @@ def batch_ride(
             chunk = _chunk_numbers(vehicle, system, damping[rows], stiffness[rows], eigenvalues[rows], road, band, maps)
             for key, value in chunk.items():
                 numbers[key][rows] = value
+    numbers["static_deflection"] = np.full((eigenvalues.shape[0], 4), np.nan)
+    numbers["static_deflection"][stable_rows] = static_compression(vehicle, system.mass, stiffness[stable_rows])
     return BatchRide(eigenvalues, stable, numbers)
 
 
