@@ -1,5 +1,6 @@
 """Designs per second of `design_sweep`: batched against a loop over `ride_metrics` on one
-process, and on a local Dask cluster of two workers (needs the `sweep` extra). Figures, not a
+process, and on a local Dask cluster of two workers (needs the `sweep` extra), with the default
+partition (two tasks per worker thread) and with every design in one task (the old default). Figures, not a
 test: the load average is printed beside them, since machines here are shared.
 
     python3 benchmarks/bench_sweep.py [n_designs]
@@ -72,14 +73,15 @@ def main() -> None:
         Client(cluster) as client,
     ):
         client.run(lambda: None)  # workers up before the clock starts
-        partition = max(1, n // 8)
-        run = lambda: vm.design_sweep(car.vehicle, frame, road, base=base, client=client, partition_designs=partition)  # noqa: E731
-        run()  # ship the code and warm the workers' caches
-        clustered = best_seconds(run) / n
-        print(
-            f"  local cluster, 2 worker processes ({n} designs, {partition} per task): "
-            f"{clustered * 1e3:6.2f} ms/design, {1 / clustered:7.0f} designs/s ({load()})"
-        )
+        for label, partition in (("default partition", None), ("all in one task (the old default)", n)):
+            run = lambda p=partition: vm.design_sweep(car.vehicle, frame, road, base=base, client=client,  # noqa: E731
+                                                      partition_designs=p)  # fmt: skip
+            run()  # ship the code and warm the workers' caches
+            clustered = best_seconds(run, repeat=2) / n
+            print(
+                f"  local cluster, 2 worker processes, {label}: {clustered * 1e3:6.2f} ms/design, "
+                f"{1 / clustered:7.0f} designs/s, {batched / clustered:.2f}x one process ({load()})"
+            )
 
 
 if __name__ == "__main__":

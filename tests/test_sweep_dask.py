@@ -43,6 +43,26 @@ def test_client_sweep_equals_the_local_sweep(designs, client):
     assert remote.frame.attrs["units"] == local.frame.attrs["units"]
 
 
+def test_the_default_partition_gives_every_worker_thread_tasks(designs, client, monkeypatch):
+    """2000 designs went to one task by default, so one of two workers idled; now two tasks per
+    thread, each at least MIN_PARTITION_DESIGNS designs."""
+    assert vm.sweep.worker_threads(client) == 2
+    assert vm.sweep.partition_size(2000, 2) == 500
+    assert vm.sweep.partition_size(30, 2) == vm.sweep.MIN_PARTITION_DESIGNS  # tiny sweeps: one task
+    assert vm.sweep.partition_size(10**6, 2) == vm.sweep.PARTITION_DESIGNS
+    many = vm.latin_hypercube_designs({"heave_stiffness": (40e3, 120e3)}, 400, seed=1)
+    mapped = []
+    real_map = client.map
+
+    def recording_map(function, parts, **kwargs):
+        mapped.append([len(part) for part in parts])
+        return real_map(function, parts, **kwargs)
+
+    monkeypatch.setattr(client, "map", recording_map)
+    sweep = vm.design_sweep(SKYHOOK.vehicle, many, ROAD, base=RATES, client=client)
+    assert mapped == [[100, 100, 100, 100]] and len(sweep.frame) == 400
+
+
 def test_dask_dataframe_sweep_is_lazy_and_equals_the_local_sweep(designs, client):
     local = vm.design_sweep(SKYHOOK.vehicle, designs, ROAD, base=RATES)
     lazy = vm.design_sweep(SKYHOOK.vehicle, dd.from_pandas(designs, npartitions=3), ROAD, base=RATES)

@@ -6,14 +6,16 @@ A sweep is a pandas DataFrame of `ModalRates` values, one row a design (`grid_de
 by `batch_ride` (the same numbers as a loop over `ride_metrics`, to round-off).
 
 For sweeps that outgrow one machine, the same call runs on a Dask cluster: give it a
-`dask.distributed` client (the frame is cut into partitions of `partition_designs` rows, one
-task each) or a Dask DataFrame (each of its partitions is one task; the result is a lazy Dask
-DataFrame). Dask is optional (the `sweep` extra) and imported only by those paths' callers.
+`dask.distributed` client (the frame is cut into partitions, one task each: by default two
+tasks per thread of the client's workers, `partition_size`) or a Dask DataFrame (each of its
+partitions is one task; the result is a lazy Dask DataFrame). Dask is optional (the `sweep`
+extra) and imported only by those paths' callers.
 """
 
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -39,7 +41,16 @@ MAX_CLUSTER_DESIGNS = 10_000_000
 """Most designs one `design_sweep` sends to a Dask client, and most rows a helper builds."""
 
 PARTITION_DESIGNS = 2_000
-"""Designs per task when a pandas frame is sent to a Dask client."""
+"""The most designs per task when a pandas frame is sent to a Dask client (a task's memory)."""
+
+MIN_PARTITION_DESIGNS = 50
+"""The fewest designs per task by default: a task costs the scheduler and the transfer a few
+milliseconds, as much as a design's work, so smaller tasks would spend more on the cluster than
+on the designs."""
+
+TASKS_PER_THREAD = 2
+"""Tasks per worker thread by default: every thread busy, and a thread that finishes early
+takes another task instead of waiting for the slowest."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -145,7 +156,7 @@ def design_sweep(
     band_hz: object = RIDE_BAND_HZ,
     client: Any = None,
     max_designs: int | None = None,
-    partition_designs: int = PARTITION_DESIGNS,
+    partition_designs: int | None = None,
 ) -> Any:
     """Stability and every metric of `DESIGN_METRICS` for each design of `designs` on `road`.
 
@@ -160,8 +171,10 @@ def design_sweep(
     max_designs : int, optional
         Refuse more designs than this; at most `MAX_LOCAL_DESIGNS` here, `MAX_CLUSTER_DESIGNS`
         with a client (the default is that bound).
-    partition_designs : int
-        Designs per task on a client.
+    partition_designs : int, optional
+        Designs per task on a client; by default `TASKS_PER_THREAD` tasks for each thread the
+        client's workers have (`worker_threads`), each of `MIN_PARTITION_DESIGNS` to
+        `PARTITION_DESIGNS` designs.
 
     Returns
     -------
@@ -192,7 +205,7 @@ def design_sweep(
     if client is None:
         frame = _sweep_frame(designs, vehicle, road, rates_base, band)
     else:
-        size = int(check_number("partition_designs", partition_designs, 0, MAX_LOCAL_DESIGNS))
+        size = partition_size(len(designs), worker_threads(client), partition_designs)
         parts = [designs.iloc[i : i + size] for i in range(0, len(designs), size)] or [designs]
         futures = client.map(_sweep_frame, parts, vehicle=vehicle, road=road, base=rates_base, band_hz=band, pure=False)
         frame = pd.concat(client.gather(futures))
@@ -203,6 +216,22 @@ def design_sweep(
         else ModalRates(**{n: float(designs[n].iloc[0]) for n in MODAL_RATE_FIELDS})
     )
     return DesignSweep(frame=frame, rates=columns, base=resolved, road=road)
+
+
+def worker_threads(client: Any) -> int:
+    """How many threads the workers of a `dask.distributed` client have in all (at least 1)."""
+    workers = client.scheduler_info().get("workers", {})
+    return max(1, sum(int(worker.get("nthreads", 1)) for worker in workers.values()))
+
+
+def partition_size(n_designs: int, threads: int, partition_designs: object = None) -> int:
+    """Designs per task for `n_designs` on `threads` worker threads: `partition_designs` if
+    given, else `TASKS_PER_THREAD` tasks per thread, within [MIN_PARTITION_DESIGNS,
+    PARTITION_DESIGNS] designs each."""
+    if partition_designs is not None:
+        return int(check_number("partition_designs", partition_designs, 0, MAX_LOCAL_DESIGNS))
+    share = math.ceil(n_designs / (TASKS_PER_THREAD * threads))
+    return min(PARTITION_DESIGNS, max(MIN_PARTITION_DESIGNS, share))
 
 
 def grid_designs(values: Mapping[str, object]) -> pd.DataFrame:
