@@ -9,39 +9,26 @@ model (a test checks that no step's text holds a digit).
 
 from __future__ import annotations
 
-import dataclasses
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import vehicle_model as vm
 
 from .design import Design
 
-ABSOLUTE_DAMPING = ("heave_absolute_damping", "pitch_absolute_damping", "roll_absolute_damping")
 
-
-@dataclass(frozen=True)
-class LessonDesign:
-    """A preset, with each rate named in `rate_factors` multiplied by its factor (0 removes
-    it): `ModalRates` fields for a full car, `QuarterCar` fields for a quarter car. A full car
-    may take its absolute damping rates from another preset first (`absolute_damping_of`):
-    the passive sedan with the skyhook sedan's body damping beside its full dampers."""
-
-    preset: str
-    rate_factors: Mapping[str, float] = field(default_factory=dict)
-    absolute_damping_of: str | None = None
+class LessonDesign(vm.LessonDesign):
+    """The library's lesson design (`vm.lessons`), whose full car is the page's `Design`."""
 
     def full_car(self) -> Design:
-        rates = vm.full_car_presets[self.preset].suspension.to_modal_rates()
-        if self.absolute_damping_of is not None:
-            donor = vm.full_car_presets[self.absolute_damping_of].suspension.to_modal_rates()
-            rates = dataclasses.replace(rates, **{name: getattr(donor, name) for name in ABSOLUTE_DAMPING})
-        scaled = {name: getattr(rates, name) * factor for name, factor in self.rate_factors.items()}
-        return Design(vm.full_car_presets[self.preset].vehicle, dataclasses.replace(rates, **scaled))
+        return Design(vm.full_car_presets[self.preset].vehicle, self.rates())
 
-    def quarter_car(self) -> vm.QuarterCar:
-        car = vm.quarter_car_presets[self.preset].quarter_car
-        return dataclasses.replace(car, **{n: getattr(car, n) * f for n, f in self.rate_factors.items()})
+
+def _lesson(key: str) -> dict:
+    """A step's designs, verdict and road from the library's lesson `key` (`vm.LESSONS`)."""
+    lesson = vm.LESSONS[key]
+    designs = {name: LessonDesign(**vars(getattr(lesson, name))) for name in ("a", "b")}
+    return {**designs, "verdict": lesson.verdict, "uses_road": lesson.uses_road}
 
 
 @dataclass(frozen=True)
@@ -82,10 +69,8 @@ STEPS: tuple[LessonStep, ...] = (
         "curves at the body resonance and above it: relative damping lowers the peak only by passing "
         "road motion through to the body, absolute damping does not. At the wheel-hop frequency the "
         "curves meet: no damper between body and wheel can change the body's motion there.",
-        LessonDesign("quarter_car_skyhook"),
-        LessonDesign("quarter_car_50"),
-        LessonView("quarter"),
-        vm.skyhook_verdict,
+        view=LessonView("quarter"),
+        **_lesson("skyhook"),
     ),
     LessonStep(
         "Modes, and the pitch and bounce centres",
@@ -93,10 +78,8 @@ STEPS: tuple[LessonStep, ...] = (
         "removed. Read the modes table: the coupling mixes heave and pitch, so a road heave pitches the "
         "body and the nodes of the body modes move. Olley's flat ride is about where these centres lie; "
         "move the heave-pitch coupling stiffness and watch them.",
-        LessonDesign("sedan"),
-        LessonDesign("sedan", {"heave_pitch_stiffness": 0.0, "heave_pitch_damping": 0.0}),
-        LessonView("full", "heave", "body"),
-        vm.coupling_verdict,
+        view=LessonView("full", "heave", "body"),
+        **_lesson("coupling"),
         offers_search=True,
     ),
     LessonStep(
@@ -105,11 +88,8 @@ STEPS: tuple[LessonStep, ...] = (
         "thesis says this improves body isolation and reduces the fore and aft transfer of tire load "
         "on an uneven road. The verdict is taken on the road of the road tab: change it to see whether "
         "the finding depends on the road.",
-        LessonDesign("sedan_decoupled_skyhook"),
-        LessonDesign("sedan_skyhook"),
-        LessonView("full", "heave", "transfer"),
-        vm.decoupling_verdict,
-        uses_road=True,
+        view=LessonView("full", "heave", "transfer"),
+        **_lesson("decoupling"),
         offers_search=True,
     ),
     LessonStep(
@@ -118,13 +98,8 @@ STEPS: tuple[LessonStep, ...] = (
         "roll, but the thesis warns that it raises the effect of road disturbances on the difference "
         "between the front and rear lateral load transfer, which steers the car towards under- or "
         "oversteer.",
-        LessonDesign(
-            "sedan", {"heave_absolute_damping": 0.0, "pitch_absolute_damping": 0.0}, absolute_damping_of="sedan_skyhook"
-        ),
-        LessonDesign("sedan"),
-        LessonView("full", "roll", "transfer"),
-        vm.roll_damping_verdict,
-        uses_road=True,
+        view=LessonView("full", "roll", "transfer"),
+        **_lesson("roll_damping"),
         offers_search=True,
     ),
     LessonStep(
@@ -132,10 +107,8 @@ STEPS: tuple[LessonStep, ...] = (
         "A warp input twists the road under the car without moving the body much, so damping the body "
         "against the sky does little for it. Design A has more relative warp damping, design B absolute "
         "body damping. Compare the load transfer and the driver's acceleration under road warp.",
-        LessonDesign("sedan_warp_damped"),
-        LessonDesign("sedan", absolute_damping_of="sedan_skyhook"),
-        LessonView("full", "warp", "transfer"),
-        vm.warp_verdict,
+        view=LessonView("full", "warp", "transfer"),
+        **_lesson("warp"),
         offers_search=True,
     ),
     LessonStep(
@@ -144,11 +117,8 @@ STEPS: tuple[LessonStep, ...] = (
         "sedan. A semi-active damper follows the same skyhook law but can only dissipate: where the law "
         "asks it to push, it gives its least damping. The verdict drives all three over the same "
         "stretch of the road tab's road and says how much of the active car's comfort gain it keeps.",
-        LessonDesign("sedan_skyhook"),
-        LessonDesign("sedan"),
-        LessonView("road"),
-        vm.semi_active_verdict,
-        uses_road=True,
+        view=LessonView("road"),
+        **_lesson("semi_active"),
     ),
 )
 """The lessons in order; the page numbers them from one (`step_number`)."""

@@ -37,6 +37,7 @@ from .full_car import (
     rate_terms,
     state_space,
 )
+from .lessons import LESSONS, Lesson, LessonDesign
 from .linear_system import SecondOrderSystem, StateSpace
 from .lqr import CornerQuarterCar, LQRFrontier, corner_quarter_car, lqr_frontier, lqr_gain
 from .modal import (
@@ -139,6 +140,7 @@ __all__ = [
     "DESIGN_METRICS",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
+    "LESSONS",
     "MAX_CLUSTER_DESIGNS",
     "MAX_ITERATIONS",
     "MAX_LOCAL_DESIGNS",
@@ -178,6 +180,8 @@ __all__ = [
     "FullCarPreset",
     "InfeasibleRequestError",
     "LQRFrontier",
+    "Lesson",
+    "LessonDesign",
     "MeasuredProfile",
     "ModalRates",
     "ModesTable",

@@ -74,12 +74,14 @@ class Car(NamedTuple):
 class VerdictNumber:
     """One quantity that decides a claim.
 
-    `label` names the quantity and the design it is of ("A", "B"); `value` is in `unit`.
+    `label` names the quantity and the design it is of ("A", "B"); `value` is in `unit`; `key`
+    is a short name for code, `verdict["aw_A"]` (letters, digits and underscores).
     """
 
     label: str
     value: float
     unit: str
+    key: str = ""
 
 
 @dataclass(frozen=True)
@@ -95,11 +97,16 @@ class Verdict:
     numbers: tuple[VerdictNumber, ...]
     holds: bool
 
-    def __getitem__(self, label: str) -> float:
+    def __getitem__(self, key: str) -> float:
+        """The value of the number whose `key` (or `label`) is `key`."""
         for number in self.numbers:
-            if number.label == label:
+            if key in (number.key, number.label):
                 return number.value
-        raise KeyError(f"no number {label!r}: allowed {', '.join(n.label for n in self.numbers)}")
+        raise KeyError(f"no number {key!r}: allowed {', '.join(self.keys())}")
+
+    def keys(self) -> tuple[str, ...]:
+        """The numbers' short keys, in table order."""
+        return tuple(number.key for number in self.numbers)
 
     @property
     def wording(self) -> str:
@@ -187,15 +194,15 @@ def skyhook_verdict(a: QuarterCar, b: QuarterCar) -> Verdict:
         for name, car in (("A", a), ("B", b))
     }
     numbers = [
-        VerdictNumber("body frequency f_b, B", body_hz, "Hz"),
-        VerdictNumber("body peak |zb/zr| near f_b, A", peaks["A"], "-"),
-        VerdictNumber("body peak |zb/zr| near f_b, B", peaks["B"], "-"),
-        VerdictNumber("r.m.s. |zb/zr| from 2 f_b to f_h/2, A", isolation["A"], "-"),
-        VerdictNumber("r.m.s. |zb/zr| from 2 f_b to f_h/2, B", isolation["B"], "-"),
-        VerdictNumber("wheel-hop frequency f_h = sqrt(kT/m), A", hop_hz, "Hz"),
-        VerdictNumber("|zb/zr| at f_h, A", at_hop["A"], "-"),
-        VerdictNumber("|zb/zr| at f_h, B", at_hop["B"], "-"),
-        VerdictNumber("m/M, A", a.unsprung_mass / a.sprung_mass, "-"),
+        VerdictNumber("body frequency f_b, B", body_hz, "Hz", "body_hz_B"),
+        VerdictNumber("body peak |zb/zr| near f_b, A", peaks["A"], "-", "body_peak_A"),
+        VerdictNumber("body peak |zb/zr| near f_b, B", peaks["B"], "-", "body_peak_B"),
+        VerdictNumber("r.m.s. |zb/zr| from 2 f_b to f_h/2, A", isolation["A"], "-", "isolation_A"),
+        VerdictNumber("r.m.s. |zb/zr| from 2 f_b to f_h/2, B", isolation["B"], "-", "isolation_B"),
+        VerdictNumber("wheel-hop frequency f_h = sqrt(kT/m), A", hop_hz, "Hz", "hop_hz_A"),
+        VerdictNumber("|zb/zr| at f_h, A", at_hop["A"], "-", "at_hop_A"),
+        VerdictNumber("|zb/zr| at f_h, B", at_hop["B"], "-", "at_hop_B"),
+        VerdictNumber("m/M, A", a.unsprung_mass / a.sprung_mass, "-", "mass_ratio_A"),
     ]
     invariant = math.isclose(at_hop["A"], at_hop["B"], rel_tol=INVARIANT_RTOL)
     return Verdict(
@@ -224,13 +231,25 @@ def coupling_verdict(a: Car, b: Car) -> Verdict:
     numbers = []
     for name in ("A", "B"):
         numbers.append(
-            VerdictNumber(f"bounce centre, ahead of the CG, {name}", centres[name]["bounce_centre_x_m"], "m")
+            VerdictNumber(
+                f"bounce centre, ahead of the CG, {name}",
+                centres[name]["bounce_centre_x_m"],
+                "m",
+                f"bounce_centre_{name}",
+            )
         )
     for name in ("A", "B"):
-        numbers.append(VerdictNumber(f"pitch centre, ahead of the CG, {name}", centres[name]["pitch_centre_x_m"], "m"))
+        numbers.append(
+            VerdictNumber(
+                f"pitch centre, ahead of the CG, {name}", centres[name]["pitch_centre_x_m"], "m", f"pitch_centre_{name}"
+            )
+        )
     for mode in ("body heave", "body pitch"):
         for name in ("A", "B"):
-            numbers.append(VerdictNumber(f"{mode} frequency, {name}", tables[name].at[mode, "natural_freq_hz"], "Hz"))
+            key = f"{mode.removeprefix('body ')}_hz_{name}"
+            numbers.append(
+                VerdictNumber(f"{mode} frequency, {name}", tables[name].at[mode, "natural_freq_hz"], "Hz", key)
+            )
     bounce = {name: abs(centres[name]["bounce_centre_x_m"]) for name in "AB"}
     pitch = {name: abs(centres[name]["pitch_centre_x_m"]) for name in "AB"}
     holds = below(bounce["A"], bounce["B"]) and below(pitch["B"], pitch["A"])
@@ -253,9 +272,15 @@ def decoupling_verdict(a: Car, b: Car, road: Road = VERDICT_ROAD) -> Verdict:
     """
     metrics = {name: ride_metrics(car.vehicle, car.suspension, road) for name, car in (("A", a), ("B", b))}
     numbers = (
-        *(VerdictNumber(f"driver a_w (W_k), {n}", metrics[n].weighted_accel_rms, "m/s^2") for n in "AB"),
-        *(VerdictNumber(f"fore/aft load transfer r.m.s., {n}", metrics[n].fore_aft_transfer_rms, "N") for n in "AB"),
-        *(VerdictNumber(f"body pitch r.m.s., {n}", math.degrees(metrics[n].body_pitch_rms), "deg") for n in "AB"),
+        *(VerdictNumber(f"driver a_w (W_k), {n}", metrics[n].weighted_accel_rms, "m/s^2", f"aw_{n}") for n in "AB"),
+        *(
+            VerdictNumber(f"fore/aft load transfer r.m.s., {n}", metrics[n].fore_aft_transfer_rms, "N", f"fore_aft_{n}")
+            for n in "AB"
+        ),
+        *(
+            VerdictNumber(f"body pitch r.m.s., {n}", math.degrees(metrics[n].body_pitch_rms), "deg", f"pitch_{n}")
+            for n in "AB"
+        ),
     )
     m_a, m_b = metrics["A"], metrics["B"]
     return Verdict(
@@ -279,8 +304,11 @@ def roll_damping_verdict(a: Car, b: Car, road: Road = VERDICT_ROAD) -> Verdict:
     """
     metrics = {name: ride_metrics(car.vehicle, car.suspension, road) for name, car in (("A", a), ("B", b))}
     numbers = (
-        *(VerdictNumber(f"body roll r.m.s., {n}", math.degrees(metrics[n].body_roll_rms), "deg") for n in "AB"),
-        *(VerdictNumber(f"LLTD r.m.s., {n}", metrics[n].lltd_rms, "N") for n in "AB"),
+        *(
+            VerdictNumber(f"body roll r.m.s., {n}", math.degrees(metrics[n].body_roll_rms), "deg", f"roll_{n}")
+            for n in "AB"
+        ),
+        *(VerdictNumber(f"LLTD r.m.s., {n}", metrics[n].lltd_rms, "N", f"lltd_{n}") for n in "AB"),
     )
     m_a, m_b = metrics["A"], metrics["B"]
     return Verdict(
@@ -312,10 +340,15 @@ def warp_verdict(a: Car, b: Car) -> Verdict:
     Holds when both of A's peaks are below B's.
     """
     numbers, peaks = [], {}
-    for output, label, unit in (("lltd", "LLTD", "N/rad"), ("driver_accel", "driver acceleration", "m/s^2/rad")):
+    for output, label, unit, key in (
+        ("lltd", "LLTD", "N/rad", "lltd_peak"),
+        ("driver_accel", "driver acceleration", "m/s^2/rad", "accel_peak"),
+    ):
         for name, car in (("A", a), ("B", b)):
             peaks[output, name] = _peak(car.vehicle, car.suspension, output, "warp")
-            numbers.append(VerdictNumber(f"peak |{label} / road warp|, {name}", peaks[output, name], unit))
+            numbers.append(
+                VerdictNumber(f"peak |{label} / road warp|, {name}", peaks[output, name], unit, f"{key}_{name}")
+            )
     return Verdict(
         claim="For a road warp input, more relative damping beats absolute body damping.",
         rule="peak |LLTD / warp| and peak |driver acceleration / warp| of A both < those of B",
@@ -354,15 +387,15 @@ def semi_active_verdict(
     gain = aw["B"] - aw["A"]
     share = (aw["B"] - aw["semi"]) / gain if gain > 0 else math.nan
     numbers = (
-        VerdictNumber("driver a_w (W_k), A active", aw["A"], "m/s^2"),
-        VerdictNumber("driver a_w (W_k), A semi-active", aw["semi"], "m/s^2"),
-        VerdictNumber("driver a_w (W_k), B passive", aw["B"], "m/s^2"),
-        VerdictNumber("share of the active gain kept", share, "-"),
-        VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_mean_total, "W"),
-        VerdictNumber("semi-active damping, least, front", law.min_damping_front_Nspm, "N s/m"),
-        VerdictNumber("semi-active damping, least, rear", law.min_damping_rear_Nspm, "N s/m"),
-        VerdictNumber("semi-active damping, most, front", law.max_damping_front_Nspm, "N s/m"),
-        VerdictNumber("semi-active damping, most, rear", law.max_damping_rear_Nspm, "N s/m"),
+        VerdictNumber("driver a_w (W_k), A active", aw["A"], "m/s^2", "aw_active"),
+        VerdictNumber("driver a_w (W_k), A semi-active", aw["semi"], "m/s^2", "aw_semi_active"),
+        VerdictNumber("driver a_w (W_k), B passive", aw["B"], "m/s^2", "aw_passive"),
+        VerdictNumber("share of the active gain kept", share, "-", "share_kept"),
+        VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_mean_total, "W", "power_active"),
+        VerdictNumber("semi-active damping, least, front", law.min_damping_front_Nspm, "N s/m", "min_damping_front"),
+        VerdictNumber("semi-active damping, least, rear", law.min_damping_rear_Nspm, "N s/m", "min_damping_rear"),
+        VerdictNumber("semi-active damping, most, front", law.max_damping_front_Nspm, "N s/m", "max_damping_front"),
+        VerdictNumber("semi-active damping, most, rear", law.max_damping_rear_Nspm, "N s/m", "max_damping_rear"),
     )
     return Verdict(
         claim="A damper that can only dissipate keeps most of the comfort an active skyhook gains "
