@@ -6,6 +6,7 @@ import stylistic from '@stylistic/eslint-plugin';
 import globals from 'globals';
 
 export default [
+    {ignores: ['assets/vendor/**']},  // packages from the registry, unchanged (assets/vendor/README.md)
     {
         files: ['assets/**/*.js'],
         ...js.configs.recommended,

@@ -2,84 +2,10 @@
 // them): a 16:9 copy of a figure with larger fonts and lines and the design's name in its
 // title, made with Plotly.toImage; the figure on screen is left as it is. The camera of a
 // graph exported as a slide asks the server for the design's name first; the zip button's
-// answer brings every figure of the open tab, which go into one zip with the design's file.
+// answer brings every figure of the open tab, which go into one zip with the design's file,
+// written by fflate's zipSync (assets/vendor/README.md says which package and where from).
 (function () {
     'use strict';
-
-    // --- a zip of stored (uncompressed) files: the format's local headers, central directory
-    // and end record (PKWARE APPNOTE 4.3), with the CRC-32 every entry needs.
-    var CRC_TABLE = (function () {
-        var table = new Uint32Array(256);
-        for (var n = 0; n < 256; n += 1) {
-            var c = n;
-            for (var k = 0; k < 8; k += 1) {
-                c = c & 1 ? 0xEDB88320 ^ (c >>> 1) : c >>> 1;
-            }
-            table[n] = c >>> 0;
-        }
-        return table;
-    }());
-
-    function crc32(bytes) {
-        var crc = 0xFFFFFFFF;
-        for (var i = 0; i < bytes.length; i += 1) {
-            crc = CRC_TABLE[(crc ^ bytes[i]) & 0xFF] ^ (crc >>> 8);
-        }
-        return (crc ^ 0xFFFFFFFF) >>> 0;
-    }
-
-    function dosTime(date) {
-        return {
-            time: (date.getHours() << 11) | (date.getMinutes() << 5) | (date.getSeconds() >> 1),
-            date: ((date.getFullYear() - 1980) << 9) | ((date.getMonth() + 1) << 5) | date.getDate(),
-        };
-    }
-
-    // files: [{name, bytes}] -> the zip's bytes.
-    function zip(files, date) {
-        var encoder = new TextEncoder();
-        var stamp = dosTime(date || new Date());
-        var parts = [];
-        var central = [];
-        var offset = 0;
-        var header = function (size, fields) {
-            var buffer = new ArrayBuffer(size);
-            var view = new DataView(buffer);
-            fields.forEach(function (field) {
-                if (field[2] === 4) {
-                    view.setUint32(field[0], field[1], true);
-                } else {
-                    view.setUint16(field[0], field[1], true);
-                }
-            });
-            return new Uint8Array(buffer);
-        };
-        files.forEach(function (file) {
-            var name = encoder.encode(file.name);
-            var crc = crc32(file.bytes);
-            var size = file.bytes.length;
-            var common = [[6, 0x0800, 2], [8, 0, 2], [10, stamp.time, 2], [12, stamp.date, 2], [14, crc, 4],
-                [18, size, 4], [22, size, 4], [26, name.length, 2], [28, 0, 2]];
-            var local = header(30, [[0, 0x04034B50, 4], [4, 20, 2]].concat(common));
-            parts.push(local, name, file.bytes);
-            var entry = header(46, [[0, 0x02014B50, 4], [4, 20, 2], [6, 20, 2]].concat(common.map(function (f) {
-                return [f[0] + 2, f[1], f[2]];
-            }), [[32, 0, 2], [34, 0, 2], [36, 0, 2], [38, 0, 4], [42, offset, 4]]));
-            central.push(entry, name);
-            offset += local.length + name.length + size;
-        });
-        var centralSize = central.reduce(function (sum, part) { return sum + part.length; }, 0);
-        var end = header(22, [[0, 0x06054B50, 4], [4, 0, 2], [6, 0, 2], [8, files.length, 2],
-            [10, files.length, 2], [12, centralSize, 4], [16, offset, 4], [20, 0, 2]]);
-        var all = parts.concat(central, [end]);
-        var bytes = new Uint8Array(all.reduce(function (sum, part) { return sum + part.length; }, 0));
-        var at = 0;
-        all.forEach(function (part) {
-            bytes.set(part, at);
-            at += part.length;
-        });
-        return bytes;
-    }
 
     // --- slides
 
@@ -135,7 +61,8 @@
             layout.margin[side] = (margin[side] === undefined ? 80 : margin[side]) * slide.font_scale;
         });
         var title = typeof layout.title === 'string' ? {text: layout.title} : Object.assign({}, layout.title);
-        title.text = (title.text ? title.text + ' \u2014 ' : '') + name;
+        // The design, its baseline (and the event) under the figure's own title.
+        title.subtitle = Object.assign({}, title.subtitle, {text: name});
         layout.title = title;
         layout.width = slide.width;
         layout.height = slide.height;
@@ -207,7 +134,12 @@
             }).concat(Object.keys(ready.files).map(function (name) {
                 return {name: name, bytes: encoder.encode(ready.files[name])};
             }));
-            save(zip(files), ready.filename, 'application/zip');
+            var entries = {};
+            files.forEach(function (file) {
+                // PNG is compressed already; deflate the SVG and JSON text.
+                entries[file.name] = [file.bytes, {level: /\.png$/.test(file.name) ? 0 : 6}];
+            });
+            save(window.fflate.zipSync(entries), ready.filename, 'application/zip');
             return {files: files.map(function (file) { return file.name; }), zip: ready.filename};
         });
     }
@@ -225,5 +157,4 @@
             return made.catch(function (error) { return {error: String(error)}; });
         },
     };
-    window.rideLab = Object.assign(window.rideLab || {}, {zip: zip, crc32: crc32});
 }());
