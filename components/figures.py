@@ -9,6 +9,7 @@ overlays stay as drawn.
 from __future__ import annotations
 
 import base64
+import dataclasses
 import functools
 import math
 import textwrap
@@ -279,6 +280,18 @@ def legend_notes(spec: FigureSpec, names: list[str]) -> tuple[str, ...]:
     if any(channel.output == "lltd" for panel in spec.panels for channel in panel.channels):
         notes.append(glossary.LLTD_SHORT)
     return tuple(notes)
+
+
+def without_empty_panels(spec: FigureSpec, curves: list[Curves]) -> FigureSpec | None:
+    """`spec` without the panels every design of `curves` leaves exactly zero (the heave of a
+    laterally symmetric car due to road roll), which would be drawn empty; None if no panel is
+    left. For a slide, which has no room for an empty panel and no hover to explain it."""
+    panels = tuple(
+        panel
+        for panel in spec.panels
+        if any(not is_exact_zero(c, channel) for c in curves for channel in panel.channels)
+    )
+    return dataclasses.replace(spec, panels=panels) if panels else None
 
 
 def _title(spec: FigureSpec, curves: Curves) -> str:

@@ -57,6 +57,11 @@ def preset_of(design: Design) -> str | None:
     return None
 
 
+def edited_name(preset: str) -> str:
+    """What the preset menu says once the design loaded from `preset` is edited."""
+    return f"{preset} (edited)"
+
+
 def stored_baseline(data) -> Design | None:
     return payload.stored_design("baseline-store", data, required=False)
 
@@ -291,7 +296,7 @@ def update_readouts(design_data, baseline_data, preset, *view_values):
         # Once the design differs from the preset it was loaded from, the menu says so and
         # holds no choice, so that choosing that preset again reloads it.
         "preset": None if edited else no_update,
-        "preset_placeholder": f"{preset} (edited)" if edited else no_update,
+        "preset_placeholder": edited_name(preset) if edited else no_update,
         "modes": full_car_modes_table(results),
         "derived": derived_quantities(results),
         "baseline": baseline_readout,

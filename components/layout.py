@@ -25,7 +25,15 @@ from .controls import (
     slider_step,
 )
 from .design import DEFAULT_DESIGN, DEFAULT_PRESET, Design, View
-from .figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_curves, wire_figure
+from .figures import (
+    FIGURE_GROUPS,
+    Curves,
+    bode_figure,
+    figure_spec,
+    full_car_curves,
+    wire_figure,
+    without_empty_panels,
+)
 from .graphs import graph_config
 from .lessons_view import lessons_bar
 from .live import figures_key, live_model
@@ -221,13 +229,23 @@ def comparison_curves(view: View, baseline: Design | None = None, overlays: tupl
 
 
 def full_car_figures(
-    design: Design, view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()
+    design: Design,
+    view: View,
+    baseline: Design | None = None,
+    overlays: tuple[str, ...] = (),
+    *,
+    leave_out_empty: bool = False,
 ) -> dict:
+    """The Bode figures by group; with `leave_out_empty` (slides) without the panels every
+    design drawn leaves exactly zero, and without a figure that has none left."""
     current = design_curves(design, view)
     others = comparison_curves(view, baseline, overlays)
     base = others[0] if baseline else None
     extra = tuple(zip(overlays, others[1:] if baseline else others, strict=True))
-    return {group: bode_figure(figure_spec(group, view), view, current, base, extra) for group in FIGURE_GROUPS}
+    specs = {group: figure_spec(group, view) for group in FIGURE_GROUPS}
+    if leave_out_empty:
+        specs = {group: without_empty_panels(spec, [current, *others]) for group, spec in specs.items()}
+    return {group: bode_figure(spec, view, current, base, extra) for group, spec in specs.items() if spec is not None}
 
 
 VIEW_TABS = (("full", "Full car"), ("quarter", "Quarter car"), ("road", "Road & comfort"), ("time", "Time response"))

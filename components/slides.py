@@ -1,9 +1,12 @@
 """Pictures for slides: every plot of the open tab in one zip, with the design beside them,
-and the modebar camera's picture; both 16:9, with the design's name in the title.
+and the modebar camera's picture; both 16:9, each standing alone in a lecture: its subtitle
+names the design, the baseline drawn beside it (and on the time tab the event), no panel is
+empty, and the files are named by tab and design.
 
-The server says what goes on the slides (the figures, exactly as it draws them, the design's
-name and its file); the page makes the pictures and the zip (assets/slides.js: a slide-sized
-copy of each figure with larger fonts and lines, never the figure on screen).
+The server says what goes on the slides (the figures, exactly as it draws them, the names and
+the design's file); the page makes the pictures and the zip (assets/slides.js: a slide-sized
+copy of each figure with larger fonts and lines, never the figure on screen; the zip written by
+the vendored fflate, assets/vendor/README.md).
 
     zip button    --> prepare_slide_deck --\
                                             +--> EXPORT_READY --> slides.export (browser)
@@ -14,9 +17,11 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 
+import numpy as np
 import plotly.io.json
-from dash import ClientsideFunction, Input, Output, State, callback, clientside_callback
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -24,28 +29,61 @@ import vehicle_model as vm
 from . import ids, payload
 from .design import RATE_FIELDS, Design, design_to_json
 from .exports import QUARTER_STATES, ROAD_STATES, quarter_state
-from .full_car_view import chosen_overlays, preset_of, stored_baseline
+from .full_car_view import FULL_CAR_PRESETS, chosen_overlays, edited_name, preset_of, stored_baseline
 from .graphs import IMAGE_FORMATS, slide_options
 from .layout import VIEW_TABS, full_car_figures
 from .page_inputs import VIEW_STATES, design_in_store, view_from_controls
 from .quarter_car_view import QUARTER_CAR_PRESETS, quarter_car_figure
 from .road_callbacks import road_of_controls
 from .road_view import road_outputs
+from .time_figures import TIME_FIGURES
+from .time_response_view import setting_errors, settings_of_controls, time_outputs
+from .time_results import linear_runs, semi_active_run
+from .time_settings import EVENT_KINDS
 
 TAB_NAMES = tuple(value for value, _label in VIEW_TABS)
+TIME_STATES = [State(ids.control(ids.TIME, ALL), "value"), State(ids.control(ids.TIME, ALL), "id")]
+NAME_STATES = [State(ids.PRESET, "placeholder"), State(ids.BASELINE, "data")]
+"""What names the design on a slide as the page does: the preset menu, and the baseline pinned."""
 
 
-def design_name(design: Design) -> str:
-    """The design's name on a slide: its preset's, or that it is none of them."""
+def design_label(design: Design, menu_placeholder=None) -> str:
+    """The design as the page names it: its preset, the preset it was loaded from and then
+    edited (as the preset menu says), or none."""
     preset = preset_of(design)
-    return f"design: {preset}" if preset else "design: custom (no preset)"
+    if preset:
+        return preset
+    edited = [edited_name(name) for name in FULL_CAR_PRESETS]
+    return menu_placeholder if menu_placeholder in edited else "custom (no preset)"
 
 
-def quarter_car_name(car: vm.QuarterCar) -> str:
+def quarter_car_label(car: vm.QuarterCar) -> str:
     for name, preset in QUARTER_CAR_PRESETS.items():
         if preset.quarter_car == car:
-            return f"quarter car: {name}"
-    return "quarter car: custom (no preset)"
+            return name
+    return "custom (no preset)"
+
+
+def caption(label: str, baseline_label: str | None = None, *more: str, what: str = "design") -> str:
+    """A slide's subtitle: the design (or quarter car), the baseline drawn beside it, and what
+    else sets the plots."""
+    parts = [f"{what}: {label}", *([f"baseline: {baseline_label}"] if baseline_label else []), *more]
+    return " · ".join(parts)
+
+
+def design_caption(design: Design, menu_placeholder, baseline: Design | None, *more: str) -> str:
+    return caption(design_label(design, menu_placeholder), baseline and design_label(baseline), *more)
+
+
+def quarter_caption(shown) -> str:
+    baseline = shown.baseline and quarter_car_label(shown.baseline)
+    return caption(quarter_car_label(shown.car), baseline, what="quarter car")
+
+
+def file_stem(tab: str, label: str) -> str:
+    """The start of every file name of a tab's slides: the tab and the design, so that the
+    files of several zips unpacked in one folder say what they are and never collide."""
+    return f"ride-lab_{tab}_{re.sub(r'[^a-z0-9]+', '-', label.lower()).strip('-')}"
 
 
 def _format(value) -> str:
@@ -57,6 +95,38 @@ def _plain(figure) -> dict:
     return json.loads(plotly.io.json.to_json_plotly(figure))
 
 
+def event_caption(settings) -> str:
+    return f"{EVENT_KINDS[settings.event][0]} at {settings.speed_kmh:g} km/h"
+
+
+def _drives_nothing(runs: dict, name: str) -> bool:
+    """Whether every line of time figure `name` is exactly zero in every run (the actuator of
+    cars that have none)."""
+    _title, _columns, panels = TIME_FIGURES[name]
+    return all(not np.any(r[c]) for r in runs.values() for p in panels for c, _label, _f in p.lines)
+
+
+def time_slide_figures(design: Design, baseline: Design | None, values, control_ids) -> tuple[dict, str]:
+    """(figures by name, the event's caption) of the time tab as it stands, the semi-active
+    run computed if the tab asks for it; without the actuator plot of cars with no actuator
+    and the semi-active dampers' plot without a semi-active run (both would be empty).
+    ValueError for a setting the tab cannot apply."""
+    errors = setting_errors(values, control_ids, design.vehicle)
+    if errors:
+        raise ValueError("; ".join(str(error) for error in errors))
+    settings = settings_of_controls(values, control_ids)
+    spec = settings.run_spec(design.vehicle)
+    runs = linear_runs(design, baseline, spec)
+    if spec.semi_active is not None:
+        runs["semi"] = semi_active_run(design, spec)
+    figures, _table, _frames = time_outputs({"current": design}, runs, settings, "current", None)
+    if "semi" not in runs:
+        del figures["force_velocity"]
+    if _drives_nothing(runs, "actuator"):
+        del figures["actuator"]
+    return figures, event_caption(settings)
+
+
 @callback(
     output=Output(ids.EXPORT_READY, "data"),
     inputs={"_clicks": Input(ids.SLIDES_BUTTON, "n_clicks")},
@@ -64,36 +134,40 @@ def _plain(figure) -> dict:
         "tab": State(ids.TABS, "value"),
         "image_format": State(ids.EXPORT_FORMAT, "value"),
         "design": State(ids.DESIGN, "data"),
-        "baseline": State(ids.BASELINE, "data"),
+        "names": NAME_STATES,
         "overlays": State(ids.OVERLAYS, "value"),
         "view": VIEW_STATES,
         "road": ROAD_STATES,
         "parameter": State(ids.TRADEOFF_PARAMETER, "value"),
         "quarter": QUARTER_STATES,
+        "time": TIME_STATES,
     },
     prevent_initial_call=True,
 )
-def prepare_slide_deck(_clicks, tab, image_format, design, baseline, overlays, view, road, parameter, quarter):
-    """Every plot of the open tab as the server draws it, named as its camera names it, with
-    the design's file and name."""
+def prepare_slide_deck(_clicks, tab, image_format, design, names, overlays, view, road, parameter, quarter, time):
+    """Every plot of the open tab as the server draws it (no empty panel), with the design's
+    file, the slides' caption and the files' names."""
     tab = payload.choice("view-tabs", tab, TAB_NAMES)
-    design, baseline = design_in_store(design), stored_baseline(baseline)
+    menu_placeholder, baseline = payload.text("preset-menu", names[0]), stored_baseline(names[1])
+    design = design_in_store(design)
+    more = ()
     if tab == "quarter":
         try:
             shown = quarter_state(*quarter)
         except ValueError as error:
             return {"error": f"No slides: the quarter-car tab's settings are not applied ({error})."}
         figures = {"quarter-car": quarter_car_figure(shown.car, shown.view, shown.overlays, shown.baseline)}
-        name = quarter_car_name(shown.car)
-        files = {"ride-lab_quarter-car.json": json.dumps(dataclasses.asdict(shown.car), indent=2)}
+        stem = file_stem(tab, quarter_car_label(shown.car))
+        files = {f"{stem}_quarter-car.json": json.dumps(dataclasses.asdict(shown.car), indent=2)}
+        name = quarter_caption(shown)
     else:
         if tab == "full":
             try:
                 shown_view = view_from_controls(*view)
             except ValueError as error:
                 return {"error": f"No slides: the view is not applied ({error})."}
-            figures = full_car_figures(design, shown_view, baseline, chosen_overlays(overlays))
-        else:
+            figures = full_car_figures(design, shown_view, baseline, chosen_overlays(overlays), leave_out_empty=True)
+        elif tab == "road":
             try:
                 chosen_road = road_of_controls(*road)
             except (TypeError, ValueError) as error:
@@ -101,16 +175,25 @@ def prepare_slide_deck(_clicks, tab, image_format, design, baseline, overlays, v
             parameter = payload.choice("tradeoff-parameter", parameter, RATE_FIELDS)
             _card, spectra, tradeoff, _status = road_outputs(design, baseline, chosen_road, parameter)
             figures = {"tradeoff": tradeoff, "road-spectra": spectra}
-        name = design_name(design)
-        files = {"ride-lab_design.json": design_to_json(design)}
+        else:
+            try:
+                figures, event = time_slide_figures(design, baseline, *time)
+            except ValueError as error:  # a SettingError too
+                return {"error": f"No slides: the time tab's settings are not applied ({error})."}
+            except vm.UnstableDesignError as error:
+                return {"error": f"No slides: no time response ({error})."}
+            more = (event,)
+        stem = file_stem(tab, design_label(design, menu_placeholder))
+        files = {f"{stem}_design.json": design_to_json(design)}
+        name = design_caption(design, menu_placeholder, baseline, *more)
     return {
         "kind": "deck",
         "format": _format(image_format),
         "slide": slide_options(),
         "name": name,
-        "figures": {f"ride-lab_{key}": _plain(figure) for key, figure in figures.items()},
+        "figures": {f"{stem}_{key.replace('_', '-')}": _plain(figure) for key, figure in figures.items()},
         "files": files,
-        "filename": f"ride-lab_{tab}-slides.zip",
+        "filename": f"{stem}_slides.zip",
     }
 
 
@@ -119,23 +202,30 @@ def prepare_slide_deck(_clicks, tab, image_format, design, baseline, overlays, v
     Input(ids.EXPORT_REQUEST, "data"),
     State(ids.TABS, "value"),
     State(ids.DESIGN, "data"),
+    *NAME_STATES,
     *QUARTER_STATES,
+    *TIME_STATES,
     prevent_initial_call=True,
 )
-def name_slide(request, tab, design, *quarter):
-    """A camera's picture (assets/slides.js asks, naming its graph): the design's name to put on it."""
+def name_slide(request, tab, design, menu_placeholder, baseline, *tab_states):
+    """A camera's picture (assets/slides.js asks, naming its graph): its caption, as the zip's."""
     if request is None:  # the store as the page starts
         raise PreventUpdate
     if not isinstance(request, dict) or not isinstance(request.get("graph"), str) or len(request["graph"]) > 200:
         raise payload.BadRequestPayload("export-request-store does not name a graph")
     tab = payload.choice("view-tabs", tab, TAB_NAMES)
+    quarter, (time_values, time_ids) = tab_states[: len(QUARTER_STATES)], tab_states[len(QUARTER_STATES) :]
     if tab == "quarter":
         try:
-            name = quarter_car_name(quarter_state(*quarter).car)
+            name = quarter_caption(quarter_state(*quarter))
         except ValueError:
             name = "quarter car: settings not applied"
-    else:
-        name = design_name(design_in_store(design))
+        return {"kind": "camera", "graph": request["graph"], "name": name}
+    design, menu_placeholder = design_in_store(design), payload.text("preset-menu", menu_placeholder)
+    more = ()
+    if tab == "time" and not setting_errors(time_values, time_ids, design.vehicle):
+        more = (event_caption(settings_of_controls(time_values, time_ids)),)
+    name = design_caption(design, menu_placeholder, stored_baseline(baseline), *more)
     return {"kind": "camera", "graph": request["graph"], "name": name}
 
 

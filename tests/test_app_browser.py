@@ -306,12 +306,12 @@ def test_pin_baseline_adds_baseline_traces(dash_duo):
     assert_no_console_errors(dash_duo)
 
 
-def downloaded(duo, filename: str) -> Path:
+def downloaded(duo, filename: str, timeout: float = TIMEOUT) -> Path:
     """Wait for a download to finish; the file (moved out of the download folder, so that the
     next download of the same name gets the same name)."""
     folder = Path(duo.download_path)
     path = folder / filename
-    wait_until(lambda: path.exists() and not list(folder.glob("*.crdownload")), f"no download {filename}")
+    wait_until(lambda: path.exists() and not list(folder.glob("*.crdownload")), f"no download {filename}", timeout)
     time.sleep(0.05)
     moved = folder.parent / f"{time.monotonic_ns()}-{filename}"
     path.rename(moved)

@@ -1,16 +1,13 @@
 """Animated modes, presentation mode and slides in a real headless Chromium (dash.testing's
 `dash_duo`, one app and browser for the module): the frames drawn are checked against the
-library's mode shapes computed here, the sizes against those before the switch, and the zip
-is opened with Python's zipfile."""
+library's mode shapes computed here and the sizes against those before the switch (the slide
+zips: tests/test_slides_browser.py)."""
 
 from __future__ import annotations
 
 import cmath
-import io
-import json
 import struct
 import time
-import zipfile
 
 import numpy as np
 import pytest
@@ -21,7 +18,6 @@ from test_app_browser import (
     by_id,
     click_radio,
     dom_id,
-    downloaded,
     open_page,
     press_right,
     share_link,
@@ -33,8 +29,6 @@ from test_exports_browser import QUARTER_25, export_image, graph_script, open_qu
 import vehicle_model as vm
 from components import ids
 from components.car_picture import BODY_FLOOR_ABOVE_WHEEL_M, WHEEL_RADIUS_M
-from components.design import DEFAULT_DESIGN, design_from_json
-from components.figures import FIGURE_GROUPS
 from components.mode_animation import FRAMES_PER_CYCLE, LARGEST_M
 
 pytestmark = pytest.mark.browser
@@ -223,29 +217,6 @@ def test_presentation_mode_enlarges_the_page_is_carried_by_the_link_and_undoes_i
 def png_size(image: bytes) -> tuple[int, int]:
     assert image.startswith(b"\x89PNG\r\n"), image[:16]
     return struct.unpack(">II", image[16:24])
-
-
-def test_the_slide_zip_holds_one_picture_per_plot_of_the_tab_and_the_design(dash_duo):
-    open_page(dash_duo)
-    by_id(dash_duo, ids.SLIDES_BUTTON).click()
-    archive = zipfile.ZipFile(io.BytesIO(downloaded(dash_duo, "ride-lab_full-slides.zip").read_bytes()))
-    assert archive.testzip() is None  # every entry's CRC-32 as written
-    assert sorted(archive.namelist()) == sorted([*(f"ride-lab_{g}.png" for g in FIGURE_GROUPS), "ride-lab_design.json"])
-    for group in FIGURE_GROUPS:
-        assert png_size(archive.read(f"ride-lab_{group}.png")) == (1920, 1080)
-    assert design_from_json(archive.read("ride-lab_design.json")) == DEFAULT_DESIGN  # the design a new page shows
-
-    click_radio(dash_duo, ids.EXPORT_FORMAT, "svg")
-    open_quarter_tab(dash_duo)
-    by_id(dash_duo, ids.SLIDES_BUTTON).click()
-    archive = zipfile.ZipFile(io.BytesIO(downloaded(dash_duo, "ride-lab_quarter-slides.zip").read_bytes()))
-    assert archive.testzip() is None
-    assert sorted(archive.namelist()) == ["ride-lab_quarter-car.json", "ride-lab_quarter-car.svg"]
-    svg = archive.read("ride-lab_quarter-car.svg").decode()
-    assert svg.startswith("<svg") and "quarter car: quarter_car_25" in svg
-    assert json.loads(archive.read("ride-lab_quarter-car.json")) == QUARTER_25.__dict__
-    click_radio(dash_duo, ids.EXPORT_FORMAT, "png")
-    assert_no_console_errors(dash_duo)
 
 
 def test_the_camera_exports_a_full_hd_slide_with_the_designs_name(dash_duo):
