@@ -38,6 +38,31 @@
         }
     }
 
+    var SUBTITLE_LINES = 1.6;  // the subtitle's height, in the figure's font size
+    var CHARACTER_WIDTH = 0.6;  // a character's width, in its font size (about, for sans-serif)
+
+    // A y-axis title longer than its axis is tall, broken at spaces into lines that fit: at a
+    // slide's larger fonts it would run into the next panel's (three panels stacked, say).
+    function fitAxisTitle(axis, heightPx, fontSize) {
+        var title = typeof axis.title === 'string' ? {text: axis.title} : Object.assign({}, axis.title);
+        var size = (title.font && title.font.size) || fontSize;
+        var perLine = Math.max(1, Math.floor(heightPx / (CHARACTER_WIDTH * size)));
+        if (!title.text || title.text.length <= perLine) {
+            return;
+        }
+        var lines = [];
+        title.text.split(' ').forEach(function (word) {
+            var last = lines.length - 1;
+            if (last >= 0 && lines[last].length + 1 + word.length <= perLine) {
+                lines[last] += ' ' + word;
+            } else {
+                lines.push(word);
+            }
+        });
+        title.text = lines.join('<br>');
+        axis.title = title;
+    }
+
     function slideFigure(figure, name, slide) {
         var copy = JSON.parse(JSON.stringify({data: figure.data || [], layout: figure.layout || {}}));
         var layout = copy.layout;
@@ -50,20 +75,27 @@
                 trace.line.width = (trace.line.width === undefined ? 2 : trace.line.width) * slide.line_scale;
             }
         });
-        Object.keys(layout).forEach(function (key) {
-            if (/^yaxis\d*$/.test(key)) {  // room for the larger tick labels
-                layout[key] = Object.assign({}, layout[key], {automargin: true});
-            }
-        });
         var margin = layout.margin || {};
         layout.margin = {};
         ['l', 'r', 't', 'b'].forEach(function (side) {
             layout.margin[side] = (margin[side] === undefined ? 80 : margin[side]) * slide.font_scale;
         });
         var title = typeof layout.title === 'string' ? {text: layout.title} : Object.assign({}, layout.title);
-        // The design, its baseline (and the event) under the figure's own title.
+        // The design, its baseline (and the event) under the figure's own title, with room made
+        // for that line above the panels.
         title.subtitle = Object.assign({}, title.subtitle, {text: name});
         layout.title = title;
+        var titleLines = String(title.text || '').split('<br>').length;  // a note under the title moves it down
+        layout.margin.t += SUBTITLE_LINES * layout.font.size * titleLines;
+        var plotHeight = slide.height - layout.margin.t - layout.margin.b;
+        Object.keys(layout).forEach(function (key) {
+            if (/^yaxis\d*$/.test(key)) {  // room for the larger tick labels
+                var axis = Object.assign({}, layout[key], {automargin: true});
+                var domain = axis.domain || [0, 1];
+                fitAxisTitle(axis, (domain[1] - domain[0]) * plotHeight, layout.font.size);
+                layout[key] = axis;
+            }
+        });
         layout.width = slide.width;
         layout.height = slide.height;
         layout.autosize = false;
