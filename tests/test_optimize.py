@@ -7,6 +7,8 @@ comfort depends on the heave rates alone; the optimum over them is found by a gr
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from reference import SYMMETRIC_C, SYMMETRIC_K, SYMMETRIC_NUMBERS
@@ -126,12 +128,68 @@ def test_an_infeasible_start_is_moved_to_a_feasible_design():
     _check_ride(SKYHOOK.vehicle, result.optimum, ROAD, limits)
 
 
-def test_an_infeasible_request_is_reported_as_infeasible():
-    with pytest.raises(
-        vm.InfeasibleRequestError, match=r"infeasible: .*worst_dynamic_load_coefficient <= 0.05 \(closest"
-    ):
+def test_an_infeasible_request_gives_the_smallest_violation_found_and_where():
+    limits = {"worst_dynamic_load_coefficient": 0.05}
+    with pytest.raises(vm.InfeasibleRequestError) as caught:
         vm.optimize(SKYHOOK.vehicle, SKYHOOK.suspension, ["heave_damping", "heave_stiffness"], ROAD,
-                    "weighted_accel_rms", {"worst_dynamic_load_coefficient": 0.05}, max_iterations=20)  # fmt: skip
+                    "weighted_accel_rms", limits, max_iterations=20)  # fmt: skip
+    error = caught.value
+    # The closest design, evaluated here, breaks the limit by the violation the error gives.
+    dlc = max(vm.ride_metrics(SKYHOOK.vehicle, error.closest.to_suspension(), ROAD).dynamic_load_coefficient)
+    assert error.worst_violation == pytest.approx((dlc - 0.05) / 0.05, rel=1e-9) and error.worst_violation > 0
+    start_dlc = max(vm.ride_metrics(SKYHOOK.vehicle, SKYHOOK.suspension, ROAD).dynamic_load_coefficient)
+    assert dlc <= start_dlc  # no further from the limit than the start
+    text = str(error)
+    assert f"breaks Worst dynamic load coefficient ≤ 0.05: it has {dlc:.4g}, " in text, text
+    assert " % past the limit" in text and "e+" not in text  # numbers written out, not as 3.6e+02
+    assert f"heave damping {error.closest.heave_damping:.4g} N s/m" in text
+    assert "worst_dynamic_load_coefficient" not in text and "heave_damping" not in text  # words, not identifiers
+
+
+def test_a_feasible_request_is_not_called_infeasible():
+    """Issue 20, item 1: the sedan on the road tab's road, worst DLC <= 0.25 and travel <= 15 mm,
+    over its dampers and skyhook gains. The sedan breaks the DLC limit; a design with firmer
+    dampers and some heave skyhook meets both (checked here), so the request is feasible."""
+    car = vm.presets["sedan"]
+    road = vm.Road.iso8608("C", speed=90.0 / 3.6)
+    free = ["heave_damping", "pitch_damping", "roll_damping", "heave_absolute_damping", "pitch_absolute_damping",
+            "roll_absolute_damping"]  # fmt: skip
+    limits = {"worst_dynamic_load_coefficient": 0.25, "worst_suspension_travel_rms": 0.015}
+    start = car.suspension.to_modal_rates()
+    known = dataclasses.replace(start, heave_damping=20e3, pitch_damping=14e3, roll_damping=12e3,
+                                heave_absolute_damping=15e3)  # fmt: skip
+    known_values = _check_ride(car.vehicle, known, road, limits)
+    start_dlc = max(vm.ride_metrics(car.vehicle, car.suspension, road).dynamic_load_coefficient)
+    assert start_dlc > 0.25
+    result = vm.optimize(car.vehicle, car.suspension, free, road, "weighted_accel_rms", limits)
+    values = _check_ride(car.vehicle, result.optimum, road, limits)
+    assert values["weighted_accel_rms"] <= known_values["weighted_accel_rms"]
+    assert result.limits_broken_at_start == ("worst_dynamic_load_coefficient",)
+    # Phase one is deterministic: the same request is the same run.
+    again = vm.optimize(car.vehicle, car.suspension, free, road, "weighted_accel_rms", limits)
+    assert again.optimum == result.optimum and again.iterations == result.iterations
+
+
+def test_designs_on_hand_are_tried_as_starts():
+    """A travel limit only designs at the top of the box meet (the travel falls as the heave
+    damping rises), which neither the start nor the fixed spread of points reaches: a design
+    given in `starts` there is found without a search (no iteration of phase one), where
+    without it phase one has to search."""
+    car = vm.presets["sedan"]
+    road = vm.Road.iso8608("C", speed=90.0 / 3.6)
+    start = car.suspension.to_modal_rates()
+    free = ["heave_damping"]
+    box = {"heave_damping": (1e3, 30e3)}
+    given = dataclasses.replace(start, heave_damping=30e3)
+    travel = max(vm.ride_metrics(car.vehicle, given.to_suspension(), road).suspension_travel_rms)
+    limits = {"worst_suspension_travel_rms": travel * (1 + 1e-5)}
+    phases = {"with": [], "without": []}
+    for which, starts in (("with", [given]), ("without", [])):
+        result = vm.optimize(car.vehicle, start, free, road, "weighted_accel_rms", limits, box, starts=starts,
+                             progress=lambda report, seen=phases[which]: seen.append(report))  # fmt: skip
+        _check_ride(car.vehicle, result.optimum, road, limits)
+    searched = {which: [r.iteration for r in seen if r.phase == "feasible"] for which, seen in phases.items()}
+    assert searched["with"] == [0] and len(searched["without"]) > 1  # iteration 0: the first batch
 
 
 def test_bad_requests_name_what_is_wrong_and_what_is_allowed():

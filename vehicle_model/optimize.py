@@ -15,9 +15,14 @@ batch (`rates_ride`). A design that is not stable has no ride metrics; it is giv
 far worse than the start's, so that a line search steps back from it. The result is the best
 design evaluated that meets every limit, so it is feasible and stable by construction.
 
-A start that breaks a limit is first moved to a feasible design by minimising the squared
-violations; if none is found, `InfeasibleRequestError` says which limits could not be met and
-how close the search came.
+A start that breaks a limit is first moved to a feasible design (phase one): the start, any
+further designs the caller has on hand (`starts`: a Pareto front's, a sweep's) and a fixed
+spread of points over the box (`_SPREAD_POINTS`, a Halton sequence) are evaluated as one batch;
+if none meets every limit, the worst violation (the largest of the limits' relative excesses)
+is minimised by SLSQP from the `_PHASE_ONE_STARTS` least violating of them, stopping at the
+first design that meets every limit. So phase one is deterministic and costs at most
+`_PHASE_ONE_STARTS` runs of `max_iterations`. If no design is found, `InfeasibleRequestError`
+gives the smallest worst violation found and the design it was found at.
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.optimize
+import scipy.stats
 
 from .design_metrics import DESIGN_METRICS, check_limits, metric, metric_values
 from .parameters import Vehicle
@@ -41,6 +47,9 @@ from .unit_slips import unit_slip_warnings
 MAX_ITERATIONS = 200
 """Most SLSQP iterations one request may ask for (each costs a batch of n_free + 1 designs)."""
 
+DEFAULT_ITERATIONS = 100
+"""`optimize`'s SLSQP iterations when the caller does not say (the page's default too)."""
+
 FTOL = 1e-7
 """SLSQP's tolerance on the scaled objective (the objective over its value at the start)."""
 
@@ -49,17 +58,37 @@ _LIMIT_MARGIN = 1e-6  # aim a hair inside each limit, so the design returned mee
 _STEP = 1e-6  # forward-difference step in the scaled rates
 _FEASIBLE_DEPTH = 1e-4  # how far inside its limits the search for a feasible start aims (scaled)
 _UNSTABLE_PENALTY = 1e3  # a non-stable design's scaled metrics: far worse than the start's
+_SPREAD_POINTS = 32  # points of the box phase one tries besides the start and the caller's designs
+_PHASE_ONE_STARTS = 3  # local searches of phase one, from the least violating points tried
 
 
 class InfeasibleRequestError(ValueError):
-    """No design within the bounds was found that meets every limit of the request."""
+    """No design within the bounds was found that meets every limit of the request.
+
+    closest : the design tried whose worst violation is smallest, `closest_metrics` its
+    metrics, `worst_violation` that violation (> 0: the largest relative excess over a
+    limit, 0.01 for 1 % past it), `designs_tried` how many designs phase one computed.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        closest: ModalRates,
+        closest_metrics: dict[str, float],
+        worst_violation: float,
+        designs_tried: int,
+    ) -> None:
+        super().__init__(message)
+        self.closest, self.closest_metrics = closest, closest_metrics
+        self.worst_violation, self.designs_tried = worst_violation, designs_tried
 
 
 @dataclass(frozen=True)
 class OptimizationProgress:
     """What `optimize` passes its `progress` callable after each SLSQP iteration.
 
-    phase : 'feasible' (moving an infeasible start inside the limits) or 'optimum'.
+    phase : 'feasible' (moving an infeasible start inside the limits; iteration 0 once its
+    first batch, the start and the designs spread over the box, is computed) or 'optimum'.
     best_objective : the objective of the best design so far that meets every limit, in its
     unit (None while there is none).
     """
@@ -95,6 +124,14 @@ class OptimizationResult:
     evaluations: int
     converged: bool
     message: str
+
+    @property
+    def limits_broken_at_start(self) -> tuple[str, ...]:
+        """The limits the start did not meet (NaN metrics of an unstable start meet none): the
+        optimum then had to meet them first, which may cost objective (a result worse than the start)."""
+        return tuple(
+            n for n, limit in self.constraints.items() if not metric(n).satisfied(self.start_metrics[n], limit)
+        )
 
     @property
     def objective_change(self) -> float:
@@ -186,6 +223,7 @@ class _Problem:
         self.cache: dict[bytes, dict[str, np.ndarray]] = {}
         self.evaluations = 0
         self.best: tuple[float, np.ndarray] | None = None  # (objective, u) of the best feasible design
+        self.closest: tuple[float, np.ndarray | None] = (math.inf, None)  # (worst violation, u) least violating
         self.objective_scale = 1.0
         self.progress: Callable[[OptimizationProgress], None] | None = None
         self.phase, self.iteration, self.max_iterations = "optimum", 0, 0
@@ -193,6 +231,12 @@ class _Problem:
     def report(self, _x: np.ndarray) -> None:
         """SLSQP's callback: count the iteration and tell `progress` (which may raise to cancel)."""
         self.iteration += 1
+        self.tell()
+        if self.phase == "feasible" and self.best is not None:
+            raise _FeasibleFound
+
+    def tell(self) -> None:
+        """Tell `progress` where the search is (iteration 0: phase one's first batch, before any)."""
         if self.progress is not None:
             best = None if self.best is None else _sense(self.objective) * self.best[0]
             self.progress(OptimizationProgress(self.phase, self.iteration, self.max_iterations, best, self.evaluations))
@@ -266,6 +310,9 @@ class _Problem:
         values = {name: _reduce(name, p) for name, p in pieces.items()}
         if not all(np.isfinite(list(values.values()))):
             return
+        violation = _worst_violation(self.limits, values)
+        if violation < self.closest[0]:
+            self.closest = (violation, np.clip(u, 0.0, 1.0))
         if all(metric(n).satisfied(values[n], limit) for n, limit in self.limits.items()):
             score = _sense(self.objective) * values[self.objective]
             if self.best is None or score < self.best[0]:
@@ -276,7 +323,7 @@ class _Problem:
         piece of every limit (>= 0 where met), scaled by the limit."""
         f = _sense(self.objective) * pieces[self.objective] / self.objective_scale
         slacks = [
-            _sense(n) * (limit * (1 - _sense(n) * _LIMIT_MARGIN) - pieces[n]) / abs(limit)
+            _sense(n) * (limit - _sense(n) * _LIMIT_MARGIN * _limit_scale(limit) - pieces[n]) / _limit_scale(limit)
             for n, limit in self.limits.items()
         ]
         g = np.concatenate(slacks) if slacks else np.zeros(0)
@@ -346,46 +393,133 @@ def _slsqp(
     )
 
 
-def _find_feasible(problem: _Problem, u0: np.ndarray, max_iterations: int) -> np.ndarray:
-    """A feasible scaled point near u0, by minimising the squared limit violations (aiming a
-    little inside each limit, so that the search ends on a design that meets them all)."""
+class _FeasibleFound(Exception):
+    """Raised by phase one's SLSQP callback to stop at the first design that meets every limit."""
 
-    def violation(u: np.ndarray) -> float:
-        _, g, _, _ = problem.with_gradient(u)
-        return float(np.sum(np.minimum(g - _FEASIBLE_DEPTH, 0.0) ** 2))
 
-    def gradient(u: np.ndarray) -> np.ndarray:
-        _, g, _, dg = problem.with_gradient(u)
-        return 2 * np.minimum(g - _FEASIBLE_DEPTH, 0.0) @ dg
+def _spread(n: int) -> np.ndarray:
+    """Fixed points spread over the scaled box [0, 1]^n: its centre and a Halton sequence
+    (unscrambled, so the same every run; its first point, the all-low corner, left out)."""
+    halton = scipy.stats.qmc.Halton(d=n, scramble=False).random(_SPREAD_POINTS + 1)[1:]
+    return np.vstack([np.full(n, 0.5), halton])
 
+
+def _find_feasible(problem: _Problem, candidates: np.ndarray, max_iterations: int) -> np.ndarray:
+    """A scaled point that meets every limit: the best (by the objective) of `candidates`
+    (m, n) that does, evaluated as one batch; else found by minimising the worst violation
+    from the least violating candidates. `InfeasibleRequestError` when none is found."""
     problem.best = None
     problem.phase = "feasible"
-    _slsqp(problem, u0, violation, gradient, [], [(0.0, 1.0)] * u0.size, max_iterations)
+    problem.pieces(candidates)
+    problem.iteration, problem.max_iterations = 0, max_iterations
+    problem.tell()
+    if problem.best is None:
+        order = np.argsort([_worst_violation(problem.limits, problem.values(u)) for u in candidates], kind="stable")
+        for u in candidates[order[:_PHASE_ONE_STARTS]]:
+            try:
+                _minimise_violation(problem, u, max_iterations)
+            except _FeasibleFound:
+                break
     problem.phase = "optimum"
     if problem.best is None:
-        tried = [{n: _reduce(n, p) for n, p in pieces.items()} for pieces in problem.cache.values()]
-        closest = min(tried, key=lambda v: _total_violation(problem.limits, v))
-        unmet = [
-            f"{metric(n).describe(limit)} (closest {closest[n]:.4g})"
-            for n, limit in problem.limits.items()
-            if not metric(n).satisfied(closest[n], limit)
-        ]
-        raise InfeasibleRequestError(
-            "infeasible: no design found with the free rates "
-            f"{', '.join(problem.free)} within their bounds that meets {'; '.join(unmet)} "
-            f"({problem.evaluations} designs tried by a local search from the start)"
-        )
+        raise _infeasible(problem, len(candidates))
     return problem.best[1]
 
 
-def _total_violation(limits: Mapping[str, float], values: Mapping[str, float]) -> float:
-    total = 0.0
-    for name, limit in limits.items():
-        v = values[name]
-        if not math.isfinite(v):
-            return math.inf
-        total += max(_sense(name) * (v - limit) / abs(limit), 0.0)
-    return total
+def _minimise_violation(problem: _Problem, u0: np.ndarray, max_iterations: int) -> None:
+    """Phase one from u0: minimise s subject to every scaled slack + s >= a small depth (the
+    worst violation, in epigraph form so that its kinks do not trip SLSQP). Raises
+    `_FeasibleFound` (from the iteration callback) once a design meets every limit."""
+    n = u0.size
+
+    def slack(x: np.ndarray) -> np.ndarray:
+        return problem.with_gradient(x[:n])[1] + x[-1] - _FEASIBLE_DEPTH
+
+    def slack_jacobian(x: np.ndarray) -> np.ndarray:
+        dg = problem.with_gradient(x[:n])[3]
+        return np.hstack([dg, np.ones((dg.shape[0], 1))])
+
+    unit_s = np.zeros(n + 1)
+    unit_s[-1] = 1.0
+    s0 = float(np.max(_FEASIBLE_DEPTH - problem.with_gradient(u0)[1]))
+    _slsqp(
+        problem,
+        np.append(u0, s0),
+        lambda x: float(x[-1]),
+        lambda x: unit_s,
+        [{"type": "ineq", "fun": slack, "jac": slack_jacobian}],
+        [(0.0, 1.0)] * n + [(-1.0, 2 * _UNSTABLE_PENALTY)],
+        max_iterations,
+    )
+
+
+def _infeasible(problem: _Problem, candidates: int) -> InfeasibleRequestError:
+    """The error for no design found: the closest design tried, the limits it breaks and by how much."""
+    violation, u = problem.closest
+    values = problem.values(u) if u is not None else {}
+    design = problem.design(u) if u is not None else problem.start
+    free = ", ".join(rate_spec(n).label.lower() for n in problem.free)
+    if u is None:
+        closest = "no design tried was stable"
+    else:
+        broken = [
+            f"{limit_in_words(n, limit)}: it has {_readable(values[n], limit)}, "
+            f"{_number(100 * _excess(n, values[n], limit), 2)} % past the limit"
+            for n, limit in problem.limits.items()
+            if not metric(n).satisfied(values[n], limit)
+        ]
+        rates = ", ".join(
+            f"{rate_spec(n).label.lower()} {_number(getattr(design, n))} {rate_spec(n).unit}" for n in problem.free
+        )
+        closest = f"the closest design found breaks {'; '.join(broken)} (its rates: {rates})"
+    message = (
+        f"no design with the free rates {free} within their bounds was found that meets every limit: {closest} "
+        f"({problem.evaluations} designs tried: the start, {candidates - 1} others spread over the bounds or given, "
+        f"and local searches from the {_PHASE_ONE_STARTS} least violating)"
+    )
+    return InfeasibleRequestError(message, design, values, violation, problem.evaluations)
+
+
+def limit_in_words(name: str, limit: float) -> str:
+    """A limit as a person reads it: 'Worst dynamic load coefficient ≤ 0.25' (the unit after it
+    where the metric has one)."""
+    m = metric(name)
+    unit = "" if m.unit == "-" else f" {m.unit}"
+    return f"{m.label} {'≤' if m.better == 'lower' else '≥'} {limit:g}{unit}"
+
+
+def _number(value: float, digits: int = 4) -> str:
+    """`value` to `digits` significant figures, in fixed notation from 1e-4 to 1e6 ('164400',
+    not '1.644e+05'), else as mantissa and exponent."""
+    if value == 0 or not math.isfinite(value) or not 1e-4 <= abs(value) < 1e6:
+        return f"{value:.{digits}g}"
+    return np.format_float_positional(value, precision=digits, unique=True, fractional=False, trim="-")
+
+
+def _readable(value: float, limit: float) -> str:
+    """`value` to 4 significant figures, or as many more (up to 9) as tell it from `limit`."""
+    for digits in range(4, 10):
+        text = _number(value, digits)
+        if text != _number(limit, digits):
+            return text
+    return text
+
+
+def _limit_scale(limit: float) -> float:
+    """What a limit's slack is measured against: the limit itself (1 for a limit of 0)."""
+    return abs(limit) if limit else 1.0
+
+
+def _excess(name: str, value: float, limit: float) -> float:
+    """How far `value` is past `limit`, relative to it (0 where the limit is met)."""
+    return max(_sense(name) * (value - limit) / _limit_scale(limit), 0.0)
+
+
+def _worst_violation(limits: Mapping[str, float], values: Mapping[str, float]) -> float:
+    """The largest relative excess over a limit (0: every limit met; inf: a metric undefined)."""
+    if not all(math.isfinite(values[n]) for n in limits):
+        return math.inf
+    return max((_excess(n, values[n], limit) for n, limit in limits.items()), default=0.0)
 
 
 @unit_slip_warnings(False)  # the designs it tries are its own, not the user's input
@@ -398,9 +532,10 @@ def optimize(
     constraints: Mapping[str, float] | None = None,
     bounds: Mapping[str, tuple[float, float]] | None = None,
     *,
-    max_iterations: int = 100,
+    max_iterations: int = DEFAULT_ITERATIONS,
     band_hz: object = RIDE_BAND_HZ,
     progress: Callable[[OptimizationProgress], None] | None = None,
+    starts: Iterable[ModalRates | Suspension] = (),
 ) -> OptimizationResult:
     """The design that minimises `objective` (maximises it where higher is better) over `free_rates`.
 
@@ -424,6 +559,9 @@ def optimize(
     progress : callable, optional
         Called with an `OptimizationProgress` after each iteration; an exception it raises
         ends the run (how a caller cancels) and propagates.
+    starts : iterable of ModalRates or Suspension, optional
+        Further designs on hand (a Pareto front's, a sweep's) for phase one to try when the
+        start breaks a limit; only their free rates are taken, each clipped to its box.
 
     Raises `ValueError` for an unknown metric or rate, a limit out of its metric's range, bounds
     for a rate that is not free or out of its allowed range, too many iterations; and
@@ -440,13 +578,22 @@ def optimize(
         or not 1 <= max_iterations <= MAX_ITERATIONS
     ):
         raise ValueError(f"max_iterations = {max_iterations!r}: allowed an integer in [1, {MAX_ITERATIONS}]")
+    others = [_rates_of(design) for design in starts]
     problem = _Problem(vehicle, road, _check_band(band_hz), rates, free, box, target, limits)
     problem.progress = progress
-    u_start = np.clip((np.array([getattr(rates, n) for n in free]) - problem.low) / problem.span, 0.0, 1.0)
+
+    def scaled(design: ModalRates) -> np.ndarray:
+        return np.clip((np.array([getattr(design, n) for n in free]) - problem.low) / problem.span, 0.0, 1.0)
+
+    u_start = scaled(rates)
     # The start as given (a start outside a user's box is not a design the search may return).
     start_values = _start_metrics(vehicle, rates, road, problem.band)
 
-    u0 = u_start if _meets(problem, u_start) else _find_feasible(problem, u_start, max_iterations)
+    if _meets(problem, u_start):
+        u0 = u_start
+    else:
+        candidates = np.vstack([u_start, *map(scaled, others), _spread(len(free))])
+        u0 = _find_feasible(problem, candidates, max_iterations)
     scale = problem.values(u0)[target]
     problem.objective_scale = abs(scale) if math.isfinite(scale) and scale != 0 else 1.0
     problem.best = None
