@@ -15,6 +15,7 @@ import math
 from dash import dcc, html
 
 import vehicle_model as vm
+from vehicle_model.optimize import DEFAULT_ITERATIONS, limit_in_words
 
 from . import ids, payload
 from .design import RATE_FIELDS
@@ -33,7 +34,6 @@ DEFAULT_FREE_RATES = (
 """The dampers and the skyhook gains: what a comfort optimisation of a given car moves first."""
 DEFAULT_LIMITS = {"worst_dynamic_load_coefficient": 0.3, "worst_suspension_travel_rms": 0.015}
 """Road holding and rattle space kept: limits a comfort optimum would otherwise trade away."""
-DEFAULT_ITERATIONS = 40
 
 
 def _comparator(name: str) -> str:
@@ -181,10 +181,11 @@ def optimisation_report(result: vm.OptimizationResult) -> html.Div:
         for name in result.free_rates
         if not math.isclose(getattr(result.start, name), getattr(result.optimum, name), rel_tol=1e-6, abs_tol=1e-9)
     ]
-    binding = [vm.DESIGN_METRICS[n].describe(result.constraints[n]) for n in result.active_constraints]
+    binding = [limit_in_words(n, result.constraints[n]) for n in result.active_constraints]
     state = "converged" if result.converged else f"stopped before converging ({result.message})"
     return html.Div(
         [
+            _start_broke(result),
             html.P(
                 f"{objective.label}: {format_number(before, 4)} → {format_number(after, 4)} {objective.unit} "
                 f"({format_number(100 * result.objective_change, 3, signed=True)} %), {result.iterations} iterations, "
@@ -201,7 +202,39 @@ def optimisation_report(result: vm.OptimizationResult) -> html.Div:
     )
 
 
+def _start_broke(result: vm.OptimizationResult) -> html.P | None:
+    """Which limits the start broke, and that meeting them is why the optimum may be worse."""
+    broken = result.limits_broken_at_start
+    if not broken:
+        return None
+    values = [
+        f"{limit_in_words(n, result.constraints[n])} ({_apart(result.start_metrics[n], result.constraints[n])})"
+        for n in broken
+    ]
+    objective = vm.DESIGN_METRICS[result.objective]
+    worse = result.objective_change * (1 if objective.better == "lower" else -1) > 0
+    cost = (
+        f"; meeting {'it' if len(broken) == 1 else 'them'} is why {objective.short_label} is worse than the start's"
+        if worse
+        else ""
+    )
+    return html.P(
+        f"The start broke {'; '.join(values)}. The optimum meets every limit{cost}.", className="optimise-start-broke"
+    )
+
+
+def _apart(value: float, limit: float) -> str:
+    """`value` to 4 significant figures, or as many more (up to 9) as tell it from `limit`
+    (a start at 0.300001 past a limit of 0.3 is not shown as 0.3)."""
+    for digits in range(4, 10):
+        if format_number(value, digits) != format_number(limit, digits):
+            break
+    return format_number(value, digits)
+
+
 def progress_text(report: vm.OptimizationProgress) -> str:
     what = "finding a design that meets the limits" if report.phase == "feasible" else "optimising"
+    if report.iteration == 0:
+        return f"{what}: {report.evaluations} designs spread over the bounds tried"
     best = "" if report.best_objective is None else f", best so far {format_number(report.best_objective, 4)}"
     return f"{what}: iteration {report.iteration} of at most {report.max_iterations}{best}"

@@ -15,8 +15,10 @@ from test_app_browser import (
     SEDAN_RATES,
     assert_no_console_errors,
     by_id,
+    library_scorecard,
     open_page,
     rate_value,
+    scorecard_matches,
     scorecard_value,
     wait_until,
 )
@@ -29,6 +31,7 @@ from components.formatting import format_number
 from components.optimise_view import DEFAULT_FREE_RATES, DEFAULT_ITERATIONS, DEFAULT_LIMITS, DEFAULT_OBJECTIVE
 from components.pareto_view import DEFAULT_AXES as PARETO_AXES
 from components.pareto_view import PARETO_ITERATIONS
+from vehicle_model.optimize import limit_in_words
 
 pytestmark = pytest.mark.browser
 
@@ -93,7 +96,7 @@ def test_an_optimisation_shows_progress_and_loads_its_optimum_with_the_start_as_
     objective = expected.optimum_metrics[DEFAULT_OBJECTIVE]
     assert f"→ {format_number(objective, 4)} m/s^2" in report
     for name in expected.active_constraints:
-        assert vm.DESIGN_METRICS[name].describe(expected.constraints[name]) in report
+        assert limit_in_words(name, expected.constraints[name]) in report
     # The scorecard shows the optimum beside the start, pinned as the baseline.
     label = "Driver acceleration, W_k weighted (a_w)"
     optimum_aw = format_number(
@@ -213,4 +216,59 @@ def test_a_clicked_pareto_point_loads_its_design(dash_duo):
     show_tab(dash_duo, "Full car")
     for name, value in chosen.items():
         assert rate_value(dash_duo, name) == pytest.approx(value, rel=1e-6, abs=1e-6), name
+    assert_no_console_errors(dash_duo)
+
+
+def assert_meets(vehicle: vm.Vehicle, rates: vm.ModalRates, limits: dict[str, float]) -> None:
+    """Every limit met by the design, as `ride_metrics` and its eigenvalues give its metrics."""
+    suspension = rates.to_suspension()
+    eigenvalues = vm.full_car_system(vehicle, suspension).eigen()[0]
+    values = vm.metric_values(vm.design_numbers(vm.ride_metrics(vehicle, suspension, ROAD), eigenvalues))
+    for name, limit in limits.items():
+        assert vm.DESIGN_METRICS[name].satisfied(values[name], limit), (name, float(values[name]), limit)
+
+
+def run_on_preset(duo, preset: str, limits: dict[str, str]) -> str:
+    """Choose a preset, type each limit (the first confirmed by Enter, the rest by Tab) and
+    press Run, as a user does; the report once the run is over."""
+    open_road_tab(duo)
+    duo.select_dcc_dropdown("#preset-menu", value=preset)
+    expected = library_scorecard(90.0, design=Design.from_preset(vm.presets[preset]))
+    del expected["Lateral load transfer difference"]  # written as the page writes numbers, not as "%.3g"
+    wait_until(lambda: scorecard_matches(duo, expected), "the preset did not reach the road tab")
+    for k, (name, text) in enumerate(limits.items()):
+        retype(by_id(duo, ids.control(ids.OPTIMISE_LIMIT, name)), text, Keys.ENTER if k == 0 else Keys.TAB)
+    finished = ("Loaded as the current design", "Infeasible", "Not run")
+    run_and_watch(duo, lambda: any(s in text_of(duo, ids.OPTIMISE_REPORT) for s in finished))
+    return text_of(duo, ids.OPTIMISE_REPORT)
+
+
+def test_a_feasible_request_on_the_sedan_finds_a_design_that_meets_its_limits(dash_duo):
+    """Issue 20, item 1: the sedan with worst DLC <= 0.25 and travel <= 15 mm was called
+    infeasible, though a sedan with firmer dampers and some heave skyhook meets both (checked here)."""
+    limits = {"worst_dynamic_load_coefficient": 0.25, "worst_suspension_travel_rms": 0.015}
+    sedan = Design.from_preset(vm.presets["sedan"])
+    firmer = {"heave_damping": 20e3, "pitch_damping": 14e3, "roll_damping": 12e3, "heave_absolute_damping": 15e3}
+    known = dataclasses.replace(sedan.rates, **firmer)
+    assert_meets(sedan.vehicle, known, limits)
+    report = run_on_preset(dash_duo, "sedan", {n: format_number(v, 6) for n, v in limits.items()})
+    assert "Loaded as the current design" in report, report
+    assert "The start broke Worst dynamic load coefficient ≤ 0.25" in report, report
+    show_tab(dash_duo, "Full car")
+    optimum = dataclasses.replace(sedan.rates, **{n: rate_value(dash_duo, n) for n in DEFAULT_FREE_RATES})
+    assert_meets(sedan.vehicle, optimum, {n: v * (1 + 1e-6) for n, v in limits.items()})  # slider round-off
+    assert_no_console_errors(dash_duo)
+
+
+def test_an_optimisation_of_a_preset_is_the_library_run_and_says_the_start_broke_a_limit(dash_duo):
+    """Issue 20, item 3: sedan_skyhook with the default limits; its start breaks DLC <= 0.3."""
+    skyhook = Design.from_preset(vm.presets["sedan_skyhook"])
+    expected = vm.optimize(skyhook.vehicle, skyhook.rates, DEFAULT_FREE_RATES, ROAD, DEFAULT_OBJECTIVE, DEFAULT_LIMITS,
+                           max_iterations=DEFAULT_ITERATIONS)  # fmt: skip
+    start_dlc = max(vm.ride_metrics(skyhook.vehicle, skyhook.suspension, ROAD).dynamic_load_coefficient)
+    assert start_dlc > DEFAULT_LIMITS["worst_dynamic_load_coefficient"] and expected.converged
+    report = run_on_preset(dash_duo, "sedan_skyhook", {})
+    assert f"{expected.iterations} iterations" in report and "converged" in report, report
+    assert f"→ {format_number(expected.optimum_metrics[DEFAULT_OBJECTIVE], 4)} m/s^2" in report, report
+    assert f"The start broke Worst dynamic load coefficient ≤ 0.3 ({format_number(start_dlc, 4)})" in report, report
     assert_no_console_errors(dash_duo)

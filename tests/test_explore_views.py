@@ -19,10 +19,21 @@ from components.design import DEFAULT_DESIGN, Design
 from components.explore_callbacks import load_pareto_point, load_sweep_point, summarise_selection
 from components.formatting import format_number
 from components.lqr_reference import LQR_WEIGHTS, focus_ranges, lqr_frontiers
-from components.optimise_view import check_iterations, optimisation_report, parse_limits
+from components.optimise_callbacks import run_optimisation
+from components.optimise_view import (
+    DEFAULT_FREE_RATES,
+    DEFAULT_ITERATIONS,
+    DEFAULT_LIMITS,
+    DEFAULT_OBJECTIVE,
+    check_iterations,
+    optimisation_report,
+    parse_limits,
+)
+from components.page_inputs import pending_design
 from components.pareto_view import front_to_store, pareto_figure, road_from_store, road_to_store
 from components.road_view import road_metrics, road_sweep, tradeoff_figure
 from components.sweep_view import MAX_DESIGNS, check_designs, stored_design, sweep_box, sweep_to_store, valid_designs
+from vehicle_model.optimize import limit_in_words
 
 ROAD = vm.Road.iso8608("C", speed=25.0)
 RATES = DEFAULT_DESIGN.rates
@@ -140,5 +151,37 @@ def test_the_report_says_what_changed_and_which_limits_bind():
     text = str(optimisation_report(result).to_plotly_json())
     assert "Absolute heave damping 0 →" in text
     for name in result.active_constraints:
-        assert vm.DESIGN_METRICS[name].describe(limits[name]) in text
+        assert limit_in_words(name, limits[name]) in text
     assert ("Binding limits: none." in text) == (not result.active_constraints)
+
+
+def test_the_report_says_which_limits_the_start_broke_in_digits_that_show_it():
+    limits = {"worst_dynamic_load_coefficient": 0.27}
+    result = vm.optimize(DEFAULT_DESIGN.vehicle, RATES, ["heave_absolute_damping"], ROAD, "weighted_accel_rms", limits,
+                         max_iterations=20)  # fmt: skip
+    assert "The start broke" not in str(optimisation_report(result).to_plotly_json())  # the sedan meets 0.27 (0.262)
+    # The same result, as if its start had been a hair past the limit and the optimum worse than it.
+    barely = {**result.start_metrics, "worst_dynamic_load_coefficient": 0.2700012, "weighted_accel_rms": 0.1}
+    text = str(optimisation_report(dataclasses.replace(result, start_metrics=barely)).to_plotly_json())
+    assert "The start broke Worst dynamic load coefficient ≤ 0.27 (0.270001)." in text
+    assert "meeting it is why a_w (W_k) is worse than the start's" in text
+
+
+@pytest.mark.parametrize("preset", ["sedan", "sedan_skyhook"])
+def test_the_page_run_is_the_library_run_with_the_same_inputs(preset):
+    """Issue 20, item 3: the Optimise panel's callback, with its default boxes on the road tab's
+    default road, against `vm.optimize` called with its own defaults on the design as the page
+    holds it: the same optimum in the same number of iterations."""
+    design = Design.from_preset(vm.presets[preset])
+    road = vm.Road.iso8608("C", speed=90.0 / 3.6)
+    expected = vm.optimize(design.vehicle, design.rates, DEFAULT_FREE_RATES, road, DEFAULT_OBJECTIVE, DEFAULT_LIMITS)
+    boxes = [format_number(DEFAULT_LIMITS[n], 6) if n in DEFAULT_LIMITS else "" for n in vm.DESIGN_METRICS]
+    shown = []
+    pending, baseline, report = run_optimisation(
+        shown.append, 1, DEFAULT_OBJECTIVE, LIMIT_IDS, boxes, list(DEFAULT_FREE_RATES), DEFAULT_ITERATIONS,
+        design.to_dict(), "C", 90.0, "isotropic",
+    )  # fmt: skip
+    assert pending == pending_design(Design(design.vehicle, expected.optimum), "optimum")
+    assert baseline == design.to_dict()
+    assert shown[-1][2] == f"done: {expected.iterations} iterations"
+    assert str(report.to_plotly_json()) == str(optimisation_report(expected).to_plotly_json())
