@@ -86,7 +86,9 @@ def optimise_panel() -> html.Details:
                         type="text",
                         value=format_number(DEFAULT_LIMITS[name], 6) if name in DEFAULT_LIMITS else "",
                         placeholder="no limit",
-                        debounce=True,
+                        # Read when Run is pressed. Not debounced: dcc.Input's debounce puts the
+                        # caret back after each key, late, which swaps keys typed fast.
+                        debounce=False,
                         className="optimise-limit",
                     )
                 ),
