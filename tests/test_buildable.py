@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from reference import ODD_CAR, SYMMETRIC_K, SYMMETRIC_NUMBERS, quarter_car_roots
+import scipy.linalg
+from reference import ODD_CAR, SYMMETRIC_K, SYMMETRIC_NUMBERS, assemble, undamped_quarter_car_hz
 
 import vehicle_model as vm
 
@@ -27,24 +28,27 @@ def test_static_deflection_of_a_conventional_car_is_its_axle_load_on_its_wheel_r
     np.testing.assert_allclose(metrics.static_deflection, [front, front, rear, rear], rtol=1e-12)
 
 
-def test_the_body_frequencies_are_the_body_modes_of_the_quarter_car():
-    """The symmetric car's heave is a quarter car (ms, 4 mu, KH, 4 kt): its body root is the
-    lowest heave mode; the metrics read the body's lowest and highest |lambda| / 2 pi."""
+def test_the_body_frequencies_are_the_undamped_body_modes_whatever_the_damping():
+    """The symmetric car's heave is a quarter car (ms, 4 mu, KH, 4 kt): its undamped body root is
+    one of the three body frequencies; the three are the lowest roots of K q = w^2 M q of the
+    equations assembled by hand, and damping, however heavy, leaves them be."""
     car = vm.Vehicle(**SYMMETRIC_NUMBERS)
     heave = SYMMETRIC_K[0]
-    suspension = vm.Suspension(np.diag(SYMMETRIC_K), np.diag([6500.0, 9000.0, 3500.0, 2500.0]))
-    roots = quarter_car_roots(car.sprung_mass, 4 * car.unsprung_mass_front, heave, 6500.0, 0.0,
-                              4 * car.tire_rate_front)  # fmt: skip
-    body_heave_hz = abs(roots[0]) / (2 * np.pi)
-    eigenvalues = vm.full_car_system(car, suspension).eigen()[0]
-    numbers = vm.design_numbers(vm.ride_metrics(car, suspension, vm.Road.iso8608("C", 20.0)), eigenvalues)
-    values = vm.metric_values(numbers, ["min_body_frequency_hz", "max_body_frequency_hz", "worst_static_deflection"])
-    body = np.sort(np.abs(eigenvalues))[:6] / (2 * np.pi)
-    assert np.min(np.abs(body - body_heave_hz)) < 1e-9 * body_heave_hz  # the heave root is a body mode
-    assert values["min_body_frequency_hz"] == pytest.approx(body.min(), rel=1e-12)
-    assert values["max_body_frequency_hz"] == pytest.approx(body.max(), rel=1e-12)
-    # pure heave under the weight: the body sinks ms g / KH on the suspension, whatever the tires
-    assert values["worst_static_deflection"] == pytest.approx(car.sprung_mass * G / heave, rel=1e-12)
+    body_hz, _ = undamped_quarter_car_hz(car.sprung_mass, 4 * car.unsprung_mass_front, heave, 4 * car.tire_rate_front)
+    mass, _, stiffness, _ = assemble(car, np.diag(SYMMETRIC_K), np.zeros((4, 4)), np.zeros((4, 4)))
+    by_hand = np.sqrt(scipy.linalg.eigh(stiffness, mass, eigvals_only=True)[:3]) / (2 * np.pi)
+    for damping in ([6500.0, 9000.0, 3500.0, 2500.0], [60e3, 90e3, 35e3, 25e3]):  # the second overdamps
+        suspension = vm.Suspension(np.diag(SYMMETRIC_K), np.diag(damping))
+        eigenvalues = vm.full_car_system(car, suspension).eigen()[0]
+        metrics = vm.ride_metrics(car, suspension, vm.Road.iso8608("C", 20.0))
+        np.testing.assert_allclose(metrics.body_ride_frequencies_hz, by_hand, rtol=1e-10)
+        assert np.min(np.abs(by_hand - body_hz)) < 1e-9 * body_hz
+        names = ["min_body_frequency_hz", "max_body_frequency_hz", "worst_static_deflection"]
+        values = vm.metric_values(vm.design_numbers(metrics, eigenvalues), names)
+        assert values["min_body_frequency_hz"] == pytest.approx(by_hand.min(), rel=1e-10)
+        assert values["max_body_frequency_hz"] == pytest.approx(by_hand.max(), rel=1e-10)
+        # pure heave under the weight: the body sinks ms g / KH on the suspension, whatever the tires
+        assert values["worst_static_deflection"] == pytest.approx(car.sprung_mass * G / heave, rel=1e-12)
 
 
 def test_a_sweep_reads_the_same_buildability_as_one_design_and_the_soft_spring_breaks_the_limit():

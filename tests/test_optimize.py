@@ -303,3 +303,24 @@ def test_progress_is_reported_each_iteration_and_can_cancel():
         metrics = ("weighted_accel_rms", "worst_dynamic_load_coefficient")
         vm.pareto_front(SKYHOOK.vehicle, SKYHOOK.suspension, free, ROAD, metrics, n_points=4, progress=cancel_front)
     assert done == [(1, 4), (2, 4)]
+
+
+def test_an_optimum_is_buildable_by_default():
+    """Free to soften the springs for comfort, the optimiser took the sedan's heave stiffness to
+    about 40 kN/m: 0.48 m of sag at the worst corner. By default the buildable limits hold (at most
+    0.25 m of sag, body modes at 0.8 Hz or more); `buildable=False` shows what they prevent."""
+    free = ["heave_stiffness", "pitch_stiffness"]
+    car = vm.presets["sedan_skyhook"]
+    kept = vm.optimize(car.vehicle, car.suspension, free, ROAD, "weighted_accel_rms", max_iterations=60)
+    values = _check_ride(car.vehicle, kept.optimum, ROAD, vm.BUILDABLE_LIMITS)
+    sag = vm.static_deflection(car.vehicle, kept.optimum.to_suspension()).max()
+    assert values["worst_static_deflection"] == pytest.approx(sag, rel=1e-9) and sag <= 0.25
+    assert "worst_static_deflection" in kept.active_constraints and kept.constraints == vm.BUILDABLE_LIMITS
+    free_run = vm.optimize(car.vehicle, car.suspension, free, ROAD, "weighted_accel_rms", max_iterations=60,
+                           buildable=False)  # fmt: skip
+    assert free_run.optimum_metrics["worst_static_deflection"] > 0.25
+    assert free_run.optimum_metrics["weighted_accel_rms"] < kept.optimum_metrics["weighted_accel_rms"]
+    # a limit of the user's replaces the default on the same metric
+    looser = vm.optimize(car.vehicle, car.suspension, free, ROAD, "weighted_accel_rms",
+                         {"worst_static_deflection": 0.3}, max_iterations=60)  # fmt: skip
+    assert looser.constraints["worst_static_deflection"] == 0.3

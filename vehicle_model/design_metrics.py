@@ -14,9 +14,9 @@ Mode-based metrics:
   (an overdamped mode is damped enough).
 - `stability_margin_per_s`: -max Re(lambda) [1/s], the decay rate of the slowest mode;
   negative for an unstable design.
-- `min_body_frequency_hz`, `max_body_frequency_hz`: the lowest and highest natural frequency
-  |lambda| / 2 pi of the body modes (the same six eigenvalues; a real root counts by its own
-  |lambda|).
+- `min_body_frequency_hz`, `max_body_frequency_hz`: the lowest and highest undamped natural
+  frequency of the three body modes (`RideMetrics.body_ride_frequencies_hz`): the ride
+  frequencies the springs set, whatever the damping (an overdamped mode has one too).
 
 Buildability: `worst_static_deflection` is the largest corner's sag under the car's weight
 (`static_deflection`, a field of `RideMetrics`). An optimiser free to soften the springs finds
@@ -117,10 +117,6 @@ def _body_damping_ratios(numbers: Numbers) -> np.ndarray:
     return np.where(real_root, 1.0, -body.real / np.maximum(np.abs(body), 1e-300))
 
 
-def _body_frequencies(numbers: Numbers) -> np.ndarray:
-    return np.abs(_body_eigenvalues(numbers)) / (2 * np.pi)
-
-
 def _decay_rates(numbers: Numbers) -> np.ndarray:
     return -np.asarray(numbers["eigenvalues"]).real
 
@@ -152,10 +148,10 @@ DESIGN_METRICS: dict[str, DesignMetric] = {
                      (0.0, 1000.0), _decay_rates, "stability margin"),
         DesignMetric("worst_static_deflection", "Largest static suspension deflection (sag under the car's weight)",
                      "m", "lower", (0.0, 10.0), _pieces("static_deflection"), "worst static sag"),
-        DesignMetric("min_body_frequency_hz", "Lowest natural frequency of the body modes", "Hz", "higher",
-                     (0.0, 100.0), _body_frequencies, "lowest body frequency"),
-        DesignMetric("max_body_frequency_hz", "Highest natural frequency of the body modes", "Hz", "lower",
-                     (0.0, 100.0), _body_frequencies, "highest body frequency"),
+        DesignMetric("min_body_frequency_hz", "Lowest undamped natural frequency of the body modes", "Hz", "higher",
+                     (0.0, 100.0), _pieces("body_ride_frequencies_hz"), "lowest body frequency"),
+        DesignMetric("max_body_frequency_hz", "Highest undamped natural frequency of the body modes", "Hz", "lower",
+                     (0.0, 100.0), _pieces("body_ride_frequencies_hz"), "highest body frequency"),
     )
 }  # fmt: skip
 """Every metric an objective or a constraint may name."""

@@ -35,7 +35,7 @@ import numpy as np
 import scipy.optimize
 import scipy.stats
 
-from .design_metrics import DESIGN_METRICS, check_limits, metric, metric_values
+from .design_metrics import BUILDABLE_LIMITS, DESIGN_METRICS, check_limits, metric, metric_values
 from .parameters import Vehicle
 from .rate_values import rate_spec
 from .ride import RIDE_BAND_HZ, _check_band
@@ -536,6 +536,7 @@ def optimize(
     band_hz: object = RIDE_BAND_HZ,
     progress: Callable[[OptimizationProgress], None] | None = None,
     starts: Iterable[ModalRates | Suspension] = (),
+    buildable: bool = True,
 ) -> OptimizationResult:
     """The design that minimises `objective` (maximises it where higher is better) over `free_rates`.
 
@@ -562,6 +563,11 @@ def optimize(
     starts : iterable of ModalRates or Suspension, optional
         Further designs on hand (a Pareto front's, a sweep's) for phase one to try when the
         start breaks a limit; only their free rates are taken, each clipped to its box.
+    buildable : bool
+        Also keep the design buildable: `BUILDABLE_LIMITS` (at most 0.25 m of static sag, body
+        modes at 0.8 Hz or more) join `constraints`, which override them metric by metric.
+        False searches every design the bounds allow (an optimiser free to soften the springs
+        otherwise finds comfort in 0.4 m of sag).
 
     Raises `ValueError` for an unknown metric or rate, a limit out of its metric's range, bounds
     for a rate that is not free or out of its allowed range, too many iterations; and
@@ -570,7 +576,8 @@ def optimize(
     rates = _rates_of(start)
     free = check_free_rates(free_rates)
     target = metric(objective).name
-    limits = check_limits(constraints)
+    defaults = {name: limit for name, limit in BUILDABLE_LIMITS.items() if buildable and name != target}
+    limits = {**defaults, **check_limits(constraints)}
     box = check_bounds(free, bounds, rates)
     if (
         isinstance(max_iterations, bool)

@@ -48,7 +48,7 @@ from .frequency_grid import peak_points
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import CORNER_NAMES, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
-from .ride_summary import static_deflection
+from .ride_summary import body_ride_frequencies, static_compression
 from .road import Road
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -302,6 +302,9 @@ class RideMetrics:
     static_deflection: tuple[float, float, float, float]
     """Suspension compression at each corner under the car's own weight [m] (`static_deflection`):
     the sag the springs are built with, beside the travel the road asks of them."""
+    body_ride_frequencies_hz: tuple[float, float, float]
+    """The undamped natural frequencies of the three body modes [Hz], lowest first
+    (`ride_summary.body_ride_frequencies`)."""
     fore_aft_transfer_rms: float
     lltd_rms: float
     actuator_force_rms: tuple[float, float, float, float]
@@ -422,6 +425,7 @@ def ride_metrics(
     every mode of the design decays."""
     band = _check_band(band_hz)
     response = road_response(vehicle, suspension, road, band_hz=band)
+    system = full_car_system(vehicle, suspension)
     numbers = _metrics_from_rms(integrate_rms(response.psd, response.freq_hz), vehicle)
 
     def four(key: str) -> tuple[float, float, float, float]:
@@ -444,7 +448,8 @@ def ride_metrics(
             int(i) + 1 for i in np.flatnonzero(numbers["contact_loss_share"] > CONTACT_LOSS_LIMIT)
         ),
         suspension_travel_rms=four("suspension_travel_rms"),
-        static_deflection=tuple(float(x) for x in static_deflection(vehicle, suspension)),  # type: ignore[arg-type]
+        static_deflection=tuple(float(x) for x in static_compression(vehicle, system.mass, system.stiffness)),  # type: ignore[arg-type]
+        body_ride_frequencies_hz=tuple(float(x) for x in body_ride_frequencies(system.mass, system.stiffness)),  # type: ignore[arg-type]
         fore_aft_transfer_rms=float(numbers["fore_aft_transfer_rms"]),
         lltd_rms=float(numbers["lltd_rms"]),
         actuator_force_rms=four("actuator_force_rms"),

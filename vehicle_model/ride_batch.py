@@ -37,7 +37,7 @@ from .ride import (
     design_grids,
     integrate_rms,
 )
-from .ride_summary import static_compression
+from .ride_summary import body_ride_frequencies, static_compression
 from .road import Road
 from .stability import decays
 from .suspension import (
@@ -179,6 +179,8 @@ def batch_ride(
                 numbers[key][rows] = value
     numbers["static_deflection"] = np.full((eigenvalues.shape[0], 4), np.nan)
     numbers["static_deflection"][stable_rows] = static_compression(vehicle, system.mass, stiffness[stable_rows])
+    numbers["body_ride_frequencies_hz"] = np.full((eigenvalues.shape[0], 3), np.nan)
+    numbers["body_ride_frequencies_hz"][stable_rows] = body_ride_frequencies(system.mass, stiffness[stable_rows])
     return BatchRide(eigenvalues, stable, numbers)
 
 

@@ -61,3 +61,14 @@ def static_deflection(vehicle: Vehicle, suspension: Suspension) -> np.ndarray:
     g / (2 pi f)^2, 0.25 m at 1 Hz."""
     system = full_car_system(vehicle, suspension)
     return static_compression(vehicle, system.mass, system.stiffness)
+
+
+def body_ride_frequencies(mass: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
+    """The undamped natural frequencies [Hz] of the body modes, lowest first, for the mass matrix
+    (7, 7, diagonal) and stiffness matrices (..., 7, 7) of the 7-DOF car: the three lowest of
+    K q = w^2 M q (the wheels' four lie far above, on their tires). The ride frequencies a designer
+    sets with the springs, whatever the damping; shape (..., 3)."""
+    scale = 1.0 / np.sqrt(np.diag(mass))
+    symmetric = np.asarray(stiffness) * scale[:, None] * scale[None, :]  # M^-1/2 K M^-1/2
+    squares = np.linalg.eigvalsh(symmetric)[..., :3]
+    return np.sqrt(np.maximum(squares, 0.0)) / (2 * np.pi)
