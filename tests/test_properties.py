@@ -23,6 +23,11 @@ ABSOLUTE = ("heave_absolute_damping", "pitch_absolute_damping", "roll_absolute_d
 
 
 def in_slider(spec: vm.ParameterSpec) -> st.SearchStrategy[float]:
+    """Values in the slider's range, off the gap above 0 no real damper has (`usual_least_nonzero`:
+    the slider's steps skip it, `test_unit_slips`)."""
+    least = spec.usual_least_nonzero
+    if least > 0 and spec.slider_min <= 0:
+        return st.just(0.0) | st.floats(least, spec.slider_max, allow_nan=False)
     return st.floats(spec.slider_min, spec.slider_max, allow_nan=False)
 
 

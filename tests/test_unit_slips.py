@@ -11,6 +11,7 @@ import pytest
 
 import vehicle_model as vm
 from components import ids, layout, quarter_car_view, road_view
+from components.controls import slider_step
 from components.design import Design
 
 SEDAN = vm.presets["sedan"]
@@ -107,6 +108,8 @@ def test_every_usual_range_holds_its_slider_range(cls):
     for spec in vm.parameter_specs(cls):
         assert spec.usual_min <= spec.slider_min <= spec.slider_max <= spec.usual_max, spec.name
         assert spec.low <= spec.usual_min or spec.usual_min == -float("inf"), spec.name
+        # no slider position lies between 0 and the least a real damper gives
+        assert spec.usual_least_nonzero <= max(slider_step(spec), spec.slider_min), spec.name
 
 
 def test_no_preset_warns():
