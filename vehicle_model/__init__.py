@@ -83,6 +83,7 @@ from .road import (
     isotropic_coherence,
 )
 from .road_events import (
+    EVENT_TYPES,
     SIDES,
     CosineBump,
     CosinePothole,
@@ -91,6 +92,7 @@ from .road_events import (
     Ramp,
     RandomRoad,
     RigSweep,
+    RoadInput,
     SpeedHump,
     Step,
 )
@@ -138,6 +140,7 @@ __all__ = [
     "CORNER_NAMES",
     "COUPLED_RATES",
     "DESIGN_METRICS",
+    "EVENT_TYPES",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
     "LESSONS",
@@ -199,6 +202,7 @@ __all__ = [
     "RideMetrics",
     "RigSweep",
     "Road",
+    "RoadInput",
     "RoadResponse",
     "SecondOrderSystem",
     "SemiActive",
