@@ -1,8 +1,8 @@
 r"""Runge-Kutta integration of a linear system driven by a piecewise force, switching instants located.
 
 The system is x' = A x + b(t) + B_f f(R x): `reads` R gives what the force reads of the state,
-`force` f is smooth between the sign changes of the `switching` values g(R x) (the damper laws'
-clips, a bump stop's contact) and has a kink or a jump across them. The input b(t) is linear
+`force` f is smooth between the sign changes of the `switching` values G x + g0, affine in the
+state (the damper laws' clips, a bump stop's contact), and has a kink or a jump across them. The input b(t) is linear
 between samples. The classical fourth-order method loses its order on a step that straddles a
 switch (the error of that step is then set by the kink, not by h^4), so every step is checked:
 where a switching value changes sign over the step, the step is redone up to the first switch,
