@@ -19,9 +19,9 @@ import vehicle_model as vm
 
 SKYHOOK = vm.presets["sedan_skyhook"]
 PASSIVE = vm.presets["sedan"]
-BUMP = vm.CosineBump(height_m=0.05, length_m=0.5)
-SEMI_ACTIVE = vm.SemiActive(min_damping_front_Nspm=0.0, max_damping_front_Nspm=5000.0,
-                            min_damping_rear_Nspm=0.0, max_damping_rear_Nspm=5000.0)  # fmt: skip
+BUMP = vm.CosineBump(height=0.05, length=0.5)
+SEMI_ACTIVE = vm.SemiActive(min_damping_front=0.0, max_damping_front=5000.0,
+                            min_damping_rear=0.0, max_damping_rear=5000.0)  # fmt: skip
 """Clipped skyhook beside the design's relative dampers, from 0 to 5 kN s/m per corner."""
 
 
@@ -81,8 +81,8 @@ def share(suspension: vm.Suspension, title: str) -> None:
         f"    worst DLC: passive {max(timed['passive'].dynamic_load_coefficient):.3f}, active "
         f"{max(timed['active'].dynamic_load_coefficient):.3f}, semi-active "
         f"{max(timed['semi-active'].dynamic_load_coefficient):.3f}; actuator mean power, all four: active "
-        f"{timed['active'].actuator_power_mean_total:.1f} W, semi-active "
-        f"{timed['semi-active'].actuator_power_mean_total:.1f} W"
+        f"{timed['active'].actuator_power_total_mean:.1f} W, semi-active "
+        f"{timed['semi-active'].actuator_power_total_mean:.1f} W"
     )
     bump = {
         name: vm.event_metrics(vm.simulate(vehicle, susp, BUMP, 30 / 3.6, control=control))

@@ -33,7 +33,7 @@ def test_the_batch_gives_ride_metrics_actuator_numbers_for_every_design():
     for k, design in enumerate(designs):
         one = vm.ride_metrics(SKYHOOK.vehicle, design, ROAD)
         assert batch["worst_actuator_force_rms"][k] == pytest.approx(max(one.actuator_force_rms), rel=1e-9, abs=1e-9)
-        assert batch["actuator_power_mean"][k] == pytest.approx(one.actuator_power_mean_total, rel=1e-9, abs=1e-9)
+        assert batch["actuator_power_mean"][k] == pytest.approx(one.actuator_power_total_mean, rel=1e-9, abs=1e-9)
 
 
 def test_a_design_without_absolute_damping_has_no_actuator_force_or_power():
@@ -49,7 +49,7 @@ def test_force_and_power_follow_a_simulated_drive_of_the_same_design():
     drive = vm.simulated_ride_metrics(SKYHOOK.vehicle, SKYHOOK.suspension, ROAD, record_s=60.0, seed=3)
     values = _metrics(SKYHOOK.vehicle, [SKYHOOK.suspension], ROAD, band_hz=drive.band_hz)
     assert values["worst_actuator_force_rms"][0] == pytest.approx(max(drive.actuator_force_rms), rel=0.08)
-    assert values["actuator_power_mean"][0] == pytest.approx(drive.actuator_power_mean_total, rel=0.12)
+    assert values["actuator_power_mean"][0] == pytest.approx(drive.actuator_power_total_mean, rel=0.12)
 
 
 def test_without_actuator_maps_the_batch_reports_no_actuator_numbers_rather_than_zero():

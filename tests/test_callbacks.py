@@ -550,7 +550,7 @@ def test_readouts_show_the_modes_and_ride_frequencies_of_the_design_drawn():
         assert f"{freq:.3f}" in text
     ride = vm.ride_frequencies(SKYHOOK.vehicle, SKYHOOK.suspension)
     derived = json.dumps(result["derived"].to_plotly_json(), cls=PlotlyJSONEncoder)
-    assert f"{ride['front_hz']:.2f}" in derived and f"{ride['rear_hz']:.2f}" in derived
+    assert f"{ride.front_hz:.2f}" in derived and f"{ride.rear_hz:.2f}" in derived
     assert result["baseline"] is None
 
 

@@ -11,7 +11,7 @@ import vehicle_model as vm
 
 SKYHOOK = vm.presets["sedan_skyhook"]
 VEHICLE = SKYHOOK.vehicle
-BUMP = vm.CosineBump(height_m=0.05, length_m=0.5, side="left")
+BUMP = vm.CosineBump(height=0.05, length=0.5, side="left")
 HUMP = vm.SpeedHump()
 CHANNELS = ("body_heave", "body_pitch", "body_roll", "driver_accel", "driver_accel_weighted", "tire_load_1",
             "tire_load_3", "susp_compression_2", "susp_compression_4")  # fmt: skip
@@ -32,9 +32,9 @@ def passive_with_extra_damping(suspension, front, rear):
 @pytest.mark.parametrize("damping", [0.0, 1500.0])
 def test_semi_active_with_minimum_equal_to_maximum_is_the_passive_design(law, damping):
     """c_min = c_max = c: the variable damper is a passive damper c beside the design's own."""
-    control = vm.SemiActive(law=law, min_damping_front_Nspm=damping, max_damping_front_Nspm=damping,
-                            min_damping_rear_Nspm=damping, max_damping_rear_Nspm=damping,
-                            groundhook_front_Nspm=3000.0, groundhook_rear_Nspm=3000.0)  # fmt: skip
+    control = vm.SemiActive(law=law, min_damping_front=damping, max_damping_front=damping,
+                            min_damping_rear=damping, max_damping_rear=damping,
+                            groundhook_front=3000.0, groundhook_rear=3000.0)  # fmt: skip
     semi = vm.simulate(VEHICLE, SKYHOOK.suspension, BUMP, 8.0, control=control)
     passive = vm.simulate(VEHICLE, passive_with_extra_damping(SKYHOOK.suspension, damping, damping), BUMP, 8.0)
     assert_same(semi, passive, rtol=3e-5)
@@ -45,7 +45,7 @@ def test_semi_active_with_minimum_equal_to_maximum_is_the_passive_design(law, da
 @pytest.mark.parametrize("law", vm.SEMI_ACTIVE_LAWS)
 @pytest.mark.parametrize("event", [BUMP, vm.EventOnRoad(vm.RandomRoad.iso8608("D", 200.0, seed=1), HUMP)])
 def test_semi_active_damper_never_puts_energy_in(law, event):
-    control = vm.SemiActive(law=law, groundhook_front_Nspm=3000.0, groundhook_rear_Nspm=3000.0)
+    control = vm.SemiActive(law=law, groundhook_front=3000.0, groundhook_rear=3000.0)
     semi = vm.simulate(VEHICLE, SKYHOOK.suspension, event, 10.0, control=control)
     for i in range(1, 5):
         dissipated = semi[f"actuator_force_{i}"] * semi[f"susp_rate_{i}"]
@@ -59,8 +59,8 @@ def test_semi_active_damper_never_puts_energy_in(law, event):
 
 
 def test_clipped_skyhook_follows_the_demand_where_it_dissipates_and_gives_the_minimum_elsewhere():
-    control = vm.SemiActive(min_damping_front_Nspm=100.0, max_damping_front_Nspm=1e4,
-                            min_damping_rear_Nspm=100.0, max_damping_rear_Nspm=1e4)  # fmt: skip
+    control = vm.SemiActive(min_damping_front=100.0, max_damping_front=1e4,
+                            min_damping_rear=100.0, max_damping_rear=1e4)  # fmt: skip
     semi = vm.simulate(VEHICLE, SKYHOOK.suspension, HUMP, 8.0, control=control)
     demand, force, rate = semi["actuator_demand_1"], semi["actuator_force_1"], semi["susp_rate_1"]
     follows = (
@@ -76,7 +76,7 @@ def test_clipped_skyhook_follows_the_demand_where_it_dissipates_and_gives_the_mi
 
 def test_saturated_actuator_never_exceeds_its_limit():
     peak = np.abs(vm.simulate(VEHICLE, SKYHOOK.suspension, HUMP, 8.0)["actuator_force_1"]).max()
-    limit = vm.ActuatorLimit(max_force_front_N=0.4 * peak, max_force_rear_N=0.3 * peak)
+    limit = vm.ActuatorLimit(max_force_front=0.4 * peak, max_force_rear=0.3 * peak)
     resp = vm.simulate(VEHICLE, SKYHOOK.suspension, HUMP, 8.0, control=limit)
     for i, share in zip(range(1, 5), (0.4, 0.4, 0.3, 0.3), strict=True):
         force = np.abs(resp[f"actuator_force_{i}"])
@@ -88,7 +88,7 @@ def test_saturated_actuator_never_exceeds_its_limit():
 def test_limit_far_above_the_peak_force_is_the_linear_design():
     linear = vm.simulate(VEHICLE, SKYHOOK.suspension, BUMP, 8.0)
     limited = vm.simulate(VEHICLE, SKYHOOK.suspension, BUMP, 8.0,
-                          control=vm.ActuatorLimit(max_force_front_N=5000.0, max_force_rear_N=5000.0))  # fmt: skip
+                          control=vm.ActuatorLimit(max_force_front=5000.0, max_force_rear=5000.0))  # fmt: skip
     assert np.abs(linear["actuator_force_1"]).max() < 0.5 * 5000.0
     assert_same(limited, linear, rtol=3e-5)
 
@@ -96,7 +96,7 @@ def test_limit_far_above_the_peak_force_is_the_linear_design():
 def test_bump_stop_never_engaged_changes_nothing():
     linear = vm.simulate(VEHICLE, SKYHOOK.suspension, BUMP, 8.0)
     peak = max(np.abs(linear[f"susp_compression_{i}"]).max() for i in range(1, 5))
-    stop = vm.BumpStop(rattle_space_front_m=1.5 * peak, rattle_space_rear_m=1.5 * peak, stiffness_Npm=5e5)
+    stop = vm.BumpStop(rattle_space_front=1.5 * peak, rattle_space_rear=1.5 * peak, stiffness=5e5)
     stopped = vm.simulate(VEHICLE, SKYHOOK.suspension, BUMP, 8.0, control=stop)
     assert stopped.bump_stop_engagements == (0, 0, 0, 0)
     assert_same(stopped, linear, rtol=3e-5)
@@ -105,7 +105,7 @@ def test_bump_stop_never_engaged_changes_nothing():
 def test_bump_stop_engagements_are_counted_and_limit_the_travel():
     linear = vm.simulate(VEHICLE, SKYHOOK.suspension, HUMP, 8.0)
     peak = np.abs(linear["susp_compression_1"]).max()
-    stop = vm.BumpStop(rattle_space_front_m=0.5 * peak, rattle_space_rear_m=0.5 * peak, stiffness_Npm=5e5)
+    stop = vm.BumpStop(rattle_space_front=0.5 * peak, rattle_space_rear=0.5 * peak, stiffness=5e5)
     stopped = vm.simulate(VEHICLE, SKYHOOK.suspension, HUMP, 8.0, control=stop)
     travel = np.abs(stopped["susp_compression_1"])
     assert travel.max() < peak
@@ -118,7 +118,7 @@ def test_bump_stop_engagements_are_counted_and_limit_the_travel():
     assert np.all(force[~beyond] == 0)
 
 
-STOPPED = (vm.SemiActive(), vm.BumpStop(rattle_space_front_m=0.02, stiffness_Npm=1e6))
+STOPPED = (vm.SemiActive(), vm.BumpStop(rattle_space_front=0.02, stiffness=1e6))
 
 
 @pytest.mark.parametrize(
@@ -143,13 +143,13 @@ def test_integration_at_the_page_sample_rate_converges(control, rtol):
 
 
 def test_control_validation():
-    with pytest.raises(ValueError, match="min_damping_front_Nspm = 900 N s/m exceeds max_damping_front_Nspm"):
-        vm.SemiActive(min_damping_front_Nspm=900.0, max_damping_front_Nspm=800.0)
+    with pytest.raises(ValueError, match="min_damping_front = 900 N s/m exceeds max_damping_front"):
+        vm.SemiActive(min_damping_front=900.0, max_damping_front=800.0)
     with pytest.raises(ValueError, match=r"SemiActive.law = .sky. is not a law"):
         vm.SemiActive(law="sky")
-    with pytest.raises(ValueError, match=r"ActuatorLimit.max_force_front_N .* = -1 is out of range"):
-        vm.ActuatorLimit(max_force_front_N=-1.0)
-    with pytest.raises(ValueError, match=r"BumpStop.stiffness_Npm .* = 0 is out of range"):
-        vm.BumpStop(stiffness_Npm=0.0)
+    with pytest.raises(ValueError, match=r"ActuatorLimit.max_force_front .* = -1 is out of range"):
+        vm.ActuatorLimit(max_force_front=-1.0)
+    with pytest.raises(ValueError, match=r"BumpStop.stiffness .* = 0 is out of range"):
+        vm.BumpStop(stiffness=0.0)
     with pytest.raises(ValueError, match=r"substeps = 0 must be an integer in \[1, 1000\]"):
         vm.simulate(VEHICLE, SKYHOOK.suspension, BUMP, 8.0, control=vm.SemiActive(), substeps=0)

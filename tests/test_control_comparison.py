@@ -27,7 +27,7 @@ def test_the_passive_part_removes_the_absolute_damping_and_nothing_else():
 def test_a_design_without_actuator_drives_alike_active_and_passive():
     comparison = control_comparison(PASSIVE, ROAD)
     assert comparison.active.weighted_accel_rms == comparison.passive.weighted_accel_rms
-    assert comparison.active.suspension_travel_rms == comparison.passive.suspension_travel_rms
+    assert comparison.active.suspension_travel_rms.tolist() == comparison.passive.suspension_travel_rms.tolist()
     assert comparison.comfort_gain_kept is None
     assert max(comparison.active.actuator_force_rms) == 0.0
 

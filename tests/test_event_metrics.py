@@ -60,7 +60,7 @@ def test_tire_unloaded_time_and_peak_load_change():
     m = vm.event_metrics(record(3.0, tire_load_3=load))
     assert m.time_without_load_s == pytest.approx((0.0, 0.0, 0.25, 0.0), abs=1.5 / FS)
     assert m.physical_until_s == pytest.approx(1.0)
-    assert m.peak_tire_load_change[2] == pytest.approx(1.5 * STATIC[2])
+    assert m.tire_load_peak[2] == pytest.approx(1.5 * STATIC[2])
 
 
 def test_actuator_power_supplied_and_absorbed():
@@ -68,24 +68,24 @@ def test_actuator_power_supplied_and_absorbed():
     p0, p1 = 200.0, 0.0
     m = vm.event_metrics(record(4.0, actuator_power_2=lambda t: p0 * np.sin(2 * np.pi * 2.0 * t) + p1,
                                 actuator_force_2=lambda t: 300.0 * np.cos(2 * np.pi * 2.0 * t)))  # fmt: skip
-    assert m.mean_actuator_power[1] == pytest.approx(0.0, abs=1e-9)
-    assert m.mean_power_supplied[1] == pytest.approx(p0 / np.pi, rel=1e-4)  # trapezoids across the kinks
-    assert m.mean_power_absorbed[1] == pytest.approx(p0 / np.pi, rel=1e-4)
-    assert m.peak_actuator_power[1] == pytest.approx(p0, rel=1e-6)
+    assert m.actuator_power_mean[1] == pytest.approx(0.0, abs=1e-9)
+    assert m.actuator_power_supplied_mean[1] == pytest.approx(p0 / np.pi, rel=1e-4)  # trapezoids across the kinks
+    assert m.actuator_power_absorbed_mean[1] == pytest.approx(p0 / np.pi, rel=1e-4)
+    assert m.actuator_power_peak[1] == pytest.approx(p0, rel=1e-6)
     assert m.actuator_force_rms[1] == pytest.approx(300.0 / np.sqrt(2), rel=1e-5)
-    assert m.peak_actuator_force[1] == pytest.approx(300.0)
+    assert m.actuator_force_peak[1] == pytest.approx(300.0)
 
 
 def test_a_simulated_hump_and_the_table():
     car = vm.presets["sedan_skyhook"]
-    resp = vm.simulate(car.vehicle, car.suspension, vm.SpeedHump(), 6.0, control=vm.BumpStop(rattle_space_front_m=0.03))
+    resp = vm.simulate(car.vehicle, car.suspension, vm.SpeedHump(), 6.0, control=vm.BumpStop(rattle_space_front=0.03))
     m = vm.event_metrics(resp)
-    assert m.peak_travel[0] == pytest.approx(np.abs(resp["susp_compression_1"]).max())
-    assert m.rattle_space == (0.03, 0.03, 0.08, 0.08) and m.bump_stop_engagements == resp.bump_stop_engagements
-    assert m.rattle_space_used[0] == pytest.approx(m.peak_travel[0] / 0.03)
+    assert m.suspension_travel_peak[0] == pytest.approx(np.abs(resp["susp_compression_1"]).max())
+    assert m.rattle_space.tolist() == [0.03, 0.03, 0.08, 0.08] and m.bump_stop_engagements == resp.bump_stop_engagements
+    assert m.rattle_space_used[0] == pytest.approx(m.suspension_travel_peak[0] / 0.03)
     assert (m.rattle_space_used[0] > 1) == (resp.bump_stop_engagements[0] > 0)
     # the skyhook actuator both supplies and absorbs energy over the hump
-    assert m.mean_power_supplied[0] > 0 and m.mean_power_absorbed[0] > 0
+    assert m.actuator_power_supplied_mean[0] > 0 and m.actuator_power_absorbed_mean[0] > 0
     frame = m.to_frame()
-    assert {"weighted_accel_rms", "vdv", "mtvv", "mean_actuator_power"} <= set(frame["metric"])
+    assert {"weighted_accel_rms", "vdv", "mtvv", "actuator_power_total_mean"} <= set(frame["metric"])
     assert len(repr(m)) < 300 and "VDV" in repr(m)

@@ -384,7 +384,7 @@ def test_report_names_the_baseline_or_says_there_is_none():
     (vehicle,) = tables_under(report, "Vehicle")
     assert vehicle[0] == ["parameter", "current", "unit"]
     ride = vm.ride_frequencies(SKYHOOK.vehicle, SKYHOOK.suspension)
-    assert f"Front ride {ride['front_hz']:.2f} Hz" in alone and f"rear ride {ride['rear_hz']:.2f} Hz" in alone
+    assert f"Front ride {ride.front_hz:.2f} Hz" in alone and f"rear ride {ride.rear_hz:.2f} Hz" in alone
 
 
 def test_report_of_an_unstable_design_says_so():

@@ -196,8 +196,8 @@ def test_pitch_and_bounce_centres_are_olleys(sedan):
     nodes = sorted((node for _, node in modes), key=abs)
     pitch_node, bounce_node = nodes  # the pitch centre is the one near the CG
     assert abs(pitch_node) < 1.1 < abs(bounce_node)
-    assert_allclose(centres["pitch_centre_x_m"], pitch_node, rtol=1e-3)
-    assert_allclose(centres["bounce_centre_x_m"], bounce_node, rtol=1e-3)
+    assert_allclose(centres.pitch_centre_x, pitch_node, rtol=1e-3)
+    assert_allclose(centres.bounce_centre_x, bounce_node, rtol=1e-3)
     frame = vm.modes(car, susp).set_index("name")
     by_node = {node: hz for hz, node in modes}
     assert_allclose(frame.at["body pitch", "natural_freq_hz"], by_node[pitch_node], rtol=1e-4)
@@ -208,8 +208,8 @@ def test_decoupled_body_has_a_bounce_centre_at_infinity(symmetric_car):
     """Zero heave-pitch coupling: pure heave has no node, pure pitch has it at the CG."""
     susp = vm.Suspension.from_modal(np.diag(SYMMETRIC_K), np.diag(SYMMETRIC_C))
     centres = vm.pitch_and_bounce_centres(symmetric_car, susp)
-    assert abs(centres["bounce_centre_x_m"]) > 1e6
-    assert abs(centres["pitch_centre_x_m"]) < 1e-6
+    assert abs(centres.bounce_centre_x) > 1e6
+    assert abs(centres.pitch_centre_x) < 1e-6
 
 
 def test_passive_modes_are_all_damped(sedan, sedan_passive, coupled_suspension):

@@ -18,7 +18,7 @@ TIME = np.arange(0, 1.5, 1e-3)
 
 
 def test_cosine_bump_is_the_conventions_formula_and_the_rear_sees_it_a_wheelbase_later():
-    bump = vm.CosineBump(height_m=0.05, length_m=0.5, start_m=2.0)
+    bump = vm.CosineBump(height=0.05, length=0.5, start=2.0)
     zr = bump.corner_profiles(SEDAN, SPEED, TIME)
 
     def formula(x):  # docs/model-conventions.md: zr = -(h/2)(1 - cos(2 pi x / L)) on 0 <= x <= L
@@ -33,31 +33,31 @@ def test_cosine_bump_is_the_conventions_formula_and_the_rear_sees_it_a_wheelbase
 
 
 def test_pothole_is_the_bump_with_the_other_sign_and_one_side_leaves_the_other_flat():
-    bump = vm.CosineBump(height_m=0.04, length_m=1.0, side="left")
-    hole = vm.CosinePothole(depth_m=0.04, length_m=1.0, side="left")
+    bump = vm.CosineBump(height=0.04, length=1.0, side="left")
+    hole = vm.CosinePothole(depth=0.04, length=1.0, side="left")
     zb, zh = bump.corner_profiles(SEDAN, SPEED, TIME), hole.corner_profiles(SEDAN, SPEED, TIME)
     assert_allclose(zh, -zb)
     assert np.all(zb[:, [1, 2]] == 0) and zb[:, 0].min() < 0 and zb[:, 3].min() < 0  # left path: 1 LF, 4 LR
-    right = vm.CosineBump(height_m=0.04, length_m=1.0, side="right").corner_profiles(SEDAN, SPEED, TIME)
+    right = vm.CosineBump(height=0.04, length=1.0, side="right").corner_profiles(SEDAN, SPEED, TIME)
     assert_allclose(right[:, [1, 2]], zb[:, [0, 3]]) and np.all(right[:, [0, 3]] == 0)
     # one side excites road roll and warp, both sides none
     modal = zb @ vm.modal_transform(SEDAN).T
-    both = vm.CosineBump(height_m=0.04, length_m=1.0).corner_profiles(SEDAN, SPEED, TIME) @ vm.modal_transform(SEDAN).T
+    both = vm.CosineBump(height=0.04, length=1.0).corner_profiles(SEDAN, SPEED, TIME) @ vm.modal_transform(SEDAN).T
     assert np.abs(modal[:, 2]).max() > 0.01 and np.abs(both[:, 2:]).max() < 1e-15
 
 
 def test_step_and_ramp_levels():
-    step = vm.Step(height_m=0.1, start_m=1.0).corner_profiles(SEDAN, SPEED, TIME)
+    step = vm.Step(height=0.1, start=1.0).corner_profiles(SEDAN, SPEED, TIME)
     assert step[0, 0] == 0 and step[-1, 0] == -0.1 and np.all(np.isin(step, [0.0, -0.1]))
-    down = vm.Step(height_m=-0.05).corner_profiles(SEDAN, SPEED, TIME)
+    down = vm.Step(height=-0.05).corner_profiles(SEDAN, SPEED, TIME)
     assert down[-1, 0] == 0.05
-    ramp = vm.Ramp(height_m=0.1, length_m=2.0, start_m=1.0).corner_profiles(SEDAN, SPEED, TIME)
+    ramp = vm.Ramp(height=0.1, length=2.0, start=1.0).corner_profiles(SEDAN, SPEED, TIME)
     x = SPEED * TIME
     assert_allclose(ramp[:, 0], -0.1 * np.clip((x - 1.0) / 2.0, 0, 1), atol=1e-15)
 
 
 def test_speed_hump_is_a_circular_arc():
-    hump = vm.SpeedHump(height_m=0.075, length_m=3.7, start_m=0.0)
+    hump = vm.SpeedHump(height=0.075, length=3.7, start=0.0)
     s = np.linspace(0, 3.7, 101)
     y = hump.elevation(s)
     # the circle through the ends and the top, by a linear solve: x^2 + y^2 + D x + E y + F = 0
@@ -82,12 +82,12 @@ def test_rig_sweep_moves_the_corners_in_one_mode_at_the_instantaneous_frequency(
 
 
 def _tracks(road: vm.RandomRoad, spacing: float) -> np.ndarray:
-    x = np.arange(0, road.length_m - SEDAN.wheelbase - 1, spacing)
+    x = np.arange(0, road.length - SEDAN.wheelbase - 1, spacing)
     return -road.track_profiles(x, SEDAN, spacing)  # elevations
 
 
 def test_random_road_spectrum_is_iso8608_and_its_coherence_the_road_model():
-    road = vm.RandomRoad.iso8608("C", length_m=4000.0, seed=3)
+    road = vm.RandomRoad.iso8608("C", length=4000.0, seed=3)
     spacing = 0.05
     left, right = _tracks(road, spacing).T
     n, p_left = scipy.signal.welch(left, fs=1 / spacing, nperseg=8192)
@@ -121,7 +121,7 @@ def test_random_road_is_reproducible_and_seeds_differ():
 
 def test_random_road_must_be_long_enough():
     road = vm.RandomRoad.iso8608("C", 50.0)
-    with pytest.raises(ValueError, match="length_m = 50 m is too short"):
+    with pytest.raises(ValueError, match="length = 50 m is too short"):
         vm.simulate(SEDAN, vm.presets["sedan"].suspension, road, 25.0, duration_s=3.0)
 
 
@@ -144,7 +144,7 @@ def test_measured_profile_from_csv_one_and_two_tracks():
     ("text", "match"),
     [
         ("distance_m,elevation_m\n0,0\n1,0\n1,0\n", "increase strictly: row 2"),
-        ("distance_m,elevation_m\n0,0\n1,nan\n2,0\n", r"elevation_left_m\[1\] = nan is not finite"),
+        ("distance_m,elevation_m\n0,0\n1,nan\n2,0\n", r"elevation_left\[1\] = nan is not finite"),
         ("distance,elevation_m\n0,0\n1,0\n", "needs a distance_m column"),
         ("distance_m,height\n0,0\n1,0\n", "needs elevation_m"),
         ("distance_m,elevation_m\n0,0\n1,x\n", "holds a non-number"),
@@ -165,7 +165,7 @@ def test_measured_profile_too_short_for_the_drive():
 
 def test_event_on_road_adds_the_elevations():
     road = vm.RandomRoad.iso8608("C", 200.0, seed=5)
-    bump = vm.CosineBump(height_m=0.05, length_m=0.5, side="right", start_m=3.0)
+    bump = vm.CosineBump(height=0.05, length=0.5, side="right", start=3.0)
     both = vm.EventOnRoad(road, bump).corner_profiles(SEDAN, 10.0, TIME)
     assert_allclose(both, road.corner_profiles(SEDAN, 10.0, TIME) + bump.corner_profiles(SEDAN, 10.0, TIME))
     with pytest.raises(ValueError, match=r"EventOnRoad\.event"):
@@ -175,23 +175,23 @@ def test_event_on_road_adds_the_elevations():
 @pytest.mark.parametrize(
     ("build", "match"),
     [
-        (lambda: vm.CosineBump(height_m=-0.01), r"CosineBump.height_m \(Bump height \[m\]\) = -0.01 is out of range"),
-        (lambda: vm.CosineBump(length_m=1e9), r"CosineBump.length_m .* out of range: allowed"),
+        (lambda: vm.CosineBump(height=-0.01), r"CosineBump.height \(Bump height \[m\]\) = -0.01 is out of range"),
+        (lambda: vm.CosineBump(length=1e9), r"CosineBump.length .* out of range: allowed"),
         # no event higher than half a metre or shorter than a contact patch (EVENT_*_RANGE_M)
         (
-            lambda: vm.CosineBump(height_m=0.6),
-            r"CosineBump.height_m \(Bump height \[m\]\) = 0.6 .* allowed \[0.0001, 0.5\]",
+            lambda: vm.CosineBump(height=0.6),
+            r"CosineBump.height \(Bump height \[m\]\) = 0.6 .* allowed \[0.0001, 0.5\]",
         ),
-        (lambda: vm.CosinePothole(length_m=0.01), r"CosinePothole.length_m .* = 0.01 .* allowed \[0.05, 100\]"),
-        (lambda: vm.Step(height_m=-0.6), r"Step.height_m .* = -0.6 .* allowed \[-0.5, 0.5\]"),
-        (lambda: vm.SpeedHump(start_m=2000.0), r"SpeedHump.start_m .* = 2000 .* allowed \[0, 1000\]"),
+        (lambda: vm.CosinePothole(length=0.01), r"CosinePothole.length .* = 0.01 .* allowed \[0.05, 100\]"),
+        (lambda: vm.Step(height=-0.6), r"Step.height .* = -0.6 .* allowed \[-0.5, 0.5\]"),
+        (lambda: vm.SpeedHump(start=2000.0), r"SpeedHump.start .* = 2000 .* allowed \[0, 1000\]"),
         (lambda: vm.CosinePothole(side="middle"), "CosinePothole.side = 'middle' is not a side: allowed both, left"),
-        (lambda: vm.Step(height_m=0.0), "no step"),
-        (lambda: vm.SpeedHump(height_m=0.4, length_m=0.6), "too high for a circular arc"),
+        (lambda: vm.Step(height=0.0), "no step"),
+        (lambda: vm.SpeedHump(height=0.4, length=0.6), "too high for a circular arc"),
         (lambda: vm.RigSweep(mode="yaw"), "RigSweep.mode = 'yaw' is not a road mode"),
         (lambda: vm.RigSweep(start_hz=2.0, end_hz=2.0), "must differ"),
         (lambda: vm.RandomRoad(seed=-1), "seed = -1 must be an integer >= 0"),
-        (lambda: vm.RandomRoad(length_m=1e6), r"RandomRoad.length_m \(Road length \[m\]\) = 1e\+06 is out of range"),
+        (lambda: vm.RandomRoad(length=1e6), r"RandomRoad.length \(Road length \[m\]\) = 1e\+06 is out of range"),
         (lambda: vm.RandomRoad(coherence="some"), "not a coherence model"),
         (lambda: vm.RandomRoad.iso8608("Z"), "not an ISO 8608 class"),
     ],

@@ -22,7 +22,7 @@ pytestmark = pytest.mark.browser
 
 SEDAN = Design.from_preset(vm.presets["sedan"])
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
-BUMP = vm.CosineBump(height_m=0.05, length_m=0.5)  # the tab's first event, at 30 km/h
+BUMP = vm.CosineBump(height=0.05, length=0.5)  # the tab's first event, at 30 km/h
 TIMEOUT = 45.0  # a loaded machine of two cores shared by several test runs
 
 GRAPH_SCRIPT = """
@@ -190,7 +190,7 @@ def test_the_csv_export_holds_the_runs_as_the_library_computes_them(time_page):
     duo = time_page
     type_into(duo, "height_mm", "40")
     design = SKYHOOK  # the design the previous test loaded
-    bump = vm.CosineBump(height_m=0.04, length_m=0.5)
+    bump = vm.CosineBump(height=0.04, length=0.5)
     wait_drawn(duo, "motion", "heave", simulate(design, bump)["body_heave"] * 1e3, "the 40 mm bump was not drawn")
     by_id(duo, ids.TIME_DOWNLOAD_CSV_BUTTON).click()
     table = pd.read_csv(downloaded(duo, "ride-lab_time_bump.csv"), comment="#")
@@ -218,7 +218,7 @@ def test_after_a_change_the_picture_shows_the_new_run_at_the_cursor(time_page):
         "arguments[0].value = '67'; arguments[0].dispatchEvent(new Event('input', {bubbles: true}));", scrub
     )
     type_into(duo, "height_mm", "35")
-    bump = vm.CosineBump(height_m=0.035, length_m=0.5)
+    bump = vm.CosineBump(height=0.035, length=0.5)
     response = simulate(SKYHOOK, bump)  # the design an earlier test loaded
     wait_drawn(duo, "motion", "heave", response["body_heave"] * 1e3, "the 35 mm bump was not drawn")
     t = float(by_id(duo, ids.TIME_CLOCK).text.split()[0])

@@ -17,7 +17,7 @@ VEHICLE = SKYHOOK.vehicle
 
 
 def test_linear_simulation_agrees_with_lsim():
-    event = vm.CosineBump(height_m=0.05, length_m=0.5, side="left")
+    event = vm.CosineBump(height=0.05, length=0.5, side="left")
     resp = vm.simulate(VEHICLE, SKYHOOK.suspension, event, 8.0, duration_s=2.0, sample_rate_hz=500.0)
     modal = resp.values[:, [resp.channels.index(f"road_{i}") for i in range(1, 5)]] @ vm.modal_transform(VEHICLE).T
     _, y, _ = scipy.signal.lsim(vm.state_space(VEHICLE, SKYHOOK.suspension).to_scipy(), modal, resp.time_s)
@@ -62,7 +62,7 @@ def test_sinusoidal_steady_state_is_the_frequency_response(freq_hz):
 
 
 def test_start_at_rest_in_static_equilibrium_and_settle_on_the_static_solution():
-    step = vm.Step(height_m=0.05, start_m=0.0)  # the front wheels are on the step at t = 0
+    step = vm.Step(height=0.05, start=0.0)  # the front wheels are on the step at t = 0
     resp = vm.simulate(VEHICLE, SKYHOOK.suspension, step, 10.0, duration_s=8.0)
     # the static solution for a road raised by 5 cm under every wheel: the car rises 5 cm, nothing compresses
     assert resp["body_heave"][-1] == pytest.approx(-0.05, rel=1e-3)
@@ -117,28 +117,28 @@ def test_random_road_rms_and_actuator_cost_agree_with_ride_metrics():
     assert_allclose(sim.suspension_travel_rms, freq.suspension_travel_rms, rtol=0.04)
     assert_allclose(sim.actuator_force_rms, freq.actuator_force_rms, rtol=0.04)
     # the skyhook actuator absorbs energy on balance (physics notes), in both domains
-    assert freq.actuator_power_mean_total < 0
-    assert sim.actuator_power_mean_total == pytest.approx(freq.actuator_power_mean_total, rel=0.08)
+    assert freq.actuator_power_total_mean < 0
+    assert sim.actuator_power_total_mean == pytest.approx(freq.actuator_power_total_mean, rel=0.08)
 
 
 def test_passive_design_has_no_actuator_force_or_power():
     sedan = vm.presets["sedan"]
     metrics = vm.ride_metrics(sedan.vehicle, sedan.suspension, vm.Road.iso8608("C", 25.0))
-    assert metrics.actuator_force_rms == (0.0,) * 4 and metrics.actuator_power_mean_total == 0.0
+    assert metrics.actuator_force_rms.tolist() == [0.0] * 4 and metrics.actuator_power_total_mean == 0.0
     assert all(str(p) == "0.0" for p in metrics.actuator_power_mean)  # not -0.0
     assert "actuator_power_mean" in set(metrics.scorecard()["metric"])
 
 
 def test_contact_loss_is_marked():
     """A sharp 8 cm pothole at 60 km/h: the wheels leave the road; the result says when."""
-    resp = vm.simulate(VEHICLE, SKYHOOK.suspension, vm.CosinePothole(depth_m=0.08, length_m=0.3), 16.7,
+    resp = vm.simulate(VEHICLE, SKYHOOK.suspension, vm.CosinePothole(depth=0.08, length=0.3), 16.7,
                        duration_s=1.0)  # fmt: skip
     assert resp.physical_until_s is not None
     first = resp.contact_loss_s[0]
     total = resp.total_tire_load(1)
     assert total[resp.time_s < first].min() >= 0 and total[resp.time_s == first][0] < 0
     assert "lifts off" in repr(resp)
-    smooth = vm.simulate(VEHICLE, SKYHOOK.suspension, vm.CosineBump(height_m=0.01, length_m=3.0), 10.0)
+    smooth = vm.simulate(VEHICLE, SKYHOOK.suspension, vm.CosineBump(height=0.01, length=3.0), 10.0)
     assert smooth.physical_until_s is None and smooth.contact_loss_s == (None,) * 4
 
 
@@ -176,8 +176,8 @@ def test_semi_active_damper_held_at_zero_on_a_random_road_is_the_passive_part():
     """The nonlinear path (RK4) on a random road against the frequency domain: a variable damper
     held at 0 leaves the design's passive part, whose ride_metrics are linear."""
     road = vm.Road.iso8608("D", 20.0)
-    zero = vm.SemiActive(min_damping_front_Nspm=0.0, max_damping_front_Nspm=0.0,
-                         min_damping_rear_Nspm=0.0, max_damping_rear_Nspm=0.0)  # fmt: skip
+    zero = vm.SemiActive(min_damping_front=0.0, max_damping_front=0.0,
+                         min_damping_rear=0.0, max_damping_rear=0.0)  # fmt: skip
     sim = vm.simulated_ride_metrics(VEHICLE, SKYHOOK.suspension, road, control=zero, record_s=30.0, seed=2)
     passive_part = vm.Suspension(SKYHOOK.suspension.stiffness, SKYHOOK.suspension.damping)
     freq = vm.ride_metrics(VEHICLE, passive_part, road, band_hz=sim.band_hz)
@@ -185,5 +185,5 @@ def test_semi_active_damper_held_at_zero_on_a_random_road_is_the_passive_part():
     # with the lightly damped body modes of the passive part: 6 % is about three of that.
     assert sim.weighted_accel_rms == pytest.approx(freq.weighted_accel_rms, rel=0.06)
     assert_allclose(sim.tire_load_rms, freq.tire_load_rms, rtol=0.04)
-    assert sim.actuator_force_rms == (0.0,) * 4
+    assert sim.actuator_force_rms.tolist() == [0.0] * 4
     assert "SemiActive" in repr(sim) and len(repr(sim)) < 300

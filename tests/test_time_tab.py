@@ -52,11 +52,11 @@ def simulate(design: Design, event, speed_kmh: float, **kwargs) -> vm.TimeRespon
 
 def test_default_settings_are_the_issue_bump_and_the_library_objects_they_name():
     spec = TimeSettings().run_spec(SEDAN.vehicle)
-    assert spec.event == vm.CosineBump(height_m=0.05, length_m=0.5, side="both")
+    assert spec.event == vm.CosineBump(height=0.05, length=0.5, side="both")
     assert spec.speed_mps == pytest.approx(30 / 3.6)
     assert spec.control == ()
     semi = spec.semi_active[0]
-    assert (semi.law, semi.min_damping_front_Nspm, semi.max_damping_rear_Nspm) == ("clipped_skyhook", 200.0, 8000.0)
+    assert (semi.law, semi.min_damping_front, semi.max_damping_rear) == ("clipped_skyhook", 200.0, 8000.0)
 
 
 @pytest.mark.parametrize(
@@ -72,7 +72,7 @@ def test_default_settings_are_the_issue_bump_and_the_library_objects_they_name()
         ({"sample_rate_hz": 2000.0, "duration_s": 110.0}, "duration_s", "allowed at most 200000 per simulation"),
         ({"duration_s": 500.0}, "duration_s", "duration [s] = 500 is out of range"),
         ({"speed_kmh": 0.0}, "speed_kmh", "Speed 0 km/h is out of range: allowed 1.8 to 252 km/h"),
-        ({"semi_min_front": 9000.0}, "semi_min_front", "exceeds max_damping_front_Nspm"),
+        ({"semi_min_front": 9000.0}, "semi_min_front", "exceeds max_damping_front"),
         ({"event": "random", "road_length_m": 20.0, "duration_s": 3.0}, "road_length_m", "too short"),
         ({"event": "sweep", "sweep_end_hz": 0.5}, "sweep_end_hz", "must differ from start_hz"),
         ({"actuator": "limited", "limit_rear_N": 0.0}, "limit_rear_N", "Force limit, rear 0 N is out of range"),
@@ -91,7 +91,7 @@ def test_the_page_range_of_a_millimetre_box_is_the_library_range_in_millimetres(
     spec = NUMBER_CONTROLS["height_mm"].spec(vm.CosineBump)
     low_mm = spec.low * 1e3
     inside = dataclasses.replace(TimeSettings(), height_mm=low_mm * 1.01)
-    assert inside.run_spec(SEDAN.vehicle).event.height_m == pytest.approx(spec.low * 1.01)
+    assert inside.run_spec(SEDAN.vehicle).event.height == pytest.approx(spec.low * 1.01)
     with pytest.raises(SettingError):
         dataclasses.replace(TimeSettings(), height_mm=low_mm * 0.99).run_spec(SEDAN.vehicle)
 
@@ -173,7 +173,7 @@ def traces_named(figure: dict, label: str) -> list[dict]:
 
 
 def test_each_plot_draws_the_library_samples_of_each_run_and_a_time_cursor_per_axis():
-    event = vm.CosineBump(height_m=0.05, length_m=0.5)
+    event = vm.CosineBump(height=0.05, length=0.5)
     current, baseline = simulate(SKYHOOK, event, 30), simulate(SEDAN, event, 30)
     runs = {"current": current, "baseline": baseline}
     figure = time_figure("motion", runs)
@@ -190,7 +190,7 @@ def test_each_plot_draws_the_library_samples_of_each_run_and_a_time_cursor_per_a
 
 
 def test_tire_plots_mark_the_static_load_zero_and_where_the_result_stops_being_physical():
-    event = vm.CosineBump(height_m=0.05, length_m=0.5)
+    event = vm.CosineBump(height=0.05, length=0.5)
     response = simulate(SEDAN, event, 30)
     figure = time_figure("tires", {"current": response})
     lines = {round(s["y0"], 6) for s in figure["layout"]["shapes"] if s["type"] == "line" and s["y0"] == s["y1"]}
@@ -207,15 +207,15 @@ def test_tire_plots_mark_the_static_load_zero_and_where_the_result_stops_being_p
     assert len(shaded) == 4 and all(min(t["x"]) == pytest.approx(first) for t in shaded)
     assert all(max(t["x"]) == pytest.approx(3.0) for t in shaded)
     assert "not physical past here" in figure["layout"]["title"]["text"]
-    calm = simulate(SEDAN, vm.CosineBump(height_m=0.01, length_m=2.0), 30)
+    calm = simulate(SEDAN, vm.CosineBump(height=0.01, length=2.0), 30)
     assert calm.physical_until_s is None
     assert not [t for t in time_figure("tires", {"current": calm})["data"] if t["name"] == NOT_PHYSICAL_NAME and t["x"]]
 
 
 def test_travel_plots_draw_the_rattle_space_of_the_bump_stop():
-    stop = vm.BumpStop(rattle_space_front_m=0.03, rattle_space_rear_m=0.05)
+    stop = vm.BumpStop(rattle_space_front=0.03, rattle_space_rear=0.05)
     response = simulate(SEDAN, vm.CosineBump(), 30, control=stop)
-    figure = time_figure("travel", {"current": response}, response.rattle_space_m)
+    figure = time_figure("travel", {"current": response}, response.rattle_space)
     levels = sorted({s["y0"] for s in figure["layout"]["shapes"] if s["type"] == "line" and s["y0"] == s["y1"]})
     assert levels == pytest.approx([-50.0, -30.0, 30.0, 50.0])
 
@@ -242,7 +242,7 @@ def test_the_picture_wheels_end_on_a_kerb_where_the_road_is():
     """A kerb step under both sides: once the motion has died out the wheels, the body and the
     road have all risen by the step (z down: -h), so the wheel displacement zu = zb - zs is -h."""
     h = 0.04
-    response = simulate(SEDAN, vm.Step(height_m=h), 20, duration_s=6.0)
+    response = simulate(SEDAN, vm.Step(height=h), 20, duration_s=6.0)
     motion = car_motion(SEDAN.vehicle, response)
     np.testing.assert_allclose(motion.wheel_m[-1], -h, atol=2e-5)
     np.testing.assert_allclose(motion.road_m[-1], -h, atol=1e-12)
@@ -254,7 +254,7 @@ def test_the_picture_wheels_end_on_a_kerb_where_the_road_is():
 def test_the_picture_wheels_follow_the_tire_deflection_at_every_sample():
     """By the tires instead of the body: a tire's dynamic load is kt (zu - zr), so the wheel is
     at zu = zr + load / kt (conventions: tire compression zt = zu - zr), over a pothole."""
-    response = simulate(SEDAN, vm.CosinePothole(depth_m=0.05, length_m=0.6, side="left"), 30)
+    response = simulate(SEDAN, vm.CosinePothole(depth=0.05, length=0.6, side="left"), 30)
     motion = car_motion(SEDAN.vehicle, response)
     v = SEDAN.vehicle
     rates = np.array([v.tire_rate_front, v.tire_rate_front, v.tire_rate_rear, v.tire_rate_rear])
@@ -264,7 +264,7 @@ def test_the_picture_wheels_follow_the_tire_deflection_at_every_sample():
 
 
 def test_the_frames_are_the_car_picture_of_each_frame_with_fixed_x():
-    response = simulate(SEDAN, vm.CosinePothole(depth_m=0.05, length_m=0.6), 30)
+    response = simulate(SEDAN, vm.CosinePothole(depth=0.05, length=0.6), 30)
     frames = car_frames(SEDAN.vehicle, response, "current", exaggeration=5.0)
     assert frames["exaggeration"] == 5.0 and "5× their size" in frames["figure"]["layout"]["title"]["text"]
     times = np.array(frames["time_s"])
@@ -277,7 +277,7 @@ def test_the_frames_are_the_car_picture_of_each_frame_with_fixed_x():
         for shown, drawn in zip(frame_ys(frames, frame), traces, strict=True):
             np.testing.assert_allclose(shown, drawn["y"], atol=1e-6)
         assert [t["x"] for t in traces] == [t["x"] for t in frames["figure"]["data"]]
-    long = simulate(SEDAN, vm.RandomRoad.iso8608("C", length_m=2000), 90, duration_s=60, sample_rate_hz=250)
+    long = simulate(SEDAN, vm.RandomRoad.iso8608("C", length=2000), 90, duration_s=60, sample_rate_hz=250)
     assert len(car_frames(SEDAN.vehicle, long, "current")["time_s"]) == MAX_FRAMES
 
 
@@ -313,7 +313,7 @@ def test_the_csv_holds_every_channel_of_every_run_as_the_library_computes_it():
     runs["semi"] = semi_active_run(SKYHOOK, spec)
     table = pd.read_csv(io.StringIO(runs_csv(runs, "hump")), comment="#")
     assert list(table.columns) == ["run", "time_s", *vm.TIME_CHANNELS]
-    hump = vm.SpeedHump(height_m=0.075, length_m=3.7)
+    hump = vm.SpeedHump(height=0.075, length=3.7)
     for role, control in (("current", None), ("semi", spec.semi_active)):
         expected = simulate(SKYHOOK, hump, 25, duration_s=2.0, control=control).to_frame()
         rows = table[table.run == role].drop(columns="run").reset_index(drop=True)

@@ -140,7 +140,7 @@ ROAD = verdicts.VERDICT_ROAD
 
 def _simulated_rms(suspension: vm.Suspension, channels: tuple[str, ...], *, record_s: float = 60.0) -> dict:
     length = math.ceil(ROAD.speed * (record_s + 5) + SEDAN.wheelbase + 1)
-    realization = vm.RandomRoad(roughness_m3=ROAD.roughness, length_m=length, seed=3, coherence=ROAD.coherence)
+    realization = vm.RandomRoad(roughness=ROAD.roughness, length=length, seed=3, coherence=ROAD.coherence)
     run = vm.simulate(SEDAN, suspension, realization, ROAD.speed, duration_s=record_s + 5, sample_rate_hz=500.0)
     keep = run.time_s >= 5
     return {name: float(np.sqrt(np.mean(run[name][keep] ** 2))) for name in channels}
@@ -179,9 +179,7 @@ def test_random_road_verdicts_do_not_hold_between_a_design_and_itself():
 def test_a_semi_active_damper_that_can_give_no_force_keeps_none_of_the_gain():
     # With c_min = c_max = 0 the variable damper gives nothing: the semi-active car is the skyhook
     # design's passive part (its springs and relative dampers), and against that the share is 0.
-    off = vm.SemiActive(
-        min_damping_front_Nspm=0.0, max_damping_front_Nspm=0.0, min_damping_rear_Nspm=0.0, max_damping_rear_Nspm=0.0
-    )
+    off = vm.SemiActive(min_damping_front=0.0, max_damping_front=0.0, min_damping_rear=0.0, max_damping_rear=0.0)
     skyhook = P["sedan_skyhook"].suspension
     passive_part = Car(SEDAN, vm.Suspension(skyhook.stiffness, skyhook.damping))
     verdict = verdicts.semi_active_verdict(P["sedan_skyhook"], passive_part, semi_active=off)

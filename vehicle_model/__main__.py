@@ -13,7 +13,7 @@ def main() -> None:
         print(table.summary().to_string(index=False))
     centres = vm.pitch_and_bounce_centres(car.vehicle, car.suspension)
     print(
-        f"\nbounce centre {centres['bounce_centre_x_m']:+.2f} m, pitch centre {centres['pitch_centre_x_m']:+.2f} m "
+        f"\nbounce centre {centres.bounce_centre_x:+.2f} m, pitch centre {centres.pitch_centre_x:+.2f} m "
         "(forward of the CG)"
     )
 

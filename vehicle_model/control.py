@@ -28,6 +28,7 @@ from functools import cached_property
 import numpy as np
 
 from .parameters import parameter, validate_fields
+from .renames import renamed
 
 SEMI_ACTIVE_LAWS: tuple[str, ...] = ("clipped_skyhook", "on_off_skyhook", "groundhook")
 """The demand and how the damper follows it; see the module docstring."""
@@ -37,6 +38,14 @@ def _per_corner(front: float, rear: float) -> np.ndarray:
     return np.array([front, front, rear, rear])
 
 
+@renamed(
+    min_damping_front_Nspm="min_damping_front",
+    max_damping_front_Nspm="max_damping_front",
+    min_damping_rear_Nspm="min_damping_rear",
+    max_damping_rear_Nspm="max_damping_rear",
+    groundhook_front_Nspm="groundhook_front",
+    groundhook_rear_Nspm="groundhook_rear",
+)
 @dataclass(frozen=True)
 class SemiActive:
     """A continuously variable damper per corner between `min_damping_*` and `max_damping_*`
@@ -44,22 +53,22 @@ class SemiActive:
     the wheel-to-ground damping the groundhook law asks for (unused by the skyhook laws)."""
 
     law: str = "clipped_skyhook"
-    min_damping_front_Nspm: float = parameter(
+    min_damping_front: float = parameter(
         "Semi-active damping, minimum, front", "N s/m", (0.0, 5000.0), low_inclusive=True, default=200.0
     )
-    max_damping_front_Nspm: float = parameter(
+    max_damping_front: float = parameter(
         "Semi-active damping, maximum, front", "N s/m", (0.0, 20000.0), low_inclusive=True, default=8000.0
     )
-    min_damping_rear_Nspm: float = parameter(
+    min_damping_rear: float = parameter(
         "Semi-active damping, minimum, rear", "N s/m", (0.0, 5000.0), low_inclusive=True, default=200.0
     )
-    max_damping_rear_Nspm: float = parameter(
+    max_damping_rear: float = parameter(
         "Semi-active damping, maximum, rear", "N s/m", (0.0, 20000.0), low_inclusive=True, default=8000.0
     )
-    groundhook_front_Nspm: float = parameter(
+    groundhook_front: float = parameter(
         "Groundhook damping, front", "N s/m", (0.0, 10000.0), low_inclusive=True, default=0.0
     )
-    groundhook_rear_Nspm: float = parameter(
+    groundhook_rear: float = parameter(
         "Groundhook damping, rear", "N s/m", (0.0, 10000.0), low_inclusive=True, default=0.0
     )
 
@@ -68,26 +77,26 @@ class SemiActive:
         if self.law not in SEMI_ACTIVE_LAWS:
             raise ValueError(f"SemiActive.law = {self.law!r} is not a law: allowed {', '.join(SEMI_ACTIVE_LAWS)}")
         for axle in ("front", "rear"):
-            low, high = getattr(self, f"min_damping_{axle}_Nspm"), getattr(self, f"max_damping_{axle}_Nspm")
+            low, high = getattr(self, f"min_damping_{axle}"), getattr(self, f"max_damping_{axle}")
             if low > high:
                 raise ValueError(
-                    f"SemiActive.min_damping_{axle}_Nspm = {low:g} N s/m exceeds max_damping_{axle}_Nspm "
+                    f"SemiActive.min_damping_{axle} = {low:g} N s/m exceeds max_damping_{axle} "
                     f"= {high:g}: allowed [0, {high:g}] N s/m"
                 )
 
     @cached_property
     def min_damping(self) -> np.ndarray:
         """c_min at corners 1..4 [N s/m], shape (4,)."""
-        return _per_corner(self.min_damping_front_Nspm, self.min_damping_rear_Nspm)
+        return _per_corner(self.min_damping_front, self.min_damping_rear)
 
     @cached_property
     def max_damping(self) -> np.ndarray:
         """c_max at corners 1..4 [N s/m], shape (4,)."""
-        return _per_corner(self.max_damping_front_Nspm, self.max_damping_rear_Nspm)
+        return _per_corner(self.max_damping_front, self.max_damping_rear)
 
     @cached_property
     def groundhook(self) -> np.ndarray:
-        return _per_corner(self.groundhook_front_Nspm, self.groundhook_rear_Nspm)
+        return _per_corner(self.groundhook_front, self.groundhook_rear)
 
     def force(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
         """The damper force [N] for the demand and compression rate zs' [m/s], same shapes (..., 4)."""
@@ -101,32 +110,34 @@ class SemiActive:
         return np.minimum(np.maximum(asked, low), high) * rate
 
 
+@renamed(max_force_front_N="max_force_front", max_force_rear_N="max_force_rear")
 @dataclass(frozen=True)
 class ActuatorLimit:
-    """The design's active force saturated at +/- `max_force_*_N` [N] per corner, front and rear."""
+    """The design's active force saturated at +/- `max_force_*` [N] per corner, front and rear."""
 
-    max_force_front_N: float = parameter("Actuator force limit, front", "N", (50.0, 5000.0), default=1000.0)
-    max_force_rear_N: float = parameter("Actuator force limit, rear", "N", (50.0, 5000.0), default=1000.0)
+    max_force_front: float = parameter("Actuator force limit, front", "N", (50.0, 5000.0), default=1000.0)
+    max_force_rear: float = parameter("Actuator force limit, rear", "N", (50.0, 5000.0), default=1000.0)
 
     def __post_init__(self) -> None:
         validate_fields(self)
 
     @cached_property
     def limit(self) -> np.ndarray:
-        return _per_corner(self.max_force_front_N, self.max_force_rear_N)
+        return _per_corner(self.max_force_front, self.max_force_rear)
 
     def force(self, demand: np.ndarray, rate: np.ndarray) -> np.ndarray:
         return np.clip(demand, -self.limit, self.limit)
 
 
+@renamed(rattle_space_front_m="rattle_space_front", rattle_space_rear_m="rattle_space_rear", stiffness_Npm="stiffness")
 @dataclass(frozen=True)
 class BumpStop:
-    """A stop past `rattle_space_*_m` [m] of suspension travel from the static position, in
-    compression and extension alike, of stiffness `stiffness_Npm` [N/m] on the excess."""
+    """A stop past `rattle_space_*` [m] of suspension travel from the static position, in
+    compression and extension alike, of stiffness `stiffness` [N/m] on the excess."""
 
-    rattle_space_front_m: float = parameter("Rattle space, front", "m", (0.01, 0.2), default=0.08)
-    rattle_space_rear_m: float = parameter("Rattle space, rear", "m", (0.01, 0.2), default=0.08)
-    stiffness_Npm: float = parameter("Bump stop stiffness", "N/m", (1e4, 1e6), default=2e5)
+    rattle_space_front: float = parameter("Rattle space, front", "m", (0.01, 0.2), default=0.08)
+    rattle_space_rear: float = parameter("Rattle space, rear", "m", (0.01, 0.2), default=0.08)
+    stiffness: float = parameter("Bump stop stiffness", "N/m", (1e4, 1e6), default=2e5)
 
     def __post_init__(self) -> None:
         validate_fields(self)
@@ -134,12 +145,12 @@ class BumpStop:
     @cached_property
     def rattle_space(self) -> np.ndarray:
         """r at corners 1..4 [m], shape (4,)."""
-        return _per_corner(self.rattle_space_front_m, self.rattle_space_rear_m)
+        return _per_corner(self.rattle_space_front, self.rattle_space_rear)
 
     def force(self, compression: np.ndarray) -> np.ndarray:
         """The stop's force [N] (compression +) at suspension compressions zs [m], shape (..., 4)."""
         excess = np.maximum(np.abs(compression) - self.rattle_space, 0.0)
-        return self.stiffness_Npm * excess * np.sign(compression)
+        return self.stiffness * excess * np.sign(compression)
 
 
 DamperLaw = SemiActive | ActuatorLimit

@@ -155,7 +155,7 @@ def design_numbers(metrics: RideMetrics, eigenvalues: np.ndarray) -> dict[str, n
     numbers = {
         name: np.asarray(value, dtype=float)
         for name, value in vars(metrics).items()
-        if isinstance(value, float) or (isinstance(value, tuple) and all(isinstance(v, float) for v in value))
+        if isinstance(value, (float, np.ndarray))
     }
     numbers["eigenvalues"] = np.asarray(eigenvalues)
     return numbers

@@ -9,14 +9,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from .corners import CORNER_NAMES as CORNER_NAMES
 from .parameters import Vehicle
 
 MODAL_NAMES: tuple[str, str, str, str] = ("heave", "pitch", "roll", "warp")
 """The four modal coordinates, in the order of every 4x4 modal matrix."""
 
 MODAL_UNITS: dict[str, str] = {"heave": "m", "pitch": "rad", "roll": "rad", "warp": "rad"}
-
-CORNER_NAMES: tuple[str, str, str, str] = ("LF", "RF", "RR", "LR")
 
 
 def modal_transform(vehicle: Vehicle) -> np.ndarray:

@@ -10,16 +10,18 @@ from __future__ import annotations
 import html
 import itertools
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
 import scipy.optimize
 
-from .display import name_list
+from .display import html_summary, name_list, quantity, summary
 from .full_car import full_car_system
 from .linear_system import SecondOrderSystem
 from .modal import modal_transform
 from .parameters import Vehicle
+from .renames import RenamedKeys
 from .stability import Stability, stability_of
 from .suspension import Suspension
 
@@ -224,22 +226,53 @@ def stability(vehicle: Vehicle, suspension: Suspension) -> Stability:
     return stability_of(full_car_system(vehicle, suspension).eigen()[0], (vehicle, suspension))
 
 
-def pitch_and_bounce_centres(vehicle: Vehicle, suspension: Suspension) -> dict[str, float]:
-    """Nodes of the two body heave-pitch modes, forward of the CG [m] (Olley).
+@dataclass(frozen=True)
+class PitchAndBounceCentres(RenamedKeys):
+    """The nodes of the two body heave-pitch modes (Olley), forward of the CG [m].
 
     The node is where the body does not move vertically in that mode, H - x P = 0, so
     x = H / P (real part: lightly damped shapes are nearly real). The bounce centre is the
     node of the heave mode (far from the CG, +/-inf for a pure heave), the pitch centre that
-    of the pitch mode (near the CG). Keys: `bounce_centre_x_m`, `pitch_centre_x_m`.
+    of the pitch mode (near the CG).
     """
+
+    bounce_centre_x: float
+    pitch_centre_x: float
+    _renamed_keys: ClassVar[dict[str, str]] = {
+        "bounce_centre_x_m": "bounce_centre_x",
+        "pitch_centre_x_m": "pitch_centre_x",
+    }
+
+    def _lines(self) -> list[tuple[str, str]]:
+        return [
+            (
+                "bounce centre",
+                f"{quantity(self.bounce_centre_x, 'm', 3)} ahead of the CG (node of the body heave mode)",
+            ),
+            ("pitch centre", f"{quantity(self.pitch_centre_x, 'm', 3)} ahead of the CG (node of the body pitch mode)"),
+        ]
+
+    def __repr__(self) -> str:
+        return summary("PitchAndBounceCentres", "nodes of the body heave and pitch modes", self._lines())
+
+    def _repr_html_(self) -> str:
+        table = pd.DataFrame(
+            {"centre": ["bounce", "pitch"], "x ahead of the CG [m]": [self.bounce_centre_x, self.pitch_centre_x]}
+        )
+        return html_summary("PitchAndBounceCentres", "nodes of the body heave and pitch modes", [], table)
+
+
+def pitch_and_bounce_centres(vehicle: Vehicle, suspension: Suspension) -> PitchAndBounceCentres:
+    """The `PitchAndBounceCentres` of the design: where the body does not move vertically in
+    each of its two heave-pitch modes, forward of the CG [m]."""
     return body_mode_nodes(modes(vehicle, suspension))
 
 
-def body_mode_nodes(modes_frame: pd.DataFrame) -> dict[str, float]:
-    """`pitch_and_bounce_centres` from a `modes` frame already computed [m]."""
+def body_mode_nodes(modes_frame: pd.DataFrame) -> PitchAndBounceCentres:
+    """`pitch_and_bounce_centres` from a `modes` frame already computed."""
     frame = modes_frame.set_index("name")
-    centres = {}
-    for key, name in (("bounce_centre_x_m", "body heave"), ("pitch_centre_x_m", "body pitch")):
+    centres = []
+    for name in ("body heave", "body pitch"):
         heave, pitch = frame.at[name, "body_heave"], frame.at[name, "body_pitch"]
-        centres[key] = float((heave / pitch).real) if pitch != 0 else float(np.copysign(np.inf, heave.real))
-    return centres
+        centres.append(float((heave / pitch).real) if pitch != 0 else float(np.copysign(np.inf, heave.real)))
+    return PitchAndBounceCentres(*centres)

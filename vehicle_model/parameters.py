@@ -9,9 +9,15 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+import pandas as pd
+
+from .corners import CORNER_NAMES, corner_array
+from .display import html_summary, quantity, summary
 from .unit_slips import unusual_value_message, warn_if_unusual
 from .validation import check_number
 
@@ -250,10 +256,63 @@ STANDARD_GRAVITY = 9.80665
 """Standard acceleration of gravity [m/s^2]."""
 
 
-def static_tire_loads(vehicle: Vehicle) -> tuple[float, float, float, float]:
-    """Static normal load on tires 1..4 (LF, RF, RR, LR) [N]: the sprung weight shared by the
-    axles in proportion to the CG position, plus each wheel's own weight."""
+@dataclass(frozen=True)
+class StaticTireLoads:
+    """The static normal load of each tire [N]: the sprung weight shared by the axles in
+    proportion to the CG position, plus each wheel's own weight.
+
+    `front` and `rear` are per tire; `per_corner` is the four, shape (4,), in corner order 1..4
+    (LF, RF, RR, LR), and the object itself reads as those four (`np.array(loads)`, `loads[2]`,
+    unpacking), as the tuple it once was.
+    """
+
+    front: float
+    rear: float
+
+    @property
+    def per_corner(self) -> np.ndarray:
+        return corner_array([self.front, self.front, self.rear, self.rear])
+
+    @property
+    def total(self) -> float:
+        """The car's weight [N]."""
+        return 2 * (self.front + self.rear)
+
+    @property
+    def front_share(self) -> float:
+        """The front axle's share of the weight (0..1)."""
+        return 2 * self.front / self.total
+
+    def __array__(self, dtype: Any = None, copy: bool | None = None) -> np.ndarray:
+        return np.array(self.per_corner, dtype=dtype)
+
+    def __len__(self) -> int:
+        return 4
+
+    def __iter__(self) -> Iterator[float]:
+        return iter(self.per_corner.tolist())
+
+    def __getitem__(self, corner: int) -> float:
+        return float(self.per_corner[corner])
+
+    def _lines(self) -> list[tuple[str, str]]:
+        return [
+            ("per tire", f"front {quantity(self.front, 'N')}, rear {quantity(self.rear, 'N')}"),
+            ("total", f"{quantity(self.total, 'N')}, {self.front_share:.1%} on the front axle"),
+        ]
+
+    def __repr__(self) -> str:
+        return summary("StaticTireLoads", "static load of each tire", self._lines())
+
+    def _repr_html_(self) -> str:
+        table = pd.DataFrame({"corner": CORNER_NAMES, "load [N]": self.per_corner})
+        return html_summary("StaticTireLoads", "static load of each tire", self._lines(), table)
+
+
+def static_tire_loads(vehicle: Vehicle) -> StaticTireLoads:
+    """The `StaticTireLoads` of `vehicle`: front ms g b / (2 w) + mu_f g and rear
+    ms g a / (2 w) + mu_r g per tire [N]."""
     g, w = STANDARD_GRAVITY, vehicle.wheelbase
     front = vehicle.sprung_mass * g * vehicle.cg_to_rear / (2 * w) + vehicle.unsprung_mass_front * g
     rear = vehicle.sprung_mass * g * vehicle.cg_to_front / (2 * w) + vehicle.unsprung_mass_rear * g
-    return (front, front, rear, rear)
+    return StaticTireLoads(front, rear)

@@ -43,11 +43,13 @@ import pandas as pd
 import scipy.special
 
 from .comfort import comfort_reaction, wk_weighting
+from .corners import corner_array
 from .display import freq_range, html_summary, name_list, quantities, quantity, summary
 from .frequency_grid import peak_points
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import CORNER_NAMES, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
+from .renames import renamed
 from .road import Road
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -269,11 +271,13 @@ def road_response(
     return RoadResponse(freq, psd, ROAD_RESPONSE_CHANNELS, ROAD_RESPONSE_UNITS, input_csd, road, power)
 
 
+@renamed(actuator_power_mean_total="actuator_power_total_mean")
 @dataclass(frozen=True, eq=False)
 class RideMetrics:
     """Comfort and road holding of one design on one road, from `ride_metrics`.
 
-    Per-tire tuples are in corner order 1..4 (LF, RF, RR, LR).
+    A per-corner quantity is an array, shape (4,), in corner order 1..4 (LF, RF, RR, LR);
+    `scorecard()` names the corners.
     """
 
     road: Road
@@ -287,25 +291,25 @@ class RideMetrics:
     body_heave_rms: float
     body_pitch_rms: float
     body_roll_rms: float
-    tire_load_rms: tuple[float, float, float, float]
-    static_tire_load: tuple[float, float, float, float]
-    dynamic_load_coefficient: tuple[float, float, float, float]
-    contact_loss_share: tuple[float, float, float, float]
+    tire_load_rms: np.ndarray
+    static_tire_load: np.ndarray
+    dynamic_load_coefficient: np.ndarray
+    contact_loss_share: np.ndarray
     """Gaussian share of time with no load on the tire, Phi(-1/DLC) (0..1)."""
-    suspension_travel_rms: tuple[float, float, float, float]
+    suspension_travel_rms: np.ndarray
     """R.m.s. suspension compression at each corner [m]."""
     fore_aft_transfer_rms: float
     lltd_rms: float
-    actuator_force_rms: tuple[float, float, float, float]
+    actuator_force_rms: np.ndarray
     """R.m.s. actuator (absolute damping) force fa = Bc zb' at each corner [N]."""
-    actuator_power_mean: tuple[float, float, float, float]
+    actuator_power_mean: np.ndarray
     """Mean power E[-fa zs'] each corner's actuator delivers [W]: > 0 supplied, < 0 absorbed."""
     response: RoadResponse
 
     @property
-    def actuator_power_mean_total(self) -> float:
+    def actuator_power_total_mean(self) -> float:
         """Mean power of the four actuators together [W]."""
-        return float(sum(self.actuator_power_mean))
+        return float(self.actuator_power_mean.sum())
 
     def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         worst = int(np.argmax(self.dynamic_load_coefficient))
@@ -318,10 +322,10 @@ class RideMetrics:
                 ("band", f"{self.band_hz[0]:g}-{self.band_hz[1]:g} Hz"),
                 ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
                 ("contact loss", f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"),
-                ("travel r.m.s.", quantities(np.array(self.suspension_travel_rms) * 1e3, "mm")),
+                ("travel r.m.s.", quantities(1e3 * self.suspension_travel_rms, "mm")),
                 ("body r.m.s.", f"heave {quantity(self.body_heave_rms * 1e3, 'mm', 3)}, pitch {pitch}, roll {roll}"),
                 ("actuators", f"force r.m.s. {quantities(self.actuator_force_rms, 'N')}, "
-                              f"mean power {quantity(self.actuator_power_mean_total, 'W')} in all"),
+                              f"mean power {quantity(self.actuator_power_total_mean, 'W')} in all"),
                 ("more", ".scorecard() is every number as a table; .response the PSDs"),
             ],
         )  # fmt: skip
@@ -353,7 +357,7 @@ class RideMetrics:
         rows.append(("lltd_rms", "Lateral load transfer difference", self.lltd_rms, "N"))
         for i, corner in enumerate(CORNER_NAMES):
             rows.append((f"actuator_force_rms_{i + 1}", f"Actuator force {corner}", self.actuator_force_rms[i], "N"))
-        rows.append(("actuator_power_mean", "Actuator mean power, all four", self.actuator_power_mean_total, "W"))
+        rows.append(("actuator_power_mean", "Actuator mean power, all four", self.actuator_power_total_mean, "W"))
         frame = pd.DataFrame(rows, columns=["metric", "label", "value", "unit"])
         frame.attrs["comfort"] = self.comfort
         return frame
@@ -370,7 +374,7 @@ def _metrics_from_rms(rms: np.ndarray, vehicle: Vehicle) -> dict[str, np.ndarray
     """The numbers of `RideMetrics` from r.m.s. values (..., len(ROAD_RESPONSE_CHANNELS))."""
     column = {name: rms[..., i] for i, name in enumerate(ROAD_RESPONSE_CHANNELS)}
     tire_rms = rms[..., _TIRE_LOADS]
-    dlc = tire_rms / np.array(static_tire_loads(vehicle))
+    dlc = tire_rms / static_tire_loads(vehicle).per_corner
     return {
         "driver_accel_rms": column["driver_accel"],
         "weighted_accel_rms": column["driver_accel_weighted"],
@@ -398,8 +402,8 @@ def ride_metrics(
     response = road_response(vehicle, suspension, road, band_hz=band)
     numbers = _metrics_from_rms(integrate_rms(response.psd, response.freq_hz), vehicle)
 
-    def four(key: str) -> tuple[float, float, float, float]:
-        return tuple(float(x) for x in numbers[key])  # type: ignore[return-value]
+    def four(key: str) -> np.ndarray:
+        return corner_array(numbers[key])
 
     return RideMetrics(
         road=road,
@@ -411,13 +415,13 @@ def ride_metrics(
         body_pitch_rms=float(numbers["body_pitch_rms"]),
         body_roll_rms=float(numbers["body_roll_rms"]),
         tire_load_rms=four("tire_load_rms"),
-        static_tire_load=static_tire_loads(vehicle),
+        static_tire_load=static_tire_loads(vehicle).per_corner,
         dynamic_load_coefficient=four("dynamic_load_coefficient"),
         contact_loss_share=four("contact_loss_share"),
         suspension_travel_rms=four("suspension_travel_rms"),
         fore_aft_transfer_rms=float(numbers["fore_aft_transfer_rms"]),
         lltd_rms=float(numbers["lltd_rms"]),
         actuator_force_rms=four("actuator_force_rms"),
-        actuator_power_mean=tuple(float(x) for x in response.actuator_power_mean),  # type: ignore[arg-type]
+        actuator_power_mean=corner_array(response.actuator_power_mean),
         response=response,
     )

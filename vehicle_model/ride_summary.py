@@ -3,8 +3,14 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import ClassVar
 
+import pandas as pd
+
+from .display import html_summary, quantity, summary
 from .parameters import Vehicle
+from .renames import RenamedKeys
 from .suspension import Suspension
 
 
@@ -17,12 +23,33 @@ def axle_wheel_rates(vehicle: Vehicle, suspension: Suspension) -> tuple[float, f
     return float(front), float(rear)
 
 
-def ride_frequencies(vehicle: Vehicle, suspension: Suspension) -> dict[str, float]:
+@dataclass(frozen=True)
+class RideFrequencies(RenamedKeys):
+    """Front and rear ride frequencies [Hz] and their ratio (front / rear), the classic corner
+    estimate (see `ride_frequencies`)."""
+
+    front_hz: float
+    rear_hz: float
+    front_to_rear_ratio: float
+    _renamed_keys: ClassVar[dict[str, str]] = {name: name for name in ("front_hz", "rear_hz", "front_to_rear_ratio")}
+
+    def _lines(self) -> list[tuple[str, str]]:
+        return [("front", quantity(self.front_hz, "Hz", 3)), ("rear", quantity(self.rear_hz, "Hz", 3))]
+
+    def __repr__(self) -> str:
+        return summary("RideFrequencies", f"front / rear = {self.front_to_rear_ratio:.3g}", self._lines())
+
+    def _repr_html_(self) -> str:
+        table = pd.DataFrame({"axle": ["front", "rear"], "ride frequency [Hz]": [self.front_hz, self.rear_hz]})
+        return html_summary("RideFrequencies", f"front / rear = {self.front_to_rear_ratio:.3g}", [], table)
+
+
+def ride_frequencies(vehicle: Vehicle, suspension: Suspension) -> RideFrequencies:
     """Front and rear ride frequencies [Hz] and their ratio (front / rear).
 
     The classic corner estimate: the sprung mass carried by one wheel,
     ms b / (2 w) front and ms a / (2 w) rear, on the ride rate, the wheel rate in series with
-    the tire rate. Keys: `front_hz`, `rear_hz`, `front_to_rear_ratio`.
+    the tire rate.
     """
     w = vehicle.wheelbase
     masses = (
@@ -35,4 +62,4 @@ def ride_frequencies(vehicle: Vehicle, suspension: Suspension) -> dict[str, floa
         ride_rate = wheel_rate * tire_rate / (wheel_rate + tire_rate) if wheel_rate > 0 else 0.0
         frequencies.append(math.sqrt(max(ride_rate, 0.0) / mass) / (2 * math.pi))
     front, rear = frequencies
-    return {"front_hz": front, "rear_hz": rear, "front_to_rear_ratio": front / rear if rear > 0 else math.inf}
+    return RideFrequencies(front, rear, front / rear if rear > 0 else math.inf)

@@ -10,7 +10,7 @@ the road displacement zr under the wheels, z **down** (a bump is negative), as i
     left path  (corners 1 LF, 4 LR)      zr1(t) = zL(V t)    zr4(t) = zL(V t - w)
     right path (corners 2 RF, 3 RR)      zr2(t) = zR(V t)    zr3(t) = zR(V t - w)
 
-Every event has `corner_profiles(vehicle, speed_mps, time_s)`, shape (n_time, 4), the zr of
+Every event has `corner_profiles(vehicle, speed, time_s)`, shape (n_time, 4), the zr of
 corners 1..4 [m]. A single event (bump, pothole, step, ramp, hump) lies under the left path,
 the right path or both (`side`), so one side excites roll and warp. `RigSweep` is a four-post
 rig: its posts move the four corners in one road mode, whatever the speed. `RandomRoad` is a
@@ -31,6 +31,7 @@ import numpy as np
 
 from .modal import MODAL_NAMES, MODAL_UNITS, inverse_modal_transform
 from .parameters import Vehicle, parameter, validate_fields
+from .renames import renamed, renamed_keywords
 from .road import COHERENCE_MODELS, ISO8608_WAVINESS, ROAD_CLASSES, Road
 from .validation import check_number
 
@@ -72,7 +73,7 @@ line, then interpolated linearly at the simulation's positions."""
 class RoadInput(Protocol):
     """What `simulate` needs of an event: the road under the four wheels at given instants."""
 
-    def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
+    def corner_profiles(self, vehicle: Vehicle, speed: float, time_s: np.ndarray) -> np.ndarray:
         """zr of corners 1..4 [m, down +], shape (n_time, 4)."""
         ...
 
@@ -92,21 +93,21 @@ class _TrackEvent:
     def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
         """Raise `ValueError` if the road ends before the car has driven `travel_m` [m]."""
 
-    def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
+    def corner_profiles(self, vehicle: Vehicle, speed: float, time_s: np.ndarray) -> np.ndarray:
         """zr of corners 1..4 [m, down +], shape (n_time, 4), at `time_s` [s]."""
         time_s = np.asarray(time_s, dtype=float)
-        spacing = speed_mps * (time_s[1] - time_s[0]) if time_s.size > 1 else speed_mps
-        self.check_reach(vehicle, speed_mps * float(time_s[-1]))
-        front = self.track_profiles(speed_mps * time_s, vehicle, spacing)
-        rear = self.track_profiles(speed_mps * time_s - vehicle.wheelbase, vehicle, spacing)
+        spacing = speed * (time_s[1] - time_s[0]) if time_s.size > 1 else speed
+        self.check_reach(vehicle, speed * float(time_s[-1]))
+        front = self.track_profiles(speed * time_s, vehicle, spacing)
+        rear = self.track_profiles(speed * time_s - vehicle.wheelbase, vehicle, spacing)
         return np.column_stack([front[:, 0], front[:, 1], rear[:, 1], rear[:, 0]])
 
 
 class _SingleEvent(_TrackEvent):
-    """A shape of elevation e(s) on 0 <= s <= `length_m` (or a level beyond it), `start_m` ahead
+    """A shape of elevation e(s) on 0 <= s <= `length` (or a level beyond it), `start` ahead
     of the front axle, under the paths `side` names."""
 
-    start_m: float
+    start: float
     side: str
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
@@ -114,16 +115,16 @@ class _SingleEvent(_TrackEvent):
         raise NotImplementedError
 
     def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
-        zr = -self.elevation(np.asarray(x_m, dtype=float) - self.start_m)
+        zr = -self.elevation(np.asarray(x_m, dtype=float) - self.start)
         left = zr if self.side in ("both", "left") else np.zeros_like(zr)
         right = zr if self.side in ("both", "right") else np.zeros_like(zr)
         return np.column_stack([left, right])
 
 
-def _cosine(s_m: np.ndarray, length_m: float) -> np.ndarray:
+def _cosine(s_m: np.ndarray, length: float) -> np.ndarray:
     """(1 - cos(2 pi s / L)) / 2 on 0 <= s <= L, else 0: a raised cosine of unit height."""
-    inside = (s_m >= 0) & (s_m <= length_m)
-    return np.where(inside, 0.5 * (1 - np.cos(2 * np.pi * np.clip(s_m, 0, length_m) / length_m)), 0.0)
+    inside = (s_m >= 0) & (s_m <= length)
+    return np.where(inside, 0.5 * (1 - np.cos(2 * np.pi * np.clip(s_m, 0, length) / length)), 0.0)
 
 
 def _start() -> float:
@@ -156,54 +157,57 @@ def _rise(label: str) -> float:
 
 
 def _check_rise(event: object, noun: str) -> None:
-    if event.height_m == 0:
+    if event.height == 0:
         limit = EVENT_HEIGHT_RANGE_M[1]
         name = type(event).__name__
-        raise ValueError(f"{name}.height_m = 0 m is no {noun}: allowed [{-limit:g}, {limit:g}] m except 0")
+        raise ValueError(f"{name}.height = 0 m is no {noun}: allowed [{-limit:g}, {limit:g}] m except 0")
 
 
+@renamed(height_m="height", length_m="length", start_m="start")
 @dataclass(frozen=True)
 class CosineBump(_SingleEvent):
     """A raised-cosine bump: elevation (h/2)(1 - cos(2 pi s / L)) on 0 <= s <= L."""
 
-    height_m: float = _size("Bump height", (0.005, 0.15), default=0.05)
-    length_m: float = _length("Bump length", (0.1, 10.0), default=0.5)
+    height: float = _size("Bump height", (0.005, 0.15), default=0.05)
+    length: float = _length("Bump length", (0.1, 10.0), default=0.5)
     side: str = "both"
-    start_m: float = _start()
+    start: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return self.height_m * _cosine(s_m, self.length_m)
+        return self.height * _cosine(s_m, self.length)
 
 
+@renamed(depth_m="depth", length_m="length", start_m="start")
 @dataclass(frozen=True)
 class CosinePothole(_SingleEvent):
     """A raised-cosine pothole: elevation -(d/2)(1 - cos(2 pi s / L)) on 0 <= s <= L."""
 
-    depth_m: float = _size("Pothole depth", (0.005, 0.15), default=0.05)
-    length_m: float = _length("Pothole length", (0.1, 10.0), default=0.5)
+    depth: float = _size("Pothole depth", (0.005, 0.15), default=0.05)
+    length: float = _length("Pothole length", (0.1, 10.0), default=0.5)
     side: str = "both"
-    start_m: float = _start()
+    start: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return -self.depth_m * _cosine(s_m, self.length_m)
+        return -self.depth * _cosine(s_m, self.length)
 
 
+@renamed(height_m="height", start_m="start")
 @dataclass(frozen=True)
 class Step(_SingleEvent):
-    """A kerb: the road rises by `height_m` at s = 0 (falls, for a negative height). Sampled,
+    """A kerb: the road rises by `height` at s = 0 (falls, for a negative height). Sampled,
     it is a ramp one sample spacing long, the shortest the simulation can take."""
 
-    height_m: float = _rise("Step height (up +, down -)")
+    height: float = _rise("Step height (up +, down -)")
     side: str = "both"
-    start_m: float = _start()
+    start: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
@@ -211,17 +215,18 @@ class Step(_SingleEvent):
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return np.where(s_m >= 0, self.height_m, 0.0)
+        return np.where(s_m >= 0, self.height, 0.0)
 
 
+@renamed(height_m="height", length_m="length", start_m="start")
 @dataclass(frozen=True)
 class Ramp(_SingleEvent):
-    """A ramp: the road rises linearly by `height_m` over `length_m`, then stays there."""
+    """A ramp: the road rises linearly by `height` over `length`, then stays there."""
 
-    height_m: float = _rise("Ramp rise (up +, down -)")
-    length_m: float = _length("Ramp length", (0.1, 10.0), default=1.0)
+    height: float = _rise("Ramp rise (up +, down -)")
+    length: float = _length("Ramp length", (0.1, 10.0), default=1.0)
     side: str = "both"
-    start_m: float = _start()
+    start: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
@@ -229,34 +234,35 @@ class Ramp(_SingleEvent):
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return self.height_m * np.clip(s_m / self.length_m, 0.0, 1.0)
+        return self.height * np.clip(s_m / self.length, 0.0, 1.0)
 
 
+@renamed(height_m="height", length_m="length", start_m="start")
 @dataclass(frozen=True)
 class SpeedHump(_SingleEvent):
-    """A round-top speed hump: a circular-arc segment `length_m` long and `height_m` high (the
+    """A round-top speed hump: a circular-arc segment `length` long and `height` high (the
     common round-top road hump is 3.7 m long and 50-100 mm high). The arc's radius is
     R = (L^2 / 4 + h^2) / (2 h)."""
 
-    height_m: float = _size("Hump height", (0.025, 0.15), default=0.075)
-    length_m: float = _length("Hump length", (1.0, 10.0), default=3.7)
+    height: float = _size("Hump height", (0.025, 0.15), default=0.075)
+    length: float = _length("Hump length", (1.0, 10.0), default=3.7)
     side: str = "both"
-    start_m: float = _start()
+    start: float = _start()
 
     def __post_init__(self) -> None:
         validate_fields(self)
-        if self.height_m >= self.length_m / 2:
+        if self.height >= self.length / 2:
             raise ValueError(
-                f"SpeedHump.height_m = {self.height_m:g} m is too high for a circular arc {self.length_m:g} m "
-                f"long: allowed below length_m / 2 = {self.length_m / 2:g} m"
+                f"SpeedHump.height = {self.height:g} m is too high for a circular arc {self.length:g} m "
+                f"long: allowed below length / 2 = {self.length / 2:g} m"
             )
         _check_side(self, self.side)
 
     def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        h, half = self.height_m, self.length_m / 2
+        h, half = self.height, self.length / 2
         radius = (half**2 + h**2) / (2 * h)
         offset = np.clip(s_m - half, -half, half)
-        return np.where((s_m >= 0) & (s_m <= self.length_m), np.sqrt(radius**2 - offset**2) - (radius - h), 0.0)
+        return np.where((s_m >= 0) & (s_m <= self.length), np.sqrt(radius**2 - offset**2) - (radius - h), 0.0)
 
 
 @dataclass(frozen=True)
@@ -290,14 +296,15 @@ class RigSweep:
         phase = 2 * np.pi * self.start_hz * np.expm1(rate * t) / rate
         return np.where(np.asarray(time_s) <= self.sweep_s, self.amplitude * np.sin(phase), 0.0)
 
-    def corner_profiles(self, vehicle: Vehicle, speed_mps: float, time_s: np.ndarray) -> np.ndarray:
+    def corner_profiles(self, vehicle: Vehicle, speed: float, time_s: np.ndarray) -> np.ndarray:
         column = inverse_modal_transform(vehicle)[:, MODAL_NAMES.index(self.mode)]
         return np.outer(self.modal_input(time_s), column)
 
 
+@renamed(roughness_m3="roughness", length_m="length")
 @dataclass(frozen=True)
 class RandomRoad(_TrackEvent):
-    """A reproducible realization of an ISO 8608 random road, `length_m` long, from `seed`.
+    """A reproducible realization of an ISO 8608 random road, `length` long, from `seed`.
 
     Spectral synthesis with random phases (amplitudes from the spectrum, the usual method for
     road profiles): on the lines n_k = k / L within `RANDOM_ROAD_SPATIAL_BAND`, the left path is
@@ -310,10 +317,10 @@ class RandomRoad(_TrackEvent):
     sees the lines below the Nyquist frequency of its sample spacing.
     """
 
-    roughness_m3: float = parameter(
+    roughness: float = parameter(
         "Road roughness Gd(n0)", "m^3", (16e-6, 16384e-6), default=ROAD_CLASSES["C"], description="ISO 8608"
     )
-    length_m: float = parameter("Road length", "m", (10.0, 5000.0), high=MAX_RANDOM_ROAD_LENGTH_M, default=500.0)
+    length: float = parameter("Road length", "m", (10.0, 5000.0), high=MAX_RANDOM_ROAD_LENGTH_M, default=500.0)
     seed: int = 0
     waviness: float = parameter("Road waviness w", "-", (1.5, 3.0), low=1.0, high=4.0, default=ISO8608_WAVINESS)
     coherence: str = "isotropic"
@@ -329,41 +336,43 @@ class RandomRoad(_TrackEvent):
             )
 
     @classmethod
-    def iso8608(cls, road_class: str, length_m: float = 500.0, seed: int = 0, **kwargs: object) -> RandomRoad:
+    def iso8608(cls, road_class: str, length: float = 500.0, seed: int = 0, **kwargs: object) -> RandomRoad:
         """A realization of the road of ISO 8608 class `road_class` ('A'..'H', its geometric mean)."""
         roughness = Road.iso8608(road_class, speed=10.0).roughness  # validates the class
-        return cls(roughness_m3=roughness, length_m=length_m, seed=seed, **kwargs)  # type: ignore[arg-type]
+        kwargs = renamed_keywords(cls, kwargs)
+        length = kwargs.pop("length", length)  # type: ignore[assignment]
+        return cls(roughness=roughness, length=length, seed=seed, **kwargs)  # type: ignore[arg-type]
 
-    def road(self, speed_mps: float) -> Road:
-        """The `vm.Road` this is a realization of, driven at `speed_mps` (for `ride_metrics`)."""
-        return Road(self.roughness_m3, speed_mps, self.waviness, self.coherence)
+    def road(self, speed: float) -> Road:
+        """The `vm.Road` this is a realization of, driven at `speed` (for `ride_metrics`)."""
+        return Road(self.roughness, speed, self.waviness, self.coherence)
 
     def lines(self, max_spatial_freq: float = RANDOM_ROAD_SPATIAL_BAND[1]) -> np.ndarray:
-        """The line numbers k (n_k = k / length_m) of the realization up to `max_spatial_freq`."""
+        """The line numbers k (n_k = k / length) of the realization up to `max_spatial_freq`."""
         low, high = RANDOM_ROAD_SPATIAL_BAND
-        first = max(math.ceil(low * self.length_m), 1)
-        last = math.floor(min(high, max_spatial_freq) * self.length_m * (1 - 1e-12))
+        first = max(math.ceil(low * self.length), 1)
+        last = math.floor(min(high, max_spatial_freq) * self.length * (1 - 1e-12))
         return np.arange(first, last + 1)
 
     def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
         needed = travel_m + vehicle.wheelbase
-        if needed > self.length_m:
+        if needed > self.length:
             raise ValueError(
-                f"RandomRoad.length_m = {self.length_m:g} m is too short: the car covers {needed:g} m "
-                "(distance driven plus the wheelbase); allowed length_m >= that"
+                f"RandomRoad.length = {self.length:g} m is too short: the car covers {needed:g} m "
+                "(distance driven plus the wheelbase); allowed length >= that"
             )
 
     def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
         all_lines = self.lines()
         rng = np.random.default_rng(self.seed)
         phases = 2 * np.pi * rng.random((2, all_lines.size))  # drawn for every line: one road per seed
-        keep = all_lines < self.length_m / (2 * sample_spacing_m)
+        keep = all_lines < self.length / (2 * sample_spacing_m)
         k, phi, psi = all_lines[keep], phases[0, keep], phases[1, keep]
         s = np.asarray(x_m, dtype=float) + vehicle.wheelbase  # the rear axle starts at the road's start
         if k.size == 0:  # a sample spacing too coarse for any line
             return np.zeros((s.size, 2))
-        n = k / self.length_m
-        amplitude = np.sqrt(2 * self.road(1.0).spatial_psd(n) / self.length_m)
+        n = k / self.length
+        amplitude = np.sqrt(2 * self.road(1.0).spatial_psd(n) / self.length)
         rho = self.road(1.0).track_coherence(n, vehicle.half_track_front + vehicle.half_track_rear)
         # 2 x _FINE_GRID_FACTOR points per wavelength of the shortest line kept, and no more
         n_grid = 2 * _FINE_GRID_FACTOR * int(k[-1]) + 2
@@ -371,30 +380,33 @@ class RandomRoad(_TrackEvent):
         spectra[0, k] = amplitude * np.exp(1j * phi)
         spectra[1, k] = amplitude * (rho * np.exp(1j * phi) + np.sqrt(1 - rho**2) * np.exp(1j * psi))
         tracks = np.fft.irfft(spectra * (n_grid / 2), n_grid, axis=1)  # sum_k A_k cos(2 pi k j / N + phase)
-        grid = np.arange(n_grid + 1) * (self.length_m / n_grid)
+        grid = np.arange(n_grid + 1) * (self.length / n_grid)
         periodic = np.concatenate([tracks, tracks[:, :1]], axis=1)
         elevation = np.column_stack([np.interp(s, grid, periodic[0]), np.interp(s, grid, periodic[1])])
         return -elevation
 
 
+@renamed(
+    distance_m="distance", elevation_left_m="elevation_left", elevation_right_m="elevation_right", length_m="length"
+)
 @dataclass(frozen=True, eq=False)
 class MeasuredProfile(_TrackEvent):
     """A measured road: distance [m] and elevation [m, up +] of the left and right paths.
 
-    distance_m : ndarray, shape (n,), strictly increasing, finite, at most `MAX_ROAD_LENGTH_M`
-    long and `MAX_PROFILE_POINTS` points. elevation_left_m, elevation_right_m : shape (n,).
+    distance : ndarray, shape (n,), strictly increasing, finite, at most `MAX_ROAD_LENGTH_M`
+    long and `MAX_PROFILE_POINTS` points. elevation_left, elevation_right : shape (n,).
     For one track give the same elevation to both (`from_csv` does). The profile's first point
     is under the rear axle at t = 0; it is resampled at the simulation's positions by linear
     interpolation (content shorter than two sample spacings is not resolved there).
     """
 
-    distance_m: np.ndarray
-    elevation_left_m: np.ndarray
-    elevation_right_m: np.ndarray
+    distance: np.ndarray
+    elevation_left: np.ndarray
+    elevation_right: np.ndarray
 
     def __post_init__(self) -> None:
         arrays = {}
-        for name in ("distance_m", "elevation_left_m", "elevation_right_m"):
+        for name in ("distance", "elevation_left", "elevation_right"):
             try:
                 value = np.array(getattr(self, name), dtype=float)
             except (TypeError, ValueError):
@@ -408,17 +420,17 @@ class MeasuredProfile(_TrackEvent):
                 raise ValueError(f"MeasuredProfile.{name}[{bad[0]}] = {float(value[bad[0]])!r} is not finite")
             value.setflags(write=False)
             arrays[name] = value
-        if not arrays["distance_m"].size == arrays["elevation_left_m"].size == arrays["elevation_right_m"].size:
-            raise ValueError("MeasuredProfile: distance_m and the elevations must have the same length")
-        steps = np.diff(arrays["distance_m"])
+        if not arrays["distance"].size == arrays["elevation_left"].size == arrays["elevation_right"].size:
+            raise ValueError("MeasuredProfile: distance and the elevations must have the same length")
+        steps = np.diff(arrays["distance"])
         if np.any(steps <= 0):
             i = int(np.flatnonzero(steps <= 0)[0])
             raise ValueError(
-                f"MeasuredProfile.distance_m must increase strictly: row {i + 1} ({arrays['distance_m'][i + 1]:g} m) "
-                f"follows {arrays['distance_m'][i]:g} m"
+                f"MeasuredProfile.distance must increase strictly: row {i + 1} ({arrays['distance'][i + 1]:g} m) "
+                f"follows {arrays['distance'][i]:g} m"
             )
-        span = float(arrays["distance_m"][-1] - arrays["distance_m"][0])
-        check_number("MeasuredProfile length (last minus first distance_m) [m]", span, 0.0, MAX_ROAD_LENGTH_M)
+        span = float(arrays["distance"][-1] - arrays["distance"][0])
+        check_number("MeasuredProfile length (last minus first distance) [m]", span, 0.0, MAX_ROAD_LENGTH_M)
         for name, value in arrays.items():
             object.__setattr__(self, name, value)
 
@@ -457,29 +469,29 @@ class MeasuredProfile(_TrackEvent):
         return cls(np.array(columns["distance_m"]), np.array(left), np.array(right))
 
     @property
-    def length_m(self) -> float:
-        return float(self.distance_m[-1] - self.distance_m[0])
+    def length(self) -> float:
+        return float(self.distance[-1] - self.distance[0])
 
     def __repr__(self) -> str:
-        one = np.array_equal(self.elevation_left_m, self.elevation_right_m)
-        span = max(np.ptp(self.elevation_left_m), np.ptp(self.elevation_right_m))
+        one = np.array_equal(self.elevation_left, self.elevation_right)
+        span = max(np.ptp(self.elevation_left), np.ptp(self.elevation_right))
         return (
-            f"<MeasuredProfile {self.distance_m.size} points over {self.length_m:g} m, "
+            f"<MeasuredProfile {self.distance.size} points over {self.length:g} m, "
             f"{'one track' if one else 'left and right tracks'}, elevation span {span * 1e3:.1f} mm>"
         )
 
     def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
         needed = travel_m + vehicle.wheelbase
-        if needed > self.length_m:
+        if needed > self.length:
             raise ValueError(
-                f"the measured profile is {self.length_m:g} m long, too short: the car covers {needed:g} m "
+                f"the measured profile is {self.length:g} m long, too short: the car covers {needed:g} m "
                 "(distance driven plus the wheelbase)"
             )
 
     def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
-        d = np.asarray(x_m, dtype=float) + vehicle.wheelbase + self.distance_m[0]
-        left = np.interp(d, self.distance_m, self.elevation_left_m)
-        right = np.interp(d, self.distance_m, self.elevation_right_m)
+        d = np.asarray(x_m, dtype=float) + vehicle.wheelbase + self.distance[0]
+        left = np.interp(d, self.distance, self.elevation_left)
+        right = np.interp(d, self.distance, self.elevation_right)
         return -np.column_stack([left, right])
 
 

@@ -17,19 +17,21 @@ from dataclasses import dataclass
 import numpy as np
 
 from .comfort import comfort_reaction
+from .corners import corner_array
 from .parameters import Vehicle
+from .renames import renamed
 from .road import Road
 from .road_events import RandomRoad
 from .suspension import Suspension
 from .time_response import simulate
 from .validation import check_number
 
-Four = tuple[float, float, float, float]
 
-
-@dataclass(frozen=True)
+@renamed(actuator_power_mean_total="actuator_power_total_mean")
+@dataclass(frozen=True, eq=False)
 class SimulatedRideMetrics:
-    """Statistics of one simulated drive on a random road; per-corner tuples in order LF, RF, RR, LR."""
+    """Statistics of one simulated drive on a random road; a per-corner quantity is an array,
+    shape (4,), in corner order 1..4 (LF, RF, RR, LR)."""
 
     road: Road
     control: object
@@ -43,23 +45,24 @@ class SimulatedRideMetrics:
     weighted_accel_rms: float
     driver_accel_rms: float
     comfort: str
-    tire_load_rms: Four
-    dynamic_load_coefficient: Four
-    suspension_travel_rms: Four
-    actuator_force_rms: Four
-    actuator_power_mean: Four
+    tire_load_rms: np.ndarray
+    dynamic_load_coefficient: np.ndarray
+    suspension_travel_rms: np.ndarray
+    actuator_force_rms: np.ndarray
+    actuator_power_mean: np.ndarray
     """Mean of -fa zs' [W]: > 0 supplied on balance, < 0 absorbed."""
 
     @property
-    def actuator_power_mean_total(self) -> float:
-        return float(sum(self.actuator_power_mean))
+    def actuator_power_total_mean(self) -> float:
+        """Mean power of the four actuators together [W]."""
+        return float(self.actuator_power_mean.sum())
 
     def __repr__(self) -> str:
         control = "linear design" if self.control is None else type(self.control).__name__
         return (
             f"<SimulatedRideMetrics {control}, ISO 8608 class {self.road.road_class} at {self.road.speed:g} m/s, "
-            f"{self.record_s:g} s record: aw {self.weighted_accel_rms:.3g} m/s^2 ({self.comfort}), worst DLC "
-            f"{max(self.dynamic_load_coefficient):.3g}, actuator mean power {self.actuator_power_mean_total:.3g} W>"
+            f"{self.record_s:g} s record: a_w {self.weighted_accel_rms:.3g} m/s^2 ({self.comfort}), worst DLC "
+            f"{max(self.dynamic_load_coefficient):.3g}, actuator mean power {self.actuator_power_total_mean:.3g} W>"
         )
 
 
@@ -82,7 +85,7 @@ def simulated_ride_metrics(
     duration = settle + record
     length = math.ceil(road.speed * duration + vehicle.wheelbase + 1.0)
     realization = RandomRoad(
-        roughness_m3=road.roughness, length_m=length, seed=seed, waviness=road.waviness, coherence=road.coherence
+        roughness=road.roughness, length=length, seed=seed, waviness=road.waviness, coherence=road.coherence
     )
     response = simulate(
         vehicle, suspension, realization, road.speed, duration_s=duration, sample_rate_hz=sample_rate_hz,
@@ -93,8 +96,8 @@ def simulated_ride_metrics(
     def rms(channel: str) -> float:
         return float(np.sqrt(np.mean(response[channel][keep] ** 2)))
 
-    def four(stem: str, statistic=rms) -> Four:
-        return tuple(statistic(f"{stem}_{i}") for i in range(1, 5))  # type: ignore[return-value]
+    def four(stem: str, statistic=rms) -> np.ndarray:
+        return corner_array([statistic(f"{stem}_{i}") for i in range(1, 5)])
 
     tire = four("tire_load")
     lines = realization.lines(sample_rate_hz / (2 * road.speed))
@@ -111,7 +114,7 @@ def simulated_ride_metrics(
         driver_accel_rms=rms("driver_accel"),
         comfort=comfort_reaction(weighted),
         tire_load_rms=tire,
-        dynamic_load_coefficient=tuple(t / s for t, s in zip(tire, response.static_tire_load, strict=True)),  # type: ignore[arg-type]
+        dynamic_load_coefficient=corner_array(tire / response.static_tire_load),
         suspension_travel_rms=four("susp_compression"),
         actuator_force_rms=four("actuator_force"),
         actuator_power_mean=four("actuator_power", lambda c: float(np.mean(response[c][keep]))),

@@ -38,6 +38,7 @@ import scipy.signal
 
 from .comfort import wk_transfer_function
 from .control import BumpStop, SemiActive, split_control
+from .corners import corner_array
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import (
     CORNER_NAMES,
@@ -47,6 +48,7 @@ from .modal import (
     modal_transform,
 )
 from .parameters import Vehicle, static_tire_loads
+from .renames import renamed
 from .road_events import EVENT_TYPES, RoadInput
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -101,6 +103,7 @@ TIME_CHANNEL_LABELS: dict[str, str] = {
 }
 
 
+@renamed(speed_mps="speed", rattle_space_m="rattle_space")
 @dataclass(frozen=True, eq=False)
 class TimeResponse:
     """Every channel of the car against time on one event, indexed by channel name.
@@ -121,15 +124,17 @@ class TimeResponse:
     values: np.ndarray
     channels: tuple[str, ...]
     units: dict[str, str]
-    speed_mps: float
+    speed: float
+    """[m/s]"""
     event: object
     control: object
-    static_tire_load: tuple[float, float, float, float]
+    static_tire_load: np.ndarray
+    """Static load of tires 1..4 [N], shape (4,)."""
     contact_loss_s: tuple[float | None, ...]
     bump_stop_engagements: tuple[int, ...]
     """How many times each corner's travel went past its rattle space (0 without a BumpStop)."""
-    rattle_space_m: tuple[float, ...] | None
-    """The BumpStop's rattle space at corners 1..4 [m], if one was given."""
+    rattle_space: np.ndarray | None
+    """The BumpStop's rattle space at corners 1..4 [m], shape (4,), if one was given."""
     substeps: int | None
     """Runge-Kutta substeps per sample with a control; None: the exact first-order hold."""
 
@@ -167,7 +172,7 @@ class TimeResponse:
         contact = "all tires keep contact" if until is None else f"a tire lifts off at {until:.3f} s"
         control = "linear design" if self.control is None else type(self.control).__name__
         return (
-            f"<TimeResponse {type(self.event).__name__} at {self.speed_mps:g} m/s, {control}: "
+            f"<TimeResponse {type(self.event).__name__} at {self.speed:g} m/s, {control}: "
             f"{self.time_s.size} samples x {len(self.channels)} channels over {self.time_s[-1]:g} s "
             f"at {self.sample_rate_hz:g} Hz; peak driver accel {peak:.3g} m/s^2; {contact}>"
         )
@@ -274,7 +279,7 @@ class _ControlledCar:
         extra_damping = np.zeros((4, 4))
         if isinstance(self.law, SemiActive):
             extra_damping = np.diag(self.law.max_damping + self.law.groundhook)
-        extra_stiffness = np.zeros((4, 4)) if self.stop is None else self.stop.stiffness_Npm * np.eye(4)
+        extra_stiffness = np.zeros((4, 4)) if self.stop is None else self.stop.stiffness * np.eye(4)
         stiff = Suspension(
             suspension.stiffness + corner_to_modal_matrix(vehicle, extra_stiffness),
             suspension.damping + corner_to_modal_matrix(vehicle, extra_damping),
@@ -400,12 +405,12 @@ def simulate(
         values=values,
         channels=TIME_CHANNELS,
         units=TIME_CHANNEL_UNITS,
-        speed_mps=speed,
+        speed=speed,
         event=event,
         control=control,
-        static_tire_load=static,
+        static_tire_load=static.per_corner,
         contact_loss_s=contact,
         bump_stop_engagements=engagements,
-        rattle_space_m=None if stop is None else tuple(float(r) for r in stop.rattle_space),
+        rattle_space=None if stop is None else corner_array(stop.rattle_space),
         substeps=substeps,
     )

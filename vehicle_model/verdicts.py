@@ -223,16 +223,14 @@ def coupling_verdict(a: Car, b: Car) -> Verdict:
     tables = {name: modes(car.vehicle, car.suspension).set_index("name") for name, car in (("A", a), ("B", b))}
     numbers = []
     for name in ("A", "B"):
-        numbers.append(
-            VerdictNumber(f"bounce centre, ahead of the CG, {name}", centres[name]["bounce_centre_x_m"], "m")
-        )
+        numbers.append(VerdictNumber(f"bounce centre, ahead of the CG, {name}", centres[name].bounce_centre_x, "m"))
     for name in ("A", "B"):
-        numbers.append(VerdictNumber(f"pitch centre, ahead of the CG, {name}", centres[name]["pitch_centre_x_m"], "m"))
+        numbers.append(VerdictNumber(f"pitch centre, ahead of the CG, {name}", centres[name].pitch_centre_x, "m"))
     for mode in ("body heave", "body pitch"):
         for name in ("A", "B"):
             numbers.append(VerdictNumber(f"{mode} frequency, {name}", tables[name].at[mode, "natural_freq_hz"], "Hz"))
-    bounce = {name: abs(centres[name]["bounce_centre_x_m"]) for name in "AB"}
-    pitch = {name: abs(centres[name]["pitch_centre_x_m"]) for name in "AB"}
+    bounce = {name: abs(centres[name].bounce_centre_x) for name in "AB"}
+    pitch = {name: abs(centres[name].pitch_centre_x) for name in "AB"}
     holds = below(bounce["A"], bounce["B"]) and below(pitch["B"], pitch["A"])
     return Verdict(
         claim="A heave-pitch coupling rate mixes the body's heave and pitch modes: the bounce centre "
@@ -358,11 +356,11 @@ def semi_active_verdict(
         VerdictNumber("driver a_w (W_k), A semi-active", aw["semi"], "m/s^2"),
         VerdictNumber("driver a_w (W_k), B passive", aw["B"], "m/s^2"),
         VerdictNumber("share of the active gain kept", share, "-"),
-        VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_mean_total, "W"),
-        VerdictNumber("semi-active damping, least, front", law.min_damping_front_Nspm, "N s/m"),
-        VerdictNumber("semi-active damping, least, rear", law.min_damping_rear_Nspm, "N s/m"),
-        VerdictNumber("semi-active damping, most, front", law.max_damping_front_Nspm, "N s/m"),
-        VerdictNumber("semi-active damping, most, rear", law.max_damping_rear_Nspm, "N s/m"),
+        VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_total_mean, "W"),
+        VerdictNumber("semi-active damping, least, front", law.min_damping_front, "N s/m"),
+        VerdictNumber("semi-active damping, least, rear", law.min_damping_rear, "N s/m"),
+        VerdictNumber("semi-active damping, most, front", law.max_damping_front, "N s/m"),
+        VerdictNumber("semi-active damping, most, rear", law.max_damping_rear, "N s/m"),
     )
     return Verdict(
         claim="A damper that can only dissipate keeps most of the comfort an active skyhook gains "
