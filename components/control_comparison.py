@@ -85,7 +85,7 @@ ROWS = (
     ("Worst dynamic load coefficient", "", 1.0, lambda m: max(m.dynamic_load_coefficient)),
     ("Worst suspension travel", "mm", 1e3, lambda m: max(m.suspension_travel_rms)),
     ("Worst actuator / damper force", "N", 1.0, lambda m: max(m.actuator_force_rms)),
-    ("Mean actuator power, all four", "W", 1.0, lambda m: m.actuator_power_mean_total),
+    ("Mean actuator power, all four", "W", 1.0, lambda m: m.actuator_power_total_mean),
 )
 """(label, unit shown, factor to it, reader of `SimulatedRideMetrics`): the comparison's rows."""
 
@@ -94,8 +94,8 @@ def semi_active_note() -> str:
     s = SEMI_ACTIVE
     return (
         f"Semi-active: the actuator replaced by a variable damper beside the passive one, clipped skyhook, "
-        f"{format_number(s.min_damping_front_Nspm)} to {format_number(s.max_damping_front_Nspm)} N s/m front, "
-        f"{format_number(s.min_damping_rear_Nspm)} to {format_number(s.max_damping_rear_Nspm)} N s/m rear. "
+        f"{format_number(s.min_damping_front)} to {format_number(s.max_damping_front)} N s/m front, "
+        f"{format_number(s.min_damping_rear)} to {format_number(s.max_damping_rear)} N s/m rear. "
         "Passive: the same design with its absolute damping removed. "
     )
 

@@ -299,8 +299,8 @@ def html_report(
         "<h1>Ride and handling lab: design report</h1>",
         f"<p>Generated {datetime.datetime.now(datetime.UTC):%Y-%m-%d %H:%M} UTC.</p>",
         "<h2>Full car</h2>",
-        f"<p>Design: {html_text.escape(results.stability.message)}. Front ride {ride['front_hz']:.2f} Hz, "
-        f"rear ride {ride['rear_hz']:.2f} Hz, ratio {ride['front_to_rear_ratio']:.2f}.</p>",
+        f"<p>Design: {html_text.escape(results.stability.message)}. Front ride {ride.front_hz:.2f} Hz, "
+        f"rear ride {ride.rear_hz:.2f} Hz, ratio {ride.front_to_rear_ratio:.2f}.</p>",
         _baseline_paragraph(
             [design.vehicle, design.rates],
             None if baseline is None else [baseline.vehicle, baseline.rates],

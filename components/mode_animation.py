@@ -43,7 +43,7 @@ LARGEST_M = 0.01
 """A shape is scaled so that its largest vertical displacement (body corner or wheel) is 10 mm."""
 FIGURE_HEIGHT_PX = 380
 CENTRE_COLOR = "#d1495b"
-CENTRES = {"body heave": ("bounce_centre_x_m", "bounce centre"), "body pitch": ("pitch_centre_x_m", "pitch centre")}
+CENTRES = {"body heave": ("bounce_centre_x", "bounce centre"), "body pitch": ("pitch_centre_x", "pitch centre")}
 """The node each body heave-pitch mode has (Olley), by mode name: key of `vm.body_mode_nodes`."""
 
 
@@ -199,7 +199,7 @@ def centre_traces(vehicle: vm.Vehicle, modes: pd.DataFrame, name: str) -> tuple[
     if name not in CENTRES:
         return [], ""
     key, label = CENTRES[name]
-    x_m = vm.body_mode_nodes(modes)[key]
+    x_m = getattr(vm.body_mode_nodes(modes), key)
     if not math.isfinite(x_m):
         return [], f"The {label} is at infinity (pure heave)."
     reach = vehicle.cg_to_front + 1.0, -(vehicle.cg_to_rear + 1.0)

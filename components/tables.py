@@ -74,8 +74,8 @@ def full_car_modes_table(results: DesignResults) -> html.Div:
             html.P(
                 className="note",
                 children=(
-                    f"Bounce centre {_position(centres['bounce_centre_x_m'])}, pitch centre "
-                    f"{_position(centres['pitch_centre_x_m'])}: the nodes of the two body heave-pitch modes "
+                    f"Bounce centre {_position(centres.bounce_centre_x)}, pitch centre "
+                    f"{_position(centres.pitch_centre_x)}: the nodes of the two body heave-pitch modes "
                     "(Olley)."
                 ),
             ),
@@ -103,9 +103,9 @@ def derived_quantities(results: DesignResults) -> html.Div:
     ride = results.ride
     by_name = dict(zip(results.modes["name"], results.modes["damping_ratio"], strict=True))
     items = [
-        ("front ride", with_unit(ride["front_hz"], "Hz")),
-        ("rear ride", with_unit(ride["rear_hz"], "Hz")),
-        ("front/rear", format_number(ride["front_to_rear_ratio"])),
+        ("front ride", with_unit(ride.front_hz, "Hz")),
+        ("rear ride", with_unit(ride.rear_hz, "Hz")),
+        ("front/rear", format_number(ride.front_to_rear_ratio)),
     ]
     for mode in ("body heave", "body pitch", "body roll"):
         items.append((f"ζ {mode.split()[1]}", format_number(by_name[mode], 2)))

@@ -366,7 +366,7 @@ def time_outputs(
     picture shows the run `animated` if there is one, else the current design. A semi-active
     run the settings ask for and `runs` lack is on its way: its traces are left empty. `drawn`,
     the page's `TIME_DRAWN` store: its axis ranges are kept where they still suit."""
-    rattle = runs["current"].rattle_space_m
+    rattle = runs["current"].rattle_space
     semi_pending = settings.semi and "semi" not in runs
     pending = ("semi",) if semi_pending else ()
     held = time_drawn.held_ranges(drawn)
@@ -397,7 +397,7 @@ def _drawn_note(runs: dict, event: str) -> str:
     lifted = (
         f" A tire lifts off in: {', '.join(unphysical)} (not physical past the shaded instant)." if unphysical else ""
     )
-    return f"The {EVENT_KINDS[event][0]} at {runs['current'].speed_mps * 3.6:g} km/h, {n} samples.{note}{lifted}"
+    return f"The {EVENT_KINDS[event][0]} at {runs['current'].speed * 3.6:g} km/h, {n} samples.{note}{lifted}"
 
 
 @callback(

@@ -114,16 +114,16 @@ def metric_values(metrics: vm.EventMetrics) -> dict[str, float]:
     """The numbers of `METRIC_ROWS` from one run's `EventMetrics`."""
     return {
         "weighted_accel_rms": metrics.weighted_accel_rms,
-        "peak_driver_accel": metrics.peak_driver_accel,
+        "peak_driver_accel": metrics.driver_accel_peak,
         "vdv": metrics.vdv,
         "mtvv": metrics.mtvv,
         "crest_factor": metrics.crest_factor,
-        "worst_tire_load_change": max(metrics.peak_tire_load_change),
+        "worst_tire_load_change": max(metrics.tire_load_peak),
         "worst_time_without_load": max(metrics.time_without_load_s),
-        "worst_travel": max(metrics.peak_travel),
-        "worst_actuator_force": max(metrics.peak_actuator_force),
-        "peak_actuator_power_total": metrics.peak_actuator_power_total,
-        "mean_actuator_power_total": metrics.mean_actuator_power_total,
+        "worst_travel": max(metrics.suspension_travel_peak),
+        "worst_actuator_force": max(metrics.actuator_force_peak),
+        "peak_actuator_power_total": metrics.actuator_power_total_peak,
+        "mean_actuator_power_total": metrics.actuator_power_total_mean,
     }
 
 

@@ -61,30 +61,30 @@ _REALIZATION = dataclasses.fields(vm.RandomRoad)[2].name
 """The random road's field that picks one realization of its random phases (the library's
 third field; the page calls it the realization number)."""
 _HEIGHT = {
-    **_event_fields("height_m", 1e-3, ("bump", "step", "ramp", "hump")),
-    vm.CosinePothole: ("depth_m", 1e-3),
+    **_event_fields("height", 1e-3, ("bump", "step", "ramp", "hump")),
+    vm.CosinePothole: ("depth", 1e-3),
 }
 NUMBER_CONTROLS: dict[str, NumberControl] = {
     c.name: c
     for c in (
         NumberControl("height_mm", "Height (pothole: depth)", "mm", _HEIGHT),
-        NumberControl("length_m", "Length", "m", _event_fields("length_m", 1.0, LENGTH_EVENTS)),
+        NumberControl("length_m", "Length", "m", _event_fields("length", 1.0, LENGTH_EVENTS)),
         NumberControl("sweep_amplitude_mm", "Rig amplitude", "mm or mrad", {vm.RigSweep: ("amplitude", 1e-3)}),
         NumberControl("sweep_start_hz", "Sweep from", "Hz", {vm.RigSweep: ("start_hz", 1.0)}),
         NumberControl("sweep_end_hz", "Sweep to", "Hz", {vm.RigSweep: ("end_hz", 1.0)}),
-        NumberControl("road_length_m", "Road length", "m", {vm.RandomRoad: ("length_m", 1.0)}),
+        NumberControl("road_length_m", "Road length", "m", {vm.RandomRoad: ("length", 1.0)}),
         NumberControl("road_number", "Realization no.", "", {vm.RandomRoad: (_REALIZATION, 1.0)}, integer=True),
         NumberControl("speed_kmh", "Speed", "km/h", {}),
         NumberControl("duration_s", "Duration", "s", {}),
-        NumberControl("limit_front_N", "Force limit, front", "N", {vm.ActuatorLimit: ("max_force_front_N", 1.0)}),
-        NumberControl("limit_rear_N", "Force limit, rear", "N", {vm.ActuatorLimit: ("max_force_rear_N", 1.0)}),
-        NumberControl("semi_min_front", "Damping min, front", "N s/m", {vm.SemiActive: ("min_damping_front_Nspm", 1)}),
-        NumberControl("semi_max_front", "Damping max, front", "N s/m", {vm.SemiActive: ("max_damping_front_Nspm", 1)}),
-        NumberControl("semi_min_rear", "Damping min, rear", "N s/m", {vm.SemiActive: ("min_damping_rear_Nspm", 1)}),
-        NumberControl("semi_max_rear", "Damping max, rear", "N s/m", {vm.SemiActive: ("max_damping_rear_Nspm", 1)}),
-        NumberControl("rattle_front_mm", "Rattle space, front", "mm", {vm.BumpStop: ("rattle_space_front_m", 1e-3)}),
-        NumberControl("rattle_rear_mm", "Rattle space, rear", "mm", {vm.BumpStop: ("rattle_space_rear_m", 1e-3)}),
-        NumberControl("stop_stiffness_kNpm", "Bump stop stiffness", "kN/m", {vm.BumpStop: ("stiffness_Npm", 1e3)}),
+        NumberControl("limit_front_N", "Force limit, front", "N", {vm.ActuatorLimit: ("max_force_front", 1.0)}),
+        NumberControl("limit_rear_N", "Force limit, rear", "N", {vm.ActuatorLimit: ("max_force_rear", 1.0)}),
+        NumberControl("semi_min_front", "Damping min, front", "N s/m", {vm.SemiActive: ("min_damping_front", 1)}),
+        NumberControl("semi_max_front", "Damping max, front", "N s/m", {vm.SemiActive: ("max_damping_front", 1)}),
+        NumberControl("semi_min_rear", "Damping min, rear", "N s/m", {vm.SemiActive: ("min_damping_rear", 1)}),
+        NumberControl("semi_max_rear", "Damping max, rear", "N s/m", {vm.SemiActive: ("max_damping_rear", 1)}),
+        NumberControl("rattle_front_mm", "Rattle space, front", "mm", {vm.BumpStop: ("rattle_space_front", 1e-3)}),
+        NumberControl("rattle_rear_mm", "Rattle space, rear", "mm", {vm.BumpStop: ("rattle_space_rear", 1e-3)}),
+        NumberControl("stop_stiffness_kNpm", "Bump stop stiffness", "kN/m", {vm.BumpStop: ("stiffness", 1e3)}),
     )
 }
 """Every number box of the tab, by its name in `TimeSettings`."""
@@ -213,7 +213,7 @@ class TimeSettings:
             names = ("sweep_amplitude_mm", "sweep_start_hz", "sweep_end_hz")
             return self._library(vm.RigSweep, names, mode=self.sweep_mode, sweep_s=max(self.duration_s, 1.0))
         roughness = vm.Road.iso8608(self.road_class, speed=10.0).roughness
-        return self._library(vm.RandomRoad, ("road_length_m", "road_number"), roughness_m3=roughness)
+        return self._library(vm.RandomRoad, ("road_length_m", "road_number"), roughness=roughness)
 
     def semi_active(self) -> vm.SemiActive:
         return self._library(
