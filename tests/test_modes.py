@@ -237,3 +237,39 @@ def test_several_overdamped_body_modes_pair_their_own_roots(symmetric_car):
         hz, ratio = natural_and_ratio(*roots[np.abs(roots.imag) > 1e-9])
         assert_allclose(wheel["natural_freq_hz"], hz, rtol=1e-8, err_msg=mode)
         assert_allclose(wheel["damping_ratio"], ratio, rtol=1e-7, err_msg=mode)
+
+
+def _quarter_car(damping_ratio: float) -> vm.QuarterCar:
+    return vm.QuarterCar.with_damping_ratios(
+        sprung_mass=1400.0, unsprung_mass=140.0, spring_rate=80e3, tire_rate=3200e3, damping_ratio=damping_ratio
+    )
+
+
+def test_an_undamped_mode_has_a_damping_ratio_of_exactly_zero_and_prints_so():
+    table = vm.quarter_car_modes(_quarter_car(0.0))
+    assert table["damping_ratio"].tolist() == [0.0, 0.0]
+    assert "e-1" not in repr(table)  # not -9.1e-16
+    sedan = vm.presets["sedan"]
+    undamped = vm.Suspension.from_modal(sedan.suspension.stiffness, np.zeros((4, 4)))
+    assert vm.modes(sedan.vehicle, undamped)["damping_ratio"].tolist() == [0.0] * 7
+
+
+def test_the_undamped_frequencies_are_those_of_the_two_mass_closed_form():
+    # w^4 - w^2 (k/M + (k + kt)/m) + k kt / (M m) = 0, for M = 1400, m = 140, k = 80e3, kt = 3200e3
+    big_m, small_m, k, kt = 1400.0, 140.0, 80e3, 3200e3
+    half_sum = (k / big_m + (k + kt) / small_m) / 2
+    root = np.sqrt(half_sum**2 - k * kt / (big_m * small_m))
+    expected = np.sqrt([half_sum - root, half_sum + root]) / (2 * np.pi)
+    table = vm.quarter_car_modes(_quarter_car(0.4))
+    assert_allclose(table["undamped_freq_hz"], expected, rtol=1e-12)
+    # damped, |lambda| / 2 pi is not the undamped frequency: the modes table says which is which
+    assert abs(table.at[0, "natural_freq_hz"] / expected[0] - 1) > 1e-3
+
+
+def test_the_full_cars_undamped_frequencies_are_the_natural_frequencies_of_the_car_without_dampers():
+    sedan = vm.presets["sedan_skyhook"]
+    undamped = vm.Suspension.from_modal(sedan.suspension.stiffness, np.zeros((4, 4)))
+    without = vm.modes(sedan.vehicle, undamped).set_index("name")["natural_freq_hz"]
+    table = vm.modes(sedan.vehicle, sedan.suspension).set_index("name")["undamped_freq_hz"]
+    assert_allclose(table.sort_values().to_numpy(), without.sort_values().to_numpy(), rtol=1e-9)
+    assert "undamped_freq_hz" in repr(vm.modes(sedan.vehicle, sedan.suspension))

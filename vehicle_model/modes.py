@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import html
 import itertools
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 import pandas as pd
+import scipy.linalg
 import scipy.optimize
 
 from .display import html_summary, name_list, quantity, summary
@@ -22,7 +24,7 @@ from .linear_system import SecondOrderSystem
 from .modal import modal_transform
 from .parameters import Vehicle
 from .renames import RenamedKeys
-from .stability import Stability, stability_of
+from .stability import Stability, stability_of, zero_tolerance
 from .suspension import Suspension
 
 FULL_CAR_MODE_NAMES: tuple[str, ...] = (
@@ -100,12 +102,14 @@ def _assign(candidates: list[_Candidate], n_names: int) -> list[list[_Candidate]
     return [best[n] for n in range(n_names)]
 
 
-def _mode_row(name: str, group: list[_Candidate], coordinates: tuple[str, ...], index: int) -> dict:
+def _mode_row(name: str, group: list[_Candidate], coordinates: tuple[str, ...], index: int, zero_real: float) -> dict:
+    """The row of one mode; a real part within `zero_real` [1/s] of zero is round-off, so
+    that mode's damping ratio is 0 (not -5e-17)."""
     if len(group) == 1:  # complex pair: s = -zeta wn +/- j wd
         value = group[0].eigenvalues[0]
         natural = abs(value)
         damped = abs(value.imag)
-        ratio = -value.real / natural
+        ratio = 0.0 if abs(value.real) <= zero_real else -value.real / natural
         shape, energy, eigenvalues = group[0].shape, group[0].energy, (value, value.conjugate())
     else:  # two real roots s1, s2 of s^2 + 2 zeta wn s + wn^2
         s1, s2 = sorted((c.eigenvalues[0].real for c in group), key=abs)
@@ -129,7 +133,14 @@ def _mode_row(name: str, group: list[_Candidate], coordinates: tuple[str, ...], 
     return row
 
 
-MODE_SUMMARY_COLUMNS: tuple[str, ...] = ("name", "natural_freq_hz", "damped_freq_hz", "damping_ratio", "energy_share")
+MODE_SUMMARY_COLUMNS: tuple[str, ...] = (
+    "name",
+    "natural_freq_hz",
+    "damped_freq_hz",
+    "undamped_freq_hz",
+    "damping_ratio",
+    "energy_share",
+)
 """The columns of a modes table a person reads first, in the order it prints them."""
 
 
@@ -172,6 +183,23 @@ class ModesTable(pd.DataFrame):
         return f"<div>{table}<p>{html.escape(self._footer())}</p></div>"
 
 
+def _undamped_freq_hz(
+    system: SecondOrderSystem, coordinate_transform: np.ndarray, modal_mass: np.ndarray, n_names: int
+) -> list[float]:
+    """The natural frequency [Hz] of each named mode of the system without its damping,
+    K v = w^2 M v, in the order of the names (each undamped mode named as the damped ones
+    are, by where its kinetic energy is); NaN for all if the stiffness is not positive definite."""
+    try:
+        omega_squared, vectors = scipy.linalg.eigh(system.stiffness, system.mass)
+    except (np.linalg.LinAlgError, ValueError):
+        return [math.nan] * n_names
+    if np.any(omega_squared <= 0):
+        return [math.nan] * n_names
+    values = 1j * np.sqrt(omega_squared)
+    groups = _assign(_candidates(values, coordinate_transform @ vectors, modal_mass), n_names)
+    return [abs(group[0].eigenvalues[0]) / (2 * np.pi) for group in groups]
+
+
 def system_modes(
     system: SecondOrderSystem,
     coordinate_transform: np.ndarray,
@@ -186,7 +214,11 @@ def system_modes(
     inverse = np.linalg.inv(coordinate_transform)
     modal_mass = inverse.T @ system.mass @ inverse
     groups = _assign(_candidates(values, shapes, modal_mass), len(mode_names))
-    rows = [_mode_row(mode_names[k], group, coordinates, k) for k, group in enumerate(groups)]
+    zero_real = float(zero_tolerance(values))
+    rows = [_mode_row(mode_names[k], group, coordinates, k, zero_real) for k, group in enumerate(groups)]
+    undamped = _undamped_freq_hz(system, coordinate_transform, modal_mass, len(mode_names))
+    for k, row in enumerate(rows):
+        row["undamped_freq_hz"] = undamped[k]
     frame = ModesTable(pd.DataFrame(rows).sort_values("natural_freq_hz", ignore_index=True))
     frame.attrs["stability"] = stability_of(values, design)
     frame.attrs["shape_columns"] = coordinates
@@ -205,8 +237,11 @@ def modes(vehicle: Vehicle, suspension: Suspension) -> ModesTable:
     """The seven natural modes of the full car, sorted by natural frequency.
 
     Columns: `name` (where the mode's kinetic energy is: body heave, pitch, roll; wheel hop
-    heave, pitch, roll, warp), `natural_freq_hz`, `damped_freq_hz` (0 if overdamped),
-    `damping_ratio`, `energy_share` (of the named coordinate: 1 means uncoupled),
+    heave, pitch, roll, warp), `natural_freq_hz` (|lambda| / 2 pi of the damped system: with
+    heavy damping a few per cent above the undamped frequency), `damped_freq_hz`
+    (Im lambda / 2 pi, 0 if overdamped), `undamped_freq_hz` (sqrt of K v = w^2 M v, the same
+    car without its dampers, over 2 pi), `damping_ratio` (-Re lambda / |lambda|; exactly 0 for
+    an undamped mode), `energy_share` (of the named coordinate: 1 means uncoupled),
     `overdamped`, `eigenvalues` [1/s], and the complex mode shape in modal coordinates
     `body_heave` [m], `body_pitch`, `body_roll` [rad], `wheel_heave` [m], `wheel_pitch`,
     `wheel_roll`, `wheel_warp` [rad], scaled so the dominant coordinate is 1.
