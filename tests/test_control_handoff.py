@@ -61,3 +61,28 @@ def test_a_missing_python_control_says_how_to_get_it(monkeypatch):
     monkeypatch.setitem(sys.modules, "control", None)  # import control now raises ImportError
     with pytest.raises(ImportError, match="pip install control"):
         vm.state_space(SEDAN.vehicle, SEDAN.suspension).to_control()
+
+
+def test_the_system_is_named_after_the_design():
+    assert vm.state_space(SEDAN.vehicle, SEDAN.suspension).to_control().name == "sedan_skyhook"
+    softer = SEDAN.suspension.to_modal_rates().replace(heave_stiffness=50e3).to_suspension()
+    assert vm.state_space(SEDAN.vehicle, softer).to_control().name == "full_car"
+    assert vm.state_space(SEDAN.vehicle, softer, name="softer").to_control().name == "softer"
+    assert "'sedan_skyhook'" in repr(vm.state_space(SEDAN.vehicle, SEDAN.suspension))
+
+
+def test_initial_deg_minus_180_draws_python_controls_bode_phase_and_the_default_starts_at_the_principal_value():
+    """python-control's bode_plot is the independent reference for its own convention."""
+    freq = np.geomspace(0.1, 100, 200)
+    fr = vm.frequency_response(SEDAN.vehicle, SEDAN.suspension, freq)
+    plant = vm.state_space(SEDAN.vehicle, SEDAN.suspension).to_control()
+    with pytest.warns(FutureWarning, match="return value of mag, phase, omega"):  # the data, not a figure
+        _, phase_rad, _ = control.bode_plot(plant, 2 * np.pi * freq, plot=False)
+    for i, output in enumerate(fr.outputs):
+        for j, input in enumerate(fr.inputs):
+            if np.max(np.abs(fr[output, input])) < 1e-9:  # zero by symmetry: its phase is round-off
+                continue
+            theirs = np.degrees(np.asarray(phase_rad)[i, j])
+            np.testing.assert_allclose(fr.phase_deg(output, input, initial_deg=-180), theirs, atol=1e-6)
+            ours = fr.phase_deg(output, input)
+            assert -180 < ours[0] <= 180 and np.max(np.abs(np.diff(ours))) < 180

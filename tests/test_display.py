@@ -89,7 +89,8 @@ def test_road_response_and_state_space_reprs(results):
     assert f"{response.rms('driver_accel_weighted'):.4g} m/s^2" in repr(response)
     assert f"PSDs of {len(vm.ROAD_RESPONSE_CHANNELS)} channels" in repr(response)
     text = repr(results["state space"])
-    assert text.startswith(f"StateSpace: 14 states, 4 inputs, {len(vm.OUTPUT_NAMES)} outputs") and "stable" in text
+    assert text.startswith(f"StateSpace 'sedan': 14 states, 4 inputs, {len(vm.OUTPUT_NAMES)} outputs")
+    assert "stable" in text
 
 
 def test_tradeoff_repr_names_the_best_values(results):
@@ -140,7 +141,7 @@ def test_tidy_frame_holds_every_channel_once_with_its_unit(results):
 def test_tidy_and_wide_frames_agree(results):
     fr = results["frequency response"]
     wide, tidy = fr.to_frame(), fr.to_frame("long")
-    assert wide.shape == (400, 1 + 2 * len(vm.OUTPUT_NAMES) * 4)
+    assert wide.shape == (400, 1 + 3 * len(vm.OUTPUT_NAMES) * 4)
     magnitude = tidy[tidy.quantity == "magnitude"].pivot_table(
         index="freq_hz", columns=["output", "input"], values="value"
     )

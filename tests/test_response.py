@@ -55,7 +55,7 @@ def test_to_frame(sedan, sedan_passive):
     frame = fr.to_frame()
     assert len(frame) == 3
     assert_allclose(frame["freq_hz"], freq)
-    assert frame.shape[1] == 1 + 2 * 22 * 4
+    assert frame.shape[1] == 1 + 3 * 22 * 4  # magnitude, magnitude_db and phase_deg of each pair
     assert_allclose(frame["body_pitch/heave magnitude"], np.abs(fr["body_pitch", "heave"]))
     assert_allclose(frame["tire_load_3/roll phase_deg"], fr.phase_deg("tire_load_3", "roll"))
     assert frame.attrs["units"]["body_pitch/heave magnitude"] == "rad/m"
@@ -82,3 +82,15 @@ def test_suspensions_compare_and_hash_by_value(sedan):
     assert first != other
     with pytest.raises(ValueError):
         first.stiffness[0, 0] = 1.0  # read-only
+
+
+def test_the_wide_and_the_long_frame_hold_the_same_quantities_and_numbers():
+    car = vm.presets["sedan"]
+    fr = vm.frequency_response(car.vehicle, car.suspension, [0.5, 2.0, 12.0])
+    wide, long = fr.to_frame(), fr.to_frame("long")
+    assert {column.split(" ")[-1] for column in wide.columns if column != "freq_hz"} == set(long["quantity"])
+    for quantity in ("magnitude", "magnitude_db", "phase_deg"):
+        rows = long[(long.output == "tire_load_2") & (long.input == "roll") & (long.quantity == quantity)]
+        assert_allclose(wide[f"tire_load_2/roll {quantity}"], rows["value"])
+        assert wide.attrs["units"][f"tire_load_2/roll {quantity}"] == rows["unit"].iloc[0]
+    assert_allclose(wide["tire_load_2/roll magnitude_db"], 20 * np.log10(np.abs(fr["tire_load_2", "roll"])))

@@ -28,6 +28,7 @@ not symmetric: the actuator reacts on the wheel, never on the ground.
 
 from __future__ import annotations
 
+import dataclasses
 from typing import NamedTuple
 
 import numpy as np
@@ -224,7 +225,14 @@ def frequency_response(
     )
 
 
-def state_space(vehicle: Vehicle, suspension: Suspension) -> StateSpace:
+def state_space(vehicle: Vehicle, suspension: Suspension, name: str | None = None) -> StateSpace:
     """A, B, C, D of the full car for x = (q, q'), u = (HR, PR, RR, WR), y = every channel in
-    `OUTPUT_NAMES`, with the names of each, for python-control or `scipy.signal`."""
-    return full_car_system(vehicle, suspension).state_space()
+    `OUTPUT_NAMES`, with the names of each, for python-control or `scipy.signal`.
+
+    `name` names the system (its python-control plots' titles); by default the name of the
+    preset the design is (`vm.presets`), else "full_car".
+    """
+    from .presets import design_name  # the presets are built from this module's model
+
+    space = full_car_system(vehicle, suspension).state_space()
+    return dataclasses.replace(space, name=name or design_name(vehicle, suspension) or "full_car")

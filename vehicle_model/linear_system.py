@@ -22,7 +22,8 @@ from .stability import stability_of
 
 @dataclass(frozen=True, eq=False)
 class StateSpace:
-    """x' = A x + B u, y = C x + D u, with the names of states, inputs and outputs.
+    """x' = A x + B u, y = C x + D u, with the names of states, inputs and outputs, and of
+    the system itself (`name`: the design's, which `to_control` gives python-control).
 
     A : ndarray, shape (n_state, n_state); B : (n_state, n_in); C : (n_out, n_state); D : (n_out, n_in).
     """
@@ -34,11 +35,12 @@ class StateSpace:
     state_names: tuple[str, ...]
     input_names: tuple[str, ...]
     output_names: tuple[str, ...]
+    name: str = "system"
 
     def __repr__(self) -> str:
         n_out, n_in = self.D.shape
         return summary(
-            "StateSpace",
+            f"StateSpace {self.name!r}",
             f"{len(self.state_names)} states, {n_in} inputs, {n_out} outputs, continuous time",
             [
                 ("states", name_list(self.state_names)),
@@ -55,7 +57,14 @@ class StateSpace:
 
     def to_control(self, name: str | None = None) -> Any:
         """The same system as a python-control `StateSpace` (continuous time), its states,
-        inputs and outputs named as here, so that `sys["body_pitch", "heave"]` works.
+        inputs and outputs named as here, so that `sys["body_pitch", "heave"]` works, and the
+        system named `name` (by default this one's `name`, the design's), so that its plots are
+        titled after the design (python-control adds "$indexed" to a channel taken out of it).
+
+        Phase: python-control's `frequency_response(...).phase` is the angle in (-pi, pi] and
+        its `bode_plot` starts the drawn phase within 180 deg of -180 deg; the library's
+        `phase_deg` is continuous from the principal value at the first frequency, and
+        `phase_deg(..., initial_deg=-180)` draws exactly the curve of `bode_plot`.
 
         The signs are the model's (SAE, z down): a positive road heave input moves the road
         down, away from the car, so the step response of a tire load to road heave starts
@@ -80,7 +89,7 @@ class StateSpace:
             states=list(self.state_names),
             inputs=list(self.input_names),
             outputs=list(self.output_names),
-            name=name,
+            name=self.name if name is None else name,
         )
 
 

@@ -161,3 +161,11 @@ full_car_presets: PresetCatalogue = PresetCatalogue((p.name, p) for p in _PRESET
 
 quarter_car_presets: PresetCatalogue = PresetCatalogue((p.name, p) for p in _PRESETS if isinstance(p, QuarterCarPreset))
 """The quarter-car presets, by name."""
+
+
+def design_name(vehicle: Vehicle, suspension: Suspension) -> str | None:
+    """The name of the full-car preset that is exactly this design, or None."""
+    for preset in full_car_presets.values():
+        if preset.vehicle == vehicle and preset.suspension == suspension:
+            return preset.name
+    return None

@@ -55,9 +55,10 @@ class FrequencyResponse:
         """20 log10 |H|, with |H| = 0 clipped to the smallest positive float."""
         return magnitude_db(self[output, input])
 
-    def phase_deg(self, output: str, input: str) -> np.ndarray:
-        """Phase [deg], unwrapped along frequency."""
-        return phase_deg(self[output, input])
+    def phase_deg(self, output: str, input: str, initial_deg: float | None = None) -> np.ndarray:
+        """Phase [deg], continuous along frequency (see `phase_deg`); `initial_deg=-180` gives
+        python-control's `bode_plot` curve."""
+        return phase_deg(self[output, input], initial_deg)
 
     def __repr__(self) -> str:
         return summary(
@@ -70,14 +71,27 @@ class FrequencyResponse:
             ],
         )
 
-    def to_frame(self, form: str = "wide") -> pd.DataFrame:
-        """The responses as a table.
+    def _quantities(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """What both frames hold, by quantity name: values (n_out, n_in, n_freq) and units
+        (n_out, n_in). One list, so that the wide and the long frame cannot differ."""
+        along_freq = np.moveaxis(self.values, 0, -1)  # (n_out, n_in, n_freq): a channel's curve is contiguous
+        shape = along_freq.shape[:2]
+        channel_units = np.array([[self.unit(output, input) for input in self.inputs] for output in self.outputs])
+        return {
+            "magnitude": (np.abs(along_freq), channel_units),
+            "magnitude_db": (magnitude_db(along_freq), np.full(shape, "dB")),
+            "phase_deg": (phase_deg(along_freq), np.full(shape, "deg")),
+        }
 
-        `form="wide"`: one row per frequency: `freq_hz`, then `"<output>/<input> magnitude"` and
-        `"<output>/<input> phase_deg"` for every pair; units in `frame.attrs["units"]`.
-        `form="long"` (tidy): one row per frequency, output, input and quantity (`magnitude`,
-        `magnitude_db`, `phase_deg`), columns `freq_hz`, `output`, `input`, `quantity`,
-        `value`, `unit`: what plotly express and seaborn take directly.
+    def to_frame(self, form: str = "wide") -> pd.DataFrame:
+        """The responses as a table; both forms hold the same quantities, `magnitude` (|H|),
+        `magnitude_db` and `phase_deg` of every (output, input) pair.
+
+        `form="wide"`: one row per frequency: `freq_hz`, then `"<output>/<input> <quantity>"`
+        for every pair and quantity; units in `frame.attrs["units"]`.
+        `form="long"` (tidy): one row per frequency, output, input and quantity, columns
+        `freq_hz`, `output`, `input`, `quantity`, `value`, `unit`: what plotly express and
+        seaborn take directly.
         """
         if form == "long":
             return self._long_frame()
@@ -85,26 +99,19 @@ class FrequencyResponse:
             raise ValueError(f"form = {form!r} is not a frame form: allowed 'wide', 'long'")
         columns: dict[str, np.ndarray] = {"freq_hz": self.freq_hz}
         units = {"freq_hz": "Hz"}
+        quantities = self._quantities()
         for i, output in enumerate(self.outputs):
             for j, input in enumerate(self.inputs):
-                channel = self.values[:, i, j]
-                columns[f"{output}/{input} magnitude"] = np.abs(channel)
-                columns[f"{output}/{input} phase_deg"] = phase_deg(channel)
-                units[f"{output}/{input} magnitude"] = self.unit(output, input)
-                units[f"{output}/{input} phase_deg"] = "deg"
+                for quantity, (values, unit) in quantities.items():
+                    column = f"{output}/{input} {quantity}"
+                    columns[column], units[column] = values[i, j], str(unit[i, j])
         frame = pd.DataFrame(columns)
         frame.attrs["units"] = units
         return frame
 
     def _long_frame(self) -> pd.DataFrame:
         n_freq, n_out, n_in = self.values.shape
-        along_freq = np.moveaxis(self.values, 0, -1)  # (n_out, n_in, n_freq): a channel's curve is contiguous
-        channel_units = np.array([[self.unit(output, input) for input in self.inputs] for output in self.outputs])
-        quantities = {
-            "magnitude": (np.abs(along_freq), channel_units),
-            "magnitude_db": (magnitude_db(along_freq), np.full((n_out, n_in), "dB")),
-            "phase_deg": (phase_deg(along_freq), np.full((n_out, n_in), "deg")),
-        }
+        quantities = self._quantities()
         shape = (len(quantities), n_out, n_in, n_freq)
         which, output, input, freq = np.indices(shape).reshape(4, -1)
         units = np.stack([unit for _, unit in quantities.values()])
@@ -135,9 +142,23 @@ def magnitude_db(values: np.ndarray) -> np.ndarray:
     return 20 * np.log10(np.maximum(np.abs(values), MAGNITUDE_FLOOR))
 
 
-def phase_deg(values: np.ndarray) -> np.ndarray:
-    """Phase of complex values [deg], unwrapped along the last axis."""
-    return np.degrees(np.unwrap(np.angle(values), axis=-1))
+def phase_deg(values: np.ndarray, initial_deg: float | None = None) -> np.ndarray:
+    """Phase of complex values [deg], continuous along the last axis (frequency).
+
+    By default the first point is the principal value, in (-180, 180], and the rest follow
+    without jumps: a static gain of +1 reads 0 deg, of -1 180 deg, a lead is positive. The
+    page draws this. With `initial_deg`, the curve is shifted by whole turns so that its first
+    point lies within 180 deg of `initial_deg`, as python-control's `bode_plot` does with its
+    `initial_phase` (-180 deg there by default, which draws a gain of +1 as -360 deg once
+    round-off makes its first phase a hair above 0, and a 2 deg lead as -358 deg: why the
+    library does not take it as its default).
+    """
+    phase = np.degrees(np.unwrap(np.angle(values), axis=-1))
+    if initial_deg is None:
+        return phase
+    offset = phase[..., :1] - initial_deg
+    turns = np.where(np.abs(offset) > 180.0, np.round(offset / 360.0), 0.0)
+    return phase - 360.0 * turns
 
 
 def check_frequencies(freq_hz: object) -> np.ndarray:
