@@ -212,3 +212,22 @@ def test_an_undamped_mode_reads_zeta_zero_without_a_sign():
     car = dataclasses.replace(vm.presets["quarter_car_25"].quarter_car, damping=0.0, absolute_damping=0.0)
     _, rows = mode_cells(vm.quarter_car_modes(car), ())
     assert [row[3] for row in rows] == ["0.000", "0.000"]
+
+
+def test_every_small_result_is_a_named_object_with_a_summary_and_a_notebook_table():
+    car = vm.presets["sedan"]
+    loads = vm.static_tire_loads(car.vehicle)
+    results = [loads, vm.pitch_and_bounce_centres(car.vehicle, car.suspension)]
+    results.append(vm.ride_frequencies(car.vehicle, car.suspension))
+    bump = vm.simulate(car.vehicle, car.suspension, vm.CosineBump(), 8.0, duration_s=2.0)
+    results.append(vm.event_metrics(bump))
+    for result in results:
+        name = type(result).__name__
+        assert repr(result).startswith(f"{name}: ") and len(repr(result).splitlines()) <= 8, name
+        assert "<table" in result._repr_html_(), name
+    # the static loads, independently: the weight shared by the axles as the CG divides the wheelbase
+    v, g = car.vehicle, vm.STANDARD_GRAVITY
+    front_share = v.cg_to_rear / v.wheelbase
+    assert loads.front == pytest.approx(v.sprung_mass * g * front_share / 2 + v.unsprung_mass_front * g)
+    assert loads.total == pytest.approx((v.sprung_mass + 2 * v.unsprung_mass_front + 2 * v.unsprung_mass_rear) * g)
+    assert np.array(loads).tolist() == [loads.front, loads.front, loads.rear, loads.rear] == list(loads)

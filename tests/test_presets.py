@@ -160,3 +160,14 @@ def test_an_unknown_preset_lists_the_valid_names():
     with pytest.raises(KeyError, match=r"unknown preset 'quarter_car_25': allowed sedan, sedan_skyhook"):
         vm.full_car_presets["quarter_car_25"]
     assert vm.presets.get("Sedan") is None and "Sedan" not in vm.presets
+
+
+def test_a_catalogue_and_a_preset_print_as_names_and_descriptions_not_numbers():
+    text = repr(vm.full_car_presets)
+    for name, preset in vm.full_car_presets.items():
+        assert f"{name}:" in text and preset.description in text
+    assert "stiffness" not in text and "Vehicle(" not in text
+    assert len(text.splitlines()) == 1 + len(vm.full_car_presets)
+    one = repr(vm.presets["quarter_car_25"])
+    assert one.startswith("QuarterCarPreset 'quarter_car_25': ") and "QuarterCar(" not in one
+    assert "<table" in vm.presets._repr_html_() and "quarter_car_skyhook" in vm.presets._repr_html_()

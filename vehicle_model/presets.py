@@ -13,36 +13,70 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
+import pandas as pd
 
+from .display import html_summary, summary
 from .parameters import Vehicle
 from .quarter_car import QuarterCar
 from .suspension import Suspension
 
 
-@dataclass(frozen=True)
-class FullCarPreset:
+class _Named:
+    """A preset prints as its name and description; its numbers are one attribute away."""
+
+    name: str
+    description: str
+    holds: ClassVar[str]
+
+    def __repr__(self) -> str:
+        return summary(f"{type(self).__name__} {self.name!r}", self.description, [("numbers", self.holds)])
+
+    def _repr_html_(self) -> str:
+        return html_summary(f"{type(self).__name__} {self.name!r}", self.description, [("numbers", self.holds)])
+
+
+@dataclass(frozen=True, repr=False)
+class FullCarPreset(_Named):
     name: str
     description: str
     vehicle: Vehicle
     suspension: Suspension
     kind: ClassVar[str] = "full_car"
+    holds: ClassVar[str] = ".vehicle, .suspension"
 
 
-@dataclass(frozen=True)
-class QuarterCarPreset:
+@dataclass(frozen=True, repr=False)
+class QuarterCarPreset(_Named):
     name: str
     description: str
     quarter_car: QuarterCar
     kind: ClassVar[str] = "quarter_car"
+    holds: ClassVar[str] = ".quarter_car"
 
 
 class PresetCatalogue(dict):
-    """Presets by name; an unknown name raises a `KeyError` that lists the valid ones."""
+    """Presets by name; an unknown name raises a `KeyError` that lists the valid ones. It
+    prints as the presets' names and descriptions (each preset's numbers are in its own
+    attributes)."""
 
     def __missing__(self, name: object) -> FullCarPreset | QuarterCarPreset:
         close = difflib.get_close_matches(str(name).lower(), list(self), n=1)
         hint = f" (did you mean {close[0]!r}?)" if close else ""
         raise KeyError(f"unknown preset {name!r}{hint}: allowed {', '.join(self)}")
+
+    def __repr__(self) -> str:
+        lines = [(name, preset.description) for name, preset in self.items()]
+        return summary("PresetCatalogue", f"{len(self)} presets; catalogue[name] is one", lines)
+
+    def _repr_html_(self) -> str:
+        table = pd.DataFrame(
+            {
+                "name": list(self),
+                "kind": [preset.kind for preset in self.values()],
+                "description": [preset.description for preset in self.values()],
+            }
+        )
+        return html_summary("PresetCatalogue", f"{len(self)} presets; catalogue[name] is one", [], table)
 
 
 SEDAN = Vehicle(
