@@ -261,7 +261,7 @@ def test_the_search_returns_the_first_change_in_its_order_where_the_claim_holds(
     b = Car(SEDAN, P["sedan"].suspension)
     found = verdicts.vehicle_where_it_holds(verdicts.roll_damping_verdict, a, b)
     # Every earlier candidate, walked here in the stated order, does not hold.
-    for factor in verdicts.SEARCH_FACTORS:
+    for factor in vm.VEHICLE_SEARCH_FACTORS:
         for spec in vm.parameter_specs(vm.Vehicle):
             if (spec.name, factor) == (getattr(found, "field", None), getattr(found, "factor", None)):
                 changed = dataclasses.replace(SEDAN, **{spec.name: getattr(SEDAN, spec.name) * factor})

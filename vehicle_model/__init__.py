@@ -3,13 +3,198 @@
 A car on a fully interconnected suspension, described in the modal coordinates heave,
 pitch, roll and warp; its natural modes and its frequency responses from the four road
 input modes to body motion, driver acceleration, suspension and tire compression and tire
-loads. Conventions: SAE axes (z down), corners 1..4 = LF, RF, RR, LR.
+loads. Conventions: SAE axes (z down), corners 1..4 = LF, RF, RR, LR; names follow one rule
+(`docs/model-conventions.md`, "Names"). Every name below is public: `vm.<name>`.
 
 >>> import vehicle_model as vm
 >>> car = vm.presets["sedan"]
 >>> fr = vm.frequency_response(car.vehicle, car.suspension, [1.0, 10.0])
 >>> fr["body_pitch", "heave"].shape
 (2,)
+
+Designs
+=======
+   Vehicle                  -- the car: masses, inertias, geometry, tires, the driver's seat
+   ConventionalSuspension   -- wheel rates, anti-roll bars and dampers per axle
+   ModalRates               -- the 15 scalar modal rates of a fully interconnected suspension
+   Suspension               -- modal stiffness, relative and absolute damping matrices (4 x 4)
+   CornerMatrices           -- the same matrices acting at the four corners
+   modal_rate_matrices      -- modal matrices from named rates
+   COUPLED_RATES            -- the coupling rates and the pair of rates each couples
+   QuarterCar               -- the thesis's Chapter 1 quarter car
+   ParameterSet             -- what every parameter class can do (replace, unusual_values)
+   ParameterSpec            -- label, unit, allowed, slider and usual range of one parameter
+   parameter_specs          -- the ParameterSpec of every field of a parameter class
+   check_number             -- a number within a range, or a ValueError naming it and the range
+   STANDARD_GRAVITY         -- g [m/s^2]
+
+Presets
+=======
+   presets                  -- every named design (PresetCatalogue), full car and quarter car
+   full_car_presets         -- the full-car presets
+   quarter_car_presets      -- the quarter-car presets
+   PresetCatalogue          -- presets by name; prints names and descriptions
+   FullCarPreset            -- a named vehicle and suspension, with what it teaches
+   QuarterCarPreset         -- a named quarter car, with what it teaches
+
+Geometry and channels
+=====================
+   CORNER_NAMES             -- LF, RF, RR, LR
+   MODAL_NAMES              -- heave, pitch, roll, warp
+   MODAL_UNITS              -- m, rad, rad, rad
+   modal_transform          -- TF: modal = TF @ corner
+   inverse_modal_transform  -- inv(TF)
+   modal_to_corner_matrix   -- Xc = TF^T Xm TF
+   corner_to_modal_matrix   -- Xm = inv(TF)^T Xc inv(TF)
+   body_corner_jacobian     -- zb = J (H, P, R)
+   unit_road_inputs         -- the corner road displacements of a unit road input per mode
+   INPUT_NAMES              -- the four road input modes
+   OUTPUT_NAMES             -- every output channel
+   OUTPUT_UNITS             -- the unit of each output
+   OUTPUT_LABELS            -- a label for each output
+   RATE_DEPENDENT_OUTPUTS   -- the outputs a change of the rates can change
+   channel_unit             -- the unit of a response, output per input
+
+The model
+=========
+   full_car_system          -- the equations of motion with every output (SecondOrderSystem)
+   SecondOrderSystem        -- M q'' + C q' + K q = F u with named outputs
+   mass_matrix              -- M
+   state_space              -- A, B, C, D with names, named after the design
+   StateSpace               -- to_scipy(), to_control()
+   rate_terms               -- the matrices as affine functions of the modal rates
+   RateTerms                -- those terms
+   quarter_car_system       -- the quarter car's equations of motion
+   static_tire_loads        -- the static load of each tire
+   StaticTireLoads          -- front, rear, per corner, total
+   axle_wheel_rates         -- per-wheel rate of each axle moving alone
+   ride_frequencies         -- the classic front and rear ride frequencies
+   RideFrequencies          -- front_hz, rear_hz, their ratio
+
+Frequency response
+==================
+   frequency_response       -- H(j 2 pi f) of every output to every road input mode
+   quarter_car_response     -- the quarter car's responses to road displacement
+   FrequencyResponse        -- the responses by (output, input); wide and long frames
+   magnitude_db             -- 20 log10 |H|, floored at MAGNITUDE_FLOOR
+   phase_deg                -- continuous phase [deg]; initial_deg=-180 as python-control plots it
+   MAGNITUDE_FLOOR          -- the smallest magnitude taken a logarithm of
+   resonance_grid           -- a frequency grid dense at each mode's peak
+   peak_points              -- frequencies around one resonance's peak
+   peak_offsets             -- those frequencies as offsets in damping ratios
+   PEAK_DAMPING_FLOOR       -- the smallest damping ratio a peak's spread is taken of
+
+Modes and stability
+===================
+   modes                    -- the seven modes: frequencies (natural, damped, undamped), damping, shapes
+   quarter_car_modes        -- the quarter car's two modes
+   ModesTable               -- the modes table (prints its summary columns)
+   mode_cells               -- the modes table as text cells, as the page shows it
+   pitch_and_bounce_centres -- the nodes of the two body heave-pitch modes
+   body_mode_nodes          -- the same from a modes table already computed
+   PitchAndBounceCentres    -- bounce_centre_x, pitch_centre_x [m ahead of the CG]
+   stability                -- stable, marginally stable or unstable
+   stability_of             -- the same verdict from eigenvalues
+   Stability                -- the verdict, with a unit-slip note
+   UnstableDesignError      -- a design whose free response grows
+   EIGENVALUE_SCALE_FLOOR_PER_S -- the smallest eigenvalue scale the zero tolerance is taken of
+
+Random roads and comfort
+========================
+   Road                     -- ISO 8608 roughness, waviness, left/right coherence, speed
+   ROAD_CLASSES             -- ISO 8608 classes A..H and their roughness
+   ISO8608_WAVINESS         -- the standard waviness, 2
+   REFERENCE_SPATIAL_FREQ   -- n0 = 0.1 cycles/m
+   COHERENCE_MODELS         -- the left/right coherence models
+   iso8608_psd              -- Gd(n)
+   isotropic_coherence      -- rho(n) of two parallel paths
+   road_response            -- the PSD of every channel on a road
+   RoadResponse             -- those PSDs, with r.m.s. values
+   ROAD_RESPONSE_CHANNELS   -- its channels
+   ROAD_RESPONSE_UNITS      -- their units
+   ROAD_RESPONSE_LABELS     -- their labels
+   CORNER_COMPRESSION_NAMES -- the corner suspension compression channels
+   ride_metrics             -- comfort, road holding, travel, actuator cost on a road
+   RideMetrics              -- those numbers, a scorecard
+   RIDE_BAND_HZ             -- the band every r.m.s. is taken over
+   ride_frequency_grid      -- the frequencies it is integrated on
+   contact_loss_share       -- the Gaussian share of time a tire is unloaded
+   wk_weighting             -- |W_k| of ISO 2631-1
+   wk_response              -- complex W_k
+   wk_transfer_function     -- W_k as a rational function
+   WK_PARAMETERS            -- its constants
+   comfort_reaction         -- ISO 2631-1 Annex C wording
+   COMFORT_REACTIONS        -- its bands
+
+Time domain
+===========
+   simulate                 -- the car driven over an event
+   TimeResponse             -- every channel against time
+   TIME_CHANNELS            -- its channels
+   TIME_CHANNEL_UNITS       -- their units
+   MAX_SAMPLES              -- the most samples of one simulation
+   SIMULATION_SPEED_RANGE   -- the speeds [m/s] simulate takes
+   sample_times             -- the sample instants of a simulation
+   CosineBump, CosinePothole, Step, Ramp, SpeedHump -- single events
+   RigSweep                 -- a four-post rig's swept sine
+   RandomRoad               -- a reproducible ISO 8608 realization
+   MeasuredProfile          -- a road of one's own, from a CSV
+   EventOnRoad              -- an event on a random or measured road
+   SIDES                    -- which wheel paths an event lies under
+   SemiActive               -- a semi-active damper per corner
+   SEMI_ACTIVE_LAWS         -- the laws it follows
+   ActuatorLimit            -- the active force saturated
+   BumpStop                 -- a stop past the rattle space
+   event_metrics            -- comfort (a_w, MTVV, VDV), tire, travel and power of an event
+   EventMetrics             -- those numbers
+   simulated_ride_metrics   -- ride_metrics' numbers by simulation
+   SimulatedRideMetrics     -- those numbers
+
+Design exploration
+==================
+   DESIGN_METRICS           -- the metrics objectives and constraints name
+   DesignMetric             -- one of them
+   design_numbers           -- the numbers of one design
+   metric_values            -- the metrics of designs from their numbers
+   optimize                 -- SLSQP over modal rates, with limits
+   OptimizationResult       -- what it found
+   OptimizationProgress     -- what it reports after each iteration
+   InfeasibleRequestError   -- no design meets every limit
+   MAX_ITERATIONS           -- its bound
+   pareto_front             -- the trade-off between two metrics
+   ParetoFront              -- its designs
+   MAX_PARETO_POINTS        -- its bound
+   design_sweep             -- every metric of many designs, batched (or on a Dask cluster)
+   DesignSweep              -- its frame
+   grid_designs             -- designs on a grid
+   latin_hypercube_designs  -- designs spread by a Latin hypercube
+   MAX_LOCAL_DESIGNS        -- the most designs of one local sweep
+   MAX_CLUSTER_DESIGNS      -- the most designs of one cluster request
+   tradeoff_sweep           -- comfort and road holding as one rate varies
+   TradeoffSweep            -- its frame
+   lqr_frontier             -- the best any linear active corner can do
+   LQRFrontier              -- its designs
+   lqr_gain                 -- one LQR gain
+   corner_quarter_car       -- the quarter car of one corner
+   CornerQuarterCar         -- that quarter car
+
+The thesis's claims
+===================
+   Car                      -- a vehicle and its suspension
+   Verdict                  -- a claim, its rule, its numbers, its outcome
+   VerdictNumber            -- one number that decides a claim
+   skyhook_verdict, coupling_verdict, decoupling_verdict, roll_damping_verdict, warp_verdict,
+   semi_active_verdict      -- the claims, each for any car
+   vehicle_where_it_holds   -- the nearest vehicle change under which a claim holds
+   VehicleChange            -- that change
+   VEHICLE_SEARCH_FACTORS   -- the factors it tries
+
+Unit slips
+==========
+   UnitSlipWarning          -- a value far outside the usual range of real cars
+   unusual_value_message    -- the sentence that warning says, or None
+   warn_of_unit_slips       -- turn the warnings on or off in a context
+   restore_unit_slip_warnings -- undo that
 """
 
 from .comfort import (
@@ -22,8 +207,9 @@ from .comfort import (
 )
 from .control import SEMI_ACTIVE_LAWS, ActuatorLimit, BumpStop, SemiActive
 from .design_metrics import DESIGN_METRICS, DesignMetric, design_numbers, metric_values
+from .display import mode_cells
 from .event_metrics import EventMetrics, event_metrics
-from .frequency_grid import resonance_grid
+from .frequency_grid import PEAK_DAMPING_FLOOR, peak_offsets, peak_points, resonance_grid
 from .full_car import (
     INPUT_NAMES,
     OUTPUT_LABELS,
@@ -50,13 +236,21 @@ from .modal import (
     modal_transform,
     unit_road_inputs,
 )
-from .modes import ModesTable, body_mode_nodes, modes, pitch_and_bounce_centres, stability
+from .modes import ModesTable, PitchAndBounceCentres, body_mode_nodes, modes, pitch_and_bounce_centres, stability
 from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationProgress, OptimizationResult, optimize
-from .parameters import STANDARD_GRAVITY, ParameterSet, ParameterSpec, Vehicle, parameter_specs, static_tire_loads
+from .parameters import (
+    STANDARD_GRAVITY,
+    ParameterSet,
+    ParameterSpec,
+    StaticTireLoads,
+    Vehicle,
+    parameter_specs,
+    static_tire_loads,
+)
 from .pareto import MAX_PARETO_POINTS, ParetoFront, pareto_front
 from .presets import FullCarPreset, PresetCatalogue, QuarterCarPreset, full_car_presets, presets, quarter_car_presets
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
-from .response import FrequencyResponse, channel_unit, magnitude_db, phase_deg
+from .response import MAGNITUDE_FLOOR, FrequencyResponse, channel_unit, magnitude_db, phase_deg
 from .ride import (
     CORNER_COMPRESSION_NAMES,
     RIDE_BAND_HZ,
@@ -70,7 +264,7 @@ from .ride import (
     ride_metrics,
     road_response,
 )
-from .ride_summary import axle_wheel_rates, ride_frequencies
+from .ride_summary import RideFrequencies, axle_wheel_rates, ride_frequencies
 from .road import (
     COHERENCE_MODELS,
     ISO8608_WAVINESS,
@@ -93,7 +287,7 @@ from .road_events import (
     Step,
 )
 from .simulated_ride import SimulatedRideMetrics, simulated_ride_metrics
-from .stability import Stability, UnstableDesignError
+from .stability import EIGENVALUE_SCALE_FLOOR_PER_S, Stability, UnstableDesignError, stability_of
 from .suspension import (
     COUPLED_RATES,
     ConventionalSuspension,
@@ -110,10 +304,20 @@ from .sweep import (
     grid_designs,
     latin_hypercube_designs,
 )
-from .time_response import MAX_SAMPLES, TIME_CHANNEL_UNITS, TIME_CHANNELS, TimeResponse, simulate
+from .time_response import (
+    MAX_SAMPLES,
+    SIMULATION_SPEED_RANGE,
+    TIME_CHANNEL_UNITS,
+    TIME_CHANNELS,
+    TimeResponse,
+    sample_times,
+    simulate,
+)
 from .tradeoff import TradeoffSweep, tradeoff_sweep
-from .unit_slips import UnitSlipWarning, restore_unit_slip_warnings, warn_of_unit_slips
+from .unit_slips import UnitSlipWarning, restore_unit_slip_warnings, unusual_value_message, warn_of_unit_slips
+from .validation import check_number
 from .verdicts import (
+    VEHICLE_SEARCH_FACTORS,
     Car,
     VehicleChange,
     Verdict,
@@ -134,8 +338,10 @@ __all__ = [
     "CORNER_NAMES",
     "COUPLED_RATES",
     "DESIGN_METRICS",
+    "EIGENVALUE_SCALE_FLOOR_PER_S",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
+    "MAGNITUDE_FLOOR",
     "MAX_CLUSTER_DESIGNS",
     "MAX_ITERATIONS",
     "MAX_LOCAL_DESIGNS",
@@ -146,6 +352,7 @@ __all__ = [
     "OUTPUT_LABELS",
     "OUTPUT_NAMES",
     "OUTPUT_UNITS",
+    "PEAK_DAMPING_FLOOR",
     "RATE_DEPENDENT_OUTPUTS",
     "REFERENCE_SPATIAL_FREQ",
     "RIDE_BAND_HZ",
@@ -155,9 +362,11 @@ __all__ = [
     "ROAD_RESPONSE_UNITS",
     "SEMI_ACTIVE_LAWS",
     "SIDES",
+    "SIMULATION_SPEED_RANGE",
     "STANDARD_GRAVITY",
     "TIME_CHANNELS",
     "TIME_CHANNEL_UNITS",
+    "VEHICLE_SEARCH_FACTORS",
     "WK_PARAMETERS",
     "ActuatorLimit",
     "BumpStop",
@@ -183,12 +392,14 @@ __all__ = [
     "ParameterSet",
     "ParameterSpec",
     "ParetoFront",
+    "PitchAndBounceCentres",
     "PresetCatalogue",
     "QuarterCar",
     "QuarterCarPreset",
     "Ramp",
     "RandomRoad",
     "RateTerms",
+    "RideFrequencies",
     "RideMetrics",
     "RigSweep",
     "Road",
@@ -199,6 +410,7 @@ __all__ = [
     "SpeedHump",
     "Stability",
     "StateSpace",
+    "StaticTireLoads",
     "Step",
     "Suspension",
     "TimeResponse",
@@ -213,6 +425,7 @@ __all__ = [
     "body_corner_jacobian",
     "body_mode_nodes",
     "channel_unit",
+    "check_number",
     "comfort_reaction",
     "contact_loss_share",
     "corner_quarter_car",
@@ -238,10 +451,13 @@ __all__ = [
     "modal_rate_matrices",
     "modal_to_corner_matrix",
     "modal_transform",
+    "mode_cells",
     "modes",
     "optimize",
     "parameter_specs",
     "pareto_front",
+    "peak_offsets",
+    "peak_points",
     "phase_deg",
     "pitch_and_bounce_centres",
     "presets",
@@ -257,15 +473,18 @@ __all__ = [
     "ride_metrics",
     "road_response",
     "roll_damping_verdict",
+    "sample_times",
     "semi_active_verdict",
     "simulate",
     "simulated_ride_metrics",
     "skyhook_verdict",
     "stability",
+    "stability_of",
     "state_space",
     "static_tire_loads",
     "tradeoff_sweep",
     "unit_road_inputs",
+    "unusual_value_message",
     "vehicle_where_it_holds",
     "warn_of_unit_slips",
     "warp_verdict",

@@ -71,6 +71,18 @@ def renamed(**old_to_new: str) -> Callable[[T], T]:
     return decorate
 
 
+def renamed_module_attributes(module: str, old_to_new: Mapping[str, str], namespace: dict) -> Callable[[str], Any]:
+    """A module's `__getattr__` that still gives each old name's new value, warning."""
+
+    def __getattr__(name: str) -> Any:
+        if name not in old_to_new:
+            raise AttributeError(f"module {module!r} has no attribute {name!r}")
+        warn_renamed(module, name, old_to_new[name])
+        return namespace[old_to_new[name]]
+
+    return __getattr__
+
+
 class RenamedKeys:
     """A result once returned as a dict: `result["old_key"]` still reads the attribute the key
     became, warning."""

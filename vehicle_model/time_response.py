@@ -48,7 +48,7 @@ from .modal import (
     modal_transform,
 )
 from .parameters import Vehicle, static_tire_loads
-from .renames import renamed
+from .renames import renamed, renamed_module_attributes
 from .road_events import EVENT_TYPES, RoadInput
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -60,7 +60,8 @@ for a linear design and 10 s for a controlled one, so no request can tie up a se
 
 MAX_DURATION_S = 120.0
 SAMPLE_RATE_RANGE_HZ: tuple[float, float] = (50.0, 5000.0)
-SPEED_RANGE_MPS: tuple[float, float] = (0.5, 70.0)
+SIMULATION_SPEED_RANGE: tuple[float, float] = (0.5, 70.0)
+"""The speeds [m/s] `simulate` takes."""
 
 _RK4_STEP = 0.15
 """|lambda| h_sub of the fastest mode on a Runge-Kutta substep."""
@@ -345,7 +346,7 @@ def simulate(
     `UnstableDesignError` for a design with a growing mode.
     """
     _check_event(event)
-    speed = check_number("speed [m/s]", speed, *SPEED_RANGE_MPS, low_inclusive=True)
+    speed = check_number("speed [m/s]", speed, *SIMULATION_SPEED_RANGE, low_inclusive=True)
     time_s = sample_times(duration_s, sample_rate_hz)
     if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or
                                  not 1 <= substeps <= 1000):  # fmt: skip
@@ -414,3 +415,6 @@ def simulate(
         rattle_space=None if stop is None else corner_array(stop.rattle_space),
         substeps=substeps,
     )
+
+
+__getattr__ = renamed_module_attributes(__name__, {"SPEED_RANGE_MPS": "SIMULATION_SPEED_RANGE"}, globals())

@@ -40,6 +40,7 @@ from .full_car import frequency_response
 from .modes import modes, pitch_and_bounce_centres
 from .parameters import Vehicle, parameter_specs
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response
+from .renames import renamed_module_attributes
 from .ride import ride_metrics
 from .road import Road
 from .simulated_ride import simulated_ride_metrics
@@ -373,7 +374,7 @@ def semi_active_verdict(
 
 # --- where a claim holds ---------------------------------------------------------------------
 
-SEARCH_FACTORS: tuple[float, ...] = (0.75, 1.25, 0.5, 1.5, 2.0)
+VEHICLE_SEARCH_FACTORS: tuple[float, ...] = (0.75, 1.25, 0.5, 1.5, 2.0)
 """The factors `vehicle_where_it_holds` scales a vehicle parameter by, smallest change first."""
 
 
@@ -389,7 +390,11 @@ class VehicleChange:
 
 
 def vehicle_where_it_holds(
-    verdict_function: Callable[..., Verdict], a: Car, b: Car, *args: Any, factors: tuple[float, ...] = SEARCH_FACTORS
+    verdict_function: Callable[..., Verdict],
+    a: Car,
+    b: Car,
+    *args: Any,
+    factors: tuple[float, ...] = VEHICLE_SEARCH_FACTORS,
 ) -> VehicleChange | None:
     """The first one-parameter change of the vehicle under which `verdict_function(A, B, *args)`
     holds, or None.
@@ -418,3 +423,6 @@ def vehicle_where_it_holds(
             if verdict.holds:
                 return VehicleChange(spec.name, factor, vehicles[0], vehicles[1], verdict)
     return None
+
+
+__getattr__ = renamed_module_attributes(__name__, {"SEARCH_FACTORS": "VEHICLE_SEARCH_FACTORS"}, globals())
