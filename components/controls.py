@@ -8,7 +8,7 @@ import math
 from dash import dcc, html
 
 import vehicle_model as vm
-from vehicle_model.validation import check_number
+from vehicle_model import check_number
 
 from . import ids
 from .design import View

@@ -363,7 +363,7 @@ def find_car(_clicks, number, design_data, baseline_data, flipped, *road_control
         raise PreventUpdate from None
     found = _search(number, a, b, road)
     if found is None:
-        factors = ", ".join(f"{f:g}" for f in vm.verdicts.SEARCH_FACTORS)
+        factors = ", ".join(f"{f:g}" for f in vm.VEHICLE_SEARCH_FACTORS)
         return no_update, no_update, f"No change of one vehicle parameter (by {factors}) makes it hold.", no_update
     spec = VEHICLE_SPECS[found.field]
     value = getattr(found.vehicle_a, found.field)

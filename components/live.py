@@ -24,9 +24,7 @@ import math
 import numpy as np
 
 import vehicle_model as vm
-from vehicle_model.frequency_grid import PEAK_DAMPING_FLOOR, peak_offsets
-from vehicle_model.response import MAGNITUDE_FLOOR
-from vehicle_model.stability import EIGENVALUE_SCALE_FLOOR_PER_S
+from vehicle_model import EIGENVALUE_SCALE_FLOOR_PER_S, MAGNITUDE_FLOOR, PEAK_DAMPING_FLOOR, peak_offsets
 
 from . import ids
 from .design import Design, View

@@ -137,7 +137,7 @@ def unusual_note(kind: str, name: str, value: float) -> str:
     """'' or, for a value far outside the usual range of real cars, what a person is told
     beside the applied value: the library's words, with the label (a unit slip is likely)."""
     specs = {spec.name: spec for spec in BOX_KINDS[kind][0]}
-    message = vm.unit_slips.unusual_value_message("Box", specs[name], value)
+    message = vm.unusual_value_message("Box", specs[name], value)
     return f"Applied, but {in_user_terms(message, tuple(specs.values()))}." if message else ""
 
 

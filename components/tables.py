@@ -8,7 +8,7 @@ import pandas as pd
 from dash import dcc, html
 
 import vehicle_model as vm
-from vehicle_model.display import mode_cells
+from vehicle_model import mode_cells
 
 from . import glossary, ids
 from .comparison import PeakChange

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import vehicle_model as vm
-from vehicle_model.time_response import SPEED_RANGE_MPS, sample_times
+from vehicle_model import SIMULATION_SPEED_RANGE, sample_times
 
 EVENT_KINDS: dict[str, tuple[str, type]] = {
     "bump": ("cosine bump", vm.CosineBump),
@@ -222,7 +222,9 @@ class TimeSettings:
 
     def run_spec(self, vehicle: vm.Vehicle) -> RunSpec:
         """The library's inputs for `vehicle`; `SettingError` under the control at fault."""
-        speed = _check_box("speed_kmh", self.speed_kmh, SPEED_RANGE_MPS[0] * 3.6, SPEED_RANGE_MPS[1] * 3.6)
+        speed = _check_box(
+            "speed_kmh", self.speed_kmh, SIMULATION_SPEED_RANGE[0] * 3.6, SIMULATION_SPEED_RANGE[1] * 3.6
+        )
         try:
             sample_times(self.duration_s, self.sample_rate_hz)
         except ValueError as error:
