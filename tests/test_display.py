@@ -231,3 +231,22 @@ def test_every_small_result_is_a_named_object_with_a_summary_and_a_notebook_tabl
     assert loads.front == pytest.approx(v.sprung_mass * g * front_share / 2 + v.unsprung_mass_front * g)
     assert loads.total == pytest.approx((v.sprung_mass + 2 * v.unsprung_mass_front + 2 * v.unsprung_mass_rear) * g)
     assert np.array(loads).tolist() == [loads.front, loads.front, loads.rear, loads.rear] == list(loads)
+
+
+def test_every_result_has_a_notebook_table():
+    car = vm.presets["sedan_skyhook"]
+    road = vm.Road.iso8608("C", speed=20.0)
+    bump = vm.simulate(car.vehicle, car.suspension, vm.CosineBump(), 8.0, duration_s=1.0, sample_rate_hz=200.0)
+    results = [
+        vm.frequency_response(car.vehicle, car.suspension, [1.0, 10.0]),
+        vm.road_response(car.vehicle, car.suspension, road),
+        vm.state_space(car.vehicle, car.suspension),
+        bump,
+        vm.simulated_ride_metrics(car.vehicle, car.suspension, road, record_s=1.0, settle_s=0.5, sample_rate_hz=200.0),
+        vm.modes(car.vehicle, car.suspension),
+        vm.ride_metrics(car.vehicle, car.suspension, road),
+        vm.full_car_presets,
+        car,
+    ]
+    for result in results:
+        assert "<table" in result._repr_html_(), type(result).__name__

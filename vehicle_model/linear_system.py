@@ -13,10 +13,11 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pandas as pd
 import scipy.linalg
 import scipy.signal
 
-from .display import name_list, summary
+from .display import html_summary, name_list, summary
 from .stability import stability_of
 
 
@@ -37,9 +38,9 @@ class StateSpace:
     output_names: tuple[str, ...]
     name: str = "system"
 
-    def __repr__(self) -> str:
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         n_out, n_in = self.D.shape
-        return summary(
+        return (
             f"StateSpace {self.name!r}",
             f"{len(self.state_names)} states, {n_in} inputs, {n_out} outputs, continuous time",
             [
@@ -50,6 +51,18 @@ class StateSpace:
                 ("hand-off", ".to_scipy(), .to_control()"),
             ],
         )
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
+
+    def _repr_html_(self) -> str:
+        """The summary and the eigenvalues of A [1/s], one row each."""
+        title, headline, lines = self._summary()
+        values = np.linalg.eigvals(self.A)
+        table = pd.DataFrame(
+            {"Re [1/s]": values.real, "Im [1/s]": values.imag, "|λ|/2π [Hz]": np.abs(values) / (2 * np.pi)}
+        )
+        return html_summary(title, headline, lines, table)
 
     def to_scipy(self) -> scipy.signal.StateSpace:
         """The same system as a `scipy.signal.StateSpace` (continuous time)."""

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .display import freq_range, name_list, summary
+from .display import freq_range, html_summary, name_list, summary
 from .linear_system import SecondOrderSystem
 from .stability import UnstableDesignError, stability_of
 
@@ -60,8 +60,8 @@ class FrequencyResponse:
         python-control's `bode_plot` curve."""
         return phase_deg(self[output, input], initial_deg)
 
-    def __repr__(self) -> str:
-        return summary(
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
+        return (
             "FrequencyResponse",
             f"{freq_range(self.freq_hz)}, {len(self.outputs)} outputs x {len(self.inputs)} inputs",
             [
@@ -70,6 +70,18 @@ class FrequencyResponse:
                 ("values", f"complex, shape {self.values.shape}; fr[output, input] is one channel"),
             ],
         )
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
+
+    def _repr_html_(self) -> str:
+        """The summary and the largest |H| of each channel over the frequencies, with its unit."""
+        title, headline, lines = self._summary()
+        peaks = np.max(np.abs(self.values), axis=0)  # (n_out, n_in)
+        table = pd.DataFrame({"output": self.outputs, "unit": [self.output_units[o] for o in self.outputs]})
+        for j, input in enumerate(self.inputs):
+            table[f"peak |H| per {input} [{self.input_units[input]}]"] = peaks[:, j]
+        return html_summary(title, headline, lines[2:], table)
 
     def _quantities(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """What both frames hold, by quantity name: values (n_out, n_in, n_freq) and units

@@ -218,8 +218,8 @@ class RoadResponse:
         """R.m.s. of every channel, by name."""
         return dict(zip(self.channels, integrate_rms(self.psd, self.freq_hz).tolist(), strict=True))
 
-    def __repr__(self) -> str:
-        return summary(
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
+        return (
             "RoadResponse",
             f"PSDs of {len(self.channels)} channels at {freq_range(self.freq_hz)}",
             [
@@ -229,6 +229,22 @@ class RoadResponse:
                 ("psd", f"shape {self.psd.shape}; resp[channel] is one PSD, resp.rms(channel) its r.m.s."),
             ],
         )
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
+
+    def _repr_html_(self) -> str:
+        """The summary and every channel's r.m.s. with its unit."""
+        title, headline, lines = self._summary()
+        rms = self.rms_all()
+        table = pd.DataFrame(
+            {
+                "channel": self.channels,
+                "r.m.s.": [rms[c] for c in self.channels],
+                "unit": [self.units[c] for c in self.channels],
+            }
+        )
+        return html_summary(title, headline, lines[:1], table)
 
     def to_frame(self) -> pd.DataFrame:
         """One row per frequency: `freq_hz`, then each channel's PSD; units in `frame.attrs["units"]`."""

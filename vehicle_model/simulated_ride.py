@@ -15,9 +15,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 from .comfort import comfort_reaction
-from .corners import corner_array
+from .corners import CORNER_NAMES, corner_array
+from .display import html_summary
 from .parameters import Vehicle
 from .renames import renamed
 from .road import Road
@@ -64,6 +66,25 @@ class SimulatedRideMetrics:
             f"{self.record_s:g} s record: a_w {self.weighted_accel_rms:.3g} m/s^2 ({self.comfort}), worst DLC "
             f"{max(self.dynamic_load_coefficient):.3g}, actuator mean power {self.actuator_power_total_mean:.3g} W>"
         )
+
+    def _repr_html_(self) -> str:
+        """The summary and its numbers, one row each (corners 1..4 as LF, RF, RR, LR)."""
+        rows = [
+            ("weighted_accel_rms", self.weighted_accel_rms, "m/s^2"),
+            ("driver_accel_rms", self.driver_accel_rms, "m/s^2"),
+        ]
+        for name, unit in (
+            ("tire_load_rms", "N"),
+            ("dynamic_load_coefficient", "-"),
+            ("suspension_travel_rms", "m"),
+            ("actuator_force_rms", "N"),
+            ("actuator_power_mean", "W"),
+        ):
+            rows += [
+                (f"{name}_{i + 1} ({corner})", getattr(self, name)[i], unit) for i, corner in enumerate(CORNER_NAMES)
+            ]
+        table = pd.DataFrame(rows, columns=["metric", "value", "unit"])
+        return html_summary("SimulatedRideMetrics", repr(self)[1:-1], [], table)
 
 
 def simulated_ride_metrics(

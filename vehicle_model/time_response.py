@@ -39,6 +39,7 @@ import scipy.signal
 from .comfort import wk_transfer_function
 from .control import BumpStop, SemiActive, split_control
 from .corners import corner_array
+from .display import html_summary
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import (
     CORNER_NAMES,
@@ -177,6 +178,18 @@ class TimeResponse:
             f"{self.time_s.size} samples x {len(self.channels)} channels over {self.time_s[-1]:g} s "
             f"at {self.sample_rate_hz:g} Hz; peak driver accel {peak:.3g} m/s^2; {contact}>"
         )
+
+    def _repr_html_(self) -> str:
+        """The summary and each channel's peak |x| and r.m.s. with its unit."""
+        table = pd.DataFrame(
+            {
+                "channel": self.channels,
+                "peak |x|": np.max(np.abs(self.values), axis=0),
+                "r.m.s.": np.sqrt(np.mean(self.values**2, axis=0)),
+                "unit": [self.units[c] for c in self.channels],
+            }
+        )
+        return html_summary("TimeResponse", repr(self)[1:-1], [], table)
 
 
 def _foh_matrices(a: np.ndarray, b: np.ndarray, step_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
