@@ -86,12 +86,12 @@ def _check_side(owner: object, side: object) -> None:
 class _TrackEvent:
     """An event given as two wheel-path profiles; the corners follow from the speed and wheelbase."""
 
-    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
-        """zr [m, down +] of the left and right paths at distances `x_m`, shape (n, 2)."""
+    def track_profiles(self, x: np.ndarray, vehicle: Vehicle, sample_spacing: float) -> np.ndarray:
+        """zr [m, down +] of the left and right paths at distances `x`, shape (n, 2)."""
         raise NotImplementedError
 
-    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
-        """Raise `ValueError` if the road ends before the car has driven `travel_m` [m]."""
+    def check_reach(self, vehicle: Vehicle, travel: float) -> None:
+        """Raise `ValueError` if the road ends before the car has driven `travel` [m]."""
 
     def corner_profiles(self, vehicle: Vehicle, speed: float, time_s: np.ndarray) -> np.ndarray:
         """zr of corners 1..4 [m, down +], shape (n_time, 4), at `time_s` [s]."""
@@ -110,21 +110,21 @@ class _SingleEvent(_TrackEvent):
     start: float
     side: str
 
-    def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        """Elevation [m, up +] at `s_m` from the event's start."""
+    def elevation(self, s: np.ndarray) -> np.ndarray:
+        """Elevation [m, up +] at `s` from the event's start."""
         raise NotImplementedError
 
-    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
-        zr = -self.elevation(np.asarray(x_m, dtype=float) - self.start)
+    def track_profiles(self, x: np.ndarray, vehicle: Vehicle, sample_spacing: float) -> np.ndarray:
+        zr = -self.elevation(np.asarray(x, dtype=float) - self.start)
         left = zr if self.side in ("both", "left") else np.zeros_like(zr)
         right = zr if self.side in ("both", "right") else np.zeros_like(zr)
         return np.column_stack([left, right])
 
 
-def _cosine(s_m: np.ndarray, length: float) -> np.ndarray:
+def _cosine(s: np.ndarray, length: float) -> np.ndarray:
     """(1 - cos(2 pi s / L)) / 2 on 0 <= s <= L, else 0: a raised cosine of unit height."""
-    inside = (s_m >= 0) & (s_m <= length)
-    return np.where(inside, 0.5 * (1 - np.cos(2 * np.pi * np.clip(s_m, 0, length) / length)), 0.0)
+    inside = (s >= 0) & (s <= length)
+    return np.where(inside, 0.5 * (1 - np.cos(2 * np.pi * np.clip(s, 0, length) / length)), 0.0)
 
 
 def _start() -> float:
@@ -177,8 +177,8 @@ class CosineBump(_SingleEvent):
         validate_fields(self)
         _check_side(self, self.side)
 
-    def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return self.height * _cosine(s_m, self.length)
+    def elevation(self, s: np.ndarray) -> np.ndarray:
+        return self.height * _cosine(s, self.length)
 
 
 @renamed(depth_m="depth", length_m="length", start_m="start")
@@ -195,8 +195,8 @@ class CosinePothole(_SingleEvent):
         validate_fields(self)
         _check_side(self, self.side)
 
-    def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return -self.depth * _cosine(s_m, self.length)
+    def elevation(self, s: np.ndarray) -> np.ndarray:
+        return -self.depth * _cosine(s, self.length)
 
 
 @renamed(height_m="height", start_m="start")
@@ -214,8 +214,8 @@ class Step(_SingleEvent):
         _check_rise(self, "step")
         _check_side(self, self.side)
 
-    def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return np.where(s_m >= 0, self.height, 0.0)
+    def elevation(self, s: np.ndarray) -> np.ndarray:
+        return np.where(s >= 0, self.height, 0.0)
 
 
 @renamed(height_m="height", length_m="length", start_m="start")
@@ -233,8 +233,8 @@ class Ramp(_SingleEvent):
         _check_rise(self, "ramp")
         _check_side(self, self.side)
 
-    def elevation(self, s_m: np.ndarray) -> np.ndarray:
-        return self.height * np.clip(s_m / self.length, 0.0, 1.0)
+    def elevation(self, s: np.ndarray) -> np.ndarray:
+        return self.height * np.clip(s / self.length, 0.0, 1.0)
 
 
 @renamed(height_m="height", length_m="length", start_m="start")
@@ -258,11 +258,11 @@ class SpeedHump(_SingleEvent):
             )
         _check_side(self, self.side)
 
-    def elevation(self, s_m: np.ndarray) -> np.ndarray:
+    def elevation(self, s: np.ndarray) -> np.ndarray:
         h, half = self.height, self.length / 2
         radius = (half**2 + h**2) / (2 * h)
-        offset = np.clip(s_m - half, -half, half)
-        return np.where((s_m >= 0) & (s_m <= self.length), np.sqrt(radius**2 - offset**2) - (radius - h), 0.0)
+        offset = np.clip(s - half, -half, half)
+        return np.where((s >= 0) & (s <= self.length), np.sqrt(radius**2 - offset**2) - (radius - h), 0.0)
 
 
 @dataclass(frozen=True)
@@ -354,21 +354,21 @@ class RandomRoad(_TrackEvent):
         last = math.floor(min(high, max_spatial_freq) * self.length * (1 - 1e-12))
         return np.arange(first, last + 1)
 
-    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
-        needed = travel_m + vehicle.wheelbase
+    def check_reach(self, vehicle: Vehicle, travel: float) -> None:
+        needed = travel + vehicle.wheelbase
         if needed > self.length:
             raise ValueError(
                 f"RandomRoad.length = {self.length:g} m is too short: the car covers {needed:g} m "
                 "(distance driven plus the wheelbase); allowed length >= that"
             )
 
-    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
+    def track_profiles(self, x: np.ndarray, vehicle: Vehicle, sample_spacing: float) -> np.ndarray:
         all_lines = self.lines()
         rng = np.random.default_rng(self.seed)
         phases = 2 * np.pi * rng.random((2, all_lines.size))  # drawn for every line: one road per seed
-        keep = all_lines < self.length / (2 * sample_spacing_m)
+        keep = all_lines < self.length / (2 * sample_spacing)
         k, phi, psi = all_lines[keep], phases[0, keep], phases[1, keep]
-        s = np.asarray(x_m, dtype=float) + vehicle.wheelbase  # the rear axle starts at the road's start
+        s = np.asarray(x, dtype=float) + vehicle.wheelbase  # the rear axle starts at the road's start
         if k.size == 0:  # a sample spacing too coarse for any line
             return np.zeros((s.size, 2))
         n = k / self.length
@@ -480,16 +480,16 @@ class MeasuredProfile(_TrackEvent):
             f"{'one track' if one else 'left and right tracks'}, elevation span {span * 1e3:.1f} mm>"
         )
 
-    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
-        needed = travel_m + vehicle.wheelbase
+    def check_reach(self, vehicle: Vehicle, travel: float) -> None:
+        needed = travel + vehicle.wheelbase
         if needed > self.length:
             raise ValueError(
                 f"the measured profile is {self.length:g} m long, too short: the car covers {needed:g} m "
                 "(distance driven plus the wheelbase)"
             )
 
-    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
-        d = np.asarray(x_m, dtype=float) + vehicle.wheelbase + self.distance[0]
+    def track_profiles(self, x: np.ndarray, vehicle: Vehicle, sample_spacing: float) -> np.ndarray:
+        d = np.asarray(x, dtype=float) + vehicle.wheelbase + self.distance[0]
         left = np.interp(d, self.distance, self.elevation_left)
         right = np.interp(d, self.distance, self.elevation_right)
         return -np.column_stack([left, right])
@@ -514,12 +514,12 @@ class EventOnRoad(_TrackEvent):
                 f"EventOnRoad.event must be a bump, pothole, step, ramp or hump, got {type(self.event).__name__}"
             )
 
-    def check_reach(self, vehicle: Vehicle, travel_m: float) -> None:
-        self.road.check_reach(vehicle, travel_m)
+    def check_reach(self, vehicle: Vehicle, travel: float) -> None:
+        self.road.check_reach(vehicle, travel)
 
-    def track_profiles(self, x_m: np.ndarray, vehicle: Vehicle, sample_spacing_m: float) -> np.ndarray:
-        return self.road.track_profiles(x_m, vehicle, sample_spacing_m) + self.event.track_profiles(
-            x_m, vehicle, sample_spacing_m
+    def track_profiles(self, x: np.ndarray, vehicle: Vehicle, sample_spacing: float) -> np.ndarray:
+        return self.road.track_profiles(x, vehicle, sample_spacing) + self.event.track_profiles(
+            x, vehicle, sample_spacing
         )
 
 
