@@ -156,6 +156,7 @@ def design_numbers(metrics: RideMetrics, eigenvalues: np.ndarray) -> dict[str, n
         name: np.asarray(value, dtype=float)
         for name, value in vars(metrics).items()
         if isinstance(value, (float, np.ndarray))
+        or (isinstance(value, tuple) and all(isinstance(v, float) for v in value))
     }
     numbers["eigenvalues"] = np.asarray(eigenvalues)
     return numbers
