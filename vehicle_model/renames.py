@@ -13,7 +13,7 @@ from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
 
 REMOVED_IN = "0.3.0"
-"""The release that drops the old names (this one is 0.2.0)."""
+"""The release that drops the old names: they still work, warning, through the next release (0.2)."""
 
 T = TypeVar("T", bound=type)
 
