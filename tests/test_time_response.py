@@ -148,7 +148,7 @@ def test_to_frame_and_repr():
     assert list(frame.columns) == ["time_s", *vm.TIME_CHANNELS] and len(frame) == 401
     assert frame.attrs["units"]["actuator_power_1"] == "W" and frame.attrs["units"]["time_s"] == "s"
     text = repr(resp)
-    assert text.startswith("<TimeResponse SpeedHump at 5 m/s") and "401 samples" in text and len(text) < 300
+    assert text.startswith("TimeResponse: SpeedHump at 5 m/s") and "401 over 2 s" in text and len(text) < 400
     with pytest.raises(KeyError, match="unknown channel 'nope'"):
         resp["nope"]
 
@@ -186,4 +186,4 @@ def test_semi_active_damper_held_at_zero_on_a_random_road_is_the_passive_part():
     assert sim.weighted_accel_rms == pytest.approx(freq.weighted_accel_rms, rel=0.06)
     assert_allclose(sim.tire_load_rms, freq.tire_load_rms, rtol=0.04)
     assert sim.actuator_force_rms.tolist() == [0.0] * 4
-    assert "SemiActive" in repr(sim) and len(repr(sim)) < 300
+    assert "SemiActive" in repr(sim) and len(repr(sim)) < 400

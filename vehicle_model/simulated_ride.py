@@ -19,7 +19,7 @@ import pandas as pd
 
 from .comfort import comfort_reaction
 from .corners import CORNER_NAMES, corner_array
-from .display import html_summary
+from .display import html_summary, quantities, quantity, summary
 from .parameters import Vehicle
 from .renames import renamed
 from .road import Road
@@ -59,13 +59,20 @@ class SimulatedRideMetrics:
         """Mean power of the four actuators together [W]."""
         return float(self.actuator_power_mean.sum())
 
-    def __repr__(self) -> str:
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         control = "linear design" if self.control is None else type(self.control).__name__
         return (
-            f"<SimulatedRideMetrics {control}, ISO 8608 class {self.road.road_class} at {self.road.speed:g} m/s, "
-            f"{self.record_s:g} s record: a_w {self.weighted_accel_rms:.3g} m/s^2 ({self.comfort}), worst DLC "
-            f"{max(self.dynamic_load_coefficient):.3g}, actuator mean power {self.actuator_power_total_mean:.3g} W>"
+            "SimulatedRideMetrics",
+            f"a_w = {quantity(self.weighted_accel_rms, 'm/s^2')} ({self.comfort}), {control}",
+            [
+                ("road", f"{self.road}; {self.record_s:g} s record after {self.settle_s:g} s, seed {self.seed}"),
+                ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
+                ("actuators", f"mean power {quantity(self.actuator_power_total_mean, 'W')} in all"),
+            ],
         )
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
 
     def _repr_html_(self) -> str:
         """The summary and its numbers, one row each (corners 1..4 as LF, RF, RR, LR)."""
@@ -83,8 +90,8 @@ class SimulatedRideMetrics:
             rows += [
                 (f"{name}_{i + 1} ({corner})", getattr(self, name)[i], unit) for i, corner in enumerate(CORNER_NAMES)
             ]
-        table = pd.DataFrame(rows, columns=["metric", "value", "unit"])
-        return html_summary("SimulatedRideMetrics", repr(self)[1:-1], [], table)
+        title, headline, lines = self._summary()
+        return html_summary(title, headline, lines[:1], pd.DataFrame(rows, columns=["metric", "value", "unit"]))
 
 
 def simulated_ride_metrics(

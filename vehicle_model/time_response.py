@@ -39,7 +39,7 @@ import scipy.signal
 from .comfort import wk_transfer_function
 from .control import BumpStop, SemiActive, split_control
 from .corners import corner_array
-from .display import html_summary
+from .display import html_summary, name_list, quantity, summary
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import (
     CORNER_NAMES,
@@ -168,19 +168,30 @@ class TimeResponse:
         frame.attrs["units"] = {"time_s": "s", **self.units}
         return frame
 
-    def __repr__(self) -> str:
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         peak = float(np.max(np.abs(self["driver_accel"])))
         until = self.physical_until_s
-        contact = "all tires keep contact" if until is None else f"a tire lifts off at {until:.3f} s"
+        contact = (
+            "all tires keep contact" if until is None else f"a tire lifts off at {until:.3f} s (not physical after)"
+        )
         control = "linear design" if self.control is None else type(self.control).__name__
         return (
-            f"<TimeResponse {type(self.event).__name__} at {self.speed:g} m/s, {control}: "
-            f"{self.time_s.size} samples x {len(self.channels)} channels over {self.time_s[-1]:g} s "
-            f"at {self.sample_rate_hz:g} Hz; peak driver accel {peak:.3g} m/s^2; {contact}>"
+            "TimeResponse",
+            f"{type(self.event).__name__} at {self.speed:g} m/s, {control}",
+            [
+                ("samples", f"{self.time_s.size} over {self.time_s[-1]:g} s at {self.sample_rate_hz:g} Hz"),
+                ("channels", f"{name_list(self.channels)}; resp[channel] is one"),
+                ("driver accel", f"peak {quantity(peak, 'm/s^2', 3)}"),
+                ("contact", contact),
+            ],
         )
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
 
     def _repr_html_(self) -> str:
         """The summary and each channel's peak |x| and r.m.s. with its unit."""
+        title, headline, lines = self._summary()
         table = pd.DataFrame(
             {
                 "channel": self.channels,
@@ -189,7 +200,7 @@ class TimeResponse:
                 "unit": [self.units[c] for c in self.channels],
             }
         )
-        return html_summary("TimeResponse", repr(self)[1:-1], [], table)
+        return html_summary(title, headline, [line for line in lines if line[0] != "channels"], table)
 
 
 def _foh_matrices(a: np.ndarray, b: np.ndarray, step_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
