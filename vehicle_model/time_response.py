@@ -38,6 +38,8 @@ import scipy.signal
 
 from .comfort import wk_transfer_function
 from .control import BumpStop, SemiActive, split_control
+from .corners import corner_array
+from .display import html_summary, name_list, quantity, summary
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import (
     CORNER_NAMES,
@@ -47,6 +49,7 @@ from .modal import (
     modal_transform,
 )
 from .parameters import Vehicle, static_tire_loads
+from .renames import renamed, renamed_module_attributes
 from .road_events import EVENT_TYPES, RoadInput
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -58,7 +61,8 @@ for a linear design and 10 s for a controlled one, so no request can tie up a se
 
 MAX_DURATION_S = 120.0
 SAMPLE_RATE_RANGE_HZ: tuple[float, float] = (50.0, 5000.0)
-SPEED_RANGE_MPS: tuple[float, float] = (0.5, 70.0)
+SIMULATION_SPEED_RANGE: tuple[float, float] = (0.5, 70.0)
+"""The speeds [m/s] `simulate` takes."""
 
 _RK4_STEP = 0.15
 """|lambda| h_sub of the fastest mode on a Runge-Kutta substep."""
@@ -101,6 +105,7 @@ TIME_CHANNEL_LABELS: dict[str, str] = {
 }
 
 
+@renamed(speed_mps="speed", rattle_space_m="rattle_space")
 @dataclass(frozen=True, eq=False)
 class TimeResponse:
     """Every channel of the car against time on one event, indexed by channel name.
@@ -121,15 +126,17 @@ class TimeResponse:
     values: np.ndarray
     channels: tuple[str, ...]
     units: dict[str, str]
-    speed_mps: float
+    speed: float
+    """[m/s]"""
     event: object
     control: object
-    static_tire_load: tuple[float, float, float, float]
+    static_tire_load: np.ndarray
+    """Static load of tires 1..4 [N], shape (4,)."""
     contact_loss_s: tuple[float | None, ...]
     bump_stop_engagements: tuple[int, ...]
     """How many times each corner's travel went past its rattle space (0 without a BumpStop)."""
-    rattle_space_m: tuple[float, ...] | None
-    """The BumpStop's rattle space at corners 1..4 [m], if one was given."""
+    rattle_space: np.ndarray | None
+    """The BumpStop's rattle space at corners 1..4 [m], shape (4,), if one was given."""
     substeps: int | None
     """Runge-Kutta substeps per sample with a control; None: the exact first-order hold."""
 
@@ -161,16 +168,39 @@ class TimeResponse:
         frame.attrs["units"] = {"time_s": "s", **self.units}
         return frame
 
-    def __repr__(self) -> str:
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         peak = float(np.max(np.abs(self["driver_accel"])))
         until = self.physical_until_s
-        contact = "all tires keep contact" if until is None else f"a tire lifts off at {until:.3f} s"
+        contact = (
+            "all tires keep contact" if until is None else f"a tire lifts off at {until:.3f} s (not physical after)"
+        )
         control = "linear design" if self.control is None else type(self.control).__name__
         return (
-            f"<TimeResponse {type(self.event).__name__} at {self.speed_mps:g} m/s, {control}: "
-            f"{self.time_s.size} samples x {len(self.channels)} channels over {self.time_s[-1]:g} s "
-            f"at {self.sample_rate_hz:g} Hz; peak driver accel {peak:.3g} m/s^2; {contact}>"
+            "TimeResponse",
+            f"{type(self.event).__name__} at {self.speed:g} m/s, {control}",
+            [
+                ("samples", f"{self.time_s.size} over {self.time_s[-1]:g} s at {self.sample_rate_hz:g} Hz"),
+                ("channels", f"{name_list(self.channels)}; resp[channel] is one"),
+                ("driver accel", f"peak {quantity(peak, 'm/s^2', 3)}"),
+                ("contact", contact),
+            ],
         )
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
+
+    def _repr_html_(self) -> str:
+        """The summary and each channel's peak |x| and r.m.s. with its unit."""
+        title, headline, lines = self._summary()
+        table = pd.DataFrame(
+            {
+                "channel": self.channels,
+                "peak |x|": np.max(np.abs(self.values), axis=0),
+                "r.m.s.": np.sqrt(np.mean(self.values**2, axis=0)),
+                "unit": [self.units[c] for c in self.channels],
+            }
+        )
+        return html_summary(title, headline, [line for line in lines if line[0] != "channels"], table)
 
 
 def _foh_matrices(a: np.ndarray, b: np.ndarray, step_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -274,7 +304,7 @@ class _ControlledCar:
         extra_damping = np.zeros((4, 4))
         if isinstance(self.law, SemiActive):
             extra_damping = np.diag(self.law.max_damping + self.law.groundhook)
-        extra_stiffness = np.zeros((4, 4)) if self.stop is None else self.stop.stiffness_Npm * np.eye(4)
+        extra_stiffness = np.zeros((4, 4)) if self.stop is None else self.stop.stiffness * np.eye(4)
         stiff = Suspension(
             suspension.stiffness + corner_to_modal_matrix(vehicle, extra_stiffness),
             suspension.damping + corner_to_modal_matrix(vehicle, extra_damping),
@@ -340,7 +370,7 @@ def simulate(
     `UnstableDesignError` for a design with a growing mode.
     """
     _check_event(event)
-    speed = check_number("speed [m/s]", speed, *SPEED_RANGE_MPS, low_inclusive=True)
+    speed = check_number("speed [m/s]", speed, *SIMULATION_SPEED_RANGE, low_inclusive=True)
     time_s = sample_times(duration_s, sample_rate_hz)
     if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or
                                  not 1 <= substeps <= 1000):  # fmt: skip
@@ -400,12 +430,15 @@ def simulate(
         values=values,
         channels=TIME_CHANNELS,
         units=TIME_CHANNEL_UNITS,
-        speed_mps=speed,
+        speed=speed,
         event=event,
         control=control,
-        static_tire_load=static,
+        static_tire_load=static.per_corner,
         contact_loss_s=contact,
         bump_stop_engagements=engagements,
-        rattle_space_m=None if stop is None else tuple(float(r) for r in stop.rattle_space),
+        rattle_space=None if stop is None else corner_array(stop.rattle_space),
         substeps=substeps,
     )
+
+
+__getattr__ = renamed_module_attributes(__name__, {"SPEED_RANGE_MPS": "SIMULATION_SPEED_RANGE"}, globals())
