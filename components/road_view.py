@@ -97,7 +97,7 @@ def road_sweep(design: Design, road: vm.Road, parameter: str) -> vm.TradeoffSwee
 
 CONTACT_LOSS_LIMIT = vm.CONTACT_LOSS_LIMIT
 """The share of time a tire may be without load before the road view calls its results not
-physical: the library's rule (`vm.ride.CONTACT_LOSS_LIMIT`, where its reason is written)."""
+physical: the library's rule (`vm.CONTACT_LOSS_LIMIT`, where its reason is written)."""
 
 SCORECARD_DISPLAY = {
     "m": ("mm", 1e3, 1e-3),

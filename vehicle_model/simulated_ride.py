@@ -15,21 +15,25 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 from .comfort import comfort_reaction
+from .corners import CORNER_NAMES, corner_array
+from .display import html_summary, quantities, quantity, summary
 from .parameters import Vehicle
+from .renames import renamed
 from .road import Road
 from .road_events import RandomRoad
 from .suspension import Suspension
 from .time_response import simulate
 from .validation import check_number
 
-Four = tuple[float, float, float, float]
 
-
-@dataclass(frozen=True)
+@renamed(actuator_power_mean_total="actuator_power_total_mean")
+@dataclass(frozen=True, eq=False)
 class SimulatedRideMetrics:
-    """Statistics of one simulated drive on a random road; per-corner tuples in order LF, RF, RR, LR."""
+    """Statistics of one simulated drive on a random road; a per-corner quantity is an array,
+    shape (4,), in corner order 1..4 (LF, RF, RR, LR)."""
 
     road: Road
     control: object
@@ -43,24 +47,51 @@ class SimulatedRideMetrics:
     weighted_accel_rms: float
     driver_accel_rms: float
     comfort: str
-    tire_load_rms: Four
-    dynamic_load_coefficient: Four
-    suspension_travel_rms: Four
-    actuator_force_rms: Four
-    actuator_power_mean: Four
+    tire_load_rms: np.ndarray
+    dynamic_load_coefficient: np.ndarray
+    suspension_travel_rms: np.ndarray
+    actuator_force_rms: np.ndarray
+    actuator_power_mean: np.ndarray
     """Mean of -fa zs' [W]: > 0 supplied on balance, < 0 absorbed."""
 
     @property
-    def actuator_power_mean_total(self) -> float:
-        return float(sum(self.actuator_power_mean))
+    def actuator_power_total_mean(self) -> float:
+        """Mean power of the four actuators together [W]."""
+        return float(self.actuator_power_mean.sum())
 
-    def __repr__(self) -> str:
+    def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         control = "linear design" if self.control is None else type(self.control).__name__
         return (
-            f"<SimulatedRideMetrics {control}, ISO 8608 class {self.road.road_class} at {self.road.speed:g} m/s, "
-            f"{self.record_s:g} s record: aw {self.weighted_accel_rms:.3g} m/s^2 ({self.comfort}), worst DLC "
-            f"{max(self.dynamic_load_coefficient):.3g}, actuator mean power {self.actuator_power_mean_total:.3g} W>"
+            "SimulatedRideMetrics",
+            f"a_w = {quantity(self.weighted_accel_rms, 'm/s^2')} ({self.comfort}), {control}",
+            [
+                ("road", f"{self.road}; {self.record_s:g} s record after {self.settle_s:g} s, seed {self.seed}"),
+                ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
+                ("actuators", f"mean power {quantity(self.actuator_power_total_mean, 'W')} in all"),
+            ],
         )
+
+    def __repr__(self) -> str:
+        return summary(*self._summary())
+
+    def _repr_html_(self) -> str:
+        """The summary and its numbers, one row each (corners 1..4 as LF, RF, RR, LR)."""
+        rows = [
+            ("weighted_accel_rms", self.weighted_accel_rms, "m/s^2"),
+            ("driver_accel_rms", self.driver_accel_rms, "m/s^2"),
+        ]
+        for name, unit in (
+            ("tire_load_rms", "N"),
+            ("dynamic_load_coefficient", "-"),
+            ("suspension_travel_rms", "m"),
+            ("actuator_force_rms", "N"),
+            ("actuator_power_mean", "W"),
+        ):
+            rows += [
+                (f"{name}_{i + 1} ({corner})", getattr(self, name)[i], unit) for i, corner in enumerate(CORNER_NAMES)
+            ]
+        title, headline, lines = self._summary()
+        return html_summary(title, headline, lines[:1], pd.DataFrame(rows, columns=["metric", "value", "unit"]))
 
 
 def simulated_ride_metrics(
@@ -82,7 +113,7 @@ def simulated_ride_metrics(
     duration = settle + record
     length = math.ceil(road.speed * duration + vehicle.wheelbase + 1.0)
     realization = RandomRoad(
-        roughness_m3=road.roughness, length_m=length, seed=seed, waviness=road.waviness, coherence=road.coherence
+        roughness=road.roughness, length=length, seed=seed, waviness=road.waviness, coherence=road.coherence
     )
     response = simulate(
         vehicle, suspension, realization, road.speed, duration_s=duration, sample_rate_hz=sample_rate_hz,
@@ -93,8 +124,8 @@ def simulated_ride_metrics(
     def rms(channel: str) -> float:
         return float(np.sqrt(np.mean(response[channel][keep] ** 2)))
 
-    def four(stem: str, statistic=rms) -> Four:
-        return tuple(statistic(f"{stem}_{i}") for i in range(1, 5))  # type: ignore[return-value]
+    def four(stem: str, statistic=rms) -> np.ndarray:
+        return corner_array([statistic(f"{stem}_{i}") for i in range(1, 5)])
 
     tire = four("tire_load")
     lines = realization.lines(sample_rate_hz / (2 * road.speed))
@@ -111,7 +142,7 @@ def simulated_ride_metrics(
         driver_accel_rms=rms("driver_accel"),
         comfort=comfort_reaction(weighted),
         tire_load_rms=tire,
-        dynamic_load_coefficient=tuple(t / s for t, s in zip(tire, response.static_tire_load, strict=True)),  # type: ignore[arg-type]
+        dynamic_load_coefficient=corner_array(tire / response.static_tire_load),
         suspension_travel_rms=four("susp_compression"),
         actuator_force_rms=four("actuator_force"),
         actuator_power_mean=four("actuator_power", lambda c: float(np.mean(response[c][keep]))),

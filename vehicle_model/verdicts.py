@@ -40,6 +40,7 @@ from .full_car import frequency_response
 from .modes import modes, pitch_and_bounce_centres
 from .parameters import Vehicle, parameter_specs
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response
+from .renames import renamed_module_attributes
 from .ride import ride_metrics
 from .road import Road
 from .simulated_ride import simulated_ride_metrics
@@ -233,7 +234,7 @@ def coupling_verdict(a: Car, b: Car) -> Verdict:
         numbers.append(
             VerdictNumber(
                 f"bounce centre, ahead of the CG, {name}",
-                centres[name]["bounce_centre_x_m"],
+                centres[name].bounce_centre_x,
                 "m",
                 f"bounce_centre_{name}",
             )
@@ -241,7 +242,7 @@ def coupling_verdict(a: Car, b: Car) -> Verdict:
     for name in ("A", "B"):
         numbers.append(
             VerdictNumber(
-                f"pitch centre, ahead of the CG, {name}", centres[name]["pitch_centre_x_m"], "m", f"pitch_centre_{name}"
+                f"pitch centre, ahead of the CG, {name}", centres[name].pitch_centre_x, "m", f"pitch_centre_{name}"
             )
         )
     for mode in ("body heave", "body pitch"):
@@ -250,8 +251,8 @@ def coupling_verdict(a: Car, b: Car) -> Verdict:
             numbers.append(
                 VerdictNumber(f"{mode} frequency, {name}", tables[name].at[mode, "natural_freq_hz"], "Hz", key)
             )
-    bounce = {name: abs(centres[name]["bounce_centre_x_m"]) for name in "AB"}
-    pitch = {name: abs(centres[name]["pitch_centre_x_m"]) for name in "AB"}
+    bounce = {name: abs(centres[name].bounce_centre_x) for name in "AB"}
+    pitch = {name: abs(centres[name].pitch_centre_x) for name in "AB"}
     holds = below(bounce["A"], bounce["B"]) and below(pitch["B"], pitch["A"])
     return Verdict(
         claim="A heave-pitch coupling rate mixes the body's heave and pitch modes: the bounce centre "
@@ -391,11 +392,11 @@ def semi_active_verdict(
         VerdictNumber("driver a_w (W_k), A semi-active", aw["semi"], "m/s^2", "aw_semi_active"),
         VerdictNumber("driver a_w (W_k), B passive", aw["B"], "m/s^2", "aw_passive"),
         VerdictNumber("share of the active gain kept", share, "-", "share_kept"),
-        VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_mean_total, "W", "power_active"),
-        VerdictNumber("semi-active damping, least, front", law.min_damping_front_Nspm, "N s/m", "min_damping_front"),
-        VerdictNumber("semi-active damping, least, rear", law.min_damping_rear_Nspm, "N s/m", "min_damping_rear"),
-        VerdictNumber("semi-active damping, most, front", law.max_damping_front_Nspm, "N s/m", "max_damping_front"),
-        VerdictNumber("semi-active damping, most, rear", law.max_damping_rear_Nspm, "N s/m", "max_damping_rear"),
+        VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_total_mean, "W", "power_active"),
+        VerdictNumber("semi-active damping, least, front", law.min_damping_front, "N s/m", "min_damping_front"),
+        VerdictNumber("semi-active damping, least, rear", law.min_damping_rear, "N s/m", "min_damping_rear"),
+        VerdictNumber("semi-active damping, most, front", law.max_damping_front, "N s/m", "max_damping_front"),
+        VerdictNumber("semi-active damping, most, rear", law.max_damping_rear, "N s/m", "max_damping_rear"),
     )
     return Verdict(
         claim="A damper that can only dissipate keeps most of the comfort an active skyhook gains "
@@ -408,7 +409,7 @@ def semi_active_verdict(
 
 # --- where a claim holds ---------------------------------------------------------------------
 
-SEARCH_FACTORS: tuple[float, ...] = (0.75, 1.25, 0.5, 1.5, 2.0)
+VEHICLE_SEARCH_FACTORS: tuple[float, ...] = (0.75, 1.25, 0.5, 1.5, 2.0)
 """The factors `vehicle_where_it_holds` scales a vehicle parameter by, smallest change first."""
 
 
@@ -424,7 +425,11 @@ class VehicleChange:
 
 
 def vehicle_where_it_holds(
-    verdict_function: Callable[..., Verdict], a: Car, b: Car, *args: Any, factors: tuple[float, ...] = SEARCH_FACTORS
+    verdict_function: Callable[..., Verdict],
+    a: Car,
+    b: Car,
+    *args: Any,
+    factors: tuple[float, ...] = VEHICLE_SEARCH_FACTORS,
 ) -> VehicleChange | None:
     """The first one-parameter change of the vehicle under which `verdict_function(A, B, *args)`
     holds, or None.
@@ -453,3 +458,6 @@ def vehicle_where_it_holds(
             if verdict.holds:
                 return VehicleChange(spec.name, factor, vehicles[0], vehicles[1], verdict)
     return None
+
+
+__getattr__ = renamed_module_attributes(__name__, {"SEARCH_FACTORS": "VEHICLE_SEARCH_FACTORS"}, globals())
