@@ -459,7 +459,11 @@ def test_the_page_draws_only_designs_the_library_accepts(page):
     specs = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
     candidates = []
     for _ in range(300):
-        rates = {name: float(rng.uniform(spec.slider_min, spec.slider_max)) for name, spec in specs.items()}
+        # off the gap above 0 that no damper slider reaches (`usual_least_nonzero`, test_unit_slips)
+        rates = {
+            name: float(rng.uniform(max(spec.slider_min, spec.usual_least_nonzero), spec.slider_max))
+            for name, spec in specs.items()
+        }
         limits = {
             "heave_pitch_stiffness": np.sqrt(rates["heave_stiffness"] * rates["pitch_stiffness"]),
             "roll_warp_stiffness": np.sqrt(rates["roll_stiffness"] * rates["warp_stiffness"]),
