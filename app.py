@@ -11,27 +11,9 @@ import argparse
 
 import dash
 
-from components import (  # noqa: F401  (register the callbacks)
-    design_loading,
-    explore_callbacks,
-    exports,
-    full_car_view,
-    lessons_view,
-    link_callbacks,
-    mode_callbacks,
-    number_boxes,
-    optimise_callbacks,
-    presentation,
-    quarter_car_view,
-    readouts,
-    road_callbacks,
-    slides,
-    time_loading,
-    time_response_view,
-)
-from components.layout import serve_layout
-from components.number_boxes import page_reports_unit_slips
-from components.payload import protect
+from components.page.number_boxes import page_reports_unit_slips
+from components.page.payload import protect
+from components.page.shell import serve_layout  # importing the shell registers every callback
 
 app = dash.Dash(__name__, title="Ride & handling lab", update_title=None)
 app.layout = serve_layout

@@ -1,5 +1,5 @@
 /*
- * Lessons (components/lessons_view.py): keys that press the lessons bar's buttons, so that a
+ * Lessons (components/lessons/bar.py): keys that press the lessons bar's buttons, so that a
  * lecturer steps through the lessons and flips A and B from the keyboard or a clicker. Each
  * button lists its keys in its data-lesson-keys attribute (the one place they are defined);
  * no key acts while the user types in a box, a menu or a text field, or holds a modifier.

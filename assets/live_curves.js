@@ -1,11 +1,11 @@
 /*
  * Live curves: what the page draws for a rate slider's position, with no request to the server.
  *
- * The server sends, with every whole figure it draws, a live model (components/live.py): the
+ * The server sends, with every whole figure it draws, a live model (components/full_car/live.py): the
  * full car's matrices as affine functions of the modal rates, the checks a design must pass,
  * and a recipe per figure. From the rates in the sliders this file does what the library
  * does for a design (vehicle_model: rate_terms, stability_of, resonance_grid,
- * SecondOrderSystem.frequency_response; components/figures.py: _channel_values, y_ranges):
+ * SecondOrderSystem.frequency_response; components/page/figures.py: _channel_values, y_ranges):
  * the current design's curves and y ranges, and the Dash patches that put them on the figures.
  * Whatever it cannot decide as the server would (a design that fails a check, is not clearly
  * stable, or would change a legend or title) is a problem, which the server draws instead
@@ -14,7 +14,7 @@
  *
  * Every number this file decides by (the grid's peak offsets and damping floor, the round-off
  * mask, the dB floor, the range margin, the stability and definiteness margins) comes with the
- * model, `model.rules` and `model.grid` (components/live.py RULES): none is written here.
+ * model, `model.rules` and `model.grid` (components/full_car/live.py RULES): none is written here.
  */
 (function () {
     'use strict';
@@ -286,7 +286,7 @@
         return rows;
     }
 
-    /* vehicle_model.stability_of, with the page's stricter bound for "stable" (live.py
+    /* vehicle_model.stability_of, with the page's stricter bound for "stable" (full_car/live.py
        PAGE_STABILITY_MARGIN). */
     function isClearlyStable(eig, rules) {
         var largest = rules.eigenvalue_scale_floor_per_s;
@@ -437,7 +437,7 @@
             var blocks = model.coupled_blocks[kinds[b]], semi = kinds[b] === 'damping';
             // validation.check_definite measures the smallest eigenvalue against the largest
             // diagonal rate of the whole matrix: so does this, with a margin, and also against
-            // the block's own rates (live.py PAGE_DEFINITE_MARGIN_OF_BLOCK, _OF_MATRIX).
+            // the block's own rates (full_car/live.py PAGE_DEFINITE_MARGIN_OF_BLOCK, _OF_MATRIX).
             var scale = 0;
             blocks.forEach(function (block) {
                 scale = Math.max(scale, Math.abs(rates[block[0]]), Math.abs(rates[block[1]]));

@@ -286,7 +286,7 @@
         });
     }
 
-    /* The page's callback (components/full_car_view.py), called with this file's rules
+    /* The page's callback (components/full_car/callbacks.py), called with this file's rules
        (live.PAGE_DRAWING) and its arguments. Inputs: the live model and the page-drawn store;
        states: the rate sliders' values and ids, the vehicle's values and ids, the figures_key
        of the whole figures shown, and the ids of the live model, page-drawn, drawn-figures and

@@ -1,4 +1,4 @@
-// Animated mode shapes (components/mode_animation.py draws the frames; docs/data-flow.md).
+// Animated mode shapes (components/modes/animation.py draws the frames; docs/data-flow.md).
 // A click on a row of a modes table whose container names a choice store (data-mode-choice)
 // writes the row's mode into that store; once the server's frames are drawn, `play` starts
 // them and repeats the cycle until the figure's Stop button is pressed.

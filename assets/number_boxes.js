@@ -1,5 +1,5 @@
 /*
- * Number boxes (components/number_boxes.py): the text a box shows for its slider's value, and
+ * Number boxes (components/page/number_boxes.py): the text a box shows for its slider's value, and
  * the box following its slider's handle as it moves.
  * A value just typed and applied stays as typed. Any other shows with six significant
  * digits, as a person reads and retypes a rate: 213909.99999999997 (the float noise of a

@@ -1,4 +1,4 @@
-// Presentation mode (components/presentation.py): every graph shown is relaid out with its
+// Presentation mode (components/page/presentation.py): every graph shown is relaid out with its
 // fonts and margins scaled and a height near the window's, and put back when the mode is
 // left.
 (function () {

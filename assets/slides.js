@@ -1,4 +1,4 @@
-// Pictures for slides (components/graphs.py says how big, components/slides.py what goes on
+// Pictures for slides (components/page/graphs.py says how big, components/page/slides.py what goes on
 // them): a 16:9 copy of a figure with larger fonts and lines and the design's name in its
 // title, made with Plotly.toImage; the figure on screen is left as it is. The camera of a
 // graph exported as a slide asks the server for the design's name first; the zip button's

@@ -1,6 +1,6 @@
 /*
- * The time-response tab's player (components/time_response_view.py): the car picture's
- * frames, computed by the server once per redraw (components/time_figures.py car_frames), run
+ * The time-response tab's player (components/time/tab.py): the car picture's
+ * frames, computed by the server once per redraw (components/time/figures.py car_frames), run
  * in the page with requestAnimationFrame, in step with a time cursor on every time plot (their
  * shapes named "time cursor"). Play, pause, the scrub bar and the speed need no request.
  */
@@ -199,7 +199,7 @@
         return {playing: state.playing, speed: state.speed};
     }
 
-    // pass_on_time_design (components/time_response_view.py): the design the page stores, passed
+    // pass_on_time_design (components/time/tab.py): the design the page stores, passed
     // on to the tab while it is open: at once, and in a drag at most once every `quietMs` (the
     // last one always), so that the server simulates only what the tab can draw.
     var passing = {last: -Infinity, timer: null, latest: null};

@@ -46,7 +46,7 @@ sys.path.insert(0, str(ROOT / "tests"))  # the browser flags the tests use
 
 from chromium import CHROMIUM_FLAGS, HEADLESS_FLAGS  # noqa: E402
 
-from components.layout import PLOT_TABS  # noqa: E402
+from components.full_car.settings import PLOT_TABS  # noqa: E402
 
 DEFAULT_SLIDERS = ("heave_stiffness", "pitch_damping", "roll_warp_stiffness")
 FIGURE_GROUPS = PLOT_TABS[0][2]
@@ -497,7 +497,7 @@ window.dash_clientside.set_props(arguments[0], {value: arguments[1]});
 def measure_whole_redraws(driver, count: int, warmup: int) -> dict[str, list[float]]:
     """Click (or choose) -> last full redraw (ms) for each whole-figure redraw: the input mode,
     the scale, a preset, pinning and clearing the baseline, and overlays."""
-    from components import ids
+    from components.page import ids
 
     def click(xpath: str):
         return lambda: driver.find_element("xpath", xpath).click()
@@ -538,9 +538,11 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     from dash._utils import AttributeDict
 
     import vehicle_model as vm
-    from components import full_car_view, ids, layout
-    from components.controls import nice_step
-    from components.design import DEFAULT_DESIGN, Design
+    from components.full_car import callbacks as full_car_view
+    from components.full_car import layout
+    from components.page import ids
+    from components.page.controls import nice_step
+    from components.page.design import DEFAULT_DESIGN, Design
 
     rate_names = [name for _title, names in layout.RATE_SECTIONS for name in names]
     rate_ids = [{"type": ids.RATE, "name": name} for name in rate_names]

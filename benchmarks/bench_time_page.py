@@ -43,10 +43,10 @@ from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 
 import vehicle_model as vm  # noqa: E402
-from components import ids  # noqa: E402
-from components.design import Design  # noqa: E402
-from components.time_response_view import FIGURE_NAMES, update_time_view  # noqa: E402
-from components.time_settings import NUMBER_CONTROLS, TimeSettings  # noqa: E402
+from components.page import ids  # noqa: E402
+from components.page.design import Design  # noqa: E402
+from components.time.settings import NUMBER_CONTROLS, TimeSettings  # noqa: E402
+from components.time.tab import FIGURE_NAMES, update_time_view  # noqa: E402
 
 PRESETS = ("sedan_skyhook", "sedan")
 LINEAR_FIGURES = tuple(name for name in FIGURE_NAMES if name != "force_velocity")

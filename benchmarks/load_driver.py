@@ -52,10 +52,10 @@ import gunicorn
 import numpy as np
 
 import vehicle_model as vm
-from components import ids
-from components.design import Design
-from components.figures import figure_spec, trace_specs
-from components.page_inputs import VIEW_INPUTS, view_from_controls
+from components.page import ids
+from components.page.design import Design
+from components.page.figures import figure_spec, trace_specs
+from components.page.inputs import VIEW_INPUTS, view_from_controls
 
 ROOT = Path(__file__).resolve().parents[1]
 """The checkout: gunicorn runs `app:server` from here."""

@@ -24,10 +24,10 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 import vehicle_model as vm
-from components.controls import slider_step
-from components.design import DEFAULT_DESIGN, Design
-from components.ids import plot_tab
-from components.layout import PLOT_TABS
+from components.full_car.settings import PLOT_TABS
+from components.page.controls import slider_step
+from components.page.design import DEFAULT_DESIGN, Design
+from components.page.ids import plot_tab
 
 pytestmark = pytest.mark.browser
 

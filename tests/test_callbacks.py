@@ -1,4 +1,4 @@
-"""Dash callbacks called as plain functions (components.design_loading, full_car_view, exports).
+"""Dash callbacks called as plain functions (components.full_car.design_loading, full_car_view, exports).
 
 `@callback` leaves each function callable as written. Pattern-matching ids are passed in a
 shuffled order, so that a callback mapping values by position rather than by name fails.
@@ -25,9 +25,15 @@ from dash.exceptions import PreventUpdate
 from plotly.utils import PlotlyJSONEncoder
 
 import vehicle_model as vm
-from components import design_loading, exports, full_car_view, ids, page_inputs
-from components.controls import slider_step
-from components.design import (
+from components.full_car import callbacks as full_car_view
+from components.full_car import design_loading
+from components.full_car.layout import comparison_curves
+from components.full_car.live import figures_key, live_model
+from components.page import downloads as exports
+from components.page import ids
+from components.page import inputs as page_inputs
+from components.page.controls import slider_step
+from components.page.design import (
     DEFAULT_DESIGN,
     MAX_FILE_BYTES,
     Design,
@@ -36,11 +42,9 @@ from components.design import (
     design_from_json,
     design_to_json,
 )
-from components.figures import FIGURE_GROUPS, figure_spec, trace_specs
-from components.layout import comparison_curves
-from components.live import figures_key, live_model
-from components.payload import BadRequestPayload
-from components.results import full_car_results
+from components.page.design_results import full_car_results
+from components.page.figures import FIGURE_GROUPS, figure_spec, trace_specs
+from components.page.payload import BadRequestPayload
 
 RATE_SPECS = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import vehicle_model as vm
-from components.car_picture import FAR_COLOR, CarMotion, car_traces, exaggeration_for, largest_displacement_m
+from components.page.car_picture import FAR_COLOR, CarMotion, car_traces, exaggeration_for, largest_displacement_m
 
 VEHICLE = vm.full_car_presets["sedan"].vehicle
 

@@ -9,8 +9,8 @@ import dataclasses
 import pytest
 
 import vehicle_model as vm
-from components.control_comparison import SEMI_ACTIVE, comparison_table, control_comparison, passive_part
-from components.design import Design
+from components.page.design import Design
+from components.road.control_comparison import SEMI_ACTIVE, comparison_table, control_comparison, passive_part
 
 ROAD = vm.Road.iso8608("C", 25.0)
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])

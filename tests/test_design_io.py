@@ -1,4 +1,4 @@
-"""The two outside forms of a design: the JSON file and the URL query (components.design).
+"""The two outside forms of a design: the JSON file and the URL query (components.page.design).
 
 Both must give back exactly the design (and view) they were made from, bit for bit, and
 turn anything else into a `DesignFormatError` with a short, specific message: never another
@@ -15,7 +15,7 @@ import urllib.parse
 import pytest
 
 import vehicle_model as vm
-from components.design import (
+from components.page.design import (
     DEFAULT_DESIGN,
     FORMAT_NAME,
     FORMAT_VERSION,
@@ -31,7 +31,7 @@ from components.design import (
     design_to_json,
     design_to_query,
 )
-from components.results import full_car_results
+from components.page.design_results import full_car_results
 
 MAX_MESSAGE = 400
 """A message shown in the page: it names the problem, it does not echo a hostile file."""

@@ -22,13 +22,13 @@ from test_app_browser import (
 )
 
 import vehicle_model as vm
-from components import ids
-from components.control_comparison import control_comparison
-from components.design import DEFAULT_DESIGN, Design
-from components.formatting import format_number
-from components.optimise_view import DEFAULT_FREE_RATES, DEFAULT_ITERATIONS, DEFAULT_LIMITS, DEFAULT_OBJECTIVE
-from components.pareto_view import DEFAULT_AXES as PARETO_AXES
-from components.pareto_view import PARETO_ITERATIONS
+from components.page import ids
+from components.page.design import DEFAULT_DESIGN, Design
+from components.page.formatting import format_number
+from components.road.control_comparison import control_comparison
+from components.road.optimise_panel import DEFAULT_FREE_RATES, DEFAULT_ITERATIONS, DEFAULT_LIMITS, DEFAULT_OBJECTIVE
+from components.road.pareto_panel import DEFAULT_AXES as PARETO_AXES
+from components.road.pareto_panel import PARETO_ITERATIONS
 
 pytestmark = pytest.mark.browser
 

@@ -14,15 +14,22 @@ import pandas as pd
 import pytest
 
 import vehicle_model as vm
-from components import ids
-from components.design import DEFAULT_DESIGN, Design
-from components.explore_callbacks import load_pareto_point, load_sweep_point, summarise_selection
-from components.formatting import format_number
-from components.lqr_reference import LQR_WEIGHTS, focus_ranges, lqr_frontiers
-from components.optimise_view import check_iterations, optimisation_report, parse_limits
-from components.pareto_view import front_to_store, pareto_figure, road_from_store, road_to_store
-from components.road_view import road_metrics, road_sweep, tradeoff_figure
-from components.sweep_view import MAX_DESIGNS, check_designs, stored_design, sweep_box, sweep_to_store, valid_designs
+from components.page import ids
+from components.page.design import DEFAULT_DESIGN, Design
+from components.page.formatting import format_number
+from components.road.explore_callbacks import load_pareto_point, load_sweep_point, summarise_selection
+from components.road.layout import road_metrics, road_sweep, tradeoff_figure
+from components.road.lqr_reference import LQR_WEIGHTS, focus_ranges, lqr_frontiers
+from components.road.optimise_panel import check_iterations, optimisation_report, parse_limits
+from components.road.pareto_panel import front_to_store, pareto_figure, road_from_store, road_to_store
+from components.road.sweep_panel import (
+    MAX_DESIGNS,
+    check_designs,
+    stored_design,
+    sweep_box,
+    sweep_to_store,
+    valid_designs,
+)
 
 ROAD = vm.Road.iso8608("C", speed=25.0)
 RATES = DEFAULT_DESIGN.rates

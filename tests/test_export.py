@@ -1,4 +1,4 @@
-"""What a user takes away (components.export, through the download callbacks): the CSV that
+"""What a user takes away (components.page.files, through the download callbacks): the CSV that
 compares designs line by line, and the self-contained HTML report. Every number is checked
 against the library, computed here."""
 
@@ -19,9 +19,10 @@ import pytest
 from plotly.offline import get_plotlyjs
 
 import vehicle_model as vm
-from components import exports, ids
-from components.design import DEFAULT_DESIGN, Design, View
-from components.export import read_csv_parameters
+from components.page import downloads as exports
+from components.page import ids
+from components.page.design import DEFAULT_DESIGN, Design, View
+from components.page.files import read_csv_parameters
 
 SEDAN = DEFAULT_DESIGN
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])

@@ -29,8 +29,8 @@ from test_app_browser import (
 )
 
 import vehicle_model as vm
-from components import ids
-from components.graphs import slide_options
+from components.page import ids
+from components.page.graphs import slide_options
 
 pytestmark = pytest.mark.browser
 

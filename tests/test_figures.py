@@ -1,4 +1,4 @@
-"""Bode figures as pure functions (components.figures): what each trace is, and that its
+"""Bode figures as pure functions (components.page.figures): what each trace is, and that its
 numbers are the library's.
 
 Each trace is checked against `vm.frequency_response` evaluated afresh at the trace's own x,
@@ -21,8 +21,10 @@ import pytest
 from plotly.subplots import make_subplots
 
 import vehicle_model as vm
-from components.design import DEFAULT_DESIGN, Design, View
-from components.figures import (
+from components.full_car.layout import design_curves
+from components.page.design import DEFAULT_DESIGN, Design, View
+from components.page.design_results import full_car_results
+from components.page.figures import (
     BASELINE_DASH,
     FIGURE_GROUPS,
     HORIZONTAL_SPACING,
@@ -39,8 +41,6 @@ from components.figures import (
     wire_figure,
     y_ranges,
 )
-from components.layout import design_curves
-from components.results import full_car_results
 
 SEDAN = DEFAULT_DESIGN
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])

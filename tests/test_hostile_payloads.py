@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import vehicle_model as vm
-from components import ids, payload
+from components.page import ids, payload
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
@@ -319,7 +319,7 @@ def test_extreme_design_gives_finite_plots_or_an_unstable_state(client, body, ca
 
 def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
     """A failure of the analysis for a legal design is reported in the page, not a 500."""
-    from components import full_car_view
+    from components.full_car import callbacks as full_car_view
 
     def fail(*_args, **_kwargs):
         raise np.linalg.LinAlgError("Singular matrix")

@@ -15,8 +15,8 @@ import pytest
 from dash.testing.wait import until
 from selenium.webdriver.common.by import By
 
-from components import ids
-from components.layout import FULL_CAR_PRESETS, PLOT_TABS
+from components.full_car.settings import FULL_CAR_PRESETS, PLOT_TABS
+from components.page import ids
 
 pytestmark = pytest.mark.browser
 

@@ -25,16 +25,21 @@ from plotly.utils import PlotlyJSONEncoder
 from reference import SEDAN_CORNERS
 
 import vehicle_model as vm
-from components import full_car_view, page_inputs, road_view
-from components.comparison import PeakChange, peak_changes
-from components.design import DEFAULT_DESIGN, Design, View
-from components.figures import BASELINE_DASH, FIGURE_GROUPS, OVERLAY_DASHES
-from components.formatting import format_fixed, format_number
-from components.layout import FULL_CAR_PRESETS, full_car_figures, serve_layout
-from components.quarter_car_view import QUARTER_CAR_PRESETS, quarter_car_figure, quarter_modes_table
-from components.results import full_car_results
-from components.tables import baseline_summary, conventional_equivalent, full_car_modes_table
-from components.theme import COLORS
+from components.full_car import callbacks as full_car_view
+from components.full_car.layout import full_car_figures
+from components.full_car.peak_changes import PeakChange, peak_changes
+from components.full_car.settings import FULL_CAR_PRESETS
+from components.full_car.tables import baseline_summary, conventional_equivalent, full_car_modes_table
+from components.page import inputs as page_inputs
+from components.page.design import DEFAULT_DESIGN, Design, View
+from components.page.design_results import full_car_results
+from components.page.figures import BASELINE_DASH, FIGURE_GROUPS, OVERLAY_DASHES
+from components.page.formatting import format_fixed, format_number
+from components.page.shell import serve_layout
+from components.page.theme import COLORS
+from components.quarter_car.settings import QUARTER_CAR_PRESETS
+from components.quarter_car.tab import quarter_car_figure, quarter_modes_table
+from components.road import layout as road_view
 
 SEDAN = DEFAULT_DESIGN
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])

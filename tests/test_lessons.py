@@ -10,12 +10,15 @@ from dash import no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
-from components import ids, lesson_steps, lessons_view, payload
-from components.design import DesignFormatError
-from components.layout import PLOT_TABS, VIEW_TABS
-from components.page_link import PageState, page_from_query, page_to_query
-from components.quarter_car_view import QUARTER_FIELDS
-from components.road_view import DEFAULT_ROAD, make_road
+from components.full_car.settings import PLOT_TABS
+from components.lessons import bar as lessons_view
+from components.lessons import steps as lesson_steps
+from components.page import ids, payload
+from components.page.design import DesignFormatError
+from components.page.link import PageState, page_from_query, page_to_query
+from components.page.tabs import TAB_IDS
+from components.quarter_car.settings import QUARTER_FIELDS
+from components.road.settings import DEFAULT_ROAD, make_road
 
 QUARTER_IDS = [{"type": ids.QUARTER, "name": name} for name in QUARTER_FIELDS]
 ROAD_CONTROLS = (DEFAULT_ROAD["road_class"], DEFAULT_ROAD["speed_kmh"], DEFAULT_ROAD["coherence"])
@@ -30,7 +33,7 @@ def test_a_step_says_what_to_look_at_in_two_to_four_sentences_without_a_number(l
 
 @pytest.mark.parametrize("lesson", lesson_steps.STEPS, ids=lambda s: s.title)
 def test_a_step_names_designs_and_a_view_the_page_has(lesson):
-    assert lesson.view.tab in {value for value, _ in VIEW_TABS}
+    assert lesson.view.tab in TAB_IDS
     assert lesson.view.plot_tab in {value for value, _, _ in PLOT_TABS}
     assert lesson.view.input_mode in vm.MODAL_NAMES
     if lesson.quarter:

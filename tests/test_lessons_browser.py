@@ -20,10 +20,11 @@ from test_app_browser import (
 from test_page_state_browser import selected_tab, slider_value, text_of
 
 import vehicle_model as vm
-from components import ids, lesson_steps
-from components.formatting import format_number
-from components.quarter_car_view import QUARTER_FIELDS
-from components.road_view import DEFAULT_ROAD, make_road
+from components.lessons import steps as lesson_steps
+from components.page import ids
+from components.page.formatting import format_number
+from components.quarter_car.settings import QUARTER_FIELDS
+from components.road.settings import DEFAULT_ROAD, make_road
 
 pytestmark = pytest.mark.browser
 

@@ -18,11 +18,8 @@ from dash.testing.wait import until
 from selenium.webdriver.common.keys import Keys
 
 import vehicle_model as vm
-from components import ids
-from components.design import DEFAULT_DESIGN, Design, View, design_to_query
-from components.figures import FIGURE_GROUPS, wire_figure
-from components.layout import comparison_curves, full_car_figures
-from components.live import (
+from components.full_car.layout import comparison_curves, full_car_figures
+from components.full_car.live import (
     LIVE_OUTPUTS,
     PAGE_DEFINITE_MARGIN_OF_BLOCK,
     PAGE_DEFINITE_MARGIN_OF_MATRIX,
@@ -31,7 +28,10 @@ from components.live import (
     figures_key,
     live_model,
 )
-from components.results import full_car_results
+from components.page import ids
+from components.page.design import DEFAULT_DESIGN, Design, View, design_to_query
+from components.page.design_results import full_car_results
+from components.page.figures import FIGURE_GROUPS, wire_figure
 from vehicle_model.stability import ZERO_TOLERANCE
 from vehicle_model.validation import DEFINITE_MARGIN
 
@@ -1017,7 +1017,7 @@ def test_the_theme_written_in_draws_as_the_template_does(page):
     """The full car's figures carry their theme written in (theme.with_theme; a template would
     make every Plotly.react of them a whole redraw): Plotly resolves such a figure's layout
     exactly as it resolves the same layout with the theme's template."""
-    from components.theme import AXIS_STYLE, TEMPLATE, THEME_LAYOUT, with_theme
+    from components.page.theme import AXIS_STYLE, TEMPLATE, THEME_LAYOUT, with_theme
 
     open_page(page)  # Plotly, which the page loads with its first graph
     # as Dash sends it (plotly.io.to_json would add plotly.py's default template)

@@ -1,4 +1,4 @@
-"""The animated modes (components/mode_animation.py), checked against the library's complex
+"""The animated modes (components/modes/animation.py), checked against the library's complex
 shapes by routes of their own: the corners solved from TF (not through its inverse), a DFT of
 the drawn frames for amplitude and phase, and the node of a body mode found where the drawn
 body stands still."""
@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 import vehicle_model as vm
-from components import mode_animation as ma
-from components.car_picture import BODY_FLOOR_ABOVE_WHEEL_M, WHEEL_RADIUS_M
-from components.design import DEFAULT_DESIGN
+from components.modes import animation as ma
+from components.page.car_picture import BODY_FLOOR_ABOVE_WHEEL_M, WHEEL_RADIUS_M
+from components.page.design import DEFAULT_DESIGN
 
 SEDAN = vm.presets["sedan"]
 QUARTER = vm.presets["quarter_car_25"].quarter_car

@@ -1,4 +1,4 @@
-"""What a typed value becomes (components/number_boxes.py) and where sliders stop (controls.py)."""
+"""What a typed value becomes (components/page/number_boxes.py) and where sliders stop (page/controls.py)."""
 
 from __future__ import annotations
 
@@ -8,10 +8,10 @@ import math
 import pytest
 
 import vehicle_model as vm
-from components import ids
-from components.controls import coupling_bounds, slider_bounds, slider_step
-from components.design import DEFAULT_DESIGN
-from components.number_boxes import RefusedValue, apply_typed, number_text, unusual_note
+from components.page import ids
+from components.page.controls import coupling_bounds, slider_bounds, slider_step
+from components.page.design import DEFAULT_DESIGN
+from components.page.number_boxes import RefusedValue, apply_typed, number_text, unusual_note
 
 RATES = dataclasses.asdict(DEFAULT_DESIGN.rates)
 VEHICLE = dataclasses.asdict(DEFAULT_DESIGN.vehicle)

@@ -26,8 +26,8 @@ from test_app_browser import (
 )
 
 import vehicle_model as vm
-from components import ids
-from components.formatting import format_number
+from components.page import ids
+from components.page.formatting import format_number
 
 pytestmark = pytest.mark.browser
 

@@ -1,4 +1,4 @@
-"""The page link (components/page_link.py, link_callbacks.py): everything on screen, restored."""
+"""The page link (components/page/link.py, page/link_callbacks.py): everything on screen, restored."""
 
 from __future__ import annotations
 
@@ -11,14 +11,14 @@ from dash.exceptions import PreventUpdate
 from test_callbacks import SEDAN, SKYHOOK, load, shuffled_ids, split_load, view_controls, with_trigger
 
 import vehicle_model as vm
-from components import ids
-from components import link_callbacks as lc
-from components.design import Design, DesignFormatError, View, design_from_dict, design_to_query
-from components.layout import FULL_CAR_PRESETS
-from components.page_inputs import view_to_controls
-from components.page_link import PageState, RoadSettings, page_from_query, page_to_query
-from components.presentation import presentation_value
-from components.quarter_car_view import DEFAULT_QUARTER_CAR, QUARTER_CAR_PRESETS
+from components.full_car.settings import FULL_CAR_PRESETS
+from components.page import ids
+from components.page import link_callbacks as lc
+from components.page.design import Design, DesignFormatError, View, design_from_dict, design_to_query
+from components.page.inputs import view_to_controls
+from components.page.link import PageState, RoadSettings, page_from_query, page_to_query
+from components.page.presentation import presentation_value
+from components.quarter_car.settings import DEFAULT_QUARTER_CAR, QUARTER_CAR_PRESETS
 
 QUARTER_IDS = shuffled_ids(ids.QUARTER, vm.QuarterCar)
 OVERLAY_NAMES = tuple(FULL_CAR_PRESETS)

@@ -21,10 +21,10 @@ from test_app_browser import (
 )
 
 import vehicle_model as vm
-from components import ids
-from components.design import Design, View
-from components.page_link import TABS, PageState, RoadSettings, page_to_query
-from components.quarter_car_view import DEFAULT_QUARTER_CAR
+from components.page import ids
+from components.page.design import Design, View
+from components.page.link import TABS, PageState, RoadSettings, page_to_query
+from components.quarter_car.settings import DEFAULT_QUARTER_CAR
 
 pytestmark = pytest.mark.browser
 

@@ -1,4 +1,4 @@
-"""What follows a drawn design, in one request (components/readouts.py): the read-outs of that
+"""What follows a drawn design, in one request (components/full_car/readouts.py): the read-outs of that
 design and the page link that restores it, each checked against the library and the link's
 parser, not against the callbacks it calls."""
 
@@ -14,9 +14,10 @@ from test_callbacks import SEDAN, SKYHOOK, view_controls
 from test_page_link import EVERYTHING, OVERLAY_NAMES, QUARTER_IDS, QUARTER_OVERLAY_NAMES, controls_of, quarter_values
 
 import vehicle_model as vm
-from components import ids, readouts
-from components.design import Design
-from components.page_link import PageState, page_from_query
+from components.full_car import readouts
+from components.page import ids
+from components.page.design import Design
+from components.page.link import PageState, page_from_query
 
 
 def link_states(page: PageState, applied=True, href="http://lab.example/?old=1") -> dict:

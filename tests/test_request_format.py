@@ -1,6 +1,6 @@
-"""The Dash behaviour `components/payload.py` rests on, checked against the installed Dash: the
+"""The Dash behaviour `components/page/payload.py` rests on, checked against the installed Dash: the
 callback map it reads, and the bodies the real renderer posts from a real page. A Dash upgrade
-that changes either fails here, with a message that points at payload.py, rather than in
+that changes either fails here, with a message that points at page/payload.py, rather than in
 production as every request answered 400.
 """
 
@@ -11,9 +11,9 @@ import pytest
 from test_app_browser import click_radio, open_page, press_right, wait_until
 
 from app import app
-from components import ids, payload
+from components.page import ids, payload
 
-CHANGED = "Dash changed the request format that components/payload.py checks"
+CHANGED = "Dash changed the request format that components/page/payload.py checks"
 
 
 @pytest.fixture(scope="module")
@@ -58,7 +58,7 @@ def test_wildcards_are_read_as_dashs_own():
 @pytest.mark.browser
 def test_the_renderer_posts_exactly_the_keys_payload_reads(dash_duo, monkeypatch):
     """Every body the page posts while it loads, draws a rate move itself (its followers post)
-    and has the server redraw a scale change: the keys payload.py reads (`state` only for a
+    and has the server redraw a scale change: the keys page/payload.py reads (`state` only for a
     callback with state), the ones nothing reads, and nothing else; each passes the check."""
     posted = []
     check = payload.check_update_request
@@ -85,11 +85,11 @@ def test_the_renderer_posts_exactly_the_keys_payload_reads(dash_duo, monkeypatch
             expected -= {"state"}
         assert body.keys() == expected, (
             f"{CHANGED}: the renderer posted the keys {sorted(body.keys())} for {body['output'][:80]!r}, "
-            f"payload.py expects {sorted(expected)}"
+            f"page/payload.py expects {sorted(expected)}"
         )
         try:
             check(body, app.callback_map)
         except payload.BadRequestPayload as error:
-            pytest.fail(f"{CHANGED}: payload.py rejects a body the renderer posted ({error})")
+            pytest.fail(f"{CHANGED}: page/payload.py rejects a body the renderer posted ({error})")
     triggers = {prop for body in posted for prop in body["changedPropIds"]}
     assert f"{ids.SCALE}.value" in triggers

@@ -31,11 +31,11 @@ from test_app_browser import (
 from test_exports_browser import QUARTER_25, export_image, graph_script, open_quarter_tab
 
 import vehicle_model as vm
-from components import ids
-from components.car_picture import BODY_FLOOR_ABOVE_WHEEL_M, WHEEL_RADIUS_M
-from components.design import DEFAULT_DESIGN, design_from_json
-from components.figures import FIGURE_GROUPS
-from components.mode_animation import FRAMES_PER_CYCLE, LARGEST_M
+from components.modes.animation import FRAMES_PER_CYCLE, LARGEST_M
+from components.page import ids
+from components.page.car_picture import BODY_FLOOR_ABOVE_WHEEL_M, WHEEL_RADIUS_M
+from components.page.design import DEFAULT_DESIGN, design_from_json
+from components.page.figures import FIGURE_GROUPS
 
 pytestmark = pytest.mark.browser
 

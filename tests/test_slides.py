@@ -9,12 +9,12 @@ import json
 import pytest
 
 import vehicle_model as vm
-from components import ids, payload, slides
-from components.design import DEFAULT_DESIGN, Design, View, design_from_json
-from components.figures import FIGURE_GROUPS
-from components.graphs import SLIDE_SIZE, graph_config, slide_options
-from components.page_inputs import view_to_controls
-from components.presentation import presentation_value, presenting
+from components.page import ids, payload, slides
+from components.page.design import DEFAULT_DESIGN, Design, View, design_from_json
+from components.page.figures import FIGURE_GROUPS
+from components.page.graphs import SLIDE_SIZE, graph_config, slide_options
+from components.page.inputs import view_to_controls
+from components.page.presentation import presentation_value, presenting
 
 QUARTER_25 = vm.presets["quarter_car_25"].quarter_car
 

@@ -1,4 +1,4 @@
-"""Read-outs (components.tables): one Markdown component per table, rows as the modes are; the status line."""
+"""Read-outs (components.full_car.tables): one Markdown component per table, rows as the modes are; the status line."""
 
 from __future__ import annotations
 
@@ -7,11 +7,11 @@ import json
 import pytest
 from plotly.utils import PlotlyJSONEncoder
 
-from components import tables
-from components.comparison import PeakChange
-from components.design import DEFAULT_DESIGN
-from components.layout import serve_layout
-from components.results import full_car_results
+from components.full_car import tables
+from components.full_car.peak_changes import PeakChange
+from components.page.design import DEFAULT_DESIGN
+from components.page.design_results import full_car_results
+from components.page.shell import serve_layout
 
 
 def rows_of(markdown_text: str) -> list[list[str]]:

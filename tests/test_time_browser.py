@@ -15,8 +15,8 @@ from selenium.webdriver.common.keys import Keys
 from test_app_browser import assert_no_console_errors, by_id, dom_id, downloaded, wait_until
 
 import vehicle_model as vm
-from components import ids
-from components.design import Design
+from components.page import ids
+from components.page.design import Design
 
 pytestmark = pytest.mark.browser
 

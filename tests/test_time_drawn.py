@@ -1,4 +1,4 @@
-"""The time tab's redraws by patch (components/time_drawn.py): a patch applied to the figure the
+"""The time tab's redraws by patch (components/time/figure_patches.py): a patch applied to the figure the
 page holds must give exactly the whole figure built for the new design, with only what changed
 in it; anything else must go whole. And the steady axis ranges: each holds what it draws."""
 
@@ -12,13 +12,13 @@ import pytest
 from dash import Patch, no_update
 
 import vehicle_model as vm
-from components import time_drawn
-from components.design import Design
-from components.payload import BadRequestPayload
-from components.time_figures import HOLD_SHARE, TIME_FIGURES, steady_range, time_figure, typed_values
-from components.time_response_view import figure_outputs, time_outputs
-from components.time_results import linear_runs, semi_active_run
-from components.time_settings import TimeSettings
+from components.page.design import Design
+from components.page.payload import BadRequestPayload
+from components.time import figure_patches as time_drawn
+from components.time.figures import HOLD_SHARE, TIME_FIGURES, steady_range, time_figure, typed_values
+from components.time.runs import linear_runs, semi_active_run
+from components.time.settings import TimeSettings
+from components.time.tab import figure_outputs, time_outputs
 
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
 SEDAN = Design.from_preset(vm.presets["sedan"])

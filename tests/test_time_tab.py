@@ -14,10 +14,10 @@ from dash import no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
-from components import ids
-from components.car_picture import car_traces
-from components.design import Design
-from components.time_figures import (
+from components.page import ids
+from components.page.car_picture import car_traces
+from components.page.design import Design
+from components.time.figures import (
     CURSOR_NAME,
     MAX_FRAMES,
     NOT_PHYSICAL_NAME,
@@ -29,15 +29,15 @@ from components.time_figures import (
     time_figure,
     typed_values,
 )
-from components.time_response_view import (
+from components.time.runs import linear_runs, metric_values, runs_csv, semi_active_run
+from components.time.settings import NUMBER_CONTROLS, SettingError, TimeSettings
+from components.time.tab import (
     FIGURE_NAMES,
     messages_for,
     settings_of_controls,
     time_outputs,
     update_time_view,
 )
-from components.time_results import linear_runs, metric_values, runs_csv, semi_active_run
-from components.time_settings import NUMBER_CONTROLS, SettingError, TimeSettings
 
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
 SEDAN = Design.from_preset(vm.presets["sedan"])
@@ -325,8 +325,8 @@ def test_the_csv_holds_every_channel_of_every_run_as_the_library_computes_it():
 
 
 def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults():
-    from components.page_link import PageState, page_from_query, page_to_query, time_from_query
-    from components.time_loading import apply_time_link
+    from components.page.link import PageState, page_from_query, page_to_query, time_from_query
+    from components.time.loading import apply_time_link
 
     settings = TimeSettings(event="sweep", sweep_mode="warp", sweep_end_hz=12.5, road_number=7, semi=False)
     query = page_to_query(PageState(time=settings, tab="time"))
@@ -334,7 +334,7 @@ def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults()
     page, missing = page_from_query(query, tuple(vm.full_car_presets), tuple(vm.quarter_car_presets))
     assert page.time == settings and page.tab == "time" and missing == []
     assert time_from_query(page_to_query(PageState())) == TimeSettings()
-    from components.design import DesignFormatError
+    from components.page.design import DesignFormatError
 
     for bad in ("?t.event=crater", "?t.speed_kmh=fast", "?t.semi=yes", "?t.nothing=1"):
         with pytest.raises(DesignFormatError):
@@ -348,9 +348,9 @@ def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults()
 def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_tab():
     import base64
 
-    from components.design import design_from_json
-    from components.exports import download_json
-    from components.time_loading import load_time_settings
+    from components.page.design import design_from_json
+    from components.page.downloads import download_json
+    from components.time.loading import load_time_settings
 
     settings = TimeSettings(event="pothole", side="right", height_mm=80, actuator="limited", limit_front_N=600)
     values, control_ids = controls_of(settings)

@@ -10,8 +10,12 @@ import warnings
 import pytest
 
 import vehicle_model as vm
-from components import ids, layout, quarter_car_view, road_view
-from components.design import Design
+from components.full_car import layout
+from components.page import ids
+from components.page.design import Design
+from components.quarter_car import tab as quarter_car_view
+from components.road import layout as road_view
+from components.road.settings import make_road
 
 SEDAN = vm.presets["sedan"]
 PARAMETER_CLASSES = (vm.Vehicle, vm.ConventionalSuspension, vm.ModalRates, vm.QuarterCar, vm.Road)
@@ -133,7 +137,7 @@ def test_no_slider_end_of_the_app_warns():
         speed = find_component(road_view.road_tab(), ids.control(ids.ROAD, "speed_kmh"))
         assert speed is not None, "the road tab has a speed slider"
         for road_class, speed_kmh in itertools.product(vm.ROAD_CLASSES, (speed.min, speed.max)):
-            road_view.make_road(road_class, speed_kmh, "isotropic")
+            make_road(road_class, speed_kmh, "isotropic")
 
 
 def test_no_conventional_design_on_any_slider_car_warns():

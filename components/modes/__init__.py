@@ -1,0 +1,1 @@
+"""Animated mode shapes of the full car and the quarter car."""

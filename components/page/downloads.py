@@ -1,0 +1,276 @@
+"""The page's downloads and image export: the full car's CSV, design JSON and HTML report,
+the quarter-car tab's CSV, the PNG/SVG switch of every graph's camera, and the hiding of the
+full-car actions while the quarter-car tab is open. The files themselves are built by the pure
+functions of components/page/files.py; these callbacks only read the page for them.
+"""
+
+from __future__ import annotations
+
+import json
+
+import plotly.graph_objects as go
+from dash import ALL, Input, Output, State, callback, clientside_callback
+from dash.exceptions import PreventUpdate
+
+import vehicle_model as vm
+from components.full_car.callbacks import chosen_overlays, stored_baseline
+from components.full_car.layout import full_car_figures
+from components.full_car.settings import FULL_CAR_PRESETS
+from components.page import ids, payload
+from components.page.design import Design, View, design_to_json
+from components.page.design_results import full_car_results
+from components.page.figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, figure_spec
+from components.page.files import (
+    QuarterCarReport,
+    comparison_csv,
+    full_car_compared,
+    html_report,
+    quarter_car_compared,
+)
+from components.page.inputs import VIEW_INPUTS, VIEW_STATES, control, design_in_store, view_from_controls
+from components.quarter_car.settings import QUARTER_CAR_PRESETS
+from components.quarter_car.tab import (
+    QUARTER_VIEW_INPUTS,
+    chosen_quarter_overlays,
+    quarter_car_of_controls,
+    quarter_view,
+    stored_quarter_baseline,
+)
+from components.road.callbacks import road_of_controls
+from components.time.settings import SettingError
+from components.time.tab import settings_of_controls
+
+
+def _download_view(view_values: tuple) -> View:
+    if len(view_values) != len(VIEW_INPUTS):
+        raise payload.BadRequestPayload("the view controls are missing")
+    try:
+        return view_from_controls(*view_values)
+    except ValueError:  # a frequency range that shows nothing: nothing to export
+        raise PreventUpdate from None
+
+
+def _csv_download(text: str, filename: str) -> dict:
+    return {"content": text, "filename": filename, "type": "text/csv"}
+
+
+@callback(
+    Output(ids.DOWNLOAD_CSV, "data"),
+    Input(ids.DOWNLOAD_CSV_BUTTON, "n_clicks"),
+    State(ids.DESIGN, "data"),
+    State(ids.BASELINE, "data"),
+    State(ids.OVERLAYS, "value"),
+    *VIEW_STATES,
+    prevent_initial_call=True,
+)
+def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
+    """The full car's designs compared: current, baseline and overlays (components/page/files.py)."""
+    view = _download_view(view_values)
+    design, baseline, overlays = design_in_store(design_data), stored_baseline(baseline_data), chosen_overlays(overlays)
+    designs = [
+        full_car_compared("current", "current design", design, view),
+        *([full_car_compared("baseline", "pinned baseline", baseline, view)] if baseline else []),
+        *(full_car_compared(name, "overlay", Design.from_preset(FULL_CAR_PRESETS[name]), view) for name in overlays),
+    ]
+    fraction = view.tire_load_unit == "fraction"
+    title = f"full car, road {view.input_mode} input, tire loads {'per static load' if fraction else 'in N'}"
+    text = comparison_csv(title, [figure_spec(group, view) for group in FIGURE_GROUPS], designs)
+    return _csv_download(text, f"ride-lab_curves_{view.input_mode}-input.csv")
+
+
+@callback(
+    Output(ids.DOWNLOAD_JSON, "data"),
+    Input(ids.DOWNLOAD_JSON_BUTTON, "n_clicks"),
+    State(ids.DESIGN, "data"),
+    State(ids.control(ids.TIME, ALL), "value"),
+    State(ids.control(ids.TIME, ALL), "id"),
+    prevent_initial_call=True,
+)
+def download_json(_clicks, design_data, time_values=None, time_ids=None):
+    """The design file; with the time tab's event and control (`time_response`) when they read."""
+    content = design_to_json(design_in_store(design_data))
+    if time_ids:
+        try:
+            settings = settings_of_controls(time_values, time_ids)
+        except SettingError:  # a box holding text that is no number: the file leaves the tab out
+            settings = None
+        if settings is not None:
+            content = json.dumps({**json.loads(content), "time_response": settings.to_dict()}, indent=2)
+    return {
+        "content": content,
+        "filename": "ride-lab_design.json",
+        "type": "application/json",
+    }
+
+
+QUARTER_STATES = [
+    control(ids.QUARTER, "value", State),
+    control(ids.QUARTER, "id", State),
+    State(ids.QUARTER_BASELINE, "data"),
+    State(ids.QUARTER_OVERLAYS, "value"),
+    *(State(i.component_id, i.component_property) for i in QUARTER_VIEW_INPUTS),
+]
+
+
+def quarter_state(values, control_ids, baseline_data, overlays, scale, phase, freq_range) -> QuarterCarReport:
+    """The quarter-car tab as it stands (`QUARTER_STATES`), for a download; `ValueError` for a
+    box out of range or a band that shows nothing."""
+    baseline, overlays = stored_quarter_baseline(baseline_data), chosen_quarter_overlays(overlays)
+    return QuarterCarReport(
+        quarter_car_of_controls(values, control_ids), quarter_view(scale, phase, freq_range), baseline, overlays
+    )
+
+
+ROAD_STATES = [State(ids.ROAD_CLASS, "value"), State(ids.ROAD_SPEED, "value"), State(ids.ROAD_COHERENCE, "value")]
+
+
+def _report_road(road_class, speed_kmh, coherence) -> tuple[vm.Road | None, str]:
+    """The road of the road tab's settings, or None and why the report has no road results."""
+    try:
+        return road_of_controls(road_class, speed_kmh, coherence), ""
+    except TypeError:
+        return None, "the road tab's speed box is empty."
+    except ValueError as error:
+        return None, f"the road tab's settings are not applied ({error})."
+
+
+@callback(
+    Output(ids.DOWNLOAD_REPORT, "data"),
+    Input(ids.DOWNLOAD_REPORT_BUTTON, "n_clicks"),
+    State(ids.DESIGN, "data"),
+    State(ids.BASELINE, "data"),
+    State(ids.OVERLAYS, "value"),
+    *VIEW_STATES,
+    *ROAD_STATES,
+    *QUARTER_STATES,
+    prevent_initial_call=True,
+)
+def download_report(_clicks, design_data, baseline_data, overlays, *values):
+    """The report of the page as it is: the full car in its view, the road tab's road, the quarter car."""
+    n_view, n_road = len(VIEW_INPUTS), len(ROAD_STATES)
+    view = _download_view(values[:n_view])
+    road, road_problem = _report_road(*values[n_view : n_view + n_road])
+    try:
+        quarter, quarter_problem = quarter_state(*values[n_view + n_road :]), ""
+    except ValueError as error:
+        quarter, quarter_problem = None, f"the quarter-car tab's settings are not applied ({error})."
+    design, baseline, overlays = design_in_store(design_data), stored_baseline(baseline_data), chosen_overlays(overlays)
+    figures = full_car_figures(design, view, baseline, overlays)
+    report = html_report(
+        design,
+        full_car_results(design, view.f_min_hz, view.f_max_hz),
+        [go.Figure(figures[group]) for group in FIGURE_GROUPS],  # figures.bode_figure: plain dicts
+        baseline=baseline,
+        overlays=overlays,
+        presets={name: Design.from_preset(p) for name, p in FULL_CAR_PRESETS.items()},
+        road=road,
+        road_problem=road_problem,
+        quarter=quarter,
+        quarter_presets={name: p.quarter_car for name, p in QUARTER_CAR_PRESETS.items()},
+        quarter_problem=quarter_problem,
+    )
+    return {"content": report, "filename": "ride-lab_report.html", "type": "text/html"}
+
+
+EXPORTED_GRAPHS = [
+    {"type": ids.FIGURE, "name": ALL},
+    ids.QUARTER_FIGURE,
+    ids.TRADEOFF_FIGURE,
+    ids.ROAD_SPECTRA,
+    ids.time_figure(ALL),
+    ids.TIME_CAR,
+]
+"""Every graph of the page (`graph_config` configures them all)."""
+
+# set_export_format:
+# A pure view toggle, so it runs in the browser: the modebar camera of every graph exports PNG
+# or SVG. dcc.Graph re-plots when its figure changes, not its config: the new config is kept
+# in its props (for a graph drawn later, or drawn again) and handed to each graph already
+# drawn with Plotly.react, plotly.js's own way to change the config of a plotted graph.
+clientside_callback(
+    """
+    function(format, figureConfigs) {
+        var rest = Array.prototype.slice.call(arguments, 2);
+        var outputs = window.dash_clientside.callback_context.outputs_list;
+        var configFor = function(config) {
+            var options = Object.assign({}, (config || {}).toImageButtonOptions, {format: format});
+            return Object.assign({}, config, {toImageButtonOptions: options});
+        };
+        var domId = function(id) {  // as Dash writes a component id into the page
+            return typeof id === "string" ? id : JSON.stringify(id, Object.keys(id).sort());
+        };
+        var apply = function(output, config) {
+            var root = document.getElementById(domId(output.id));
+            var gd = root && root.querySelector(".js-plotly-plot");
+            if (gd && gd._context && window.Plotly) {  // drawn: the camera reads the config Plotly holds
+                var held = gd._context.toImageButtonOptions || {};
+                if (held.format !== format) {
+                    var plottedConfig = Object.assign({}, config, {typesetMath: gd._context.typesetMath});
+                    Plotly.react(gd, gd.data, gd.layout, plottedConfig);
+                }
+            }
+            return config;
+        };
+        var figures = figureConfigs.map(function(config, k) { return apply(outputs[0][k], configFor(config)); });
+        return [figures].concat(rest.map(function(config, k) {
+            if (Array.isArray(config)) {  // a pattern of graphs (the time tab's)
+                return config.map(function(one, j) { return apply(outputs[k + 1][j], configFor(one)); });
+            }
+            return apply(outputs[k + 1], configFor(config));
+        }));
+    }
+    """,
+    [Output(graph, "config") for graph in EXPORTED_GRAPHS],
+    Input(ids.EXPORT_FORMAT, "value"),
+    [State(graph, "config") for graph in EXPORTED_GRAPHS],
+    prevent_initial_call=True,
+)
+
+
+# hide_full_car_actions:
+# Plumbing, so it runs in the browser: while the quarter-car tab is open, the action bar's
+# full-car actions are hidden (the tab has its own baseline and CSV), so that none of them
+# seems to act on the quarter car.
+clientside_callback(
+    """
+    function(tab) {
+        var style = tab === "quarter" ? {display: "none"} : {};
+        return Array.prototype.slice.call(window.dash_clientside.callback_context.outputs_list).map(function() {
+            return style;
+        });
+    }
+    """,
+    [Output(action, "style") for action in ids.FULL_CAR_ACTIONS],
+    Input(ids.TABS, "value"),
+)
+
+
+# --- the quarter-car tab's CSV -------------------------------------------------------------
+
+
+@callback(
+    Output(ids.QUARTER_DOWNLOAD_CSV, "data"),
+    Input(ids.QUARTER_DOWNLOAD_CSV_BUTTON, "n_clicks"),
+    *QUARTER_STATES,
+    prevent_initial_call=True,
+)
+def download_quarter_csv(_clicks, *values):
+    """The quarter car's curves compared: the car, its baseline and overlays (components/page/files.py)."""
+    try:
+        quarter = quarter_state(*values)
+    except ValueError:  # nothing to export
+        raise PreventUpdate from None
+    designs = [
+        quarter_car_compared("current", "current quarter car", quarter.car, quarter.view),
+        *(
+            [quarter_car_compared("baseline", "pinned baseline", quarter.baseline, quarter.view)]
+            if quarter.baseline
+            else []
+        ),
+        *(
+            quarter_car_compared(name, "overlay", QUARTER_CAR_PRESETS[name].quarter_car, quarter.view)
+            for name in quarter.overlays
+        ),
+    ]
+    text = comparison_csv("quarter car, road displacement input", [QUARTER_CAR_SPEC], designs)
+    return _csv_download(text, "ride-lab_quarter-car_curves.csv")

@@ -1,0 +1,1 @@
+"""The quarter-car tab: its layout and callbacks."""

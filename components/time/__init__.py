@@ -1,0 +1,1 @@
+"""The time-response tab: its settings, runs, figures and callbacks."""
