@@ -30,7 +30,7 @@ from components.full_car import design_loading
 from components.full_car.layout import comparison_curves
 from components.full_car.live import figures_key, live_model
 from components.page import downloads as exports
-from components.page import ids
+from components.page import ids, upload
 from components.page import inputs as page_inputs
 from components.page.controls import slider_step
 from components.page.design import (
@@ -45,6 +45,7 @@ from components.page.design import (
 from components.page.design_results import full_car_results
 from components.page.figures import FIGURE_GROUPS, figure_spec, trace_specs
 from components.page.payload import BadRequestPayload
+from components.time.settings import TimeSettings
 
 RATE_SPECS = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
 
@@ -242,10 +243,13 @@ def test_load_design_without_a_pending_design_does_nothing():
 
 # --- upload_design -------------------------------------------------------------------------
 
+TIME_IDS = [ids.control(ids.TIME, name) for name in TimeSettings().to_dict()]
+
 
 def test_upload_design_loads_a_design_file():
     contents = upload_contents(design_to_json(SKYHOOK).encode())
-    pending_data, message, class_name = design_loading.upload_design(contents, "mine.json")
+    pending_data, time_values, message, class_name = upload.upload_design(contents, "mine.json", TIME_IDS)
+    assert time_values == [no_update] * len(TIME_IDS)  # a file without time settings leaves the tab alone
     assert pending_data["source"] == "upload" and pending_data["view"] is None
     assert design_from_dict(pending_data["design"]) == SKYHOOK
     assert "mine.json" in message and "ok" in class_name
@@ -274,7 +278,8 @@ BAD_UPLOADS = {
 
 @pytest.mark.parametrize("case", list(BAD_UPLOADS))
 def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
-    pending_data, message, class_name = design_loading.upload_design(BAD_UPLOADS[case], "bad.json")
+    pending_data, time_values, message, class_name = upload.upload_design(BAD_UPLOADS[case], "bad.json", TIME_IDS)
+    assert time_values == [no_update] * len(TIME_IDS)
     assert pending_data is no_update
     assert message.startswith("Could not load bad.json: ") and message.endswith("The design is unchanged.")
     assert "error" in class_name
@@ -284,7 +289,7 @@ def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
 def test_upload_design_ignores_an_empty_upload():
     for contents in (None, ""):
         with pytest.raises(PreventUpdate):
-            design_loading.upload_design(contents, None)
+            upload.upload_design(contents, None, TIME_IDS)
 
 
 # --- write_link and the downloads --------------------------------------------------------

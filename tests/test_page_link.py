@@ -19,8 +19,10 @@ from components.page.inputs import view_to_controls
 from components.page.link import PageState, RoadSettings, page_from_query, page_to_query
 from components.page.presentation import presentation_value
 from components.quarter_car.settings import DEFAULT_QUARTER_CAR, QUARTER_CAR_PRESETS
+from components.time.settings import TimeSettings
 
 QUARTER_IDS = shuffled_ids(ids.QUARTER, vm.QuarterCar)
+TIME_IDS = [ids.control(ids.TIME, name) for name in TimeSettings().to_dict()]
 OVERLAY_NAMES = tuple(FULL_CAR_PRESETS)
 QUARTER_OVERLAY_NAMES = tuple(QUARTER_CAR_PRESETS)
 EVERYTHING = PageState(
@@ -104,7 +106,7 @@ def test_a_bad_link_names_the_parameter_that_is_wrong(search, names):
 
 
 def apply(search: str | None, applied=False) -> dict:
-    return lc.apply_link(search, applied, QUARTER_IDS)
+    return lc.apply_link(search, applied, QUARTER_IDS, TIME_IDS)
 
 
 def controls_of(page: PageState) -> dict:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import io
+import json
 
 import numpy as np
 import pandas as pd
@@ -17,6 +18,7 @@ import vehicle_model as vm
 from components.page import ids
 from components.page.car_picture import car_traces
 from components.page.design import Design
+from components.quarter_car.settings import QUARTER_FIELDS
 from components.time.figures import (
     CURSOR_NAME,
     MAX_FRAMES,
@@ -326,7 +328,7 @@ def test_the_csv_holds_every_channel_of_every_run_as_the_library_computes_it():
 
 def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults():
     from components.page.link import PageState, page_from_query, page_to_query, time_from_query
-    from components.time.loading import apply_time_link
+    from components.page.link_callbacks import apply_link
 
     settings = TimeSettings(event="sweep", sweep_mode="warp", sweep_end_hz=12.5, road_number=7, semi=False)
     query = page_to_query(PageState(time=settings, tab="time"))
@@ -340,9 +342,13 @@ def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults()
         with pytest.raises(DesignFormatError):
             time_from_query(bad)
     _values, control_ids = controls_of(TimeSettings())
-    shown, _status = apply_time_link(query, control_ids)
+    quarter_ids = [ids.control(ids.QUARTER, name) for name in QUARTER_FIELDS]
+    shown = apply_link(query, False, quarter_ids, control_ids)["time"]
     assert settings_of_controls(shown, control_ids) == settings
-    assert apply_time_link("?t.event=crater", control_ids)[0] is no_update
+    refused = apply_link("?t.event=crater", False, quarter_ids, control_ids)
+    assert refused["time"] == [no_update] * len(control_ids) and "time-response" in refused["message"]
+    untouched = apply_link(page_to_query(PageState()), False, quarter_ids, control_ids)["time"]
+    assert untouched == [no_update] * len(control_ids)  # a link without t.NAME leaves the tab alone
 
 
 def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_tab():
@@ -350,7 +356,7 @@ def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_t
 
     from components.page.design import design_from_json
     from components.page.downloads import download_json
-    from components.time.loading import load_time_settings
+    from components.page.upload import upload_design
 
     settings = TimeSettings(event="pothole", side="right", height_mm=80, actuator="limited", limit_front_N=600)
     values, control_ids = controls_of(settings)
@@ -358,11 +364,17 @@ def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_t
     assert design_from_json(content) == SKYHOOK
     upload = "data:application/json;base64," + base64.b64encode(content.encode()).decode()
     _defaults, control_ids = controls_of(TimeSettings())
-    shown, _status = load_time_settings(upload, control_ids)
-    assert settings_of_controls(shown, control_ids) == settings
-    plain = "data:application/json;base64," + base64.b64encode(SEDAN.to_dict().__repr__().encode()).decode()
-    with pytest.raises(PreventUpdate):
-        load_time_settings(plain, control_ids)
+    pending, shown, _message, _class = upload_design(upload, "mine.json", control_ids)
+    assert settings_of_controls(shown, control_ids) == settings and pending["design"] == SKYHOOK.to_dict()
+    plain = "data:application/json;base64," + base64.b64encode(json.dumps(SEDAN.to_dict()).encode()).decode()
+    _pending, shown, _message, _class = upload_design(plain, "plain.json", control_ids)
+    assert shown == [no_update] * len(control_ids)  # a file without time settings leaves the tab alone
+    bad = json.dumps({**SEDAN.to_dict(), "time_response": {"event": "crater"}}).encode()
+    pending, shown, message, class_name = upload_design(
+        "data:application/json;base64," + base64.b64encode(bad).decode(), "bad.json", control_ids
+    )
+    assert pending["design"] == SEDAN.to_dict() and shown == [no_update] * len(control_ids)
+    assert "time-response settings were not applied" in message and "warning" in class_name
 
 
 def test_the_link_carries_only_time_settings_the_tab_can_run():

@@ -1,16 +1,14 @@
 """Design loading: everything that loads a design writes the pending-design store, and one
 callback moves it into the controls, whose values then define the design.
 
-Writers of the pending design: a preset or Reset (`load_named_design`), an uploaded file
-(`upload_design`), the conventional sliders (`apply_conventional`) and a shared link
-(page/link_callbacks.py). Its one reader is `load_design`. What follows a control's move is in
-docs/data-flow.md.
+Writers of the pending design: a preset or Reset (`load_named_design`), the conventional
+sliders (`apply_conventional`), an uploaded file (page/upload.py), a shared link
+(page/link_callbacks.py), a lesson, an optimum and an explored design. Its one reader is
+`load_design`. What follows a control's move is in docs/data-flow.md.
 """
 
 from __future__ import annotations
 
-import base64
-import binascii
 import dataclasses
 
 from dash import Input, Output, State, callback, ctx, no_update
@@ -26,9 +24,7 @@ from components.page.design import (
     RATE_FIELDS,
     VEHICLE_FIELDS,
     Design,
-    DesignFormatError,
     View,
-    design_from_json,
 )
 from components.page.inputs import (
     PENDING_SOURCES,
@@ -60,27 +56,6 @@ def load_named_design(name, _reset_clicks):
         raise PreventUpdate
     name = payload.choice("preset-menu", name, FULL_CAR_PRESETS)
     return pending_design(Design.from_preset(FULL_CAR_PRESETS[name]), "preset"), no_update
-
-
-@callback(
-    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
-    Output(ids.LOAD_MESSAGE, "children"),
-    Output(ids.LOAD_MESSAGE, "className"),
-    Input(ids.UPLOAD, "contents"),
-    State(ids.UPLOAD, "filename"),
-    prevent_initial_call=True,
-)
-def upload_design(contents, filename):
-    """Read an uploaded design file; a bad one is reported and changes nothing."""
-    contents, filename = payload.text("design-upload", contents), payload.text("the file name", filename)
-    if not contents:
-        raise PreventUpdate
-    try:
-        _header, _, encoded = contents.partition(",")
-        design = design_from_json(base64.b64decode(encoded, validate=True))
-    except (DesignFormatError, ValueError, binascii.Error) as error:
-        return no_update, f"Could not load {filename!s}: {error}. The design is unchanged.", "load-message error"
-    return pending_design(design, "upload"), f"Loaded {filename}.", "load-message ok"
 
 
 @callback(

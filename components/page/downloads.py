@@ -6,8 +6,6 @@ functions of components/page/files.py; these callbacks only read the page for th
 
 from __future__ import annotations
 
-import json
-
 import plotly.graph_objects as go
 from dash import ALL, Input, Output, State, callback, clientside_callback
 from dash.exceptions import PreventUpdate
@@ -17,7 +15,8 @@ from components.full_car.callbacks import chosen_overlays, stored_baseline
 from components.full_car.layout import full_car_figures
 from components.full_car.settings import FULL_CAR_PRESETS
 from components.page import ids, payload
-from components.page.design import Design, View, design_to_json
+from components.page.design import Design, View
+from components.page.design_file import design_file_text
 from components.page.design_results import full_car_results
 from components.page.figures import FIGURE_GROUPS, QUARTER_CAR_SPEC, figure_spec
 from components.page.files import (
@@ -88,16 +87,14 @@ def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
 )
 def download_json(_clicks, design_data, time_values=None, time_ids=None):
     """The design file; with the time tab's event and control (`time_response`) when they read."""
-    content = design_to_json(design_in_store(design_data))
+    settings = None
     if time_ids:
         try:
             settings = settings_of_controls(time_values, time_ids)
         except SettingError:  # a box holding text that is no number: the file leaves the tab out
             settings = None
-        if settings is not None:
-            content = json.dumps({**json.loads(content), "time_response": settings.to_dict()}, indent=2)
     return {
-        "content": content,
+        "content": design_file_text(design_in_store(design_data), settings),
         "filename": "ride-lab_design.json",
         "type": "application/json",
     }

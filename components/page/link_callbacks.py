@@ -19,19 +19,20 @@ from components.page import ids, payload
 from components.page.controls import slider_bounds
 from components.page.design import DesignFormatError
 from components.page.inputs import VIEW_STATES, pending_design, view_from_controls, view_to_controls
-from components.page.link import PageState, RoadSettings, page_from_query, page_to_query
+from components.page.link import TIME_PREFIX, PageState, RoadSettings, page_from_query, page_to_query
 from components.page.presentation import presentation_value, presenting
 from components.quarter_car.settings import QUARTER_CAR_PRESETS, QUARTER_FIELDS, QUARTER_SPECS
 from components.quarter_car.tab import chosen_quarter_overlays, quarter_view, stored_quarter_baseline
 from components.road.settings import ROAD_SPEED_SPEC
 from components.time.settings import DEFAULT_SETTINGS
-from components.time.tab import settings_of_controls
+from components.time.tab import control_values, settings_of_controls
 
 KEPT = "kept"
 """The link-read store's value after a link that could not be read: the address bar keeps it,
 so that the user can correct it, until something on the page changes."""
 
 QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
+TIME_VALUES = ids.control(ids.TIME, ALL)
 PAGE_CONTROLS = {
     "baseline": (ids.BASELINE, "data"),
     "overlays": (ids.OVERLAYS, "value"),
@@ -69,15 +70,17 @@ def _listed(names: list[str], limit: int = 6) -> str:
         "quarter": Output(QUARTER_VALUES, "value", allow_duplicate=True),
         "quarter_min": Output(QUARTER_VALUES, "min", allow_duplicate=True),
         "quarter_max": Output(QUARTER_VALUES, "max", allow_duplicate=True),
+        "time": Output(TIME_VALUES, "value"),
     },
     inputs={
         "search": Input(ids.URL, "search"),
         "already_applied": State(ids.URL_APPLIED, "data"),
         "quarter_ids": State(QUARTER_VALUES, "id"),
+        "time_ids": State(TIME_VALUES, "id"),
     },
     prevent_initial_call="initial_duplicate",
 )
-def apply_link(search, already_applied, quarter_ids):
+def apply_link(search, already_applied, quarter_ids, time_ids):
     """Once per page load, restore what a shared link carries. A link that cannot be read
     changes nothing, says which parameter is wrong, and stays in the address bar."""
     search = payload.text("url.search", search)
@@ -86,6 +89,7 @@ def apply_link(search, already_applied, quarter_ids):
     names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
     nothing = {key: no_update for key in (*PAGE_CONTROLS, "speed_min", "speed_max", "pending")}
     nothing |= {key: [no_update] * len(names) for key in ("quarter", "quarter_min", "quarter_max")}
+    nothing["time"] = [no_update] * len(time_ids)
     if not search or search == "?":
         return {**nothing, "applied": True, "message": no_update, "message_class": no_update}
     try:
@@ -128,6 +132,7 @@ def apply_link(search, already_applied, quarter_ids):
         "quarter": [quarter[name] for name in names],
         "quarter_min": [quarter_bounds[name][0] for name in names],
         "quarter_max": [quarter_bounds[name][1] for name in names],
+        "time": control_values(page.time, time_ids) if TIME_PREFIX in search else nothing["time"],
     }
 
 

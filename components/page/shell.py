@@ -13,12 +13,11 @@ from components.full_car.live import figures_key, live_model
 from components.full_car.settings import FULL_CAR_PRESETS
 from components.lessons.bar import lessons_bar
 from components.modes import callbacks as _modes  # noqa: F401  (registers the modes' callbacks)
-from components.page import downloads, ids, link_callbacks, number_boxes, slides  # noqa: F401  (register callbacks)
+from components.page import downloads, ids, link_callbacks, number_boxes, slides, upload  # noqa: F401  (register callbacks)
 from components.page.controls import radio
 from components.page.design import DEFAULT_DESIGN, DEFAULT_PRESET, View
 from components.page.presentation import presentation_switch
 from components.page.tabs import TABS
-from components.time import loading as _time_loading  # noqa: F401  (registers the time tab's link and file)
 
 
 def tab_strip() -> dcc.Tabs:
