@@ -571,18 +571,6 @@
         return {patches: patches};
     }
 
-    /* The curves of the design with `rates` as patches of the figures `held` (group -> figure, as
-       Dash holds them), or {problem} when the server must draw it. */
-    function designPatches(model, rates, held) {
-        var curves = designCurves(model, rates);
-        if (curves.problem) { return curves; }
-        try {
-            return patchesFor(model, curves, curvesKey(model, rates), held);
-        } catch (error) { // an array the page cannot read
-            return {problem: String(error.message || error)};
-        }
-    }
-
     // The pieces assets/live_drawing.js draws with, and tests/test_live_curves.py checks against
     // numpy and the library.
     window.rideLab = Object.assign(window.rideLab || {}, {
@@ -600,6 +588,5 @@
         plainTrace: plainTrace,
         traceIndices: traceIndices,
         patchesFor: patchesFor,
-        designPatches: designPatches,
     });
 }());

@@ -286,16 +286,19 @@
         });
     }
 
-    /* The page's callback (components/full_car/callbacks.py), called with this file's rules
-       (live.PAGE_DRAWING) and its arguments. Inputs: the live model and the page-drawn store;
+    /* The page's callback (components/full_car/callbacks.py), called through ClientsideFunction
+       with its arguments, the last the page-rules store's value (its `drawing`:
+       live.PAGE_DRAWING). Inputs: the live model and the page-drawn store;
        states: the rate sliders' values and ids, the vehicle's values and ids, the figures_key
        of the whole figures shown, and the ids of the live model, page-drawn, drawn-figures and
        server-draw stores. Outputs, found by id (`model.figures[group].graph_id`,
        `model.outputs`): each figure, the design store, and the status line's text and class.
        Its first call arms this file; a new live model is drawn on screen (or handed to the
        server) at once; the page-drawn store hands Dash what the screen shows. */
-    function draw(drawing, args) {
-        return callback.apply(null, [drawing].concat(args));
+    function draw() {
+        var args = Array.prototype.slice.call(arguments);
+        var pageRules = args.pop();
+        return callback.apply(null, [pageRules.drawing].concat(args));
     }
 
     function callback(drawing, model, _pageDrawn, rateValues, rateIds, vehicleValues, vehicleIds, drawnKey,
@@ -372,5 +375,4 @@
 
     window.dash_clientside = window.dash_clientside || {};
     window.dash_clientside.liveCurves = {draw: draw};
-    window.rideLab = Object.assign(window.rideLab || {}, {liveDecision: decide, draw: draw});
 }());

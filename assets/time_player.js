@@ -229,4 +229,7 @@
     });
 
     window.rideLabTime = {load: load, command: command, passOn: passOn};
+    // The player's clientside callbacks (components/time/tab.py: time_player_load, time_player_controls).
+    window.dash_clientside = window.dash_clientside || {};
+    window.dash_clientside.timePlayer = {load: load, command: command};
 }());

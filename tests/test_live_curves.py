@@ -118,7 +118,21 @@ def design_patches(page, model: dict, rates: dict, held: dict | None = None) -> 
             group: {"data": [{"meta": trace["meta"]} for trace in recipe["traces"]]}
             for group, recipe in model["figures"].items()
         }
-    return js(page, "return lab.designPatches(arguments[0], arguments[1], arguments[2]);", model, rates, held)
+    return js(page, DESIGN_PATCHES, model, rates, held)
+
+
+DESIGN_PATCHES = """
+const [model, rates, held] = arguments;
+const curves = lab.designCurves(model, rates);
+if (curves.problem) { return curves; }
+try {
+    return lab.patchesFor(model, curves, lab.curvesKey(model, rates), held);
+} catch (error) {  // an array the page cannot read
+    return {problem: String(error.message || error)};
+}
+"""
+"""The curves of the design with `rates` as patches of the figures `held`, or {problem}: the
+pieces the page draws with (assets/live_drawing.js), put together as it does."""
 
 
 # --- the numerical pieces -------------------------------------------------------------------
@@ -339,7 +353,7 @@ CALL_AS_RENDERER = """const [args, triggered, outputs, drawing, compare] = argum
 const clientside = window.dash_clientside, saved = clientside.callback_context;
 clientside.callback_context = {triggered: triggered.map((id) => ({prop_id: id + '.data'})), outputs_list: outputs};
 try {
-    const answer = clientside.liveCurves.draw(drawing, args);
+    const answer = clientside.liveCurves.draw(...args, {drawing: drawing});  // the page-rules store last
     return compare ? answer.map((value) => value === clientside.no_update) : answer;
 } finally {
     clientside.callback_context = saved;

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 
-from dash import Input, Output, State, callback, clientside_callback, ctx, no_update
+from dash import ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 from components.full_car.layout import (
@@ -24,7 +24,7 @@ from components.full_car.layout import (
     rate_bounds,
     vehicle_bounds,
 )
-from components.full_car.live import DRAWN_DESIGN_QUIET_MS, PAGE_DRAWING, figures_key, live_model
+from components.full_car.live import figures_key, live_model
 from components.full_car.peak_changes import peak_changes
 from components.full_car.settings import FULL_CAR_PRESETS
 from components.full_car.tables import (
@@ -197,10 +197,7 @@ def _same_labels(view: View, design: Design, previous: Design | None) -> bool:
 # writes what the page drew into the figures, the design store and the status line, or hands
 # the move to the server (`update_plots`) when the page cannot draw it as the server would.
 clientside_callback(
-    # the page's drawing rules first, then the callback's arguments
-    "function() { return window.dash_clientside.liveCurves.draw(DRAWING, Array.from(arguments)); }".replace(
-        "DRAWING", json.dumps(PAGE_DRAWING)
-    ),
+    ClientsideFunction(namespace="liveCurves", function_name="draw"),
     [Output(ids.figure(group), "figure", allow_duplicate=True) for group in FIGURE_GROUPS],
     Output(ids.DESIGN, "data", allow_duplicate=True),
     Output(ids.DESIGN_STATUS, "children", allow_duplicate=True),
@@ -216,36 +213,20 @@ clientside_callback(
     State(ids.PAGE_DRAWN, "id"),
     State(ids.DRAWN_FIGURES, "id"),
     State(ids.SERVER_DRAW, "id"),  # where it hands a move over: set_props, not an output (a loop)
+    State(ids.PAGE_RULES, "data"),  # its rules (live.PAGE_DRAWING)
     prevent_initial_call="initial_duplicate",  # the first call arms the page's drawing
 )
 
 
-# pass_on_drawn_design (docs/data-flow.md):
-# Plumbing, so it runs in the browser: pass the design on once its plots are drawn and no newer
-# design has come since (`DRAWN_DESIGN_QUIET_MS`); an older one answers no update. dcc.Graph
-# draws a new figure in an animation frame; whatever the design store set off at once (tables,
-# link, road view) would run first and hold the redraw back. The timeout covers a hidden page,
-# which runs no animation frames.
+# pass_on_drawn_design (docs/data-flow.md), in the browser (assets/page_callbacks.js): the
+# design passed on once its plots are drawn and no newer design has come since
+# (`DRAWN_DESIGN_QUIET_MS`). dcc.Graph draws a new figure in an animation frame; whatever the
+# design store set off at once (tables, link, road view) would run first and hold it back.
 clientside_callback(
-    """
-    function(design) {
-        var page = window.rideLab = window.rideLab || {};
-        var mine = page.designsStored = (page.designsStored || 0) + 1;
-        return new Promise(function(resolve) {
-            var done = function() {
-                setTimeout(function() {
-                    resolve(mine === page.designsStored ? design : window.dash_clientside.no_update);
-                }, QUIET_MS);
-            };
-            var timeout = setTimeout(done, 200);
-            requestAnimationFrame(function() {
-                requestAnimationFrame(function() { clearTimeout(timeout); done(); });
-            });
-        });
-    }
-    """.replace("QUIET_MS", str(DRAWN_DESIGN_QUIET_MS)),
+    ClientsideFunction(namespace="page", function_name="passOnDrawnDesign"),
     Output(ids.DRAWN_DESIGN, "data"),
     Input(ids.DESIGN, "data"),
+    State(ids.PAGE_RULES, "data"),
     prevent_initial_call=True,
 )
 

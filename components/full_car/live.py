@@ -130,6 +130,10 @@ the design store), and how long the design store must then stay unchanged before
 (its store, React, the read-outs' request, the modes table's render) would take the page's main
 thread from the next redraws; they follow once the drag pauses."""
 
+HIDDEN_PAGE_MS = 200
+"""How long a design waits to be passed on when the page runs no animation frames (a hidden
+browser tab), in place of the redraw's two frames."""
+
 PAGE_ANIMATION = {"frame": {"redraw": False, "duration": 0}, "transition": {"duration": 0}}
 """How the page draws a slider's move (Plotly.animate, assets/live_drawing.js): the traces, at
 once, with no full redraw (axes, ticks and legend stay as drawn until the hand-over)."""
@@ -149,7 +153,7 @@ script holds none of its own."""
 
 PAGE_DRAWING = {"hand_over_quiet_ms": DRAWN_DESIGN_QUIET_MS, "animation": PAGE_ANIMATION}
 """When and how the page draws a rate slider's moves (assets/live_drawing.js), given to its
-callback with its registration (full_car/callbacks.py): it needs them before any live model."""
+callback as data (the page-rules store, page/rules.py): it needs them before any live model."""
 
 
 def _figure_recipe(group: str, view: View, current: Curves, others: list[Curves]) -> dict:

@@ -7,7 +7,7 @@ functions of components/page/files.py; these callbacks only read the page for th
 from __future__ import annotations
 
 import plotly.graph_objects as go
-from dash import ALL, Input, Output, State, callback, clientside_callback
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -179,44 +179,10 @@ EXPORTED_GRAPHS = [
 ]
 """Every graph of the page (`graph_config` configures them all)."""
 
-# set_export_format:
-# A pure view toggle, so it runs in the browser: the modebar camera of every graph exports PNG
-# or SVG. dcc.Graph re-plots when its figure changes, not its config: the new config is kept
-# in its props (for a graph drawn later, or drawn again) and handed to each graph already
-# drawn with Plotly.react, plotly.js's own way to change the config of a plotted graph.
+# set_export_format, in the browser (assets/page_callbacks.js): the modebar camera of every
+# graph exports PNG or SVG, a pure view toggle.
 clientside_callback(
-    """
-    function(format, figureConfigs) {
-        var rest = Array.prototype.slice.call(arguments, 2);
-        var outputs = window.dash_clientside.callback_context.outputs_list;
-        var configFor = function(config) {
-            var options = Object.assign({}, (config || {}).toImageButtonOptions, {format: format});
-            return Object.assign({}, config, {toImageButtonOptions: options});
-        };
-        var domId = function(id) {  // as Dash writes a component id into the page
-            return typeof id === "string" ? id : JSON.stringify(id, Object.keys(id).sort());
-        };
-        var apply = function(output, config) {
-            var root = document.getElementById(domId(output.id));
-            var gd = root && root.querySelector(".js-plotly-plot");
-            if (gd && gd._context && window.Plotly) {  // drawn: the camera reads the config Plotly holds
-                var held = gd._context.toImageButtonOptions || {};
-                if (held.format !== format) {
-                    var plottedConfig = Object.assign({}, config, {typesetMath: gd._context.typesetMath});
-                    Plotly.react(gd, gd.data, gd.layout, plottedConfig);
-                }
-            }
-            return config;
-        };
-        var figures = figureConfigs.map(function(config, k) { return apply(outputs[0][k], configFor(config)); });
-        return [figures].concat(rest.map(function(config, k) {
-            if (Array.isArray(config)) {  // a pattern of graphs (the time tab's)
-                return config.map(function(one, j) { return apply(outputs[k + 1][j], configFor(one)); });
-            }
-            return apply(outputs[k + 1], configFor(config));
-        }));
-    }
-    """,
+    ClientsideFunction(namespace="page", function_name="setExportFormat"),
     [Output(graph, "config") for graph in EXPORTED_GRAPHS],
     Input(ids.EXPORT_FORMAT, "value"),
     [State(graph, "config") for graph in EXPORTED_GRAPHS],
@@ -224,21 +190,14 @@ clientside_callback(
 )
 
 
-# hide_full_car_actions:
-# Plumbing, so it runs in the browser: while the quarter-car tab is open, the action bar's
-# full-car actions are hidden (the tab has its own baseline and CSV), so that none of them
-# seems to act on the quarter car.
+# hide_full_car_actions, in the browser: the action bar's full-car actions are hidden while a
+# tab of the quarter car is open (it has its own baseline and CSV), so that none of them seems
+# to act on the quarter car (the page rules list the full car's tabs, from tabs.TABS).
 clientside_callback(
-    """
-    function(tab) {
-        var style = tab === "quarter" ? {display: "none"} : {};
-        return Array.prototype.slice.call(window.dash_clientside.callback_context.outputs_list).map(function() {
-            return style;
-        });
-    }
-    """,
+    ClientsideFunction(namespace="page", function_name="hideFullCarActions"),
     [Output(action, "style") for action in ids.FULL_CAR_ACTIONS],
     Input(ids.TABS, "value"),
+    State(ids.PAGE_RULES, "data"),
 )
 
 

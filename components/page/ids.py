@@ -11,7 +11,7 @@ RATE = "rate"  # vehicle_model.ModalRates fields
 VEHICLE = "vehicle"  # vehicle_model.Vehicle fields
 CONVENTIONAL = "conventional"  # vehicle_model.ConventionalSuspension fields
 QUARTER = "quarter"  # vehicle_model.QuarterCar fields
-ROAD = "road"  # the road view's number controls (components/road/layout.py ROAD_SPECS)
+ROAD = "road"  # the road view's number controls (components/road/settings.py ROAD_SPEED_SPEC)
 FIGURE = "figure"  # full-car Bode figures, by group name
 
 
@@ -57,6 +57,7 @@ BASELINE = "baseline-store"  # the pinned baseline design, or None
 PENDING_DESIGN = "pending-design-store"  # a design to load into the controls, with its source
 URL_APPLIED = "url-applied-store"  # True once the page URL has been read
 ADDRESS_QUERY = "address-query-store"  # the query the address bar should show
+PAGE_RULES = "page-rules-store"  # the rules the page's scripts follow, as data (components/page/rules.py)
 
 # View controls
 INPUT_MODE = "input-mode"

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from dash import ALL, Input, Output, State, callback, clientside_callback, ctx, no_update
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -224,13 +224,7 @@ def write_link(
 # Replacing the history entry (not pushing one, as writing dcc.Location's search does) keeps
 # Back from stepping through every slider position, and sets off no server callback.
 clientside_callback(
-    """
-    function(search) {
-        if (search && window.location.search !== search) {
-            window.history.replaceState(window.history.state, "", search);
-        }
-    }
-    """,
+    ClientsideFunction(namespace="page", function_name="showAddressQuery"),
     Input(ids.ADDRESS_QUERY, "data"),
     prevent_initial_call=True,
 )

@@ -16,7 +16,7 @@ from collections.abc import Callable
 from typing import Any
 
 import flask
-from dash import ALL, MATCH, Input, Output, State, callback, clientside_callback, ctx, no_update
+from dash import ALL, MATCH, ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -213,14 +213,7 @@ def _register(kind: str) -> None:
     # show_slider_value (docs/data-flow.md): the box shows the slider's value as it moves, in
     # the page (no request while dragging).
     clientside_callback(
-        """function(value, text) {
-            var shown = window.rideLab.boxText(value, text);
-            if (shown === text) {  // the value just typed and applied: its box and note stay
-                var keep = window.dash_clientside.no_update;
-                return [keep, keep, keep];
-            }
-            return [shown, 'param-box', ''];
-        }""",
+        ClientsideFunction(namespace="page", function_name="showSliderValue"),
         Output(ids.box(kind, MATCH), "value"),
         Output(ids.box(kind, MATCH), "className", allow_duplicate=True),
         Output(ids.box_message(kind, MATCH), "children", allow_duplicate=True),

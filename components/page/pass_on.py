@@ -9,37 +9,35 @@ design store at once, throttled during a drag).
 
 from __future__ import annotations
 
-import json
-
-from dash import Input, Output, State, clientside_callback
+from dash import ClientsideFunction, Input, Output, State, clientside_callback
 
 from components.page import ids
+from components.page.tabs import ROAD
 
-_PASS_ON_WHILE = """
-function(design, gate) {{
-    return ({is_open}) ? design : window.dash_clientside.no_update;
-}}
-"""
+PASS_ON_TABS = {ids.ROAD_DESIGN: ROAD}
+"""Each store passed the drawn design only while a tab is open, and that tab (the page-rules
+store carries it to assets/page_callbacks.js)."""
 
 
-def _pass_on(target: str, gate: State, is_open: str) -> None:
-    """Copy `DRAWN_DESIGN` into `target`'s data while the JavaScript test `is_open` of `gate`
-    (the gate's value, named `gate`) holds."""
+def pass_on_while_tab_open(target: str) -> None:
+    """Pass the drawn design on to `target` while its tab (`PASS_ON_TABS`) is open."""
     clientside_callback(
-        _PASS_ON_WHILE.format(is_open=is_open),
+        ClientsideFunction(namespace="page", function_name="passOnWhileTabOpen"),
         Output(target, "data"),
         Input(ids.DRAWN_DESIGN, "data"),
-        gate,
+        State(ids.TABS, "value"),
+        State(ids.PAGE_RULES, "data"),
         prevent_initial_call=True,
     )
-
-
-def pass_on_while_tab_open(target: str, tab: str) -> None:
-    """Pass the drawn design on to `target` while the page's tab `tab` is open."""
-    _pass_on(target, State(ids.TABS, "value"), f"gate === {json.dumps(tab)}")
 
 
 def pass_on_while_chosen(target: str, choice: str, prop: str) -> None:
     """Pass the drawn design on to `target` while `choice`'s `prop` holds something (a lesson
     step, a mode to animate)."""
-    _pass_on(target, State(choice, prop), "gate !== null && gate !== undefined")
+    clientside_callback(
+        ClientsideFunction(namespace="page", function_name="passOnWhileChosen"),
+        Output(target, "data"),
+        Input(ids.DRAWN_DESIGN, "data"),
+        State(choice, prop),
+        prevent_initial_call=True,
+    )

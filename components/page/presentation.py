@@ -9,9 +9,7 @@ action bar, the share link, the modebars) hidden. The figures' data are never to
 
 from __future__ import annotations
 
-import json
-
-from dash import Input, Output, clientside_callback, dcc
+from dash import ClientsideFunction, Input, Output, State, clientside_callback, dcc
 
 from components.page import ids, payload
 
@@ -48,13 +46,8 @@ def presentation_value(flag: bool) -> list[str]:
 # present: a pure view toggle, so it runs in the browser (assets/presentation.js); the page's
 # class says which mode it is in.
 clientside_callback(
-    f"""
-    function(value) {{
-        var on = (value || []).indexOf({json.dumps(ON)}) >= 0;
-        window.dash_clientside.presentation.present(on, {json.dumps(RULES)});
-        return on ? "page presenting" : "page";
-    }}
-    """,
+    ClientsideFunction(namespace="page", function_name="present"),
     Output(ids.PAGE, "className"),
     Input(ids.PRESENTATION, "value"),
+    State(ids.PAGE_RULES, "data"),
 )

@@ -17,6 +17,7 @@ from components.page import downloads, ids, link_callbacks, number_boxes, slides
 from components.page.controls import radio
 from components.page.design import DEFAULT_DESIGN, DEFAULT_PRESET, View
 from components.page.presentation import presentation_switch
+from components.page.rules import page_rules
 from components.page.tabs import TABS
 
 
@@ -99,6 +100,7 @@ def serve_layout() -> html.Div:
             dcc.Store(id=ids.PENDING_DESIGN, data=None),
             dcc.Store(id=ids.URL_APPLIED, data=False),
             dcc.Store(id=ids.ADDRESS_QUERY, data=None),
+            dcc.Store(id=ids.PAGE_RULES, data=page_rules()),
             html.Header(
                 className="header",
                 children=[

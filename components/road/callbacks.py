@@ -29,7 +29,7 @@ def road_of_controls(road_class, speed_kmh, coherence) -> vm.Road:
 
 # pass_on_road_design (docs/data-flow.md): the road view is handed the drawn design only while
 # its tab is open (a preset chosen there).
-pass_on_while_tab_open(ids.ROAD_DESIGN, ROAD)
+pass_on_while_tab_open(ids.ROAD_DESIGN)
 
 
 @callback(

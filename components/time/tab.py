@@ -9,10 +9,9 @@ them in step with the plots' time cursor with no request. docs/data-flow.md has 
 
 from __future__ import annotations
 
-import json
 import time
 
-from dash import ALL, Input, Output, State, callback, clientside_callback, dcc, html, no_update
+from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, dcc, html, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -20,7 +19,7 @@ from components.page import ids, payload
 from components.page.design import Design
 from components.page.graphs import TRACE_ONLY_ANIMATION, graph_config
 from components.page.tabs import TIME
-from components.time import figure_patches as time_drawn
+from components.time import figure_patches
 from components.time.figures import (
     RUN_LABELS,
     TIME_FIGURES,
@@ -332,23 +331,18 @@ PASS_ON_QUIET_MS = 150
 """In a drag, the time tab is passed a new design at most this often (and the last one)."""
 
 # pass_on_time_design (docs/data-flow.md):
-# Plumbing, so it runs in the browser (rideLabTime.passOn, assets/time_player.js): pass a design
+# Plumbing, so it runs in the browser (assets/page_callbacks.js, with rideLabTime.passOn of
+# assets/time_player.js): pass a design
 # change on to this tab only while it is open, so that a slider move elsewhere costs no
 # simulation. From the design store itself, not the drawn design (which waits for the full-car
 # plots, not shown here, and for the drag to pause): a key press redraws the tab at once. The
 # tab reads the design itself when it opens.
 clientside_callback(
-    """
-    function(design, tab) {
-        if (tab !== TAB) { return window.dash_clientside.no_update; }
-        return window.rideLabTime.passOn(design, QUIET_MS, STORE);
-    }
-    """.replace("QUIET_MS", str(PASS_ON_QUIET_MS))
-    .replace("STORE", json.dumps(ids.TIME_DESIGN))
-    .replace("TAB", json.dumps(TIME)),
+    ClientsideFunction(namespace="page", function_name="passOnTimeDesign"),
     Output(ids.TIME_DESIGN, "data"),
     Input(ids.DESIGN, "data"),
     State(ids.TABS, "value"),
+    State(ids.PAGE_RULES, "data"),
     prevent_initial_call=True,
 )
 
@@ -376,7 +370,7 @@ def time_outputs(
     rattle = runs["current"].rattle_space_m
     semi_pending = settings.semi and "semi" not in runs
     pending = ("semi",) if semi_pending else ()
-    held = time_drawn.held_ranges(drawn)
+    held = figure_patches.held_ranges(drawn)
     figures = {name: time_figure(name, runs, rattle, pending, held.get(name)) for name in TIME_FIGURES}
     figures["force_velocity"] = force_velocity_figure(runs.get("semi"), semi_pending, held.get("force_velocity"))
     role = animated if animated in runs else "current"
@@ -387,7 +381,7 @@ def time_outputs(
 def figure_outputs(figures: dict, drawn) -> list:
     """The values of `FIGURE_OUTPUTS` that take the page from the figures of record `drawn` (its
     `TIME_DRAWN` store) to `figures`."""
-    sent, animate, records = time_drawn.update_all(figures, drawn)
+    sent, animate, records = figure_patches.update_all(figures, drawn)
     return [*sent, *animate, records]
 
 
@@ -517,28 +511,22 @@ def draw_semi_active(request, drawn):
 # show_event_groups:
 # A pure view toggle, so it runs in the browser: only the boxes of the chosen event are shown.
 clientside_callback(
-    """
-    function(event) {
-        var groups = %GROUPS%;
-        return Object.keys(groups).map(function(title) {
-            return groups[title].indexOf(event) >= 0 ? {} : {display: "none"};
-        });
-    }
-    """.replace("%GROUPS%", json.dumps({title: list(kinds) for title, kinds in GROUP_EVENTS.items()})),
+    ClientsideFunction(namespace="page", function_name="showEventGroups"),
     [Output(ids.time_group(title), "style") for title in GROUP_EVENTS],
     Input(ids.control(ids.TIME, "event"), "value"),
+    State(ids.PAGE_RULES, "data"),
 )
 
 # time_player_load, time_player_controls: the player (assets/time_player.js) takes the frames
 # when they change, and the buttons, scrub bar and speed as they are used: all in the page.
 clientside_callback(
-    "function(frames) { return window.rideLabTime.load(frames); }",
+    ClientsideFunction(namespace="timePlayer", function_name="load"),
     Output(ids.TIME_CAR, "figure"),
     Input(ids.TIME_FRAMES, "data"),
     prevent_initial_call=True,
 )
 clientside_callback(
-    "function(play, pause, speed) { return window.rideLabTime.command(play, pause, speed); }",
+    ClientsideFunction(namespace="timePlayer", function_name="command"),
     Output(ids.TIME_PLAYER, "data"),
     Input(ids.TIME_PLAY, "n_clicks"),
     Input(ids.TIME_PAUSE, "n_clicks"),
