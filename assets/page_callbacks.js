@@ -13,9 +13,11 @@
     };
 
     /* components/page/pass_on.py: the drawn design, passed on to the output's store only while
-       the tab the rules name for that store is open. */
-    function passOnWhileTabOpen(design, tab, rules) {
-        return tab === rules.pass_on_tabs[outputs().id] ? design : clientside().no_update;
+       the tab the rules name for that store is open (set off by the design, the tab strip and
+       the baseline: a new object each time, so that the tab's view always follows). */
+    function passOnWhileTabOpen(design, tab, baseline, rules) {
+        if (tab !== rules.pass_on_tabs[outputs().id]) { return clientside().no_update; }
+        return {design: design, baseline: baseline};
     }
 
     /* components/page/pass_on.py: the drawn design, passed on while a choice (a lesson step, a
@@ -111,11 +113,13 @@
         }
     }
 
-    /* components/time/tab.py, pass_on_time_design: a design change passed on to the time tab
-       only while it is open, in a drag at most every `pass_on_quiet_ms` (assets/time_player.js). */
-    function passOnTimeDesign(design, tab, rules) {
+    /* components/time/tab.py, pass_on_time_design: a design change, the tab opened or the
+       baseline changed, passed on to the time tab only while it is open, in a drag at most every
+       `pass_on_quiet_ms` (assets/time_player.js). */
+    function passOnTimeDesign(design, tab, baseline, rules) {
         if (tab !== rules.time.tab) { return clientside().no_update; }
-        return window.rideLabTime.passOn(design, rules.time.pass_on_quiet_ms, outputs().id);
+        var passed = {design: design, baseline: baseline};
+        return window.rideLabTime.passOn(passed, rules.time.pass_on_quiet_ms, outputs().id);
     }
 
     /* components/time/tab.py, show_event_groups: only the boxes of the chosen event shown. */

@@ -23,7 +23,8 @@ from test_app_browser import (
 import vehicle_model as vm
 from components.page import ids
 from components.page.design import Design, View
-from components.page.link import TABS, PageState, RoadSettings, page_to_query
+from components.page.link import PageState, RoadSettings, page_to_query
+from components.page.tabs import TAB_IDS as TABS
 from components.quarter_car.settings import DEFAULT_QUARTER_CAR
 
 pytestmark = pytest.mark.browser

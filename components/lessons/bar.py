@@ -280,6 +280,7 @@ pass_on_while_chosen(ids.LESSON_DESIGN, ids.LESSON_MENU, "value")
     Output(ids.LESSON_TEXT, "children"),
     Input(ids.LESSON_MENU, "value"),
     Input(ids.LESSON_FLIPPED, "data"),
+    prevent_initial_call=True,  # no step open: the layout's empty text
 )
 def show_step_text(number, flipped):
     """The open step's title and text, at once (its verdict may take seconds), and a note while
@@ -308,6 +309,7 @@ def show_step_text(number, flipped):
     State(QUARTER_VALUES, "id"),
     State(ids.DRAWN_DESIGN, "data"),
     running=[(Output(ids.LESSON_VERDICT_STATUS, "children"), "Working out the verdict…", "")],
+    prevent_initial_call=True,  # no step open: the layout's empty verdict, its search hidden
 )
 def show_verdict(
     number, _passed_on, baseline_data, quarter_values, quarter_baseline_data, flipped, *road_ids_and_design

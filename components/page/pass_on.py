@@ -20,12 +20,15 @@ store carries it to assets/page_callbacks.js)."""
 
 
 def pass_on_while_tab_open(target: str) -> None:
-    """Pass the drawn design on to `target` while its tab (`PASS_ON_TABS`) is open."""
+    """Pass the drawn design on to `target` while its tab (`PASS_ON_TABS`) is open: when the
+    drawn design or the baseline changes, and when the tab opens. The tab's view has `target`
+    as the input that sets it off, so that none of its requests is made while it is closed."""
     clientside_callback(
         ClientsideFunction(namespace="page", function_name="passOnWhileTabOpen"),
         Output(target, "data"),
         Input(ids.DRAWN_DESIGN, "data"),
-        State(ids.TABS, "value"),
+        Input(ids.TABS, "value"),
+        Input(ids.BASELINE, "data"),
         State(ids.PAGE_RULES, "data"),
         prevent_initial_call=True,
     )

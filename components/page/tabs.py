@@ -1,5 +1,5 @@
 """The page's tabs, in one list: what the shell builds its tab strip from, and what the page
-link, the downloads, the slides and the lessons read of each tab.
+link, the downloads (the action bar), the slides and the lessons read of each tab.
 
 A tab is a package of `components` (its layout, callbacks, figures and settings together) with
 a module `tab` whose `layout()` builds the tab's content and whose import registers the tab's
@@ -32,8 +32,6 @@ class Tab:
     link_keys: tuple[str, ...]
     """The page link's parameters it restores, beside the design and view (a key ending in "."
     is a prefix: `q.` for every `q.NAME`)."""
-    slides: tuple[str, ...]
-    """The names of the figures its slides show, as the zip names them (`ride-lab_NAME`)."""
 
     def module(self):
         """The tab's `tab` module (importing it registers the tab's callbacks)."""
@@ -41,31 +39,16 @@ class Tab:
 
 
 TABS = (
-    Tab(
-        "full",
-        "Full car",
-        "full_car",
-        FULL_CAR,
-        ("plots", "overlays", "baseline", "b."),
-        ("body", "driver", "suspension", "transfer", "tires"),
-    ),
+    Tab("full", "Full car", "full_car", FULL_CAR, ("plots", "overlays", "baseline", "b.")),
     Tab(
         "quarter",
         "Quarter car",
         "quarter_car",
         QUARTER_CAR,
         ("q.", "qscale", "qphase", "qfmin", "qfmax", "qoverlays", "qbaseline", "qb."),
-        ("quarter-car",),
     ),
-    Tab(
-        "road",
-        "Road & comfort",
-        "road",
-        FULL_CAR,
-        ("road", "speed", "coherence", "sweep"),
-        ("tradeoff", "road-spectra"),
-    ),
-    Tab("time", "Time response", "time", FULL_CAR, ("t.",), ()),
+    Tab("road", "Road & comfort", "road", FULL_CAR, ("road", "speed", "coherence", "sweep")),
+    Tab("time", "Time response", "time", FULL_CAR, ("t.",)),
 )
 
 TAB_IDS = tuple(tab.id for tab in TABS)

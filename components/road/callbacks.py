@@ -37,14 +37,15 @@ pass_on_while_tab_open(ids.ROAD_DESIGN)
     Output(ids.ROAD_SPECTRA, "figure"),
     Output(ids.TRADEOFF_FIGURE, "figure"),
     Output(ids.ROAD_STATUS, "children"),
-    Input(ids.TABS, "value"),
-    Input(ids.BASELINE, "data"),
+    State(ids.TABS, "value"),
+    State(ids.BASELINE, "data"),
     Input(ids.ROAD_CLASS, "value"),
     Input(ids.ROAD_SPEED, "value"),
     Input(ids.ROAD_COHERENCE, "value"),
     Input(ids.TRADEOFF_PARAMETER, "value"),
-    Input(ids.ROAD_DESIGN, "data"),
+    Input(ids.ROAD_DESIGN, "data"),  # the drawn design or the baseline changed, or the tab opened
     State(ids.DESIGN, "data"),
+    prevent_initial_call=True,
 )
 def update_road_view(tab, baseline_data, road_class, speed_kmh, coherence, parameter, _road_design, design_data):
     if payload.text("view-tabs", tab) != ROAD:
@@ -61,7 +62,7 @@ def update_road_view(tab, baseline_data, road_class, speed_kmh, coherence, param
 
 @callback(
     Output(ids.ROAD_CONTROL_COMPARISON, "children"),
-    Input(ids.TABS, "value"),
+    State(ids.TABS, "value"),
     Input(ids.ROAD_CLASS, "value"),
     Input(ids.ROAD_SPEED, "value"),
     Input(ids.ROAD_COHERENCE, "value"),
@@ -71,6 +72,7 @@ def update_road_view(tab, baseline_data, road_class, speed_kmh, coherence, param
     manager=MEMO_MANAGER,
     interval=COMPARISON_POLL_MS,
     running=[(Output(ids.ROAD_CONTROL_COMPARISON_STATUS, "children"), "Simulating the three drives…", "")],
+    prevent_initial_call=True,
 )
 def update_control_comparison(tab, road_class, speed_kmh, coherence, _road_design, design_data):
     """The active / semi-active / passive drives: a background callback, so that its second or

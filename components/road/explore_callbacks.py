@@ -127,8 +127,8 @@ def run_pareto(
     Output(ids.PARETO_FIGURE, "figure"),
     Output(ids.PARETO_FIGURE, "style"),
     Input(ids.PARETO_STORE, "data"),
-    Input(ids.ROAD_DESIGN, "data"),
-    Input(ids.BASELINE, "data"),
+    Input(ids.ROAD_DESIGN, "data"),  # the drawn design or the baseline changed, or the tab opened
+    State(ids.BASELINE, "data"),
     State(ids.TABS, "value"),
     State(ids.DESIGN, "data"),
     prevent_initial_call=True,
@@ -222,8 +222,8 @@ def run_sweep(set_progress, _clicks, count, free, design_data, road_class, speed
     Input(ids.SWEEP_X, "value"),
     Input(ids.SWEEP_Y, "value"),
     Input(ids.SWEEP_COLOR, "value"),
-    Input(ids.ROAD_DESIGN, "data"),
-    Input(ids.BASELINE, "data"),
+    Input(ids.ROAD_DESIGN, "data"),  # the drawn design or the baseline changed, or the tab opened
+    State(ids.BASELINE, "data"),
     State(ids.TABS, "value"),
     State(ids.DESIGN, "data"),
     prevent_initial_call=True,

@@ -341,7 +341,8 @@ clientside_callback(
     ClientsideFunction(namespace="page", function_name="passOnTimeDesign"),
     Output(ids.TIME_DESIGN, "data"),
     Input(ids.DESIGN, "data"),
-    State(ids.TABS, "value"),
+    Input(ids.TABS, "value"),
+    Input(ids.BASELINE, "data"),
     State(ids.PAGE_RULES, "data"),
     prevent_initial_call=True,
 )
@@ -409,16 +410,16 @@ def _drawn_note(runs: dict, event: str) -> str:
     Output(ids.TIME_PROGRESS, "children"),
     Output(ids.TIME_SEMI_REQUEST, "data"),
     Output(ids.box_message(ids.TIME, ALL), "children"),
-    Input(ids.TABS, "value"),
-    Input(ids.BASELINE, "data"),
-    Input(ids.TIME_DESIGN, "data"),
+    State(ids.TABS, "value"),
+    State(ids.BASELINE, "data"),
+    Input(ids.TIME_DESIGN, "data"),  # the design or the baseline changed, or the tab opened
     Input(ids.control(ids.TIME, ALL), "value"),
     Input(ids.TIME_EXAGGERATION, "value"),
     Input(ids.TIME_ANIMATED, "value"),
     State(ids.control(ids.TIME, ALL), "id"),
     State(ids.DESIGN, "data"),
     State(ids.TIME_DRAWN, "data"),
-    prevent_initial_call="initial_duplicate",
+    prevent_initial_call=True,
 )
 def update_time_view(tab, baseline_data, _time_design, values, exaggeration, animated, control_ids, design_data, drawn):
     """Draw the linear runs at once; ask `draw_semi_active` for the semi-active one unless it is
