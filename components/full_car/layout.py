@@ -1,5 +1,5 @@
 """The full-car tab's layout: controls on the left, read-outs and plots on the right, and the
-figures a design and view draw (its callbacks are in callbacks.py and design_loading.py).
+figures a design and view draw (its callbacks are in callbacks.py and full_car/design_loading.py).
 """
 
 from __future__ import annotations
@@ -26,7 +26,15 @@ from components.page.controls import (
 )
 from components.page.design import Design, View
 from components.page.design_results import full_car_results
-from components.page.figures import FIGURE_GROUPS, Curves, bode_figure, figure_spec, full_car_curves, wire_figure
+from components.page.figures import (
+    FIGURE_GROUPS,
+    Curves,
+    bode_figure,
+    figure_spec,
+    full_car_curves,
+    wire_figure,
+    without_empty_panels,
+)
 from components.page.graphs import graph_config
 
 RATE_SPECS = vm.parameter_specs(vm.ModalRates)
@@ -160,13 +168,23 @@ def comparison_curves(view: View, baseline: Design | None = None, overlays: tupl
 
 
 def full_car_figures(
-    design: Design, view: View, baseline: Design | None = None, overlays: tuple[str, ...] = ()
+    design: Design,
+    view: View,
+    baseline: Design | None = None,
+    overlays: tuple[str, ...] = (),
+    *,
+    leave_out_empty: bool = False,
 ) -> dict:
+    """The Bode figures by group; with `leave_out_empty` (slides) without the panels every
+    design drawn leaves exactly zero, and without a figure that has none left."""
     current = design_curves(design, view)
     others = comparison_curves(view, baseline, overlays)
     base = others[0] if baseline else None
     extra = tuple(zip(overlays, others[1:] if baseline else others, strict=True))
-    return {group: bode_figure(figure_spec(group, view), view, current, base, extra) for group in FIGURE_GROUPS}
+    specs = {group: figure_spec(group, view) for group in FIGURE_GROUPS}
+    if leave_out_empty:
+        specs = {group: without_empty_panels(spec, [current, *others]) for group, spec in specs.items()}
+    return {group: bode_figure(spec, view, current, base, extra) for group, spec in specs.items() if spec is not None}
 
 
 def plot_tabs(figures: dict) -> dcc.Tabs:
