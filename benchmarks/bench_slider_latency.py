@@ -200,9 +200,14 @@ def slider_handle(driver, kind: str, name: str):
     )
 
 
+PAGE_LOAD_TIMEOUT_S = 120
+"""How long a page may take to load before the run gives up: a cold page takes 15-25 s on this
+shared machine under load, against 30 s waited before."""
+
+
 def open_app(driver, url: str) -> None:
     driver.get(url)
-    deadline = time.monotonic() + 30
+    deadline = time.monotonic() + PAGE_LOAD_TIMEOUT_S
     while not driver.execute_script(
         "const el = document.getElementById('share-link'); return !!(el && el.value.includes('?v='))"
         " && document.querySelectorAll('.js-plotly-plot').length >= arguments[0];",
