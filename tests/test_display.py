@@ -89,7 +89,8 @@ def test_road_response_and_state_space_reprs(results):
     assert f"{response.rms('driver_accel_weighted'):.4g} m/s^2" in repr(response)
     assert f"PSDs of {len(vm.ROAD_RESPONSE_CHANNELS)} channels" in repr(response)
     text = repr(results["state space"])
-    assert text.startswith(f"StateSpace: 14 states, 4 inputs, {len(vm.OUTPUT_NAMES)} outputs") and "stable" in text
+    assert text.startswith(f"StateSpace 'sedan': 14 states, 4 inputs, {len(vm.OUTPUT_NAMES)} outputs")
+    assert "stable" in text
 
 
 def test_tradeoff_repr_names_the_best_values(results):
@@ -140,7 +141,7 @@ def test_tidy_frame_holds_every_channel_once_with_its_unit(results):
 def test_tidy_and_wide_frames_agree(results):
     fr = results["frequency response"]
     wide, tidy = fr.to_frame(), fr.to_frame("long")
-    assert wide.shape == (400, 1 + 2 * len(vm.OUTPUT_NAMES) * 4)
+    assert wide.shape == (400, 1 + 3 * len(vm.OUTPUT_NAMES) * 4)
     magnitude = tidy[tidy.quantity == "magnitude"].pivot_table(
         index="freq_hz", columns=["output", "input"], values="value"
     )
@@ -211,3 +212,41 @@ def test_an_undamped_mode_reads_zeta_zero_without_a_sign():
     car = dataclasses.replace(vm.presets["quarter_car_25"].quarter_car, damping=0.0, absolute_damping=0.0)
     _, rows = mode_cells(vm.quarter_car_modes(car), ())
     assert [row[3] for row in rows] == ["0.000", "0.000"]
+
+
+def test_every_small_result_is_a_named_object_with_a_summary_and_a_notebook_table():
+    car = vm.presets["sedan"]
+    loads = vm.static_tire_loads(car.vehicle)
+    results = [loads, vm.pitch_and_bounce_centres(car.vehicle, car.suspension)]
+    results.append(vm.ride_frequencies(car.vehicle, car.suspension))
+    bump = vm.simulate(car.vehicle, car.suspension, vm.CosineBump(), 8.0, duration_s=2.0)
+    results.append(vm.event_metrics(bump))
+    for result in results:
+        name = type(result).__name__
+        assert repr(result).startswith(f"{name}: ") and len(repr(result).splitlines()) <= 8, name
+        assert "<table" in result._repr_html_(), name
+    # the static loads, independently: the weight shared by the axles as the CG divides the wheelbase
+    v, g = car.vehicle, vm.STANDARD_GRAVITY
+    front_share = v.cg_to_rear / v.wheelbase
+    assert loads.front == pytest.approx(v.sprung_mass * g * front_share / 2 + v.unsprung_mass_front * g)
+    assert loads.total == pytest.approx((v.sprung_mass + 2 * v.unsprung_mass_front + 2 * v.unsprung_mass_rear) * g)
+    assert np.array(loads).tolist() == [loads.front, loads.front, loads.rear, loads.rear] == list(loads)
+
+
+def test_every_result_has_a_notebook_table():
+    car = vm.presets["sedan_skyhook"]
+    road = vm.Road.iso8608("C", speed=20.0)
+    bump = vm.simulate(car.vehicle, car.suspension, vm.CosineBump(), 8.0, duration_s=1.0, sample_rate_hz=200.0)
+    results = [
+        vm.frequency_response(car.vehicle, car.suspension, [1.0, 10.0]),
+        vm.road_response(car.vehicle, car.suspension, road),
+        vm.state_space(car.vehicle, car.suspension),
+        bump,
+        vm.simulated_ride_metrics(car.vehicle, car.suspension, road, record_s=1.0, settle_s=0.5, sample_rate_hz=200.0),
+        vm.modes(car.vehicle, car.suspension),
+        vm.ride_metrics(car.vehicle, car.suspension, road),
+        vm.full_car_presets,
+        car,
+    ]
+    for result in results:
+        assert "<table" in result._repr_html_(), type(result).__name__

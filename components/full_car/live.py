@@ -44,9 +44,7 @@ from components.page.figures import (
     trace_meta,
     trace_specs,
 )
-from vehicle_model.frequency_grid import PEAK_DAMPING_FLOOR, peak_offsets
-from vehicle_model.response import MAGNITUDE_FLOOR
-from vehicle_model.stability import EIGENVALUE_SCALE_FLOOR_PER_S
+from vehicle_model import EIGENVALUE_SCALE_FLOOR_PER_S, MAGNITUDE_FLOOR, PEAK_DAMPING_FLOOR, peak_offsets
 
 STABLE_STATUS = design_status(
     vm.Stability(stable=True, marginal=False, max_real_part_per_s=-1.0, growing_eigenvalues=())

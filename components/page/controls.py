@@ -10,7 +10,7 @@ from dash import dcc, html
 import vehicle_model as vm
 from components.page import ids
 from components.page.design import View
-from vehicle_model.validation import check_number
+from vehicle_model import check_number
 
 PAGE_DRAWN_KINDS = (ids.RATE,)
 """Slider kinds whose moves the page draws by itself (assets/live_curves.js): Dash gets their
