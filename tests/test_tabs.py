@@ -7,9 +7,8 @@ from __future__ import annotations
 import importlib
 
 from dash import dcc
-from dash._callback import GLOBAL_CALLBACK_LIST
 
-import app  # noqa: F401  (registers every callback)
+from app import app
 from components.page import ids
 from components.page.link import PageState, page_from_query, page_to_query
 from components.page.shell import serve_layout
@@ -43,8 +42,10 @@ def test_the_link_opens_every_tab_of_the_registry():
         assert page.tab == tab and missing == []
 
 
-def server_callbacks():
-    return [entry for entry in GLOBAL_CALLBACK_LIST if not entry.get("clientside_function")]
+def server_callbacks() -> list[dict]:
+    """The page's server callbacks as the renderer reads them (`/_dash-dependencies`)."""
+    dependencies = app.server.test_client().get("/_dash-dependencies").get_json()
+    return [entry for entry in dependencies if not entry.get("clientside_function")]
 
 
 def test_no_server_callback_but_the_links_reader_runs_at_page_load():
