@@ -1,4 +1,4 @@
-"""Dash callbacks called as plain functions (components.design_loading, full_car_view, exports).
+"""Dash callbacks called as plain functions (components.full_car.design_loading, full_car_view, exports).
 
 `@callback` leaves each function callable as written. Pattern-matching ids are passed in a
 shuffled order, so that a callback mapping values by position rather than by name fails.
@@ -25,9 +25,15 @@ from dash.exceptions import PreventUpdate
 from plotly.utils import PlotlyJSONEncoder
 
 import vehicle_model as vm
-from components import design_loading, exports, full_car_view, ids, page_inputs
-from components.controls import slider_step
-from components.design import (
+from components.full_car import callbacks as full_car_view
+from components.full_car import design_loading
+from components.full_car.layout import comparison_curves
+from components.full_car.live import figures_key, live_model
+from components.page import downloads as exports
+from components.page import ids, upload
+from components.page import inputs as page_inputs
+from components.page.controls import slider_step
+from components.page.design import (
     DEFAULT_DESIGN,
     MAX_FILE_BYTES,
     Design,
@@ -36,11 +42,10 @@ from components.design import (
     design_from_json,
     design_to_json,
 )
-from components.figures import FIGURE_GROUPS, figure_spec, trace_specs
-from components.layout import comparison_curves
-from components.live import figures_key, live_model
-from components.payload import BadRequestPayload
-from components.results import full_car_results
+from components.page.design_results import full_car_results
+from components.page.figures import FIGURE_GROUPS, figure_spec, trace_specs
+from components.page.payload import BadRequestPayload
+from components.time.settings import TimeSettings
 
 RATE_SPECS = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
 
@@ -238,10 +243,13 @@ def test_load_design_without_a_pending_design_does_nothing():
 
 # --- upload_design -------------------------------------------------------------------------
 
+TIME_IDS = [ids.control(ids.TIME, name) for name in TimeSettings().to_dict()]
+
 
 def test_upload_design_loads_a_design_file():
     contents = upload_contents(design_to_json(SKYHOOK).encode())
-    pending_data, message, class_name = design_loading.upload_design(contents, "mine.json")
+    pending_data, time_values, message, class_name = upload.upload_design(contents, "mine.json", TIME_IDS)
+    assert time_values == [no_update] * len(TIME_IDS)  # a file without time settings leaves the tab alone
     assert pending_data["source"] == "upload" and pending_data["view"] is None
     assert design_from_dict(pending_data["design"]) == SKYHOOK
     assert "mine.json" in message and "ok" in class_name
@@ -270,7 +278,8 @@ BAD_UPLOADS = {
 
 @pytest.mark.parametrize("case", list(BAD_UPLOADS))
 def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
-    pending_data, message, class_name = design_loading.upload_design(BAD_UPLOADS[case], "bad.json")
+    pending_data, time_values, message, class_name = upload.upload_design(BAD_UPLOADS[case], "bad.json", TIME_IDS)
+    assert time_values == [no_update] * len(TIME_IDS)
     assert pending_data is no_update
     assert message.startswith("Could not load bad.json: ") and message.endswith("The design is unchanged.")
     assert "error" in class_name
@@ -280,7 +289,7 @@ def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
 def test_upload_design_ignores_an_empty_upload():
     for contents in (None, ""):
         with pytest.raises(PreventUpdate):
-            design_loading.upload_design(contents, None)
+            upload.upload_design(contents, None, TIME_IDS)
 
 
 # --- write_link and the downloads --------------------------------------------------------

@@ -16,7 +16,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from test_app_browser import by_id, open_page, rate_value, wait_until
 
-from components import ids
+from components.page import ids
 
 pytestmark = pytest.mark.browser
 

@@ -8,7 +8,7 @@ import re
 import pytest
 
 import vehicle_model as vm
-from components import lesson_steps
+from components.lessons import steps as lesson_steps
 
 ROAD = vm.Road.iso8608("C", speed_kmh=80)
 QUICK = [key for key in vm.LESSONS if key != "semi_active"]  # that one simulates three drives

@@ -18,11 +18,8 @@ from dash.testing.wait import until
 from selenium.webdriver.common.keys import Keys
 
 import vehicle_model as vm
-from components import ids
-from components.design import DEFAULT_DESIGN, Design, View, design_to_query
-from components.figures import FIGURE_GROUPS, wire_figure
-from components.layout import comparison_curves, full_car_figures
-from components.live import (
+from components.full_car.layout import comparison_curves, full_car_figures
+from components.full_car.live import (
     LIVE_OUTPUTS,
     PAGE_DEFINITE_MARGIN_OF_BLOCK,
     PAGE_DEFINITE_MARGIN_OF_MATRIX,
@@ -31,7 +28,10 @@ from components.live import (
     figures_key,
     live_model,
 )
-from components.results import full_car_results
+from components.page import ids
+from components.page.design import DEFAULT_DESIGN, Design, View, design_to_query
+from components.page.design_results import full_car_results
+from components.page.figures import FIGURE_GROUPS, wire_figure
 from vehicle_model.stability import ZERO_TOLERANCE
 from vehicle_model.validation import DEFINITE_MARGIN
 
@@ -118,7 +118,21 @@ def design_patches(page, model: dict, rates: dict, held: dict | None = None) -> 
             group: {"data": [{"meta": trace["meta"]} for trace in recipe["traces"]]}
             for group, recipe in model["figures"].items()
         }
-    return js(page, "return lab.designPatches(arguments[0], arguments[1], arguments[2]);", model, rates, held)
+    return js(page, DESIGN_PATCHES, model, rates, held)
+
+
+DESIGN_PATCHES = """
+const [model, rates, held] = arguments;
+const curves = lab.designCurves(model, rates);
+if (curves.problem) { return curves; }
+try {
+    return lab.patchesFor(model, curves, lab.curvesKey(model, rates), held);
+} catch (error) {  // an array the page cannot read
+    return {problem: String(error.message || error)};
+}
+"""
+"""The curves of the design with `rates` as patches of the figures `held`, or {problem}: the
+pieces the page draws with (assets/live_drawing.js), put together as it does."""
 
 
 # --- the numerical pieces -------------------------------------------------------------------
@@ -339,7 +353,7 @@ CALL_AS_RENDERER = """const [args, triggered, outputs, drawing, compare] = argum
 const clientside = window.dash_clientside, saved = clientside.callback_context;
 clientside.callback_context = {triggered: triggered.map((id) => ({prop_id: id + '.data'})), outputs_list: outputs};
 try {
-    const answer = clientside.liveCurves.draw(drawing, args);
+    const answer = clientside.liveCurves.draw(...args, {drawing: drawing});  // the page-rules store last
     return compare ? answer.map((value) => value === clientside.no_update) : answer;
 } finally {
     clientside.callback_context = saved;
@@ -1021,7 +1035,7 @@ def test_the_theme_written_in_draws_as_the_template_does(page):
     """The full car's figures carry their theme written in (theme.with_theme; a template would
     make every Plotly.react of them a whole redraw): Plotly resolves such a figure's layout
     exactly as it resolves the same layout with the theme's template."""
-    from components.theme import AXIS_STYLE, TEMPLATE, THEME_LAYOUT, with_theme
+    from components.page.theme import AXIS_STYLE, TEMPLATE, THEME_LAYOUT, with_theme
 
     open_page(page)  # Plotly, which the page loads with its first graph
     # as Dash sends it (plotly.io.to_json would add plotly.py's default template)

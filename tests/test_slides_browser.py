@@ -24,9 +24,9 @@ from test_exports_browser import QUARTER_25, open_quarter_tab, open_tab
 from test_time_browser import SEDAN, graph
 
 import vehicle_model as vm
-from components import ids
-from components.design import DEFAULT_DESIGN, Design, design_from_json
-from components.figures import FIGURE_GROUPS
+from components.page import ids
+from components.page.design import DEFAULT_DESIGN, Design, design_from_json
+from components.page.figures import FIGURE_GROUPS
 
 pytestmark = pytest.mark.browser
 
