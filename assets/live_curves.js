@@ -75,173 +75,227 @@
         }
     }
 
-    /* Eigenvalues of a real n x n matrix (array of rows): balanced, reduced to Hessenberg form
-       by elimination, then the shifted QR algorithm (EISPACK balanc, elmhes, hqr, as in
-       Numerical Recipes; 1-based here to follow them line by line). {re, im} arrays. */
+    // --- eigenvalues (the page needs no eigenvectors: the stability check and the grid) -------
+    //
+    // Provenance: written for this page from JAMA's EigenvalueDecomposition (orthes and the
+    // eigenvalue part of hqr2), by The MathWorks and NIST, which is in the public domain; JAMA
+    // derives them from EISPACK's orthes and hqr2 (Martin and Wilkinson, Handbook for Automatic
+    // Computation, vol. II, 1971). As EISPACK's hqr does when no Schur vectors are wanted, each QR
+    // step here updates the active block alone. The balancing is Parlett and Reinsch's scaling
+    // (Numer. Math. 13, 1969: EISPACK balanc, LAPACK dgebal), which JAMA lacks and the full car
+    // needs (its stiffness-over-mass entries are 1e4 times its unit ones: docs/eigenvalues.md),
+    // written here from that description. Licence: JAMA is in the public domain; this rewrite is
+    // under the project's licence.
+
+    /* Eigenvalues of a real n x n matrix (array of rows), as {re, im} arrays (a complex pair
+       with the positive imaginary part first): balanced, reduced to Hessenberg form by
+       Householder similarities, then the Francis double-shift QR algorithm. Throws if the QR
+       iteration has not converged after 30 n steps (EISPACK hqr's limit). */
     function eigenvalues(matrix) {
-        var n = matrix.length, a = [], i, j;
-        for (i = 0; i <= n; i++) { a.push(new Float64Array(n + 1)); }
-        for (i = 1; i <= n; i++) { for (j = 1; j <= n; j++) { a[i][j] = matrix[i - 1][j - 1]; } }
-        balance(a, n);
-        hessenberg(a, n);
-        for (i = 1; i <= n; i++) { for (j = 1; j < i - 1; j++) { a[i][j] = 0; } }
-        return hessenbergQR(a, n);
+        var h = matrix.map(function (row) { return Float64Array.from(row); });
+        balance(h);
+        reduceToHessenberg(h);
+        return hessenbergEigenvalues(h);
     }
 
-    function balance(a, n) {
-        var radix = 2, sqrdx = radix * radix, done = false;
-        while (!done) {
-            done = true;
-            for (var i = 1; i <= n; i++) {
-                var r = 0, c = 0, j;
-                for (j = 1; j <= n; j++) {
-                    if (j !== i) { c += Math.abs(a[j][i]); r += Math.abs(a[i][j]); }
+    /* Scale row i by 1 / f and column i by f (a similarity, so the eigenvalues stay), f a power
+       of two (so no digit is lost), until each row's and column's off-diagonal 1-norms are
+       within a factor of about 2 of each other: the QR algorithm's error is proportional to the
+       norm of the matrix it works on, which this makes nearly the smallest of its kind. */
+    function balance(h) {
+        var n = h.length, scaled = true, i, j;
+        while (scaled) {
+            scaled = false;
+            for (i = 0; i < n; i++) {
+                var column = 0, row = 0;
+                for (j = 0; j < n; j++) {
+                    if (j !== i) { column += Math.abs(h[j][i]); row += Math.abs(h[i][j]); }
                 }
-                if (c && r) {
-                    var g = r / radix, f = 1, s = c + r;
-                    while (c < g) { f *= radix; c *= sqrdx; }
-                    g = r * radix;
-                    while (c > g) { f /= radix; c /= sqrdx; }
-                    if ((c + r) / f < 0.95 * s) {
-                        done = false;
-                        g = 1 / f;
-                        for (j = 1; j <= n; j++) { a[i][j] *= g; }
-                        for (j = 1; j <= n; j++) { a[j][i] *= f; }
-                    }
+                if (column === 0 || row === 0) { continue; }
+                // The power of two nearest sqrt(row / column) makes column * f and row / f equal.
+                var f = Math.pow(2, Math.round(0.5 * Math.log2(row / column)));
+                // Only a clear gain (5 %) counts, which ends the sweeps.
+                if (column * f + row / f < 0.95 * (column + row)) {
+                    for (j = 0; j < n; j++) { h[i][j] /= f; h[j][i] *= f; }
+                    scaled = true;
                 }
             }
         }
     }
 
-    function hessenberg(a, n) {
-        for (var m = 2; m < n; m++) {
-            var x = 0, i = m, j, t;
-            for (j = m; j <= n; j++) {
-                if (Math.abs(a[j][m - 1]) > Math.abs(x)) { x = a[j][m - 1]; i = j; }
+    /* Upper Hessenberg form of h in place (zero below the first subdiagonal), by one
+       Householder similarity per column (JAMA's orthes, its transformations not kept). */
+    function reduceToHessenberg(h) {
+        var n = h.length, v = new Float64Array(n), i, j, k;
+        for (k = 1; k < n - 1; k++) {
+            // The reflection I - v v' / beta that takes column k - 1 below row k - 1 to a multiple
+            // of its first element; the column scaled by its 1-norm first, against overflow.
+            var scale = 0, squares = 0;
+            for (i = k; i < n; i++) { scale += Math.abs(h[i][k - 1]); }
+            if (scale === 0) { continue; }
+            for (i = k; i < n; i++) { v[i] = h[i][k - 1] / scale; squares += v[i] * v[i]; }
+            var alpha = v[k] > 0 ? -Math.sqrt(squares) : Math.sqrt(squares); // no cancellation in v[k]
+            var beta = squares - v[k] * alpha;
+            v[k] -= alpha;
+            for (j = k; j < n; j++) { // from the left (column k - 1 is set below)
+                var left = 0;
+                for (i = k; i < n; i++) { left += v[i] * h[i][j]; }
+                left /= beta;
+                for (i = k; i < n; i++) { h[i][j] -= left * v[i]; }
             }
-            if (i !== m) {
-                for (j = m - 1; j <= n; j++) { t = a[i][j]; a[i][j] = a[m][j]; a[m][j] = t; }
-                for (j = 1; j <= n; j++) { t = a[j][i]; a[j][i] = a[j][m]; a[j][m] = t; }
+            for (i = 0; i < n; i++) { // from the right
+                var right = 0;
+                for (j = k; j < n; j++) { right += h[i][j] * v[j]; }
+                right /= beta;
+                for (j = k; j < n; j++) { h[i][j] -= right * v[j]; }
             }
-            if (x) {
-                for (i = m + 1; i <= n; i++) {
-                    var y = a[i][m - 1];
-                    if (y !== 0) {
-                        y /= x;
-                        a[i][m - 1] = y;
-                        for (j = m; j <= n; j++) { a[i][j] -= y * a[m][j]; }
-                        for (j = 1; j <= n; j++) { a[j][m] += y * a[j][i]; }
-                    }
-                }
-            }
+            h[k][k - 1] = scale * alpha;
+            for (i = k + 1; i < n; i++) { h[i][k - 1] = 0; }
         }
     }
 
-    function sign(a, b) { return b >= 0 ? Math.abs(a) : -Math.abs(a); }
+    var EPSILON = Math.pow(2, -52);
 
-    function hessenbergQR(a, n) {
-        var wr = new Float64Array(n + 1), wi = new Float64Array(n + 1);
-        var nn, m, l, k, j, its, i, mmin, z = 0, y, x, w, v, u, t, s, r = 0, q = 0, p = 0, anorm = 0;
-        for (i = 1; i <= n; i++) { for (j = Math.max(i - 1, 1); j <= n; j++) { anorm += Math.abs(a[i][j]); } }
-        nn = n;
-        t = 0;
-        while (nn >= 1) {
-            its = 0;
-            do {
-                for (l = nn; l >= 2; l--) {
-                    s = Math.abs(a[l - 1][l - 1]) + Math.abs(a[l][l]);
-                    if (s === 0) { s = anorm; }
-                    if (Math.abs(a[l][l - 1]) + s === s) { a[l][l - 1] = 0; break; }
-                }
-                x = a[nn][nn];
-                if (l === nn) {
-                    wr[nn] = x + t; wi[nn] = 0; nn--;
-                } else {
-                    y = a[nn - 1][nn - 1];
-                    w = a[nn][nn - 1] * a[nn - 1][nn];
-                    if (l === nn - 1) {
-                        p = 0.5 * (y - x);
-                        q = p * p + w;
-                        z = Math.sqrt(Math.abs(q));
-                        x += t;
-                        if (q >= 0) {
-                            z = p + sign(z, p);
-                            wr[nn - 1] = wr[nn] = x + z;
-                            if (z) { wr[nn] = x - w / z; }
-                            wi[nn - 1] = wi[nn] = 0;
-                        } else {
-                            wr[nn - 1] = wr[nn] = x + p;
-                            wi[nn] = z;
-                            wi[nn - 1] = -z;
-                        }
-                        nn -= 2;
-                    } else {
-                        if (its === 30) { throw new Error('eigenvalues: no convergence'); }
-                        if (its === 10 || its === 20) {
-                            t += x;
-                            for (i = 1; i <= nn; i++) { a[i][i] -= x; }
-                            s = Math.abs(a[nn][nn - 1]) + Math.abs(a[nn - 1][nn - 2]);
-                            y = x = 0.75 * s;
-                            w = -0.4375 * s * s;
-                        }
-                        ++its;
-                        for (m = nn - 2; m >= l; m--) {
-                            z = a[m][m];
-                            r = x - z;
-                            s = y - z;
-                            p = (r * s - w) / a[m + 1][m] + a[m][m + 1];
-                            q = a[m + 1][m + 1] - z - r - s;
-                            r = a[m + 2][m + 1];
-                            s = Math.abs(p) + Math.abs(q) + Math.abs(r);
-                            p /= s; q /= s; r /= s;
-                            if (m === l) { break; }
-                            u = Math.abs(a[m][m - 1]) * (Math.abs(q) + Math.abs(r));
-                            v = Math.abs(p) * (Math.abs(a[m - 1][m - 1]) + Math.abs(z) + Math.abs(a[m + 1][m + 1]));
-                            if (u + v === v) { break; }
-                        }
-                        for (i = m + 2; i <= nn; i++) {
-                            a[i][i - 2] = 0;
-                            if (i !== m + 2) { a[i][i - 3] = 0; }
-                        }
-                        for (k = m; k <= nn - 1; k++) {
-                            if (k !== m) {
-                                p = a[k][k - 1];
-                                q = a[k + 1][k - 1];
-                                r = 0;
-                                if (k !== nn - 1) { r = a[k + 2][k - 1]; }
-                                x = Math.abs(p) + Math.abs(q) + Math.abs(r);
-                                if (x !== 0) { p /= x; q /= x; r /= x; }
-                            }
-                            s = sign(Math.sqrt(p * p + q * q + r * r), p);
-                            if (s !== 0) {
-                                if (k === m) {
-                                    if (l !== m) { a[k][k - 1] = -a[k][k - 1]; }
-                                } else {
-                                    a[k][k - 1] = -s * x;
-                                }
-                                p += s;
-                                x = p / s; y = q / s; z = r / s;
-                                q /= p; r /= p;
-                                for (j = k; j <= nn; j++) {
-                                    p = a[k][j] + q * a[k + 1][j];
-                                    if (k !== nn - 1) { p += r * a[k + 2][j]; a[k + 2][j] -= p * z; }
-                                    a[k + 1][j] -= p * y;
-                                    a[k][j] -= p * x;
-                                }
-                                mmin = nn < k + 3 ? nn : k + 3;
-                                for (i = l; i <= mmin; i++) {
-                                    p = x * a[i][k] + y * a[i][k + 1];
-                                    if (k !== nn - 1) { p += z * a[i][k + 2]; a[i][k + 2] -= p * r; }
-                                    a[i][k + 1] -= p * q;
-                                    a[i][k] -= p;
-                                }
-                            }
-                        }
-                    }
-                }
-            } while (l < nn - 1);
+    /* The eigenvalues of the upper Hessenberg matrix h (overwritten), by Francis double-shift QR
+       steps on its trailing unreduced block, splitting off a 1x1 or 2x2 block whenever a
+       subdiagonal element becomes negligible (JAMA's hqr2, eigenvalues only). */
+    function hessenbergEigenvalues(h) {
+        var n = h.length, re = new Array(n).fill(0), im = new Array(n).fill(0);
+        var norm = 0, shifted = 0, steps = 0, stepsOfBlock = 0, last = n - 1, i, j;
+        for (i = 0; i < n; i++) { for (j = Math.max(i - 1, 0); j < n; j++) { norm += Math.abs(h[i][j]); } }
+        while (last >= 0) {
+            var first = blockStart(h, last, norm);
+            if (first === last) { // a 1x1 block: a real eigenvalue
+                re[last] = h[last][last] + shifted;
+                last -= 1;
+                stepsOfBlock = 0;
+            } else if (first === last - 1) { // a 2x2 block: a real or a complex pair
+                pairOfBlock(h, last, shifted, re, im);
+                last -= 2;
+                stepsOfBlock = 0;
+            } else {
+                if (++steps > 30 * n) { throw new Error('eigenvalues: no convergence'); }
+                shifted += francisStep(h, first, last, stepsOfBlock++);
+            }
         }
-        return {re: Array.from(wr.subarray(1)), im: Array.from(wi.subarray(1))};
+        return {re: re, im: im};
+    }
+
+    /* The first row of the unreduced block that ends at row `last`: where the subdiagonal is
+       negligible beside its two diagonal neighbours (or the whole matrix, if they are zero). */
+    function blockStart(h, last, norm) {
+        for (var first = last; first > 0; first--) {
+            var s = Math.abs(h[first - 1][first - 1]) + Math.abs(h[first][first]);
+            if (Math.abs(h[first][first - 1]) <= EPSILON * (s === 0 ? norm : s)) { break; }
+        }
+        return first;
+    }
+
+    /* The eigenvalues of the 2x2 block of h ending at row `last`, plus `shifted`, into re and im:
+       its characteristic equation solved without cancellation. */
+    function pairOfBlock(h, last, shifted, re, im) {
+        var w = h[last][last - 1] * h[last - 1][last];
+        var p = (h[last - 1][last - 1] - h[last][last]) / 2, q = p * p + w, z = Math.sqrt(Math.abs(q));
+        var x = h[last][last] + shifted;
+        if (q >= 0) {
+            z = p >= 0 ? p + z : p - z;
+            re[last - 1] = x + z;
+            re[last] = z !== 0 ? x - w / z : x + z;
+        } else {
+            re[last - 1] = re[last] = x + p;
+            im[last - 1] = z;
+            im[last] = -z;
+        }
+    }
+
+    /* One Francis double-shift QR step on rows and columns first..last of h (first < last - 1),
+       shifted by the trailing 2x2 block's eigenvalues, or by an exceptional shift after 10 and 30
+       steps without a split (Wilkinson's; MATLAB's, as in JAMA). Returns the shift it subtracted
+       from the whole leading diagonal 0..last, which the eigenvalues found later get back. */
+    function francisStep(h, first, last, stepsOfBlock) {
+        var x = h[last][last], y = h[last - 1][last - 1], w = h[last][last - 1] * h[last - 1][last];
+        var subtracted = 0, s, i;
+        if (stepsOfBlock === 10) {
+            subtracted = x;
+            s = Math.abs(h[last][last - 1]) + Math.abs(h[last - 1][last - 2]);
+            x = y = 0.75 * s;
+            w = -0.4375 * s * s;
+        } else if (stepsOfBlock === 30) {
+            s = (y - x) / 2;
+            s = s * s + w;
+            if (s > 0) {
+                s = y < x ? -Math.sqrt(s) : Math.sqrt(s);
+                subtracted = x - w / ((y - x) / 2 + s);
+                x = y = w = 0.964;
+            }
+        }
+        for (i = 0; i <= last && subtracted !== 0; i++) { h[i][i] -= subtracted; }
+        var top = doubleShiftStart(h, first, last, x, y, w);
+        for (i = top.row + 2; i <= last; i++) { // the bulge's room below the subdiagonal
+            h[i][i - 2] = 0;
+            if (i > top.row + 2) { h[i][i - 3] = 0; }
+        }
+        chaseBulge(h, first, last, top);
+        return subtracted;
+    }
+
+    /* Where the double step starts: the highest row m >= first at which two consecutive small
+       subdiagonal elements let it begin, with the first column of (H - s1)(H - s2) there,
+       normalised, as {row, p, q, r}; x + y is the shifts' sum, x y - w their product. */
+    function doubleShiftStart(h, first, last, x, y, w) {
+        for (var m = last - 2; ; m--) {
+            var z = h[m][m], r = x - z, s = y - z;
+            var p = (r * s - w) / h[m + 1][m] + h[m][m + 1], q = h[m + 1][m + 1] - z - r - s;
+            r = h[m + 2][m + 1];
+            s = Math.abs(p) + Math.abs(q) + Math.abs(r);
+            p /= s; q /= s; r /= s;
+            if (m === first) { return {row: m, p: p, q: q, r: r}; }
+            var coupling = Math.abs(h[m][m - 1]) * (Math.abs(q) + Math.abs(r));
+            var size = Math.abs(p) * (Math.abs(h[m - 1][m - 1]) + Math.abs(z) + Math.abs(h[m + 1][m + 1]));
+            if (coupling < EPSILON * size) { return {row: m, p: p, q: q, r: r}; }
+        }
+    }
+
+    /* The double step's 3x3 Householder reflections from row top.row down to last, each chasing
+       the bulge one row down; only the active block (rows and columns first..last) is updated,
+       which leaves its eigenvalues right (the rest would matter for Schur vectors alone). */
+    function chaseBulge(h, first, last, top) {
+        var m = top.row, p = top.p, q = top.q, r = top.r, x = 1, i, j, k;
+        for (k = m; k < last; k++) {
+            var notLast = k !== last - 1;
+            if (k !== m) {
+                p = h[k][k - 1];
+                q = h[k + 1][k - 1];
+                r = notLast ? h[k + 2][k - 1] : 0;
+                x = Math.abs(p) + Math.abs(q) + Math.abs(r);
+                if (x === 0) { continue; }
+                p /= x; q /= x; r /= x;
+            }
+            var s = Math.sqrt(p * p + q * q + r * r);
+            if (p < 0) { s = -s; }
+            if (s === 0) { continue; }
+            if (k !== m) {
+                h[k][k - 1] = -s * x;
+            } else if (first !== m) {
+                h[k][k - 1] = -h[k][k - 1];
+            }
+            p += s;
+            var u = p / s, v = q / s, t = r / s;
+            q /= p;
+            r /= p;
+            for (j = k; j <= last; j++) { // rows k, k + 1, k + 2
+                p = h[k][j] + q * h[k + 1][j];
+                if (notLast) { p += r * h[k + 2][j]; h[k + 2][j] -= p * t; }
+                h[k][j] -= p * u;
+                h[k + 1][j] -= p * v;
+            }
+            for (i = first; i <= Math.min(last, k + 3); i++) { // columns k, k + 1, k + 2
+                p = u * h[i][k] + v * h[i][k + 1];
+                if (notLast) { p += t * h[i][k + 2]; h[i][k + 2] -= p * r; }
+                h[i][k] -= p;
+                h[i][k + 1] -= p * q;
+            }
+        }
     }
 
     // --- the full car of a design ---------------------------------------------------------

@@ -14,6 +14,8 @@ import json
 import numpy as np
 import plotly.io
 import pytest
+import scipy.linalg
+import scipy.optimize
 from dash.testing.wait import until
 from selenium.webdriver.common.keys import Keys
 
@@ -151,6 +153,85 @@ def test_eigenvalues_of_random_and_awkward_matrices_agree_with_lapack(page):
         mine = sorted_eigenvalues(np.array(eig["re"]) + 1j * np.array(eig["im"]))
         lapack = sorted_eigenvalues(np.linalg.eigvals(a))
         assert np.abs(mine - lapack).max() < 1e-9 * max(np.abs(lapack).max(), 1.0), a
+
+
+def page_eigenvalues(page, a: np.ndarray) -> np.ndarray:
+    eig = js(page, "return lab.eigenvalues(arguments[0]);", a.tolist())
+    return np.array(eig["re"]) + 1j * np.array(eig["im"])
+
+
+def paired_distance(found, expected) -> float:
+    """The largest distance between `found` and `expected` paired one to one at least total
+    distance (a pairing by sorting fails where eigenvalues nearly coincide)."""
+    distance = np.abs(np.asarray(found)[:, None] - np.asarray(expected)[None, :])
+    rows, columns = scipy.optimize.linear_sum_assignment(distance)
+    assert rows.size == len(expected) == len(found)
+    return float(distance[rows, columns].max())
+
+
+def orthogonal(n: int, seed: int) -> np.ndarray:
+    return np.linalg.qr(np.random.default_rng(seed).normal(size=(n, n)))[0]
+
+
+def test_eigenvalues_of_an_undamped_full_car_are_its_natural_frequencies(page):
+    """No damping anywhere: the eigenvalues are +-i omega, omega^2 the eigenvalues of the
+    symmetric-definite pencil (K, M), found by a different method (scipy's eigh)."""
+    rates = {f.name: 0.0 for f in dataclasses.fields(SEDAN.rates) if "damping" in f.name}
+    design = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, **rates))
+    system = vm.full_car_system(design.vehicle, design.suspension)
+    assert not system.damping.any()
+    omega = np.sqrt(scipy.linalg.eigh(system.stiffness, system.mass, eigvals_only=True))
+    expected = np.concatenate([1j * omega, -1j * omega])
+    found = page_eigenvalues(page, library_state_matrix(design))
+    assert paired_distance(found, expected) < 1e-10 * omega.max()
+
+
+def test_defective_eigenvalues_are_as_accurate_as_their_conditioning_allows(page):
+    """Jordan blocks of 2 and 3 (under an orthogonal similarity): a perturbation of size
+    eps |A| moves a k-fold defective eigenvalue by about (eps |A|)^(1/k), so LAPACK's are that
+    far off too; the page's must be no further, and its simple eigenvalue exact to round-off."""
+    jordan = np.diag([2.0, 2.0, -1.0, -1.0, -1.0, 0.5]) + np.diag([1.0, 0.0, 1.0, 1.0, 0.0], 1)
+    q = orthogonal(6, 5)
+    a = q @ jordan @ q.T
+    found = page_eigenvalues(page, a)
+    size = np.linalg.norm(a, 2) * np.finfo(float).eps
+    for value, multiplicity in ((2.0, 2), (-1.0, 3), (0.5, 1)):
+        near = np.sort_complex(found[np.abs(found - value) < 0.1])
+        assert near.size == multiplicity, found
+        assert np.abs(near - value).max() < 10 * size ** (1 / multiplicity), (value, near)
+        lapack = np.linalg.eigvals(a)
+        lapack_error = np.abs(lapack[np.abs(lapack - value) < 0.1] - value).max()
+        assert np.abs(near - value).max() < 10 * max(lapack_error, size), (value, near, lapack_error)
+
+
+def test_nearly_repeated_eigenvalues_are_told_apart(page):
+    """Lightly damped pairs 1e-9 apart and a real pair 1e-10 apart, under an orthogonal
+    similarity (a normal matrix: each eigenvalue moves by at most eps |A|)."""
+    pairs = [(-0.5, 10.0), (-0.5, 10.0 * (1 + 1e-9)), (-0.5, 10.0 * (1 + 2e-9)), (-0.02, 3.0)]
+    reals = [-3.0, -3.0 * (1 + 1e-10)]
+    blocks = [np.array([[re, im], [-im, re]]) for re, im in pairs] + [np.array([[r]]) for r in reals]
+    q = orthogonal(10, 9)
+    a = q @ scipy.linalg.block_diag(*blocks) @ q.T
+    expected = [re + sign * 1j * im for re, im in pairs for sign in (1, -1)] + reals
+    found = page_eigenvalues(page, a)
+    assert paired_distance(found, expected) < 100 * np.finfo(float).eps * np.abs(expected).max()
+
+
+@pytest.mark.parametrize(
+    "a",
+    [
+        np.zeros((4, 4)),  # every subdiagonal element zero, and the norm too
+        # reported on JAMA's mailing list (2010) as one its EigenvalueDecomposition did not
+        # return on; its zero row is left out of the balancing
+        np.array([[0, 0, 0, 0, 0], [0, 0, 0, 0, 1], [0, 0, 0, 1, 0], [1, 1, 0, 0, 1], [1, 0, 1, 0, 1]], float),
+        np.array([[0.0, 1.0], [0.0, 0.0]]),  # nilpotent
+    ],
+    ids=["zero", "jama-report", "nilpotent"],
+)
+def test_eigenvalues_of_degenerate_matrices_agree_with_lapack(page, a):
+    found = page_eigenvalues(page, a)
+    lapack = np.linalg.eigvals(a)
+    assert paired_distance(found, lapack) < 1e-9 * max(np.abs(lapack).max(), 1.0)
 
 
 def test_complex_solve_agrees_with_numpy(page):
