@@ -651,6 +651,17 @@ def report(figures: BrowserFigures, server: dict[str, list[float]] | None, slide
     print(f"  bytes of that JSON: {server['bytes'][0]:.0f}")
 
 
+def add_compare_argument(parser: argparse.ArgumentParser) -> None:
+    """--compare CHECKOUT (repeatable): another checkout's app measured in the same run."""
+    parser.add_argument(
+        "--compare",
+        type=Path,
+        action="append",
+        default=[],
+        help="another checkout (e.g. the main branch's) whose app is measured in the same run, in turn with this one",
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--presses", type=int, default=60, help="key presses measured in all (default 60)")
@@ -665,13 +676,7 @@ def main() -> None:
         help="comma-separated vehicle parameter names, pressed a third as often (default sprung_mass,tire_rate_front)",
     )
     parser.add_argument("--trace", action="store_true", help="trace one more drag and print where the time went")
-    parser.add_argument(
-        "--compare",
-        type=Path,
-        action="append",
-        default=[],
-        help="another checkout (e.g. the main branch's) whose app is measured in the same run, in turn with this one",
-    )
+    add_compare_argument(parser)
     parser.add_argument("--quick", action="store_true", help="a short run: 15 presses, 3 drags, 4 of each redraw")
     args = parser.parse_args()
     if args.quick:
