@@ -33,7 +33,10 @@ from components.layout import serve_layout
 from components.number_boxes import page_reports_unit_slips
 from components.payload import protect
 
-app = dash.Dash(__name__, title="Ride & handling lab", update_title=None)
+# compress: responses compressed (zstd, brotli or gzip, as the browser takes them: flask-compress),
+# the page's scripts a third of their size, for students on a real network. Plotly is the
+# partial bundle in assets/vendor/ (dcc.Graph draws with the window.Plotly it sets).
+app = dash.Dash(__name__, title="Ride & handling lab", update_title=None, compress=True)
 app.layout = serve_layout
 protect(app)
 page_reports_unit_slips(app.server)

@@ -6,6 +6,8 @@ import stylistic from '@stylistic/eslint-plugin';
 import globals from 'globals';
 
 export default [
+    // Third-party bundles, kept as published (assets/vendor/README.md).
+    {ignores: ['assets/vendor/**']},
     {
         files: ['assets/**/*.js'],
         ...js.configs.recommended,

@@ -642,11 +642,13 @@ def number_box(page, name: str):
 
 
 def slider_handle(page, name: str, kind: str = ids.RATE):
-    """The handle of the slider of `name`, a control of type `kind` (arrow, Home and End keys move it)."""
+    """The handle of the slider of `name`, a control of type `kind` (arrow, Home and End keys
+    move it), once it is drawn: the page draws its sliders in more than one render, the last
+    ones after its first plot on a busy machine."""
     element_id = json.dumps(ids.control(kind, name), sort_keys=True, separators=(",", ":"))
-    return page.driver.execute_script(
-        "return document.getElementById(arguments[0]).querySelector('[role=slider]');", element_id
-    )
+    find = "const el = document.getElementById(arguments[0]); return el && el.querySelector('[role=slider]');"
+    until(lambda: page.driver.execute_script(find, element_id), TIMEOUT, msg=f"the slider of {name} was not drawn")
+    return page.driver.execute_script(find, element_id)
 
 
 def type_value(page, name: str, value: float) -> None:
