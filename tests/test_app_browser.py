@@ -31,7 +31,7 @@ from components.page.ids import plot_tab
 
 pytestmark = pytest.mark.browser
 
-TIMEOUT = 10.0
+TIMEOUT = 30.0  # an upper bound: a cold page takes 4-5 s on a quiet machine, 15-40 s on one shared by several test runs
 """Seconds to wait for the page to react; a slider move takes well under one."""
 
 SEDAN = vm.presets["sedan"]  # the design a new page shows

@@ -20,7 +20,7 @@ from components.page import ids
 
 pytestmark = pytest.mark.browser
 
-TIMEOUT = 10.0
+TIMEOUT = 30.0  # an upper bound: a cold page takes 4-5 s on a quiet machine, 15-40 s on one shared by several test runs
 WINDOWS = {  # CSS pixels wide and high, device pixel ratio
     "1280x720": (1280, 720, 1.0),
     "1600x1000 at 150 %": (1067, 667, 1.5),

@@ -39,7 +39,7 @@ from vehicle_model.validation import DEFINITE_MARGIN
 
 pytestmark = pytest.mark.browser
 
-TIMEOUT = 10.0
+TIMEOUT = 30.0  # an upper bound: a cold page takes 4-5 s on a quiet machine, 15-40 s on one shared by several test runs
 """Seconds to wait for the page to react."""
 
 SEDAN = DEFAULT_DESIGN
