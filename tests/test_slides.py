@@ -47,7 +47,7 @@ def test_a_slide_names_the_design_as_the_page_does_and_its_baseline():
     assert slides.design_caption(edited, "sedan (edited)", DEFAULT_DESIGN) == "design: sedan (edited) · baseline: sedan"
     assert slides.design_caption(skyhook, None, None, "kerb at 20 km/h") == "design: sedan_skyhook · kerb at 20 km/h"
     assert slides.quarter_car_label(QUARTER_25) == "quarter_car_25"
-    assert slides.quarter_car_label(dataclasses.replace(QUARTER_25, damping=1.0)) == "custom (no preset)"
+    assert slides.quarter_car_label(dataclasses.replace(QUARTER_25, damping=1234.0)) == "custom (no preset)"
 
 
 def test_a_tabs_files_are_named_by_the_tab_and_the_design():

@@ -12,6 +12,7 @@ import pytest
 import vehicle_model as vm
 from components.full_car import layout
 from components.page import ids
+from components.page.controls import slider_step
 from components.page.design import Design
 from components.quarter_car import tab as quarter_car_view
 from components.road import layout as road_view
@@ -38,6 +39,15 @@ def sedan_on_corners(vehicle: vm.Vehicle) -> vm.Suspension:
         ),
         (lambda: SEDAN.vehicle.replace(sprung_mass=1.4), ["sprung_mass = 1.4 kg", "in t?", "1.4 t = 1400 kg"]),
         (lambda: vm.QuarterCar(1400.0, 140.0, 80e3, 3200.0, 5000.0), ["tire_rate = 3200 N/m", "kN/m"]),
+        (
+            lambda: vm.ConventionalSuspension(22e3, 25e3, 12e3, 4e3, 2.2, 1700.0),
+            ["damping_front = 2.2 N s/m", "0 (none) or at least 50 N s/m", "2.2 kN s/m = 2200 N s/m"],
+        ),
+        (
+            lambda: SEDAN.suspension.to_modal_rates().replace(heave_damping=3.0, heave_pitch_damping=0.0),
+            ["heave_damping = 3 N s/m", "3 kN s/m = 3000 N s/m"],
+        ),
+        (lambda: vm.QuarterCar(350.0, 40.0, 20e3, 200e3, 1.5), ["damping = 1.5 N s/m", "1.5 kN s/m = 1500 N s/m"]),
     ],
 )
 def test_a_unit_slip_warns_naming_parameter_value_usual_range_and_slip(build, named):
@@ -66,6 +76,16 @@ def test_a_stability_verdict_that_follows_from_a_slip_says_so():
     assert "half_track_front" in vm.modes(vehicle, suspension).attrs["stability"].message
 
 
+def test_a_stable_design_from_a_slip_says_so_too():
+    """A body in tonnes is a stable car of 46 Hz body modes: its verdict still names the value."""
+    with pytest.warns(vm.UnitSlipWarning):
+        vehicle = SEDAN.vehicle.replace(sprung_mass=1.4)
+    verdict = vm.modes(vehicle, SEDAN.suspension).attrs["stability"]
+    assert verdict.stable
+    assert "sprung_mass = 1.4 kg" in verdict.note and "1.4 t = 1400 kg" in verdict.message
+    assert vm.stability(SEDAN.vehicle, SEDAN.suspension).message == "stable"
+
+
 def test_an_unstable_quarter_car_from_a_slip_says_so():
     with pytest.warns(vm.UnitSlipWarning):
         car = vm.QuarterCar(1400.0, 140.0, 80e3, 3200e3, 1000.0, absolute_damping=-5e6)
@@ -92,6 +112,8 @@ def test_every_usual_range_holds_its_slider_range(cls):
     for spec in vm.parameter_specs(cls):
         assert spec.usual_min <= spec.slider_min <= spec.slider_max <= spec.usual_max, spec.name
         assert spec.low <= spec.usual_min or spec.usual_min == -float("inf"), spec.name
+        # no slider position lies between 0 and the least a real damper gives
+        assert spec.usual_least_nonzero <= max(slider_step(spec), spec.slider_min), spec.name
 
 
 def test_no_preset_warns():

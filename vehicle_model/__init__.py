@@ -70,6 +70,7 @@ The model
    axle_wheel_rates         -- per-wheel rate of each axle moving alone
    ride_frequencies         -- the classic front and rear ride frequencies
    RideFrequencies          -- front_hz, rear_hz, their ratio
+   static_deflection        -- each corner's compression under the car's own weight
 
 Frequency response
 ==================
@@ -119,6 +120,7 @@ Random roads and comfort
    RIDE_BAND_HZ             -- the band every r.m.s. is taken over
    ride_frequency_grid      -- the frequencies it is integrated on
    contact_loss_share       -- the Gaussian share of time a tire is unloaded
+   CONTACT_LOSS_LIMIT       -- the share beyond which the linear results are not physical
    wk_weighting             -- |W_k| of ISO 2631-1
    wk_response              -- complex W_k
    wk_transfer_function     -- W_k as a rational function
@@ -129,6 +131,8 @@ Random roads and comfort
 Time domain
 ===========
    simulate                 -- the car driven over an event
+   RoadInput                -- what simulate needs of an event (the protocol)
+   EVENT_TYPES              -- the library's own events
    TimeResponse             -- every channel against time
    TIME_CHANNELS            -- its channels
    TIME_CHANNEL_UNITS       -- their units
@@ -154,6 +158,7 @@ Design exploration
 ==================
    DESIGN_METRICS           -- the metrics objectives and constraints name
    DesignMetric             -- one of them
+   BUILDABLE_LIMITS         -- the limits optimize(buildable=True) keeps a design within
    design_numbers           -- the numbers of one design
    metric_values            -- the metrics of designs from their numbers
    optimize                 -- SLSQP over modal rates, with limits
@@ -188,6 +193,9 @@ The thesis's claims
    vehicle_where_it_holds   -- the nearest vehicle change under which a claim holds
    VehicleChange            -- that change
    VEHICLE_SEARCH_FACTORS   -- the factors it tries
+   LESSONS                  -- the thesis's lessons by short key, each two designs and a verdict
+   Lesson                   -- one lesson
+   LessonDesign             -- a preset with some rates scaled
 
 Unit slips
 ==========
@@ -206,7 +214,7 @@ from .comfort import (
     wk_weighting,
 )
 from .control import SEMI_ACTIVE_LAWS, ActuatorLimit, BumpStop, SemiActive
-from .design_metrics import DESIGN_METRICS, DesignMetric, design_numbers, metric_values
+from .design_metrics import BUILDABLE_LIMITS, DESIGN_METRICS, DesignMetric, design_numbers, metric_values
 from .display import mode_cells
 from .event_metrics import EventMetrics, event_metrics
 from .frequency_grid import PEAK_DAMPING_FLOOR, peak_offsets, peak_points, resonance_grid
@@ -223,6 +231,7 @@ from .full_car import (
     rate_terms,
     state_space,
 )
+from .lessons import LESSONS, Lesson, LessonDesign
 from .linear_system import SecondOrderSystem, StateSpace
 from .lqr import CornerQuarterCar, LQRFrontier, corner_quarter_car, lqr_frontier, lqr_gain
 from .modal import (
@@ -252,6 +261,7 @@ from .presets import FullCarPreset, PresetCatalogue, QuarterCarPreset, full_car_
 from .quarter_car import QuarterCar, quarter_car_modes, quarter_car_response, quarter_car_system
 from .response import MAGNITUDE_FLOOR, FrequencyResponse, channel_unit, magnitude_db, phase_deg
 from .ride import (
+    CONTACT_LOSS_LIMIT,
     CORNER_COMPRESSION_NAMES,
     RIDE_BAND_HZ,
     ROAD_RESPONSE_CHANNELS,
@@ -264,7 +274,7 @@ from .ride import (
     ride_metrics,
     road_response,
 )
-from .ride_summary import RideFrequencies, axle_wheel_rates, ride_frequencies
+from .ride_summary import RideFrequencies, axle_wheel_rates, ride_frequencies, static_deflection
 from .road import (
     COHERENCE_MODELS,
     ISO8608_WAVINESS,
@@ -275,6 +285,7 @@ from .road import (
     isotropic_coherence,
 )
 from .road_events import (
+    EVENT_TYPES,
     SIDES,
     CosineBump,
     CosinePothole,
@@ -283,6 +294,7 @@ from .road_events import (
     Ramp,
     RandomRoad,
     RigSweep,
+    RoadInput,
     SpeedHump,
     Step,
 )
@@ -332,15 +344,19 @@ from .verdicts import (
 )
 
 __all__ = [
+    "BUILDABLE_LIMITS",
     "COHERENCE_MODELS",
     "COMFORT_REACTIONS",
+    "CONTACT_LOSS_LIMIT",
     "CORNER_COMPRESSION_NAMES",
     "CORNER_NAMES",
     "COUPLED_RATES",
     "DESIGN_METRICS",
     "EIGENVALUE_SCALE_FLOOR_PER_S",
+    "EVENT_TYPES",
     "INPUT_NAMES",
     "ISO8608_WAVINESS",
+    "LESSONS",
     "MAGNITUDE_FLOOR",
     "MAX_CLUSTER_DESIGNS",
     "MAX_ITERATIONS",
@@ -384,6 +400,8 @@ __all__ = [
     "FullCarPreset",
     "InfeasibleRequestError",
     "LQRFrontier",
+    "Lesson",
+    "LessonDesign",
     "MeasuredProfile",
     "ModalRates",
     "ModesTable",
@@ -403,6 +421,7 @@ __all__ = [
     "RideMetrics",
     "RigSweep",
     "Road",
+    "RoadInput",
     "RoadResponse",
     "SecondOrderSystem",
     "SemiActive",
@@ -481,6 +500,7 @@ __all__ = [
     "stability",
     "stability_of",
     "state_space",
+    "static_deflection",
     "static_tire_loads",
     "tradeoff_sweep",
     "unit_road_inputs",

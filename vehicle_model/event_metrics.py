@@ -97,6 +97,15 @@ class EventMetrics:
         return bool(self.extra_measures_reasons)
 
     @property
+    def standard_measures(self) -> str:
+        """Which comfort measure ISO 2631-1 asks for on this record: on a shock (any of
+        `extra_measures_reasons`) VDV and MTVV, since a_w averages the shock over the record and
+        falls as the record grows (as 1/sqrt(T) once the car is still)."""
+        if not self.extra_measures_reasons:
+            return "ISO 2631-1: the r.m.s. a_w suffices"
+        return f"a shock: ISO 2631-1 asks for VDV and MTVV (a_w depends on the {self.duration_s:g} s record)"
+
+    @property
     def rattle_space_used(self) -> np.ndarray | None:
         """Peak travel over rattle space at each corner (above 1: the bump stop was reached), or None."""
         if self.rattle_space is None:
@@ -150,6 +159,7 @@ class EventMetrics:
             [
                 ("shock", f"MTVV {quantity(self.mtvv, 'm/s^2')}, VDV {quantity(self.vdv, 'm/s^1.75')}, "
                           f"crest factor {quantity(self.crest_factor, digits=3)}"),
+                ("measures", self.standard_measures),
                 ("travel peak", quantities(1e3 * self.suspension_travel_peak, "mm")),
                 ("tire load peak", f"{self.tire_load_peak.max():.0f} N at worst"),
                 ("actuators", f"mean power {quantity(self.actuator_power_total_mean, 'W')} in all"),
@@ -162,7 +172,7 @@ class EventMetrics:
 
     def _repr_html_(self) -> str:
         title, headline, lines = self._summary()
-        return html_summary(title, headline, lines[:1], self.to_frame())
+        return html_summary(title, headline, lines[:2], self.to_frame())
 
 
 def _mean(values: np.ndarray, time_s: np.ndarray) -> np.ndarray:

@@ -50,6 +50,7 @@ from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import CORNER_NAMES, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
 from .renames import renamed
+from .ride_summary import body_ride_frequencies, static_compression
 from .road import Road
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
@@ -312,8 +313,18 @@ class RideMetrics:
     dynamic_load_coefficient: np.ndarray
     contact_loss_share: np.ndarray
     """Gaussian share of time with no load on the tire, Phi(-1/DLC) (0..1)."""
+    contact_loss_corners: tuple[int, ...]
+    """The corners (1..4) whose tire is without load more than `CONTACT_LOSS_LIMIT` of the
+    time: there the results are not physical (the linear model keeps the tire on the road).
+    Empty when every tire keeps contact."""
     suspension_travel_rms: np.ndarray
     """R.m.s. suspension compression at each corner [m]."""
+    static_deflection: np.ndarray
+    """Suspension compression at each corner under the car's own weight [m] (`static_deflection`):
+    the sag the springs are built with, beside the travel the road asks of them."""
+    body_ride_frequencies_hz: tuple[float, float, float]
+    """The undamped natural frequencies of the three body modes [Hz], lowest first
+    (`ride_summary.body_ride_frequencies`)."""
     fore_aft_transfer_rms: float
     lltd_rms: float
     actuator_force_rms: np.ndarray
@@ -328,7 +339,6 @@ class RideMetrics:
         return float(self.actuator_power_mean.sum())
 
     def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
-        worst = int(np.argmax(self.dynamic_load_coefficient))
         pitch, roll = (quantity(np.degrees(angle), "deg", 3) for angle in (self.body_pitch_rms, self.body_roll_rms))
         return (
             "RideMetrics",
@@ -337,7 +347,7 @@ class RideMetrics:
                 ("road", str(self.road)),
                 ("band", f"{self.band_hz[0]:g}-{self.band_hz[1]:g} Hz"),
                 ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
-                ("contact loss", f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"),
+                ("contact loss", self._contact_summary()),
                 ("travel r.m.s.", quantities(1e3 * self.suspension_travel_rms, "mm")),
                 ("body r.m.s.", f"heave {quantity(self.body_heave_rms * 1e3, 'mm', 3)}, pitch {pitch}, roll {roll}"),
                 ("actuators", f"force r.m.s. {quantities(self.actuator_force_rms, 'N')}, "
@@ -345,6 +355,17 @@ class RideMetrics:
                 ("more", ".scorecard() is every number as a table; .response the PSDs"),
             ],
         )  # fmt: skip
+
+    def _contact_summary(self) -> str:
+        worst = int(np.argmax(self.contact_loss_share))
+        text = f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"
+        if not self.contact_loss_corners:
+            return text
+        corners = ", ".join(CORNER_NAMES[i - 1] for i in self.contact_loss_corners)
+        return (
+            f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners} (the linear model "
+            "keeps every tire on the road; a real one would leave it)"
+        )
 
     def __repr__(self) -> str:
         return summary(*self._summary())
@@ -377,6 +398,14 @@ class RideMetrics:
         frame = pd.DataFrame(rows, columns=["metric", "label", "value", "unit"])
         frame.attrs["comfort"] = self.comfort
         return frame
+
+
+CONTACT_LOSS_LIMIT = 1e-3
+"""The share of time a tire may be without load (0.1 %) before the results are not physical.
+The linear model keeps every tire on the road, pulling it down when it would lift; at 0.1 % the
+dynamic load's r.m.s. is a third of the static load (a lift-off is 3.1 standard deviations
+away) and, at the few hertz a tire load swings at, a wheel would leave the road a few times a
+minute: beyond that the tire loads, travel and comfort computed are not what the car would do."""
 
 
 def contact_loss_share(dynamic_load_coefficient: np.ndarray) -> np.ndarray:
@@ -416,6 +445,7 @@ def ride_metrics(
     every mode of the design decays."""
     band = _check_band(band_hz)
     response = road_response(vehicle, suspension, road, band_hz=band)
+    system = full_car_system(vehicle, suspension)
     numbers = _metrics_from_rms(integrate_rms(response.psd, response.freq_hz), vehicle)
 
     def four(key: str) -> np.ndarray:
@@ -434,7 +464,12 @@ def ride_metrics(
         static_tire_load=static_tire_loads(vehicle).per_corner,
         dynamic_load_coefficient=four("dynamic_load_coefficient"),
         contact_loss_share=four("contact_loss_share"),
+        contact_loss_corners=tuple(
+            int(i) + 1 for i in np.flatnonzero(numbers["contact_loss_share"] > CONTACT_LOSS_LIMIT)
+        ),
         suspension_travel_rms=four("suspension_travel_rms"),
+        static_deflection=corner_array(static_compression(vehicle, system.mass, system.stiffness)),
+        body_ride_frequencies_hz=tuple(float(x) for x in body_ride_frequencies(system.mass, system.stiffness)),  # type: ignore[arg-type]
         fore_aft_transfer_rms=float(numbers["fore_aft_transfer_rms"]),
         lltd_rms=float(numbers["lltd_rms"]),
         actuator_force_rms=four("actuator_force_rms"),

@@ -12,12 +12,16 @@ passive part (springs, relative dampers, tires) stays linear and the controlled 
 enters as an input, x' = A_p x + B_p u + B_f f(x); this is integrated by the classical
 fourth-order Runge-Kutta method on substeps of the sample spacing short enough that
 |lambda| h_sub <= 0.15 for the fastest mode of the stiffest linear system the control can
-make. Checked in the tests against the exact solution and against a halved substep: the
-clipped laws and saturation agree with a halved substep to 1e-4 of the peak at 500 Hz, a stiff
-bump stop (its stiffness changes abruptly) to 2e-3. The on/off law switches its force
-discontinuously, where the method is only first order; it takes substeps half as long and
-agrees with a halved substep to 1e-2 of the peak in displacements and loads, and to 3e-2 in
-the accelerations, which jump with the force at every switch.
+make. A clip, a saturation or a bump stop's contact puts a kink in the force, and on a step
+that straddles one the method loses its order (the error is then set by the kink, not by the
+step), so every step is cut at the switches it crosses, located (`switched_rk4`). Checked in
+the tests: the clipped skyhook at 500 Hz agrees to 1e-4 of the peak with an independent
+integration (the equations assembled by hand, scipy's DOP853 at a tolerance of 1e-11), and the
+clipped laws, saturation and a stiff bump stop agree with a halved substep to 1e-4 of the peak
+(1e-6 to 3e-5 measured on a bump, a hump and a random road). The on/off law switches its force
+discontinuously; it takes substeps half as long and agrees with a halved substep to 1e-2 of the
+peak in displacements and loads, and to 3e-2 in the accelerations, which jump with the force at
+every switch (a sample next to a switch differs by the jump).
 
 The car starts at rest in static equilibrium on the road under its wheels at t = 0.
 The ISO 2631-1 W_k weighted driver acceleration is the analogue W_k filter (its rational form,
@@ -50,9 +54,11 @@ from .modal import (
 )
 from .parameters import Vehicle, static_tire_loads
 from .renames import renamed, renamed_module_attributes
+from .road import speed_in_mps
 from .road_events import EVENT_TYPES, RoadInput
 from .stability import UnstableDesignError, stability_of
 from .suspension import Suspension
+from .switched_rk4 import integrate_switched
 from .validation import check_number
 
 MAX_SAMPLES = 200_000
@@ -246,9 +252,23 @@ def _wk_discrete(sample_rate_hz: float) -> tuple[tuple[np.ndarray, ...], np.ndar
 
 
 def _check_event(event: object) -> None:
-    if not isinstance(event, EVENT_TYPES):
+    if not callable(getattr(event, "corner_profiles", None)):
         allowed = ", ".join(t.__name__ for t in EVENT_TYPES)
-        raise ValueError(f"event must be one of {allowed}; got {type(event).__name__}")
+        raise ValueError(
+            f"event must be one of {allowed}, or follow the RoadInput protocol (a method "
+            f"corner_profiles(vehicle, speed, time_s)); got {type(event).__name__}"
+        )
+
+
+def _road_under_wheels(event: RoadInput, vehicle: Vehicle, speed: float, time_s: np.ndarray) -> np.ndarray:
+    """`event.corner_profiles`, checked: shape (n_time, 4), finite [m]."""
+    zr = np.asarray(event.corner_profiles(vehicle, speed, time_s), dtype=float)
+    name = f"{type(event).__name__}.corner_profiles"
+    if zr.shape != (time_s.size, 4):
+        raise ValueError(f"{name} returned shape {zr.shape}: allowed ({time_s.size}, 4), zr of corners 1..4 [m]")
+    if not np.all(np.isfinite(zr)):
+        raise ValueError(f"{name} returned a value that is not finite: every zr must be a finite number [m]")
+    return zr
 
 
 def sample_times(duration_s: float, sample_rate_hz: float) -> np.ndarray:
@@ -312,54 +332,56 @@ class _ControlledCar:
         )
         return float(np.max(np.abs(full_car_system(vehicle, stiff).eigen()[0])))
 
+    def force(self, read: np.ndarray) -> np.ndarray:
+        """The controlled corner force [N], (4,), from what the control reads (`reads` @ state)."""
+        force = read[:4] if self.law is None else self.law.force(read[:4], read[4:8])
+        return force if self.stop is None else force + self.stop.force(read[8:])
+
+    def switching(self) -> tuple[np.ndarray, np.ndarray]:
+        """(G, g0): the values G x + g0 whose signs select the smooth piece of `force` (the laws'
+        `switching`, affine in what they read, taken as a matrix on the state)."""
+
+        def values(read: np.ndarray) -> np.ndarray:
+            parts = [] if self.law is None else [self.law.switching(read[:4], read[4:8])]
+            return np.concatenate(parts + ([] if self.stop is None else [self.stop.switching(read[8:])]))
+
+        offset = values(np.zeros(self.reads.shape[0]))
+        on_reads = np.column_stack([values(unit) - offset for unit in np.eye(self.reads.shape[0])])
+        return on_reads @ self.reads, offset
+
     def simulate(self, u: np.ndarray, step_s: float, x0: np.ndarray, substeps: int) -> np.ndarray:
-        """States at every sample by RK4 on `substeps` per sample, inputs linear between samples."""
-        a, bf = self.space.A, self.force_input
+        """States at every sample by RK4 on `substeps` per sample, inputs linear between samples,
+        with the switching instants of the control located (`switched_rk4`)."""
         drive = u @ self.space.B.T  # B u, linear between samples like u
-        h = step_s / substeps
-        law, stop, reads = self.law, self.stop, self.reads
+        force = self.force if self.stop is not None or self.law is None else self._law_force
+        return integrate_switched(self.space.A, drive, self.force_input, self.reads, force, self.switching(),
+                                  step_s, x0, substeps)  # fmt: skip
 
-        def derivative(x: np.ndarray, bu: np.ndarray) -> np.ndarray:
-            read = reads @ x
-            force = read[:4] if law is None else law.force(read[:4], read[4:8])
-            if stop is not None:
-                force = force + stop.force(read[8:])
-            return a @ x + bu + bf @ force
-
-        states = np.empty((u.shape[0], a.shape[0]))
-        states[0] = x = x0
-        for k in range(u.shape[0] - 1):
-            slope = (drive[k + 1] - drive[k]) / substeps
-            for j in range(substeps):
-                start = drive[k] + j * slope
-                middle, end = start + 0.5 * slope, start + slope
-                k1 = derivative(x, start)
-                k2 = derivative(x + 0.5 * h * k1, middle)
-                k3 = derivative(x + 0.5 * h * k2, middle)
-                k4 = derivative(x + h * k3, end)
-                x = x + (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4)
-            states[k + 1] = x
-        return states
+    def _law_force(self, read: np.ndarray) -> np.ndarray:
+        return self.law.force(read[:4], read[4:8])
 
 
 def simulate(
     vehicle: Vehicle,
     suspension: Suspension,
     event: RoadInput,
-    speed: float,
+    speed: float | None = None,
     *,
+    speed_kmh: float | None = None,
     duration_s: float = 3.0,
     sample_rate_hz: float = 500.0,
     control: object = None,
     substeps: int | None = None,
 ) -> TimeResponse:
-    """The car driven over `event` at `speed` [m/s] for `duration_s` [s], sampled at
-    `sample_rate_hz` [Hz].
+    """The car driven over `event` at `speed` [m/s] or `speed_kmh` [km/h] (give one of the two,
+    as to `vm.Road.iso8608`) for `duration_s` [s], sampled at `sample_rate_hz` [Hz].
 
     Parameters
     ----------
-    event : one of `vm.road_events.EVENT_TYPES`
-        A bump, pothole, step, ramp, speed hump, rig sweep, random or measured road.
+    event : one of `vm.road_events.EVENT_TYPES`, or any `RoadInput`
+        A bump, pothole, step, ramp, speed hump, rig sweep, random or measured road, or an
+        object of the user's with `corner_profiles(vehicle, speed, time_s)` -> zr of
+        corners 1..4 [m, down +], shape (n_time, 4).
     control : SemiActive, ActuatorLimit, BumpStop or a tuple of them, optional
         None simulates the linear design exactly; see `vm.control`.
     substeps : int, optional
@@ -370,7 +392,7 @@ def simulate(
     `UnstableDesignError` for a design with a growing mode.
     """
     _check_event(event)
-    speed = check_number("speed [m/s]", speed, *SIMULATION_SPEED_RANGE, low_inclusive=True)
+    speed = speed_in_mps(speed, speed_kmh, SIMULATION_SPEED_RANGE, low_inclusive=True)
     time_s = sample_times(duration_s, sample_rate_hz)
     if substeps is not None and (isinstance(substeps, bool) or not isinstance(substeps, int) or
                                  not 1 <= substeps <= 1000):  # fmt: skip
@@ -380,7 +402,7 @@ def simulate(
     verdict = stability_of(full.eigen()[0])
     if not (verdict.stable or verdict.marginal):
         raise UnstableDesignError(f"the design is {verdict.message}; its time response grows without bound")
-    zr = event.corner_profiles(vehicle, speed, time_s)
+    zr = _road_under_wheels(event, vehicle, speed, time_s)
     u = zr @ modal_transform(vehicle).T  # modal road inputs QR = TF zr
     car = _ControlledCar(vehicle, suspension, law, stop)
     n = car.n
