@@ -192,3 +192,23 @@ def test_the_page_run_is_the_library_run_with_the_same_inputs(preset):
     assert baseline == design.to_dict()
     assert shown[-1][2] == f"done: {expected.iterations} iterations"
     assert str(report.to_plotly_json()) == str(optimisation_report(expected).to_plotly_json())
+
+
+def test_the_panel_runs_the_limits_its_boxes_show():
+    """The buildable limits are boxes of the panel, filled with the library's defaults; a box
+    cleared is no limit, not a default kept out of sight."""
+    assert {n: DEFAULT_LIMITS[n] for n in vm.BUILDABLE_LIMITS} == vm.BUILDABLE_LIMITS
+    design = Design.from_preset(vm.presets["sedan"])
+    cleared = set(vm.BUILDABLE_LIMITS)
+    boxes = [format_number(DEFAULT_LIMITS[n], 6) if n in DEFAULT_LIMITS and n not in cleared else ""
+             for n in vm.DESIGN_METRICS]  # fmt: skip
+    pending, _, _ = run_optimisation(
+        lambda _: None, 1, DEFAULT_OBJECTIVE, LIMIT_IDS, boxes, list(DEFAULT_FREE_RATES), 5,
+        design.to_dict(), "C", 90.0, "isotropic",
+    )  # fmt: skip
+    road = vm.Road.iso8608("C", speed=90.0 / 3.6)
+    shown = {n: v for n, v in DEFAULT_LIMITS.items() if n not in cleared}
+    expected = vm.optimize(design.vehicle, design.rates, DEFAULT_FREE_RATES, road, DEFAULT_OBJECTIVE, shown,
+                           max_iterations=5, buildable=False)  # fmt: skip
+    assert set(expected.constraints) == set(shown)
+    assert pending == pending_design(Design(design.vehicle, expected.optimum), "optimum")

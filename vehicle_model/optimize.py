@@ -577,7 +577,9 @@ def optimize(
     free = check_free_rates(free_rates)
     target = metric(objective).name
     defaults = {name: limit for name, limit in BUILDABLE_LIMITS.items() if buildable and name != target}
-    limits = {**defaults, **check_limits(constraints)}
+    given = {**defaults, **check_limits(constraints)}
+    # In one order, whatever the caller's: the same request is the same run to the last digit.
+    limits = {name: given[name] for name in DESIGN_METRICS if name in given}
     box = check_bounds(free, bounds, rates)
     if (
         isinstance(max_iterations, bool)

@@ -71,8 +71,18 @@ def run_optimisation(
         def progress(report: vm.OptimizationProgress) -> None:
             set_progress((str(report.iteration), str(report.max_iterations), progress_text(report)))
 
+        # buildable=False: the buildable limits are boxes of the panel (DEFAULT_LIMITS), which a user
+        # may clear; the run keeps exactly the limits the boxes show.
         result = vm.optimize(
-            design.vehicle, design.rates, free, road, objective, limits, max_iterations=count, progress=progress
+            design.vehicle,
+            design.rates,
+            free,
+            road,
+            objective,
+            limits,
+            max_iterations=count,
+            progress=progress,
+            buildable=False,
         )
     except vm.InfeasibleRequestError as error:
         set_progress(("0", str(DEFAULT_ITERATIONS), "no design found"))

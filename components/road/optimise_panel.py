@@ -31,8 +31,10 @@ DEFAULT_FREE_RATES = (
     "roll_absolute_damping",
 )
 """The dampers and the skyhook gains: what a comfort optimisation of a given car moves first."""
-DEFAULT_LIMITS = {"worst_dynamic_load_coefficient": 0.3, "worst_suspension_travel_rms": 0.015}
-"""Road holding and rattle space kept: limits a comfort optimum would otherwise trade away."""
+DEFAULT_LIMITS = {"worst_dynamic_load_coefficient": 0.3, "worst_suspension_travel_rms": 0.015, **vm.BUILDABLE_LIMITS}
+"""Road holding and rattle space kept: limits a comfort optimum would otherwise trade away; and
+the library's buildable limits (static sag, body frequencies), shown in their boxes so that the
+run keeps exactly the limits the panel shows (the callback passes `buildable=False`)."""
 
 
 def _comparator(name: str) -> str:
