@@ -271,4 +271,9 @@ def test_an_optimisation_of_a_preset_is_the_library_run_and_says_the_start_broke
     assert f"{expected.iterations} iterations" in report and "converged" in report, report
     assert f"→ {format_number(expected.optimum_metrics[DEFAULT_OBJECTIVE], 4)} m/s^2" in report, report
     assert f"The start broke Worst dynamic load coefficient ≤ 0.3 ({format_number(start_dlc, 4)})" in report, report
+    # The optimum, loaded, is drawn on the road tab: its numbers are the library's. (Waiting for
+    # it also keeps the test from ending while the server still answers that redraw.)
+    drawn = library_scorecard(90.0, design=Design(skyhook.vehicle, expected.optimum))
+    del drawn["Lateral load transfer difference"]  # written as the page writes numbers, not as "%.3g"
+    wait_until(lambda: scorecard_matches(dash_duo, drawn), "the road tab did not draw the optimum")
     assert_no_console_errors(dash_duo)
