@@ -11,6 +11,8 @@ import shutil
 import socket
 import sys
 import tempfile
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -86,19 +88,30 @@ def dash_duo(request, tmp_path_factory):
     assert any(f.startswith("--host-resolver-rules") for f in flags), (
         "tests/conftest.py must give the browser its options (pytest_setup_options): see the browser-tests recipe"
     )
-    with (
-        ThreadedRunner() as server,
-        DashComposite(
+    with ThreadedRunner() as server:
+        with DashComposite(
             server=server,
             browser=config.getoption("webdriver"),
             headless=config.getoption("headless"),
             options=options,
             download_path=str(tmp_path_factory.mktemp("download")),
             percy_run=False,
-        ) as duo,
+        ) as duo:
+            duo.start_server(app, port=free_port())
+            yield duo
+        # The browser is closed; let the requests it left (a redraw the last test set off) end
+        # before the server stops: stopping it kills their threads, which pytest then reports
+        # as an unhandled exception of the last test.
+        wait_for_requests_to_end(timeout_s=60.0)
+
+
+def wait_for_requests_to_end(timeout_s: float) -> None:
+    """Until no request thread of the test server (`socketserver`'s, one per connection) is alive."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and any(
+        "process_request_thread" in thread.name for thread in threading.enumerate() if thread.is_alive()
     ):
-        duo.start_server(app, port=free_port())
-        yield duo
+        time.sleep(0.05)
 
 
 def free_port() -> int:
