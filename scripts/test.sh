@@ -32,4 +32,6 @@ npx --no-install eslint assets
 
 "$VENV_PYTHON" -m ruff check .
 "$VENV_PYTHON" -m ruff format --check .
-"$VENV_PYTHON" -m pytest "$@"
+# One worker per core, each taking whole modules (a module shares its browser and server):
+# the browser tests mostly wait on Chromium and the server, so two cores run two modules at once.
+"$VENV_PYTHON" -m pytest -n "${RIDE_LAB_TEST_WORKERS:-auto}" --dist loadfile "$@"
