@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import scipy.signal
 
 from .validation import check_number
 
@@ -83,6 +84,23 @@ def wk_transfer_function() -> tuple[np.ndarray, np.ndarray]:
     for num, den in _wk_factors():
         numerator, denominator = np.polymul(numerator, num), np.polymul(denominator, den)
     return numerator, denominator
+
+
+def wk_state_space() -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """W_k as a state space (A (8, 8), B (8, 1), C (1, 8), D (1, 1)) in [rad/s]: its four filters
+    in series, each in controllable form, so that no state is scaled by the product of all the
+    corner frequencies (as one degree-8 realization would be). The same rational function as
+    `wk_transfer_function`, hence `wk_response` exactly (to round-off); for optimal control
+    with comfort weighted by W_k (`vm.optimal_active`)."""
+    a, b, c, d = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.array([[WK_PARAMETERS["K"]]])
+    for numerator, denominator in _wk_factors():
+        a2, b2, c2, d2 = scipy.signal.tf2ss(numerator, denominator)
+        # Section 2 takes the output y = c x + d u of the chain so far as its input.
+        a = np.block([[a, np.zeros((a.shape[0], 2))], [b2 @ c, a2]])
+        b = np.vstack([b, b2 @ d])
+        c = np.hstack([d2 @ c, c2])
+        d = d2 @ d
+    return a, b, c, d
 
 
 def _check_freq(freq_hz: object) -> np.ndarray:
