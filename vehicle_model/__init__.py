@@ -124,6 +124,7 @@ Random roads and comfort
    wk_weighting             -- |W_k| of ISO 2631-1
    wk_response              -- complex W_k
    wk_transfer_function     -- W_k as a rational function
+   wk_state_space           -- W_k as a state space, its filters in series
    WK_PARAMETERS            -- its constants
    comfort_reaction         -- ISO 2631-1 Annex C wording
    COMFORT_REACTIONS        -- its bands
@@ -178,6 +179,16 @@ Design exploration
    tradeoff_sweep           -- comfort and road holding as one rate varies
    TradeoffSweep            -- its frame
    lqr_frontier             -- the best any linear active corner can do
+   optimal_active           -- the H2-optimal active full car on a road, with or without preview
+   OptimalActive            -- that controller: gains, closed loop, metrics, force and power
+   ActiveWeights            -- the weights of comfort, road holding, travel and force in its cost
+   COMFORT_MEASURES         -- the comfort measures the cost can weigh
+   MAX_PREVIEW_DISTANCE     -- the longest look-ahead it takes
+   active_frontier          -- the optimal active full car over a sweep of weights
+   ActiveFrontier           -- its designs, comfort against road holding or travel
+   TRADES                   -- what a frontier trades comfort against
+   DEFAULT_FRONTIER_WEIGHTS -- the weights it sweeps by default
+   MAX_FRONTIER_POINTS      -- its bound
    LQRFrontier              -- its designs
    lqr_gain                 -- one LQR gain
    corner_quarter_car       -- the quarter car of one corner
@@ -205,11 +216,13 @@ Unit slips
    restore_unit_slip_warnings -- undo that
 """
 
+from .active_frontier import DEFAULT_FRONTIER_WEIGHTS, MAX_FRONTIER_POINTS, TRADES, ActiveFrontier, active_frontier
 from .comfort import (
     COMFORT_REACTIONS,
     WK_PARAMETERS,
     comfort_reaction,
     wk_response,
+    wk_state_space,
     wk_transfer_function,
     wk_weighting,
 )
@@ -231,6 +244,7 @@ from .full_car import (
     rate_terms,
     state_space,
 )
+from .h2_control import COMFORT_MEASURES, ActiveWeights
 from .lessons import LESSONS, Lesson, LessonDesign
 from .linear_system import SecondOrderSystem, StateSpace
 from .lqr import CornerQuarterCar, LQRFrontier, corner_quarter_car, lqr_frontier, lqr_gain
@@ -246,6 +260,7 @@ from .modal import (
     unit_road_inputs,
 )
 from .modes import ModesTable, PitchAndBounceCentres, body_mode_nodes, modes, pitch_and_bounce_centres, stability
+from .optimal_active import MAX_PREVIEW_DISTANCE, OptimalActive, optimal_active
 from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationProgress, OptimizationResult, optimize
 from .parameters import (
     STANDARD_GRAVITY,
@@ -346,11 +361,13 @@ from .verdicts import (
 __all__ = [
     "BUILDABLE_LIMITS",
     "COHERENCE_MODELS",
+    "COMFORT_MEASURES",
     "COMFORT_REACTIONS",
     "CONTACT_LOSS_LIMIT",
     "CORNER_COMPRESSION_NAMES",
     "CORNER_NAMES",
     "COUPLED_RATES",
+    "DEFAULT_FRONTIER_WEIGHTS",
     "DESIGN_METRICS",
     "EIGENVALUE_SCALE_FLOOR_PER_S",
     "EVENT_TYPES",
@@ -359,9 +376,11 @@ __all__ = [
     "LESSONS",
     "MAGNITUDE_FLOOR",
     "MAX_CLUSTER_DESIGNS",
+    "MAX_FRONTIER_POINTS",
     "MAX_ITERATIONS",
     "MAX_LOCAL_DESIGNS",
     "MAX_PARETO_POINTS",
+    "MAX_PREVIEW_DISTANCE",
     "MAX_SAMPLES",
     "MODAL_NAMES",
     "MODAL_UNITS",
@@ -382,8 +401,11 @@ __all__ = [
     "STANDARD_GRAVITY",
     "TIME_CHANNELS",
     "TIME_CHANNEL_UNITS",
+    "TRADES",
     "VEHICLE_SEARCH_FACTORS",
     "WK_PARAMETERS",
+    "ActiveFrontier",
+    "ActiveWeights",
     "ActuatorLimit",
     "BumpStop",
     "Car",
@@ -405,6 +427,7 @@ __all__ = [
     "MeasuredProfile",
     "ModalRates",
     "ModesTable",
+    "OptimalActive",
     "OptimizationProgress",
     "OptimizationResult",
     "ParameterSet",
@@ -440,6 +463,7 @@ __all__ = [
     "VehicleChange",
     "Verdict",
     "VerdictNumber",
+    "active_frontier",
     "axle_wheel_rates",
     "body_corner_jacobian",
     "body_mode_nodes",
@@ -472,6 +496,7 @@ __all__ = [
     "modal_transform",
     "mode_cells",
     "modes",
+    "optimal_active",
     "optimize",
     "parameter_specs",
     "pareto_front",
@@ -509,6 +534,7 @@ __all__ = [
     "warn_of_unit_slips",
     "warp_verdict",
     "wk_response",
+    "wk_state_space",
     "wk_transfer_function",
     "wk_weighting",
 ]

@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -108,6 +109,14 @@ def _base_grid(vehicle: Vehicle, road: Road, band: tuple[float, float]) -> np.nd
     ripple_hz = road.speed / vehicle.wheelbase
     n_uniform = min(math.ceil((high - low) / (ripple_hz / _POINTS_PER_RIPPLE)) + 1, _MAX_UNIFORM_POINTS)
     return np.unique(np.concatenate([np.geomspace(low, high, n_log), np.linspace(low, high, max(n_uniform, 2))]))
+
+
+def ride_system(vehicle: Vehicle, suspension: Suspension) -> Any:
+    """The system whose ride the road response integrates: the full car on `suspension`, or the
+    closed loop a controller carries (`vm.optimal_active`'s result, through its `ride_system`),
+    with the same responses, eigenvalues, mass and stiffness."""
+    closed_loop = getattr(suspension, "ride_system", None)
+    return full_car_system(vehicle, suspension) if closed_loop is None else closed_loop(vehicle)
 
 
 def design_grids(vehicle: Vehicle, road: Road, eigenvalues: np.ndarray, band_hz: object = RIDE_BAND_HZ) -> np.ndarray:
@@ -271,7 +280,7 @@ def road_response(
 
     Raises `UnstableDesignError` unless every mode of the design decays.
     """
-    system = full_car_system(vehicle, suspension)
+    system = ride_system(vehicle, suspension)
     eigenvalues = system.eigen()[0]
     verdict = stability_of(eigenvalues, (vehicle, suspension))
     if not verdict.stable:
@@ -445,7 +454,7 @@ def ride_metrics(
     every mode of the design decays."""
     band = _check_band(band_hz)
     response = road_response(vehicle, suspension, road, band_hz=band)
-    system = full_car_system(vehicle, suspension)
+    system = ride_system(vehicle, suspension)
     numbers = _metrics_from_rms(integrate_rms(response.psd, response.freq_hz), vehicle)
 
     def four(key: str) -> np.ndarray:
