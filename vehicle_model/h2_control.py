@@ -149,7 +149,7 @@ def h2_design(
     except (np.linalg.LinAlgError, ValueError) as error:
         raise ValueError(
             f"no optimal controller for weights {weights}: the Riccati equation has no stabilising "
-            f"solution ({error}); give every weight > 0, the force weight at least 1e-12 1/kg^2"
+            f"solution ({error}); give every weight > 0, the force weight at least 1e-11 1/kg^2"
         ) from None
     gain = np.linalg.solve(r, plant.B.T @ p + cross.T)
     if not np.all(np.linalg.eigvals(plant.A + plant.road_leak - plant.B @ gain).real < 0):

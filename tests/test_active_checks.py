@@ -1,0 +1,219 @@
+"""The optimal active full car checked against results derived independently: the Lyapunov
+equation (time domain) against the frequency-domain integrals, the quarter-car LQR frontier in
+its limit, the optimality of preview, every sampled design behind the frontier, and a drive
+over a road realization in the time domain."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+import scipy.signal
+
+import vehicle_model as vm
+from vehicle_model.active_covariance import output_covariance
+from vehicle_model.active_plant import active_plant
+from vehicle_model.h2_control import cost_rows, h2_design
+from vehicle_model.optimal_active import METRIC_CHANNELS, preview_time_s
+from vehicle_model.road_shaping import path_velocity_csd, road_cutoff_per_s
+
+CAR = vm.presets["sedan"]
+WEIGHTS = vm.ActiveWeights(road_holding=30.0, travel=10.0)
+WIDE = np.unique(np.concatenate([np.geomspace(1e-6, 1e6, 36000), np.linspace(1e-3, 3000, 60000)]))
+"""A grid far wider and finer than any default: the Lyapunov values hold every frequency."""
+
+
+def _design(road: vm.Road, preview_distance: float | None, weights: vm.ActiveWeights = WEIGHTS, vehicle=None):
+    vehicle = CAR.vehicle if vehicle is None else vehicle
+    plant = active_plant(vehicle, CAR.suspension, road_cutoff_per_s(road))
+    return h2_design(plant, weights, road.wheelbase_delay(vehicle), preview_time_s(road, preview_distance))
+
+
+def _lyapunov_rms(design, road, channels=METRIC_CHANNELS) -> dict[str, float]:
+    covariance = output_covariance(design, road, design.plant.channel_matrices(channels))
+    return dict(zip(channels, np.sqrt(np.diag(covariance)), strict=True))
+
+
+def test_lyapunov_rms_equals_the_frequency_integral_of_ride_metrics_on_the_closed_loop():
+    """No preview, both paths alike (no road warp, so the ISO road and the design road are the
+    same car input): the closed loop's `road_response` (the full car's own equations, the modal
+    road cross-spectra, the wheelbase delay as exp(-j 2 pi f T)) integrated over 1e-3..1e6 Hz
+    against the Lyapunov variances (the delay as exp(Acl T))."""
+    road = vm.Road.iso8608("C", speed=25.0, coherence="full")
+    controller = vm.optimal_active(CAR.vehicle, CAR.suspension, road, WEIGHTS)
+    lyapunov = _lyapunov_rms(controller.design, road)
+    response = vm.road_response(CAR.vehicle, controller, road, freq_hz=WIDE)
+    rms = response.rms_all()
+    for channel in ("driver_accel_weighted", "driver_accel", *(f"tire_load_{i}" for i in range(1, 5)),
+                    *(f"actuator_force_{i}" for i in range(1, 5))):  # fmt: skip
+        assert rms[channel] == pytest.approx(lyapunov[channel], rel=1e-3), channel
+    for i in range(1, 5):
+        assert rms[f"susp_compression_{i}"] == pytest.approx(lyapunov[f"susp_compression_{i}"], rel=1e-3)
+    covariance = output_covariance(controller.design, road, controller.design.plant.channel_matrices(METRIC_CHANNELS))
+    for i in range(1, 5):
+        power = -covariance[METRIC_CHANNELS.index(f"actuator_force_{i}"), METRIC_CHANNELS.index(f"susp_rate_{i}")]
+        assert response.actuator_power_mean[i - 1] == pytest.approx(power, rel=1e-3)
+
+
+@pytest.mark.parametrize("preview_distance", [None, 0.0, 2.0])
+def test_the_delays_and_the_preview_feedforward_agree_in_time_and_in_frequency(preview_distance):
+    """Independent paths (the road warps): on the design road, the frequency-domain response
+    (delays as exp(-s D), the feedforward F(s)) integrated on a wide grid against the impulse
+    response followed exactly in time (matrix exponentials, Gauss quadrature, Lyapunov tail)."""
+    road = vm.Road.iso8608("C", speed=20.0, coherence="independent")
+    design = _design(road, preview_distance)
+    lyapunov = _lyapunov_rms(design, road)
+    x, u = design.path_response(WIDE, exact_road=False)
+    c, d = design.plant.channel_matrices(METRIC_CHANNELS)
+    y = c @ x + d @ u
+    psd = np.einsum("fik,fkl,fil->fi", y, path_velocity_csd(road, CAR.vehicle, WIDE), y.conj()).real
+    rms = np.sqrt(np.trapezoid(psd, WIDE, axis=0))
+    for k, channel in enumerate(METRIC_CHANNELS):
+        assert rms[k] == pytest.approx(lyapunov[channel], rel=5e-4), channel
+
+
+def test_the_quarter_car_limit_reproduces_the_lqr_frontier():
+    """A car whose front and rear axles do not interact (pitch inertia ms a b), the driver over
+    the front axle, both paths alike, unweighted comfort and a vanishing force weight: each
+    front corner is the quarter car of `lqr_frontier` with half the weights (the cost's means over
+    four corners weigh the front pair as half)."""
+    v = CAR.vehicle
+    pitch_inertia = v.sprung_mass * v.cg_to_front * v.cg_to_rear
+    vehicle = v.replace(pitch_inertia=pitch_inertia, driver_x=v.cg_to_front, driver_y=0.0)
+    road = vm.Road.iso8608("C", speed=25.0, coherence="full")
+    rho_load, rho_travel = np.array([1.0, 30.0, 1000.0]), 100.0
+    lqr = vm.lqr_frontier(vehicle, road, "front", road_holding_weights=rho_load / 2, travel_weight=rho_travel / 2)
+    for k, rho in enumerate(rho_load):
+        weights = vm.ActiveWeights(road_holding=rho, travel=rho_travel, force=1e-11, comfort="unweighted")
+        channels = ("driver_accel", "tire_load_1", "susp_compression_1")
+        rms = _lyapunov_rms(_design(road, None, weights, vehicle), road, channels)
+        assert rms["driver_accel"] == pytest.approx(lqr.accel_rms[k], rel=1e-4)
+        assert rms["tire_load_1"] == pytest.approx(lqr.tire_load_rms[k], rel=1e-4)
+        assert rms["susp_compression_1"] == pytest.approx(lqr.travel_rms[k], rel=1e-4)
+
+
+def _cost(design, road) -> float:
+    """The H2 cost E[z^T z + u^T Rf u] of the closed loop, from the Lyapunov covariance."""
+    cz, dz, force = cost_rows(design.plant, design.weights)
+    forces = design.plant.channel_matrices(tuple(f"actuator_force_{i}" for i in range(1, 5)))
+    covariance = output_covariance(design, road, (np.vstack([cz, forces[0]]), np.vstack([dz, forces[1]])))
+    n = cz.shape[0]
+    return float(np.trace(covariance[:n, :n]) + np.trace(force @ covariance[n:, n:]))
+
+
+@pytest.mark.parametrize("road_holding", [0.3, 30.0, 3000.0])
+def test_preview_is_never_worse_than_no_preview(road_holding):
+    """The optimal cost falls as the controller knows more of the road: none, the rear wheels'
+    (the wheelbase), and 1 m and 3 m ahead of the front axle."""
+    road = vm.Road.iso8608("C", speed=20.0, coherence="independent")
+    weights = vm.ActiveWeights(road_holding=road_holding, travel=10.0)
+    costs = [_cost(_design(road, preview, weights), road) for preview in (None, 0.0, 1.0, 3.0)]
+    assert all(later < earlier for earlier, later in itertools.pairwise(costs)), costs
+
+
+def test_the_preview_frontier_lies_below_the_frontier_without_preview():
+    road = vm.Road.iso8608("C", speed=25.0)
+    none = vm.active_frontier(CAR.vehicle, CAR.suspension, road)
+    for preview in (0.0, 2.0):
+        better = vm.active_frontier(CAR.vehicle, CAR.suspension, road, preview_distance=preview)
+        at = better.weighted_accel_rms_at(none.overall_dynamic_load_coefficient)
+        inside = np.isfinite(at)
+        assert inside.sum() >= 15
+        assert np.all(at[inside] < none.weighted_accel_rms[inside])
+
+
+@pytest.fixture(scope="module")
+def frontier_road() -> vm.Road:
+    return vm.Road.iso8608("C", speed=25.0)
+
+
+def _sampled_designs():
+    """120 designs by a Latin hypercube over springs, relative and absolute (skyhook) damping."""
+    ranges = {
+        "heave_stiffness": (3e4, 2e5),
+        "heave_damping": (500.0, 1.2e4),
+        "pitch_damping": (500.0, 2e4),
+        "roll_damping": (200.0, 8e3),
+        "heave_absolute_damping": (0.0, 3e4),
+        "pitch_absolute_damping": (0.0, 4e4),
+    }
+    return vm.latin_hypercube_designs(ranges, 120, seed=3)
+
+
+def test_no_sampled_passive_or_skyhook_design_lies_beyond_the_frontier(frontier_road):
+    """`design_sweep`'s designs around the sedan (springs, relative and absolute damping) and every
+    full-car preset: none has less a_w than the frontier at its road holding. The sweep gives the
+    worst corner's DLC, which is at least the overall one, and the frontier falls with DLC: at
+    the worst DLC the frontier's a_w is a bound the design must meet all the more."""
+    frontier = vm.active_frontier(CAR.vehicle, CAR.suspension, frontier_road)
+    sweep = vm.design_sweep(CAR.vehicle, _sampled_designs(), frontier_road, base=CAR.suspension)
+    frame = sweep.frame[sweep.frame["stable"]]
+    assert len(frame) > 100
+    bound = frontier.weighted_accel_rms_at(frame["worst_dynamic_load_coefficient"].to_numpy())
+    inside = np.isfinite(bound)
+    assert inside.sum() > 100
+    assert np.all(frame["weighted_accel_rms"].to_numpy()[inside] > bound[inside])
+    for preset in vm.full_car_presets.values():
+        ride = vm.ride_metrics(preset.vehicle, preset.suspension, frontier_road)
+        own = vm.active_frontier(preset.vehicle, preset.suspension, frontier_road)
+        overall = math.sqrt(np.mean(ride.dynamic_load_coefficient**2))
+        assert ride.weighted_accel_rms > own.weighted_accel_rms_at(overall), preset.name
+
+
+def test_no_semi_active_design_lies_beyond_the_frontier(frontier_road):
+    """The sedan's skyhook preset with its skyhook force made by a clipped semi-active damper,
+    driven over a realization of the road (`simulated_ride_metrics`)."""
+    preset = vm.presets["sedan_skyhook"]
+    frontier = vm.active_frontier(preset.vehicle, preset.suspension, frontier_road)
+    ride = vm.simulated_ride_metrics(
+        preset.vehicle, preset.suspension, frontier_road, control=vm.SemiActive(), record_s=20.0, settle_s=3.0
+    )
+    overall = math.sqrt(np.mean(ride.dynamic_load_coefficient**2))
+    assert ride.weighted_accel_rms > frontier.weighted_accel_rms_at(overall)
+
+
+def test_a_drive_over_a_road_realization_is_within_the_spread_of_the_predicted_rms():
+    """The closed loop's state space, discretised (first-order hold, exact for a road linear
+    between samples) and driven over four realizations of the road (`RandomRoad`, random phases);
+    a_w by the W_k filter discretised the same way. Each record's r.m.s. against `ride_metrics`
+    over the band the realization holds, within the spread of the records."""
+    road = vm.Road.iso8608("C", speed=20.0)
+    controller = vm.optimal_active(CAR.vehicle, CAR.suspension, road)
+    space = controller.state_space()
+    rate_hz, settle_s, record_s = 500.0, 3.0, 40.0
+    dt = 1 / rate_hz
+    time_s = np.arange(0.0, settle_s + record_s, dt)
+    closed = scipy.signal.cont2discrete((space.A, space.B, space.C, space.D), dt, method="foh")
+    wk = scipy.signal.cont2discrete(vm.wk_state_space(), dt, method="foh")
+    tf = vm.modal_transform(CAR.vehicle)
+    keep = time_s >= settle_s
+    channels = {"driver_accel_weighted": None, "tire_load_1": vm.OUTPUT_NAMES.index("tire_load_1"),
+                "tire_load_3": vm.OUTPUT_NAMES.index("tire_load_3"),
+                "actuator_force_2": vm.OUTPUT_NAMES.index("actuator_force_2")}  # fmt: skip
+    records = {name: [] for name in channels}
+    bands = []
+    for seed in range(4):
+        length = math.ceil(road.speed * time_s[-1] + CAR.vehicle.wheelbase + 1.0)
+        realization = vm.RandomRoad(roughness=road.roughness, length=length, seed=seed)
+        corners = realization.corner_profiles(CAR.vehicle, road.speed, time_s)
+        _, y, _ = scipy.signal.dlsim((*closed[:4], dt), corners @ tf.T, t=time_s)
+        _, weighted, _ = scipy.signal.dlsim((*wk[:4], dt), y[:, vm.OUTPUT_NAMES.index("driver_accel")], t=time_s)
+        for name, index in channels.items():
+            signal = weighted[:, 0] if index is None else y[:, index]
+            records[name].append(float(np.sqrt(np.mean(signal[keep] ** 2))))
+        lines = realization.lines(rate_hz / (2 * road.speed))
+        bands.append((float(lines[0] / length * road.speed), float(lines[-1] / length * road.speed)))
+    band = (max(b[0] for b in bands), min(b[1] for b in bands))
+    predicted = vm.ride_metrics(CAR.vehicle, controller, road, band_hz=band)
+    expected = {
+        "driver_accel_weighted": predicted.weighted_accel_rms,
+        "tire_load_1": predicted.tire_load_rms[0],
+        "tire_load_3": predicted.tire_load_rms[2],
+        "actuator_force_2": predicted.actuator_force_rms[1],
+    }
+    for name, values in records.items():
+        values = np.array(values)
+        spread = max(values.std(ddof=1), 0.01 * values.mean())
+        assert abs(values.mean() - expected[name]) < 3 * spread, (name, values, expected[name])
