@@ -217,3 +217,23 @@ def test_a_drive_over_a_road_realization_is_within_the_spread_of_the_predicted_r
         values = np.array(values)
         spread = max(values.std(ddof=1), 0.01 * values.mean())
         assert abs(values.mean() - expected[name]) < 3 * spread, (name, values, expected[name])
+
+
+def test_no_design_dominates_a_point_of_the_travel_frontier(frontier_road):
+    """The travel frontier weighs a_w, travel and road holding (`DEFAULT_FRONTIER_BASE`): no swept design nor
+    preset has less of all three than any of its points (overall values from `ride_metrics`)."""
+    frontier = vm.active_frontier(CAR.vehicle, CAR.suspension, frontier_road, trade="travel")
+    points = np.column_stack([frontier.weighted_accel_rms, frontier.overall_dynamic_load_coefficient,
+                              frontier.overall_suspension_travel_rms])  # fmt: skip
+    sweep = vm.design_sweep(CAR.vehicle, _sampled_designs(), frontier_road, base=CAR.suspension)
+    suspensions = [sweep.design(label).to_suspension() for label in sweep.frame.index[sweep.frame["stable"]]]
+    suspensions += [p.suspension for p in vm.full_car_presets.values()]
+    designs = []
+    for suspension in suspensions:
+        ride = vm.ride_metrics(CAR.vehicle, suspension, frontier_road)
+        designs.append([ride.weighted_accel_rms, math.sqrt(np.mean(ride.dynamic_load_coefficient**2)),
+                        math.sqrt(np.mean(ride.suspension_travel_rms**2))])  # fmt: skip
+    designs = np.array(designs)
+    assert len(designs) > 100
+    dominated = np.all(designs[:, None, :] < points[None, :, :], axis=2)
+    assert not dominated.any()

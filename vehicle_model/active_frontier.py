@@ -42,10 +42,10 @@ DEFAULT_FRONTIER_WEIGHTS: dict[str, np.ndarray] = {
 """The swept weight of each trade by default: rho_load [(m/s^2)^2] or rho_travel [1/s^4], from
 comfort first to the other measure first."""
 
-DEFAULT_FRONTIER_BASE = ActiveWeights(road_holding=1.0, travel=1e-2)
+DEFAULT_FRONTIER_BASE = ActiveWeights(road_holding=10.0, travel=1e-2)
 """The weights that are not swept: travel all but free (1 m r.m.s. costs as much as 0.1 m/s^2
-of a_w) on the road-holding frontier; road holding 1 (a DLC of 0.1 as much as 0.1 m/s^2) on
-the travel frontier."""
+of a_w) on the road-holding frontier; road holding 10 (a DLC of 0.1 costs as much as 0.32
+m/s^2, about where passive designs sit) on the travel frontier."""
 
 MAX_FRONTIER_POINTS = 200
 
