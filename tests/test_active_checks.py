@@ -174,6 +174,27 @@ def test_no_semi_active_design_lies_beyond_the_frontier(frontier_road):
     assert ride.weighted_accel_rms > frontier.weighted_accel_rms_at(overall)
 
 
+def _realization_band(realization: vm.RandomRoad, speed: float, rate_hz: float) -> tuple[float, float]:
+    """The temporal band [Hz] a realization's lines cover at `speed` up to half `rate_hz`."""
+    lines = realization.lines(rate_hz / (2 * speed))
+    return float(lines[0] / realization.length * speed), float(lines[-1] / realization.length * speed)
+
+
+def _assert_within_spread(records: dict[str, list[float]], predicted, channels: tuple[str, ...]) -> None:
+    """Each record's r.m.s. against the prediction (a `RideMetrics` or `OptimalActive`), within
+    three standard deviations of the records' mean (at least 1 % of it)."""
+    expected = {
+        "driver_accel_weighted": predicted.weighted_accel_rms,
+        **{f"tire_load_{i + 1}": predicted.tire_load_rms[i] for i in range(4)},
+        **{f"actuator_force_{i + 1}": predicted.actuator_force_rms[i] for i in range(4)},
+        **{f"susp_compression_{i + 1}": predicted.suspension_travel_rms[i] for i in range(4)},
+    }
+    for name in channels:
+        values = np.array(records[name])
+        spread = max(values.std(ddof=1), 0.01 * values.mean())
+        assert abs(values.mean() - expected[name]) < 3 * spread, (name, values, expected[name])
+
+
 def test_a_drive_over_a_road_realization_is_within_the_spread_of_the_predicted_rms():
     """The closed loop's state space, discretised (first-order hold, exact for a road linear
     between samples) and driven over four realizations of the road (`RandomRoad`, random phases);
@@ -203,20 +224,9 @@ def test_a_drive_over_a_road_realization_is_within_the_spread_of_the_predicted_r
         for name, index in channels.items():
             signal = weighted[:, 0] if index is None else y[:, index]
             records[name].append(float(np.sqrt(np.mean(signal[keep] ** 2))))
-        lines = realization.lines(rate_hz / (2 * road.speed))
-        bands.append((float(lines[0] / length * road.speed), float(lines[-1] / length * road.speed)))
+        bands.append(_realization_band(realization, road.speed, rate_hz))
     band = (max(b[0] for b in bands), min(b[1] for b in bands))
-    predicted = vm.ride_metrics(CAR.vehicle, controller, road, band_hz=band)
-    expected = {
-        "driver_accel_weighted": predicted.weighted_accel_rms,
-        "tire_load_1": predicted.tire_load_rms[0],
-        "tire_load_3": predicted.tire_load_rms[2],
-        "actuator_force_2": predicted.actuator_force_rms[1],
-    }
-    for name, values in records.items():
-        values = np.array(values)
-        spread = max(values.std(ddof=1), 0.01 * values.mean())
-        assert abs(values.mean() - expected[name]) < 3 * spread, (name, values, expected[name])
+    _assert_within_spread(records, vm.ride_metrics(CAR.vehicle, controller, road, band_hz=band), tuple(channels))
 
 
 def test_no_design_dominates_a_point_of_the_travel_frontier(frontier_road):
@@ -237,3 +247,29 @@ def test_no_design_dominates_a_point_of_the_travel_frontier(frontier_road):
     assert len(designs) > 100
     dominated = np.all(designs[:, None, :] < points[None, :, :], axis=2)
     assert not dominated.any()
+
+
+@pytest.mark.parametrize("preview_distance", [0.0, 2.0])
+def test_a_preview_drive_over_road_realizations_is_within_the_spread_of_the_predicted_rms(preview_distance):
+    """The preview controller driven in time (`optimal_active_drive`: the feedforward from the road
+    ahead by exact exponential sums over the samples, the closed loop by a first-order hold) over
+    three realizations, against its frequency-domain metrics (F(s)) over the band they hold."""
+    road = vm.Road.iso8608("C", speed=20.0)
+    rate_hz, settle_s, record_s = 500.0, 3.0, 30.0
+    records: dict[str, list[float]] = {}
+    bands = []
+    for seed in range(3):
+        length = math.ceil(road.speed * (settle_s + record_s + 1.0) + CAR.vehicle.wheelbase + 5.0)
+        realization = vm.RandomRoad(roughness=road.roughness, length=length, seed=seed)
+        controller = vm.optimal_active(CAR.vehicle, CAR.suspension, road, preview_distance=preview_distance)
+        drive = vm.optimal_active_drive(controller, realization, duration_s=settle_s + record_s, sample_rate_hz=rate_hz)
+        kept = drive[drive["time_s"] >= settle_s]
+        for name in ("driver_accel_weighted", "tire_load_1", "tire_load_3", "actuator_force_2", "susp_compression_1"):
+            records.setdefault(name, []).append(float(np.sqrt(np.mean(kept[name] ** 2))))
+        bands.append(_realization_band(realization, road.speed, rate_hz))
+    band = (max(b[0] for b in bands), min(b[1] for b in bands))
+    predicted = vm.optimal_active(CAR.vehicle, CAR.suspension, road, preview_distance=preview_distance, band_hz=band)
+    _assert_within_spread(records, predicted, tuple(records))
+    # The rear tires' loads fall with the rear wheels' road known: against the controller without preview.
+    none = vm.optimal_active(CAR.vehicle, CAR.suspension, road, band_hz=band)
+    assert predicted.tire_load_rms[2] < 0.7 * none.tire_load_rms[2]

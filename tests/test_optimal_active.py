@@ -66,10 +66,14 @@ def test_the_mean_actuator_power_is_the_cross_spectrum_of_force_and_compression_
         assert controller.actuator_power_mean[i - 1] == pytest.approx(expected, rel=1e-9)
 
 
-def test_a_preview_controller_says_why_it_has_no_state_space():
+def test_a_preview_controllers_closed_loop_takes_the_feedforward_forces_as_inputs():
     preview = vm.optimal_active(CAR.vehicle, CAR.suspension, ROAD, preview_distance=0.0)
-    with pytest.raises(ValueError, match="road ahead"):
-        preview.state_space()
+    space = preview.state_space()
+    assert space.input_names == (*vm.INPUT_NAMES, *(f"preview_force_{i}" for i in range(1, 5)))
+    # A feedforward force at corner 1 is that actuator's force at once (a direct input).
+    assert space.D[vm.OUTPUT_NAMES.index("actuator_force_1"), 4] == 1.0
+    with pytest.raises(ValueError, match="without preview"):
+        vm.ride_metrics(CAR.vehicle, preview, ROAD)
     assert "wheelbase preview" in repr(preview)
 
 

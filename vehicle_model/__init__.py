@@ -184,6 +184,8 @@ Design exploration
    ActiveWeights            -- the weights of comfort, road holding, travel and force in its cost
    COMFORT_MEASURES         -- the comfort measures the cost can weigh
    MAX_PREVIEW_DISTANCE     -- the longest look-ahead it takes
+   PREVIEW_FORCE_NAMES      -- a preview controller's closed-loop inputs beside the road
+   optimal_active_drive     -- that controller driven over a road event or realization in time
    active_frontier          -- the optimal active full car over a sweep of weights
    ActiveFrontier           -- its designs, comfort against road holding or travel
    TRADES                   -- what a frontier trades comfort against
@@ -216,6 +218,7 @@ Unit slips
    restore_unit_slip_warnings -- undo that
 """
 
+from .active_drive import optimal_active_drive
 from .active_frontier import DEFAULT_FRONTIER_WEIGHTS, MAX_FRONTIER_POINTS, TRADES, ActiveFrontier, active_frontier
 from .comfort import (
     COMFORT_REACTIONS,
@@ -260,7 +263,7 @@ from .modal import (
     unit_road_inputs,
 )
 from .modes import ModesTable, PitchAndBounceCentres, body_mode_nodes, modes, pitch_and_bounce_centres, stability
-from .optimal_active import MAX_PREVIEW_DISTANCE, OptimalActive, optimal_active
+from .optimal_active import MAX_PREVIEW_DISTANCE, PREVIEW_FORCE_NAMES, OptimalActive, optimal_active
 from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationProgress, OptimizationResult, optimize
 from .parameters import (
     STANDARD_GRAVITY,
@@ -388,6 +391,7 @@ __all__ = [
     "OUTPUT_NAMES",
     "OUTPUT_UNITS",
     "PEAK_DAMPING_FLOOR",
+    "PREVIEW_FORCE_NAMES",
     "RATE_DEPENDENT_OUTPUTS",
     "REFERENCE_SPATIAL_FREQ",
     "RIDE_BAND_HZ",
@@ -497,6 +501,7 @@ __all__ = [
     "mode_cells",
     "modes",
     "optimal_active",
+    "optimal_active_drive",
     "optimize",
     "parameter_specs",
     "pareto_front",

@@ -87,10 +87,18 @@ class ClosedLoopSystem:
         return np.linalg.eigvals(self.space.A), None
 
 
-def closed_loop_state_space(vehicle: Vehicle, suspension: Suspension, design: H2Design, name: str) -> StateSpace:
-    """The closed loop without preview in the full car's own coordinates, x = (q, q', W_k states),
-    u = (HR, PR, RR, WR) the modal road displacements, y = every channel of `OUTPUT_NAMES` (the
-    actuator forces the optimal ones): what `to_control`, `to_scipy` and `ride_metrics` take."""
+PREVIEW_FORCE_NAMES: tuple[str, ...] = tuple(f"preview_force_{i}" for i in range(1, 5))
+"""The inputs of a preview controller's closed loop beside the road: the feedforward forces [N]."""
+
+
+def closed_loop_state_space(
+    vehicle: Vehicle, suspension: Suspension, design: H2Design, name: str, *, preview_inputs: bool = False
+) -> StateSpace:
+    """The closed loop in the full car's own coordinates, x = (q, q', W_k states), u = (HR, PR,
+    RR, WR) the modal road displacements, y = every channel of `OUTPUT_NAMES` (the actuator
+    forces the optimal ones): what `to_control`, `to_scipy` and `ride_metrics` take. With
+    `preview_inputs` the inputs go on with `PREVIEW_FORCE_NAMES`, the feedforward forces of the
+    road ahead (`active_drive.preview_force`), added to the feedback's at each corner."""
     passive = full_car_system(vehicle, springs_only(suspension))
     road_of_input = inverse_modal_transform(vehicle)  # zr = inv(TF) QR
     n_dof, n_wk = 7, WK.stop - WK.start
@@ -104,13 +112,16 @@ def closed_loop_state_space(vehicle: Vehicle, suspension: Suspension, design: H2
     to_plant[WHEEL_RATE, 10:14] = np.eye(4)
     to_plant[WK, 2 * n_dof :] = np.eye(n_wk)
     force_x, force_u = -design.gain @ to_plant, -design.gain @ from_road  # u = force_x X + force_u QR
+    if preview_inputs:  # u = force_x X + force_u QR + u_ff
+        force_u = np.hstack([force_u, np.eye(4)])
 
     # M q'' = -K q - C q' + F QR - S^T u (a corner force pushes the body up and the wheel down).
     corner_to_dof = -np.hstack([body_corner_jacobian(vehicle), -np.eye(4)]).T
     mass_inv = np.linalg.inv(passive.mass)
     passive_x = np.hstack([-passive.stiffness, -passive.damping, np.zeros((n_dof, n_wk))])
     accel_x = mass_inv @ (passive_x + corner_to_dof @ force_x)
-    accel_u = mass_inv @ (passive.input_matrix + corner_to_dof @ force_u)
+    road_input = np.hstack([passive.input_matrix, np.zeros((n_dof, force_u.shape[1] - 4))])
+    accel_u = mass_inv @ (road_input + corner_to_dof @ force_u)
     wk_a, wk_b, _, _ = wk_state_space()
     driver = np.array([1.0, -vehicle.driver_x, vehicle.driver_y])
     a = np.zeros((n, n))
@@ -118,14 +129,16 @@ def closed_loop_state_space(vehicle: Vehicle, suspension: Suspension, design: H2
     a[n_dof : 2 * n_dof] = accel_x
     a[2 * n_dof :] = wk_b @ (driver @ accel_x[:3])[None, :]
     a[2 * n_dof :, 2 * n_dof :] += wk_a
-    b = np.vstack([np.zeros((n_dof, 4)), accel_u, wk_b @ (driver @ accel_u[:3])[None, :]])
+    b = np.vstack([np.zeros((n_dof, force_u.shape[1])), accel_u, wk_b @ (driver @ accel_u[:3])[None, :]])
     positions = np.hstack([passive.output_displacement, passive.output_velocity, np.zeros((len(OUTPUT_NAMES), n_wk))])
     c = positions + passive.output_acceleration @ accel_x
-    d = passive.output_feedthrough + passive.output_acceleration @ accel_u
+    feedthrough = np.hstack([passive.output_feedthrough, np.zeros((len(OUTPUT_NAMES), force_u.shape[1] - 4))])
+    d = feedthrough + passive.output_acceleration @ accel_u
     actuators = [OUTPUT_NAMES.index(f"actuator_force_{i}") for i in range(1, 5)]
     c[actuators], d[actuators] = force_x, force_u
     states = (*COORDINATE_NAMES, *(f"d({q})/dt" for q in COORDINATE_NAMES), *STATE_NAMES[WK])
-    return StateSpace(a, b, c, d, states, INPUT_NAMES, OUTPUT_NAMES, name)
+    inputs = (*INPUT_NAMES, *PREVIEW_FORCE_NAMES) if preview_inputs else INPUT_NAMES
+    return StateSpace(a, b, c, d, states, inputs, OUTPUT_NAMES, name)
 
 
 def metric_grid(vehicle: Vehicle, road: Road, design: H2Design, band: tuple[float, float]) -> np.ndarray:
@@ -216,18 +229,24 @@ class OptimalActive:
         return float(self.actuator_power_mean.sum())
 
     def state_space(self) -> StateSpace:
-        """The closed loop (`closed_loop_state_space`), for `.to_control()`, `.to_scipy()`; only
-        without preview: with preview the forces depend on the road ahead, which no input of a
-        finite state space of the modal road inputs carries (`ValueError` says so)."""
-        if self.preview_distance is not None:
-            raise ValueError(
-                "a preview controller has no closed-loop state space in the modal road inputs: its forces use "
-                "the road ahead of the wheels; take optimal_active(..., preview_distance=None) for one"
-            )
-        return closed_loop_state_space(self.vehicle, self.suspension, self.design, "optimal_active")
+        """The closed loop (`closed_loop_state_space`), for `.to_control()`, `.to_scipy()`. With
+        preview its inputs are the modal road displacements and `PREVIEW_FORCE_NAMES`: the
+        feedforward forces, which depend on the road ahead (`vm.optimal_active_drive` computes
+        them for an event and drives the loop)."""
+        preview = self.preview_distance is not None
+        return closed_loop_state_space(
+            self.vehicle, self.suspension, self.design, "optimal_active", preview_inputs=preview
+        )
 
     def ride_system(self, vehicle: Vehicle) -> ClosedLoopSystem:
-        """The closed loop as `ride_metrics(vehicle, controller, road)` takes it (no preview)."""
+        """The closed loop as `ride_metrics(vehicle, controller, road)` takes it (no preview: a
+        preview controller's forces use the road ahead, which the modal road inputs' spectra do
+        not carry; its own metrics are this object's, `ValueError` says so)."""
+        if self.preview_distance is not None:
+            raise ValueError(
+                "ride_metrics takes a controller without preview: this one's forces use the road ahead of the "
+                "wheels; its metrics on the road are its own (weighted_accel_rms, ...), computed with the preview"
+            )
         if vehicle != self.vehicle:
             raise ValueError("this controller was designed for another vehicle: give ride_metrics its own vehicle")
         passive = full_car_system(self.vehicle, springs_only(self.suspension))
