@@ -53,6 +53,12 @@ def main() -> None:
     start = time.perf_counter()
     vm.active_frontier(vehicle, suspension, road)
     print(f"  the same frontier asked again (from the cache): {(time.perf_counter() - start) * 1e3:.3f} ms")
+    bump = vm.CosineBump(height=0.05, length=2.0)
+    print("a drive over a 5 cm, 2 m bump, 3 s at 1 kHz (optimal_active_drive):")
+    for label, preview in (("no preview", None), ("wheelbase preview", 0.0), ("2 m look-ahead", 2.0)):
+        controller = vm.optimal_active(vehicle, suspension, road, preview_distance=preview)
+        ms = best_ms(lambda controller=controller: vm.optimal_active_drive(controller, bump, duration_s=3.0), 2, 3)
+        print(f"  {label:18s} {ms:7.1f} ms")
     print(load_average())
 
 

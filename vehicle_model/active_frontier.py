@@ -120,7 +120,7 @@ class ActiveFrontier:
                 "overall_suspension_travel_rms": self.overall_suspension_travel_rms,
                 **{f"dlc_{i + 1}": self.dynamic_load_coefficient[:, i] for i in range(4)},
                 **{f"suspension_travel_rms_{i + 1}": self.suspension_travel_rms[:, i] for i in range(4)},
-                "actuator_force_rms_worst": self.actuator_force_rms.max(axis=1),
+                "worst_actuator_force_rms": self.actuator_force_rms.max(axis=1),
                 "actuator_power_total_mean": self.actuator_power_total_mean,
             }
         )
@@ -130,7 +130,7 @@ class ActiveFrontier:
             "weighted_accel_rms": "m/s^2",
             "overall_suspension_travel_rms": "m",
             **{f"suspension_travel_rms_{i + 1}": "m" for i in range(4)},
-            "actuator_force_rms_worst": "N",
+            "worst_actuator_force_rms": "N",
             "actuator_power_total_mean": "W",
         }
         return frame
