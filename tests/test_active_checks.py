@@ -273,3 +273,19 @@ def test_a_preview_drive_over_road_realizations_is_within_the_spread_of_the_pred
     # The rear tires' loads fall with the rear wheels' road known: against the controller without preview.
     none = vm.optimal_active(CAR.vehicle, CAR.suspension, road, band_hz=band)
     assert predicted.tire_load_rms[2] < 0.7 * none.tire_load_rms[2]
+
+
+def test_the_optimum_does_not_depend_on_the_springs_the_actuators_work_beside():
+    """Springs are one more state feedback of the compressions, so with a vanishing force weight
+    (only the actuators' share of the force is charged) every spring set gives the same optimum."""
+    road = vm.Road.iso8608("C", speed=25.0)
+    weights = vm.ActiveWeights(road_holding=30.0, travel=10.0, force=1e-11)
+    stiffness = CAR.suspension.stiffness.copy()
+    stiffness[0, 0] *= 1.6  # heave
+    stiffness[2, 2] *= 0.7  # roll
+    other = vm.Suspension(stiffness=stiffness, damping=CAR.suspension.damping)
+    first = vm.optimal_active(CAR.vehicle, CAR.suspension, road, weights)
+    second = vm.optimal_active(CAR.vehicle, other, road, weights)
+    assert first.weighted_accel_rms == pytest.approx(second.weighted_accel_rms, rel=1e-3)
+    np.testing.assert_allclose(first.dynamic_load_coefficient, second.dynamic_load_coefficient, rtol=1e-3)
+    np.testing.assert_allclose(first.suspension_travel_rms, second.suspension_travel_rms, rtol=1e-3)
