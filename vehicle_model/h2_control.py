@@ -4,8 +4,9 @@ With the plant x' = A x + B u + d(t) of `active_plant` and the cost rate z^T z +
 z = Cz x + Dz u (comfort, tire loads and travel, `cost_rows`), the optimal full state feedback
 is u = -K x, K = R^-1 (B^T P + N^T), P from the algebraic Riccati equation with Q = Cz^T Cz,
 N = Cz^T Dz, R = Dz^T Dz + Rf (`scipy.linalg.solve_continuous_are`). Without preview the road
-disturbance is unknown until it acts, and this is the optimum over every linear controller
-(the road velocity being white).
+disturbance is unknown until it acts, and this is the optimum over every controller that knows
+the car's state, the road velocity being white with a left/right correlation that does not vary
+with frequency (on the isotropic road, see `road_shaping`).
 
 Preview (Bender 1968; Tomizuka 1976; Hac 1992 for the wheelbase). The road velocity a wheel
 path has at a point is d = E_j w(t - D_j) at the wheels it reaches D_j after the point:

@@ -14,6 +14,11 @@ the frequency domain on the ISO 8608 road itself: the road's PSD, its left/right
 the wheelbase delay exactly (`road_shaping`), so that they lie on the same axes as the
 `ride_metrics` of any passive, skyhook or semi-active design. The actuator's mean power
 E[-u zs'] comes from the cross-spectrum of force and compression rate, as `ride_metrics` has it.
+
+The closed loop (`OptimalActive.state_space`) is the full car's own state (q, q') with the W_k
+states, its inputs the modal road displacements (and, with preview, the feedforward forces),
+its outputs every channel of the car: `ride_metrics(vehicle, controller, road)` takes it without
+preview, `vm.optimal_active_drive` drives it over any road in time.
 """
 
 from __future__ import annotations
