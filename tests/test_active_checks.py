@@ -10,12 +10,14 @@ import math
 
 import numpy as np
 import pytest
+import scipy.linalg
 import scipy.signal
 
 import vehicle_model as vm
 from vehicle_model.active_covariance import output_covariance
 from vehicle_model.active_plant import active_plant
 from vehicle_model.h2_control import cost_rows, h2_design
+from vehicle_model.lqr import road_velocity_intensity
 from vehicle_model.optimal_active import METRIC_CHANNELS, preview_time_s
 from vehicle_model.road_shaping import path_velocity_csd, road_cutoff_per_s
 
@@ -289,3 +291,72 @@ def test_the_optimum_does_not_depend_on_the_springs_the_actuators_work_beside():
     assert first.weighted_accel_rms == pytest.approx(second.weighted_accel_rms, rel=1e-3)
     np.testing.assert_allclose(first.dynamic_load_coefficient, second.dynamic_load_coefficient, rtol=1e-3)
     np.testing.assert_allclose(first.suspension_travel_rms, second.suspension_travel_rms, rtol=1e-3)
+
+
+def _cost_on_the_iso_road(plant, weights, road, gain, coherence_gain, corner_frequency, freq):
+    """E[z^T z + u^T Rf u] on the ISO road (exact cross-spectra, delay), of u = -K x - Kc xc, xc
+    the states of a first-order coherence model (`_coherence_aware_gain`) driven by the road the
+    front and rear wheels meet: a common and an antisymmetric part per axle."""
+    s = 2j * np.pi * freq[:, None, None]
+    scale = np.sqrt(2 / (2 * road_velocity_intensity(road)))
+    delay = road.wheelbase_delay(CAR.vehicle)
+    split = np.array([[0.5, 0.5], [0.5, -0.5]])  # (common, antisymmetric) of (left, right)
+    axle_states = []
+    for lag in (0.0, delay):
+        parts = split[None] * np.exp(-s * lag)
+        axle_states += [scale * parts[:, :1] / (s + np.sqrt(2) * corner_frequency), scale * parts[:, 1:] / s]
+    states = np.concatenate(axle_states, axis=1)  # (n_freq, 4, 2) per unit front road velocity
+    closed = plant.A - plant.B @ gain
+    rhs = (
+        plant.path_input("front") + plant.path_input("rear") * np.exp(-s * delay) - plant.B @ (coherence_gain @ states)
+    )
+    x = np.linalg.solve(s * np.eye(closed.shape[0]) - closed, rhs)
+    u = -gain @ x - coherence_gain @ states
+    cz, dz, force = cost_rows(plant, weights)
+    z = np.concatenate([cz @ x + dz @ u, np.sqrt(np.diag(force))[:, None] * u], axis=1)
+    return float(
+        np.trapezoid(np.einsum("fik,fkl,fil->f", z, path_velocity_csd(road, CAR.vehicle, freq), z.conj()).real, freq)
+    )
+
+
+def _coherence_aware_gain(plant, weights, road, corner_frequency):
+    """The optimal gain when the road model also holds the isotropic coherence, fitted as
+    rho = wc^2 / (w^2 + wc^2): per axle the common part of the paths' velocity is white noise
+    through (s / sqrt2 + wc) / (s + wc) and the antisymmetric part through (s / sqrt2) / (s + wc)."""
+    n, wc = plant.A.shape[0], corner_frequency
+    root = np.sqrt(road_velocity_intensity(road))  # per unit two-sided white noise
+    velocity = root * np.array([[wc * (1 - 1 / np.sqrt(2)), -wc], [wc * (1 - 1 / np.sqrt(2)), wc]])  # (L, R) rows
+    a = np.zeros((n + 4, n + 4))
+    a[:n, :n] = plant.A + plant.road_leak
+    a[:n, n : n + 2], a[:n, n + 2 :] = plant.path_input("front") @ velocity, plant.path_input("rear") @ velocity
+    a[n:, n:] = -wc * np.eye(4)
+    b = np.vstack([plant.B, np.zeros((4, 4))])
+    cz, dz, force = cost_rows(plant, weights)
+    cz = np.hstack([cz, np.zeros((cz.shape[0], 4))])
+    r = dz.T @ dz + force
+    p = scipy.linalg.solve_continuous_are(a, b, cz.T @ cz, r, s=cz.T @ dz)
+    gain = np.linalg.solve(r, b.T @ p + (cz.T @ dz).T)
+    return gain[:, :n], gain[:, n:]
+
+
+@pytest.mark.parametrize("road_holding", [1.0, 30.0, 1000.0])
+def test_modelling_the_isotropic_coherence_would_lower_the_cost_by_less_than_2_percent(road_holding):
+    """On the isotropic road the path velocities' common and antisymmetric parts are coloured; a
+    controller that models that (a first-order fit of rho(x) = x K1(x), x = 2 pi n B, within 0.034)
+    and feeds its states forward does better than the library's, designed for white path
+    velocities, but by little: the error of leaving the colouring out, stated in `road_shaping`."""
+    road = vm.Road.iso8608("C", speed=25.0)
+    track = CAR.vehicle.half_track_front + CAR.vehicle.half_track_rear
+    x = np.geomspace(0.05, 10, 400)
+    rho = vm.isotropic_coherence(x / (2 * np.pi * track), track)
+    fit = 1.1825  # x_c, the corner in x that minimises the largest error
+    assert np.max(np.abs(fit**2 / (x**2 + fit**2) - rho)) < 0.034
+    corner_frequency = fit * road.speed / track
+    weights = vm.ActiveWeights(road_holding=road_holding, travel=10.0)
+    plant = active_plant(CAR.vehicle, CAR.suspension, road_cutoff_per_s(road))
+    freq = np.unique(np.concatenate([np.geomspace(1e-3, 1e5, 4000), np.linspace(1e-3, 300, 4000)]))
+    library = h2_design(plant, weights, road.wheelbase_delay(CAR.vehicle), None).gain
+    ours = _cost_on_the_iso_road(plant, weights, road, library, np.zeros((4, 4)), corner_frequency, freq)
+    aware = _cost_on_the_iso_road(plant, weights, road, *_coherence_aware_gain(plant, weights, road, corner_frequency),
+                                  corner_frequency, freq)  # fmt: skip
+    assert -0.02 < aware / ours - 1 < 0.0

@@ -31,9 +31,12 @@ controller's gains do not depend on q nor on a constant correlation (the LQ-opti
 white noise is the same for every noise covariance), so they are the optimum on 'full' and
 'independent' roads. On the isotropic road the common and antisymmetric parts of the two paths
 are coloured (their PSDs q (1 +/- rho(f)) vary with f): the same controller is evaluated exactly
-there, but a controller that also carried a model of that colouring (and fed its states forward)
-could do slightly better, so on that road the frontier is the optimum for white path velocities,
-not over every linear controller.
+there, but one that also carried a model of that colouring and fed its states forward would do
+better: with a first-order fit of rho (within 0.034 of x K1(x)), its H2 cost is lower by 0.5 to
+1.3 % on a class C road at 25 m/s for road-holding weights 1 to 1000
+(`tests/test_active_checks.py` holds it below 2 %). That is the error of leaving the colouring
+out: on that road the frontier is the optimum for white path velocities, about 1 % of cost
+above a controller that models the coherence to that fit.
 
 Wheelbase delay: the rear wheels meet the front wheels' road T = w / V later. It is never
 approximated: in the frequency domain it is the factor exp(-j 2 pi f T); in the Lyapunov
