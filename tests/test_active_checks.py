@@ -161,6 +161,7 @@ def test_no_sampled_passive_or_skyhook_design_lies_beyond_the_frontier(frontier_
         ride = vm.ride_metrics(preset.vehicle, preset.suspension, frontier_road)
         own = vm.active_frontier(preset.vehicle, preset.suspension, frontier_road)
         overall = math.sqrt(np.mean(ride.dynamic_load_coefficient**2))
+        assert own.traded_of(ride) == pytest.approx(overall, rel=1e-12)
         assert ride.weighted_accel_rms > own.weighted_accel_rms_at(overall), preset.name
 
 

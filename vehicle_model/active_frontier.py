@@ -101,6 +101,15 @@ class ActiveFrontier:
         name = "overall_dynamic_load_coefficient" if self.trade == "road_holding" else "overall_suspension_travel_rms"
         return self._stack(name)
 
+    def traded_of(self, metrics: object) -> float:
+        """The measure this frontier trades, for any design's metrics (`RideMetrics`,
+        `SimulatedRideMetrics`, `OptimalActive`: anything with per-corner
+        `dynamic_load_coefficient` and `suspension_travel_rms`), as the frontier's cost weighs
+        it: sqrt(mean_i DLC_i^2) or sqrt(mean_i E[zs_i^2]) [m]. With `weighted_accel_rms_at` it
+        says how far a design is from the best active one at its own road holding (or travel)."""
+        name = "dynamic_load_coefficient" if self.trade == "road_holding" else "suspension_travel_rms"
+        return float(np.sqrt(np.mean(np.asarray(getattr(metrics, name)) ** 2)))
+
     def weighted_accel_rms_at(self, traded: object) -> np.ndarray:
         """The frontier's a_w [m/s^2] at `traded` (overall DLC or travel [m], as `traded`), by
         interpolation between its points in log-log (NaN outside the points' range)."""
