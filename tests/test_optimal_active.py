@@ -112,3 +112,17 @@ def test_the_frontier_is_cached_by_design_and_road_and_prints_its_span():
     assert list(frame["weighted_accel_rms"]) == list(first.weighted_accel_rms)
     assert frame.attrs["units"]["weighted_accel_rms"] == "m/s^2"
     assert "2 optimal active designs, comfort against road holding, no preview" in repr(first)
+
+
+def test_a_controller_that_lets_a_tire_leave_the_road_says_so():
+    """Comfort first (a tiny road-holding weight): the Gaussian share of time without load,
+    Phi(-1 / DLC) written out here, beyond 0.1 % at some corners, flagged as not physical."""
+    import scipy.stats
+
+    loose = vm.optimal_active(CAR.vehicle, CAR.suspension, ROAD, vm.ActiveWeights(road_holding=0.03, travel=0.01))
+    share = scipy.stats.norm.cdf(-1 / loose.dynamic_load_coefficient)
+    np.testing.assert_allclose(loose.contact_loss_share, share, rtol=1e-12)
+    assert loose.contact_loss_corners == tuple(int(i) + 1 for i in np.flatnonzero(share > 1e-3))
+    assert loose.contact_loss_corners and "not physical" in repr(loose)
+    frontier = vm.active_frontier(CAR.vehicle, CAR.suspension, ROAD, weights=[0.03, 30.0])
+    np.testing.assert_allclose(frontier.to_frame()["worst_contact_loss_share"].iloc[0], share.max(), rtol=1e-9)

@@ -120,7 +120,9 @@ class ActiveFrontier:
 
     def to_frame(self) -> pd.DataFrame:
         """One row per point: the swept weight, a_w, the traded measure, per-corner DLC and travel,
-        force and power; units in `frame.attrs["units"]`."""
+        force and power, and the worst tire's share of time without load (beyond
+        `CONTACT_LOSS_LIMIT` the point is not physical: the linear model keeps the tires on the
+        road); units in `frame.attrs["units"]`."""
         frame = pd.DataFrame(
             {
                 "swept_weight": self.swept_weights,
@@ -130,6 +132,7 @@ class ActiveFrontier:
                 **{f"dlc_{i + 1}": self.dynamic_load_coefficient[:, i] for i in range(4)},
                 **{f"suspension_travel_rms_{i + 1}": self.suspension_travel_rms[:, i] for i in range(4)},
                 "worst_actuator_force_rms": self.actuator_force_rms.max(axis=1),
+                "worst_contact_loss_share": self._stack("contact_loss_share").max(axis=1),
                 "actuator_power_total_mean": self.actuator_power_total_mean,
             }
         )

@@ -39,7 +39,7 @@ from .linear_system import StateSpace
 from .lqr import road_velocity_intensity
 from .modal import body_corner_jacobian, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
-from .ride import RIDE_BAND_HZ, _check_band, design_grids
+from .ride import CONTACT_LOSS_LIMIT, RIDE_BAND_HZ, _check_band, contact_loss_share, design_grids
 from .road import Road
 from .road_shaping import path_velocity_csd, road_cutoff_per_s
 from .suspension import Suspension
@@ -219,6 +219,17 @@ class OptimalActive:
         return comfort_reaction(self.weighted_accel_rms)
 
     @property
+    def contact_loss_share(self) -> np.ndarray:
+        """Gaussian share of time each tire is without load, Phi(-1/DLC) (`vm.contact_loss_share`)."""
+        return corner_array(contact_loss_share(self.dynamic_load_coefficient))
+
+    @property
+    def contact_loss_corners(self) -> tuple[int, ...]:
+        """The corners (1..4) whose tire is without load more than `CONTACT_LOSS_LIMIT` of the time:
+        there the linear model (tires always on the road) does not hold, as in `RideMetrics`."""
+        return tuple(int(i) + 1 for i in np.flatnonzero(self.contact_loss_share > CONTACT_LOSS_LIMIT))
+
+    @property
     def overall_dynamic_load_coefficient(self) -> float:
         """sqrt(mean_i DLC_i^2): the road holding the cost weighs."""
         return float(np.sqrt(np.mean(self.dynamic_load_coefficient**2)))
@@ -267,6 +278,14 @@ class OptimalActive:
             return f"wheelbase preview ({self.vehicle.wheelbase:.3g} m)"
         return f"preview {self.preview_distance:g} m ahead of the front axle and the wheelbase"
 
+    def _contact_words(self) -> str:
+        worst = int(np.argmax(self.contact_loss_share))
+        text = f"{self.contact_loss_share[worst]:.3g} of the time at worst ({CORNER_NAMES[worst]})"
+        if not self.contact_loss_corners:
+            return text
+        corners = ", ".join(CORNER_NAMES[i - 1] for i in self.contact_loss_corners)
+        return f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners}"
+
     def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         w = self.weights
         return (
@@ -277,6 +296,7 @@ class OptimalActive:
                 ("weights", f"road holding {w.road_holding:g}, travel {w.travel:g}, force {w.force:g} "
                             f"({w.comfort} comfort)"),
                 ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
+                ("contact loss", self._contact_words()),
                 ("travel r.m.s.", quantities(1e3 * self.suspension_travel_rms, "mm")),
                 ("actuators", f"force r.m.s. {quantities(self.actuator_force_rms, 'N')}, "
                               f"mean power {quantity(self.actuator_power_total_mean, 'W')} in all"),
