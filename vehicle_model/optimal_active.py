@@ -39,7 +39,7 @@ from .linear_system import StateSpace
 from .lqr import road_velocity_intensity
 from .modal import body_corner_jacobian, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
-from .ride import CONTACT_LOSS_LIMIT, RIDE_BAND_HZ, _check_band, contact_loss_share, design_grids
+from .ride import CONTACT_LOSS_LIMIT, RIDE_BAND_HZ, _check_band, contact_loss_share, contact_loss_words, design_grids
 from .road import Road
 from .road_shaping import path_velocity_csd, road_cutoff_per_s
 from .suspension import Suspension
@@ -278,14 +278,6 @@ class OptimalActive:
             return f"wheelbase preview ({self.vehicle.wheelbase:.3g} m)"
         return f"preview {self.preview_distance:g} m ahead of the front axle and the wheelbase"
 
-    def _contact_words(self) -> str:
-        worst = int(np.argmax(self.contact_loss_share))
-        text = f"{self.contact_loss_share[worst]:.3g} of the time at worst ({CORNER_NAMES[worst]})"
-        if not self.contact_loss_corners:
-            return text
-        corners = ", ".join(CORNER_NAMES[i - 1] for i in self.contact_loss_corners)
-        return f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners}"
-
     def _summary(self) -> tuple[str, str, list[tuple[str, str]]]:
         w = self.weights
         return (
@@ -296,7 +288,7 @@ class OptimalActive:
                 ("weights", f"road holding {w.road_holding:g}, travel {w.travel:g}, force {w.force:g} "
                             f"({w.comfort} comfort)"),
                 ("DLC", f"{quantities(self.dynamic_load_coefficient)} (LF, RF, RR, LR)"),
-                ("contact loss", self._contact_words()),
+                ("contact loss", contact_loss_words(self.contact_loss_share, self.contact_loss_corners)),
                 ("travel r.m.s.", quantities(1e3 * self.suspension_travel_rms, "mm")),
                 ("actuators", f"force r.m.s. {quantities(self.actuator_force_rms, 'N')}, "
                               f"mean power {quantity(self.actuator_power_total_mean, 'W')} in all"),

@@ -366,15 +366,7 @@ class RideMetrics:
         )  # fmt: skip
 
     def _contact_summary(self) -> str:
-        worst = int(np.argmax(self.contact_loss_share))
-        text = f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"
-        if not self.contact_loss_corners:
-            return text
-        corners = ", ".join(CORNER_NAMES[i - 1] for i in self.contact_loss_corners)
-        return (
-            f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners} (the linear model "
-            "keeps every tire on the road; a real one would leave it)"
-        )
+        return contact_loss_words(self.contact_loss_share, self.contact_loss_corners)
 
     def __repr__(self) -> str:
         return summary(*self._summary())
@@ -415,6 +407,20 @@ The linear model keeps every tire on the road, pulling it down when it would lif
 dynamic load's r.m.s. is a third of the static load (a lift-off is 3.1 standard deviations
 away) and, at the few hertz a tire load swings at, a wheel would leave the road a few times a
 minute: beyond that the tire loads, travel and comfort computed are not what the car would do."""
+
+
+def contact_loss_words(share: np.ndarray, corners_lost: tuple[int, ...]) -> str:
+    """The summary line of the tires' share of time without load (shape (4,)) and the corners
+    beyond `CONTACT_LOSS_LIMIT` (1..4), for every result that has them."""
+    worst = int(np.argmax(share))
+    text = f"{max(share):.3g} of the time at worst ({CORNER_NAMES[worst]})"
+    if not corners_lost:
+        return text
+    corners = ", ".join(CORNER_NAMES[i - 1] for i in corners_lost)
+    return (
+        f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners} (the linear model "
+        "keeps every tire on the road; a real one would leave it)"
+    )
 
 
 def contact_loss_share(dynamic_load_coefficient: np.ndarray) -> np.ndarray:
