@@ -218,6 +218,7 @@ Unit slips
    restore_unit_slip_warnings -- undo that
 """
 
+from .active_closed_loop import PREVIEW_FORCE_NAMES
 from .active_drive import optimal_active_drive
 from .active_frontier import DEFAULT_FRONTIER_WEIGHTS, MAX_FRONTIER_POINTS, TRADES, ActiveFrontier, active_frontier
 from .comfort import (
@@ -263,7 +264,7 @@ from .modal import (
     unit_road_inputs,
 )
 from .modes import ModesTable, PitchAndBounceCentres, body_mode_nodes, modes, pitch_and_bounce_centres, stability
-from .optimal_active import MAX_PREVIEW_DISTANCE, PREVIEW_FORCE_NAMES, OptimalActive, optimal_active
+from .optimal_active import MAX_PREVIEW_DISTANCE, OptimalActive, optimal_active
 from .optimize import MAX_ITERATIONS, InfeasibleRequestError, OptimizationProgress, OptimizationResult, optimize
 from .parameters import (
     STANDARD_GRAVITY,
