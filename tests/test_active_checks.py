@@ -266,9 +266,9 @@ def test_a_preview_drive_over_road_realizations_is_within_the_spread_of_the_pred
         realization = vm.RandomRoad(roughness=road.roughness, length=length, seed=seed)
         controller = vm.optimal_active(CAR.vehicle, CAR.suspension, road, preview_distance=preview_distance)
         drive = vm.optimal_active_drive(controller, realization, duration_s=settle_s + record_s, sample_rate_hz=rate_hz)
-        kept = drive[drive["time_s"] >= settle_s]
+        kept = drive.time_s >= settle_s
         for name in ("driver_accel_weighted", "tire_load_1", "tire_load_3", "actuator_force_2", "susp_compression_1"):
-            records.setdefault(name, []).append(float(np.sqrt(np.mean(kept[name] ** 2))))
+            records.setdefault(name, []).append(float(np.sqrt(np.mean(drive[name][kept] ** 2))))
         bands.append(_realization_band(realization, road.speed, rate_hz))
     band = (max(b[0] for b in bands), min(b[1] for b in bands))
     predicted = vm.optimal_active(CAR.vehicle, CAR.suspension, road, preview_distance=preview_distance, band_hz=band)
@@ -361,3 +361,25 @@ def test_modelling_the_isotropic_coherence_would_lower_the_cost_by_less_than_2_p
     aware = _cost_on_the_iso_road(plant, weights, road, *_coherence_aware_gain(plant, weights, road, corner_frequency),
                                   corner_frequency, freq)  # fmt: skip
     assert -0.02 < aware / ours - 1 < 0.0
+
+
+def test_a_drive_over_a_bump_is_the_closed_loop_integrated_by_scipy_and_event_metrics_take_it():
+    """`optimal_active_drive` (the exact first-order hold of `simulate`) against scipy's own
+    first-order-hold discretisation of the same closed loop, on a bump from rest; and the drive is
+    a `TimeResponse` that `event_metrics` reads like a design's."""
+    road = vm.Road.iso8608("C", speed=15.0)
+    bump = vm.CosineBump(height=0.05, length=2.0)
+    controller = vm.optimal_active(CAR.vehicle, CAR.suspension, road)
+    drive = vm.optimal_active_drive(controller, bump, duration_s=3.0, sample_rate_hz=500.0)
+    space = controller.state_space()
+    closed = scipy.signal.cont2discrete((space.A, space.B, space.C, space.D), 1 / 500.0, method="foh")
+    inputs = bump.corner_profiles(CAR.vehicle, road.speed, drive.time_s) @ vm.modal_transform(CAR.vehicle).T
+    _, y, _ = scipy.signal.dlsim((*closed[:4], 1 / 500.0), inputs, t=drive.time_s)
+    for name in ("driver_accel", "tire_load_3", "actuator_force_1", "body_pitch"):
+        column = y[:, vm.OUTPUT_NAMES.index(name)]
+        assert np.max(np.abs(drive[name] - column)) < 1e-6 * np.max(np.abs(column)), name
+    assert np.all(drive["preview_force_1"] == 0)
+    metrics = vm.event_metrics(drive)
+    assert metrics.actuator_force_peak[0] == pytest.approx(np.max(np.abs(drive["actuator_force_1"])))
+    passive = vm.event_metrics(vm.simulate(CAR.vehicle, CAR.suspension, bump, road.speed, duration_s=3.0))
+    assert metrics.vdv < passive.vdv  # comfort first by default: the body barely moves

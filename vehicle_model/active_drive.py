@@ -1,7 +1,7 @@
 r"""The optimal active car driven over a road in the time domain: `optimal_active_drive`.
 
-The closed loop (`OptimalActive.state_space`) is discretised by a first-order hold, exact for a
-road and feedforward forces linear between samples (as `simulate` does for a linear design),
+The closed loop (`OptimalActive.state_space`) is integrated exactly for a road and feedforward
+forces linear between samples (the first-order hold of `simulate`, `time_response.foh_simulate`),
 and driven by the corner roads of any `RoadInput` (an event, a `RandomRoad` realization, a
 measured profile) at the controller's speed. With preview its feedforward forces come first
 (`preview_force`), from the road ahead of each axle:
@@ -21,16 +21,25 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pandas as pd
 import scipy.signal
 
+from .active_closed_loop import PREVIEW_FORCE_NAMES
 from .active_plant import PATH_CORNERS
-from .comfort import wk_state_space
-from .full_car import OUTPUT_NAMES, OUTPUT_UNITS
+from .full_car import OUTPUT_NAMES
 from .modal import body_corner_jacobian, modal_transform
 from .optimal_active import OptimalActive
+from .parameters import static_tire_loads
 from .road_events import RoadInput
-from .time_response import MAX_SAMPLES
+from .time_response import (
+    MAX_DURATION_S,
+    MAX_SAMPLES,
+    SAMPLE_RATE_RANGE_HZ,
+    TIME_CHANNEL_UNITS,
+    TIME_CHANNELS,
+    TimeResponse,
+    foh_simulate,
+    wk_filter,
+)
 from .validation import check_number
 
 
@@ -70,14 +79,15 @@ def preview_force(controller: OptimalActive, corner_road: np.ndarray, sample_s: 
 
 def optimal_active_drive(
     controller: OptimalActive, event: RoadInput, *, duration_s: float, sample_rate_hz: float = 1000.0
-) -> pd.DataFrame:
-    """The controller's car driven over `event` at its road's speed from rest, for `duration_s`
-    [s] at `sample_rate_hz` [Hz]: one row per sample, `time_s`, every channel of `OUTPUT_NAMES`,
-    `driver_accel_weighted` (W_k), and per corner `susp_compression_i` [m], `preview_force_i` [N]
-    (the feedforward part of the actuator force) and `actuator_power_i` = -u_i zs_i' [W]; units
-    in `frame.attrs["units"]`."""
-    duration = check_number("duration_s [s]", duration_s, 0.0, 120.0)
-    rate = check_number("sample_rate_hz [Hz]", sample_rate_hz, 50.0, 5000.0, low_inclusive=True)
+) -> TimeResponse:
+    """The controller's car driven over `event` at its road's speed for `duration_s` [s] at
+    `sample_rate_hz` [Hz], from rest in static equilibrium on the road under its wheels at
+    t = 0 (as `simulate`): a `TimeResponse` with every channel of `TIME_CHANNELS` (the actuator
+    force asked for is the force given: the actuators do not saturate) and, after them,
+    `PREVIEW_FORCE_NAMES` (the feedforward part of each actuator force, zero without preview),
+    so that `event_metrics` takes it beside a design's or a semi-active one's."""
+    duration = check_number("duration_s [s]", duration_s, 0.0, MAX_DURATION_S)
+    rate = check_number("sample_rate_hz [Hz]", sample_rate_hz, *SAMPLE_RATE_RANGE_HZ, low_inclusive=True)
     sample_s = 1.0 / rate
     n = math.floor(duration * rate) + 1
     if n > MAX_SAMPLES:
@@ -91,29 +101,40 @@ def optimal_active_drive(
     inputs = road[:n] @ modal_transform(vehicle).T
     if controller.preview_distance is not None:
         inputs = np.hstack([inputs, feedforward])
-    a, b, c, d, _ = scipy.signal.cont2discrete((space.A, space.B, space.C, space.D), sample_s, method="foh")
-    time_s = time_all[:n]
-    _, outputs, states = scipy.signal.dlsim((a, b, c, d, sample_s), inputs, t=time_s)
-    wk = scipy.signal.cont2discrete(wk_state_space(), sample_s, method="foh")
-    _, weighted, _ = scipy.signal.dlsim((*wk[:4], sample_s), outputs[:, OUTPUT_NAMES.index("driver_accel")], t=time_s)
+    at_rest = -np.linalg.solve(space.A, space.B @ inputs[0])  # x' = 0 under the first inputs
+    states = foh_simulate(space.A, space.B, inputs, sample_s, at_rest)
+    outputs = states @ space.C.T + inputs @ space.D.T
     compression_map = np.hstack([body_corner_jacobian(vehicle), -np.eye(4)])  # zs = S q
-    compression, rate_of = states[:, :7] @ compression_map.T, states[:, 7:14] @ compression_map.T
+    compression, compression_rate = states[:, :7] @ compression_map.T, states[:, 7:14] @ compression_map.T
     forces = outputs[:, [OUTPUT_NAMES.index(f"actuator_force_{i}") for i in range(1, 5)]]
-    columns = {
-        "time_s": time_s,
-        **{name: outputs[:, k] for k, name in enumerate(OUTPUT_NAMES)},
-        "driver_accel_weighted": weighted[:, 0],
-        **{f"susp_compression_{i + 1}": compression[:, i] for i in range(4)},
-        **{f"preview_force_{i + 1}": feedforward[:, i] for i in range(4)},
-        **{f"actuator_power_{i + 1}": -forces[:, i] * rate_of[:, i] for i in range(4)},
-    }
-    frame = pd.DataFrame(columns)
-    frame.attrs["units"] = {
-        "time_s": "s",
-        **OUTPUT_UNITS,
-        "driver_accel_weighted": "m/s^2",
-        **{f"susp_compression_{i}": "m" for i in range(1, 5)},
-        **{f"preview_force_{i}": "N" for i in range(1, 5)},
-        **{f"actuator_power_{i}": "W" for i in range(1, 5)},
-    }
-    return frame
+    values = np.hstack(
+        [
+            outputs,
+            wk_filter(outputs[:, OUTPUT_NAMES.index("driver_accel")], rate)[:, None],
+            compression,
+            compression_rate,
+            forces,  # asked for = given
+            -forces * compression_rate,
+            np.zeros_like(forces),  # no bump stop
+            road[:n],
+            feedforward,
+        ]
+    )
+    static = static_tire_loads(vehicle).per_corner
+    loads = outputs[:, [OUTPUT_NAMES.index(f"tire_load_{i}") for i in range(1, 5)]] + static
+    time_s = time_all[:n]
+    contact = tuple(float(time_s[np.argmax(col < 0)]) if np.any(col < 0) else None for col in loads.T)
+    return TimeResponse(
+        time_s=time_s,
+        values=values,
+        channels=(*TIME_CHANNELS, *PREVIEW_FORCE_NAMES),
+        units={**TIME_CHANNEL_UNITS, **dict.fromkeys(PREVIEW_FORCE_NAMES, "N")},
+        speed=speed,
+        event=event,
+        control=controller,
+        static_tire_load=static,
+        contact_loss_s=contact,
+        bump_stop_engagements=(0, 0, 0, 0),
+        rattle_space=None,
+        substeps=None,
+    )
