@@ -58,3 +58,35 @@ def test_wk_as_a_state_space_is_the_iso_2631_weighting():
     # ISO 8041-1 Table B.8 design goals, independent of the code: 0.4819 at 1 Hz, 1.054 at 6.3 Hz
     assert abs(np.interp(1.0, freq, np.abs(response)) - 0.4819) < 2e-3
     assert np.all(np.linalg.eigvals(a).real < 0)
+
+
+@pytest.mark.parametrize("speed", [5.0, 25.0])
+def test_the_plant_carries_the_shaping_filter_for_the_road_warp_and_no_other_part(speed):
+    """In the design plant (A + road_leak, no force), the warp of zs + zt is minus the road's warp
+    level; its response to the corners' road velocity must be the shaping filter -1 / (s + alpha),
+    whatever the car, so that its spectrum is the ISO one within the stated error; a road that
+    rises as a plane (heave) leaves zs and zt unchanged at low frequency (no cut-off acts on it)."""
+    from vehicle_model.active_plant import COMPRESSION, TIRE, active_plant
+    from vehicle_model.road_shaping import road_cutoff_per_s
+
+    road = vm.Road.iso8608("C", speed=speed)
+    plant = active_plant(CAR.vehicle, CAR.suspension, road_cutoff_per_s(road))
+    jacobian = vm.body_corner_jacobian(CAR.vehicle)
+    warp = np.linalg.svd(jacobian.T)[2][-1]  # the corner pattern no body motion makes
+    rows = np.zeros((1, plant.A.shape[0]))
+    rows[0, COMPRESSION], rows[0, TIRE] = warp, warp
+    freq = np.geomspace(1e-3, 50, 200)
+    s = 2j * np.pi * freq[:, None, None]
+    response = rows @ np.linalg.solve(s * np.eye(plant.A.shape[0]) - plant.A - plant.road_leak, plant.E)
+    expected = -warp[None, :] / (s[:, :, 0] + 2 * np.pi * ROAD_CUTOFF_SPATIAL_FREQ * speed)
+    np.testing.assert_allclose(response[:, 0, :], expected, rtol=1e-6, atol=1e-9)
+    # Its displacement spectrum per unit warp velocity against ISO 8608 in time (road.py):
+    psd = np.abs(expected[:, 0] / warp[0]) ** 2 * (2 * np.pi * freq) ** 2 * road.temporal_psd(freq)
+    error = 1 - psd / road.temporal_psd(freq)
+    assert np.all(error[freq / speed >= 0.011] < 0.009)
+    omega = 2 * np.pi * 1e-3
+    heave = plant.E @ np.ones(4)  # every corner's road rising together, unit velocity
+    low = np.linalg.solve(1j * omega * np.eye(plant.A.shape[0]) - plant.A - plant.road_leak, heave)
+    road_displacement = 1 / omega
+    assert np.max(np.abs(low[COMPRESSION])) < 1e-6 * road_displacement
+    assert np.max(np.abs(low[TIRE])) < 1e-6 * road_displacement
