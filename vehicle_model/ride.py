@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -108,6 +109,14 @@ def _base_grid(vehicle: Vehicle, road: Road, band: tuple[float, float]) -> np.nd
     ripple_hz = road.speed / vehicle.wheelbase
     n_uniform = min(math.ceil((high - low) / (ripple_hz / _POINTS_PER_RIPPLE)) + 1, _MAX_UNIFORM_POINTS)
     return np.unique(np.concatenate([np.geomspace(low, high, n_log), np.linspace(low, high, max(n_uniform, 2))]))
+
+
+def ride_system(vehicle: Vehicle, suspension: Suspension) -> Any:
+    """The system whose ride the road response integrates: the full car on `suspension`, or the
+    closed loop a controller carries (`vm.optimal_active`'s result, through its `ride_system`),
+    with the same responses, eigenvalues, mass and stiffness."""
+    closed_loop = getattr(suspension, "ride_system", None)
+    return full_car_system(vehicle, suspension) if closed_loop is None else closed_loop(vehicle)
 
 
 def design_grids(vehicle: Vehicle, road: Road, eigenvalues: np.ndarray, band_hz: object = RIDE_BAND_HZ) -> np.ndarray:
@@ -271,7 +280,7 @@ def road_response(
 
     Raises `UnstableDesignError` unless every mode of the design decays.
     """
-    system = full_car_system(vehicle, suspension)
+    system = ride_system(vehicle, suspension)
     eigenvalues = system.eigen()[0]
     verdict = stability_of(eigenvalues, (vehicle, suspension))
     if not verdict.stable:
@@ -357,15 +366,7 @@ class RideMetrics:
         )  # fmt: skip
 
     def _contact_summary(self) -> str:
-        worst = int(np.argmax(self.contact_loss_share))
-        text = f"{max(self.contact_loss_share):.3g} of the time at worst ({CORNER_NAMES[worst]})"
-        if not self.contact_loss_corners:
-            return text
-        corners = ", ".join(CORNER_NAMES[i - 1] for i in self.contact_loss_corners)
-        return (
-            f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners} (the linear model "
-            "keeps every tire on the road; a real one would leave it)"
-        )
+        return contact_loss_words(self.contact_loss_share, self.contact_loss_corners)
 
     def __repr__(self) -> str:
         return summary(*self._summary())
@@ -408,6 +409,20 @@ away) and, at the few hertz a tire load swings at, a wheel would leave the road 
 minute: beyond that the tire loads, travel and comfort computed are not what the car would do."""
 
 
+def contact_loss_words(share: np.ndarray, corners_lost: tuple[int, ...]) -> str:
+    """The summary line of the tires' share of time without load (shape (4,)) and the corners
+    beyond `CONTACT_LOSS_LIMIT` (1..4), for every result that has them."""
+    worst = int(np.argmax(share))
+    text = f"{max(share):.3g} of the time at worst ({CORNER_NAMES[worst]})"
+    if not corners_lost:
+        return text
+    corners = ", ".join(CORNER_NAMES[i - 1] for i in corners_lost)
+    return (
+        f"{text}: not physical, beyond {100 * CONTACT_LOSS_LIMIT:g} % at {corners} (the linear model "
+        "keeps every tire on the road; a real one would leave it)"
+    )
+
+
 def contact_loss_share(dynamic_load_coefficient: np.ndarray) -> np.ndarray:
     """Phi(-1 / DLC): the share of time a Gaussian dynamic load exceeds the static load (0 for DLC = 0)."""
     dlc = np.asarray(dynamic_load_coefficient, dtype=float)
@@ -445,7 +460,7 @@ def ride_metrics(
     every mode of the design decays."""
     band = _check_band(band_hz)
     response = road_response(vehicle, suspension, road, band_hz=band)
-    system = full_car_system(vehicle, suspension)
+    system = ride_system(vehicle, suspension)
     numbers = _metrics_from_rms(integrate_rms(response.psd, response.freq_hz), vehicle)
 
     def four(key: str) -> np.ndarray:
