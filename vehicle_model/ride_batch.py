@@ -3,17 +3,18 @@ r"""Ride metrics of many designs of one vehicle on one road, in batched numpy.
 The designs share the mass matrix, the road input and the output maps; they differ in the
 damping and stiffness matrices, stacked (n, 7, 7). Every design is integrated on its own
 `design_grids` row (the common grid plus points at its own peaks), exactly as `ride_metrics`
-integrates it, so a batch agrees with a loop over `ride_metrics` to round-off. The dynamic
-stiffness s^2 M + s C + K of every (design, frequency) pair is solved in one call per chunk;
-chunks hold about `CHUNK_PAIRS` pairs, which bounds the memory (about 10 kB a pair) and keeps
-the arrays small enough to stay in cache (larger chunks are slower per design, not faster).
+integrates it, so a batch agrees with a loop over `ride_metrics` to round-off.
 
-The road's input cross-spectrum has rank 2 (two wheel paths), so the batch solves for its
-factor U (S_QR = U U^H, `Road.modal_input_factor`) and takes the output PSDs as |H U|^2: the
-same numbers as diag(H S_QR H^H) with half the work. The channels, r.m.s. integrals and the
-numbers of `RideMetrics` come from the very functions `ride_metrics` uses
-(`ride._channel_transfer`, `integrate_rms`, `ride._metrics_from_rms`), so a new channel or
-number added there reaches the batch too.
+A chunk of designs is decomposed at once (`numpy.linalg.eig` of the state matrices); then
+every frequency of a design is a product with its 14 modes (`ride_modal`), not a solve, and
+the integrals over the grid are one batched complex product per chunk. A design whose
+eigenvectors are ill-conditioned (A defective or nearly so: two modes merging, as at critical
+damping; `MODAL_CONDITION_LIMIT`) is computed instead by solving the dynamic stiffness
+s^2 M + s C + K at each frequency (`_solved_numbers`), with the road's rank-2 factor U
+(S_QR = U U^H, `Road.modal_input_factor`) and the channels, r.m.s. integrals and numbers of
+the very functions `ride_metrics` uses (`ride._channel_transfer`, `integrate_rms`,
+`ride._metrics_from_rms`). Chunks hold about `CHUNK_PAIRS` (design, frequency) pairs, about
+2 kB each in arrays reused from chunk to chunk (`ModalWorkspace`).
 """
 
 from __future__ import annotations
@@ -22,7 +23,9 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
+from threadpoolctl import ThreadpoolController
 
+from .comfort import wk_weighting
 from .full_car import OUTPUT_NAMES, RATE_DEPENDENT_OUTPUTS, RateTerms, actuator_force_map, full_car_system, rate_terms
 from .linear_system import SecondOrderSystem
 from .modal import modal_to_corner_matrix
@@ -30,12 +33,22 @@ from .parameters import Vehicle
 from .ride import (
     RIDE_BAND_HZ,
     ROAD_RESPONSE_CHANNELS,
+    _base_grid,
     _channel_transfer,
     _check_band,
     _metrics_from_rms,
     actuator_power_mean,
     design_grids,
     integrate_rms,
+)
+from .ride_modal import (
+    MODAL_CONDITION_LIMIT,
+    ModalWorkspace,
+    eigenvector_inverses,
+    modal_condition,
+    modal_rms,
+    on_grids,
+    state_matrices,
 )
 from .ride_summary import body_ride_frequencies, static_compression
 from .road import Road
@@ -51,8 +64,10 @@ from .suspension import (
 
 _ACTUATOR_OUTPUTS = [OUTPUT_NAMES.index(name) for name in RATE_DEPENDENT_OUTPUTS]
 
-CHUNK_PAIRS = 4096
-"""(design, frequency) pairs solved in one batched call."""
+CHUNK_PAIRS = 16384
+"""(design, frequency) pairs of one chunk (about 45 designs): each chunk costs about 4 ms of
+numpy calls whatever its size, so smaller ones spend more on the calls than on the designs;
+larger ones were no faster (measured from 2 to 90 designs a chunk)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -74,15 +89,6 @@ class BatchRide:
         return (
             f"BatchRide({self.stable.size} designs, {int(self.stable.sum())} stable; numbers {', '.join(self.numbers)})"
         )
-
-
-def state_eigenvalues(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
-    """Eigenvalues [1/s] of the state matrix of each design of the stacks (n, n_dof, n_dof): (n, 2 n_dof)."""
-    n_dof = mass.shape[0]
-    mass_inv = np.linalg.inv(mass)
-    top = np.broadcast_to(np.hstack([np.zeros((n_dof, n_dof)), np.eye(n_dof)]), (damping.shape[0], n_dof, 2 * n_dof))
-    state = np.concatenate([top, np.concatenate([-mass_inv @ stiffness, -mass_inv @ damping], axis=2)], axis=1)
-    return np.linalg.eigvals(state)
 
 
 @functools.lru_cache(maxsize=32)
@@ -161,30 +167,77 @@ def batch_ride(
     stacks `damping`, `stiffness` (n, 7, 7); every other matrix of `system` is shared, except
     the actuator force maps (n, 4, 7), which depend on the design: without them the actuator
     numbers (`actuator_force_rms`, `actuator_power_mean`) are NaN."""
-    band = _check_band(band_hz)
-    eigenvalues = state_eigenvalues(system.mass, damping, stiffness)
-    stable = decays(eigenvalues)
+    with _blas_controller().limit(limits=1, user_api="blas"):
+        return _batch_ride(vehicle, system, damping, stiffness, road, _check_band(band_hz), actuator_force_maps)
+
+
+@functools.cache
+def _blas_controller() -> ThreadpoolController:
+    """The BLAS libraries loaded (numpy's and scipy's), found once. `batch_ride` runs them on one
+    thread: its products are small (18 x 14 by 714 per design), and OpenBLAS's threads cost
+    more than they share out (that product took 7x the CPU time on two threads as on one, on a
+    loaded 2-core machine); a cluster's workers are single-threaded already."""
+    return ThreadpoolController()
+
+
+def _batch_ride(
+    vehicle: Vehicle,
+    system: SecondOrderSystem,
+    damping: np.ndarray,
+    stiffness: np.ndarray,
+    road: Road,
+    band: tuple[float, float],
+    actuator_force_maps: np.ndarray | None,
+) -> BatchRide:
+    n_design, n_state = damping.shape[0], 2 * system.mass.shape[0]
     template = _metrics_from_rms(np.zeros(len(ROAD_RESPONSE_CHANNELS)), vehicle)  # the keys and their shapes
-    template["actuator_power_mean"] = np.zeros(4)  # from a cross-spectrum, not an r.m.s.: see _chunk_numbers
-    numbers = {key: np.full((eigenvalues.shape[0], *np.shape(value)), np.nan) for key, value in template.items()}
+    template["actuator_power_mean"] = np.zeros(4)  # from a cross-spectrum, not an r.m.s.
+    numbers = {key: np.full((n_design, *np.shape(value)), np.nan) for key, value in template.items()}
+    eigenvalues = np.empty((n_design, n_state), dtype=complex)
+    shared_hz = _base_grid(vehicle, road, band)  # on every design's grid: the road's factor there once
+    shared_factor = road.modal_input_factor(vehicle, shared_hz)
+    shared_weighting = wk_weighting(shared_hz)
+    n_freq = design_grids(vehicle, road, np.zeros((1, n_state)), band).shape[1]  # the same for every design
+    size = max(1, CHUNK_PAIRS // n_freq)
+    workspace = ModalWorkspace.for_chunks(vehicle, system, min(size, n_design), n_freq)
+    for start in range(0, n_design, size):
+        rows = np.arange(start, min(start + size, n_design))
+        values, vectors = np.linalg.eig(state_matrices(system.mass, damping[rows], stiffness[rows]))
+        eigenvalues[rows] = values
+        inverse = eigenvector_inverses(vectors)
+        stable = decays(values)
+        modal = stable & (modal_condition(vectors, inverse) <= MODAL_CONDITION_LIMIT)
+        maps = None if actuator_force_maps is None else actuator_force_maps[rows]
+        if modal.any():
+            sub = rows[modal]
+            freq = design_grids(vehicle, road, values[modal], band)
+            factor = on_grids(freq, shared_hz, shared_factor, lambda f: road.modal_input_factor(vehicle, f),
+                              workspace.factor[: freq.shape[0]])  # fmt: skip
+            weighting = on_grids(freq, shared_hz, shared_weighting, wk_weighting)
+            eigen = (values[modal], vectors[modal], inverse[modal])
+            rms, power = modal_rms(vehicle, system, damping[sub], stiffness[sub], None if maps is None else maps[modal],
+                                   eigen, freq, factor, weighting, workspace)  # fmt: skip
+            _store(numbers, sub, {**_metrics_from_rms(rms, vehicle), "actuator_power_mean": power})
+        for k in np.flatnonzero(stable & ~modal):  # A defective or nearly: the modal sum would lose digits
+            one = rows[k : k + 1]
+            chunk = _solved_numbers(vehicle, system, damping[one], stiffness[one], values[k : k + 1], road, band,
+                                    None if maps is None else maps[k : k + 1])  # fmt: skip
+            _store(numbers, one, chunk)
+    stable = decays(eigenvalues)
     stable_rows = np.flatnonzero(stable)
-    if stable_rows.size:
-        n_freq = design_grids(vehicle, road, eigenvalues[:1], band).shape[1]  # the same for every design
-        size = max(1, CHUNK_PAIRS // n_freq)
-        for start in range(0, stable_rows.size, size):
-            rows = stable_rows[start : start + size]
-            maps = None if actuator_force_maps is None else actuator_force_maps[rows]
-            chunk = _chunk_numbers(vehicle, system, damping[rows], stiffness[rows], eigenvalues[rows], road, band, maps)
-            for key, value in chunk.items():
-                numbers[key][rows] = value
-    numbers["static_deflection"] = np.full((eigenvalues.shape[0], 4), np.nan)
+    numbers["static_deflection"] = np.full((n_design, 4), np.nan)
     numbers["static_deflection"][stable_rows] = static_compression(vehicle, system.mass, stiffness[stable_rows])
-    numbers["body_ride_frequencies_hz"] = np.full((eigenvalues.shape[0], 3), np.nan)
+    numbers["body_ride_frequencies_hz"] = np.full((n_design, 3), np.nan)
     numbers["body_ride_frequencies_hz"][stable_rows] = body_ride_frequencies(system.mass, stiffness[stable_rows])
     return BatchRide(eigenvalues, stable, numbers)
 
 
-def _chunk_numbers(
+def _store(numbers: dict[str, np.ndarray], rows: np.ndarray, chunk: dict[str, np.ndarray]) -> None:
+    for key, value in chunk.items():
+        numbers[key][rows] = value
+
+
+def _solved_numbers(
     vehicle: Vehicle,
     system: SecondOrderSystem,
     damping: np.ndarray,
@@ -194,6 +247,8 @@ def _chunk_numbers(
     band: tuple[float, float],
     actuator_maps: np.ndarray | None,
 ) -> dict[str, np.ndarray]:
+    """The numbers of m designs by a solve of the dynamic stiffness at each (design, frequency)
+    pair, about 10 kB of arrays a pair: for the designs the modal form would get wrong."""
     freq = design_grids(vehicle, road, eigenvalues, band)  # (m, n_freq)
     omega = (2 * np.pi * freq)[:, :, None, None]
     dynamic_stiffness = np.empty((*freq.shape, *system.mass.shape), dtype=complex)  # (m, n_freq, 7, 7)

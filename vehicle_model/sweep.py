@@ -30,7 +30,7 @@ from .rate_values import check_rate_values, rate_spec
 from .ride import RIDE_BAND_HZ, _check_band
 from .ride_batch import rates_ride, row_design
 from .road import Road
-from .suspension import MODAL_RATE_FIELDS, ModalRates, Suspension
+from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension
 from .unit_slips import unit_slip_warnings
 from .validation import check_number
 
@@ -119,12 +119,36 @@ def _rate_rows(designs: pd.DataFrame, base: ModalRates | None) -> np.ndarray:
             rows[:, k] = designs[name].to_numpy(dtype=float) if name in designs else defaults[name]
         except (TypeError, ValueError):
             raise ValueError(f"designs column {name} must hold numbers in {rate_spec(name).unit}") from None
-    for label, row in zip(designs.index, rows, strict=True):
+    suspect = ~_clearly_valid(rows)
+    for label, row in zip(designs.index[suspect], rows[suspect], strict=True):
         try:
             row_design(row)
         except ValueError as error:
             raise ValueError(f"designs row {label!r} is not a valid design: {error}") from None
     return rows
+
+
+COUPLING_SCREEN_MARGIN = 1e-6
+"""How far inside its limit (a fraction of the geometric mean) a coupling rate must lie for
+`_clearly_valid`: there the blocks' smallest eigenvalue is at least this fraction of the
+smaller rate, far above the definiteness margin `ModalRates` applies (1e-12 of the largest)."""
+
+
+def _clearly_valid(rows: np.ndarray) -> np.ndarray:
+    """Whether each rate row (n, 15) is a valid `ModalRates` by a margin, shape (n,): every rate
+    within its allowed range, every coupling well inside the geometric mean of the rates it
+    couples. A row this passes is one `ModalRates` accepts; the others are left to `ModalRates`
+    itself, for its verdict and its message (its checks, one row at a time, cost more than the
+    row's ride numbers)."""
+    column = {name: rows[:, k] for k, name in enumerate(MODAL_RATE_FIELDS)}
+    valid = np.all(np.isfinite(rows), axis=1)
+    for name, values in column.items():
+        spec = rate_spec(name)
+        valid &= (values >= spec.low if spec.low_inclusive else values > spec.low) & (values <= spec.high)
+    for coupling, (a, b) in COUPLED_RATES.items():
+        limit = np.sqrt(np.maximum(column[a] * column[b], 0.0))
+        valid &= np.abs(column[coupling]) < (1 - COUPLING_SCREEN_MARGIN) * limit
+    return valid
 
 
 def _sweep_frame(
