@@ -11,6 +11,8 @@ import pytest
 
 import vehicle_model as vm
 import vehicle_model.ride_batch as ride_batch
+from vehicle_model.suspension import COUPLED_RATES, MODAL_RATE_FIELDS
+from vehicle_model.unit_slips import unit_slip_warnings
 
 SKYHOOK = vm.presets["sedan_skyhook"]
 ROAD = vm.Road.iso8608("C", 22.0)
@@ -181,3 +183,81 @@ def test_a_car_whose_outputs_depend_on_the_rates_is_refused(monkeypatch):
             vm.design_sweep(SKYHOOK.vehicle, pd.DataFrame({"heave_damping": [2e3]}), ROAD, base=RATES)
     finally:
         ride_batch._terms.cache_clear()
+
+
+def _onset_of_overdamping(rates: vm.ModalRates, field: str, low: float, high: float) -> vm.ModalRates:
+    """The design where raising `field` from `low` to `high` turns a mode pair real, found by
+    bisection to the last bit: there the state matrix has a double eigenvalue with one
+    eigenvector (defective), about the worst case for a modal form."""
+
+    def oscillatory_modes(value: float) -> int:
+        suspension = dataclasses.replace(rates, **{field: value}).to_suspension()
+        return int(np.sum(np.abs(vm.full_car_system(SKYHOOK.vehicle, suspension).eigen()[0].imag) > 0))
+
+    many = oscillatory_modes(low)
+    assert oscillatory_modes(high) < many
+    for _ in range(100):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if oscillatory_modes(middle) == many else (low, middle)
+    return dataclasses.replace(rates, **{field: low})
+
+
+def _solved_on_the_batch_grid(rates: vm.ModalRates, eigenvalues: np.ndarray) -> dict[str, np.ndarray]:
+    """The numbers of one design by `road_response` (a solve at each frequency, all four modal
+    inputs, H S_QR H^H), on the grid the batch integrates that design on."""
+    grid = vm.ride.design_grids(SKYHOOK.vehicle, ROAD, eigenvalues[None])[0]
+    response = vm.road_response(SKYHOOK.vehicle, rates.to_suspension(), ROAD, freq_hz=grid)
+    numbers = vm.ride._metrics_from_rms(vm.ride.integrate_rms(response.psd, grid), SKYHOOK.vehicle)
+    return {**numbers, "actuator_power_mean": response.actuator_power_mean}
+
+
+def test_a_defective_state_matrix_is_detected_and_its_design_solved():
+    """Where the heave mode of the skyhook sedan turns overdamped (absolute heave damping near
+    19.8 kN s/m), V is nearly singular: kappa(V) ~ 5e8, and the modal sum would be off by 2e-8.
+    The batch sends such a design to the solve, which agrees with `road_response` on the same
+    grid to round-off; 1e-9 is the tolerance of every batch-to-loop test here."""
+    design = _onset_of_overdamping(RATES, "heave_absolute_damping", 10e3, 30e3)
+    row = ride_batch.rate_row(design)[None]
+    system, damping, stiffness = ride_batch.rate_stacks(SKYHOOK.vehicle, row)
+    _, vectors = np.linalg.eig(vm.ride_modal.state_matrices(system.mass, damping, stiffness))
+    kappa = vm.ride_modal.modal_condition(vectors, np.linalg.inv(vectors))[0]
+    assert kappa > 1e3 * vm.ride_modal.MODAL_CONDITION_LIMIT
+    batch = ride_batch.rates_ride(SKYHOOK.vehicle, row, ROAD)
+    expected = _solved_on_the_batch_grid(design, batch.eigenvalues[0])
+    for key, value in expected.items():
+        np.testing.assert_allclose(batch.numbers[key][0], value, rtol=1e-9, atol=0.0, err_msg=key)
+
+
+def test_the_modal_form_agrees_with_a_solve_on_the_same_grid_for_ordinary_designs(mixed_designs):
+    """kappa(V) is a few hundred here, so the modal sum is within about eps kappa ~ 1e-13 of a solve."""
+    for label in mixed_designs.index[:4]:
+        design = dataclasses.replace(RATES, **mixed_designs.loc[label].to_dict())
+        batch = ride_batch.rates_ride(SKYHOOK.vehicle, ride_batch.rate_row(design)[None], ROAD)
+        expected = _solved_on_the_batch_grid(design, batch.eigenvalues[0])
+        for key, value in expected.items():
+            np.testing.assert_allclose(batch.numbers[key][0], value, rtol=1e-11, atol=0.0, err_msg=key)
+
+
+def test_rows_the_sweep_passes_without_modal_rates_are_rows_modal_rates_accepts():
+    """The sweep checks its rows vectorised and hands only rows near a limit to `ModalRates`:
+    rows drawn across and beyond every range, couplings up to and past their limits."""
+    rng = np.random.default_rng(5)
+    specs = [vm.rate_values.rate_spec(name) for name in MODAL_RATE_FIELDS]
+    rows = np.zeros((3000, len(specs)))
+    for k, spec in enumerate(specs):
+        if spec.name in COUPLED_RATES:  # drawn against their limits below
+            continue
+        low = spec.low if spec.low != 0 else -0.01 * spec.high
+        rows[:, k] = rng.uniform(low - 0.02 * (spec.high - low), 1.02 * spec.high, rows.shape[0])
+        rows[rng.random(rows.shape[0]) < 0.05, k] = spec.low  # at the bound itself
+    column = {name: k for k, name in enumerate(MODAL_RATE_FIELDS)}
+    for coupling, (a, b) in COUPLED_RATES.items():
+        limit = np.sqrt(np.abs(rows[:, column[a]] * rows[:, column[b]]))
+        rows[:, column[coupling]] = (
+            limit * rng.choice([-1.0, 1.0], rows.shape[0]) * rng.uniform(0.99, 1.0 + 1e-7, rows.shape[0])
+        )
+    passed = vm.sweep._clearly_valid(rows)
+    assert 0 < passed.sum() < len(rows)  # the draw reaches both sides
+    with unit_slip_warnings(False):  # unusual values are the point here
+        for row in rows[passed]:
+            ride_batch.row_design(row)  # raises if the screen let a bad row through

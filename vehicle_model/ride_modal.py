@@ -22,7 +22,8 @@ once on the grid every design shares and only at each design's peak points besid
 Accuracy: the eigenvectors carry round-off of about n eps, which the modal sum amplifies by at
 most the condition number kappa(V) = ||V||_1 ||V^-1||_1 (a few hundred for the cars of the
 presets). A defective or nearly defective A (two modes merging, as at critical damping) has a
-huge kappa(V): such a design is not computed here (`MODAL_CONDITION_LIMIT`) but by the solve.
+huge kappa(V) (4.7e8 where the skyhook sedan's heave mode turns overdamped): such a design is
+not computed here (`MODAL_CONDITION_LIMIT`) but by the solve.
 """
 
 from __future__ import annotations
@@ -39,10 +40,11 @@ from .modal import inverse_modal_transform
 from .parameters import Vehicle
 from .ride import CORNER_COMPRESSION_NAMES, ROAD_RESPONSE_CHANNELS, _metrics_from_rms
 
-MODAL_CONDITION_LIMIT = 1e6
-"""Largest kappa(V) = ||V||_1 ||V^-1||_1 a design's modal form is used at: its r.m.s. values are
-then within about 14 eps kappa(V) < 4e-9 of the solve's (relative), while a defective A gives
-1e8 and more; above it the design goes to the solve."""
+MODAL_CONDITION_LIMIT = 1e5
+"""Largest kappa(V) = ||V||_1 ||V^-1||_1 a design's modal form is used at; above it the design
+goes to the solve. The modal sum's relative error is at most about eps kappa(V) (measured:
+6e-15 at the presets' kappa of a few hundred, 1.8e-8 at a defective A's 4.7e8, 4e-17 kappa),
+so below the limit the r.m.s. values are within 2e-11 of the solve's."""
 
 _DRIVER = OUTPUT_NAMES.index("driver_accel")
 _WEIGHTED = ROAD_RESPONSE_CHANNELS.index("driver_accel_weighted")

@@ -32,7 +32,7 @@ from .ride_batch import rates_ride, row_design
 from .road import Road
 from .suspension import COUPLED_RATES, MODAL_RATE_FIELDS, ModalRates, Suspension
 from .unit_slips import unit_slip_warnings
-from .validation import check_number
+from .validation import DEFINITE_MARGIN, check_number
 
 MAX_LOCAL_DESIGNS = 100_000
 """Most designs one `design_sweep` computes on this process (a few minutes on one core)."""
@@ -128,26 +128,36 @@ def _rate_rows(designs: pd.DataFrame, base: ModalRates | None) -> np.ndarray:
     return rows
 
 
-COUPLING_SCREEN_MARGIN = 1e-6
-"""How far inside its limit (a fraction of the geometric mean) a coupling rate must lie for
-`_clearly_valid`: there the blocks' smallest eigenvalue is at least this fraction of the
-smaller rate, far above the definiteness margin `ModalRates` applies (1e-12 of the largest)."""
+SCREEN_MARGIN = 1e3
+"""How far inside the limits of `ModalRates` a row must lie for `_clearly_valid`: its stiffness
+blocks' smallest eigenvalue above 1e3 times the definiteness margin `ModalRates` applies
+(`DEFINITE_MARGIN` of the largest rate, so round-off cannot tip a row either way), each damping
+coupling within 1 - 1e-9 of the geometric mean of the rates it couples."""
 
 
 def _clearly_valid(rows: np.ndarray) -> np.ndarray:
-    """Whether each rate row (n, 15) is a valid `ModalRates` by a margin, shape (n,): every rate
-    within its allowed range, every coupling well inside the geometric mean of the rates it
-    couples. A row this passes is one `ModalRates` accepts; the others are left to `ModalRates`
-    itself, for its verdict and its message (its checks, one row at a time, cost more than the
-    row's ride numbers)."""
+    """Whether each rate row (n, 15) is a valid `ModalRates` by a margin (`SCREEN_MARGIN`), shape
+    (n,): every rate within its allowed range, every 2x2 block of the modal stiffness clearly
+    positive definite and of the damping clearly semi-definite. A row this passes is one
+    `ModalRates` accepts; the others are left to `ModalRates` itself, for its verdict and its
+    message (its checks, one row at a time, cost more than the row's ride numbers)."""
     column = {name: rows[:, k] for k, name in enumerate(MODAL_RATE_FIELDS)}
     valid = np.all(np.isfinite(rows), axis=1)
     for name, values in column.items():
         spec = rate_spec(name)
         valid &= (values >= spec.low if spec.low_inclusive else values > spec.low) & (values <= spec.high)
+    largest = {
+        kind: np.max([np.abs(column[rate]) for coupling, pair in COUPLED_RATES.items() if coupling.endswith(kind)
+                      for rate in pair], axis=0)
+        for kind in ("stiffness", "damping")
+    }  # fmt: skip
     for coupling, (a, b) in COUPLED_RATES.items():
-        limit = np.sqrt(np.maximum(column[a] * column[b], 0.0))
-        valid &= np.abs(column[coupling]) < (1 - COUPLING_SCREEN_MARGIN) * limit
+        x, y, c = column[a], column[b], column[coupling]
+        if coupling.endswith("stiffness"):  # definite: the block's smallest eigenvalue, in closed form
+            smallest = 0.5 * (x + y) - np.hypot(0.5 * (x - y), c)
+            valid &= smallest > SCREEN_MARGIN * DEFINITE_MARGIN * largest["stiffness"]
+        else:  # semi-definite: c^2 <= x y, with rates >= 0 (their ranges)
+            valid &= (c == 0) | (np.abs(c) < (1 - SCREEN_MARGIN * 1e-12) * np.sqrt(np.maximum(x * y, 0.0)))
     return valid
 
 
