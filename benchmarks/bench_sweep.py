@@ -1,7 +1,15 @@
 """Designs per second of `design_sweep`: batched against a loop over `ride_metrics` on one
-process, and on a local Dask cluster of two workers (needs the `sweep` extra), with the default
-partition (two tasks per worker thread) and with every design in one task (the old default). Figures, not a
-test: the load average is printed beside them, since machines here are shared.
+process, and on a local Dask cluster of two single-threaded workers (needs the `sweep` extra).
+Figures, not a test: the load average is printed beside them, since machines here are shared.
+
+Where a cluster's time goes is printed too: the workers' CPU time per design (against the one
+process's) and the share of a core each worker got. On Linux with autogroup scheduling
+(/proc/sys/kernel/sched_autogroup_enabled = 1) the CPU is shared between sessions first and
+between the processes of a session after: a LocalCluster's workers are started in the session
+of the process that starts them, so while other sessions keep the cores busy, the two workers
+and the client share one session's share, no more CPU than one process gets. Workers started on
+their own (`dask worker`, a job scheduler, a container) each have their own session; the
+benchmark runs the cluster both ways (`os.setsid` in each worker for the second).
 
     python3 benchmarks/bench_sweep.py [n_designs]
 """
@@ -17,9 +25,18 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the checkout, in
 
 import vehicle_model as vm
 
+REPEAT = 3
+
 
 def load() -> str:
     return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def autogroup() -> str:
+    try:
+        return Path("/proc/sys/kernel/sched_autogroup_enabled").read_text().strip()
+    except OSError:
+        return "unknown"
 
 
 def designs(n: int):
@@ -35,32 +52,28 @@ def designs(n: int):
     )
 
 
-def best_seconds(run, repeat: int = 3) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - start)
-    return min(times)
-
-
 def main() -> None:
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 2000
+    n = int(sys.argv[1]) if len(sys.argv) > 1 else 4000
     car = vm.presets["sedan_skyhook"]
     road = vm.Road.iso8608("C", 22.0)
     frame = designs(n)
     base = car.suspension.to_modal_rates()
-    vm.design_sweep(car.vehicle, frame.iloc[:4], road, base=base)  # warm the per-vehicle cache
+    vm.design_sweep(car.vehicle, frame.iloc[:4], road, base=base)  # warm the per-vehicle caches
 
     n_loop = min(n, 200)
     loop_rows = [
         vm.ModalRates(**{**vars(base), **row}).to_suspension() for row in frame.iloc[:n_loop].to_dict("records")
     ]
-    print(f"design_sweep of the sedan on a class C road at 79 km/h ({load()}):")
-    looped = best_seconds(lambda: [vm.ride_metrics(car.vehicle, s, road) for s in loop_rows]) / n_loop
-    batched = best_seconds(lambda: vm.design_sweep(car.vehicle, frame, road, base=base)) / n
-    print(f"  loop over ride_metrics ({n_loop} designs): {looped * 1e3:6.2f} ms/design, {1 / looped:7.0f} designs/s")
-    print(f"  batched, one process ({n} designs):   {batched * 1e3:6.2f} ms/design, {1 / batched:7.0f} designs/s")
+    print(f"design_sweep of the sedan on a class C road at 79 km/h, {os.cpu_count()} cores ({load()}):")
+    loop, one_wall, one_cpu = interleaved(
+        lambda: [vm.ride_metrics(car.vehicle, s, road) for s in loop_rows],
+        lambda: vm.design_sweep(car.vehicle, frame, road, base=base),
+        time.process_time,
+    )
+    looped, batched = loop / n_loop, one_wall / n
+    print(f"  loop over ride_metrics ({n_loop} designs): {looped * 1e3:6.3f} ms/design, {1 / looped:7.0f} designs/s")
+    print(f"  batched, one process ({n} designs):   {batched * 1e3:6.3f} ms/design, {1 / batched:7.0f} designs/s, "
+          f"CPU {one_cpu / n * 1e3:.3f} ms/design")  # fmt: skip
     print(f"  batched / loop: {looped / batched:.1f}x faster per design  ({load()})")
 
     try:
@@ -68,20 +81,45 @@ def main() -> None:
     except ImportError:
         print("  (no Dask: install the sweep extra for the cluster figures)")
         return
-    with (
-        LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
-        Client(cluster) as client,
-    ):
-        client.run(lambda: None)  # workers up before the clock starts
-        for label, partition in (("default partition", None), ("all in one task (the old default)", n)):
-            run = lambda p=partition: vm.design_sweep(car.vehicle, frame, road, base=base, client=client,  # noqa: E731
-                                                      partition_designs=p)  # fmt: skip
-            run()  # ship the code and warm the workers' caches
-            clustered = best_seconds(run, repeat=2) / n
-            print(
-                f"  local cluster, 2 worker processes, {label}: {clustered * 1e3:6.2f} ms/design, "
-                f"{1 / clustered:7.0f} designs/s, {batched / clustered:.2f}x one process ({load()})"
-            )
+    print(f"  local cluster, 2 worker processes of 1 thread (autogroup scheduling: {autogroup()}):")
+    for own_sessions in (False, True):
+        with (
+            LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
+            Client(cluster) as client,
+        ):
+            if own_sessions:
+                client.run(os.setsid)  # each worker its own session, as workers started on their own are
+            where = "each worker in its own session" if own_sessions else "workers in this session"
+
+            def workers_cpu(client=client) -> float:
+                return sum(client.run(time.process_time).values())
+
+            cases = [("default partition", None)] + [("all in one task (the old default)", n)] * own_sessions
+            for label, partition in cases:
+                run = lambda p=partition, c=client: vm.design_sweep(car.vehicle, frame, road, base=base,  # noqa: E731
+                                                                    client=c, partition_designs=p)  # fmt: skip
+                run()  # ship the code and warm the workers' caches
+                alone, wall, cpu = interleaved(lambda: vm.design_sweep(car.vehicle, frame, road, base=base), run,
+                                               workers_cpu)  # fmt: skip
+                print(
+                    f"    {where}, {label}: {wall / n * 1e3:6.3f} ms/design, {n / wall:7.0f} designs/s, "
+                    f"{alone / wall:.2f}x one process (run in turn with it: {alone / n * 1e3:.3f} ms/design); "
+                    f"workers' CPU {cpu / n * 1e3:.3f} ms/design, {cpu / wall / 2:.0%} of a core each ({load()})"
+                )
+
+
+def interleaved(first, second, second_cpu) -> tuple[float, float, float]:
+    """The best wall times [s] of `REPEAT` runs of `first` and of `second`, one of each in turn (so
+    both see the same load), and the CPU time [s] `second_cpu` counts in the best run of `second`."""
+    firsts, seconds = [], []
+    for _ in range(REPEAT):
+        start = time.perf_counter()
+        first()
+        firsts.append(time.perf_counter() - start)
+        start, cpu = time.perf_counter(), second_cpu()
+        second()
+        seconds.append((time.perf_counter() - start, second_cpu() - cpu))
+    return min(firsts), *min(seconds)
 
 
 if __name__ == "__main__":

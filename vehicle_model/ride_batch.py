@@ -25,7 +25,6 @@ from dataclasses import dataclass
 import numpy as np
 from threadpoolctl import ThreadpoolController
 
-from .comfort import wk_weighting
 from .full_car import OUTPUT_NAMES, RATE_DEPENDENT_OUTPUTS, RateTerms, actuator_force_map, full_car_system, rate_terms
 from .linear_system import SecondOrderSystem
 from .modal import modal_to_corner_matrix
@@ -44,10 +43,10 @@ from .ride import (
 from .ride_modal import (
     MODAL_CONDITION_LIMIT,
     ModalWorkspace,
+    SharedGrid,
     eigenvector_inverses,
     modal_condition,
     modal_rms,
-    on_grids,
     state_matrices,
 )
 from .ride_summary import body_ride_frequencies, static_compression
@@ -194,9 +193,7 @@ def _batch_ride(
     template["actuator_power_mean"] = np.zeros(4)  # from a cross-spectrum, not an r.m.s.
     numbers = {key: np.full((n_design, *np.shape(value)), np.nan) for key, value in template.items()}
     eigenvalues = np.empty((n_design, n_state), dtype=complex)
-    shared_hz = _base_grid(vehicle, road, band)  # on every design's grid: the road's factor there once
-    shared_factor = road.modal_input_factor(vehicle, shared_hz)
-    shared_weighting = wk_weighting(shared_hz)
+    shared = SharedGrid.of(vehicle, road, _base_grid(vehicle, road, band))  # on every design's grid
     n_freq = design_grids(vehicle, road, np.zeros((1, n_state)), band).shape[1]  # the same for every design
     size = max(1, CHUNK_PAIRS // n_freq)
     workspace = ModalWorkspace.for_chunks(vehicle, system, min(size, n_design), n_freq)
@@ -211,9 +208,7 @@ def _batch_ride(
         if modal.any():
             sub = rows[modal]
             freq = design_grids(vehicle, road, values[modal], band)
-            factor = on_grids(freq, shared_hz, shared_factor, lambda f: road.modal_input_factor(vehicle, f),
-                              workspace.factor[: freq.shape[0]])  # fmt: skip
-            weighting = on_grids(freq, shared_hz, shared_weighting, wk_weighting)
+            factor, weighting = shared.on_grids(vehicle, road, freq, workspace)
             eigen = (values[modal], vectors[modal], inverse[modal])
             rms, power = modal_rms(vehicle, system, damping[sub], stiffness[sub], None if maps is None else maps[modal],
                                    eigen, freq, factor, weighting, workspace)  # fmt: skip

@@ -17,7 +17,8 @@ one batched complex product per chunk of designs carries every integral. Only th
 `_metrics_from_rms` reads are formed (18 rows of the 27, `metric_channels`): the corner
 compressions as inv(TF) times the modal `susp_*` rows, the W_k-weighted driver acceleration as
 the driver's row with |W_k|^2 on its weights (W_k is a real gain on a PSD). U is evaluated
-once on the grid every design shares and only at each design's peak points besides.
+once on the grid every design shares and only at each design's peak points besides
+(`SharedGrid`).
 
 Accuracy: the eigenvectors carry round-off of about n eps, which the modal sum amplifies by at
 most the condition number kappa(V) = ||V||_1 ||V^-1||_1 (a few hundred for the cars of the
@@ -34,11 +35,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .comfort import wk_weighting
 from .full_car import OUTPUT_NAMES
 from .linear_system import SecondOrderSystem
 from .modal import inverse_modal_transform
 from .parameters import Vehicle
 from .ride import CORNER_COMPRESSION_NAMES, ROAD_RESPONSE_CHANNELS, _metrics_from_rms
+from .road import Road
 
 MODAL_CONDITION_LIMIT = 1e5
 """Largest kappa(V) = ||V||_1 ||V^-1||_1 a design's modal form is used at; above it the design
@@ -149,21 +152,38 @@ def trapezoid_weights(freq_hz: np.ndarray) -> np.ndarray:
     return weights
 
 
-def on_grids(
-    freq_hz: np.ndarray, shared_hz: np.ndarray, shared_values: np.ndarray, function, out: np.ndarray | None = None
-) -> np.ndarray:
-    """`function` of the frequencies `freq_hz` (any shape), shape (*freq_hz.shape, ...), taking
-    its values `shared_values` (n_shared, ...) at the points of the sorted `shared_hz` the
-    grids share: `function` is evaluated only at the other points (a design's own). Written
-    into `out` if given."""
-    flat = freq_hz.ravel()
-    index = np.minimum(np.searchsorted(shared_hz, flat), shared_hz.size - 1)
-    shared = shared_hz[index] == flat
-    shape = (*freq_hz.shape, *shared_values.shape[1:])
-    values = (np.empty(shape, dtype=shared_values.dtype) if out is None else out).reshape(flat.size, *shape[2:])
-    values[shared] = shared_values[index[shared]]
-    values[~shared] = function(flat[~shared])
-    return values.reshape(shape)
+@dataclass(frozen=True)
+class SharedGrid:
+    """The points every design's grid holds (the common part of `design_grids`), with the road's
+    factor U (n, 4, 2) and |W_k| (n,) there: evaluated once for a batch."""
+
+    freq_hz: np.ndarray
+    factor: np.ndarray
+    weighting: np.ndarray
+
+    @classmethod
+    def of(cls, vehicle: Vehicle, road: Road, freq_hz: np.ndarray) -> SharedGrid:
+        return cls(freq_hz, road.modal_input_factor(vehicle, freq_hz), wk_weighting(freq_hz))
+
+    def on_grids(
+        self, vehicle: Vehicle, road: Road, freq_hz: np.ndarray, workspace: ModalWorkspace
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """U (m, n, 4, 2) and |W_k| (m, n) on the sorted grids `freq_hz` (m, n), each holding
+        every shared point: taken from here at those, evaluated only at a design's own points,
+        written into `workspace`."""
+        m = freq_hz.shape[0]
+        flat = freq_hz.ravel()
+        index = np.searchsorted(self.freq_hz, flat)
+        np.minimum(index, self.freq_hz.size - 1, out=index)
+        own = self.freq_hz[index] != flat
+        own_hz = flat[own]
+        factor = workspace.factor[:m].reshape(flat.size, *self.factor.shape[1:])
+        np.take(self.factor, index, axis=0, out=factor)  # right at the shared points, overwritten at the others
+        factor[own] = road.modal_input_factor(vehicle, own_hz)
+        weighting = workspace.weighting[:m].reshape(flat.size)
+        np.take(self.weighting, index, out=weighting)
+        weighting[own] = wk_weighting(own_hz)
+        return factor.reshape(*freq_hz.shape, *self.factor.shape[1:]), weighting.reshape(freq_hz.shape)
 
 
 @dataclass(frozen=True)
@@ -174,6 +194,7 @@ class ModalWorkspace:
     back to the system at every free)."""
 
     factor: np.ndarray  # U on the grids: (size, n_freq, n_in, 2) complex
+    weighting: np.ndarray  # |W_k| on the grids: (size, n_freq)
     gains: np.ndarray  # g = 1 / (j w - lambda): (size, n_state, n_freq) complex
     stacked: np.ndarray  # [diag(g) V^-1 B; I] sqrt(w) U: (size, n_state + n_in, n_freq * 2) complex
     response: np.ndarray  # Y: (size, n_row, n_freq * 2) complex
@@ -183,6 +204,7 @@ class ModalWorkspace:
         n_state, n_in, n_row = 2 * system.mass.shape[0], system.input_matrix.shape[1], len(metric_channels(vehicle))
         return cls(
             np.empty((size, n_freq, n_in, 2), dtype=complex),
+            np.empty((size, n_freq)),
             np.empty((size, n_state, n_freq), dtype=complex),
             np.empty((size, n_state + n_in, 2 * n_freq), dtype=complex),
             np.empty((size, n_row, 2 * n_freq), dtype=complex),
@@ -217,7 +239,9 @@ def modal_rms(
     np.multiply(factor.transpose(0, 2, 1, 3), root_weights, out=scaled.reshape(m, -1, n, 2))
     modal_input = inverse[:, :, n_dof:] @ np.linalg.solve(system.mass, system.input_matrix)  # V^-1 B (m, n_state, n_in)
     modal = np.matmul(modal_input, scaled, out=stacked[:, :n_state])  # (m, n_state, n * 2)
-    gains = np.subtract(2j * np.pi * freq_hz[:, None, :], values[:, :, None], out=workspace.gains[:m])
+    gains = workspace.gains[:m]  # g = 1 / (j w - lambda), formed in place
+    np.negative(values.real[:, :, None], out=gains.real)
+    np.subtract(2 * np.pi * freq_hz[:, None, :], values.imag[:, :, None], out=gains.imag)
     np.divide(1.0, gains, out=gains)
     modal.reshape(m, -1, n, 2)[...] *= gains[..., None]
     # Y = [C V, D] [diag(g) V^-1 B; I] sqrt(w) U: (m, row, n * 2), one product.
