@@ -198,7 +198,7 @@ def _batch_ride(
     size = max(1, CHUNK_PAIRS // n_freq)
     workspace = ModalWorkspace.for_chunks(vehicle, system, min(size, n_design), n_freq)
     for start in range(0, n_design, size):
-        rows = np.arange(start, min(start + size, n_design))
+        rows = slice(start, min(start + size, n_design))
         values, vectors = np.linalg.eig(state_matrices(system.mass, damping[rows], stiffness[rows]))
         eigenvalues[rows] = values
         inverse = eigenvector_inverses(vectors)
@@ -206,15 +206,17 @@ def _batch_ride(
         modal = stable & (modal_condition(vectors, inverse) <= MODAL_CONDITION_LIMIT)
         maps = None if actuator_force_maps is None else actuator_force_maps[rows]
         if modal.any():
-            sub = rows[modal]
-            freq = design_grids(vehicle, road, values[modal], band)
+            values_m, vectors_m, inverse_m, damping_m, stiffness_m, maps_m = (
+                _rows_of(array, modal) for array in (values, vectors, inverse, damping[rows], stiffness[rows], maps)
+            )
+            freq = design_grids(vehicle, road, values_m, band)
             factor, weighting = shared.on_grids(vehicle, road, freq, workspace)
-            eigen = (values[modal], vectors[modal], inverse[modal])
-            rms, power = modal_rms(vehicle, system, damping[sub], stiffness[sub], None if maps is None else maps[modal],
-                                   eigen, freq, factor, weighting, workspace)  # fmt: skip
-            _store(numbers, sub, {**_metrics_from_rms(rms, vehicle), "actuator_power_mean": power})
+            rms, power = modal_rms(vehicle, system, damping_m, stiffness_m, maps_m, (values_m, vectors_m, inverse_m),
+                                   freq, factor, weighting, workspace)  # fmt: skip
+            _store(numbers, start + np.flatnonzero(modal), {**_metrics_from_rms(rms, vehicle),
+                                                           "actuator_power_mean": power})  # fmt: skip
         for k in np.flatnonzero(stable & ~modal):  # A defective or nearly: the modal sum would lose digits
-            one = rows[k : k + 1]
+            one = np.array([start + k])
             chunk = _solved_numbers(vehicle, system, damping[one], stiffness[one], values[k : k + 1], road, band,
                                     None if maps is None else maps[k : k + 1])  # fmt: skip
             _store(numbers, one, chunk)
@@ -225,6 +227,12 @@ def _batch_ride(
     numbers["body_ride_frequencies_hz"] = np.full((n_design, 3), np.nan)
     numbers["body_ride_frequencies_hz"][stable_rows] = body_ride_frequencies(system.mass, stiffness[stable_rows])
     return BatchRide(eigenvalues, stable, numbers)
+
+
+def _rows_of(array: np.ndarray | None, rows: np.ndarray) -> np.ndarray | None:
+    """array[rows] for a boolean `rows`, or `array` itself where every row is taken (a view: a
+    chunk's copies of its stacks cost page faults for nothing)."""
+    return array if array is None or rows.all() else array[rows]
 
 
 def _store(numbers: dict[str, np.ndarray], rows: np.ndarray, chunk: dict[str, np.ndarray]) -> None:

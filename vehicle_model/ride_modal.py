@@ -143,12 +143,14 @@ def _channel_rows(
     return rows, channel_map @ d_out
 
 
-def trapezoid_weights(freq_hz: np.ndarray) -> np.ndarray:
-    """w (..., n) with sum(w p) the trapezoidal integral of p over each sorted grid (..., n)."""
-    steps = np.diff(freq_hz, axis=-1)
-    weights = np.zeros_like(freq_hz)
-    weights[..., :-1] += 0.5 * steps
-    weights[..., 1:] += 0.5 * steps
+def trapezoid_weights(freq_hz: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """w (..., n) with sum(w p) the trapezoidal integral of p over each sorted grid (..., n):
+    half of each step on either end of it. Written into `out` if given."""
+    weights = np.zeros_like(freq_hz) if out is None else out
+    half_steps = 0.5 * np.diff(freq_hz, axis=-1)
+    weights[..., 0] = 0.0
+    weights[..., 1:] = half_steps
+    weights[..., :-1] += half_steps
     return weights
 
 
@@ -195,6 +197,7 @@ class ModalWorkspace:
 
     factor: np.ndarray  # U on the grids: (size, n_freq, n_in, 2) complex
     weighting: np.ndarray  # |W_k| on the grids: (size, n_freq)
+    weights: np.ndarray  # the trapezoidal weights' roots sqrt(w): (size, n_freq)
     gains: np.ndarray  # g = 1 / (j w - lambda): (size, n_state, n_freq) complex
     stacked: np.ndarray  # [diag(g) V^-1 B; I] sqrt(w) U: (size, n_state + n_in, n_freq * 2) complex
     response: np.ndarray  # Y: (size, n_row, n_freq * 2) complex
@@ -204,6 +207,7 @@ class ModalWorkspace:
         n_state, n_in, n_row = 2 * system.mass.shape[0], system.input_matrix.shape[1], len(metric_channels(vehicle))
         return cls(
             np.empty((size, n_freq, n_in, 2), dtype=complex),
+            np.empty((size, n_freq)),
             np.empty((size, n_freq)),
             np.empty((size, n_state, n_freq), dtype=complex),
             np.empty((size, n_state + n_in, 2 * n_freq), dtype=complex),
@@ -235,8 +239,8 @@ def modal_rms(
     n_state = 2 * system.mass.shape[0]
     stacked = workspace.stacked[:m]  # the right-hand factor of Y, filled in place
     scaled = stacked[:, n_state:]  # sqrt(w) U, (m, n_in, n * 2): each input's frequencies and paths contiguous
-    root_weights = np.sqrt(trapezoid_weights(freq_hz))[:, None, :, None]
-    np.multiply(factor.transpose(0, 2, 1, 3), root_weights, out=scaled.reshape(m, -1, n, 2))
+    root_weights = np.sqrt(trapezoid_weights(freq_hz, out=workspace.weights[:m]), out=workspace.weights[:m])
+    np.multiply(factor.transpose(0, 2, 1, 3), root_weights[:, None, :, None], out=scaled.reshape(m, -1, n, 2))
     modal_input = inverse[:, :, n_dof:] @ np.linalg.solve(system.mass, system.input_matrix)  # V^-1 B (m, n_state, n_in)
     modal = np.matmul(modal_input, scaled, out=stacked[:, :n_state])  # (m, n_state, n * 2)
     gains = workspace.gains[:m]  # g = 1 / (j w - lambda), formed in place
@@ -251,7 +255,7 @@ def modal_rms(
     variance = np.einsum("mrk,mrk->mr", parts, parts)  # sum of w |H U|^2 over the grid and paths
     if _WEIGHTED in channels:
         row = parts[:, channels.index(_WEIGHTED)].reshape(m, n, 4)
-        variance[:, channels.index(_WEIGHTED)] = np.einsum("mfj,mfj,mf->m", row, row, weighting**2)
+        variance[:, channels.index(_WEIGHTED)] = np.einsum("mfj,mfj,mf,mf->m", row, row, weighting, weighting)
     rms = np.full((m, len(ROAD_RESPONSE_CHANNELS)), np.nan)
     rms[:, list(channels)] = np.sqrt(np.maximum(variance, 0.0))
     return rms, _actuator_power(response.reshape(m, -1, n, 2), channels, freq_hz)
