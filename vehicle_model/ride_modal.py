@@ -246,7 +246,7 @@ def modal_rms(
     gains = workspace.gains[:m]  # g = 1 / (j w - lambda), formed in place
     np.negative(values.real[:, :, None], out=gains.real)
     np.subtract(2 * np.pi * freq_hz[:, None, :], values.imag[:, :, None], out=gains.imag)
-    np.divide(1.0, gains, out=gains)
+    np.reciprocal(gains, out=gains)
     modal.reshape(m, -1, n, 2)[...] *= gains[..., None]
     # Y = [C V, D] [diag(g) V^-1 B; I] sqrt(w) U: (m, row, n * 2), one product.
     left = np.concatenate([c_rows @ vectors, np.broadcast_to(d_rows, (m, *d_rows.shape))], axis=2)
