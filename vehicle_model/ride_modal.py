@@ -201,6 +201,7 @@ class ModalWorkspace:
     gains: np.ndarray  # g = 1 / (j w - lambda): (size, n_state, n_freq) complex
     stacked: np.ndarray  # [diag(g) V^-1 B; I] sqrt(w) U: (size, n_state + n_in, n_freq * 2) complex
     response: np.ndarray  # Y: (size, n_row, n_freq * 2) complex
+    force_omega: np.ndarray  # w Y of the actuator forces: (size, 4, n_freq * 2) complex
 
     @classmethod
     def for_chunks(cls, vehicle: Vehicle, system: SecondOrderSystem, size: int, n_freq: int) -> ModalWorkspace:
@@ -212,6 +213,7 @@ class ModalWorkspace:
             np.empty((size, n_state, n_freq), dtype=complex),
             np.empty((size, n_state + n_in, 2 * n_freq), dtype=complex),
             np.empty((size, n_row, 2 * n_freq), dtype=complex),
+            np.empty((size, len(_ACTUATORS), 2 * n_freq), dtype=complex),
         )
 
 
@@ -252,28 +254,29 @@ def modal_rms(
     left = np.concatenate([c_rows @ vectors, np.broadcast_to(d_rows, (m, *d_rows.shape))], axis=2)
     response = np.matmul(left, stacked, out=workspace.response[:m])
     parts = response.view(np.float64)  # (m, row, n * 4): real and imaginary parts of both paths
-    variance = np.einsum("mrk,mrk->mr", parts, parts)  # sum of w |H U|^2 over the grid and paths
+    variance = np.vecdot(parts, parts)  # sum of w |H U|^2 over the grid and paths (a BLAS dot per row)
     if _WEIGHTED in channels:
         row = parts[:, channels.index(_WEIGHTED)].reshape(m, n, 4)
-        variance[:, channels.index(_WEIGHTED)] = np.einsum("mfj,mfj,mf,mf->m", row, row, weighting, weighting)
+        variance[:, channels.index(_WEIGHTED)] = np.vecdot(np.vecdot(row, row), weighting**2)
     rms = np.full((m, len(ROAD_RESPONSE_CHANNELS)), np.nan)
     rms[:, list(channels)] = np.sqrt(np.maximum(variance, 0.0))
-    return rms, _actuator_power(response.reshape(m, -1, n, 2), channels, freq_hz)
+    return rms, _actuator_power(response, channels, freq_hz, workspace)
 
 
-def _actuator_power(response: np.ndarray, channels: tuple[int, ...], freq_hz: np.ndarray) -> np.ndarray:
-    """E[-fa_i zs_i'] [W] of each corner, shape (m, 4), from Y (m, row, n, 2): -sum over the grid
-    and paths of Re(Y_fa conj(j w Y_zs)) = -w Im(Y_fa conj(Y_zs)) (the weights are in Y); NaN
-    without the actuator or corner rows."""
+def _actuator_power(
+    response: np.ndarray, channels: tuple[int, ...], freq_hz: np.ndarray, workspace: ModalWorkspace
+) -> np.ndarray:
+    """E[-fa_i zs_i'] [W] of each corner, shape (m, 4), from Y (m, row, n * 2): -sum over the grid
+    and paths of Re(Y_fa conj(j w Y_zs)) = -w Im(Y_fa conj(Y_zs)) (the weights are in Y), as one
+    complex dot product per corner; NaN without the actuator or corner rows."""
+    m, n = freq_hz.shape
     if not set(_ACTUATORS + _CORNERS) <= set(channels):
-        return np.full((response.shape[0], 4), np.nan)
-    parts = response.view(np.float64).reshape(*response.shape, 2)  # (m, row, n, path, re/im)
-    force = parts[:, _row_slice(channels, _ACTUATORS)]
-    rate = parts[:, _row_slice(channels, _CORNERS)]
-    cross = np.einsum("mcfp,mcfp->mcf", force[..., 1], rate[..., 0]) - np.einsum(
-        "mcfp,mcfp->mcf", force[..., 0], rate[..., 1]
-    )  # Im(Y_fa conj(Y_zs)), summed over the paths
-    return 0.0 - np.einsum("mcf,mf->mc", cross, 2 * np.pi * freq_hz)  # 0.0 - x: no -0.0 for a passive car
+        return np.full((m, 4), np.nan)
+    force = response[:, _row_slice(channels, _ACTUATORS)]
+    rate = response[:, _row_slice(channels, _CORNERS)]
+    force_omega = workspace.force_omega[:m]  # w Y_fa
+    np.multiply(force.reshape(m, 4, n, 2), (2 * np.pi * freq_hz)[:, None, :, None], out=force_omega.reshape(m, 4, n, 2))
+    return 0.0 - np.vecdot(rate, force_omega).imag  # 0.0 - x: no -0.0 for a passive car
 
 
 def _row_slice(channels: tuple[int, ...], wanted: list[int]) -> slice:
