@@ -14,9 +14,10 @@ both paths, with
     Y = [C V, D] [diag(g) V^-1 B; I] (sqrt(w) U):
 
 one batched complex product per chunk of designs carries every integral. Only the channels
-`_metrics_from_rms` reads are formed (18 rows of the 27, `metric_channels`): the corner
-compressions as inv(TF) times the modal `susp_*` rows, the W_k-weighted driver acceleration as
-the driver's row with |W_k|^2 on its weights (W_k is a real gain on a PSD). U is evaluated
+`_metrics_from_rms` reads are formed (18 rows for the 19 channels of the 27 it reads,
+`metric_channels`): the corner compressions as inv(TF) times the modal `susp_*` rows, the
+W_k-weighted driver acceleration from the driver's own row, with |W_k|^2 on its weights (W_k is
+a real gain on a PSD). U is evaluated
 once on the grid every design shares and only at each design's peak points besides
 (`SharedGrid`).
 
@@ -70,6 +71,16 @@ def metric_channels(vehicle: Vehicle) -> tuple[int, ...]:
     return tuple(read)
 
 
+@functools.lru_cache(maxsize=32)
+def row_channels(vehicle: Vehicle) -> tuple[int, ...]:
+    """The channels given a row of Y: those `metric_channels` names, but the weighted driver
+    acceleration by the driver's own row (its |W_k|^2 goes on the weights of that row's PSD)."""
+    channels = set(metric_channels(vehicle))
+    if _WEIGHTED in channels:
+        channels = (channels - {_WEIGHTED}) | {_DRIVER}
+    return tuple(sorted(channels))
+
+
 def state_matrices(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
     """The state matrices A (n, 2 n_dof, 2 n_dof) of x = (q, q') for the stacks (n, n_dof, n_dof)."""
     n_dof = mass.shape[0]
@@ -101,17 +112,16 @@ def eigenvector_inverses(vectors: np.ndarray) -> np.ndarray:
 
 @functools.lru_cache(maxsize=32)
 def _channel_map(vehicle: Vehicle) -> np.ndarray:
-    """T (n_row, n_out): the rows of `metric_channels` as combinations of the outputs of
-    `OUTPUT_NAMES`: an output itself, a corner compression inv(TF) times the modal `susp_*`
-    outputs, the weighted driver acceleration by the driver's (its |W_k| goes on the weights)."""
-    channels = metric_channels(vehicle)
+    """T (n_row, n_out): the rows of `row_channels` as combinations of the outputs of
+    `OUTPUT_NAMES`: an output itself, a corner compression inv(TF) times the modal `susp_*`."""
+    channels = row_channels(vehicle)
     corner = inverse_modal_transform(vehicle)
     rows = np.zeros((len(channels), len(OUTPUT_NAMES)))
     for row, channel in enumerate(channels):
         if channel in _CORNERS:
             rows[row, _SUSP] = corner[_CORNERS.index(channel)]
         else:
-            rows[row, _DRIVER if channel == _WEIGHTED else channel] = 1.0
+            rows[row, channel] = 1.0
     rows.setflags(write=False)
     return rows
 
@@ -123,7 +133,7 @@ def _channel_rows(
     stiffness: np.ndarray,
     actuator_maps: np.ndarray | None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """C (m, n_row, 2 n_dof) and D (n_row, n_in) of the state-space rows of `metric_channels`, as
+    """C (m, n_row, 2 n_dof) and D (n_row, n_in) of the state-space rows of `row_channels`, as
     `SecondOrderSystem.state_space` forms them: q'' = -M^-1 K q - M^-1 C q' + M^-1 F u feeds the
     acceleration outputs through."""
     mass_inv = np.linalg.inv(system.mass)
@@ -205,7 +215,7 @@ class ModalWorkspace:
 
     @classmethod
     def for_chunks(cls, vehicle: Vehicle, system: SecondOrderSystem, size: int, n_freq: int) -> ModalWorkspace:
-        n_state, n_in, n_row = 2 * system.mass.shape[0], system.input_matrix.shape[1], len(metric_channels(vehicle))
+        n_state, n_in, n_row = 2 * system.mass.shape[0], system.input_matrix.shape[1], len(row_channels(vehicle))
         return cls(
             np.empty((size, n_freq, n_in, 2), dtype=complex),
             np.empty((size, n_freq)),
@@ -234,7 +244,7 @@ def modal_rms(
     eigen = (lambda (m, 2 n_dof), V, V^-1 (m, 2 n_dof, 2 n_dof)), on their sorted grids
     `freq_hz` (m, n), given the road's factor U (m, n, 4, 2) and |W_k| (m, n) there."""
     values, vectors, inverse = eigen
-    channels = metric_channels(vehicle)
+    channels = row_channels(vehicle)
     c_rows, d_rows = _channel_rows(vehicle, system, damping, stiffness, actuator_maps)
     m, n = freq_hz.shape
     n_dof = system.mass.shape[0]
@@ -255,11 +265,11 @@ def modal_rms(
     response = np.matmul(left, stacked, out=workspace.response[:m])
     parts = response.view(np.float64)  # (m, row, n * 4): real and imaginary parts of both paths
     variance = np.vecdot(parts, parts)  # sum of w |H U|^2 over the grid and paths (a BLAS dot per row)
-    if _WEIGHTED in channels:
-        row = parts[:, channels.index(_WEIGHTED)].reshape(m, n, 4)
-        variance[:, channels.index(_WEIGHTED)] = np.vecdot(np.vecdot(row, row), weighting**2)
     rms = np.full((m, len(ROAD_RESPONSE_CHANNELS)), np.nan)
     rms[:, list(channels)] = np.sqrt(np.maximum(variance, 0.0))
+    if _WEIGHTED in metric_channels(vehicle):
+        driver = parts[:, channels.index(_DRIVER)].reshape(m, n, 4)
+        rms[:, _WEIGHTED] = np.sqrt(np.maximum(np.vecdot(np.vecdot(driver, driver), weighting**2), 0.0))
     return rms, _actuator_power(response, channels, freq_hz, workspace)
 
 
