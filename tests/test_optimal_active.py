@@ -23,13 +23,22 @@ def controller() -> vm.OptimalActive:
 
 def test_ride_metrics_of_the_closed_loop_are_the_controllers_own_metrics(controller):
     """Two assemblies: the controller integrates its relative-coordinate plant against the two
-    paths' cross-spectra; `ride_metrics` the full car's own equations (q, q') with the forces
-    fed back, against the modal road inputs' cross-spectra."""
+    paths' cross-spectra; `road_response` the full car's own equations (q, q') with the forces
+    fed back, against the modal road inputs' cross-spectra: on the same grid (the controller's,
+    which also follows the flanks of lightly damped peaks) the same to 1e-9. `ride_metrics`
+    integrates on its own grid (`design_grids`): within 0.5 % here."""
+    freq = metric_grid(CAR.vehicle, ROAD, controller.design, controller.band_hz)
+    response = vm.road_response(CAR.vehicle, controller, ROAD, freq_hz=freq)
+    rms = response.rms_all()
+    assert rms["driver_accel_weighted"] == pytest.approx(controller.weighted_accel_rms, rel=1e-9)
+    assert rms["driver_accel"] == pytest.approx(controller.driver_accel_rms, rel=1e-9)
+    for stem, name in (("tire_load", "tire_load_rms"), ("susp_compression", "suspension_travel_rms"),
+                       ("actuator_force", "actuator_force_rms")):  # fmt: skip
+        np.testing.assert_allclose([rms[f"{stem}_{i}"] for i in range(1, 5)], getattr(controller, name), rtol=1e-8)
+    np.testing.assert_allclose(response.actuator_power_mean, controller.actuator_power_mean, rtol=1e-8)
     ride = vm.ride_metrics(CAR.vehicle, controller, ROAD)
-    assert ride.weighted_accel_rms == pytest.approx(controller.weighted_accel_rms, rel=1e-9)
-    assert ride.driver_accel_rms == pytest.approx(controller.driver_accel_rms, rel=1e-9)
-    for name in ("dynamic_load_coefficient", "suspension_travel_rms", "actuator_force_rms", "actuator_power_mean"):
-        np.testing.assert_allclose(getattr(ride, name), getattr(controller, name), rtol=1e-8, err_msg=name)
+    assert ride.weighted_accel_rms == pytest.approx(controller.weighted_accel_rms, rel=5e-3)
+    np.testing.assert_allclose(ride.dynamic_load_coefficient, controller.dynamic_load_coefficient, rtol=5e-3)
     # The springs stay: the static numbers are those of the design's springs.
     np.testing.assert_allclose(ride.static_deflection, vm.static_deflection(CAR.vehicle, CAR.suspension), rtol=1e-12)
 
