@@ -401,3 +401,15 @@ def test_weighing_road_holding_less_buys_comfort_with_tire_load():
     frontier = vm.active_frontier(CAR.vehicle, CAR.suspension, road, weights=np.geomspace(1e-2, 1e3, 8))
     assert np.all(np.diff(frontier.weighted_accel_rms) > 0)
     assert np.all(np.diff(frontier.overall_dynamic_load_coefficient) < 0)
+
+
+def test_weights_of_the_wrong_type_are_refused_in_the_users_terms():
+    """A dict of weights (what a notebook user may try) is answered with the call that takes it,
+    not an AttributeError from deep inside; likewise the frontier's base weights."""
+    road = vm.Road.iso8608("C", speed=25.0)
+    with pytest.raises(
+        ValueError, match=r"^weights must be an ActiveWeights, such as vm\.ActiveWeights\(road_holding=3\)"
+    ):
+        vm.optimal_active(CAR.vehicle, CAR.suspension, road, {"road_holding": 3})
+    with pytest.raises(ValueError, match=r"^base must be an ActiveWeights"):
+        vm.active_frontier(CAR.vehicle, CAR.suspension, road, base=(10.0, 1.0))

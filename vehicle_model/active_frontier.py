@@ -23,7 +23,7 @@ import pandas as pd
 
 from .active_plant import active_plant
 from .display import html_summary, summary
-from .h2_control import ActiveWeights, h2_design
+from .h2_control import ActiveWeights, check_weights, h2_design
 from .lqr import road_velocity_intensity
 from .optimal_active import OptimalActive, evaluate, preview_time_s
 from .parameters import Vehicle
@@ -185,6 +185,7 @@ def active_frontier(
     at most `MAX_FRONTIER_POINTS`), the other weights from `base`."""
     if trade not in TRADES:
         raise ValueError(f"trade = {trade!r}: allowed {', '.join(TRADES)}")
+    base = check_weights(base, "base")
     swept = DEFAULT_FRONTIER_WEIGHTS[trade] if weights is None else weights
     try:
         swept = np.atleast_1d(np.asarray(swept, dtype=float))

@@ -65,6 +65,19 @@ class ActiveWeights:
             raise ValueError(f"comfort = {self.comfort!r}: allowed {', '.join(COMFORT_MEASURES)}")
 
 
+def check_weights(weights: object, name: str = "weights") -> ActiveWeights:
+    """`weights` if it is an `ActiveWeights` (None: the default ones), else `ValueError` saying
+    how to make one (a dict of weights is spelled out as the call that takes it)."""
+    if weights is None:
+        return ActiveWeights()
+    if isinstance(weights, ActiveWeights):
+        return weights
+    example = "vm.ActiveWeights(road_holding=10.0, travel=1.0)"
+    if isinstance(weights, dict):
+        example = "vm.ActiveWeights(" + ", ".join(f"{key}={value!r}" for key, value in weights.items()) + ")"
+    raise ValueError(f"{name} must be an ActiveWeights, such as {example}; got {weights!r}")
+
+
 def cost_rows(plant: ActivePlant, weights: ActiveWeights) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Cz (9, n), Dz (9, 4) and Rf (4, 4) of the cost rate z^T z + u^T Rf u."""
     comfort = "driver_accel_weighted" if weights.comfort == "weighted" else "driver_accel"

@@ -36,7 +36,7 @@ from .corners import CORNER_NAMES, corner_array
 from .display import html_summary, quantities, quantity, summary
 from .frequency_grid import PEAK_REACH_HALF_WIDTHS
 from .full_car import full_car_system
-from .h2_control import ActiveWeights, H2Design, h2_design
+from .h2_control import ActiveWeights, H2Design, check_weights, h2_design
 from .linear_system import StateSpace
 from .lqr import road_velocity_intensity
 from .parameters import Vehicle, static_tire_loads
@@ -285,7 +285,7 @@ def optimal_active(
     (ISO 8608, waviness 2), for `weights` (default `ActiveWeights()`), without preview
     (`preview_distance` None), with wheelbase preview (0) or with the road known from
     `preview_distance` [m] ahead of the front axle (at most `MAX_PREVIEW_DISTANCE`)."""
-    weights = ActiveWeights() if weights is None else weights
+    weights = check_weights(weights)
     band = _check_band(band_hz)
     lead_s = preview_time_s(road, preview_distance)
     road_velocity_intensity(road)  # a white road velocity needs waviness 2: ValueError otherwise
