@@ -10,6 +10,8 @@ checked against a sampled-data LQR whose delay line holds the road between the a
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -413,3 +415,34 @@ def test_weights_of_the_wrong_type_are_refused_in_the_users_terms():
         vm.optimal_active(CAR.vehicle, CAR.suspension, road, {"road_holding": 3})
     with pytest.raises(ValueError, match=r"^base must be an ActiveWeights"):
         vm.active_frontier(CAR.vehicle, CAR.suspension, road, base=(10.0, 1.0))
+
+
+def test_a_memoryless_gain_beats_the_no_preview_lqr_on_the_road_with_the_wheelbase_delay():
+    """The no-preview gains are the LQ optimum for white road velocities at the four corners,
+    independent of each other; on the road the rear wheels meet the front wheels' road w / V
+    later, which the state carries, so another static gain u = -K x does better: one step down
+    the gradient of the true cost (the library's Lyapunov variances, which hold the delay)
+    lowers it by 2.6 % (12 steps: 4.4 %, a_w 2.7 % below the no-preview frontier at the same
+    road holding with less travel). No static gain beats the wheelbase preview (it knows the
+    state's history, hence the front wheels' road): that frontier is the bound for every design
+    that does not look ahead."""
+    road = vm.Road.iso8608("C", speed=25.0, coherence="full")
+    plant = active_plant(PREVIEW_CAR.vehicle, PREVIEW_CAR.suspension, road_cutoff_per_s(road))
+    delay = road.wheelbase_delay(PREVIEW_CAR.vehicle)
+    lqr = h2_design(plant, PREVIEW_WEIGHTS, delay, None)
+
+    def cost(gain: np.ndarray) -> float:
+        return design_road_cost(dataclasses.replace(lqr, gain=gain), road, PREVIEW_WEIGHTS)
+
+    k0 = lqr.gain
+    scale = np.maximum(np.abs(k0), 1e-6 * np.abs(k0).max())
+    gradient = np.zeros_like(k0)
+    for index in np.ndindex(k0.shape):
+        step = np.zeros_like(k0)
+        step[index] = 1e-5 * max(abs(k0[index]), 1e-3 * np.abs(k0).max())
+        gradient[index] = (cost(k0 + step) - cost(k0 - step)) / (2 * step[index])
+    direction = -gradient * scale**2
+    better = k0 + 0.3 * direction / np.abs(direction / scale).max()  # each gain changes by 30 % at most
+    assert np.all(np.linalg.eigvals(plant.A + plant.road_leak - plant.B @ better).real < 0)
+    assert cost(better) < 0.98 * cost(k0)
+    assert design_road_cost(h2_design(plant, PREVIEW_WEIGHTS, delay, 0.0), road, PREVIEW_WEIGHTS) < cost(better)

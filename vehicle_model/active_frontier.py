@@ -1,13 +1,19 @@
 r"""The frontier: the optimal active suspension of the full car over a sweep of weights.
 
-Each point is an `optimal_active` design; together they are the least W_k-weighted comfort
-a_w any linear active suspension of this car (full state feedback, with the stated preview) can
-have at each road holding (`trade="road_holding"`: rho_load swept, sqrt(mean_i DLC_i^2) the
-road holding), or at each suspension travel (`trade="travel"`: rho_travel swept,
+Each point is an `optimal_active` design; together they trade the W_k-weighted comfort a_w of
+this car against its road holding (`trade="road_holding"`: rho_load swept, sqrt(mean_i DLC_i^2)
+the road holding) or its suspension travel (`trade="travel"`: rho_travel swept,
 sqrt(mean_i E[zs_i^2]) the travel). A point minimises a_w^2 + rho (its measure)^2 + the other
-terms of the cost; so no design of the same car on the same road, passive, skyhook, semi-active
-or active, can have both less a_w and less of that measure than a point (with no more of the
-terms the point's cost also weighs: travel, force), which is what a frontier means.
+terms of the cost among the controllers with its information. With preview (the wheelbase or
+more) that is every controller that knows the car's state and the road up to the sensor: no
+design of the same car on the same road that does not look further ahead, passive, skyhook,
+semi-active or active, can have both less a_w and less of that measure than a point (with no
+more of the terms the point's cost also weighs: travel, force), which is what a frontier means;
+the wheelbase-preview frontier bounds every design that does not look ahead (the state's
+history holds the front wheels' road). Without preview the points are the LQR designed as if
+the rear wheels' road were unknown (`h2_control`): a reference, not a bound, since a static
+gain that uses the delay's correlation can lie a little beyond it (2.7 % less a_w at the same
+road holding on the sedan, `tests/test_active_independent.py`).
 
 The results are cached by design, road, weights and preview (`functools.lru_cache`): the page
 redraws the frontier only when one of them changes.

@@ -3,10 +3,16 @@ r"""The H2 (LQ) optimal actuator forces of the full car, with and without road p
 With the plant x' = A x + B u + d(t) of `active_plant` and the cost rate z^T z + u^T Rf u,
 z = Cz x + Dz u (comfort, tire loads and travel, `cost_rows`), the optimal full state feedback
 is u = -K x, K = R^-1 (B^T P + N^T), P from the algebraic Riccati equation with Q = Cz^T Cz,
-N = Cz^T Dz, R = Dz^T Dz + Rf (`scipy.linalg.solve_continuous_are`). Without preview the road
-disturbance is unknown until it acts, and this is the optimum over every controller that knows
-the car's state, the road velocity being white with a left/right correlation that does not vary
-with frequency (on the isotropic road, see `road_shaping`).
+N = Cz^T Dz, R = Dz^T Dz + Rf (`scipy.linalg.solve_continuous_are`). Without preview the gains are the optimum for road
+velocities at the four corners that are white and unknown until they act, with a left/right
+correlation that does not vary with frequency (on the isotropic road, see `road_shaping`): the
+LQR a designer without preview builds. It is not the best a controller knowing only the car's
+state can do on the road: the rear wheels meet the front wheels' road w / V later, which the
+state's history holds (a controller that remembers it has the wheelbase preview), and even a
+static gain that uses that correlation does better (4 % of the cost on the sedan,
+`tests/test_active_independent.py`). With preview the result is the optimum over every
+controller that knows the state and the road up to the sensor (the road beyond it is white,
+independent of all that is known).
 
 Preview (Bender 1968; Tomizuka 1976; Hac 1992 for the wheelbase). The road velocity a wheel
 path has at a point is d = E_j w(t - D_j) at the wheels it reaches D_j after the point:

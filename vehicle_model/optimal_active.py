@@ -7,7 +7,9 @@ the cost E[a^2] + rho_load mean E[DLC^2] + rho_travel mean E[zs^2] + rho_force m
 the plant, `active_plant`), road holding as the dynamic tire loads, suspension travel, and a
 small force penalty. Full state feedback, without preview (`preview_distance=None`), with the
 rear wheels' road known from the front wheels' (0), or with the road known from
-`preview_distance` [m] ahead of the front axle.
+`preview_distance` [m] ahead of the front axle. With preview it is the best any controller with
+that knowledge can do; without preview it is the LQR that takes the rear wheels' road as unknown,
+a reference that a gain using the wheelbase delay can beat a little (`h2_control`).
 
 The metrics are integrated over `band_hz` (`RIDE_BAND_HZ` by default, as `ride_metrics`) in
 the frequency domain on the ISO 8608 road itself: the road's PSD, its left/right coherence and
