@@ -446,3 +446,17 @@ def test_a_memoryless_gain_beats_the_no_preview_lqr_on_the_road_with_the_wheelba
     assert np.all(np.linalg.eigvals(plant.A + plant.road_leak - plant.B @ better).real < 0)
     assert cost(better) < 0.98 * cost(k0)
     assert design_road_cost(h2_design(plant, PREVIEW_WEIGHTS, delay, 0.0), road, PREVIEW_WEIGHTS) < cost(better)
+
+
+def test_a_road_whose_velocity_is_not_white_is_refused_in_the_controllers_terms():
+    """Not in the words of the quarter-car LQR frontier, which a user of `optimal_active` did not call."""
+    road = vm.Road.iso8608("C", speed=25.0, waviness=2.5)
+    for call in (
+        lambda: vm.optimal_active(CAR.vehicle, CAR.suspension, road),
+        lambda: vm.active_frontier(CAR.vehicle, CAR.suspension, road),
+    ):
+        with pytest.raises(
+            ValueError, match=r"^Road.waviness = 2.5: the optimal active controller .* waviness 2"
+        ) as error:
+            call()
+        assert "LQR frontier" not in str(error.value)

@@ -30,12 +30,11 @@ import pandas as pd
 from .active_plant import active_plant
 from .display import html_summary, summary
 from .h2_control import ActiveWeights, check_weights, h2_design
-from .lqr import road_velocity_intensity
 from .optimal_active import OptimalActive, evaluate, preview_time_s
 from .parameters import Vehicle
 from .ride import RIDE_BAND_HZ, _check_band
 from .road import Road
-from .road_shaping import road_cutoff_per_s
+from .road_shaping import check_white_velocity, road_cutoff_per_s
 from .suspension import Suspension
 
 TRADES: tuple[str, ...] = ("road_holding", "travel")
@@ -215,7 +214,7 @@ def _cached_frontier(
     preview_distance: float | None,
     band: tuple[float, float],
 ) -> ActiveFrontier:
-    road_velocity_intensity(road)  # a white road velocity needs waviness 2: ValueError otherwise
+    check_white_velocity(road)
     lead_s = preview_time_s(road, preview_distance)
     plant = active_plant(vehicle, suspension, road_cutoff_per_s(road))
     points = tuple(

@@ -40,11 +40,10 @@ from .frequency_grid import PEAK_REACH_HALF_WIDTHS
 from .full_car import full_car_system
 from .h2_control import ActiveWeights, H2Design, check_weights, h2_design
 from .linear_system import StateSpace
-from .lqr import road_velocity_intensity
 from .parameters import Vehicle, static_tire_loads
 from .ride import CONTACT_LOSS_LIMIT, RIDE_BAND_HZ, _check_band, contact_loss_share, contact_loss_words, design_grids
 from .road import Road
-from .road_shaping import path_velocity_csd, road_cutoff_per_s
+from .road_shaping import check_white_velocity, path_velocity_csd, road_cutoff_per_s
 from .suspension import Suspension
 from .validation import check_number
 
@@ -290,7 +289,7 @@ def optimal_active(
     weights = check_weights(weights)
     band = _check_band(band_hz)
     lead_s = preview_time_s(road, preview_distance)
-    road_velocity_intensity(road)  # a white road velocity needs waviness 2: ValueError otherwise
+    check_white_velocity(road)
     plant = active_plant(vehicle, suspension, road_cutoff_per_s(road))
     design = h2_design(plant, weights, road.wheelbase_delay(vehicle), lead_s)
     return evaluate(vehicle, suspension, road, design, preview_distance, band)
@@ -305,7 +304,7 @@ def evaluate(
     band: tuple[float, float],
 ) -> OptimalActive:
     """The `OptimalActive` of `design` on `road`: every metric over `band` [Hz]."""
-    road_velocity_intensity(road)  # a white road velocity needs waviness 2: ValueError otherwise
+    check_white_velocity(road)
     freq = metric_grid(vehicle, road, design, band)
     psd, cross = channel_spectra(design, road, freq)
     rms = dict(zip(METRIC_CHANNELS, np.sqrt(np.maximum(np.trapezoid(psd, freq, axis=0), 0.0)), strict=True))

@@ -57,6 +57,20 @@ ROAD_CUTOFF_SPATIAL_FREQ = 1e-3
 """n_c [cycles/m]: the shaping filter's low cut-off, a wavelength of 1 km."""
 
 
+def check_white_velocity(road: Road) -> Road:
+    """`road` if its velocity is white (ISO 8608 waviness 2), else `ValueError` in the terms of
+    the optimal active controller (`road_velocity_intensity`'s own words are the quarter-car
+    LQR frontier's)."""
+    try:
+        road_velocity_intensity(road)
+    except ValueError:
+        raise ValueError(
+            f"Road.waviness = {road.waviness:g}: the optimal active controller takes the road's velocity "
+            "as white noise, which an ISO 8608 road has only with waviness 2 (allowed only 2)"
+        ) from None
+    return road
+
+
 def road_cutoff_per_s(road: Road) -> float:
     """alpha = 2 pi n_c V [1/s], the shaping filter's cut-off at the road's speed."""
     return 2 * np.pi * ROAD_CUTOFF_SPATIAL_FREQ * road.speed
