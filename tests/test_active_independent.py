@@ -15,6 +15,7 @@ import dataclasses
 import numpy as np
 import pytest
 import scipy.linalg
+import scipy.special
 
 import vehicle_model as vm
 from vehicle_model.active_covariance import output_covariance
@@ -117,10 +118,17 @@ def velocity_intensity(road: vm.Road) -> float:
     return 2 * np.pi**2 * road.roughness * N0**2 * road.speed
 
 
-def band_metrics(plant: dict, gain: np.ndarray, vehicle: vm.Vehicle, road: vm.Road, correlation: float,
+def isotropic_correlation(road: vm.Road, vehicle: vm.Vehicle, freq_hz: np.ndarray) -> np.ndarray:
+    """The left/right correlation of an isotropic road of waviness 2 (Dodds and Robson): x K1(x),
+    x = 2 pi n d, n = f / V the spatial frequency, d = tf + tr the mean track."""
+    x = 2 * np.pi * freq_hz / road.speed * (vehicle.half_track_front + vehicle.half_track_rear)
+    return x * scipy.special.k1(x)
+
+
+def band_metrics(plant: dict, gain: np.ndarray, vehicle: vm.Vehicle, road: vm.Road, correlation: object,
                  freq_hz: np.ndarray) -> dict[str, np.ndarray]:  # fmt: skip
     """PSDs of the closed loop u = -K x on the ISO road itself (the road displacement an input,
-    one-sided PSD Gd0 n0^2 V / f^2 per path, left/right correlation constant, the rear wheels
+    one-sided PSD Gd0 n0^2 V / f^2 per path, left/right correlation a number or "isotropic", the rear wheels
     the front's w / V later) at `freq_hz`; and their trapezoid integrals (`rms`, `power`)."""
     closed = plant["A"] - plant["B"] @ gain
     car, road_states = np.r_[0:14, 18:26], np.r_[14:18]
@@ -136,7 +144,9 @@ def band_metrics(plant: dict, gain: np.ndarray, vehicle: vm.Vehicle, road: vm.Ro
     paths[:, 2, 1] = paths[:, 3, 0] = delay
     h = per_corner @ paths
     path_psd = road.roughness * N0**2 * road.speed / freq_hz**2
-    csd = np.einsum("fok,kl,fpl->fop", h, np.array([[1, correlation], [correlation, 1]]), h.conj())
+    rho = isotropic_correlation(road, vehicle, freq_hz) if correlation == "isotropic" else np.full(s.size, correlation)
+    paths_csd = np.stack([np.stack([np.ones_like(rho), rho], -1), np.stack([rho, np.ones_like(rho)], -1)], -2)
+    csd = np.einsum("fok,fkl,fpl->fop", h, paths_csd, h.conj())
     csd *= path_psd[:, None, None]
     psd = np.einsum("foo->fo", csd).real
     index = {k: i for i, k in enumerate(names)}
@@ -199,9 +209,10 @@ def test_the_force_pushes_the_body_up_and_the_wheel_down_as_the_conventions_say(
     assert np.abs(gain - mapped).max() > 1e-2 * np.abs(mapped).max()
 
 
-@pytest.mark.parametrize("coherence, correlation", [("full", 1.0), ("independent", 0.0)])
+@pytest.mark.parametrize("coherence, correlation", [("full", 1.0), ("independent", 0.0), ("isotropic", "isotropic")])
 def test_spectra_and_metrics_equal_an_independent_evaluation_on_the_iso_road(coherence, correlation):
-    """Our closed loop on our road spectrum: every PSD the library integrates within 2e-4 at
+    """Our closed loop on our road spectrum (the isotropic coherence x K1(x) written out here):
+    every PSD the library integrates within 2e-4 at
     each frequency (our road plane's cut-off eps acts as eps / (2 pi f): 1.6e-4 at 0.1 Hz, the
     worst measured 1.8e-4 there, 10 times that with eps 10 times larger); the r.m.s. values it
     reports within 2e-3 (its grid's trapezoid, 8 points a period of the wheelbase ripple: 9e-4
