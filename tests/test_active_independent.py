@@ -471,3 +471,23 @@ def test_a_road_whose_velocity_is_not_white_is_refused_in_the_controllers_terms(
         ) as error:
             call()
         assert "LQR frontier" not in str(error.value)
+
+
+def test_the_wk_states_in_the_plant_are_iso_2631_1s_weighting():
+    """The comfort term is only a_w's if the plant's W_k states are W_k: the state space's
+    response equals ISO 2631-1 Annex A's product (band limits 0.4 and 100 Hz, the a-v
+    transition 12.5 Hz, Q 0.63, the upward step 2.37 / 3.35 Hz, Q 0.91) written out here, to
+    round-off; 0.482 at 1 Hz as the standard's table."""
+    freq = np.geomspace(0.1, 400.0, 120)
+    s = 2j * np.pi * freq
+    w1, w2, w3, w4, w5, w6 = (2 * np.pi * f for f in (0.4, 100.0, 12.5, 12.5, 2.37, 3.35))
+    high_pass = s**2 / (s**2 + w1 * s * np.sqrt(2) + w1**2)
+    low_pass = w2**2 / (s**2 + w2 * s * np.sqrt(2) + w2**2)
+    transition = (1 + s / w3) / (1 + s / (0.63 * w4) + (s / w4) ** 2)
+    step = (s**2 + s * w5 / 0.91 + w5**2) / (s**2 + s * w6 / 0.91 + w6**2)
+    iso = high_pass * low_pass * transition * step
+    a, b, c, d = vm.wk_state_space()
+    state_space = np.array([(c @ np.linalg.solve(x * np.eye(a.shape[0]) - a, b) + d)[0, 0] for x in s])
+    np.testing.assert_allclose(state_space, iso, rtol=1e-10)
+    at_1hz = (c @ np.linalg.solve(2j * np.pi * np.eye(a.shape[0]) - a, b) + d)[0, 0]
+    assert abs(at_1hz) == pytest.approx(0.482, abs=1e-3)
