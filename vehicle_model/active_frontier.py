@@ -1,13 +1,19 @@
 r"""The frontier: the optimal active suspension of the full car over a sweep of weights.
 
-Each point is an `optimal_active` design; together they are the least W_k-weighted comfort
-a_w any linear active suspension of this car (full state feedback, with the stated preview) can
-have at each road holding (`trade="road_holding"`: rho_load swept, sqrt(mean_i DLC_i^2) the
-road holding), or at each suspension travel (`trade="travel"`: rho_travel swept,
+Each point is an `optimal_active` design; together they trade the W_k-weighted comfort a_w of
+this car against its road holding (`trade="road_holding"`: rho_load swept, sqrt(mean_i DLC_i^2)
+the road holding) or its suspension travel (`trade="travel"`: rho_travel swept,
 sqrt(mean_i E[zs_i^2]) the travel). A point minimises a_w^2 + rho (its measure)^2 + the other
-terms of the cost; so no design of the same car on the same road, passive, skyhook, semi-active
-or active, can have both less a_w and less of that measure than a point (with no more of the
-terms the point's cost also weighs: travel, force), which is what a frontier means.
+terms of the cost among the controllers with its information. With preview (the wheelbase or
+more) that is every controller that knows the car's state and the road up to the sensor: no
+design of the same car on the same road that does not look further ahead, passive, skyhook,
+semi-active or active, can have both less a_w and less of that measure than a point (with no
+more of the terms the point's cost also weighs: travel, force), which is what a frontier means;
+the wheelbase-preview frontier bounds every design that does not look ahead (the state's
+history holds the front wheels' road). Without preview the points are the LQR designed as if
+the rear wheels' road were unknown (`h2_control`): a reference, not a bound, since a static
+gain that uses the delay's correlation can lie a little beyond it (2.7 % less a_w at the same
+road holding on the sedan, `tests/test_active_independent.py`).
 
 The results are cached by design, road, weights and preview (`functools.lru_cache`): the page
 redraws the frontier only when one of them changes.
@@ -23,13 +29,12 @@ import pandas as pd
 
 from .active_plant import active_plant
 from .display import html_summary, summary
-from .h2_control import ActiveWeights, h2_design
-from .lqr import road_velocity_intensity
+from .h2_control import ActiveWeights, check_weights, h2_design
 from .optimal_active import OptimalActive, evaluate, preview_time_s
 from .parameters import Vehicle
 from .ride import RIDE_BAND_HZ, _check_band
 from .road import Road
-from .road_shaping import road_cutoff_per_s
+from .road_shaping import check_white_velocity, road_cutoff_per_s
 from .suspension import Suspension
 
 TRADES: tuple[str, ...] = ("road_holding", "travel")
@@ -185,6 +190,7 @@ def active_frontier(
     at most `MAX_FRONTIER_POINTS`), the other weights from `base`."""
     if trade not in TRADES:
         raise ValueError(f"trade = {trade!r}: allowed {', '.join(TRADES)}")
+    base = check_weights(base, "base")
     swept = DEFAULT_FRONTIER_WEIGHTS[trade] if weights is None else weights
     try:
         swept = np.atleast_1d(np.asarray(swept, dtype=float))
@@ -208,7 +214,7 @@ def _cached_frontier(
     preview_distance: float | None,
     band: tuple[float, float],
 ) -> ActiveFrontier:
-    road_velocity_intensity(road)  # a white road velocity needs waviness 2: ValueError otherwise
+    check_white_velocity(road)
     lead_s = preview_time_s(road, preview_distance)
     plant = active_plant(vehicle, suspension, road_cutoff_per_s(road))
     points = tuple(

@@ -7,7 +7,9 @@ the cost E[a^2] + rho_load mean E[DLC^2] + rho_travel mean E[zs^2] + rho_force m
 the plant, `active_plant`), road holding as the dynamic tire loads, suspension travel, and a
 small force penalty. Full state feedback, without preview (`preview_distance=None`), with the
 rear wheels' road known from the front wheels' (0), or with the road known from
-`preview_distance` [m] ahead of the front axle.
+`preview_distance` [m] ahead of the front axle. With preview it is the best any controller with
+that knowledge can do; without preview it is the LQR that takes the rear wheels' road as unknown,
+a reference that a gain using the wheelbase delay can beat a little (`h2_control`).
 
 The metrics are integrated over `band_hz` (`RIDE_BAND_HZ` by default, as `ride_metrics`) in
 the frequency domain on the ISO 8608 road itself: the road's PSD, its left/right coherence and
@@ -34,14 +36,14 @@ from .active_plant import STATE_NAMES, active_plant
 from .comfort import comfort_reaction
 from .corners import CORNER_NAMES, corner_array
 from .display import html_summary, quantities, quantity, summary
+from .frequency_grid import PEAK_REACH_HALF_WIDTHS
 from .full_car import full_car_system
-from .h2_control import ActiveWeights, H2Design, h2_design
+from .h2_control import ActiveWeights, H2Design, check_weights, h2_design
 from .linear_system import StateSpace
-from .lqr import road_velocity_intensity
 from .parameters import Vehicle, static_tire_loads
 from .ride import CONTACT_LOSS_LIMIT, RIDE_BAND_HZ, _check_band, contact_loss_share, contact_loss_words, design_grids
 from .road import Road
-from .road_shaping import path_velocity_csd, road_cutoff_per_s
+from .road_shaping import check_white_velocity, path_velocity_csd, road_cutoff_per_s
 from .suspension import Suspension
 from .validation import check_number
 
@@ -49,6 +51,9 @@ MAX_PREVIEW_DISTANCE = 20.0
 """The longest look-ahead [m] `optimal_active` takes."""
 
 _POINTS_PER_RIPPLE = 8
+_FLANK_POINTS_PER_DECADE = 24
+_FLANK_CORE_POINTS = 41
+_FLANK_REACH = 0.3
 _MAX_UNIFORM_POINTS = 6000
 _CORNER_CHANNELS = ("tire_load", "susp_compression", "susp_rate", "actuator_force")
 METRIC_CHANNELS: tuple[str, ...] = (
@@ -68,13 +73,41 @@ def preview_time_s(road: Road, preview_distance: float | None) -> float | None:
 
 def metric_grid(vehicle: Vehicle, road: Road, design: H2Design, band: tuple[float, float]) -> np.ndarray:
     """The frequencies [Hz] the metrics are integrated on: `design_grids` of the closed loop (log
-    spacing, the wheelbase ripple, each mode's peak) and a uniform grid following the ripple of
-    the longest delay (the rear wheels' from the sensor), 8 points a period."""
+    spacing, the wheelbase ripple, each mode's peak), a uniform grid following the ripple of
+    the longest delay (the rear wheels' from the sensor), 8 points a period, and the flanks of
+    each lightly damped peak (`peak_flank_points`)."""
     eigenvalues = np.linalg.eigvals(design.closed_loop_matrix)
     base = design_grids(vehicle, road, eigenvalues[None, :], band)[0]
     longest_s = max(delay for delay, _, _ in design.arrivals)
     n_uniform = min(math.ceil((band[1] - band[0]) * longest_s * _POINTS_PER_RIPPLE) + 1, _MAX_UNIFORM_POINTS)
-    return np.unique(np.concatenate([base, np.linspace(*band, max(n_uniform, 2))]))
+    flanks = np.clip(peak_flank_points(eigenvalues), *band)
+    return np.unique(np.concatenate([base, np.linspace(*band, max(n_uniform, 2)), flanks]))
+
+
+def peak_flank_points(eigenvalues: np.ndarray) -> np.ndarray:
+    """Frequencies [Hz] on both flanks of each oscillatory mode's peak, for integrating it.
+
+    `design_grids` reads a peak over 4 half-widths zeta f_n either side; beyond them a PSD
+    still falls as 1 / offset^2, and its log grid (5 % spacing) only follows it from offsets of
+    about 0.3 f_n. For a lightly damped mode (zeta << 0.1, e.g. a heavy force weight, where the
+    loop tends to the springs-only car) the trapezoid over that gap overstates the integral many
+    times (50 % on a_w at zeta 1.5e-4). So wherever 0.3 f_n is beyond 4 half-widths (zeta < 0.075)
+    the peak gets 41 points f_peak + zeta f_n tan(theta), theta uniform, out to 0.3 f_n, and its
+    flanks 24 a decade of offset from 4 half-widths to 0.3 f_n."""
+    lam = eigenvalues[eigenvalues.imag > 0]
+    natural_hz = np.abs(lam) / (2 * np.pi)
+    half_width_hz = -lam.real / (2 * np.pi)
+    peak_hz = lam.imag / (2 * np.pi)
+    points = []
+    for centre, half, natural in zip(peak_hz, half_width_hz, natural_hz, strict=True):
+        reach = _FLANK_REACH * natural / half  # in half-widths
+        if reach > PEAK_REACH_HALF_WIDTHS:
+            # x = tan(theta), theta uniform: the trapezoid is exact for the Lorentzian 1 / (1 + x^2) itself.
+            core = np.tan(np.linspace(-np.arctan(reach), np.arctan(reach), _FLANK_CORE_POINTS))
+            n = math.ceil(_FLANK_POINTS_PER_DECADE * math.log10(reach / PEAK_REACH_HALF_WIDTHS)) + 1
+            flank = np.geomspace(PEAK_REACH_HALF_WIDTHS, reach, n)
+            points.append(centre + half * np.concatenate([core, -flank, flank]))
+    return np.concatenate(points) if points else np.zeros(0)
 
 
 def channel_spectra(design: H2Design, road: Road, freq_hz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -253,10 +286,10 @@ def optimal_active(
     (ISO 8608, waviness 2), for `weights` (default `ActiveWeights()`), without preview
     (`preview_distance` None), with wheelbase preview (0) or with the road known from
     `preview_distance` [m] ahead of the front axle (at most `MAX_PREVIEW_DISTANCE`)."""
-    weights = ActiveWeights() if weights is None else weights
+    weights = check_weights(weights)
     band = _check_band(band_hz)
     lead_s = preview_time_s(road, preview_distance)
-    road_velocity_intensity(road)  # a white road velocity needs waviness 2: ValueError otherwise
+    check_white_velocity(road)
     plant = active_plant(vehicle, suspension, road_cutoff_per_s(road))
     design = h2_design(plant, weights, road.wheelbase_delay(vehicle), lead_s)
     return evaluate(vehicle, suspension, road, design, preview_distance, band)
@@ -271,7 +304,7 @@ def evaluate(
     band: tuple[float, float],
 ) -> OptimalActive:
     """The `OptimalActive` of `design` on `road`: every metric over `band` [Hz]."""
-    road_velocity_intensity(road)  # a white road velocity needs waviness 2: ValueError otherwise
+    check_white_velocity(road)
     freq = metric_grid(vehicle, road, design, band)
     psd, cross = channel_spectra(design, road, freq)
     rms = dict(zip(METRIC_CHANNELS, np.sqrt(np.maximum(np.trapezoid(psd, freq, axis=0), 0.0)), strict=True))
