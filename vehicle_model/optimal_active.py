@@ -36,7 +36,6 @@ from .active_plant import STATE_NAMES, active_plant
 from .comfort import comfort_reaction
 from .corners import CORNER_NAMES, corner_array
 from .display import html_summary, quantities, quantity, summary
-from .frequency_grid import PEAK_REACH_HALF_WIDTHS
 from .full_car import full_car_system
 from .h2_control import ActiveWeights, H2Design, check_weights, h2_design
 from .linear_system import StateSpace
@@ -51,9 +50,6 @@ MAX_PREVIEW_DISTANCE = 20.0
 """The longest look-ahead [m] `optimal_active` takes."""
 
 _POINTS_PER_RIPPLE = 8
-_FLANK_POINTS_PER_DECADE = 24
-_FLANK_CORE_POINTS = 41
-_FLANK_REACH = 0.3
 _MAX_UNIFORM_POINTS = 6000
 _CORNER_CHANNELS = ("tire_load", "susp_compression", "susp_rate", "actuator_force")
 METRIC_CHANNELS: tuple[str, ...] = (
@@ -73,41 +69,14 @@ def preview_time_s(road: Road, preview_distance: float | None) -> float | None:
 
 def metric_grid(vehicle: Vehicle, road: Road, design: H2Design, band: tuple[float, float]) -> np.ndarray:
     """The frequencies [Hz] the metrics are integrated on: `design_grids` of the closed loop (log
-    spacing, the wheelbase ripple, each mode's peak), a uniform grid following the ripple of
-    the longest delay (the rear wheels' from the sensor), 8 points a period, and the flanks of
-    each lightly damped peak (`peak_flank_points`)."""
+    spacing, the wheelbase ripple, each mode's peak and the flanks of each lightly damped one,
+    as `ride_metrics`), and a uniform grid following the ripple of the longest delay (the rear
+    wheels' from the sensor), 8 points a period."""
     eigenvalues = np.linalg.eigvals(design.closed_loop_matrix)
     base = design_grids(vehicle, road, eigenvalues[None, :], band)[0]
     longest_s = max(delay for delay, _, _ in design.arrivals)
     n_uniform = min(math.ceil((band[1] - band[0]) * longest_s * _POINTS_PER_RIPPLE) + 1, _MAX_UNIFORM_POINTS)
-    flanks = np.clip(peak_flank_points(eigenvalues), *band)
-    return np.unique(np.concatenate([base, np.linspace(*band, max(n_uniform, 2)), flanks]))
-
-
-def peak_flank_points(eigenvalues: np.ndarray) -> np.ndarray:
-    """Frequencies [Hz] on both flanks of each oscillatory mode's peak, for integrating it.
-
-    `design_grids` reads a peak over 4 half-widths zeta f_n either side; beyond them a PSD
-    still falls as 1 / offset^2, and its log grid (5 % spacing) only follows it from offsets of
-    about 0.3 f_n. For a lightly damped mode (zeta << 0.1, e.g. a heavy force weight, where the
-    loop tends to the springs-only car) the trapezoid over that gap overstates the integral many
-    times (50 % on a_w at zeta 1.5e-4). So wherever 0.3 f_n is beyond 4 half-widths (zeta < 0.075)
-    the peak gets 41 points f_peak + zeta f_n tan(theta), theta uniform, out to 0.3 f_n, and its
-    flanks 24 a decade of offset from 4 half-widths to 0.3 f_n."""
-    lam = eigenvalues[eigenvalues.imag > 0]
-    natural_hz = np.abs(lam) / (2 * np.pi)
-    half_width_hz = -lam.real / (2 * np.pi)
-    peak_hz = lam.imag / (2 * np.pi)
-    points = []
-    for centre, half, natural in zip(peak_hz, half_width_hz, natural_hz, strict=True):
-        reach = _FLANK_REACH * natural / half  # in half-widths
-        if reach > PEAK_REACH_HALF_WIDTHS:
-            # x = tan(theta), theta uniform: the trapezoid is exact for the Lorentzian 1 / (1 + x^2) itself.
-            core = np.tan(np.linspace(-np.arctan(reach), np.arctan(reach), _FLANK_CORE_POINTS))
-            n = math.ceil(_FLANK_POINTS_PER_DECADE * math.log10(reach / PEAK_REACH_HALF_WIDTHS)) + 1
-            flank = np.geomspace(PEAK_REACH_HALF_WIDTHS, reach, n)
-            points.append(centre + half * np.concatenate([core, -flank, flank]))
-    return np.concatenate(points) if points else np.zeros(0)
+    return np.unique(np.concatenate([base, np.linspace(*band, max(n_uniform, 2))]))
 
 
 def channel_spectra(design: H2Design, road: Road, freq_hz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

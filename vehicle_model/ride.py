@@ -14,12 +14,14 @@ trapezoidal rule on `ride_frequency_grid`: 50 log-spaced points per decade, merg
 uniform grid fine enough (8 points per period V/w) to follow the ripple that the wheelbase
 delay puts on the spectra (capped at 4000 points, so the ripple goes unresolved only below
 about 2 km/h, where every response is negligible), plus 16 points around the peak of each
-of the design's modes: about 360 points at highway speed, within 0.1 % of a 400 000-point
-integral down to 4 % damping. The band holds the W_k band limits (0.4 and 100 Hz), the
-body modes and wheel hop. Below the body modes the body follows the road: the displacement
-r.m.s. (body heave, pitch, roll) include the road's own long wavelengths down to the band's
-lower edge, so they depend on that edge; accelerations, tire loads and suspension travel
-hardly do.
+of the design's modes, and for a lightly damped mode (damping ratio under 0.075) points over
+its peak and flanks out to 0.3 f_n (`flank_points`): about 350 points at highway speed (800 to
+1100 for a car whose least damping ratio is 0.023 to 0.0045), within 0.1 % of a 400 000-point
+integral at any damping (without the flank points 0.47 % too high at 0.023, 2.4 % at 0.0045).
+The band holds the W_k band limits (0.4 and 100 Hz), the body modes and wheel hop. Below the
+body modes the body follows the road: the displacement r.m.s. (body heave, pitch, roll)
+include the road's own long wavelengths down to the band's lower edge, so they depend on that
+edge; accelerations, tire loads and suspension travel hardly do.
 
 Cost of an active design: `actuator_force_1..4` is the absolute-damping force fa = Bc zb' at
 each corner (a channel of `OUTPUT_NAMES`), and the mean power the actuator delivers to the car,
@@ -46,7 +48,7 @@ import scipy.special
 from .comfort import comfort_reaction, wk_weighting
 from .corners import corner_array
 from .display import freq_range, html_summary, name_list, quantities, quantity, summary
-from .frequency_grid import peak_points
+from .frequency_grid import PEAK_DAMPING_FLOOR, PEAK_REACH_HALF_WIDTHS, peak_points
 from .full_car import OUTPUT_LABELS, OUTPUT_NAMES, OUTPUT_UNITS, full_car_system
 from .modal import CORNER_NAMES, inverse_modal_transform
 from .parameters import Vehicle, static_tire_loads
@@ -90,6 +92,11 @@ _POINTS_PER_DECADE = 50
 _POINTS_PER_RIPPLE = 8
 _MAX_UNIFORM_POINTS = 4000
 _POINTS_PER_PEAK = 16
+_FLANK_REACH = 0.3
+"""How far from a peak [share of f_n] its flank points reach: beyond, the log grid (5 % steps)
+follows the 1 / offset^2 fall of the PSD within 0.1 %."""
+_FLANK_SCALE = 2.0
+_FLANK_STEP = 0.08
 
 
 def _check_band(band_hz: object) -> tuple[float, float]:
@@ -124,9 +131,11 @@ def design_grids(vehicle: Vehicle, road: Road, eigenvalues: np.ndarray, band_hz:
 
     Returns shape (n_design, n_freq), each row sorted: the common grid plus, for each
     oscillatory mode (at most n_dof), `_POINTS_PER_PEAK` points spread over four half-power
-    widths either side of its peak, densest at the peak (`peak_points`, as `resonance_grid`). Every row
-    has the same length: points of missing modes sit on the band's lower edge (a zero-width
-    interval adds nothing to an integral).
+    widths either side of its peak, densest at the peak (`peak_points`, as `resonance_grid`),
+    and for each lightly damped mode its flank points (`flank_points`). Every row has the same
+    length: points of missing modes sit on the band's lower edge (a zero-width interval adds
+    nothing to an integral), and designs without a lightly damped mode have the common length
+    (that of `np.zeros` eigenvalues).
     """
     low, high = _check_band(band_hz)
     base = _base_grid(vehicle, road, (low, high))
@@ -141,7 +150,46 @@ def design_grids(vehicle: Vehicle, road: Road, eigenvalues: np.ndarray, band_hz:
     zeta = np.minimum(-lam.real / np.maximum(np.abs(lam), 1e-300), 1.0)
     points = peak_points(natural_hz, zeta, _POINTS_PER_PEAK)  # (n_design, n_modes, n_per_peak)
     points = np.where(valid[..., None], np.clip(points, low, high), low).reshape(lam.shape[0], -1)
-    return np.sort(np.concatenate([np.broadcast_to(base, (lam.shape[0], base.size)), points], axis=1), axis=1)
+    flanks, n_padding = flank_points(lam, valid)
+    flanks = np.clip(flanks.reshape(lam.shape[0], -1), low, high)
+    rows = np.concatenate([np.broadcast_to(base, (lam.shape[0], base.size)), points, flanks], axis=1)
+    # Every row's flank padding sits on the lower edge, so it leads the sorted row: drop the
+    # padding all rows share (each keeps the base grid's own lower edge).
+    return np.sort(rows, axis=1)[:, n_padding:]
+
+
+def lightly_damped(eigenvalues: np.ndarray) -> np.ndarray:
+    """Which oscillatory eigenvalues (...) [1/s] have a peak whose flanks the log grid does not
+    follow: those whose half-width zeta f_n is under `_FLANK_REACH` f_n / `PEAK_REACH_HALF_WIDTHS`
+    (zeta < 0.075), where the peak points end before the log grid takes over."""
+    lam = np.asarray(eigenvalues)
+    oscillatory = lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)
+    return oscillatory & (-lam.real < _FLANK_REACH * np.abs(lam) / PEAK_REACH_HALF_WIDTHS)
+
+
+def flank_points(eigenvalues: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, int]:
+    """Points [Hz] over each lightly damped peak and its flanks, shape (n_design, n_modes, n), for
+    the `valid` (oscillatory) `eigenvalues` (n_design, n_modes) [1/s]; other modes' points are 0.
+    Also the number of zero points every design has (n times its modes without flanks).
+
+    A mode lambda = -sigma + j omega_d contributes to a PSD the Lorentzian 1 / ((omega -
+    omega_d)^2 + sigma^2), half-width sigma = zeta omega_n: its trapezoidal integral needs
+    points a small share of the offset apart out to where the log grid takes over (`_FLANK_REACH`
+    f_n). The offsets, in half-widths, are 2 sinh(u), u uniform in steps of `_FLANK_STEP`
+    (0.16 half-widths apart at the peak, 8 % apart far out): on these points alone the
+    trapezoid holds a Lorentzian's integral within 0.1 % at any damping (the design's own
+    points and the log grid come on top). n is the count the most lightly damped mode needs (zeta floored at
+    `PEAK_DAMPING_FLOOR`), the same for every mode: its steps are at most `_FLANK_STEP`."""
+    light = valid & lightly_damped(eigenvalues)
+    natural_hz = np.abs(eigenvalues) / (2 * np.pi)
+    half_hz = np.maximum(-eigenvalues.real / (2 * np.pi), PEAK_DAMPING_FLOOR * natural_hz)
+    edge = np.arcsinh(_FLANK_REACH * natural_hz / np.maximum(half_hz, 1e-300) / _FLANK_SCALE)
+    edge = np.where(light, edge, 0.0)
+    n = math.ceil(2 * float(edge.max(initial=0.0)) / _FLANK_STEP) + 1 if light.any() else 0
+    offsets = _FLANK_SCALE * np.sinh(edge[..., None] * np.linspace(-1.0, 1.0, n))
+    points = eigenvalues.imag[..., None] / (2 * np.pi) + half_hz[..., None] * offsets
+    unflanked = int((~light).sum(axis=-1).min(initial=light.shape[-1])) if light.size else 0
+    return np.where(light[..., None], points, 0.0), n * unflanked
 
 
 def ride_frequency_grid(

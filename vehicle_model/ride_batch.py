@@ -39,6 +39,7 @@ from .ride import (
     actuator_power_mean,
     design_grids,
     integrate_rms,
+    lightly_damped,
 )
 from .ride_modal import (
     MODAL_CONDITION_LIMIT,
@@ -204,6 +205,7 @@ def _batch_ride(
         inverse = eigenvector_inverses(vectors)
         stable = decays(values)
         modal = stable & (modal_condition(vectors, inverse) <= MODAL_CONDITION_LIMIT)
+        modal &= ~lightly_damped(values).any(axis=1)  # their grids are longer than the chunk's workspace
         maps = None if actuator_force_maps is None else actuator_force_maps[rows]
         if modal.any():
             values_m, vectors_m, inverse_m, damping_m, stiffness_m, maps_m = (
@@ -215,7 +217,8 @@ def _batch_ride(
                                    freq, factor, weighting, workspace)  # fmt: skip
             _store(numbers, start + np.flatnonzero(modal), {**_metrics_from_rms(rms, vehicle),
                                                            "actuator_power_mean": power})  # fmt: skip
-        for k in np.flatnonzero(stable & ~modal):  # A defective or nearly: the modal sum would lose digits
+        # A defective or nearly (the modal sum would lose digits), or lightly damped: one by one.
+        for k in np.flatnonzero(stable & ~modal):
             one = np.array([start + k])
             chunk = _solved_numbers(vehicle, system, damping[one], stiffness[one], values[k : k + 1], road, band,
                                     None if maps is None else maps[k : k + 1])  # fmt: skip
