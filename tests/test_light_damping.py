@@ -48,14 +48,16 @@ def test_ride_metrics_of_a_lightly_damped_car_are_the_dense_integrals(scale, zet
         assert rms[name] == pytest.approx(reference[channels.index(name)], rel=1e-3), name
 
 
-def test_the_batch_integrates_a_lightly_damped_design_as_ride_metrics_does():
-    """A design with lightly damped modes (its grid is longer than the batch's common one) gets
-    the numbers of `ride_metrics`, to round-off."""
-    suspension = damped(0.02)
-    batch = ride_batch.rates_ride(CAR.vehicle, ride_batch.rate_row(suspension.to_modal_rates())[None], ROAD)
-    metrics = vm.ride_metrics(CAR.vehicle, suspension, ROAD)
-    for key in ("weighted_accel_rms", "driver_accel_rms", "tire_load_rms", "suspension_travel_rms"):
-        np.testing.assert_allclose(batch.numbers[key][0], getattr(metrics, key), rtol=1e-9, err_msg=key)
+def test_the_batch_integrates_lightly_damped_designs_as_ride_metrics_does():
+    """Designs with lightly damped modes (their grids are longer than the batch's common one),
+    in one batch with a well-damped design, each get the numbers of `ride_metrics`, to round-off."""
+    suspensions = [damped(0.02), damped(1.0), damped(0.1)]
+    rows = np.stack([ride_batch.rate_row(suspension.to_modal_rates()) for suspension in suspensions])
+    batch = ride_batch.rates_ride(CAR.vehicle, rows, ROAD)
+    for k, suspension in enumerate(suspensions):
+        metrics = vm.ride_metrics(CAR.vehicle, suspension, ROAD)
+        for key in ("weighted_accel_rms", "driver_accel_rms", "tire_load_rms", "suspension_travel_rms"):
+            np.testing.assert_allclose(batch.numbers[key][k], getattr(metrics, key), rtol=1e-9, err_msg=key)
 
 
 def test_ride_metrics_of_a_heavy_force_weight_controller_are_its_own_and_the_dense_integrals():

@@ -169,8 +169,8 @@ def lightly_damped(eigenvalues: np.ndarray) -> np.ndarray:
 
 def flank_points(eigenvalues: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, int]:
     """Points [Hz] over each lightly damped peak and its flanks, shape (n_design, n_modes, n), for
-    the `valid` (oscillatory) `eigenvalues` (n_design, n_modes) [1/s]; other modes' points are 0.
-    Also the number of zero points every design has (n times its modes without flanks).
+    the `valid` (oscillatory) `eigenvalues` (n_design, n_modes) [1/s]; padding points are 0.
+    Also the number of padding points every design has.
 
     A mode lambda = -sigma + j omega_d contributes to a PSD the Lorentzian 1 / ((omega -
     omega_d)^2 + sigma^2), half-width sigma = zeta omega_n: its trapezoidal integral needs
@@ -178,18 +178,23 @@ def flank_points(eigenvalues: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray
     f_n). The offsets, in half-widths, are 2 sinh(u), u uniform in steps of `_FLANK_STEP`
     (0.16 half-widths apart at the peak, 8 % apart far out): on these points alone the
     trapezoid holds a Lorentzian's integral within 0.1 % at any damping (the design's own
-    points and the log grid come on top). n is the count the most lightly damped mode needs (zeta floored at
-    `PEAK_DAMPING_FLOOR`), the same for every mode: its steps are at most `_FLANK_STEP`."""
+    points and the log grid come on top). Each design's modes get the count its most lightly
+    damped mode needs (zeta floored at `PEAK_DAMPING_FLOOR`), whichever designs share the
+    batch: a design's grid is the same alone or in a batch."""
     light = valid & lightly_damped(eigenvalues)
     natural_hz = np.abs(eigenvalues) / (2 * np.pi)
     half_hz = np.maximum(-eigenvalues.real / (2 * np.pi), PEAK_DAMPING_FLOOR * natural_hz)
     edge = np.arcsinh(_FLANK_REACH * natural_hz / np.maximum(half_hz, 1e-300) / _FLANK_SCALE)
     edge = np.where(light, edge, 0.0)
-    n = math.ceil(2 * float(edge.max(initial=0.0)) / _FLANK_STEP) + 1 if light.any() else 0
-    offsets = _FLANK_SCALE * np.sinh(edge[..., None] * np.linspace(-1.0, 1.0, n))
-    points = eigenvalues.imag[..., None] / (2 * np.pi) + half_hz[..., None] * offsets
-    unflanked = int((~light).sum(axis=-1).min(initial=light.shape[-1])) if light.size else 0
-    return np.where(light[..., None], points, 0.0), n * unflanked
+    counts = np.where(light.any(axis=-1), np.ceil(2 * edge.max(axis=-1, initial=0.0) / _FLANK_STEP) + 1, 0)
+    counts = counts.astype(int)  # (n_design,)
+    n = int(counts.max(initial=0))
+    index = np.arange(n)
+    u = edge[..., None] * (2 * index / np.maximum(counts - 1, 1)[:, None, None] - 1)
+    points = eigenvalues.imag[..., None] / (2 * np.pi) + half_hz[..., None] * _FLANK_SCALE * np.sinh(u)
+    used = light[..., None] & (index < counts[:, None, None])
+    n_padding = int((~used).sum(axis=(-2, -1)).min()) if used.shape[0] else 0
+    return np.where(used, points, 0.0), n_padding
 
 
 def ride_frequency_grid(

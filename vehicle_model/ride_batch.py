@@ -205,20 +205,24 @@ def _batch_ride(
         inverse = eigenvector_inverses(vectors)
         stable = decays(values)
         modal = stable & (modal_condition(vectors, inverse) <= MODAL_CONDITION_LIMIT)
-        modal &= ~lightly_damped(values).any(axis=1)  # their grids are longer than the chunk's workspace
+        light = lightly_damped(values).any(axis=1)
         maps = None if actuator_force_maps is None else actuator_force_maps[rows]
-        if modal.any():
+        # Designs with a lightly damped mode have longer grids (its flank points): their own pass.
+        for group in (modal & ~light, modal & light):
+            if not group.any():
+                continue
             values_m, vectors_m, inverse_m, damping_m, stiffness_m, maps_m = (
-                _rows_of(array, modal) for array in (values, vectors, inverse, damping[rows], stiffness[rows], maps)
+                _rows_of(array, group) for array in (values, vectors, inverse, damping[rows], stiffness[rows], maps)
             )
             freq = design_grids(vehicle, road, values_m, band)
-            factor, weighting = shared.on_grids(vehicle, road, freq, workspace)
+            space = (workspace if freq.shape[1] == n_freq
+                     else ModalWorkspace.for_chunks(vehicle, system, freq.shape[0], freq.shape[1]))  # fmt: skip
+            factor, weighting = shared.on_grids(vehicle, road, freq, space)
             rms, power = modal_rms(vehicle, system, damping_m, stiffness_m, maps_m, (values_m, vectors_m, inverse_m),
-                                   freq, factor, weighting, workspace)  # fmt: skip
-            _store(numbers, start + np.flatnonzero(modal), {**_metrics_from_rms(rms, vehicle),
+                                   freq, factor, weighting, space)  # fmt: skip
+            _store(numbers, start + np.flatnonzero(group), {**_metrics_from_rms(rms, vehicle),
                                                            "actuator_power_mean": power})  # fmt: skip
-        # A defective or nearly (the modal sum would lose digits), or lightly damped: one by one.
-        for k in np.flatnonzero(stable & ~modal):
+        for k in np.flatnonzero(stable & ~modal):  # A defective or nearly: the modal sum would lose digits
             one = np.array([start + k])
             chunk = _solved_numbers(vehicle, system, damping[one], stiffness[one], values[k : k + 1], road, band,
                                     None if maps is None else maps[k : k + 1])  # fmt: skip
