@@ -46,7 +46,7 @@ import vehicle_model as vm  # noqa: E402
 from components.page import ids  # noqa: E402
 from components.page.design import Design  # noqa: E402
 from components.time.settings import NUMBER_CONTROLS, TimeSettings  # noqa: E402
-from components.time.tab import FIGURE_NAMES, update_time_view  # noqa: E402
+from components.time.tab import FIGURE_NAMES, control_values, update_time_view  # noqa: E402
 
 PRESETS = ("sedan_skyhook", "sedan")
 LINEAR_FIGURES = tuple(name for name in FIGURE_NAMES if name != "force_velocity")
@@ -119,9 +119,9 @@ def type_speed(driver, speed_kmh: float) -> None:
     """Type a speed into the tab's box and confirm with Enter (the key press starts the clock)."""
     box = driver.execute_script(
         "return document.getElementById(arguments[0]);",
-        json.dumps(ids.control(ids.TIME, "speed_kmh"), sort_keys=True, separators=(",", ":")),
+        json.dumps(ids.box(ids.TIME, "speed_kmh"), sort_keys=True, separators=(",", ":")),
     )
-    box.clear()
+    box.send_keys(Keys.CONTROL, "a")  # Selenium's clear() leaves React's value in the box
     box.send_keys(f"{speed_kmh:g}")
     driver.execute_script("window.__bench.keydown = null; window.__bench.draws = [];")
     box.send_keys(Keys.ENTER)
@@ -156,18 +156,21 @@ def set_semi(driver, on: bool) -> None:
 def measure_server(calls: int) -> list[float]:
     """`update_time_view` alone for designs it has not seen (a new pitch stiffness each time)."""
     settings = dataclasses.replace(TimeSettings(), semi=False)
-    names, values = [], []
-    for name, value in settings.to_dict().items():
-        names.append(ids.control(ids.TIME, name))
-        values.append(f"{value:g}" if name in NUMBER_CONTROLS else (["on"] if value is True else [] if value is False
-                                                                    else value))  # fmt: skip
+    every = [ids.control(ids.TIME, name) for name in settings.to_dict()]
+    shown = dict(zip(settings.to_dict(), control_values(settings, every), strict=True))
+    names = [ids.control(ids.TIME, name) for name in shown if name not in NUMBER_CONTROLS]
+    boxes = [ids.box(ids.TIME, name) for name in NUMBER_CONTROLS]
+    values, texts = [shown[i["name"]] for i in names], [shown[i["name"]] for i in boxes]
+    messages = [ids.box_message(ids.TIME, name) for name in shown]
     base = Design.from_preset(vm.presets["sedan_skyhook"])
     times = []
     for k in range(calls + 1):
         rates = dataclasses.replace(base.rates, pitch_stiffness=base.rates.pitch_stiffness * (1 + 0.001 * (k + 1)))
         design = Design(base.vehicle, rates).to_dict()
         start = time.perf_counter()
-        update_time_view("time", None, None, values, "auto", "current", names, design, None)
+        update_time_view(
+            "time", None, None, values, None, None, "auto", "current", names, texts, boxes, messages, design, None
+        )
         if k:
             times.append(1e3 * (time.perf_counter() - start))
     return times

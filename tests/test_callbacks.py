@@ -45,7 +45,7 @@ from components.page.design import (
 from components.page.design_results import full_car_results
 from components.page.figures import FIGURE_GROUPS, figure_spec, trace_specs
 from components.page.payload import BadRequestPayload
-from components.time.settings import TimeSettings
+from components.time.settings import NUMBER_CONTROLS, TimeSettings
 
 RATE_SPECS = {spec.name: spec for spec in vm.parameter_specs(vm.ModalRates)}
 
@@ -243,13 +243,17 @@ def test_load_design_without_a_pending_design_does_nothing():
 
 # --- upload_design -------------------------------------------------------------------------
 
-TIME_IDS = [ids.control(ids.TIME, name) for name in TimeSettings().to_dict()]
+TIME_IDS = [ids.control(ids.TIME, name) for name in TimeSettings().to_dict() if name not in NUMBER_CONTROLS]
+TIME_BOX_IDS = [ids.box(ids.TIME, name) for name in NUMBER_CONTROLS]
 
 
 def test_upload_design_loads_a_design_file():
     contents = upload_contents(design_to_json(SKYHOOK).encode())
-    pending_data, time_values, message, class_name = upload.upload_design(contents, "mine.json", TIME_IDS)
-    assert time_values == [no_update] * len(TIME_IDS)  # a file without time settings leaves the tab alone
+    pending_data, time_values, box_texts, message, class_name = upload.upload_design(
+        contents, "mine.json", TIME_IDS, TIME_BOX_IDS
+    )
+    # a file without time settings leaves the tab alone
+    assert time_values == [no_update] * len(TIME_IDS) and box_texts == [no_update] * len(TIME_BOX_IDS)
     assert pending_data["source"] == "upload" and pending_data["view"] is None
     assert design_from_dict(pending_data["design"]) == SKYHOOK
     assert "mine.json" in message and "ok" in class_name
@@ -278,8 +282,10 @@ BAD_UPLOADS = {
 
 @pytest.mark.parametrize("case", list(BAD_UPLOADS))
 def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
-    pending_data, time_values, message, class_name = upload.upload_design(BAD_UPLOADS[case], "bad.json", TIME_IDS)
-    assert time_values == [no_update] * len(TIME_IDS)
+    pending_data, time_values, box_texts, message, class_name = upload.upload_design(
+        BAD_UPLOADS[case], "bad.json", TIME_IDS, TIME_BOX_IDS
+    )
+    assert time_values == [no_update] * len(TIME_IDS) and box_texts == [no_update] * len(TIME_BOX_IDS)
     assert pending_data is no_update
     assert message.startswith("Could not load bad.json: ") and message.endswith("The design is unchanged.")
     assert "error" in class_name
@@ -289,7 +295,7 @@ def test_upload_design_reports_a_bad_file_and_changes_nothing(case):
 def test_upload_design_ignores_an_empty_upload():
     for contents in (None, ""):
         with pytest.raises(PreventUpdate):
-            upload.upload_design(contents, None, TIME_IDS)
+            upload.upload_design(contents, None, TIME_IDS, TIME_BOX_IDS)
 
 
 # --- write_link and the downloads --------------------------------------------------------

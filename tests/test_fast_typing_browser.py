@@ -59,9 +59,9 @@ def type_fast(box, text: str, confirm: str) -> None:
     box.send_keys(text, confirm)
 
 
-def tries(*texts: str):
-    """`TRIES` entries of (text, confirming key), the texts in turn, Enter and Tab in turn."""
-    return [(texts[i % len(texts)], (Keys.ENTER, Keys.TAB)[(i // len(texts)) % 2]) for i in range(TRIES)]
+def tries(*texts: str, count: int = TRIES):
+    """`count` entries of (text, confirming key), the texts in turn, Enter and Tab in turn."""
+    return [(texts[i % len(texts)], (Keys.ENTER, Keys.TAB)[(i // len(texts)) % 2]) for i in range(count)]
 
 
 def key_name(confirm: str) -> str:
@@ -93,3 +93,17 @@ def test_an_optimiser_limit_typed_fast_is_the_limit_read(page):
         type_fast(by_id(page, limit), text, confirm)
         typed = by_id(page, limit).get_attribute("value")
         assert typed == text, f"{text!r} typed fast and confirmed with {key_name(confirm)} left {typed!r}"
+
+
+def test_a_time_setting_typed_fast_is_the_setting_the_tab_runs(page):
+    show_tab(page, "Time response")
+    status = by_id(page, ids.TIME_STATUS)
+    wait_until(lambda: "at 30 km/h" in status.text, "the time tab did not draw its first run")
+    for text, confirm in tries("25.5", "61", "33.75", count=12):
+        type_fast(by_id(page, ids.box(ids.TIME, "speed_kmh")), text, confirm)
+        wait_until(
+            lambda text=text: f"at {text} km/h" in status.text,
+            f"{text!r} typed fast and confirmed with {key_name(confirm)} was not the speed the tab ran: "
+            f"{status.text!r}, {by_id(page, ids.box(ids.TIME, 'speed_kmh')).get_attribute('value')!r} in the box",
+        )
+        assert by_id(page, ids.box(ids.TIME, "speed_kmh")).get_attribute("value") == text

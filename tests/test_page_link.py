@@ -19,10 +19,11 @@ from components.page.inputs import view_to_controls
 from components.page.link import PageState, RoadSettings, page_from_query, page_to_query
 from components.page.presentation import presentation_value
 from components.quarter_car.settings import DEFAULT_QUARTER_CAR, QUARTER_CAR_PRESETS
-from components.time.settings import TimeSettings
+from components.time.settings import NUMBER_CONTROLS, TimeSettings
 
 QUARTER_IDS = shuffled_ids(ids.QUARTER, vm.QuarterCar)
-TIME_IDS = [ids.control(ids.TIME, name) for name in TimeSettings().to_dict()]
+TIME_IDS = [ids.control(ids.TIME, name) for name in TimeSettings().to_dict() if name not in NUMBER_CONTROLS]
+TIME_BOX_IDS = [ids.box(ids.TIME, name) for name in NUMBER_CONTROLS]
 OVERLAY_NAMES = tuple(FULL_CAR_PRESETS)
 QUARTER_OVERLAY_NAMES = tuple(QUARTER_CAR_PRESETS)
 EVERYTHING = PageState(
@@ -106,7 +107,7 @@ def test_a_bad_link_names_the_parameter_that_is_wrong(search, names):
 
 
 def apply(search: str | None, applied=False) -> dict:
-    return lc.apply_link(search, applied, QUARTER_IDS, TIME_IDS)
+    return lc.apply_link(search, applied, QUARTER_IDS, TIME_IDS, TIME_BOX_IDS)
 
 
 def controls_of(page: PageState) -> dict:
@@ -136,7 +137,13 @@ def quarter_values(car: vm.QuarterCar) -> list[float]:
 
 
 def write(page: PageState, applied=True, href: str | None = "", time_controls: tuple = ()) -> tuple[str, str]:
-    """`write_link` for the page's controls; `time_controls`: the time tab's (values, ids), if any."""
+    """`write_link` for the page's controls; `time_controls`: the time tab's (values, ids, box
+    texts, box ids), if any."""
+    time = (
+        dict(zip(("values", "control_ids", "box_texts", "box_ids"), time_controls, strict=True))
+        if time_controls
+        else {}
+    )
     return lc.write_link(
         page.design.to_dict(),
         view_controls(page.view),
@@ -145,7 +152,7 @@ def write(page: PageState, applied=True, href: str | None = "", time_controls: t
         quarter_values(page.quarter_car),
         QUARTER_IDS,
         href,
-        *time_controls,
+        time or None,
     )
 
 

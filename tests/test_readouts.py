@@ -29,8 +29,7 @@ def link_states(page: PageState, applied=True, href="http://lab.example/?old=1")
         "quarter_values": quarter_values(page.quarter_car),
         "quarter_ids": QUARTER_IDS,
         "href": href,
-        "time_values": None,
-        "time_ids": None,
+        "time": None,
     }
 
 

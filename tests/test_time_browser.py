@@ -76,8 +76,8 @@ def simulate(design: Design, event=BUMP, speed_kmh: float = 30.0, control=None) 
 
 
 def type_into(duo, name: str, text: str, key=Keys.ENTER) -> None:
-    box = by_id(duo, ids.control(ids.TIME, name))
-    box.clear()
+    box = by_id(duo, ids.box(ids.TIME, name))
+    box.send_keys(Keys.CONTROL, "a")  # as a person replaces a value (Selenium's clear() leaves React's value)
     box.send_keys(text, key)
 
 

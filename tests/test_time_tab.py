@@ -18,6 +18,7 @@ import vehicle_model as vm
 from components.page import ids
 from components.page.car_picture import car_traces
 from components.page.design import Design
+from components.page.payload import BadRequestPayload
 from components.quarter_car.settings import QUARTER_FIELDS
 from components.time.figures import (
     CURSOR_NAME,
@@ -120,6 +121,54 @@ def controls_of(settings: TimeSettings) -> tuple[list, list]:
     return values, control_ids
 
 
+def page_controls(settings: TimeSettings) -> tuple[list, list, list, list]:
+    """The menus' and switches' values and ids, then the boxes' texts and ids, for `settings`,
+    as the page sends them (`SETTING_STATES`)."""
+    values, control_ids = controls_of(settings)
+    boxes = [k for k, cid in enumerate(control_ids) if cid["name"] in NUMBER_CONTROLS]
+    others = [k for k in range(len(control_ids)) if k not in boxes]
+    return (
+        [values[k] for k in others],
+        [control_ids[k] for k in others],
+        [values[k] for k in boxes],
+        [ids.box(ids.TIME, control_ids[k]["name"]) for k in boxes],
+    )
+
+
+def view(values: list, control_ids: list, message_ids: list | None = None) -> tuple:
+    """`update_time_view` of the controls `values`, `control_ids` (in the order of
+    `controls_of`), as the page sends them: the boxes apart; the messages in `control_ids`' order."""
+    by_name = dict(zip((cid["name"] for cid in control_ids), values, strict=True))
+    settings_values, settings_ids, box_texts, box_ids = page_controls(TimeSettings())
+    settings_values = [by_name[cid["name"]] for cid in settings_ids]
+    box_texts = [by_name[cid["name"]] for cid in box_ids]
+    return update_time_view(
+        "time",
+        None,
+        None,
+        settings_values,
+        None,
+        None,
+        "auto",
+        "current",
+        settings_ids,
+        box_texts,
+        box_ids,
+        message_ids or [ids.box_message(ids.TIME, cid["name"]) for cid in control_ids],
+        SEDAN.to_dict(),
+        None,
+    )
+
+
+def test_the_page_sends_the_boxes_apart_and_they_read_back_as_the_settings():
+    settings = TimeSettings(event="pothole", side="right", height_mm=80, semi=False)
+    values, control_ids, box_texts, box_ids = page_controls(settings)
+    assert box_ids and all(cid["type"] == ids.box_type(ids.TIME) for cid in box_ids)
+    assert settings_of_controls(values, control_ids, box_texts, box_ids) == settings
+    with pytest.raises(BadRequestPayload, match="each once"):
+        settings_of_controls(values, control_ids)  # the boxes missing
+
+
 def test_the_controls_read_back_as_the_settings_and_text_that_is_no_number_is_explained():
     settings = TimeSettings(event="ramp", height_mm=-40, length_m=2, speed_kmh=50, semi_law="groundhook")
     values, control_ids = controls_of(settings)
@@ -136,7 +185,7 @@ def test_the_controls_read_back_as_the_settings_and_text_that_is_no_number_is_ex
 def test_a_bad_value_changes_nothing_on_the_page_and_says_why_under_its_box():
     settings = dataclasses.replace(TimeSettings(), height_mm=-5.0)
     values, control_ids = controls_of(settings)
-    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict(), None)
+    out = view(values, control_ids)
     n = len(FIGURE_NAMES)
     assert all(o is no_update for o in out[: 2 * n + 3])  # figures, animate, record, table, frames
     messages = out[-1]
@@ -152,7 +201,7 @@ def test_every_wrong_box_says_what_is_wrong_at_once():
     values[position["speed_kmh"]] = ""
     values[position["duration_s"]] = "1000"
     values[position["height_mm"]] = "800"
-    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict(), None)
+    out = view(values, control_ids)
     assert all(o is no_update for o in out[: 2 * len(FIGURE_NAMES) + 3])
     messages = dict(zip(position, out[-1], strict=True))
     assert messages["speed_kmh"] == "Speed: type a number"
@@ -162,7 +211,7 @@ def test_every_wrong_box_says_what_is_wrong_at_once():
     # a rule between two boxes (least above most) is said under one of them, once
     values, _ = controls_of(TimeSettings())
     values[position["semi_min_front"]] = "9000"
-    out = update_time_view("time", None, None, values, "auto", "current", control_ids, SEDAN.to_dict(), None)
+    out = view(values, control_ids)
     assert [name for name, text in zip(position, out[-1], strict=True) if text] == ["semi_min_front"]
 
 
@@ -340,14 +389,16 @@ def test_the_page_link_carries_the_time_settings_that_differ_from_the_defaults()
     for bad in ("?t.event=crater", "?t.speed_kmh=fast", "?t.semi=yes", "?t.nothing=1"):
         with pytest.raises(DesignFormatError):
             time_from_query(bad)
-    _values, control_ids = controls_of(TimeSettings())
+    _values, control_ids, _texts, box_ids = page_controls(TimeSettings())
     quarter_ids = [ids.control(ids.QUARTER, name) for name in QUARTER_FIELDS]
-    shown = apply_link(query, False, quarter_ids, control_ids)["time"]
-    assert settings_of_controls(shown, control_ids) == settings
-    refused = apply_link("?t.event=crater", False, quarter_ids, control_ids)
+    shown = apply_link(query, False, quarter_ids, control_ids, box_ids)
+    assert settings_of_controls(shown["time"], control_ids, shown["time_boxes"], box_ids) == settings
+    refused = apply_link("?t.event=crater", False, quarter_ids, control_ids, box_ids)
     assert refused["time"] == [no_update] * len(control_ids) and "time-response" in refused["message"]
-    untouched = apply_link(page_to_query(PageState()), False, quarter_ids, control_ids)["time"]
-    assert untouched == [no_update] * len(control_ids)  # a link without t.NAME leaves the tab alone
+    assert refused["time_boxes"] == [no_update] * len(box_ids)
+    untouched = apply_link(page_to_query(PageState()), False, quarter_ids, control_ids, box_ids)
+    assert untouched["time"] == [no_update] * len(control_ids)  # a link without t.NAME leaves the tab alone
+    assert untouched["time_boxes"] == [no_update] * len(box_ids)
 
 
 def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_tab():
@@ -358,21 +409,23 @@ def test_the_design_file_carries_the_event_and_control_and_loading_it_sets_the_t
     from components.page.upload import upload_design
 
     settings = TimeSettings(event="pothole", side="right", height_mm=80, actuator="limited", limit_front_N=600)
-    values, control_ids = controls_of(settings)
-    content = download_json(1, SKYHOOK.to_dict(), values, control_ids)["content"]
+    content = download_json(1, SKYHOOK.to_dict(), *page_controls(settings))["content"]
     assert design_from_json(content) == SKYHOOK
     upload = "data:application/json;base64," + base64.b64encode(content.encode()).decode()
-    _defaults, control_ids = controls_of(TimeSettings())
-    pending, shown, _message, _class = upload_design(upload, "mine.json", control_ids)
-    assert settings_of_controls(shown, control_ids) == settings and pending["design"] == SKYHOOK.to_dict()
+    _defaults, control_ids, _texts, box_ids = page_controls(TimeSettings())
+    pending, shown, boxes, _message, _class = upload_design(upload, "mine.json", control_ids, box_ids)
+    assert settings_of_controls(shown, control_ids, boxes, box_ids) == settings
+    assert pending["design"] == SKYHOOK.to_dict()
     plain = "data:application/json;base64," + base64.b64encode(json.dumps(SEDAN.to_dict()).encode()).decode()
-    _pending, shown, _message, _class = upload_design(plain, "plain.json", control_ids)
-    assert shown == [no_update] * len(control_ids)  # a file without time settings leaves the tab alone
+    _pending, shown, boxes, _message, _class = upload_design(plain, "plain.json", control_ids, box_ids)
+    # a file without time settings leaves the tab alone
+    assert shown == [no_update] * len(control_ids) and boxes == [no_update] * len(box_ids)
     bad = json.dumps({**SEDAN.to_dict(), "time_response": {"event": "crater"}}).encode()
-    pending, shown, message, class_name = upload_design(
-        "data:application/json;base64," + base64.b64encode(bad).decode(), "bad.json", control_ids
+    pending, shown, boxes, message, class_name = upload_design(
+        "data:application/json;base64," + base64.b64encode(bad).decode(), "bad.json", control_ids, box_ids
     )
     assert pending["design"] == SEDAN.to_dict() and shown == [no_update] * len(control_ids)
+    assert boxes == [no_update] * len(box_ids)
     assert "time-response settings were not applied" in message and "warning" in class_name
 
 
@@ -383,7 +436,7 @@ def test_the_link_carries_only_time_settings_the_tab_can_run():
     from test_page_link import write as write_page
 
     def write(settings: TimeSettings) -> str:
-        return write_page(EVERYTHING, time_controls=controls_of(settings))[0]
+        return write_page(EVERYTHING, time_controls=page_controls(settings))[0]
 
     assert "t.duration_s=5" in write(TimeSettings(duration_s=5.0))
     for refused in (TimeSettings(duration_s=1000.0), TimeSettings(semi_min_front=9000.0)):

@@ -37,7 +37,7 @@ from components.quarter_car.tab import (
 )
 from components.road.callbacks import road_of_controls
 from components.time.settings import SettingError
-from components.time.tab import settings_of_controls
+from components.time.tab import SETTING_STATES, settings_of_controls
 
 
 def _download_view(view_values: tuple) -> View:
@@ -81,16 +81,15 @@ def download_csv(_clicks, design_data, baseline_data, overlays, *view_values):
     Output(ids.DOWNLOAD_JSON, "data"),
     Input(ids.DOWNLOAD_JSON_BUTTON, "n_clicks"),
     State(ids.DESIGN, "data"),
-    State(ids.control(ids.TIME, ALL), "value"),
-    State(ids.control(ids.TIME, ALL), "id"),
+    *SETTING_STATES,
     prevent_initial_call=True,
 )
-def download_json(_clicks, design_data, time_values=None, time_ids=None):
+def download_json(_clicks, design_data, time_values=None, time_ids=None, box_texts=(), box_ids=()):
     """The design file; with the time tab's event and control (`time_response`) when they read."""
     settings = None
     if time_ids:
         try:
-            settings = settings_of_controls(time_values, time_ids)
+            settings = settings_of_controls(time_values, time_ids, box_texts, box_ids)
         except SettingError:  # a box holding text that is no number: the file leaves the tab out
             settings = None
     return {

@@ -24,15 +24,14 @@ from components.page.presentation import presentation_value, presenting
 from components.quarter_car.settings import QUARTER_CAR_PRESETS, QUARTER_FIELDS, QUARTER_SPECS
 from components.quarter_car.tab import chosen_quarter_overlays, quarter_view, stored_quarter_baseline
 from components.road.settings import ROAD_SPEED_SPEC
-from components.time.settings import DEFAULT_SETTINGS
-from components.time.tab import control_values, settings_of_controls
+from components.time.settings import DEFAULT_SETTINGS, TimeSettings
+from components.time.tab import BOXES, CONTROLS, control_values, settings_of_controls
 
 KEPT = "kept"
 """The link-read store's value after a link that could not be read: the address bar keeps it,
 so that the user can correct it, until something on the page changes."""
 
 QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
-TIME_VALUES = ids.control(ids.TIME, ALL)
 PAGE_CONTROLS = {
     "baseline": (ids.BASELINE, "data"),
     "overlays": (ids.OVERLAYS, "value"),
@@ -70,17 +69,19 @@ def _listed(names: list[str], limit: int = 6) -> str:
         "quarter": Output(QUARTER_VALUES, "value", allow_duplicate=True),
         "quarter_min": Output(QUARTER_VALUES, "min", allow_duplicate=True),
         "quarter_max": Output(QUARTER_VALUES, "max", allow_duplicate=True),
-        "time": Output(TIME_VALUES, "value"),
+        "time": Output(CONTROLS, "value"),
+        "time_boxes": Output(BOXES, "value"),
     },
     inputs={
         "search": Input(ids.URL, "search"),
         "already_applied": State(ids.URL_APPLIED, "data"),
         "quarter_ids": State(QUARTER_VALUES, "id"),
-        "time_ids": State(TIME_VALUES, "id"),
+        "time_ids": State(CONTROLS, "id"),
+        "time_box_ids": State(BOXES, "id"),
     },
     prevent_initial_call="initial_duplicate",
 )
-def apply_link(search, already_applied, quarter_ids, time_ids):
+def apply_link(search, already_applied, quarter_ids, time_ids, time_box_ids):
     """Once per page load, restore what a shared link carries. A link that cannot be read
     changes nothing, says which parameter is wrong, and stays in the address bar."""
     search = payload.text("url.search", search)
@@ -89,7 +90,7 @@ def apply_link(search, already_applied, quarter_ids, time_ids):
     names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
     nothing = {key: no_update for key in (*PAGE_CONTROLS, "speed_min", "speed_max", "pending")}
     nothing |= {key: [no_update] * len(names) for key in ("quarter", "quarter_min", "quarter_max")}
-    nothing["time"] = [no_update] * len(time_ids)
+    nothing["time"], nothing["time_boxes"] = [no_update] * len(time_ids), [no_update] * len(time_box_ids)
     if not search or search == "?":
         return {**nothing, "applied": True, "message": no_update, "message_class": no_update}
     try:
@@ -132,7 +133,11 @@ def apply_link(search, already_applied, quarter_ids, time_ids):
         "quarter": [quarter[name] for name in names],
         "quarter_min": [quarter_bounds[name][0] for name in names],
         "quarter_max": [quarter_bounds[name][1] for name in names],
-        "time": control_values(page.time, time_ids) if TIME_PREFIX in search else nothing["time"],
+        **(
+            {"time": control_values(page.time, time_ids), "time_boxes": control_values(page.time, time_box_ids)}
+            if TIME_PREFIX in search
+            else {"time": nothing["time"], "time_boxes": nothing["time_boxes"]}
+        ),
     }
 
 
@@ -156,8 +161,14 @@ def link_dependencies(triggers: type[Input] | type[State] = Input) -> dict:
         "quarter_values": triggers(QUARTER_VALUES, "value"),
         "quarter_ids": State(QUARTER_VALUES, "id"),
         "href": State(ids.URL, "href"),
-        "time_values": triggers(ids.control(ids.TIME, ALL), "value"),
-        "time_ids": State(ids.control(ids.TIME, ALL), "id"),
+        "time": {
+            "values": triggers(CONTROLS, "value"),
+            "control_ids": State(CONTROLS, "id"),
+            "box_texts": State(BOXES, "value"),
+            "box_ids": State(BOXES, "id"),
+            "submits": triggers(BOXES, "n_submit"),  # a box is applied when confirmed
+            "blurs": triggers(BOXES, "n_blur"),
+        },
     }
 
 
@@ -167,9 +178,7 @@ def link_outputs(**kwargs) -> tuple[Output, Output]:
 
 
 @callback(*link_outputs(), inputs=link_dependencies(), prevent_initial_call=True)
-def write_link(
-    design_data, view_values, applied, controls, quarter_values, quarter_ids, href, time_values=None, time_ids=None
-):
+def write_link(design_data, view_values, applied, controls, quarter_values, quarter_ids, href, time=None):
     """Keep the copyable link, and the query the address bar shows, in step with the page: for
     a control the plots do not draw (tabs, road, quarter car, time tab, lesson, presentation).
     A new design, view, baseline or overlays reach the link once drawn, in the read-outs'
@@ -206,7 +215,7 @@ def write_link(
             quarter_overlays=chosen_quarter_overlays(controls["quarter_overlays"]),
             lesson=controls.get("lesson"),  # absent from callers that predate the lessons
             presenting=presenting(controls["presenting"]),
-            time=settings_of_controls(time_values, time_ids) if time_ids else DEFAULT_SETTINGS,
+            time=_time_settings(time),
         )
         # Only settings the time tab can run reach the link (the tab refuses the others under
         # their boxes and keeps its last run): a duration of 1000 s is a valid number, no run.
@@ -217,6 +226,16 @@ def write_link(
     search = page_to_query(page)
     base = (href or "").split("?", 1)[0]
     return search, base + search
+
+
+def _time_settings(time: dict | None) -> TimeSettings:
+    """The time tab's settings of `link_dependencies()["time"]` (the defaults from callers that
+    predate the tab)."""
+    if not time:
+        return DEFAULT_SETTINGS
+    if not isinstance(time, dict):
+        raise payload.BadRequestPayload("the time tab's controls are missing")
+    return settings_of_controls(time.get("values"), time.get("control_ids"), time.get("box_texts"), time.get("box_ids"))
 
 
 # show_address_query (docs/data-flow.md):

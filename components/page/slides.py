@@ -21,7 +21,7 @@ import re
 
 import numpy as np
 import plotly.io.json
-from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback
+from dash import ClientsideFunction, Input, Output, State, callback, clientside_callback
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -41,9 +41,8 @@ from components.road.layout import road_outputs
 from components.time.figures import TIME_FIGURES
 from components.time.runs import linear_runs, semi_active_run
 from components.time.settings import EVENT_KINDS
-from components.time.tab import setting_errors, settings_of_controls, time_outputs
+from components.time.tab import SETTING_STATES, setting_errors, settings_of_controls, time_outputs
 
-TIME_STATES = [State(ids.control(ids.TIME, ALL), "value"), State(ids.control(ids.TIME, ALL), "id")]
 NAME_STATES = [State(ids.PRESET, "placeholder"), State(ids.BASELINE, "data")]
 """What names the design on a slide as the page does: the preset menu, and the baseline pinned."""
 
@@ -107,15 +106,17 @@ def _drives_nothing(runs: dict, name: str) -> bool:
     return all(not np.any(r[c]) for r in runs.values() for p in panels for c, _label, _f in p.lines)
 
 
-def time_slide_figures(design: Design, baseline: Design | None, values, control_ids) -> tuple[dict, str]:
+def time_slide_figures(
+    design: Design, baseline: Design | None, values, control_ids, box_texts=(), box_ids=()
+) -> tuple[dict, str]:
     """(figures by name, the event's caption) of the time tab as it stands, the semi-active
     run computed if the tab asks for it; without the actuator plot of cars with no actuator
     and the semi-active dampers' plot without a semi-active run (both would be empty).
     ValueError for a setting the tab cannot apply."""
-    errors = setting_errors(values, control_ids, design.vehicle)
+    errors = setting_errors(values, control_ids, design.vehicle, box_texts, box_ids)
     if errors:
         raise ValueError("; ".join(str(error) for error in errors))
-    settings = settings_of_controls(values, control_ids)
+    settings = settings_of_controls(values, control_ids, box_texts, box_ids)
     spec = settings.run_spec(design.vehicle)
     runs = linear_runs(design, baseline, spec)
     if spec.semi_active is not None:
@@ -141,7 +142,7 @@ def time_slide_figures(design: Design, baseline: Design | None, values, control_
         "road": ROAD_STATES,
         "parameter": State(ids.TRADEOFF_PARAMETER, "value"),
         "quarter": QUARTER_STATES,
-        "time": TIME_STATES,
+        "time": SETTING_STATES,
     },
     prevent_initial_call=True,
 )
@@ -205,7 +206,7 @@ def prepare_slide_deck(_clicks, tab, image_format, design, names, overlays, view
     State(ids.DESIGN, "data"),
     *NAME_STATES,
     *QUARTER_STATES,
-    *TIME_STATES,
+    *SETTING_STATES,
     prevent_initial_call=True,
 )
 def name_slide(request, tab, design, menu_placeholder, baseline, *tab_states):
@@ -215,7 +216,7 @@ def name_slide(request, tab, design, menu_placeholder, baseline, *tab_states):
     if not isinstance(request, dict) or not isinstance(request.get("graph"), str) or len(request["graph"]) > 200:
         raise payload.BadRequestPayload("export-request-store does not name a graph")
     tab = payload.choice("view-tabs", tab, TAB_IDS)
-    quarter, (time_values, time_ids) = tab_states[: len(QUARTER_STATES)], tab_states[len(QUARTER_STATES) :]
+    quarter, time_states = tab_states[: len(QUARTER_STATES)], tab_states[len(QUARTER_STATES) :]
     if BY_ID[tab].car == QUARTER_CAR:
         try:
             name = quarter_caption(quarter_state(*quarter))
@@ -224,8 +225,8 @@ def name_slide(request, tab, design, menu_placeholder, baseline, *tab_states):
         return {"kind": "camera", "graph": request["graph"], "name": name}
     design, menu_placeholder = design_in_store(design), payload.text("preset-menu", menu_placeholder)
     more = ()
-    if tab == TIME and not setting_errors(time_values, time_ids, design.vehicle):
-        more = (event_caption(settings_of_controls(time_values, time_ids)),)
+    if tab == TIME and not setting_errors(*time_states[:2], design.vehicle, *time_states[2:]):
+        more = (event_caption(settings_of_controls(*time_states)),)
     name = design_caption(design, menu_placeholder, stored_baseline(baseline), *more)
     return {"kind": "camera", "graph": request["graph"], "name": name}
 

@@ -10,6 +10,7 @@ them in step with the plots' time cursor with no request. docs/data-flow.md has 
 from __future__ import annotations
 
 import time
+from typing import Any
 
 from dash import ALL, ClientsideFunction, Input, Output, State, callback, clientside_callback, dcc, html, no_update
 from dash.exceptions import PreventUpdate
@@ -103,11 +104,14 @@ def _setting_control(name: str, settings: TimeSettings) -> html.Div:
     if name in NUMBER_CONTROLS:
         box = NUMBER_CONTROLS[name]
         widget = dcc.Input(
-            id=cid,
+            id=ids.box(ids.TIME, name),
             type="text",
             inputMode="decimal",
             value=box_text(value),
-            debounce=True,
+            # Read when Enter or leaving the box confirms it (`CONFIRMED`). Not debounced:
+            # dcc.Input's debounce puts the caret back with a timer, and keys typed faster
+            # than it fires go in swapped ("0.52" for "0.25").
+            debounce=False,
             autoComplete="off",
             className="param-box time-box",
         )
@@ -235,12 +239,53 @@ def layout(settings: TimeSettings = DEFAULT_SETTINGS) -> html.Div:
 
 # --- the settings of the controls -----------------------------------------------------------
 
+SETTING_NAMES = (*NUMBER_CONTROLS, *CHOICES, *SWITCHES)
+BOX_TYPE = ids.box_type(ids.TIME)
+CONTROLS = ids.control(ids.TIME, ALL)
+"""The menus and switches, applied as they are chosen (their "value")."""
+BOXES = ids.box(ids.TIME, ALL)
+"""The number boxes, applied when Enter or leaving the box confirms them (`CONFIRMED`)."""
+CONFIRMED = [Input(BOXES, "n_submit"), Input(BOXES, "n_blur")]
+"""What applies a number box: a box's "value" changes with every key."""
+SETTING_STATES = [State(CONTROLS, "value"), State(CONTROLS, "id"), State(BOXES, "value"), State(BOXES, "id")]
+"""The tab's settings as the page holds them, the arguments of `settings_of_controls`."""
 
-def settings_of_controls(values: list, control_ids: list) -> TimeSettings:
-    """The tab's settings from its controls (`ids.control(ids.TIME, ALL)`); `SettingError`
-    under the control at fault, `BadRequestPayload` for what no control sends."""
-    names = payload.control_names(ids.TIME, control_ids, (*NUMBER_CONTROLS, *CHOICES, *SWITCHES))
-    if not isinstance(values, list) or len(values) != len(names):
+
+def setting_names(control_ids: Any, complete: bool = True) -> list[str]:
+    """The setting names of the time tab's controls and boxes (`CONTROLS`, `BOXES`), each once;
+    every setting's if `complete`. `BadRequestPayload` for an id of no control of the tab."""
+    if not isinstance(control_ids, list):
+        raise payload.BadRequestPayload("the time tab's control ids must be a list")
+    names = []
+    for control_id in control_ids:
+        if (
+            not isinstance(control_id, dict)
+            or control_id.keys() != {"type", "name"}
+            or control_id["type"] not in (ids.TIME, BOX_TYPE)
+            or control_id["name"] not in SETTING_NAMES
+            or control_id["name"] in names
+        ):
+            raise payload.BadRequestPayload(f"not the id of a time-tab control: {control_id!r:.80}")
+        names.append(control_id["name"])
+    if complete and len(names) != len(SETTING_NAMES):
+        raise payload.BadRequestPayload(f"the time tab's controls must be {', '.join(SETTING_NAMES)}, each once")
+    return names
+
+
+def _joined(values, control_ids, box_texts, box_ids) -> tuple[list, list]:
+    """The menus' and switches' values and ids followed by the boxes' (the page sends them apart)."""
+    if not all(isinstance(group, (list, tuple)) for group in (values, control_ids, box_texts, box_ids)):
+        raise payload.BadRequestPayload("the time tab's controls are missing")
+    return [*values, *box_texts], [*control_ids, *box_ids]
+
+
+def settings_of_controls(values: list, control_ids: list, box_texts=(), box_ids=()) -> TimeSettings:
+    """The tab's settings from its controls (`SETTING_STATES`: the menus' and switches' values
+    and ids, then the boxes'); `SettingError` under the control at fault, `BadRequestPayload`
+    for what no control sends."""
+    values, control_ids = _joined(values, control_ids, box_texts, box_ids)
+    names = setting_names(control_ids)
+    if len(values) != len(names):
         raise payload.BadRequestPayload("the time tab's controls are missing")
     given = {}
     for name, value in zip(names, values, strict=True):
@@ -279,10 +324,11 @@ def _number(name: str, text) -> float:
 
 
 def control_values(settings: TimeSettings, control_ids: list) -> list:
-    """What each control (`control_ids`) shows for `settings`: the inverse of `settings_of_controls`."""
+    """What each control or box (`control_ids`) shows for `settings`: the inverse of
+    `settings_of_controls`."""
     values = settings.to_dict()
     shown = []
-    for name in payload.control_names(ids.TIME, control_ids, values):
+    for name in setting_names(control_ids, complete=False):
         value = values[name]
         if name in NUMBER_CONTROLS:
             shown.append(box_text(value))
@@ -298,12 +344,14 @@ def payload_text(text) -> str:
     return repr(shown if len(shown) <= 20 else shown[:17] + "...")
 
 
-def setting_errors(values: list, control_ids: list, vehicle: vm.Vehicle) -> list[SettingError]:
+def setting_errors(
+    values: list, control_ids: list, vehicle: vm.Vehicle, box_texts=(), box_ids=()
+) -> list[SettingError]:
     """Every control's refusal, not only the first: the settings are checked as the tab runs
     them (`run_spec`), and each control at fault is set to its default and the rest checked
     again, so that two wrong boxes each say what is wrong. Empty when the tab can run them."""
-    names = payload.control_names(ids.TIME, control_ids, (*NUMBER_CONTROLS, *CHOICES, *SWITCHES))
-    values = list(values) if isinstance(values, list) else values  # the page's own list stays as sent
+    values, control_ids = _joined(values, control_ids, box_texts, box_ids)
+    names = setting_names(control_ids)
     errors: list[SettingError] = []
     while True:
         try:
@@ -319,10 +367,11 @@ def setting_errors(values: list, control_ids: list, vehicle: vm.Vehicle) -> list
             values[at] = control_values(DEFAULT_SETTINGS, control_ids)[at]
 
 
-def messages_for(control_ids: list, errors: list[SettingError]) -> list[str]:
-    """The message line under each control: its error's, empty elsewhere."""
+def messages_for(message_ids: list, errors: list[SettingError]) -> list[str]:
+    """The message line under each control (`message_ids`, named by setting): its error's,
+    empty elsewhere."""
     by_control = {error.control: str(error) for error in errors}
-    return [by_control.get(cid["name"], "") for cid in control_ids]
+    return [by_control.get(cid["name"], "") for cid in message_ids]
 
 
 # --- the callbacks --------------------------------------------------------------------------
@@ -413,15 +462,32 @@ def _drawn_note(runs: dict, event: str) -> str:
     State(ids.TABS, "value"),
     State(ids.BASELINE, "data"),
     Input(ids.TIME_DESIGN, "data"),  # the design or the baseline changed, or the tab opened
-    Input(ids.control(ids.TIME, ALL), "value"),
+    Input(CONTROLS, "value"),
+    *CONFIRMED,
     Input(ids.TIME_EXAGGERATION, "value"),
     Input(ids.TIME_ANIMATED, "value"),
-    State(ids.control(ids.TIME, ALL), "id"),
+    *SETTING_STATES[1:],
+    State(ids.box_message(ids.TIME, ALL), "id"),
     State(ids.DESIGN, "data"),
     State(ids.TIME_DRAWN, "data"),
     prevent_initial_call=True,
 )
-def update_time_view(tab, baseline_data, _time_design, values, exaggeration, animated, control_ids, design_data, drawn):
+def update_time_view(
+    tab,
+    baseline_data,
+    _time_design,
+    values,
+    _submits,
+    _blurs,
+    exaggeration,
+    animated,
+    control_ids,
+    box_texts,
+    box_ids,
+    message_ids,
+    design_data,
+    drawn,
+):
     """Draw the linear runs at once; ask `draw_semi_active` for the semi-active one unless it is
     at hand. A value the tab cannot apply is explained under its control and changes nothing."""
     if payload.text("view-tabs", tab) != TIME:
@@ -430,16 +496,17 @@ def update_time_view(tab, baseline_data, _time_design, values, exaggeration, ani
     baseline = payload.stored_design("baseline-store", baseline_data, required=False)
     exaggeration = _exaggeration(exaggeration)
     animated = payload.choice("time-animated", animated, RUN_LABELS)
+    payload.control_names(ids.box_message(ids.TIME, ALL)["type"], message_ids, SETTING_NAMES)
     nothing = [no_update] * (len(FIGURE_OUTPUTS) + 3)
-    errors = setting_errors(values, control_ids, design.vehicle)
+    errors = setting_errors(values, control_ids, design.vehicle, box_texts, box_ids)
     if errors:
-        return *nothing, "", no_update, messages_for(control_ids, errors)
-    settings = settings_of_controls(values, control_ids)
+        return *nothing, "", no_update, messages_for(message_ids, errors)
+    settings = settings_of_controls(values, control_ids, box_texts, box_ids)
     spec = settings.run_spec(design.vehicle)
     try:
         runs = linear_runs(design, baseline, spec)
     except vm.UnstableDesignError as error:
-        return *nothing[:-1], f"No time response: {error}", "", None, messages_for(control_ids, [])
+        return *nothing[:-1], f"No time response: {error}", "", None, messages_for(message_ids, [])
     request, progress = None, ""
     if spec.semi_active is not None:
         if semi_active_held(design, spec):
@@ -458,7 +525,7 @@ def update_time_view(tab, baseline_data, _time_design, values, exaggeration, ani
     status = _drawn_note(runs, settings.event)
     if request is not None:
         status += " Computing the semi-active variant…"
-    return *figure_outputs(figures, drawn), table, frames, status, progress, request, messages_for(control_ids, [])
+    return *figure_outputs(figures, drawn), table, frames, status, progress, request, messages_for(message_ids, [])
 
 
 def _progress(expected_s: float) -> list:
@@ -538,18 +605,17 @@ clientside_callback(
 @callback(
     Output(ids.TIME_DOWNLOAD_CSV, "data"),
     Input(ids.TIME_DOWNLOAD_CSV_BUTTON, "n_clicks"),
-    State(ids.control(ids.TIME, ALL), "value"),
-    State(ids.control(ids.TIME, ALL), "id"),
+    *SETTING_STATES,
     State(ids.DESIGN, "data"),
     State(ids.BASELINE, "data"),
     prevent_initial_call=True,
 )
-def download_time_csv(_clicks, values, control_ids, design_data, baseline_data):
-    """The time histories of the runs drawn, one tidy CSV (time_results.runs_csv)."""
+def download_time_csv(_clicks, values, control_ids, box_texts, box_ids, design_data, baseline_data):
+    """The time histories of the runs drawn, one tidy CSV (time/runs.py `runs_csv`)."""
     design = payload.stored_design("design-store", design_data)
     baseline = payload.stored_design("baseline-store", baseline_data, required=False)
     try:
-        settings = settings_of_controls(values, control_ids)
+        settings = settings_of_controls(values, control_ids, box_texts, box_ids)
         spec = settings.run_spec(design.vehicle)
         runs = linear_runs(design, baseline, spec)
     except (SettingError, vm.UnstableDesignError):
