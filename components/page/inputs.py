@@ -75,7 +75,8 @@ def design_in_store(data, name: str = "design-store") -> Design:
 
 
 PENDING_SOURCES = ("preset", "reset", "upload", "link", "conventional", "lesson", "optimum", "explore")
-"""Who may write the pending-design store (`ids.PENDING_DESIGN`)."""
+"""Where a pending design comes from: a preset, Reset and a conventional slider are loaded by
+`load_design` itself; the others through the pending-design store (`ids.PENDING_DESIGN`)."""
 
 
 def pending_design(design: Design, source: str, view: View | None = None) -> dict:
