@@ -543,7 +543,7 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
     from dash._utils import AttributeDict
 
     import vehicle_model as vm
-    from components.full_car import callbacks as full_car_view
+    from components.full_car import callbacks as full_car_callbacks
     from components.full_car import layout
     from components.page import ids
     from components.page.controls import nice_step
@@ -564,12 +564,12 @@ def measure_server(sliders: tuple[str, ...], presses: int) -> dict[str, list[flo
             rates[name] += step
             design = Design.from_values(vehicle_values, rates).to_dict()
             start = time.perf_counter()
-            full_car_view.update_readouts(design, None, "sedan", *view)
+            full_car_callbacks.update_readouts(design, None, "sedan", *view)
             readouts = time.perf_counter()
 
             def call(rates=rates):
                 context_value.set(AttributeDict(triggered_inputs=[{"prop_id": f"{ids.SCALE}.value", "value": "log"}]))
-                return full_car_view.update_plots(
+                return full_car_callbacks.update_plots(
                     list(vehicle_values.values()),
                     *view,
                     None,

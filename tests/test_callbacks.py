@@ -1,4 +1,5 @@
-"""Dash callbacks called as plain functions (components.full_car.design_loading, full_car_view, exports).
+"""Dash callbacks called as plain functions (full_car/design_loading.py, full_car/callbacks.py,
+page/downloads.py).
 
 `@callback` leaves each function callable as written. Pattern-matching ids are passed in a
 shuffled order, so that a callback mapping values by position rather than by name fails.
@@ -25,12 +26,11 @@ from dash.exceptions import PreventUpdate
 from plotly.utils import PlotlyJSONEncoder
 
 import vehicle_model as vm
-from components.full_car import callbacks as full_car_view
+from components.full_car import callbacks as full_car_callbacks
 from components.full_car import design_loading
 from components.full_car.layout import comparison_curves
 from components.full_car.live import figures_key, live_model
-from components.page import downloads as exports
-from components.page import ids, upload
+from components.page import downloads, ids, upload
 from components.page import inputs as page_inputs
 from components.page.controls import slider_step
 from components.page.design import (
@@ -302,7 +302,7 @@ def test_upload_design_ignores_an_empty_upload():
 
 
 def test_download_json_parses_back_to_the_design():
-    download = exports.download_json(1, SKYHOOK.to_dict())
+    download = downloads.download_json(1, SKYHOOK.to_dict())
     assert design_from_json(download["content"]) == SKYHOOK
     assert download["filename"].endswith(".json") and download["type"] == "application/json"
 
@@ -414,7 +414,7 @@ def full_car_args(
 def test_a_view_change_redraws_whole_figures_with_the_baseline():
     view = View(scale="db")
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
-    result = with_trigger([f"{ids.SCALE}.value"], full_car_view.update_plots, *args)
+    result = with_trigger([f"{ids.SCALE}.value"], full_car_callbacks.update_plots, *args)
     for sent in result["figures"]:
         figure = whole_figure(sent)
         names = [trace.name for trace in figure.data]
@@ -430,7 +430,7 @@ def test_a_redraw_sends_the_live_model_of_the_figures_drawn():
     the design and view drawn, with the baseline's and overlays' extremes for the y ranges."""
     view = View(input_mode="roll", show_phase=True)
     args = full_car_args(SKYHOOK, view, baseline=SEDAN, overlays=["sedan_warp_damped"])
-    result = with_trigger([f"{ids.SHOW_PHASE}.value"], full_car_view.update_plots, *args)
+    result = with_trigger([f"{ids.SHOW_PHASE}.value"], full_car_callbacks.update_plots, *args)
     others = comparison_curves(view, SEDAN, ("sedan_warp_damped",))
     key = figures_key(view, SEDAN, ("sedan_warp_damped",))
     assert result["live"] == live_model(SKYHOOK, view, others, key)
@@ -448,7 +448,9 @@ def test_a_move_the_page_hands_over_is_drawn_whole():
     unstable = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_absolute_damping=-20000.0))
     request = {"reason": "not clearly stable", "at": 1}
     result = with_trigger(
-        [f"{ids.SERVER_DRAW}.data"], full_car_view.update_plots, *full_car_args(unstable, View(), server_draw=request)
+        [f"{ids.SERVER_DRAW}.data"],
+        full_car_callbacks.update_plots,
+        *full_car_args(unstable, View(), server_draw=request),
     )
     assert all("unstable" in whole_figure(figure).layout.title.text for figure in result["figures"])
     assert "unstable" in result["status"] and "error" in result["status_class"]
@@ -461,7 +463,7 @@ def test_a_vehicle_move_that_keeps_the_labels_sends_the_live_model_alone():
     heavier = Design(dataclasses.replace(SKYHOOK.vehicle, sprung_mass=1500.0), SKYHOOK.rates)
     view = View(tire_load_unit="fraction")  # a divisor that moves with the vehicle
     args = full_car_args(heavier, view, baseline=SEDAN, shown=SKYHOOK)
-    result = with_trigger([slider_prop(ids.VEHICLE, "sprung_mass")], full_car_view.update_plots, *args)
+    result = with_trigger([slider_prop(ids.VEHICLE, "sprung_mass")], full_car_callbacks.update_plots, *args)
     assert all(figure is no_update for figure in result["figures"])
     assert result["design"] is no_update and result["status"] is no_update
     others = comparison_curves(view, SEDAN)
@@ -479,12 +481,12 @@ def test_a_vehicle_move_that_changes_a_label_redraws_whole_figures():
     uncoupled = dataclasses.replace(SEDAN.rates, heave_pitch_stiffness=0.0, heave_pitch_damping=0.0)
     before, after = Design(even, uncoupled), Design(dataclasses.replace(even, cg_to_rear=1.3), uncoupled)
     args = full_car_args(after, View(), shown=before)
-    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_view.update_plots, *args)
+    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_callbacks.update_plots, *args)
     assert "≡ 0" in whole_figure(result["figures"][0]).data[1].name
     assert result["live"]["figures_drawn"] is True
     # without the design drawn (a hand-made request) a vehicle move is drawn whole too
     args = full_car_args(after, View())
-    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_view.update_plots, *args)
+    result = with_trigger([slider_prop(ids.VEHICLE, "cg_to_rear")], full_car_callbacks.update_plots, *args)
     assert all(whole_figure(figure) for figure in result["figures"])
 
 
@@ -493,7 +495,7 @@ def test_update_plots_reports_a_design_it_cannot_build():
     rates["heave_stiffness"] = 1000.0  # the heave-pitch coupling is now beyond its limit
     args = list(full_car_args(SEDAN, View(), server_draw={"reason": "out of its block", "at": 2}))
     args[9] = [rates[i["name"]] for i in RATE_IDS]  # the rates, a State
-    result = with_trigger([f"{ids.SERVER_DRAW}.data"], full_car_view.update_plots, *args)
+    result = with_trigger([f"{ids.SERVER_DRAW}.data"], full_car_callbacks.update_plots, *args)
     assert result["status"].startswith("Not applied: ") and "positive definite" in result["status"]
     assert "error" in result["status_class"]
     assert all(figure is no_update for figure in result["figures"])
@@ -504,7 +506,7 @@ def test_update_plots_reports_a_design_it_cannot_build():
 
 def readouts(design: Design, baseline: Design | None = None, preset: str | None = "sedan") -> dict:
     """update_readouts of `design` drawn in the default view, the menu showing `preset`."""
-    return full_car_view.update_readouts(
+    return full_car_callbacks.update_readouts(
         design.to_dict(), baseline.to_dict() if baseline else None, preset, *view_controls(View())
     )
 
@@ -528,21 +530,21 @@ def test_readouts_move_coupling_ranges_with_the_rates():
     limits = softer.rates.coupling_limits()
     assert limits["heave_pitch_stiffness"] < SKYHOOK.rates.coupling_limits()["heave_pitch_stiffness"]
     for name, low, high in zip(
-        full_car_view.COUPLING_FIELDS, result["coupling_min"], result["coupling_max"], strict=True
+        full_car_callbacks.COUPLING_FIELDS, result["coupling_min"], result["coupling_max"], strict=True
     ):
         assert -limits[name] < low < high < limits[name], name
         # The end is the slider's last step inside 0.995 of the limit: zero and round values are steps.
         step = slider_step(RATE_SPECS[name])
         assert 0.995 * limits[name] - step < high <= 0.995 * limits[name] and low == -high
         assert (high / step) == pytest.approx(round(high / step), abs=1e-9), name
-    assert set(full_car_view.COUPLING_FIELDS) == set(limits)
+    assert set(full_car_callbacks.COUPLING_FIELDS) == set(limits)
 
 
 def test_readouts_move_the_seat_ranges_with_the_car():
     result = readouts(Design(SHORT_NARROW_CAR, SEDAN.rates))
-    low = dict(zip(full_car_view.SEAT_FIELDS, result["seat_min"], strict=True))
-    high = dict(zip(full_car_view.SEAT_FIELDS, result["seat_max"], strict=True))
-    assert set(full_car_view.SEAT_FIELDS) == {"driver_x", "driver_y"}
+    low = dict(zip(full_car_callbacks.SEAT_FIELDS, result["seat_min"], strict=True))
+    high = dict(zip(full_car_callbacks.SEAT_FIELDS, result["seat_max"], strict=True))
+    assert set(full_car_callbacks.SEAT_FIELDS) == {"driver_x", "driver_y"}
     assert high["driver_x"] == pytest.approx(1.2) and low["driver_y"] == pytest.approx(-0.5)
     assert_every_seat_position_is_on_the_car(SHORT_NARROW_CAR, low, high)
 
@@ -553,7 +555,7 @@ def test_readouts_keep_a_loaded_coupling_inside_its_slider():
     near = 0.999 * rates.coupling_limits()["roll_warp_stiffness"]
     design = Design(SEDAN.vehicle, dataclasses.replace(rates, roll_warp_stiffness=near))
     result = readouts(design)
-    k = full_car_view.COUPLING_FIELDS.index("roll_warp_stiffness")
+    k = full_car_callbacks.COUPLING_FIELDS.index("roll_warp_stiffness")
     assert result["coupling_min"][k] < near <= result["coupling_max"][k]
 
 
@@ -585,12 +587,12 @@ def test_readouts_wait_for_a_view_that_shows_something():
     controls = view_controls(View())
     controls[3] = [1.0, 1.0]
     with pytest.raises(PreventUpdate):
-        full_car_view.update_readouts(SEDAN.to_dict(), None, "sedan", *controls)
+        full_car_callbacks.update_readouts(SEDAN.to_dict(), None, "sedan", *controls)
 
 
 def test_readouts_reject_a_store_that_holds_no_design():
     with pytest.raises(BadRequestPayload, match="drawn-design-store"):
-        full_car_view.update_readouts({"not": "a design"}, None, "sedan", *view_controls(View()))
+        full_car_callbacks.update_readouts({"not": "a design"}, None, "sedan", *view_controls(View()))
 
 
 def test_view_controls_round_trip():

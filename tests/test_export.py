@@ -19,8 +19,7 @@ import pytest
 from plotly.offline import get_plotlyjs
 
 import vehicle_model as vm
-from components.page import downloads as exports
-from components.page import ids
+from components.page import downloads, ids
 from components.page.design import DEFAULT_DESIGN, Design, View
 from components.page.files import read_csv_parameters
 
@@ -43,7 +42,7 @@ def view_controls(view: View) -> list:
 
 
 def quarter_controls(car=QUARTER_25, baseline=None, overlays=(), scale="log", phase=(), band=(-1.0, 2.0)) -> list:
-    """The quarter tab's state as the download callbacks read it (`exports.QUARTER_STATES`)."""
+    """The quarter tab's state as the download callbacks read it (`downloads.QUARTER_STATES`)."""
     values = [getattr(car, i["name"]) for i in QUARTER_IDS]
     stored = dataclasses.asdict(baseline) if baseline else None
     return [values, QUARTER_IDS, stored, list(overlays), scale, list(phase), list(band)]
@@ -51,7 +50,7 @@ def quarter_controls(car=QUARTER_25, baseline=None, overlays=(), scale="log", ph
 
 def full_car_csv(design, baseline=None, overlays=(), view=DEFAULT_VIEW) -> str:
     stored = baseline.to_dict() if baseline else None
-    return exports.download_csv(1, design.to_dict(), stored, list(overlays), *view_controls(view))["content"]
+    return downloads.download_csv(1, design.to_dict(), stored, list(overlays), *view_controls(view))["content"]
 
 
 def table(text: str) -> pd.DataFrame:
@@ -194,7 +193,7 @@ def test_an_unstable_design_has_no_columns_and_the_header_says_so():
 
 def test_quarter_car_csv_compares_its_own_designs():
     state = quarter_controls(QUARTER_SKYHOOK, baseline=QUARTER_50, overlays=["quarter_car_25"], band=(-0.5, 1.5))
-    download = exports.download_quarter_csv(1, *state)
+    download = downloads.download_quarter_csv(1, *state)
     assert download["filename"].endswith(".csv") and download["type"] == "text/csv"
     text = download["content"]
     frame = table(text)
@@ -267,7 +266,7 @@ ROAD = ("B", 60.0, "full")
 @functools.cache
 def report_of(design=SKYHOOK, baseline=SEDAN, quarter=(QUARTER_25, QUARTER_50), road=ROAD, overlays=()) -> str:
     car, quarter_baseline = quarter
-    download = exports.download_report(
+    download = downloads.download_report(
         1,
         design.to_dict(),
         baseline.to_dict() if baseline else None,
@@ -327,7 +326,7 @@ def test_report_says_why_it_has_no_road_results():
 def test_report_says_why_it_has_no_quarter_car():
     state = quarter_controls()
     state[0] = [None if i["name"] == "damping" else value for i, value in zip(QUARTER_IDS, state[0], strict=True)]
-    download = exports.download_report(1, SEDAN.to_dict(), None, [], *view_controls(View()), *ROAD, *state)
+    download = downloads.download_report(1, SEDAN.to_dict(), None, [], *view_controls(View()), *ROAD, *state)
     text = text_of(download["content"])
     assert "No quarter-car results: the quarter-car tab's settings are not applied" in text
     assert "Relative damper c" in text, "the message names the box in the user's terms"

@@ -318,12 +318,12 @@ def test_extreme_design_gives_finite_plots_or_an_unstable_state(client, body, ca
 
 def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
     """A failure of the analysis for a legal design is reported in the page, not a 500."""
-    from components.full_car import callbacks as full_car_view
+    from components.full_car import callbacks as full_car_callbacks
 
     def fail(*_args, **_kwargs):
         raise np.linalg.LinAlgError("Singular matrix")
 
-    monkeypatch.setattr(full_car_view, "full_car_results", fail)
+    monkeypatch.setattr(full_car_callbacks, "full_car_results", fail)
     response = post(client, load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER]))
     assert response.status_code == 200
     status = response.get_json()["response"][ids.DESIGN_STATUS]["children"]

@@ -25,7 +25,7 @@ from plotly.utils import PlotlyJSONEncoder
 from reference import SEDAN_CORNERS
 
 import vehicle_model as vm
-from components.full_car import callbacks as full_car_view
+from components.full_car import callbacks as full_car_callbacks
 from components.full_car.layout import full_car_figures
 from components.full_car.peak_changes import PeakChange, peak_changes
 from components.full_car.settings import FULL_CAR_PRESETS
@@ -39,7 +39,7 @@ from components.page.shell import serve_layout
 from components.page.theme import COLORS
 from components.quarter_car.settings import QUARTER_CAR_PRESETS
 from components.quarter_car.tab import quarter_car_figure, quarter_modes_table
-from components.road import layout as road_view
+from components.road import layout as road_layout
 
 SEDAN = DEFAULT_DESIGN
 SKYHOOK = Design.from_preset(vm.presets["sedan_skyhook"])
@@ -129,9 +129,9 @@ def test_a_format_that_shows_nothing_is_refused(options, match):
 
 
 def test_the_road_scorecard_shows_a_share_of_time_of_3e_59_as_0():
-    value, unit = road_view._display("contact_loss_1", 3.71e-61, "-")  # 3.71e-59 %
+    value, unit = road_layout._display("contact_loss_1", 3.71e-61, "-")  # 3.71e-59 %
     assert (value, unit) == ("0", "% of time")
-    assert road_view._display("dlc_1", -0.0, "-")[0] == "0"
+    assert road_layout._display("dlc_1", -0.0, "-")[0] == "0"
 
 
 def test_the_scorecard_on_a_smooth_road_shows_no_round_off():
@@ -140,7 +140,7 @@ def test_the_scorecard_on_a_smooth_road_shows_no_round_off():
     road = vm.Road.iso8608("A", speed=90 / 3.6)
     metrics = vm.ride_metrics(SEDAN.vehicle, SEDAN.suspension, road)
     assert 0 < max(metrics.contact_loss_share) < 1e-20
-    card = road_view.scorecard(metrics, None)
+    card = road_layout.scorecard(metrics, None)
     cells = {row.children[0].children: row.children[1].children for row in card.children[-2].children[1].children}
     for corner in vm.CORNER_NAMES:
         assert cells[f"Time without load {corner}"] == "0"
@@ -150,7 +150,7 @@ def test_the_scorecard_on_a_smooth_road_shows_no_round_off():
 def test_the_conventional_equivalent_uses_labels_and_units():
     """The sedan's modal rates are those of its conventional suspension (tests/reference.py):
     the line says each one by its label, with its unit, to four significant figures."""
-    text = full_car_view.update_readouts(SEDAN.to_dict(), None, "sedan", *page_inputs.view_to_controls(View()))[
+    text = full_car_callbacks.update_readouts(SEDAN.to_dict(), None, "sedan", *page_inputs.view_to_controls(View()))[
         "equivalent"
     ]
     assert "_" not in text  # no field names
@@ -265,7 +265,7 @@ def test_the_quarter_car_overlays_keep_each_panels_colour():
 @pytest.fixture(scope="module")
 def road_figures():
     road = vm.Road.iso8608("C", speed=90 / 3.6)
-    return road_view.road_outputs(SKYHOOK, SEDAN, road, "heave_damping")
+    return road_layout.road_outputs(SKYHOOK, SEDAN, road, "heave_damping")
 
 
 def test_road_spectra_baseline_is_dashed_in_its_channels_colour(road_figures):
@@ -312,7 +312,7 @@ def test_lltd_is_explained_where_it_is_shown():
     current, base = full_car_results(SKYHOOK, 0.1, 100.0), full_car_results(SEDAN, 0.1, 100.0)
     summary = " ".join(texts_of(baseline_summary(peak_changes(current, base, "heave"))))
     assert all(word in summary for word in LLTD_WORDS)
-    card = road_view.scorecard(vm.ride_metrics(SEDAN.vehicle, SEDAN.suspension, vm.Road.iso8608("C", 25.0)), None)
+    card = road_layout.scorecard(vm.ride_metrics(SEDAN.vehicle, SEDAN.suspension, vm.Road.iso8608("C", 25.0)), None)
     lltd_row = next(t for t in card.children[-2].children[1].children if t.children[0].children.startswith("Lateral"))
     assert "minus the rear" in lltd_row.children[0].title
     assert "minus the rear" in texts_of(card.children[-1])[0]
@@ -344,7 +344,7 @@ def test_the_modes_tables_explain_energy_share_and_the_wheel_coordinates():
 
 def test_the_page_cites_the_thesis_and_never_says_seed():
     road = vm.Road.iso8608("C", speed=90 / 3.6)
-    shown = [serve_layout(), *road_view.road_outputs(SEDAN, SKYHOOK, road, "heave_damping")]
+    shown = [serve_layout(), *road_layout.road_outputs(SEDAN, SKYHOOK, road, "heave_damping")]
     text = page_text(shown)
     assert "seed" not in text.lower()
     assert "thesis" in text
@@ -383,7 +383,7 @@ def test_the_road_view_warns_where_a_tire_would_leave_the_road(road_class, speed
     np.testing.assert_allclose(metrics.contact_loss_share, shares, rtol=1e-9)
     expected = tuple(corner for corner, share in zip(vm.CORNER_NAMES, shares, strict=True) if share > 1e-3)
     assert expected == unloaded  # the cases are what they claim to be
-    card, *_figures, _status = road_view.road_outputs(SEDAN, None, road, "heave_damping")
+    card, *_figures, _status = road_layout.road_outputs(SEDAN, None, road, "heave_damping")
     warnings = warning_of(card)
     if not unloaded:
         assert warnings == []
@@ -402,7 +402,7 @@ def test_the_road_view_warns_where_a_tire_would_leave_the_road(road_class, speed
 def test_the_baseline_gets_its_own_warning():
     road = vm.Road.iso8608("C", speed=160 / 3.6)
     stiff = Design(SEDAN.vehicle, dataclasses.replace(SEDAN.rates, heave_damping=1500.0, pitch_damping=2500.0))
-    card = road_view.road_outputs(SEDAN, stiff, road, "heave_damping")[0]
+    card = road_layout.road_outputs(SEDAN, stiff, road, "heave_damping")[0]
     texts = warning_of(card)
     assert [t.split(":")[0] for t in texts] == ["Not physical for the current design", "Not physical for the baseline"]
 
@@ -411,7 +411,7 @@ def test_the_sweep_marks_the_designs_that_leave_the_road():
     """At 130 km/h on class C, the sedan's rear tires leave the road for more than 0.1 % of the
     time at some of the swept heave damping rates (too little damping) and not at others."""
     road = vm.Road.iso8608("C", speed=130 / 3.6)
-    tradeoff = road_view.road_outputs(SEDAN, None, road, "heave_damping")[2]
+    tradeoff = road_layout.road_outputs(SEDAN, None, road, "heave_damping")[2]
     sweep = tradeoff.data[0]
     symbols = list(sweep.marker.symbol)
     worst = np.asarray(sweep.x, dtype=float)

@@ -11,7 +11,7 @@ from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
 from components.full_car.settings import PLOT_TABS
-from components.lessons import bar as lessons_view
+from components.lessons import bar as lesson_bar
 from components.lessons import steps as lesson_steps
 from components.page import ids, payload
 from components.page.design import DesignFormatError
@@ -59,9 +59,7 @@ def test_rate_factors_multiply_the_presets_rates_after_the_absolute_damping_is_t
 
 def test_opening_a_full_car_step_loads_a_as_the_design_and_b_as_the_baseline_in_its_view():
     lesson = lesson_steps.step(4)
-    pending, baseline, tab, plot_tab, quarter, quarter_baseline, message, flipped = lessons_view.open_step(
-        4, QUARTER_IDS
-    )
+    pending, baseline, tab, plot_tab, quarter, quarter_baseline, message, flipped = lesson_bar.open_step(4, QUARTER_IDS)
     assert flipped is False
     assert pending["source"] == "lesson" and pending["design"] == lesson.a.full_car().to_dict()
     assert pending["view"]["input_mode"] == "roll"
@@ -71,7 +69,7 @@ def test_opening_a_full_car_step_loads_a_as_the_design_and_b_as_the_baseline_in_
 
 
 def test_opening_the_quarter_car_step_sets_its_controls_and_its_own_baseline():
-    pending, baseline, tab, _, quarter, quarter_baseline, _, _ = lessons_view.open_step(1, QUARTER_IDS)
+    pending, baseline, tab, _, quarter, quarter_baseline, _, _ = lesson_bar.open_step(1, QUARTER_IDS)
     assert pending is no_update and baseline is no_update and tab == "quarter"
     a = vm.presets["quarter_car_skyhook"].quarter_car
     assert quarter == [getattr(a, name) for name in QUARTER_FIELDS]
@@ -80,8 +78,8 @@ def test_opening_the_quarter_car_step_sets_its_controls_and_its_own_baseline():
 
 def test_next_and_previous_stop_at_the_ends(monkeypatch):
     def pressed(button, number):
-        monkeypatch.setattr(lessons_view, "ctx", type("Ctx", (), {"triggered_id": button})())
-        return lessons_view.step_by_button(1, 1, number)
+        monkeypatch.setattr(lesson_bar, "ctx", type("Ctx", (), {"triggered_id": button})())
+        return lesson_bar.step_by_button(1, 1, number)
 
     assert pressed(ids.LESSON_NEXT, None) == 1
     assert pressed(ids.LESSON_NEXT, 3) == 4
@@ -97,24 +95,24 @@ def test_flip_swaps_the_current_design_and_the_baseline():
     lesson = lesson_steps.step(3)
     a, b = lesson.a.full_car(), lesson.b.full_car()
     quarter = [getattr(vm.presets["quarter_car_25"].quarter_car, n) for n in QUARTER_FIELDS]
-    pending, baseline, _, _, flipped = lessons_view.flip_designs(
+    pending, baseline, _, _, flipped = lesson_bar.flip_designs(
         1, "full", a.to_dict(), b.to_dict(), quarter, QUARTER_IDS, None, False, 3
     )
     assert pending["design"] == b.to_dict() and pending["view"] is None and baseline == a.to_dict()
     assert flipped is True  # step 3's own designs: the verdict goes on judging its A against its B
     assert (
-        lessons_view.flip_designs(1, "full", b.to_dict(), a.to_dict(), quarter, QUARTER_IDS, None, True, 3)[-1] is False
+        lesson_bar.flip_designs(1, "full", b.to_dict(), a.to_dict(), quarter, QUARTER_IDS, None, True, 3)[-1] is False
     )
     with pytest.raises(PreventUpdate):  # no baseline: nothing to flip
-        lessons_view.flip_designs(1, "full", a.to_dict(), None, quarter, QUARTER_IDS, None, False, 3)
+        lesson_bar.flip_designs(1, "full", a.to_dict(), None, quarter, QUARTER_IDS, None, False, 3)
     other = dataclasses.asdict(vm.presets["quarter_car_50"].quarter_car)
-    _, _, values, quarter_baseline, flipped = lessons_view.flip_designs(
+    _, _, values, quarter_baseline, flipped = lesson_bar.flip_designs(
         1, "quarter", a.to_dict(), None, quarter, QUARTER_IDS, other, False, 3
     )
     assert values == [other[n] for n in QUARTER_FIELDS]
     assert quarter_baseline == dict(zip(QUARTER_FIELDS, quarter, strict=True))
-    assert flipped is lessons_view.no_update  # the quarter cars are not step 3's designs
-    assert lessons_view.flip_designs(1, "quarter", a.to_dict(), None, quarter, QUARTER_IDS, other, False, 1)[-1] is True
+    assert flipped is lesson_bar.no_update  # the quarter cars are not step 3's designs
+    assert lesson_bar.flip_designs(1, "quarter", a.to_dict(), None, quarter, QUARTER_IDS, other, False, 1)[-1] is True
 
 
 def _table(panel) -> dict[str, str]:
@@ -126,33 +124,33 @@ def _table(panel) -> dict[str, str]:
 def test_the_verdict_panel_shows_the_librarys_numbers_for_the_designs_shown(number):
     lesson = lesson_steps.step(number)
     a, b = lesson.a.full_car(), lesson.b.full_car()
-    panel, search_style = lessons_view.show_verdict(
+    panel, search_style = lesson_bar.show_verdict(
         number, None, b.to_dict(), [], None, False, *ROAD_CONTROLS, [], a.to_dict()
     )
     cars = (vm.Car(a.vehicle, a.suspension), vm.Car(b.vehicle, b.suspension))
     road = make_road(*ROAD_CONTROLS)
     expected = lesson.verdict(*cars, road) if lesson.uses_road else lesson.verdict(*cars)
     shown = _table(panel)
-    assert shown == {n.label: lessons_view.format_number(n.value, 4) for n in expected.numbers}
+    assert shown == {n.label: lesson_bar.format_number(n.value, 4) for n in expected.numbers}
     assert expected.wording in str(panel[3])
-    assert (search_style == lessons_view.HIDDEN) == expected.holds  # the search is offered where it fails
+    assert (search_style == lesson_bar.HIDDEN) == expected.holds  # the search is offered where it fails
     # Flipped (B shown as the current design, A pinned), the verdict still judges A against B
-    flipped, _ = lessons_view.show_verdict(number, None, a.to_dict(), [], None, True, *ROAD_CONTROLS, [], b.to_dict())
+    flipped, _ = lesson_bar.show_verdict(number, None, a.to_dict(), [], None, True, *ROAD_CONTROLS, [], b.to_dict())
     assert _table(flipped) == shown
     assert "is the pinned baseline" in str(flipped[0]) and "(flipped)" in str(flipped[0])
 
 
 def test_the_step_text_says_when_a_and_b_are_flipped():
-    text = lessons_view.show_step_text(3, False)
+    text = lesson_bar.show_step_text(3, False)
     assert "Step 3" in str(text) and lesson_steps.step(3).text in str(text)
-    assert lessons_view.FLIPPED_NOTE not in str(text)
-    assert lessons_view.FLIPPED_NOTE in str(lessons_view.show_step_text(3, True))
-    assert lessons_view.show_step_text(None, False) == []
+    assert lesson_bar.FLIPPED_NOTE not in str(text)
+    assert lesson_bar.FLIPPED_NOTE in str(lesson_bar.show_step_text(3, True))
+    assert lesson_bar.show_step_text(None, False) == []
 
 
 def test_without_a_baseline_the_verdict_asks_for_one():
     a = lesson_steps.step(3).a.full_car()
-    panel, _ = lessons_view.show_verdict(3, None, None, [], None, False, *ROAD_CONTROLS, [], a.to_dict())
+    panel, _ = lesson_bar.show_verdict(3, None, None, [], None, False, *ROAD_CONTROLS, [], a.to_dict())
     assert "Pin a baseline" in str(panel)
 
 
@@ -170,10 +168,10 @@ def test_the_page_link_carries_the_step():
 def test_find_car_loads_a_and_b_on_a_car_where_the_claim_holds():
     lesson = lesson_steps.step(4)
     a, b = lesson.a.full_car(), lesson.b.full_car()
-    pending, baseline, message, flipped = lessons_view.find_car(1, 4, a.to_dict(), b.to_dict(), False, *ROAD_CONTROLS)
+    pending, baseline, message, flipped = lesson_bar.find_car(1, 4, a.to_dict(), b.to_dict(), False, *ROAD_CONTROLS)
     assert flipped is False
     # flipped (B shown, A pinned), the search still changes the step's A and B and loads A
-    again = lessons_view.find_car(1, 4, b.to_dict(), a.to_dict(), True, *ROAD_CONTROLS)
+    again = lesson_bar.find_car(1, 4, b.to_dict(), a.to_dict(), True, *ROAD_CONTROLS)
     assert again[:3] == (pending, baseline, message)
     loaded_a = payload.stored_design("a", pending["design"])
     loaded_b = payload.stored_design("b", baseline)

@@ -12,8 +12,7 @@ from test_callbacks import SEDAN, SKYHOOK, load, shuffled_ids, split_load, view_
 
 import vehicle_model as vm
 from components.full_car.settings import FULL_CAR_PRESETS
-from components.page import ids
-from components.page import link_callbacks as lc
+from components.page import ids, link_callbacks
 from components.page.design import Design, DesignFormatError, View, design_from_dict, design_to_query
 from components.page.inputs import view_to_controls
 from components.page.link import PageState, RoadSettings, page_from_query, page_to_query
@@ -107,7 +106,7 @@ def test_a_bad_link_names_the_parameter_that_is_wrong(search, names):
 
 
 def apply(search: str | None, applied=False) -> dict:
-    return lc.apply_link(search, applied, QUARTER_IDS, TIME_IDS, TIME_BOX_IDS)
+    return link_callbacks.apply_link(search, applied, QUARTER_IDS, TIME_IDS, TIME_BOX_IDS)
 
 
 def controls_of(page: PageState) -> dict:
@@ -144,7 +143,7 @@ def write(page: PageState, applied=True, href: str | None = "", time_controls: t
         if time_controls
         else {}
     )
-    return lc.write_link(
+    return link_callbacks.write_link(
         page.design.to_dict(),
         view_controls(page.view),
         applied,
@@ -182,18 +181,18 @@ def test_apply_link_says_which_fields_a_link_left_out():
 def test_a_bad_link_changes_nothing_and_keeps_the_address(search):
     out = apply(search)
     assert out["pending"] is no_update and out["baseline"] is no_update
-    assert out["applied"] == lc.KEPT
+    assert out["applied"] == link_callbacks.KEPT
     assert out["message"].startswith("The link could not be read: ") and "address is kept" in out["message"]
     # The page's first round does not overwrite the address; a change on the page does.
     trigger = [f"{ids.URL_APPLIED}.data", f"{ids.BASELINE}.data"]
     with pytest.raises(PreventUpdate):
-        with_trigger(trigger, write, PageState(), lc.KEPT)
-    search_now, _ = with_trigger([f"{ids.TABS}.value"], write, PageState(tab="road"), lc.KEPT)
+        with_trigger(trigger, write, PageState(), link_callbacks.KEPT)
+    search_now, _ = with_trigger([f"{ids.TABS}.value"], write, PageState(tab="road"), link_callbacks.KEPT)
     assert "tab=road" in search_now
 
 
 def test_apply_link_runs_once_and_waits_for_the_address():
-    for applied in (True, lc.KEPT):
+    for applied in (True, link_callbacks.KEPT):
         with pytest.raises(PreventUpdate):
             apply(page_to_query(EVERYTHING), applied)
     with pytest.raises(PreventUpdate):
@@ -218,7 +217,7 @@ def test_the_link_survives_the_round_trip_through_the_controls():
     loaded = split_load(load(out["pending"]))
     design = Design.from_values(loaded["vehicle"], loaded["rates"])
     quarter = dict(zip([i["name"] for i in QUARTER_IDS], out["quarter"], strict=True))
-    received = lc.write_link(
+    received = link_callbacks.write_link(
         design.to_dict(),
         loaded["view"],
         True,
@@ -233,7 +232,7 @@ def test_the_link_survives_the_round_trip_through_the_controls():
 def test_every_frequency_slider_position_survives_the_link():
     for low in range(-20, 30):
         view_values = ["heave", "log", [], [round(low * 0.1, 10), 3.0], "N"]
-        search, _ = lc.write_link(
+        search, _ = link_callbacks.write_link(
             SEDAN.to_dict(),
             view_values,
             True,

@@ -14,7 +14,7 @@ from dash import Patch, no_update
 import vehicle_model as vm
 from components.page.design import Design
 from components.page.payload import BadRequestPayload
-from components.time import figure_patches as time_drawn
+from components.time import figure_patches
 from components.time.figures import HOLD_SHARE, TIME_FIGURES, steady_range, time_figure, typed_values
 from components.time.runs import linear_runs, semi_active_run
 from components.time.settings import TimeSettings
@@ -27,7 +27,7 @@ SETTINGS = TimeSettings()
 
 def applied(figure: dict, patch: Patch) -> dict:
     """`figure` with the patch's operations done as Dash's renderer does them (Assign only: the
-    one operation time_drawn sends)."""
+    one operation figure_patches sends)."""
     out = copy.deepcopy(figure)
     for op in patch.to_plotly_json()["operations"]:
         assert op["operation"] == "Assign"
@@ -53,17 +53,17 @@ def drawn(design: Design, baseline: Design | None, settings: TimeSettings = SETT
 
 def test_a_new_design_patches_only_its_own_traces_and_the_patched_figure_is_the_whole_one():
     before = drawn(SEDAN, SEDAN)
-    record = {name: time_drawn.record(figure) for name, figure in before.items()}
+    record = {name: figure_patches.record(figure) for name, figure in before.items()}
     after = drawn(SKYHOOK, SEDAN, semi=False)  # the semi-active run still computing
     # The whole figures the page would have been sent, with the drawn ranges held:
-    sent, animate, records = time_drawn.update_all(after, record)
+    sent, animate, records = figure_patches.update_all(after, record)
     for name, update, animated in zip(after, sent, animate, strict=True):
         if update is no_update:
             assert after[name] == before[name], name
             continue
         assert isinstance(update, Patch) and animated is True, name
         assert applied(before[name], update) == after[name], name
-        assert records[name] == time_drawn.record(after[name])
+        assert records[name] == figure_patches.record(after[name])
         touched = {op["location"][1] for op in update.to_plotly_json()["operations"] if op["location"][0] == "data"}
         groups = {after[name]["data"][k].get("legendgroup") for k in touched}
         assert groups <= {"current", None}, (name, groups)  # the baseline's traces stay as drawn
@@ -75,9 +75,9 @@ def test_a_new_design_patches_only_its_own_traces_and_the_patched_figure_is_the_
 
 def test_the_semi_active_run_arriving_patches_its_traces_into_the_slots_left_for_it():
     pending = drawn(SKYHOOK, None)
-    record = {name: time_drawn.record(figure) for name, figure in pending.items()}
+    record = {name: figure_patches.record(figure) for name, figure in pending.items()}
     arrived = drawn(SKYHOOK, None, semi=True)
-    sent, animate, _records = time_drawn.update_all(arrived, record)
+    sent, animate, _records = figure_patches.update_all(arrived, record)
     for name, update, animated in zip(arrived, sent, animate, strict=True):
         if name == "tires" and not isinstance(update, Patch):
             continue  # its title says a tire lifts off, which the semi-active run may add
@@ -89,7 +89,7 @@ def test_the_semi_active_run_arriving_patches_its_traces_into_the_slots_left_for
 
 def test_what_changes_more_than_numbers_goes_whole():
     before = drawn(SKYHOOK, None)
-    record = {name: time_drawn.record(figure) for name, figure in before.items()}
+    record = {name: figure_patches.record(figure) for name, figure in before.items()}
     with_baseline = drawn(SKYHOOK, SEDAN)  # more traces
     sent, animate, _ = figure_outputs_of(with_baseline, record)
     for name in TIME_FIGURES:  # (the force-velocity plot draws the semi-active run alone)
@@ -99,12 +99,12 @@ def test_what_changes_more_than_numbers_goes_whole():
     sent, animate, _ = figure_outputs_of(drawn(SKYHOOK, None, other_stop), record)
     assert sent["travel"] is not no_update and not isinstance(sent["travel"], Patch)
     # Nothing drawn yet: whole figures.
-    sent, animate, _ = time_drawn.update_all(before, None)
+    sent, animate, _ = figure_patches.update_all(before, None)
     assert animate == [False] * len(sent)
 
 
 def figure_outputs_of(figures: dict, record: dict):
-    sent, animate, records = time_drawn.update_all(figures, record)
+    sent, animate, records = figure_patches.update_all(figures, record)
     return dict(zip(figures, sent, strict=True)), animate, records
 
 
@@ -131,8 +131,8 @@ def test_the_outputs_carry_a_patch_an_animate_flag_and_the_record_per_figure():
 def test_a_drawn_store_this_page_never_writes_is_refused(drawn_store):
     figures = drawn(SEDAN, None)
     with pytest.raises(BadRequestPayload):
-        time_drawn.held_ranges(drawn_store)
-        time_drawn.update_all(figures, drawn_store)
+        figure_patches.held_ranges(drawn_store)
+        figure_patches.update_all(figures, drawn_store)
 
 
 # --- steady axis ranges ---------------------------------------------------------------------------

@@ -14,8 +14,8 @@ from components.full_car import layout
 from components.page import ids
 from components.page.controls import slider_step
 from components.page.design import Design
-from components.quarter_car import tab as quarter_car_view
-from components.road import layout as road_view
+from components.quarter_car import tab as quarter_car_tab
+from components.road import layout as road_layout
 from components.road.settings import make_road
 
 SEDAN = vm.presets["sedan"]
@@ -136,7 +136,7 @@ def test_no_slider_end_of_the_app_warns():
     """Each slider of the app at each end of its range, the others at the default design."""
     design = Design.from_preset(SEDAN)
     conventional = layout.conventional_values(design)
-    quarter = quarter_car_view.DEFAULT_QUARTER_CAR
+    quarter = quarter_car_tab.DEFAULT_QUARTER_CAR
     with warnings.catch_warnings():
         warnings.simplefilter("error", vm.UnitSlipWarning)
         refused = []
@@ -156,7 +156,7 @@ def test_no_slider_end_of_the_app_warns():
         for spec in vm.parameter_specs(vm.QuarterCar):
             for value in (spec.slider_min, spec.slider_max):
                 quarter.replace(**{spec.name: value})
-        speed = find_component(road_view.road_tab(), ids.control(ids.ROAD, "speed_kmh"))
+        speed = find_component(road_layout.road_tab(), ids.control(ids.ROAD, "speed_kmh"))
         assert speed is not None, "the road tab has a speed slider"
         for road_class, speed_kmh in itertools.product(vm.ROAD_CLASSES, (speed.min, speed.max)):
             make_road(road_class, speed_kmh, "isotropic")
