@@ -331,14 +331,19 @@ def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
 
 
 def _clear_baseline_body(output_property: str) -> tuple[dict, dict]:
-    """A body of the clear-baseline callback, whose one output is declared allow_duplicate."""
+    """A body of the baseline buttons' callback (Clear pressed), whose one output is declared
+    allow_duplicate."""
     app.server.test_client().get("/_dash-dependencies")
     (key,) = [k for k in app.callback_map if k.startswith(f"{ids.BASELINE}.data@")]
     tag = key[key.index("@") :]
     body = {
         "output": key,
         "outputs": {"id": ids.BASELINE, "property": output_property.replace("TAG", tag)},
-        "inputs": [{"id": ids.CLEAR_BASELINE, "property": "n_clicks", "value": 1}],
+        "inputs": [
+            {"id": ids.PIN_BASELINE, "property": "n_clicks", "value": None},
+            {"id": ids.CLEAR_BASELINE, "property": "n_clicks", "value": 1},
+        ],
+        "state": [{"id": ids.DESIGN, "property": "data", "value": None}],
         "changedPropIds": [f"{ids.CLEAR_BASELINE}.n_clicks"],
     }
     return body, app.callback_map

@@ -296,17 +296,12 @@ def update_readouts(design_data, baseline_data, preset, *view_values):
 
 
 @callback(
-    Output(ids.BASELINE, "data"),
+    Output(ids.BASELINE, "data", allow_duplicate=True),
     Input(ids.PIN_BASELINE, "n_clicks"),
+    Input(ids.CLEAR_BASELINE, "n_clicks"),
     State(ids.DESIGN, "data"),
     prevent_initial_call=True,
 )
-def pin_baseline(_clicks, design_data):
-    return design_in_store(design_data).to_dict()
-
-
-@callback(
-    Output(ids.BASELINE, "data", allow_duplicate=True), Input(ids.CLEAR_BASELINE, "n_clicks"), prevent_initial_call=True
-)
-def clear_baseline(_clicks):
-    return None
+def pin_or_clear_baseline(_pins, _clears, design_data):
+    """Pin the design shown as the baseline, or clear it: the buttons' one callback."""
+    return None if ctx.triggered_id == ids.CLEAR_BASELINE else design_in_store(design_data).to_dict()

@@ -186,19 +186,6 @@ def step_by_button(_previous, _next, number):
     return target
 
 
-@callback(
-    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
-    Output(ids.BASELINE, "data", allow_duplicate=True),
-    Output(ids.TABS, "value", allow_duplicate=True),
-    Output(ids.PLOT_TABS, "value", allow_duplicate=True),
-    Output(QUARTER_VALUES, "value", allow_duplicate=True),
-    Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
-    Output(ids.LESSON_SEARCH_MESSAGE, "children", allow_duplicate=True),
-    Output(ids.LESSON_FLIPPED, "data", allow_duplicate=True),
-    Input(ids.LESSON_MENU, "value"),
-    State(QUARTER_VALUES, "id"),
-    prevent_initial_call=True,
-)
 def open_step(number, quarter_ids):
     """Load the step's A as the current design and B as the baseline (not flipped), and open
     its view (a full-car step leaves the quarter car alone, and the other way round)."""
@@ -226,23 +213,6 @@ def open_step(number, quarter_ids):
     return pending, b, lesson.view.tab, lesson.view.plot_tab, unchanged, no_update, "", False
 
 
-@callback(
-    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
-    Output(ids.BASELINE, "data", allow_duplicate=True),
-    Output(QUARTER_VALUES, "value", allow_duplicate=True),
-    Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
-    Output(ids.LESSON_FLIPPED, "data"),
-    Input(ids.LESSON_FLIP, "n_clicks"),
-    State(ids.TABS, "value"),
-    State(ids.DESIGN, "data"),
-    State(ids.BASELINE, "data"),
-    State(QUARTER_VALUES, "value"),
-    State(QUARTER_VALUES, "id"),
-    State(ids.QUARTER_BASELINE, "data"),
-    State(ids.LESSON_FLIPPED, "data"),
-    State(ids.LESSON_MENU, "value"),
-    prevent_initial_call=True,
-)
 def flip_designs(
     _clicks, tab, design_data, baseline_data, quarter_values, quarter_ids, quarter_baseline_data, flipped, number
 ):
@@ -343,21 +313,6 @@ def show_verdict(
     return verdict_panel(verdict, flipped), HIDDEN if verdict.holds or not lesson.offers_search else {}
 
 
-@callback(
-    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
-    Output(ids.BASELINE, "data", allow_duplicate=True),
-    Output(ids.LESSON_SEARCH_MESSAGE, "children", allow_duplicate=True),
-    Output(ids.LESSON_FLIPPED, "data", allow_duplicate=True),
-    Input(ids.LESSON_SEARCH, "n_clicks"),
-    State(ids.LESSON_MENU, "value"),
-    State(ids.DRAWN_DESIGN, "data"),
-    State(ids.BASELINE, "data"),
-    State(ids.LESSON_FLIPPED, "data"),
-    State(ids.ROAD_CLASS, "value"),
-    State(ids.ROAD_SPEED, "value"),
-    State(ids.ROAD_COHERENCE, "value"),
-    prevent_initial_call=True,
-)
 def find_car(_clicks, number, design_data, baseline_data, flipped, *road_controls):
     """Load A (as the current design, no longer flipped) and B on the first car, one vehicle
     parameter changed, where the step's claim holds (`vm.vehicle_where_it_holds`), and say
@@ -386,6 +341,59 @@ def find_car(_clicks, number, design_data, baseline_data, flipped, *road_control
     )
     pending = pending_design(Design(found.vehicle_a, a.rates), "lesson")
     return pending, Design(found.vehicle_b, b.rates).to_dict(), message, False
+
+
+LOAD_OUTPUTS = {
+    "pending": Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    "baseline": Output(ids.BASELINE, "data", allow_duplicate=True),
+    "tab": Output(ids.TABS, "value", allow_duplicate=True),
+    "plot_tab": Output(ids.PLOT_TABS, "value", allow_duplicate=True),
+    "quarter": Output(QUARTER_VALUES, "value", allow_duplicate=True),
+    "quarter_baseline": Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
+    "message": Output(ids.LESSON_SEARCH_MESSAGE, "children"),
+    "flipped": Output(ids.LESSON_FLIPPED, "data"),
+}
+"""What a lesson loads, by `load_lesson_designs`' keys: designs A and B, the step's view, the
+search's message and whether A and B are shown swapped."""
+OPEN_KEYS = ("pending", "baseline", "tab", "plot_tab", "quarter", "quarter_baseline", "message", "flipped")
+FLIP_KEYS = ("pending", "baseline", "quarter", "quarter_baseline", "flipped")
+FIND_KEYS = ("pending", "baseline", "message", "flipped")
+"""The outputs of `open_step`, `flip_designs` and `find_car`, in their order."""
+
+
+@callback(
+    output=LOAD_OUTPUTS,
+    inputs={
+        "number": Input(ids.LESSON_MENU, "value"),
+        "_flips": Input(ids.LESSON_FLIP, "n_clicks"),
+        "_searches": Input(ids.LESSON_SEARCH, "n_clicks"),
+        "tab": State(ids.TABS, "value"),
+        "design_data": State(ids.DESIGN, "data"),
+        "drawn_data": State(ids.DRAWN_DESIGN, "data"),
+        "baseline_data": State(ids.BASELINE, "data"),
+        "quarter_values": State(QUARTER_VALUES, "value"),
+        "quarter_ids": State(QUARTER_VALUES, "id"),
+        "quarter_baseline_data": State(ids.QUARTER_BASELINE, "data"),
+        "flipped": State(ids.LESSON_FLIPPED, "data"),
+        "road_controls": [State(i, "value") for i in (ids.ROAD_CLASS, ids.ROAD_SPEED, ids.ROAD_COHERENCE)],
+    },
+    prevent_initial_call=True,
+)
+def load_lesson_designs(number, _flips, _searches, tab, design_data, drawn_data, baseline_data, **quarter_and_road):
+    """The lesson bar's one writer of designs: a step opened (`open_step`), Flip (`flip_designs`)
+    or Find a car where it holds (`find_car`), each a request of its own."""
+    quarter_ids, flipped = quarter_and_road["quarter_ids"], quarter_and_road["flipped"]
+    if ctx.triggered_id == ids.LESSON_FLIP:
+        quarter = (quarter_and_road["quarter_values"], quarter_ids, quarter_and_road["quarter_baseline_data"])
+        keys, out = FLIP_KEYS, flip_designs(1, tab, design_data, baseline_data, *quarter, flipped, number)
+    elif ctx.triggered_id == ids.LESSON_SEARCH:
+        road = quarter_and_road["road_controls"]
+        keys, out = FIND_KEYS, find_car(1, number, drawn_data, baseline_data, flipped, *road)
+    else:
+        keys, out = OPEN_KEYS, open_step(number, quarter_ids)
+    names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
+    written = dict(zip(keys, out, strict=True))
+    return {key: written.get(key, [no_update] * len(names) if key == "quarter" else no_update) for key in LOAD_OUTPUTS}
 
 
 @functools.lru_cache(maxsize=16)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 
 import plotly.graph_objects as go
-from dash import Input, Output, State, callback, dcc, html
+from dash import Input, Output, State, callback, ctx, dcc, html
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -213,24 +213,19 @@ def quarter_preset_note(car: vm.QuarterCar) -> str:
 @callback(
     Output(ids.QUARTER_BASELINE, "data"),
     Input(ids.QUARTER_PIN_BASELINE, "n_clicks"),
+    Input(ids.QUARTER_CLEAR_BASELINE, "n_clicks"),
     control(ids.QUARTER, "value", State),
     control(ids.QUARTER, "id", State),
     prevent_initial_call=True,
 )
-def pin_quarter_baseline(_clicks, values, control_ids):
+def pin_or_clear_quarter_baseline(_pins, _clears, values, control_ids):
+    """Pin the quarter car of the controls as the baseline, or clear it."""
+    if ctx.triggered_id == ids.QUARTER_CLEAR_BASELINE:
+        return None
     try:
         return dataclasses.asdict(quarter_car_of_controls(values, control_ids))
     except ValueError:  # a box out of range: nothing to pin
         raise PreventUpdate from None
-
-
-@callback(
-    Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
-    Input(ids.QUARTER_CLEAR_BASELINE, "n_clicks"),
-    prevent_initial_call=True,
-)
-def clear_quarter_baseline(_clicks):
-    return None
 
 
 @callback(
