@@ -19,7 +19,9 @@ from components.page.shell import serve_layout  # importing the shell registers 
 # the page's scripts a third of their size, for students on a real network. Plotly is the
 # partial bundle in assets/vendor/ (dcc.Graph draws with the window.Plotly it sets).
 app = dash.Dash(__name__, title="Ride & handling lab", update_title=None, compress=True)
-app.layout = serve_layout
+# A value, not the function: for a layout function Dash writes a copy of the whole page (its
+# validation layout, about 310 kB) into every index page. Each visitor gets the same layout.
+app.layout = serve_layout()
 protect(app)
 page_reports_unit_slips(app.server)
 server = app.server
