@@ -115,11 +115,15 @@ def choose_preset(driver, name: str) -> None:
     next(option for option in options if option.text == name).click()
 
 
+OLD_BOX_ID = ids.control(ids.TIME, "speed_kmh")
+"""The speed box's id in checkouts before the tab's boxes had ids of their own (`--before`)."""
+
+
 def type_speed(driver, speed_kmh: float) -> None:
     """Type a speed into the tab's box and confirm with Enter (the key press starts the clock)."""
     box = driver.execute_script(
-        "return document.getElementById(arguments[0]);",
-        json.dumps(ids.box(ids.TIME, "speed_kmh"), sort_keys=True, separators=(",", ":")),
+        "return document.getElementById(arguments[0]) || document.getElementById(arguments[1]);",
+        *(json.dumps(i, sort_keys=True, separators=(",", ":")) for i in (ids.box(ids.TIME, "speed_kmh"), OLD_BOX_ID)),
     )
     box.send_keys(Keys.CONTROL, "a")  # Selenium's clear() leaves React's value in the box
     box.send_keys(f"{speed_kmh:g}")
