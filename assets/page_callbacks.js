@@ -46,19 +46,6 @@
         });
     }
 
-    /* components/full_car/design_loading.py, choose_design: a preset chosen in the menu, or
-       Reset, as the design-choice store's value; the menu cleared by an edit is no choice. Reset
-       shows the default preset in the menu. */
-    function chooseDesign(name, _resetClicks, rules) {
-        var reset = rules.design_choice.reset + '.n_clicks';
-        var byReset = clientside().callback_context.triggered.some(function (t) { return t.prop_id === reset; });
-        if (byReset) {
-            return [{preset: rules.design_choice.default_preset, reset: true}, rules.design_choice.default_preset];
-        }
-        if (typeof name !== 'string') { return [clientside().no_update, clientside().no_update]; }
-        return [{preset: name, reset: false}, clientside().no_update];
-    }
-
     /* components/page/downloads.py, set_export_format: the modebar camera of every graph exports
        PNG or SVG. dcc.Graph re-plots when its figure changes, not its config: the new config is
        kept in its props (for a graph drawn later) and handed to each graph already drawn with
@@ -147,7 +134,6 @@
         passOnWhileTabOpen: passOnWhileTabOpen,
         passOnWhileChosen: passOnWhileChosen,
         passOnDrawnDesign: passOnDrawnDesign,
-        chooseDesign: chooseDesign,
         setExportFormat: setExportFormat,
         hideFullCarActions: hideFullCarActions,
         showSliderValue: showSliderValue,

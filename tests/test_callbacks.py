@@ -115,7 +115,7 @@ def slider_prop(kind: str, name: str) -> str:
 
 
 def load(pending_data) -> tuple:
-    return design_loading.controls_of_pending(pending_data, RATE_IDS, VEHICLE_IDS, CONVENTIONAL_IDS)
+    return design_loading.load_design(pending_data, RATE_IDS, VEHICLE_IDS, CONVENTIONAL_IDS)
 
 
 def split_load(result: tuple) -> dict:
@@ -324,9 +324,9 @@ def conventional_values(values: dict) -> list:
 
 
 def apply_conventional(values: dict | list, held: Design) -> dict:
-    """`conventional_design` with the controls holding design `held` (vehicle and rate sliders)."""
+    """apply_conventional with the controls holding design `held` (vehicle and rate sliders)."""
     vehicle, rates = dataclasses.asdict(held.vehicle), dataclasses.asdict(held.rates)
-    return design_loading.conventional_design(
+    return design_loading.apply_conventional(
         conventional_values(values) if isinstance(values, dict) else values,
         CONVENTIONAL_IDS,
         [vehicle[i["name"]] for i in VEHICLE_IDS],

@@ -209,19 +209,20 @@ def test_out_of_range_number_box_is_reported_in_the_page(client, body):
 def test_other_callbacks_reject_unknown_choices(client):
     """The same checks guard the other callbacks: an unknown preset name, a store of the wrong shape."""
     dependencies = client.get("/_dash-dependencies").get_json()
-    loader = next(cb for cb in dependencies if any(i["id"] == ids.DESIGN_CHOICE for i in cb["inputs"]))
-    page = load_driver.Page(client.get("/_dash-layout").get_json(), dependencies)
-
-    def choose(choice) -> int:
-        request = page.body_of(loader)
-        return post(
-            client,
-            load_driver.with_changed(request, [load_driver.set_input(request, ids.DESIGN_CHOICE, "data", choice)]),
-        ).status_code
-
-    assert choose({"preset": "no_such_car", "reset": False}) == 400
-    assert choose({"preset": "sedan", "reset": "yes"}) == 400
-    assert choose({"preset": "sedan", "reset": False}) == 200
+    by_output = {cb["output"]: cb for cb in dependencies}
+    preset_cb = by_output[f"..{ids.PENDING_DESIGN}.data...{ids.PRESET}.value.."]
+    bad_preset = {
+        "output": preset_cb["output"],
+        "outputs": [{"id": ids.PENDING_DESIGN, "property": "data"}, {"id": ids.PRESET, "property": "value"}],
+        "inputs": [
+            {"id": ids.PRESET, "property": "value", "value": "no_such_car"},
+            {"id": ids.RESET, "property": "n_clicks", "value": None},
+        ],
+        "changedPropIds": [f"{ids.PRESET}.value"],
+    }
+    assert post(client, bad_preset).status_code == 400
+    bad_preset["inputs"][0]["value"] = "sedan"
+    assert post(client, bad_preset).status_code == 200
 
 
 def assert_valid_request_works(client, body):

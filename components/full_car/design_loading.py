@@ -1,17 +1,17 @@
-"""Design loading: one callback, `load_design`, moves every design the page loads into the
-controls, whose values then define the design.
+"""Design loading: everything that loads a design writes the pending-design store, and one
+callback moves it into the controls, whose values then define the design.
 
-It takes a preset or Reset (`DESIGN_CHOICE`, from the menu in the browser), a conventional
-slider's move, and the pending-design store, which the loaders of other parts of the page write
-(an uploaded file, a shared link, a lesson, an optimum, an explored design). What follows a
-control's move is in docs/data-flow.md.
+Writers of the pending design: a preset or Reset (`load_named_design`), the conventional
+sliders (`apply_conventional`), an uploaded file (page/upload.py), a shared link
+(page/link_callbacks.py), a lesson, an optimum and an explored design. Its one reader is
+`load_design`. What follows a control's move is in docs/data-flow.md.
 """
 
 from __future__ import annotations
 
 import dataclasses
 
-from dash import ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
+from dash import Input, Output, State, callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -20,6 +20,7 @@ from components.full_car.settings import FULL_CAR_PRESETS
 from components.page import ids, payload
 from components.page.design import (
     DEFAULT_DESIGN,
+    DEFAULT_PRESET,
     RATE_FIELDS,
     VEHICLE_FIELDS,
     Design,
@@ -38,22 +39,39 @@ from components.page.inputs import (
 CONVENTIONAL_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.ConventionalSuspension))
 
 
-def chosen_design(choice) -> dict:
-    """The pending design of a choice in the preset menu or of Reset (`ids.DESIGN_CHOICE`):
-    the preset; on Reset, the default design in the default view."""
-    if not isinstance(choice, dict) or choice.keys() != {"preset", "reset"} or not isinstance(choice["reset"], bool):
-        raise payload.BadRequestPayload("design-choice-store does not hold a preset choice")
-    if choice["reset"]:
-        return pending_design(DEFAULT_DESIGN, "reset", View())
-    name = payload.choice("preset-menu", choice["preset"], FULL_CAR_PRESETS)
-    return pending_design(Design.from_preset(FULL_CAR_PRESETS[name]), "preset")
+@callback(
+    Output(ids.PENDING_DESIGN, "data"),
+    Output(ids.PRESET, "value"),
+    Input(ids.PRESET, "value"),
+    Input(ids.RESET, "n_clicks"),
+    prevent_initial_call=True,
+)
+def load_named_design(name, _reset_clicks):
+    """Load a preset chosen in the menu, or, on Reset, the default design in the default view.
+    One callback, so that Reset showing "sedan" in the menu does not load the preset again over
+    the view it resets."""
+    if ctx.triggered_id == ids.RESET:
+        return pending_design(DEFAULT_DESIGN, "reset", View()), DEFAULT_PRESET
+    if name is None:  # the menu cleared because the design was edited (update_readouts)
+        raise PreventUpdate
+    name = payload.choice("preset-menu", name, FULL_CAR_PRESETS)
+    return pending_design(Design.from_preset(FULL_CAR_PRESETS[name]), "preset"), no_update
 
 
-def conventional_design(values, control_ids, vehicle_values, vehicle_ids, rate_values, rate_ids) -> dict:
-    """The pending design of a conventional slider's move: conventional parameters set the
-    modal rates; absolute damping and the vehicle stay as the controls hold them (not the design
-    store, which lags while the server redraws a vehicle change). `PreventUpdate` when the
-    controls already hold that design, or hold no design (a value out of range)."""
+@callback(
+    Output(ids.PENDING_DESIGN, "data", allow_duplicate=True),
+    control(ids.CONVENTIONAL, "value"),
+    control(ids.CONVENTIONAL, "id", State),
+    control(ids.VEHICLE, "value", State),
+    control(ids.VEHICLE, "id", State),
+    control(ids.RATE, "value", State),
+    control(ids.RATE, "id", State),
+    prevent_initial_call=True,
+)
+def apply_conventional(values, control_ids, vehicle_values, vehicle_ids, rate_values, rate_ids):
+    """Conventional parameters set the modal rates; absolute damping and the vehicle stay as
+    the controls hold them (not the design store, which lags while the server redraws a
+    vehicle change, and behind a preset the controls have just taken)."""
     named = payload.named_values(ids.CONVENTIONAL, control_ids, values, CONVENTIONAL_FIELDS)
     vehicle = payload.named_values(ids.VEHICLE, vehicle_ids, vehicle_values, VEHICLE_FIELDS)
     held = payload.named_values(ids.RATE, rate_ids, rate_values, RATE_FIELDS)
@@ -73,9 +91,23 @@ def conventional_design(values, control_ids, vehicle_values, vehicle_ids, rate_v
     return pending_design(design, "conventional")
 
 
-def controls_of_pending(pending, rate_ids, vehicle_ids, conventional_ids) -> tuple:
-    """What the controls of `CONTROL_OUTPUTS` take from a pending design (and view), slider
-    ranges widened to fit."""
+@callback(
+    control(ids.RATE, "value", Output),
+    control(ids.RATE, "min", Output),
+    control(ids.RATE, "max", Output),
+    control(ids.VEHICLE, "value", Output),
+    control(ids.VEHICLE, "min", Output),
+    control(ids.VEHICLE, "max", Output),
+    control(ids.CONVENTIONAL, "value", Output),
+    *[Output(i.component_id, i.component_property) for i in VIEW_INPUTS],
+    Input(ids.PENDING_DESIGN, "data"),
+    control(ids.RATE, "id", State),
+    control(ids.VEHICLE, "id", State),
+    control(ids.CONVENTIONAL, "id", State),
+    prevent_initial_call=True,
+)
+def load_design(pending, rate_ids, vehicle_ids, conventional_ids):
+    """Move a pending design (and view) into the controls, widening slider ranges to fit."""
     if not pending:
         raise PreventUpdate
     if not isinstance(pending, dict) or pending.keys() != {"design", "source", "view"}:
@@ -102,56 +134,3 @@ def controls_of_pending(pending, rate_ids, vehicle_ids, conventional_ids) -> tup
         [conventional[i["name"]] for i in conventional_ids] if conventional else [no_update] * len(conventional_ids),
         *(view_to_controls(view) if view else [no_update] * len(VIEW_INPUTS)),
     )
-
-
-CONTROL_OUTPUTS = [
-    control(ids.RATE, "value", Output),
-    control(ids.RATE, "min", Output),
-    control(ids.RATE, "max", Output),
-    control(ids.VEHICLE, "value", Output),
-    control(ids.VEHICLE, "min", Output),
-    control(ids.VEHICLE, "max", Output),
-    control(ids.CONVENTIONAL, "value", Output),
-    *[Output(i.component_id, i.component_property) for i in VIEW_INPUTS],
-]
-
-
-@callback(
-    *CONTROL_OUTPUTS,
-    Input(ids.PENDING_DESIGN, "data"),
-    Input(ids.DESIGN_CHOICE, "data"),
-    control(ids.CONVENTIONAL, "value"),  # also an output: a callback does not set itself off
-    control(ids.CONVENTIONAL, "id", State),
-    control(ids.VEHICLE, "value", State),
-    control(ids.VEHICLE, "id", State),
-    control(ids.RATE, "value", State),
-    control(ids.RATE, "id", State),
-    prevent_initial_call=True,
-)
-def load_design(pending, choice, conventional, conventional_ids, vehicle_values, vehicle_ids, rate_values, rate_ids):
-    """The one door through which a design reaches the controls, in one request: a preset or
-    Reset (`DESIGN_CHOICE`), a conventional slider's move, or a pending design (an upload, a
-    link, a lesson, an optimum, an explored design)."""
-    trigger = ctx.triggered_id
-    if trigger == ids.DESIGN_CHOICE:
-        pending = chosen_design(choice)
-    elif isinstance(trigger, dict) and trigger.get("type") == ids.CONVENTIONAL:
-        pending = conventional_design(
-            conventional, conventional_ids, vehicle_values, vehicle_ids, rate_values, rate_ids
-        )
-    return controls_of_pending(pending, rate_ids, vehicle_ids, conventional_ids)
-
-
-# choose_design (docs/data-flow.md):
-# In the browser, so that the menu cleared by an edit (`update_readouts`) costs no request: a
-# preset chosen, or Reset (which shows the default preset in the menu, from the same callback
-# so that it does not load that preset again over the view it resets), becomes `DESIGN_CHOICE`.
-clientside_callback(
-    ClientsideFunction(namespace="page", function_name="chooseDesign"),
-    Output(ids.DESIGN_CHOICE, "data"),
-    Output(ids.PRESET, "value"),
-    Input(ids.PRESET, "value"),
-    Input(ids.RESET, "n_clicks"),
-    State(ids.PAGE_RULES, "data"),
-    prevent_initial_call=True,
-)

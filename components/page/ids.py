@@ -55,7 +55,6 @@ PAGE_DRAWN = "page-drawn-store"  # written by the page once the rate sliders res
 DRAWN_FIGURES = "drawn-figures-store"  # the figures_key of the whole figures shown (components/full_car/live.py)
 BASELINE = "baseline-store"  # the pinned baseline design, or None
 PENDING_DESIGN = "pending-design-store"  # a design to load into the controls, with its source
-DESIGN_CHOICE = "design-choice-store"  # a preset chosen in the menu, or Reset
 URL_APPLIED = "url-applied-store"  # True once the page URL has been read
 ADDRESS_QUERY = "address-query-store"  # the query the address bar should show
 PAGE_RULES = "page-rules-store"  # the rules the page's scripts follow, as data (components/page/rules.py)

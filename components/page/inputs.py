@@ -75,8 +75,7 @@ def design_in_store(data, name: str = "design-store") -> Design:
 
 
 PENDING_SOURCES = ("preset", "reset", "upload", "link", "conventional", "lesson", "optimum", "explore")
-"""Where a pending design comes from: a preset, Reset and a conventional slider are loaded by
-`load_design` itself; the others through the pending-design store (`ids.PENDING_DESIGN`)."""
+"""Who may write the pending-design store (`ids.PENDING_DESIGN`)."""
 
 
 def pending_design(design: Design, source: str, view: View | None = None) -> dict:

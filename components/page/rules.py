@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from components.full_car.live import DRAWN_DESIGN_QUIET_MS, HIDDEN_PAGE_MS, PAGE_DRAWING
 from components.page import ids, presentation
-from components.page.design import DEFAULT_PRESET
 from components.page.pass_on import PASS_ON_TABS
 from components.page.tabs import FULL_CAR, TABS, TIME
 from components.time.tab import GROUP_EVENTS, PASS_ON_QUIET_MS
@@ -18,7 +17,6 @@ def page_rules() -> dict:
     """The page-rules store's value."""
     return {
         "drawing": PAGE_DRAWING,
-        "design_choice": {"reset": ids.RESET, "default_preset": DEFAULT_PRESET},
         "drawn_design_quiet_ms": DRAWN_DESIGN_QUIET_MS,
         "hidden_page_ms": HIDDEN_PAGE_MS,
         "full_car_tabs": [tab.id for tab in TABS if tab.car == FULL_CAR],

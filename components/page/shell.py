@@ -98,7 +98,6 @@ def serve_layout() -> html.Div:
             dcc.Store(id=ids.DRAWN_FIGURES, data=figures_key(view)),
             dcc.Store(id=ids.BASELINE, data=None),
             dcc.Store(id=ids.PENDING_DESIGN, data=None),
-            dcc.Store(id=ids.DESIGN_CHOICE, data=None),
             dcc.Store(id=ids.URL_APPLIED, data=False),
             dcc.Store(id=ids.ADDRESS_QUERY, data=None),
             dcc.Store(id=ids.PAGE_RULES, data=page_rules()),
