@@ -319,12 +319,12 @@ def test_extreme_design_gives_finite_plots_or_an_unstable_state(client, body, ca
 
 def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
     """A failure of the analysis for a legal design is reported in the page, not a 500."""
-    from components.full_car import callbacks as full_car_view
+    from components.full_car import callbacks as full_car_callbacks
 
     def fail(*_args, **_kwargs):
         raise np.linalg.LinAlgError("Singular matrix")
 
-    monkeypatch.setattr(full_car_view, "full_car_results", fail)
+    monkeypatch.setattr(full_car_callbacks, "full_car_results", fail)
     response = post(client, load_driver.with_changed(copy.deepcopy(body), [HANDED_OVER]))
     assert response.status_code == 200
     status = response.get_json()["response"][ids.DESIGN_STATUS]["children"]
@@ -332,14 +332,19 @@ def test_design_that_cannot_be_analysed_is_reported(client, body, monkeypatch):
 
 
 def _clear_baseline_body(output_property: str) -> tuple[dict, dict]:
-    """A body of the clear-baseline callback, whose one output is declared allow_duplicate."""
+    """A body of the baseline buttons' callback (Clear pressed), whose one output is declared
+    allow_duplicate."""
     app.server.test_client().get("/_dash-dependencies")
     (key,) = [k for k in app.callback_map if k.startswith(f"{ids.BASELINE}.data@")]
     tag = key[key.index("@") :]
     body = {
         "output": key,
         "outputs": {"id": ids.BASELINE, "property": output_property.replace("TAG", tag)},
-        "inputs": [{"id": ids.CLEAR_BASELINE, "property": "n_clicks", "value": 1}],
+        "inputs": [
+            {"id": ids.PIN_BASELINE, "property": "n_clicks", "value": None},
+            {"id": ids.CLEAR_BASELINE, "property": "n_clicks", "value": 1},
+        ],
+        "state": [{"id": ids.DESIGN, "property": "data", "value": None}],
         "changedPropIds": [f"{ids.CLEAR_BASELINE}.n_clicks"],
     }
     return body, app.callback_map
