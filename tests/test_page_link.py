@@ -177,16 +177,19 @@ def test_apply_link_says_which_fields_a_link_left_out():
     assert "default design's" in out["message"] and out["message_class"] == "load-message warning"
 
 
-@pytest.mark.parametrize("search", ["?colour=red", "?sprung_mass=-1", "?input=yaw", "?v=2", "?tab=garage"])
+@pytest.mark.parametrize(
+    "search", ["?colour=red", "?sprung_mass=-1", "?input=yaw", "?v=2", "?tab=garage", "?tab=time&t.speed_kmh=-5"]
+)
 def test_a_bad_link_changes_nothing_and_keeps_the_address(search):
     out = apply(search)
     assert out["pending"] is no_update and out["baseline"] is no_update
     assert out["applied"] == link_callbacks.KEPT
     assert out["message"].startswith("The link could not be read: ") and "address is kept" in out["message"]
-    # The page's first round does not overwrite the address; a change on the page does.
+    # The page's first round does not overwrite the address, but the link box shows the page
+    # (the default design); a change on the page writes both.
     trigger = [f"{ids.URL_APPLIED}.data", f"{ids.BASELINE}.data"]
-    with pytest.raises(PreventUpdate):
-        with_trigger(trigger, write, PageState(), link_callbacks.KEPT)
+    address, link = with_trigger(trigger, write, PageState(), link_callbacks.KEPT)
+    assert address is no_update and link.endswith(page_to_query(PageState()))
     search_now, _ = with_trigger([f"{ids.TABS}.value"], write, PageState(tab="road"), link_callbacks.KEPT)
     assert "tab=road" in search_now
 

@@ -242,6 +242,10 @@ def page_from_query(
         presenting=page.get("present") == "1",
         time=time_from_query(search),
     )
+    try:  # a link gives only settings the time tab can run, as the page writes them (link_callbacks.write_link)
+        state.time.run_spec(design.vehicle)
+    except SettingError as error:
+        raise DesignFormatError(f"the link's time-response settings: {error}") from None
     return state, missing
 
 

@@ -187,10 +187,10 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
     href = payload.text("url.href", href)
     if applied not in (True, KEPT):
         raise PreventUpdate  # the link has not been read yet: do not overwrite it
-    if applied == KEPT and f"{ids.URL_APPLIED}.data" in {t["prop_id"] for t in ctx.triggered}:
-        # A link that could not be read stays until the page changes. (Dash lists the page's
-        # first values beside the link-read store as triggers of this first call.)
-        raise PreventUpdate
+    # A link that could not be read stays in the address bar until the page changes; the link
+    # box shows the page's own link at once. (Dash lists the page's first values beside the
+    # link-read store as triggers of this first call.)
+    keep_address = applied == KEPT and f"{ids.URL_APPLIED}.data" in {t["prop_id"] for t in ctx.triggered}
     try:
         view = view_from_controls(*view_values)
         quarter = payload.named_values(ids.QUARTER, quarter_ids, quarter_values, QUARTER_FIELDS)
@@ -225,7 +225,7 @@ def write_link(design_data, view_values, applied, controls, quarter_values, quar
         raise PreventUpdate from None
     search = page_to_query(page)
     base = (href or "").split("?", 1)[0]
-    return search, base + search
+    return no_update if keep_address else search, base + search
 
 
 def _time_settings(time: dict | None) -> TimeSettings:
