@@ -129,6 +129,21 @@
         });
     }
 
+    /* components/page/upload.py, accept_upload: an uploaded file (a base64 data URL) passed on
+       within `upload.max_bytes`; a larger one answered with the rules' message instead. */
+    function acceptUpload(contents, filename, rules) {
+        var encoded = (contents || '').split(',').pop();
+        var padding = (encoded.match(/=*$/) || [''])[0].length;
+        var bytes = Math.floor(encoded.length * 3 / 4) - padding;
+        if (bytes <= rules.upload.max_bytes) {
+            return [contents, clientside().no_update, clientside().no_update];
+        }
+        var message = rules.upload.too_large
+            .replace('{name}', filename)
+            .replace('{size_kB}', String(Math.round(bytes / 1000)));
+        return [clientside().no_update, message, 'load-message error'];
+    }
+
     window.dash_clientside = window.dash_clientside || {};
     window.dash_clientside.page = {
         passOnWhileTabOpen: passOnWhileTabOpen,
@@ -141,5 +156,6 @@
         showAddressQuery: showAddressQuery,
         passOnTimeDesign: passOnTimeDesign,
         showEventGroups: showEventGroups,
+        acceptUpload: acceptUpload,
     };
 }());

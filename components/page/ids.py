@@ -74,6 +74,7 @@ RESET = "reset-button"
 PIN_BASELINE = "pin-baseline-button"
 CLEAR_BASELINE = "clear-baseline-button"
 UPLOAD = "design-upload"
+UPLOAD_ACCEPTED = "design-upload-accepted"  # an upload within the size limit (components/page/upload.py)
 DOWNLOAD_CSV_BUTTON = "download-csv-button"
 DOWNLOAD_JSON_BUTTON = "download-json-button"
 DOWNLOAD_REPORT_BUTTON = "download-report-button"

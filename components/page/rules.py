@@ -7,7 +7,7 @@ of its own and no JavaScript is written inside a Python string.
 from __future__ import annotations
 
 from components.full_car.live import DRAWN_DESIGN_QUIET_MS, HIDDEN_PAGE_MS, PAGE_DRAWING
-from components.page import ids, presentation
+from components.page import ids, presentation, upload
 from components.page.pass_on import PASS_ON_TABS
 from components.page.tabs import FULL_CAR, TABS, TIME
 from components.time.tab import GROUP_EVENTS, PASS_ON_QUIET_MS
@@ -21,6 +21,7 @@ def page_rules() -> dict:
         "hidden_page_ms": HIDDEN_PAGE_MS,
         "full_car_tabs": [tab.id for tab in TABS if tab.car == FULL_CAR],
         "pass_on_tabs": PASS_ON_TABS,
+        "upload": upload.upload_rules(),
         "presentation": {"on": presentation.ON, "rules": presentation.RULES},
         "time": {
             "tab": TIME,

@@ -60,9 +60,9 @@ def action_bar() -> html.Div:
             dcc.Upload(
                 id=ids.UPLOAD,
                 children=html.Button("Load design…", className="button"),
-                max_size=100_000,
-                accept=".json,application/json",
+                accept=".json,application/json",  # no max_size: the browser would drop a larger file unsaid
             ),
+            dcc.Store(id=ids.UPLOAD_ACCEPTED, data=None),
             html.Span("Image export", className="control-label"),
             radio(ids.EXPORT_FORMAT, [("png", "PNG"), ("svg", "SVG")], "png"),
             html.Button(
