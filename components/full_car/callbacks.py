@@ -35,7 +35,7 @@ from components.full_car.tables import (
     full_car_modes_table,
 )
 from components.page import ids, payload
-from components.page.design import DEFAULT_DESIGN, RATE_FIELDS, VEHICLE_FIELDS, Design, View
+from components.page.design import DEFAULT_DESIGN, RATE_FIELDS, VEHICLE_FIELDS, Design, View, rounded_rates
 from components.page.design_results import full_car_results
 from components.page.figures import FIGURE_GROUPS, figure_labels, figure_spec, wire_figure
 from components.page.inputs import ANALYSIS_ERRORS, VIEW_INPUTS, design_in_store, same_rates, view_from_controls
@@ -56,9 +56,11 @@ PRESET_DESIGNS = {name: Design.from_preset(preset) for name, preset in FULL_CAR_
 
 
 def preset_of(design: Design) -> str | None:
-    """The full-car preset `design` is, to round-off, or None."""
+    """The full-car preset `design` is, to round-off, or None: rounded as the page holds a
+    preset's rates, so that a preset taken unrounded from the library (a lesson's) is one too."""
+    rates = rounded_rates(design.rates)
     for name, loaded in PRESET_DESIGNS.items():
-        if loaded.vehicle == design.vehicle and same_rates(loaded.rates, design.rates, rtol=1e-9):
+        if loaded.vehicle == design.vehicle and same_rates(loaded.rates, rates, rtol=1e-9):
             return name
     return None
 
@@ -278,11 +280,16 @@ def update_readouts(design_data, baseline_data, preset, *view_values):
         raise PreventUpdate from None
     bounds, vehicle_ranges = rate_bounds(design.rates), vehicle_bounds(design.vehicle)
     equivalent = conventional_values(design)
-    edited = preset is not None and payload.choice("preset-menu", preset, FULL_CAR_PRESETS) != preset_of(design)
+    preset = None if preset is None else payload.choice("preset-menu", preset, FULL_CAR_PRESETS)
+    named = preset_of(design)
+    # Once the design differs from the preset it was loaded from, the menu says so and holds
+    # no choice, so that choosing that preset again reloads it; a design loaded with a name of
+    # its own (a lesson's, the menu holding no choice) keeps the name its loader gave the menu.
+    edited = named is None and preset is not None
     return {
-        # Once the design differs from the preset it was loaded from, the menu says so and
-        # holds no choice, so that choosing that preset again reloads it.
-        "preset": None if edited else no_update,
+        # A design that is a preset, however loaded, is named by the menu (which loads
+        # nothing for it: `load_named_design` skips the preset already drawn).
+        "preset": None if edited else (named if named not in (None, preset) else no_update),
         "preset_placeholder": edited_name(preset) if edited else no_update,
         "modes": full_car_modes_table(results),
         "derived": derived_quantities(results),
