@@ -203,6 +203,7 @@ The thesis's claims
    VerdictNumber            -- one number that decides a claim
    skyhook_verdict, coupling_verdict, decoupling_verdict, roll_damping_verdict, warp_verdict,
    semi_active_verdict      -- the claims, each for any car
+   share_of_gain_kept       -- the share of an active car's comfort gain a semi-active one keeps
    vehicle_where_it_holds   -- the nearest vehicle change under which a claim holds
    VehicleChange            -- that change
    VEHICLE_SEARCH_FACTORS   -- the factors it tries
@@ -357,6 +358,7 @@ from .verdicts import (
     decoupling_verdict,
     roll_damping_verdict,
     semi_active_verdict,
+    share_of_gain_kept,
     skyhook_verdict,
     vehicle_where_it_holds,
     warp_verdict,
@@ -525,6 +527,7 @@ __all__ = [
     "roll_damping_verdict",
     "sample_times",
     "semi_active_verdict",
+    "share_of_gain_kept",
     "simulate",
     "simulated_ride_metrics",
     "skyhook_verdict",
