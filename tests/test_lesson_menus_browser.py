@@ -5,8 +5,8 @@ that is not, on the full car's menu and on the quarter car's."""
 from __future__ import annotations
 
 import pytest
-from dash.testing.errors import TestingTimeoutError
-from test_app_browser import assert_no_console_errors, open_page, wait_until
+from dash.testing import errors as dash_errors
+from test_app_browser import assert_no_console_errors, open_page, press_right, wait_until
 from test_lessons_browser import press
 
 from components.lessons import steps as lesson_steps
@@ -35,7 +35,7 @@ def wait_for_step(duo, number: int) -> None:
 def wait_for_name(duo, menu_id: str, name: str, what: str) -> None:
     try:
         wait_until(lambda: menu_text(duo, menu_id) == name, f"{what}: the menu does not say {name!r}")
-    except TestingTimeoutError:
+    except dash_errors.TestingTimeoutError:
         raise AssertionError(f"{what}: the menu says {menu_text(duo, menu_id)!r}, not {name!r}") from None
 
 
@@ -54,6 +54,8 @@ def test_the_preset_menus_name_the_designs_steps_one_two_and_three_load(dash_duo
     b_name = lesson_steps.step(2).b.label
     assert b_name == "sedan without heave-pitch coupling"
     wait_for_name(dash_duo, ids.PRESET, b_name, "step 2's B, flipped (no preset: the lesson's name)")
+    press_right(dash_duo, "heave_stiffness")
+    wait_for_name(dash_duo, ids.PRESET, f"{b_name} (edited)", "step 2's B, a rate moved")
 
     press(dash_duo, "n")
     wait_for_step(dash_duo, 3)

@@ -10,6 +10,7 @@ from dash import no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
+from components.full_car import callbacks as full_car_callbacks
 from components.full_car.settings import PLOT_TABS
 from components.lessons import bar as lesson_bar
 from components.lessons import steps as lesson_steps
@@ -194,3 +195,13 @@ def test_find_car_loads_a_and_b_on_a_car_where_the_claim_holds():
     assert len(changed) == 1 and "×" in message
     cars = (vm.Car(d.vehicle, d.suspension) for d in (loaded_a, loaded_b))
     assert lesson.verdict(*cars, make_road(*ROAD_CONTROLS)).holds
+
+
+def test_the_preset_menu_names_a_lessons_design_no_preset_and_says_when_it_is_edited():
+    lesson = lesson_steps.step(2)
+    b, name = lesson.b.full_car(), lesson.b.label
+    assert full_car_callbacks.lesson_placeholder(b, name) == name
+    assert full_car_callbacks.lesson_placeholder(b, f"{name} (edited)") == name  # moved back to it
+    moved = dataclasses.replace(b.rates, heave_stiffness=1.1 * b.rates.heave_stiffness)
+    assert full_car_callbacks.lesson_placeholder(dataclasses.replace(b, rates=moved), name) == f"{name} (edited)"
+    assert full_car_callbacks.lesson_placeholder(b, "sedan (edited)") is None  # not a lesson's name

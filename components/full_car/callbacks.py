@@ -16,6 +16,7 @@ import json
 from dash import ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
+import vehicle_model as vm
 from components.full_car.layout import (
     comparison_curves,
     conventional_values,
@@ -68,6 +69,27 @@ def preset_of(design: Design) -> str | None:
 def edited_name(preset: str) -> str:
     """What the preset menu says once the design loaded from `preset` is edited."""
     return f"{preset} (edited)"
+
+
+LESSON_DESIGNS = {
+    design.name: Design(vm.full_car_presets[design.preset].vehicle, design.rates())
+    for lesson in vm.LESSONS.values()
+    for design in (lesson.a, lesson.b)
+    if design.name is not None and not design.quarter
+}
+"""The lessons' full cars that are no preset, by the lesson's name for them (the preset menu's
+placeholder once a lesson loads one)."""
+
+
+def lesson_placeholder(design: Design, placeholder) -> str | None:
+    """The menu's placeholder for `design` while it names a lesson's design: that name, with
+    "(edited)" once `design` differs from it; None for any other placeholder."""
+    name = placeholder.removesuffix(" (edited)") if isinstance(placeholder, str) else None
+    loaded = LESSON_DESIGNS.get(name)
+    if loaded is None:
+        return None
+    same = loaded.vehicle == design.vehicle and same_rates(loaded.rates, design.rates, rtol=1e-9)
+    return name if same else edited_name(name)
 
 
 def stored_baseline(data) -> Design | None:
@@ -260,7 +282,7 @@ READOUT_OUTPUTS = {
 (`readouts.follow_drawn_design`), which reads the baseline, the preset menu and the view."""
 
 
-def update_readouts(design_data, baseline_data, preset, *view_values):
+def update_readouts(design_data, baseline_data, preset, *view_values, placeholder=None):
     """What follows from the design drawn: the modes table, derived quantities, the baseline
     summary, the conventional equivalent, and the ranges of the coupling sliders (which follow
     the rates they couple) and of the seat sliders (which follow the car's size). A callback
@@ -286,11 +308,16 @@ def update_readouts(design_data, baseline_data, preset, *view_values):
     # no choice, so that choosing that preset again reloads it; a design loaded with a name of
     # its own (a lesson's, the menu holding no choice) keeps the name its loader gave the menu.
     edited = named is None and preset is not None
+    lesson_name = lesson_placeholder(design, placeholder) if named is None and preset is None else None
+    if lesson_name is not None:  # a lesson's design no preset: its name, "(edited)" once edited
+        placeholder_shown = lesson_name if lesson_name != placeholder else no_update
+    else:
+        placeholder_shown = edited_name(preset) if edited else no_update
     return {
         # A design that is a preset, however loaded, is named by the menu (which loads
         # nothing for it: `load_named_design` skips the preset already drawn).
         "preset": None if edited else (named if named not in (None, preset) else no_update),
-        "preset_placeholder": edited_name(preset) if edited else no_update,
+        "preset_placeholder": placeholder_shown,
         "modes": full_car_modes_table(results),
         "derived": derived_quantities(results),
         "baseline": baseline_readout,
