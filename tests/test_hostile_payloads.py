@@ -218,7 +218,6 @@ def test_other_callbacks_reject_unknown_choices(client):
             {"id": ids.PRESET, "property": "value", "value": "no_such_car"},
             {"id": ids.RESET, "property": "n_clicks", "value": None},
         ],
-        "state": [{"id": ids.DRAWN_DESIGN, "property": "data", "value": None}],
         "changedPropIds": [f"{ids.PRESET}.value"],
     }
     assert post(client, bad_preset).status_code == 400
