@@ -8,7 +8,6 @@ keeps, printed as figures (not a test: machines here are noisy; the load average
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 import timeit
@@ -51,11 +50,9 @@ def timings() -> None:
 
 
 def _gain_kept(passive: float, active: float, semi: float) -> str:
-    """The share of the active design's gain over the passive sedan kept (`vm.share_of_gain_kept`)."""
-    kept = vm.share_of_gain_kept(passive, active, semi)
-    if math.isnan(kept):
-        return "the active design gains nothing here over the passive sedan, so there is no share to keep"
-    return f"{kept * 100:5.1f} % of the gain over the passive sedan kept"
+    if active >= passive:
+        return "the active design gains nothing here over passive, so there is no share to keep"
+    return f"{(passive - semi) / (passive - active) * 100:5.1f} % of the gain kept"
 
 
 def share(suspension: vm.Suspension, title: str) -> None:

@@ -28,7 +28,7 @@ def test_a_design_without_actuator_drives_alike_active_and_passive():
     comparison = control_comparison(PASSIVE, ROAD)
     assert comparison.active.weighted_accel_rms == comparison.passive.weighted_accel_rms
     assert comparison.active.suspension_travel_rms.tolist() == comparison.passive.suspension_travel_rms.tolist()
-    assert comparison.gain_over_passive_part_kept is None
+    assert comparison.comfort_gain_kept is None
     assert max(comparison.active.actuator_force_rms) == 0.0
 
 
@@ -39,7 +39,7 @@ def test_the_semi_active_damper_never_supplies_power_and_the_active_design_gains
     assert comparison.active.weighted_accel_rms < comparison.passive.weighted_accel_rms
     drives = (comparison.passive, comparison.active, comparison.semi_active)
     passive, active, semi = (m.weighted_accel_rms for m in drives)
-    assert comparison.gain_over_passive_part_kept == pytest.approx((passive - semi) / (passive - active))
+    assert comparison.comfort_gain_kept == pytest.approx((passive - semi) / (passive - active))
 
 
 def test_the_table_shows_the_three_columns_and_says_what_they_are():

@@ -3,7 +3,6 @@ numbers by short keys; the page's steps are those lessons."""
 
 from __future__ import annotations
 
-import dataclasses
 import re
 
 import pytest
@@ -42,21 +41,3 @@ def test_a_key_that_is_not_there_lists_the_keys():
     verdict = vm.LESSONS["coupling"].run()
     with pytest.raises(KeyError, match="allowed bounce_centre_A, bounce_centre_B"):
         verdict["driver a_w"]
-
-
-def test_a_lesson_design_is_named_by_its_preset_only_when_it_is_that_preset():
-    for lesson in vm.LESSONS.values():
-        for design in (lesson.a, lesson.b):
-            if design.label in vm.presets:  # named as a preset: it is that preset, unchanged
-                preset = vm.presets[design.label]
-                if design.quarter:
-                    assert design.quarter_car() == preset.quarter_car
-                else:
-                    expected = dataclasses.asdict(preset.suspension.to_modal_rates())
-                    assert dataclasses.asdict(design.rates()) == pytest.approx(expected, rel=1e-12)
-            else:
-                assert design.rate_factors or design.absolute_damping_of
-    with pytest.raises(ValueError, match="needs a name of its own"):
-        vm.LessonDesign("sedan", {"roll_damping": 2.0})
-    with pytest.raises(ValueError, match="needs a name of its own"):
-        vm.LessonDesign("sedan", name="the sedan")

@@ -10,7 +10,6 @@ from dash import no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
-from components.full_car import callbacks as full_car_callbacks
 from components.full_car.settings import PLOT_TABS
 from components.lessons import bar as lesson_bar
 from components.lessons import steps as lesson_steps
@@ -46,10 +45,7 @@ def test_a_step_names_designs_and_a_view_the_page_has(lesson):
 
 def test_rate_factors_multiply_the_presets_rates_after_the_absolute_damping_is_taken_from_its_donor():
     design = lesson_steps.LessonDesign(
-        "sedan",
-        {"heave_absolute_damping": 0.0, "roll_damping": 2.0},
-        absolute_damping_of="sedan_skyhook",
-        name="a test",
+        "sedan", {"heave_absolute_damping": 0.0, "roll_damping": 2.0}, absolute_damping_of="sedan_skyhook"
     ).full_car()
     sedan = vm.presets["sedan"].suspension.to_modal_rates()
     skyhook = vm.presets["sedan_skyhook"].suspension.to_modal_rates()
@@ -63,10 +59,7 @@ def test_rate_factors_multiply_the_presets_rates_after_the_absolute_damping_is_t
 
 def test_opening_a_full_car_step_loads_a_as_the_design_and_b_as_the_baseline_in_its_view():
     lesson = lesson_steps.step(4)
-    opened = lesson_bar.open_step(4, QUARTER_IDS)
-    pending, baseline, tab, plot_tab, quarter, quarter_baseline, message, flipped, *menus = opened
-    # A is no preset: the full car's menu holds no choice and names it as the lesson does
-    assert menus == [None, "sedan with sedan_skyhook's absolute roll damping", no_update, no_update]
+    pending, baseline, tab, plot_tab, quarter, quarter_baseline, message, flipped = lesson_bar.open_step(4, QUARTER_IDS)
     assert flipped is False
     assert pending["source"] == "lesson" and pending["design"] == lesson.a.full_car().to_dict()
     assert pending["view"]["input_mode"] == "roll"
@@ -76,8 +69,7 @@ def test_opening_a_full_car_step_loads_a_as_the_design_and_b_as_the_baseline_in_
 
 
 def test_opening_the_quarter_car_step_sets_its_controls_and_its_own_baseline():
-    pending, baseline, tab, _, quarter, quarter_baseline, _, _, *menus = lesson_bar.open_step(1, QUARTER_IDS)
-    assert menus == [no_update, no_update, "quarter_car_skyhook", no_update]  # A is that preset
+    pending, baseline, tab, _, quarter, quarter_baseline, _, _ = lesson_bar.open_step(1, QUARTER_IDS)
     assert pending is no_update and baseline is no_update and tab == "quarter"
     a = vm.presets["quarter_car_skyhook"].quarter_car
     assert quarter == [getattr(a, name) for name in QUARTER_FIELDS]
@@ -103,25 +95,24 @@ def test_flip_swaps_the_current_design_and_the_baseline():
     lesson = lesson_steps.step(3)
     a, b = lesson.a.full_car(), lesson.b.full_car()
     quarter = [getattr(vm.presets["quarter_car_25"].quarter_car, n) for n in QUARTER_FIELDS]
-    pending, baseline, _, _, flipped, *menus = lesson_bar.flip_designs(
+    pending, baseline, _, _, flipped = lesson_bar.flip_designs(
         1, "full", a.to_dict(), b.to_dict(), quarter, QUARTER_IDS, None, False, 3
     )
     assert pending["design"] == b.to_dict() and pending["view"] is None and baseline == a.to_dict()
     assert flipped is True  # step 3's own designs: the verdict goes on judging its A against its B
-    assert menus == [None, "sedan_skyhook", no_update, no_update]  # the menu names B, now shown
-    flipped_back = lesson_bar.flip_designs(1, "full", b.to_dict(), a.to_dict(), quarter, QUARTER_IDS, None, True, 3)
-    assert flipped_back[4] is False and flipped_back[5:7] == (None, "sedan_decoupled_skyhook")
+    assert (
+        lesson_bar.flip_designs(1, "full", b.to_dict(), a.to_dict(), quarter, QUARTER_IDS, None, True, 3)[-1] is False
+    )
     with pytest.raises(PreventUpdate):  # no baseline: nothing to flip
         lesson_bar.flip_designs(1, "full", a.to_dict(), None, quarter, QUARTER_IDS, None, False, 3)
     other = dataclasses.asdict(vm.presets["quarter_car_50"].quarter_car)
-    _, _, values, quarter_baseline, flipped, *menus = lesson_bar.flip_designs(
+    _, _, values, quarter_baseline, flipped = lesson_bar.flip_designs(
         1, "quarter", a.to_dict(), None, quarter, QUARTER_IDS, other, False, 3
     )
     assert values == [other[n] for n in QUARTER_FIELDS]
     assert quarter_baseline == dict(zip(QUARTER_FIELDS, quarter, strict=True))
     assert flipped is lesson_bar.no_update  # the quarter cars are not step 3's designs
-    assert menus == [no_update, no_update, "quarter_car_50", no_update]  # the car shown is that preset
-    assert lesson_bar.flip_designs(1, "quarter", a.to_dict(), None, quarter, QUARTER_IDS, other, False, 1)[4] is True
+    assert lesson_bar.flip_designs(1, "quarter", a.to_dict(), None, quarter, QUARTER_IDS, other, False, 1)[-1] is True
 
 
 def _table(panel) -> dict[str, str]:
@@ -177,10 +168,8 @@ def test_the_page_link_carries_the_step():
 def test_find_car_loads_a_and_b_on_a_car_where_the_claim_holds():
     lesson = lesson_steps.step(4)
     a, b = lesson.a.full_car(), lesson.b.full_car()
-    found = lesson_bar.find_car(1, 4, a.to_dict(), b.to_dict(), False, *ROAD_CONTROLS)
-    pending, baseline, message, flipped, menu_value, menu_name, *_ = found
+    pending, baseline, message, flipped = lesson_bar.find_car(1, 4, a.to_dict(), b.to_dict(), False, *ROAD_CONTROLS)
     assert flipped is False
-    assert menu_value is None and menu_name.startswith(f"{lesson.a.label}, ")  # A changed: named as such
     # flipped (B shown, A pinned), the search still changes the step's A and B and loads A
     again = lesson_bar.find_car(1, 4, b.to_dict(), a.to_dict(), True, *ROAD_CONTROLS)
     assert again[:3] == (pending, baseline, message)
@@ -195,13 +184,3 @@ def test_find_car_loads_a_and_b_on_a_car_where_the_claim_holds():
     assert len(changed) == 1 and "×" in message
     cars = (vm.Car(d.vehicle, d.suspension) for d in (loaded_a, loaded_b))
     assert lesson.verdict(*cars, make_road(*ROAD_CONTROLS)).holds
-
-
-def test_the_preset_menu_names_a_lessons_design_no_preset_and_says_when_it_is_edited():
-    lesson = lesson_steps.step(2)
-    b, name = lesson.b.full_car(), lesson.b.label
-    assert full_car_callbacks.lesson_placeholder(b, name) == name
-    assert full_car_callbacks.lesson_placeholder(b, f"{name} (edited)") == name  # moved back to it
-    moved = dataclasses.replace(b.rates, heave_stiffness=1.1 * b.rates.heave_stiffness)
-    assert full_car_callbacks.lesson_placeholder(dataclasses.replace(b, rates=moved), name) == f"{name} (edited)"
-    assert full_car_callbacks.lesson_placeholder(b, "sedan (edited)") is None  # not a lesson's name

@@ -11,7 +11,6 @@ import pytest
 from test_time_tab import controls_of
 
 import vehicle_model as vm
-from components.lessons import steps as lesson_steps
 from components.page import ids, payload, slides
 from components.page.design import DEFAULT_DESIGN, Design, View, design_from_json
 from components.page.figures import FIGURE_GROUPS
@@ -45,9 +44,6 @@ def test_a_slide_names_the_design_as_the_page_does_and_its_baseline():
     assert slides.design_label(edited) == "custom (no preset)"
     assert slides.design_label(edited, "<b>sedan</b> (edited)") == "custom (no preset)"  # not a preset's name
     assert slides.design_label(skyhook, "sedan (edited)") == "sedan_skyhook"  # the design itself wins
-    lesson_b = lesson_steps.step(2).b  # no preset: named as the lesson names it, edited or not
-    assert slides.design_label(lesson_b.full_car(), lesson_b.label) == lesson_b.label
-    assert slides.design_label(edited, lesson_b.label) == f"{lesson_b.label} (edited)"
     assert slides.design_caption(edited, "sedan (edited)", DEFAULT_DESIGN) == "design: sedan (edited) · baseline: sedan"
     assert slides.design_caption(skyhook, None, None, "kerb at 20 km/h") == "design: sedan_skyhook · kerb at 20 km/h"
     assert slides.quarter_car_label(QUARTER_25) == "quarter_car_25"

@@ -184,7 +184,7 @@ def test_a_semi_active_damper_that_can_give_no_force_keeps_none_of_the_gain():
     passive_part = Car(SEDAN, vm.Suspension(skyhook.stiffness, skyhook.damping))
     verdict = verdicts.semi_active_verdict(P["sedan_skyhook"], passive_part, semi_active=off)
     assert verdict["driver a_w (W_k), A semi-active"] == pytest.approx(verdict["driver a_w (W_k), B passive"], rel=1e-3)
-    assert verdict["share_kept"] == pytest.approx(0.0, abs=5e-3)
+    assert verdict["share of the active gain kept"] == pytest.approx(0.0, abs=5e-3)
     assert not verdict.holds
 
 
@@ -197,13 +197,13 @@ def test_semi_active_verdict_linear_numbers_agree_with_the_spectral_route():
         assert verdict[f"driver a_w (W_k), {label}"] == pytest.approx(spectral, rel=0.08)
     gain = verdict["driver a_w (W_k), B passive"] - verdict["driver a_w (W_k), A active"]
     kept = verdict["driver a_w (W_k), B passive"] - verdict["driver a_w (W_k), A semi-active"]
-    assert verdict["share_kept"] == pytest.approx(kept / gain, rel=1e-12)
+    assert verdict["share of the active gain kept"] == pytest.approx(kept / gain, rel=1e-12)
 
 
 def test_no_active_gain_means_no_share():
     same = P["sedan"]
     verdict = verdicts.semi_active_verdict(same, same, record_s=5.0)
-    assert math.isnan(verdict["share_kept"]) and not verdict.holds
+    assert math.isnan(verdict["share of the active gain kept"]) and not verdict.holds
 
 
 # --- step 5: road warp, against a hand-assembled car ----------------------------------------------

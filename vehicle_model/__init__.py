@@ -203,7 +203,6 @@ The thesis's claims
    VerdictNumber            -- one number that decides a claim
    skyhook_verdict, coupling_verdict, decoupling_verdict, roll_damping_verdict, warp_verdict,
    semi_active_verdict      -- the claims, each for any car
-   share_of_gain_kept       -- the share of an active car's comfort gain a semi-active one keeps
    vehicle_where_it_holds   -- the nearest vehicle change under which a claim holds
    VehicleChange            -- that change
    VEHICLE_SEARCH_FACTORS   -- the factors it tries
@@ -358,7 +357,6 @@ from .verdicts import (
     decoupling_verdict,
     roll_damping_verdict,
     semi_active_verdict,
-    share_of_gain_kept,
     skyhook_verdict,
     vehicle_where_it_holds,
     warp_verdict,
@@ -527,7 +525,6 @@ __all__ = [
     "roll_damping_verdict",
     "sample_times",
     "semi_active_verdict",
-    "share_of_gain_kept",
     "simulate",
     "simulated_ride_metrics",
     "skyhook_verdict",

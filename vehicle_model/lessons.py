@@ -40,27 +40,11 @@ class LessonDesign:
     """A preset, with each rate named in `rate_factors` multiplied by its factor (0 removes
     it): `ModalRates` fields for a full car, `QuarterCar` fields for a quarter car. A full car
     may take its absolute damping rates from another preset first (`absolute_damping_of`):
-    the passive sedan with the skyhook sedan's body damping beside its full dampers. A design
-    so changed is no longer its preset and is named by the lesson (`name`)."""
+    the passive sedan with the skyhook sedan's body damping beside its full dampers."""
 
     preset: str
     rate_factors: Mapping[str, float] = field(default_factory=dict)
     absolute_damping_of: str | None = None
-    name: str | None = None
-    """The lesson's name for a changed preset (None for a preset as it is)."""
-
-    def __post_init__(self):
-        changed = bool(self.rate_factors) or self.absolute_damping_of is not None
-        if changed != (self.name is not None):
-            raise ValueError(
-                f"a lesson design changed from preset {self.preset!r} needs a name of its own, "
-                "and a preset as it is none"
-            )
-
-    @property
-    def label(self) -> str:
-        """What the design is called: its preset's name, or the lesson's name for the change."""
-        return self.preset if self.name is None else self.name
 
     @property
     def quarter(self) -> bool:
@@ -115,11 +99,7 @@ LESSONS: dict[str, Lesson] = {
         Lesson(
             "coupling",
             LessonDesign("sedan"),
-            LessonDesign(
-                "sedan",
-                {"heave_pitch_stiffness": 0.0, "heave_pitch_damping": 0.0},
-                name="sedan without heave-pitch coupling",
-            ),
+            LessonDesign("sedan", {"heave_pitch_stiffness": 0.0, "heave_pitch_damping": 0.0}),
             coupling_verdict,
         ),
         Lesson(
@@ -135,7 +115,6 @@ LESSONS: dict[str, Lesson] = {
                 "sedan",
                 {"heave_absolute_damping": 0.0, "pitch_absolute_damping": 0.0},
                 absolute_damping_of="sedan_skyhook",
-                name="sedan with sedan_skyhook's absolute roll damping",
             ),
             LessonDesign("sedan"),
             roll_damping_verdict,
@@ -144,9 +123,7 @@ LESSONS: dict[str, Lesson] = {
         Lesson(
             "warp",
             LessonDesign("sedan_warp_damped"),
-            LessonDesign(
-                "sedan", absolute_damping_of="sedan_skyhook", name="sedan with sedan_skyhook's absolute damping"
-            ),
+            LessonDesign("sedan", absolute_damping_of="sedan_skyhook"),
             warp_verdict,
         ),
         Lesson(

@@ -62,9 +62,6 @@ peaks and integrals are resolved to about 1e-9, so this only keeps round-off fro
 
 SEMI_ACTIVE_SHARE = 0.5
 """The share of the active gain a semi-active damper must keep for "keeps most of it"."""
-SHARE_KEPT_LABEL = "share of A's gain over passive B kept by A semi-active"
-"""The semi-active verdict's share (`share_of_gain_kept` against the passive car B), named by
-what it compares: not the road tab's share, which is against the design's own passive part."""
 
 
 class Car(NamedTuple):
@@ -125,17 +122,6 @@ class Verdict:
 def below(x: float, y: float) -> bool:
     """Whether `x` is below `y` by more than `COMPARISON_RTOL` of the larger magnitude."""
     return x < y - COMPARISON_RTOL * max(abs(x), abs(y))
-
-
-def share_of_gain_kept(aw_reference: float, aw_active: float, aw_semi_active: float) -> float:
-    """The share of the comfort an active car gains over `aw_reference` that its semi-active
-    counterpart keeps: (a_w reference - a_w semi-active) / (a_w reference - a_w active), all
-    a_w [m/s^2]; 1 keeps all of it, 0 none, below 0 is worse than the reference. NaN when the
-    active car is not below the reference (`below`): there is no gain to keep. Which reference
-    it is (another passive car, the design without its actuator) is for its caller to name."""
-    if not below(aw_active, aw_reference):
-        return math.nan
-    return (aw_reference - aw_semi_active) / (aw_reference - aw_active)
 
 
 def refined_peak(freq_hz: np.ndarray, magnitude: np.ndarray, response) -> float:
@@ -385,8 +371,7 @@ def semi_active_verdict(
     skyhook law but can only dissipate (`SemiActive`, clipped skyhook; default limits).
 
     All three drive the same realization of `road` (`simulated_ride_metrics`, `record_s` [s],
-    `seed`); the share kept (`share_of_gain_kept`) is of A's gain over the passive car B:
-    (a_w B - a_w A semi-active) / (a_w B - a_w A active).
+    `seed`); share = (a_w passive - a_w semi-active) / (a_w passive - a_w active).
 
     Holds when the active car's a_w is below the passive car's and the share is at least
     `SEMI_ACTIVE_SHARE`.
@@ -400,12 +385,13 @@ def semi_active_verdict(
         ),
     }
     aw = {name: run.weighted_accel_rms for name, run in runs.items()}
-    share = share_of_gain_kept(aw["B"], aw["A"], aw["semi"])
+    gain = aw["B"] - aw["A"]
+    share = (aw["B"] - aw["semi"]) / gain if gain > 0 else math.nan
     numbers = (
         VerdictNumber("driver a_w (W_k), A active", aw["A"], "m/s^2", "aw_active"),
         VerdictNumber("driver a_w (W_k), A semi-active", aw["semi"], "m/s^2", "aw_semi_active"),
         VerdictNumber("driver a_w (W_k), B passive", aw["B"], "m/s^2", "aw_passive"),
-        VerdictNumber(SHARE_KEPT_LABEL, share, "-", "share_kept"),
+        VerdictNumber("share of the active gain kept", share, "-", "share_kept"),
         VerdictNumber("actuator mean power, A active", runs["A"].actuator_power_total_mean, "W", "power_active"),
         VerdictNumber("semi-active damping, least, front", law.min_damping_front, "N s/m", "min_damping_front"),
         VerdictNumber("semi-active damping, least, rear", law.min_damping_rear, "N s/m", "min_damping_rear"),
@@ -415,7 +401,7 @@ def semi_active_verdict(
     return Verdict(
         claim="A damper that can only dissipate keeps most of the comfort an active skyhook gains "
         f"over the passive car ({road}).",
-        rule=f"a_w of A active < a_w of B, and the {SHARE_KEPT_LABEL} >= {SEMI_ACTIVE_SHARE:g}",
+        rule=f"a_w of A active < a_w of B, and the share kept >= {SEMI_ACTIVE_SHARE:g}",
         numbers=numbers,
         holds=below(aw["A"], aw["B"]) and share >= SEMI_ACTIVE_SHARE,
     )

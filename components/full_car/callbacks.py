@@ -16,7 +16,6 @@ import json
 from dash import ClientsideFunction, Input, Output, State, callback, clientside_callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
-import vehicle_model as vm
 from components.full_car.layout import (
     comparison_curves,
     conventional_values,
@@ -36,7 +35,7 @@ from components.full_car.tables import (
     full_car_modes_table,
 )
 from components.page import ids, payload
-from components.page.design import DEFAULT_DESIGN, RATE_FIELDS, VEHICLE_FIELDS, Design, View, rounded_rates
+from components.page.design import DEFAULT_DESIGN, RATE_FIELDS, VEHICLE_FIELDS, Design, View
 from components.page.design_results import full_car_results
 from components.page.figures import FIGURE_GROUPS, figure_labels, figure_spec, wire_figure
 from components.page.inputs import ANALYSIS_ERRORS, VIEW_INPUTS, design_in_store, same_rates, view_from_controls
@@ -57,11 +56,9 @@ PRESET_DESIGNS = {name: Design.from_preset(preset) for name, preset in FULL_CAR_
 
 
 def preset_of(design: Design) -> str | None:
-    """The full-car preset `design` is, to round-off, or None: rounded as the page holds a
-    preset's rates, so that a preset taken unrounded from the library (a lesson's) is one too."""
-    rates = rounded_rates(design.rates)
+    """The full-car preset `design` is, to round-off, or None."""
     for name, loaded in PRESET_DESIGNS.items():
-        if loaded.vehicle == design.vehicle and same_rates(loaded.rates, rates, rtol=1e-9):
+        if loaded.vehicle == design.vehicle and same_rates(loaded.rates, design.rates, rtol=1e-9):
             return name
     return None
 
@@ -69,27 +66,6 @@ def preset_of(design: Design) -> str | None:
 def edited_name(preset: str) -> str:
     """What the preset menu says once the design loaded from `preset` is edited."""
     return f"{preset} (edited)"
-
-
-LESSON_DESIGNS = {
-    design.name: Design(vm.full_car_presets[design.preset].vehicle, design.rates())
-    for lesson in vm.LESSONS.values()
-    for design in (lesson.a, lesson.b)
-    if design.name is not None and not design.quarter
-}
-"""The lessons' full cars that are no preset, by the lesson's name for them (the preset menu's
-placeholder once a lesson loads one)."""
-
-
-def lesson_placeholder(design: Design, placeholder) -> str | None:
-    """The menu's placeholder for `design` while it names a lesson's design: that name, with
-    "(edited)" once `design` differs from it; None for any other placeholder."""
-    name = placeholder.removesuffix(" (edited)") if isinstance(placeholder, str) else None
-    loaded = LESSON_DESIGNS.get(name)
-    if loaded is None:
-        return None
-    same = loaded.vehicle == design.vehicle and same_rates(loaded.rates, design.rates, rtol=1e-9)
-    return name if same else edited_name(name)
 
 
 def stored_baseline(data) -> Design | None:
@@ -282,7 +258,7 @@ READOUT_OUTPUTS = {
 (`readouts.follow_drawn_design`), which reads the baseline, the preset menu and the view."""
 
 
-def update_readouts(design_data, baseline_data, preset, *view_values, placeholder=None):
+def update_readouts(design_data, baseline_data, preset, *view_values):
     """What follows from the design drawn: the modes table, derived quantities, the baseline
     summary, the conventional equivalent, and the ranges of the coupling sliders (which follow
     the rates they couple) and of the seat sliders (which follow the car's size). A callback
@@ -302,22 +278,12 @@ def update_readouts(design_data, baseline_data, preset, *view_values, placeholde
         raise PreventUpdate from None
     bounds, vehicle_ranges = rate_bounds(design.rates), vehicle_bounds(design.vehicle)
     equivalent = conventional_values(design)
-    preset = None if preset is None else payload.choice("preset-menu", preset, FULL_CAR_PRESETS)
-    named = preset_of(design)
-    # Once the design differs from the preset it was loaded from, the menu says so and holds
-    # no choice, so that choosing that preset again reloads it; a design loaded with a name of
-    # its own (a lesson's, the menu holding no choice) keeps the name its loader gave the menu.
-    edited = named is None and preset is not None
-    lesson_name = lesson_placeholder(design, placeholder) if named is None and preset is None else None
-    if lesson_name is not None:  # a lesson's design no preset: its name, "(edited)" once edited
-        placeholder_shown = lesson_name if lesson_name != placeholder else no_update
-    else:
-        placeholder_shown = edited_name(preset) if edited else no_update
+    edited = preset is not None and payload.choice("preset-menu", preset, FULL_CAR_PRESETS) != preset_of(design)
     return {
-        # A design that is a preset, however loaded, is named by the menu (which loads
-        # nothing for it: `load_named_design` skips the preset already drawn).
-        "preset": None if edited else (named if named not in (None, preset) else no_update),
-        "preset_placeholder": placeholder_shown,
+        # Once the design differs from the preset it was loaded from, the menu says so and
+        # holds no choice, so that choosing that preset again reloads it.
+        "preset": None if edited else no_update,
+        "preset_placeholder": edited_name(preset) if edited else no_update,
         "modes": full_car_modes_table(results),
         "derived": derived_quantities(results),
         "baseline": baseline_readout,

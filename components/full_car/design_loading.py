@@ -15,7 +15,6 @@ from dash import Input, Output, State, callback, ctx, no_update
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
-from components.full_car.callbacks import preset_of
 from components.full_car.layout import conventional_values, rate_bounds, vehicle_bounds
 from components.full_car.settings import FULL_CAR_PRESETS
 from components.page import ids, payload
@@ -45,21 +44,17 @@ CONVENTIONAL_FIELDS = tuple(spec.name for spec in vm.parameter_specs(vm.Conventi
     Output(ids.PRESET, "value"),
     Input(ids.PRESET, "value"),
     Input(ids.RESET, "n_clicks"),
-    State(ids.DRAWN_DESIGN, "data"),
     prevent_initial_call=True,
 )
-def load_named_design(name, _reset_clicks, drawn_data):
+def load_named_design(name, _reset_clicks):
     """Load a preset chosen in the menu, or, on Reset, the default design in the default view.
     One callback, so that Reset showing "sedan" in the menu does not load the preset again over
-    the view it resets. The preset already drawn is not loaded again: the menu names it
-    (`update_readouts`) when it was loaded otherwise (a lesson's design)."""
+    the view it resets."""
     if ctx.triggered_id == ids.RESET:
         return pending_design(DEFAULT_DESIGN, "reset", View()), DEFAULT_PRESET
     if name is None:  # the menu cleared because the design was edited (update_readouts)
         raise PreventUpdate
     name = payload.choice("preset-menu", name, FULL_CAR_PRESETS)
-    if drawn_data is not None and preset_of(design_in_store(drawn_data, ids.DRAWN_DESIGN)) == name:
-        raise PreventUpdate
     return pending_design(Design.from_preset(FULL_CAR_PRESETS[name]), "preset"), no_update
 
 

@@ -38,20 +38,17 @@ triggers, is no change."""
     inputs={
         "design_data": Input(ids.DRAWN_DESIGN, "data"),
         "preset": State(ids.PRESET, "value"),
-        "placeholder": State(ids.PRESET, "placeholder"),
         "link": LINK_STATES,
     },
     prevent_initial_call=True,
 )
-def follow_drawn_design(design_data, preset, link, placeholder=None):
+def follow_drawn_design(design_data, preset, link):
     """The read-outs and the page link of the design drawn (`design_data`), with the baseline
     and view the link reads too. Either half may have nothing to write (a stored design the
     read-outs cannot analyse; a link not read yet): it is left as it is, and the other still
     goes; with neither, nothing is sent."""
     readouts = _readouts(
-        json.dumps(
-            [design_data, link["controls"]["baseline"], preset, placeholder, link["view_values"]], sort_keys=True
-        )
+        json.dumps([design_data, link["controls"]["baseline"], preset, link["view_values"]], sort_keys=True)
     )
     try:
         address_query, share_link = write_link(design_data, **link)
@@ -69,14 +66,13 @@ def follow_drawn_design(design_data, preset, link, placeholder=None):
 
 @functools.lru_cache(maxsize=CACHE_SIZE)
 def _readouts(key: str) -> dict | None:
-    """`update_readouts` of the JSON list `key` (design, baseline, preset menu and its
-    placeholder, view values), or
+    """`update_readouts` of the JSON list `key` (design, baseline, preset menu, view values), or
     None where it has nothing to write. Cached by its exact inputs, of which it is a pure
     function: overlays drawn or cleared, a view or a preset chosen again, a slider dragged back
     redraw a design whose read-outs were sent before. The answer is shared between calls and
     never changed."""
-    design_data, baseline_data, preset, placeholder, view_values = json.loads(key)
+    design_data, baseline_data, preset, view_values = json.loads(key)
     try:
-        return update_readouts(design_data, baseline_data, preset, *view_values, placeholder=placeholder)
+        return update_readouts(design_data, baseline_data, preset, *view_values)
     except PreventUpdate:
         return None

@@ -28,7 +28,7 @@ from components.page.inputs import ANALYSIS_ERRORS, pending_design
 from components.page.pass_on import pass_on_while_chosen
 from components.page.tabs import BY_ID, QUARTER_CAR, TAB_IDS
 from components.quarter_car.settings import QUARTER_FIELDS
-from components.quarter_car.tab import quarter_car_of_controls, quarter_menu, quarter_preset_of, stored_quarter_baseline
+from components.quarter_car.tab import quarter_car_of_controls, stored_quarter_baseline
 from components.road.callbacks import road_of_controls
 
 QUARTER_VALUES = {"type": ids.QUARTER, "name": ALL}
@@ -205,23 +205,12 @@ def open_step(number, quarter_ids):
             dataclasses.asdict(b),
             "",
             False,
-            no_update,  # the full car's menu: the quarter car's names its own car
-            no_update,
-            *quarter_menu(lesson.a.label),
         )
     view = View(input_mode=lesson.view.input_mode, scale=lesson.view.scale)
     pending = pending_design(lesson.a.full_car(), "lesson", view)
     unchanged = [no_update] * len(names)
     b = lesson.b.full_car().to_dict()
-    menu = _named_in_menu(lesson.a.label)
-    unnamed = (no_update, no_update)
-    return pending, b, lesson.view.tab, lesson.view.plot_tab, unchanged, no_update, "", False, *menu, *unnamed
-
-
-def _named_in_menu(name: str) -> tuple:
-    """The preset menu's value and placeholder for a full car loaded by a lesson: no choice and
-    the design's name (`update_readouts` then chooses the preset, if the design is one)."""
-    return None, name
+    return pending, b, lesson.view.tab, lesson.view.plot_tab, unchanged, no_update, "", False
 
 
 def flip_designs(
@@ -233,9 +222,6 @@ def flip_designs(
     on_quarter_car = BY_ID[payload.choice("view-tabs", tab, TAB_IDS)].car == QUARTER_CAR
     flips_step = number is not None and on_quarter_car == _chosen(number).quarter
     flipped = (not payload.flag(ids.LESSON_FLIPPED, flipped)) if flips_step else no_update
-    # The design shown next is the step's B if it was A, and A if it was B; other designs go
-    # unnamed (the full car's menu says "(edited)" for a design no preset).
-    shown = (_chosen(number).b if flipped else _chosen(number).a).label if flips_step else None
     names = payload.control_names(ids.QUARTER, quarter_ids, QUARTER_FIELDS)
     unchanged = [no_update] * len(names)
     if on_quarter_car:
@@ -247,17 +233,12 @@ def flip_designs(
         if baseline is None:
             raise PreventUpdate
         values = dataclasses.asdict(baseline)
-        quarter_values = [values[n] for n in names]
-        if shown is None:
-            shown = quarter_preset_of(baseline)
-        menus = (no_update, no_update, *quarter_menu(shown))
-        return no_update, no_update, quarter_values, dataclasses.asdict(current), flipped, *menus
+        return no_update, no_update, [values[n] for n in names], dataclasses.asdict(current), flipped
     baseline = payload.stored_design(ids.BASELINE, baseline_data, required=False)
     if baseline is None:
         raise PreventUpdate
     current = payload.stored_design(ids.DESIGN, design_data)
-    menus = (*(_named_in_menu(shown) if shown else (no_update, no_update)), no_update, no_update)
-    return pending_design(baseline, "lesson"), current.to_dict(), unchanged, no_update, flipped, *menus
+    return pending_design(baseline, "lesson"), current.to_dict(), unchanged, no_update, flipped
 
 
 # pass_on_lesson_design (docs/data-flow.md): the verdict reads the design store itself when a
@@ -359,8 +340,7 @@ def find_car(_clicks, number, design_data, baseline_data, flipped, *road_control
         "alike: loaded."
     )
     pending = pending_design(Design(found.vehicle_a, a.rates), "lesson")
-    menu = _named_in_menu(f"{lesson.a.label}, {spec.label} × {found.factor:g}")
-    return pending, Design(found.vehicle_b, b.rates).to_dict(), message, False, *menu, no_update, no_update
+    return pending, Design(found.vehicle_b, b.rates).to_dict(), message, False
 
 
 LOAD_OUTPUTS = {
@@ -372,18 +352,12 @@ LOAD_OUTPUTS = {
     "quarter_baseline": Output(ids.QUARTER_BASELINE, "data", allow_duplicate=True),
     "message": Output(ids.LESSON_SEARCH_MESSAGE, "children"),
     "flipped": Output(ids.LESSON_FLIPPED, "data"),
-    "preset": Output(ids.PRESET, "value", allow_duplicate=True),
-    "preset_placeholder": Output(ids.PRESET, "placeholder", allow_duplicate=True),
-    "quarter_preset": Output(ids.QUARTER_PRESET, "value", allow_duplicate=True),
-    "quarter_placeholder": Output(ids.QUARTER_PRESET, "placeholder"),
 }
 """What a lesson loads, by `load_lesson_designs`' keys: designs A and B, the step's view, the
-search's message, whether A and B are shown swapped, and the name of what is loaded in the
-full car's and the quarter car's preset menus."""
-MENU_KEYS = ("preset", "preset_placeholder", "quarter_preset", "quarter_placeholder")
-OPEN_KEYS = ("pending", "baseline", "tab", "plot_tab", "quarter", "quarter_baseline", "message", "flipped", *MENU_KEYS)
-FLIP_KEYS = ("pending", "baseline", "quarter", "quarter_baseline", "flipped", *MENU_KEYS)
-FIND_KEYS = ("pending", "baseline", "message", "flipped", *MENU_KEYS)
+search's message and whether A and B are shown swapped."""
+OPEN_KEYS = ("pending", "baseline", "tab", "plot_tab", "quarter", "quarter_baseline", "message", "flipped")
+FLIP_KEYS = ("pending", "baseline", "quarter", "quarter_baseline", "flipped")
+FIND_KEYS = ("pending", "baseline", "message", "flipped")
 """The outputs of `open_step`, `flip_designs` and `find_car`, in their order."""
 
 

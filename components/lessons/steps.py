@@ -116,8 +116,7 @@ STEPS: tuple[LessonStep, ...] = (
         "Design A is an active skyhook car with its relative dampers lowered; design B is the passive "
         "sedan. A semi-active damper follows the same skyhook law but can only dissipate: where the law "
         "asks it to push, it gives its least damping. The verdict drives all three over the same "
-        "stretch of the road tab's road and says how much of A's comfort gain over the passive B it keeps. "
-        "The road tab's table counts another gain: A's over A without its actuator.",
+        "stretch of the road tab's road and says how much of the active car's comfort gain it keeps.",
         view=LessonView(ROAD),
         **_lesson("semi_active"),
     ),

@@ -53,11 +53,6 @@ def _names(names: list[str], limit: int = 6) -> str:
     return ", ".join(shown) + more
 
 
-def rounded_rates(rates: vm.ModalRates) -> vm.ModalRates:
-    """`rates` rounded to 7 significant digits, as the page holds a preset's."""
-    return vm.ModalRates(**{name: float(f"{value:.7g}") for name, value in dataclasses.asdict(rates).items()})
-
-
 @dataclass(frozen=True)
 class Design:
     """A vehicle and the modal rates of its suspension; hashable, so results can be cached."""
@@ -73,7 +68,9 @@ class Design:
     def from_preset(cls, preset: vm.FullCarPreset) -> Design:
         """The preset with its modal rates rounded to 7 significant digits: the conversion from
         corner rates leaves float noise (93999.99999999999) that would only clutter the controls."""
-        return cls(preset.vehicle, rounded_rates(preset.suspension.to_modal_rates()))
+        rates = preset.suspension.to_modal_rates()
+        rounded = {name: float(f"{value:.7g}") for name, value in dataclasses.asdict(rates).items()}
+        return cls(preset.vehicle, vm.ModalRates(**rounded))
 
     def to_dict(self) -> dict[str, Any]:
         return {

@@ -25,7 +25,7 @@ from dash import ClientsideFunction, Input, Output, State, callback, clientside_
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
-from components.full_car.callbacks import chosen_overlays, edited_name, lesson_placeholder, preset_of, stored_baseline
+from components.full_car.callbacks import chosen_overlays, edited_name, preset_of, stored_baseline
 from components.full_car.layout import full_car_figures
 from components.full_car.settings import FULL_CAR_PRESETS
 from components.page import ids, payload
@@ -49,13 +49,10 @@ NAME_STATES = [State(ids.PRESET, "placeholder"), State(ids.BASELINE, "data")]
 
 def design_label(design: Design, menu_placeholder=None) -> str:
     """The design as the page names it: its preset, the preset it was loaded from and then
-    edited (as the preset menu says), a lesson's name for it (edited or not), or none."""
+    edited (as the preset menu says), or none."""
     preset = preset_of(design)
     if preset:
         return preset
-    lesson_name = lesson_placeholder(design, menu_placeholder)
-    if lesson_name:
-        return lesson_name
     edited = [edited_name(name) for name in FULL_CAR_PRESETS]
     return menu_placeholder if menu_placeholder in edited else "custom (no preset)"
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 
 import plotly.graph_objects as go
-from dash import Input, Output, State, callback, ctx, dcc, html, no_update
+from dash import Input, Output, State, callback, ctx, dcc, html
 from dash.exceptions import PreventUpdate
 
 import vehicle_model as vm
@@ -201,25 +201,11 @@ def update_quarter_car(values, overlays, baseline_data, scale, phase, freq_range
     return figure, quarter_modes_table(car), quarter_baseline_note(car, baseline), quarter_preset_note(car)
 
 
-def quarter_preset_of(car: vm.QuarterCar) -> str | None:
-    """The quarter-car preset `car` is, or None."""
-    return next((name for name, p in QUARTER_CAR_PRESETS.items() if p.quarter_car == car), None)
-
-
-def quarter_menu(name: str | None) -> tuple:
-    """The preset menu's value and placeholder for a car loaded otherwise (a lesson's) named
-    `name`: the preset chosen if it is one (which loads the same values again), else no choice
-    and the name (None: the menu as it is)."""
-    if name is None:
-        return no_update, no_update
-    return (name, no_update) if name in QUARTER_CAR_PRESETS else (None, name)
-
-
 def quarter_preset_note(car: vm.QuarterCar) -> str:
     """Said under the preset menu when the car drawn is none of the presets. It reads the car
     alone, never the menu: a note written from the menu's value (or writing it) would race with
     a preset chosen while an older car is being drawn."""
-    if quarter_preset_of(car) is not None:
+    if any(p.quarter_car == car for p in QUARTER_CAR_PRESETS.values()):
         return ""
     return "Edited: the car drawn is none of the presets (choose one to load it)."
 
@@ -249,8 +235,6 @@ def pin_or_clear_quarter_baseline(_pins, _clears, values, control_ids):
     prevent_initial_call=True,
 )
 def apply_quarter_preset(name, control_ids):
-    if name is None:  # no choice: a car loaded with a name of its own (a lesson's)
-        raise PreventUpdate
     name = payload.choice("quarter-preset-menu", name, QUARTER_CAR_PRESETS)
     payload.control_names(ids.QUARTER, control_ids, QUARTER_FIELDS)
     values = dataclasses.asdict(QUARTER_CAR_PRESETS[name].quarter_car)

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import math
 import time
 
 from dash import html
@@ -53,14 +52,13 @@ class ControlComparison:
     elapsed_s: float
 
     @property
-    def gain_over_passive_part_kept(self) -> float | None:
-        """The share of the comfort the actuator gains over the design's own passive part (its
-        absolute damping removed) that semi-active keeps (`vm.share_of_gain_kept`; 1: all of it,
-        < 0: worse than the passive part); None if the active design gains nothing. Not the
-        semi-active lesson's share, which is against another passive car (its B)."""
-        aw = (m.weighted_accel_rms for m in (self.passive, self.active, self.semi_active))
-        share = vm.share_of_gain_kept(*aw)
-        return None if math.isnan(share) else share
+    def comfort_gain_kept(self) -> float | None:
+        """The share of the active design's comfort gain over passive that semi-active keeps
+        (1: all of it, < 0: worse than passive); None if the active design gains nothing."""
+        gain = self.passive.weighted_accel_rms - self.active.weighted_accel_rms
+        if not gain > 1e-9 * self.passive.weighted_accel_rms:
+            return None
+        return (self.passive.weighted_accel_rms - self.semi_active.weighted_accel_rms) / gain
 
 
 @functools.lru_cache(maxsize=CACHE_SIZE)
@@ -121,12 +119,11 @@ def comparison_table(comparison: ControlComparison) -> html.Div:
         )
     heading = html.Tr([html.Th("r.m.s., simulated drive"), html.Th("active"), html.Th("semi-active"),
                        html.Th("passive"), html.Th("unit")])  # fmt: skip
-    kept = comparison.gain_over_passive_part_kept
+    kept = comparison.comfort_gain_kept
     summary = (
-        "The current design gains no comfort over its passive part (its absolute damping removed): no share to keep."
+        "The current design has no comfort gain over passive to keep."
         if kept is None
-        else f"Semi-active keeps {format_number(100 * kept, 3)} % of the comfort the active design gains over its "
-        "passive part (the same design with its absolute damping removed)."
+        else f"Semi-active keeps {format_number(100 * kept, 3)} % of the active design's comfort gain over passive."
     )
     drive = comparison.active
     return html.Div(
